@@ -274,7 +274,9 @@ def static_state(p) -> dict:
     :func:`brakelab.symbolic.drum_brake.static_normal_forces`);
     F_s0 is chosen so that mu R_d (N_1 + N_2) = T_set, Eq. (4) with the actual
     shoe forces, at the lever angle where each lining penetrates the drum by the
-    static p = (N/k)**(1/n).
+    static p = (N/k)**(1/n). ``eps`` is the spring's relaxation over the closing
+    stroke relative to F_s0 (:mod:`brakelab.numeric.engagement`): with the balancing
+    force at ``F_s0 (1 - S)`` the shoes carry ``N_static (S - eps) / (1 - eps)``.
     """
     G = _generated()["static"]
     th = p["gap"] / p["h_s"]
@@ -291,6 +293,8 @@ def static_state(p) -> dict:
     N = Fs * (a - b0) + b0
     return dict(
         F_s0=float(Fs),
+        # the spring's relaxation at contact: N(S) = N_static (S - eps) / (1 - eps)
+        eps=float(-b0.sum() / (Fs * (a - b0).sum())),
         N_static=N,
         F_static=p["mu"] * N,
         theta_c=th,
@@ -707,3 +711,42 @@ def surface_bound(p, kind: str) -> dict:
         Kd_impact_torque=r.metrics["Kd_torque"],
         Kd_bound=max(kd_imp, 1 + dN / N),
     )
+
+
+# --- the braking impulse: what a braking time says about the first contact ----------
+def required_contact(p, T_s: float, t_B: float, half_unit: float = 0.0) -> dict:
+    """First-contact instants [s] that a braking time ``t_B`` (counted from the contact)
+    requires of any rigid-lever model of this brake, by identity (E2) of
+    :mod:`brakelab.numeric.engagement`.
+
+    ``T_s`` is the steady torque [N*m] the result comes with, ``half_unit`` [s] half the
+    last printed digit of ``t_B``. The spring's relaxation ``eps`` is this model's (the
+    drawing's spring travel, paper B's k_s); it enters only through ``eps t_c``.
+    Returns ``{"release": (lo, mid, hi), "contact": (...)}`` for the reaction torque
+    acting from the release or from the first contact only; ``eps``.
+    """
+    from brakelab.numeric import engagement as E
+
+    eps = static_state(p)["eps"]
+    out = {"eps": eps}
+    for reading in ("release", "contact"):
+        c = [
+            E.contact_for_braking_time(
+                p["J"], p["omega"], T_s, p["T_R"], rise(p), t_B + d, reading, eps=eps
+            )
+            for d in (half_unit, 0.0, -half_unit)
+        ]
+        out[reading] = tuple(c)
+    return out
+
+
+def first_contacts(p, m_L=(1.0, 2.0, 5.0, 8.0), h_M=(0.05, 0.10, 0.30, 0.50)) -> np.ndarray:
+    """This model's first lining contact [s after the release] over a grid of the two
+    identified lever values (rows m_L [kg], columns h_M [m]); the levers fly on the spring
+    alone until then, so J, T_R and mu do not enter."""
+    out = np.empty((len(m_L), len(h_M)))
+    for i, a in enumerate(m_L):
+        for j, b in enumerate(h_M):
+            r = simulate(p.replace(m_L=float(a), h_M=float(b)), t_end=0.12)
+            out[i, j] = r.metrics["t_contact"]
+    return out

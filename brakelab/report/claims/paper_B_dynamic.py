@@ -206,6 +206,75 @@ def fig7_8(ctx):
     }
 
 
+def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
+    """Table 3's 3-D braking time against Table 4's, by the braking-impulse identity."""
+    from brakelab.numeric import engagement as E
+
+    m, p = r.metrics, r.params
+    T, tb = m["T_B_steady"], m["braking_time"]
+    p4 = DR.case("table4")
+    half = 0.5 * 10.0 ** -2  # Table 4 prints t_B = 1.66 s (two decimals)
+    c3 = DR.required_contact(p, paper_T, paper_tb, 0.5e-3)
+    c4 = DR.required_contact(
+        p4, paper_value("B.table4.T_B.model3d"), paper_value("B.table4.t_B.model3d"), half
+    )
+    grid3, grid4 = DR.first_contacts(p), DR.first_contacts(p4)
+    ratio = grid3 / grid4
+    st, st4 = DR.static_state(p), DR.static_state(p4)
+    e2 = max(
+        abs(
+            x.metrics["t_stop"]
+            / E.stop_time(p["J"], p["omega"], x.static["T_static"], p["T_R"], DR.rise(p),
+                          eps=x.static["eps"], t_c=x.metrics["t_contact"])
+            - 1
+        )
+        for x in (_drum("table3", m_L=a, h_M=b) for a in (1.0, 8.0) for b in (0.05, 0.5))
+    )
+    lo4, hi4 = min(c4["release"]), max(c4["release"])
+    budget = (p["m_total"] - p["m_M"] - p["m_drum"]) * (p["L_L"] / p["h_s"]) ** 2
+    whole = p["m_total"] * (p["L_L"] / p["h_s"]) ** 2
+    m_need = E.effective_mass_for_contact(
+        paper_value("B.table3.F_N.model3d"), p["gap"], DR.rise(p), c3["contact"][1], st["eps"]
+    )
+    return (
+        TB_DEF.format(m["t_contact"])
+        + f"brakelab: {tb:.4f} s, {tb - tb_cf:+.4f} s against Eq. (3) with the simulated "
+        f"torque ({tb_cf:.4f} s): the impulse lost while the spring force still rises after "
+        f"contact ({_lost(r):.4f} s) less the load's deceleration of the drum before contact "
+        f"({p['T_R'] * m['t_contact'] / (T + p['T_R']):.4f} s). The paper's {paper_tb} s "
+        f"needs a torque averaging {need:.1f} N m over the braking, above its steady "
+        f"{paper_T} N m. Why no model can give that together with Table 4: each lever "
+        "starts and ends at rest, so the normal-force impulse is the spring's, released "
+        "by the STEP of Eq. (14): int T_B dt = T_s Sigma(t) (identity E1, "
+        "brakelab.numeric.engagement, any lever mass or contact law; the impact overshoot "
+        "only returns the momentum the lever gathered in flight), and J w = int (T_B + T_R) "
+        "dt fixes the stop instant from the release with no lever datum (E2; this model "
+        f"with m_L 1 or 8 kg and h_M 0.05 or 0.5 m stops within {100 * e2:.1f} % of it). "
+        "A braking time counted from the first contact then fixes that contact: "
+        f"with the paper's own 3-D torques and the {DR.rise(p):g} s rise, Table 3 ({paper_tb} s) needs "
+        f"t_c = {c3['release'][1]:.4f} s, Table 4 ({paper_value('B.table4.t_B.model3d')} s "
+        f"+- {half:g}) needs {lo4:.4f}-{hi4:.4f} s. Before the "
+        "contact the levers fly on the spring alone (same brake, gap and rise; J, T_R, mu "
+        f"do not enter), and Table 3's spring preload is the lower ({st['F_s0']:.0f} N "
+        f"against {st4['F_s0']:.0f} N): over the lever grid m_L 1-8 kg x h_M 0.05-0.5 m this "
+        f"model's first contact is {ratio.min():.3f}-{ratio.max():.3f} times Table 4's, "
+        "later, not earlier. So the two printed 3-D braking times contradict each other if the "
+        "load torque acts from the release (the hoist's motor and brake switch off "
+        "together; Eq. (1)). If it acted only from the first contact the two come close "
+        f"(Table 3 needs t_c = {c3['contact'][1]:.4f} s, Table 4 {min(c4['contact']):.4f}-"
+        f"{max(c4['contact']):.4f} s), but the first lever then must not close a "
+        f"{1e3 * p['gap']:g} mm gap before that: it needs an inertia reduced to its shoe of "
+        f"at least {m_need:.0f} kg (free flight under the rising spring force, spring "
+        f"relaxation eps = {st['eps']:.3f} at its largest), against {budget:.0f} kg for "
+        "the lever without the magnet if all the brake's mass left after magnet and drum "
+        f"(Table 1) sat at its top (drawing lever ratio L_L/h_s = {p['L_L'] / p['h_s']:.2f}), "
+        f"{whole:.0f} kg for the whole {p['m_total']:g} kg brake. Neither reading admits both values: "
+        "erratum: two printed results that the paper's stated model (STEP release, rigid "
+        "levers) cannot give together. "
+        + _audit(r) + "; " + _convergence("table3")
+    )
+
+
 @claim("B.table3.t_B.model3d", "B.table3.T_B.model3d", "B.table3.F_N.model3d")
 def table3(ctx):
     r = _drum("table3")
@@ -221,23 +290,8 @@ def table3(ctx):
     return {
         "B.table3.t_B.model3d": Result(
             tb,
-            None,
-            TB_DEF.format(m["t_contact"])
-            + f"Short braking against the 0.1 s force rise: the stop comes {tb - tb_cf:.4f} s "
-            f"after Eq. (3)'s {tb_cf:.4f} s (simulated steady torque): the impulse lost while "
-            f"the spring force still rises after contact ({_lost(r):.4f} s) less the load's "
-            f"deceleration of the drum before contact, T_R t_c/(T_B + T_R) = "
-            f"{p['T_R'] * m['t_contact'] / (T + p['T_R']):.4f} s (mean T_B over the braking "
-            f"{mean_sim:.1f} N m against {T:.1f} N m steady). The paper's {paper_tb} s is "
-            f"{100 * (1 - paper_tb / _closed_tb(p, paper_T)):.1f} % below Eq. (3) with its own "
-            f"3-D torque {paper_T} N m ({_closed_tb(p, paper_T):.4f} s): by J w = int (T_B + T_R) "
-            f"dt its torque averages {need:.1f} N m over the braking, above its steady value, "
-            "i.e. its engagement adds impulse (impact overshoot) instead of losing it. Not "
-            "an erratum (an impact overshoot could do that if the shoes met the drum only after "
-            "the force had risen, Table 4 shows the same within its rounding), but the planar "
-            "model's light levers (identified from Fig. 8) close the gap in "
-            f"{m['t_contact']:.3f} s, early in the rise, so it cannot reach it. "
-            + _audit(r) + "; " + _convergence("table3"),
+            "erratum",
+            _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need),
             "predicted",
         ),
         "B.table3.T_B.model3d": Result(
@@ -516,6 +570,35 @@ def fig12(ctx):
     }
 
 
+def _fig15_release(a, b):
+    """What identity E2 says of the Fig. 15 increase counted from the release."""
+    from scipy.optimize import brentq
+
+    from brakelab.numeric import engagement as E
+
+    def inc(eps):
+        ts = [
+            E.stop_time(x.params["J"], x.params["omega"], x.params["T_set"], x.params["T_R"],
+                        DR.rise(x.params), eps=eps, t_c=x.metrics["t_contact"])
+            for x in (a, b)
+        ]
+        return 100 * (ts[1] / ts[0] - 1)
+
+    eps = a.static["eps"]
+    target = paper_value("B.fig15.braking_time_increase")
+    need = brentq(lambda e: inc(e) - target, 0.0, 0.9)
+    ratio = (need / (1 - need)) / (eps / (1 - eps))  # eps/(1 - eps) ~ (H/h_s)**2
+    return (
+        "By the braking-impulse identity (E2, brakelab.numeric.engagement) the increase "
+        "counted from the release depends on no lever mass or contact datum, only on the "
+        f"spring's relaxation eps over the closing stroke: {inc(0.0):.1f} % for a spring "
+        f"that does not relax, {inc(eps):.1f} % with this model's eps = {eps:.3f} (k_s of "
+        f"paper B, the drawing's spring travel); {target:g} % needs eps = {need:.2f}, a "
+        f"spring travel {np.sqrt(ratio):.1f} times the drawing's. Counted from the contact "
+        "the thruster's later contact lowers it further."
+    )
+
+
 @claim("B.fig15", "B.fig15.braking_time_increase", "B.fig15.lower_dynamics")
 def fig15(ctx):
     from brakelab.plots import drum_brake as P
@@ -552,8 +635,9 @@ def fig15(ctx):
             f"{_closed_tb(a.params, a.params['T_set']):.4f} s, an increase of "
             f"{100 * (_closed_tb(a.params, a.params['T_set']) / ta - 1):.0f} %; from "
             "the release it depends on the share of the stroke that closes the gap, which "
-            "paper B does not give. The paper's "
-            f"{paper_value('B.fig15.braking_time_increase'):g} % is not reached by a stated law.",
+            "paper B does not give. " + _fig15_release(a, b) + " The paper's "
+            f"{paper_value('B.fig15.braking_time_increase'):g} % is not reached by a stated "
+            "law; not an erratum either, since the spring travel is a drawing value.",
             "predicted",
         ),
         "B.fig15.lower_dynamics": Result(
