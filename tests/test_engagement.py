@@ -60,15 +60,17 @@ def test_stop_time_rejects_what_cannot_stop():
 LEVERS = [(1.0, 0.05), (8.0, 0.5)]  # m_L [kg], h_M [m]: the lightest and heaviest levers
 
 
-@pytest.mark.parametrize("name,actuator", [("table4", "magnet"), ("table3", "magnet"),
-                                           ("fig15", "thruster")])
+@pytest.mark.parametrize(
+    "name,actuator", [("table4", "magnet"), ("table3", "magnet"), ("fig15", "thruster")]
+)
 @pytest.mark.parametrize("m_L,h_M", LEVERS)
 def test_e2_predicts_the_simulated_stop_for_any_lever(name, actuator, m_L, h_M):
     p = D.case(name, m_L=m_L, h_M=h_M, actuator=actuator)
     r = D.simulate(p)
     m, st = r.metrics, r.static
-    ts = E.stop_time(p["J"], p["omega"], st["T_static"], p["T_R"], D.rise(p), eps=st["eps"],
-                     t_c=m["t_contact"])
+    ts = E.stop_time(
+        p["J"], p["omega"], st["T_static"], p["T_R"], D.rise(p), eps=st["eps"], t_c=m["t_contact"]
+    )
     # 1.5 %: E2 neglects the lever momentum left at the stop and takes the spring's
     # pre-contact relaxation as t**4 (kappa = 1/5); measured at most 1.1 %
     assert m["t_stop"] == pytest.approx(ts, rel=0.015)
@@ -86,8 +88,15 @@ def test_contact_for_braking_time_recovers_the_simulated_contact():
     p = D.case("table3")
     r = D.simulate(p)
     m = r.metrics
-    tc = E.contact_for_braking_time(p["J"], p["omega"], r.static["T_static"], p["T_R"],
-                                    D.rise(p), m["braking_time"], eps=r.static["eps"])
+    tc = E.contact_for_braking_time(
+        p["J"],
+        p["omega"],
+        r.static["T_static"],
+        p["T_R"],
+        D.rise(p),
+        m["braking_time"],
+        eps=r.static["eps"],
+    )
     # 1.5 ms: E2's 0.3 % on the 0.19 s stop instant of this case
     assert tc == pytest.approx(m["t_contact"], abs=1.5e-3)
     # an impossible braking time (longer than the stop from the release) has no contact
@@ -103,12 +112,14 @@ def test_effective_mass_bound_holds_for_the_model_levers():
         lev = D.lever_properties(p)
         for i, key in ((0, "I_1"), (1, "I_2")):
             tc = r.t[np.flatnonzero(r.N[i] > 0)[0]]
-            need = E.effective_mass_for_contact(st["N_static"][i], p["gap"], D.rise(p), tc,
-                                                st["eps"])
+            need = E.effective_mass_for_contact(
+                st["N_static"][i], p["gap"], D.rise(p), tc, st["eps"]
+            )
             assert lev[key] / p["h_s"] ** 2 >= need
     # without relaxation the bound is the plain free flight N X / gap
     assert E.effective_mass_for_contact(3000.0, 1e-3, R, 0.05) == pytest.approx(
-        3000.0 * E.X(0.05, R) / 1e-3)
+        3000.0 * E.X(0.05, R) / 1e-3
+    )
     with pytest.raises(ParameterError, match="gap"):
         E.effective_mass_for_contact(3000.0, -1e-3, R, 0.05)
 

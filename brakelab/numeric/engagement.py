@@ -33,20 +33,40 @@ from brakelab.symbolic import engagement as S
 def _generated() -> dict:
     e = S.derive()
     return dict(
-        S=numeric_function(e.S.args[1][0], (S.t, S.t_r), "S", "STEP(t, 0, 0, r, 1), 0 < t < r",
-                           "[-]"),
-        Sigma_rise=numeric_function(e.Sigma_rise, (S.t, S.t_r), "Sigma_rise",
-                                    "int_0^t STEP(tau, 0, 0, r, 1) dtau for 0 <= t <= r", "[s]"),
-        Sigma_full=numeric_function(e.Sigma_full, (S.t, S.t_r), "Sigma_full",
-                                    "int_0^t STEP(tau, 0, 0, r, 1) dtau for t >= r", "[s]"),
-        X_rise=numeric_function(e.X_rise, (S.t, S.t_r), "X_rise",
-                                "double integral of the STEP for 0 <= t <= r", "[s**2]"),
-        X_full=numeric_function(e.X_full, (S.t, S.t_r), "X_full",
-                                "double integral of the STEP for t >= r", "[s**2]"),
+        S=numeric_function(
+            e.S.args[1][0], (S.t, S.t_r), "S", "STEP(t, 0, 0, r, 1), 0 < t < r", "[-]"
+        ),
+        Sigma_rise=numeric_function(
+            e.Sigma_rise,
+            (S.t, S.t_r),
+            "Sigma_rise",
+            "int_0^t STEP(tau, 0, 0, r, 1) dtau for 0 <= t <= r",
+            "[s]",
+        ),
+        Sigma_full=numeric_function(
+            e.Sigma_full,
+            (S.t, S.t_r),
+            "Sigma_full",
+            "int_0^t STEP(tau, 0, 0, r, 1) dtau for t >= r",
+            "[s]",
+        ),
+        X_rise=numeric_function(
+            e.X_rise,
+            (S.t, S.t_r),
+            "X_rise",
+            "double integral of the STEP for 0 <= t <= r",
+            "[s**2]",
+        ),
+        X_full=numeric_function(
+            e.X_full, (S.t, S.t_r), "X_full", "double integral of the STEP for t >= r", "[s**2]"
+        ),
         t_stop_full=numeric_function(
-            e.t_stop_full, (S.J, S.omega, S.T_s, S.T_R, S.t_r, S.t_R0, S.eps, S.t_c, S.kappa),
+            e.t_stop_full,
+            (S.J, S.omega, S.T_s, S.T_R, S.t_r, S.t_R0, S.eps, S.t_c, S.kappa),
             "t_stop_full",
-            "stop instant from the release when the drum stops after the rise, (E2)", "[s]"),
+            "stop instant from the release when the drum stops after the rise, (E2)",
+            "[s]",
+        ),
     )
 
 
@@ -80,16 +100,26 @@ def _check_eps(eps, kappa):
         raise ParameterError("kappa", kappa, "", "0 <= kappa <= 1")
 
 
-def braking_impulse(t, T_s: float, r: float, eps: float = 0.0, t_c: float = 0.0,
-                    kappa: float = 0.2):
+def braking_impulse(
+    t, T_s: float, r: float, eps: float = 0.0, t_c: float = 0.0, kappa: float = 0.2
+):
     """int_0^t T_B dt [N*m*s] by (E1), for t >= t_c (the first contact)."""
     _check_eps(eps, kappa)
     tt = np.asarray(t, float)
     return T_s * (Sigma(tt, r) - eps * (tt - (1 - kappa) * t_c)) / (1 - eps)
 
 
-def stop_time(J: float, omega: float, T_s: float, T_R: float, r: float, t_R0: float = 0.0,
-              eps: float = 0.0, t_c: float = 0.0, kappa: float = 0.2) -> float:
+def stop_time(
+    J: float,
+    omega: float,
+    T_s: float,
+    T_R: float,
+    r: float,
+    t_R0: float = 0.0,
+    eps: float = 0.0,
+    t_c: float = 0.0,
+    kappa: float = 0.2,
+) -> float:
     """Stop instant [s] from the release, by (E2).
 
     J w = T_R (t_s - t_R0) + T_s [Sigma(t_s) - eps (t_s - (1 - kappa) t_c)] / (1 - eps),
@@ -104,15 +134,16 @@ def stop_time(J: float, omega: float, T_s: float, T_R: float, r: float, t_R0: fl
         if not np.isfinite(v) or v <= 0:
             raise ParameterError(name, v, unit, f"> 0 {unit}")
     if T_s + T_R <= 0:
-        raise NoStopError(f"parameter T_R = {T_R:g} N*m is not allowed with T_s = {T_s:g} N*m: "
-                          "the brake cannot stop the load (T_s + T_R must be > 0)")
+        raise NoStopError(
+            f"parameter T_R = {T_R:g} N*m is not allowed with T_s = {T_s:g} N*m: "
+            "the brake cannot stop the load (T_s + T_R must be > 0)"
+        )
     ts = float(_generated()["t_stop_full"](J, omega, T_s, T_R, r, t_R0, eps, t_c, kappa))
     if ts >= r and ts >= t_R0 and ts >= t_c:
         return ts
 
     def f(x):
-        return (T_R * max(x - t_R0, 0.0) + braking_impulse(x, T_s, r, eps, t_c, kappa)
-                - J * omega)
+        return T_R * max(x - t_R0, 0.0) + braking_impulse(x, T_s, r, eps, t_c, kappa) - J * omega
 
     if f(t_c) >= 0:  # the (E1) impulse would already exceed J omega: degenerate, stop at contact
         return float(t_c)
@@ -122,8 +153,9 @@ def stop_time(J: float, omega: float, T_s: float, T_R: float, r: float, t_R0: fl
     return float(brentq(f, t_c, hi, xtol=1e-12))
 
 
-def contact_for_braking_time(J, omega, T_s, T_R, r, t_B, reading: str = "release",
-                             eps: float = 0.0, kappa: float = 0.2):
+def contact_for_braking_time(
+    J, omega, T_s, T_R, r, t_B, reading: str = "release", eps: float = 0.0, kappa: float = 0.2
+):
     """The first-contact instant t_c [s] that a braking time ``t_B`` counted from it requires.
 
     Solves t_c = t_s(t_c) - t_B with :func:`stop_time`; ``reading="release"``: the
@@ -146,8 +178,9 @@ def contact_for_braking_time(J, omega, T_s, T_R, r, t_B, reading: str = "release
     return float(brentq(g, 0.0, hi, xtol=1e-12))
 
 
-def effective_mass_for_contact(N_s: float, gap: float, r: float, t_c: float,
-                               eps: float = 0.0) -> float:
+def effective_mass_for_contact(
+    N_s: float, gap: float, r: float, t_c: float, eps: float = 0.0
+) -> float:
     """Least lever inertia reduced to the shoe [kg] that keeps ``gap`` open until ``t_c``.
 
     Released, the first lever to close is driven (reduced to its shoe) by
@@ -185,8 +218,9 @@ def effective_mass_for_contact(N_s: float, gap: float, r: float, t_c: float,
     return float(brentq(reach, lo, hi, xtol=1e-9 * hi))
 
 
-def impulse_check(t, T_B, T_s: float, r: float, t_stop: float, eps: float = 0.0,
-                  t_c: float = 0.0) -> dict:
+def impulse_check(
+    t, T_B, T_s: float, r: float, t_stop: float, eps: float = 0.0, t_c: float = 0.0
+) -> dict:
     """(E1) on a simulated torque history: int_0^t_stop T_B dt against the identity."""
     t = np.asarray(t, float)
     sel = t <= t_stop

@@ -58,7 +58,9 @@ from brakelab.symbolic.notation import symbol
 
 t = symbol("t", "s", "time", nonnegative=True)
 tau = symbol("tau", "s", "integration variable (time)", latex=r"\tau", nonnegative=True)
-t_r = symbol("t_r", "s", "rise time of the spring force (STEP of the balancing force)", positive=True)
+t_r = symbol(
+    "t_r", "s", "rise time of the spring force (STEP of the balancing force)", positive=True
+)
 J = symbol("J", "kg*m**2", "reduced mass moment of inertia (motor shaft)", positive=True)
 omega = symbol("omega", "rad/s", "nominal angular velocity of the brake drum/disc", positive=True)
 T_s = symbol("T_s", "N*m", "steady braking torque (spring force fully developed)", positive=True)
@@ -68,12 +70,27 @@ t_c = symbol("t_c", "s", "first lining contact, counted from the release", nonne
 t_R0 = symbol("t_R0", "s", "instant from which the reaction torque acts", nonnegative=True)
 N_s = symbol("N_s", "N", "static normal force on the shoe", positive=True)
 m_eff = symbol("m_eff", "kg", "lever inertia reduced to the shoe, I / h_s**2", positive=True)
-eps = symbol("epsilon_s", "1", "relaxation of the operating spring at contact, k_s Delta x_c / F_s0",
-             latex=r"\varepsilon_s", nonnegative=True)
-kappa = symbol("kappa", "1", "share of the pre-contact time the relaxed spring acts (1/5 for t**4)",
-               latex=r"\kappa", nonnegative=True)
-lam = symbol("lam", "m", "gap lambda between the friction lining and the drum",
-             latex=r"\lambda", positive=True)
+eps = symbol(
+    "epsilon_s",
+    "1",
+    "relaxation of the operating spring at contact, k_s Delta x_c / F_s0",
+    latex=r"\varepsilon_s",
+    nonnegative=True,
+)
+kappa = symbol(
+    "kappa",
+    "1",
+    "share of the pre-contact time the relaxed spring acts (1/5 for t**4)",
+    latex=r"\kappa",
+    nonnegative=True,
+)
+lam = symbol(
+    "lam",
+    "m",
+    "gap lambda between the friction lining and the drum",
+    latex=r"\lambda",
+    positive=True,
+)
 
 
 @dataclass(frozen=True)

@@ -191,7 +191,9 @@ def fig7_8(ctx):
             f"simulation {100 * (tb / tb_cf - 1):.2f} % more (3 % rule: "
             f"{'met' if abs(tb / tb_cf - 1) < 0.03 else 'NOT met'}): the delay {delay:.4f} s "
             f"is the impulse lost while the spring force still rises after contact, "
-            f"int (1 - T_B/T_ss) dt = {_lost(r):.4f} s. " + _audit(r) + "; "
+            f"int (1 - T_B/T_ss) dt = {_lost(r):.4f} s. "
+            + _audit(r)
+            + "; "
             + _convergence("table4"),
             "predicted",
         ),
@@ -213,7 +215,7 @@ def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
     m, p = r.metrics, r.params
     T, tb = m["T_B_steady"], m["braking_time"]
     p4 = DR.case("table4")
-    half = 0.5 * 10.0 ** -2  # Table 4 prints t_B = 1.66 s (two decimals)
+    half = 0.5 * 10.0**-2  # Table 4 prints t_B = 1.66 s (two decimals)
     c3 = DR.required_contact(p, paper_T, paper_tb, 0.5e-3)
     c4 = DR.required_contact(
         p4, paper_value("B.table4.T_B.model3d"), paper_value("B.table4.t_B.model3d"), half
@@ -224,8 +226,15 @@ def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
     e2 = max(
         abs(
             x.metrics["t_stop"]
-            / E.stop_time(p["J"], p["omega"], x.static["T_static"], p["T_R"], DR.rise(p),
-                          eps=x.static["eps"], t_c=x.metrics["t_contact"])
+            / E.stop_time(
+                p["J"],
+                p["omega"],
+                x.static["T_static"],
+                p["T_R"],
+                DR.rise(p),
+                eps=x.static["eps"],
+                t_c=x.metrics["t_contact"],
+            )
             - 1
         )
         for x in (_drum("table3", m_L=a, h_M=b) for a in (1.0, 8.0) for b in (0.05, 0.5))
@@ -251,7 +260,8 @@ def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
         "dt fixes the stop instant from the release with no lever datum (E2; this model "
         f"with m_L 1 or 8 kg and h_M 0.05 or 0.5 m stops within {100 * e2:.1f} % of it). "
         "A braking time counted from the first contact then fixes that contact: "
-        f"with the paper's own 3-D torques and the {DR.rise(p):g} s rise, Table 3 ({paper_tb} s) needs "
+        f"with the paper's own 3-D torques and the {DR.rise(p):g} s rise, Table 3 "
+        f"({paper_tb} s) needs "
         f"t_c = {c3['release'][1]:.4f} s, Table 4 ({paper_value('B.table4.t_B.model3d')} s "
         f"+- {half:g}) needs {lo4:.4f}-{hi4:.4f} s. Before the "
         "contact the levers fly on the spring alone (same brake, gap and rise; J, T_R, mu "
@@ -268,10 +278,10 @@ def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
         f"relaxation eps = {st['eps']:.3f} at its largest), against {budget:.0f} kg for "
         "the lever without the magnet if all the brake's mass left after magnet and drum "
         f"(Table 1) sat at its top (drawing lever ratio L_L/h_s = {p['L_L'] / p['h_s']:.2f}), "
-        f"{whole:.0f} kg for the whole {p['m_total']:g} kg brake. Neither reading admits both values: "
+        f"{whole:.0f} kg for the whole {p['m_total']:g} kg brake. Neither reading admits "
+        "both values: "
         "erratum: two printed results that the paper's stated model (STEP release, rigid "
-        "levers) cannot give together. "
-        + _audit(r) + "; " + _convergence("table3")
+        "levers) cannot give together. " + _audit(r) + "; " + _convergence("table3")
     )
 
 
@@ -519,9 +529,9 @@ def fig12(ctx):
     ok = k[1] < k[0] and k[3] < k[2]
     n = "K_d of the braking torque (the figure's quantity): max T_B / static T_B."
     p1 = c1.params
-    swap = _drum(
-        "fig12_case3", J=p1["J"], mu=p1["mu"], T_R=p1["T_R"], T_set=p1["T_set"]
-    ).metrics["Kd_torque"]
+    swap = _drum("fig12_case3", J=p1["J"], mu=p1["mu"], T_R=p1["T_R"], T_set=p1["T_set"]).metrics[
+        "Kd_torque"
+    ]
     # the friction force's moment on the levers (the only way mu and the sense of rotation
     # enter K_d): arms up to half the drum diameter, each case in either sense
     arms = (0.05, 0.10, 0.15)
@@ -578,8 +588,15 @@ def _fig15_release(a, b):
 
     def inc(eps):
         ts = [
-            E.stop_time(x.params["J"], x.params["omega"], x.params["T_set"], x.params["T_R"],
-                        DR.rise(x.params), eps=eps, t_c=x.metrics["t_contact"])
+            E.stop_time(
+                x.params["J"],
+                x.params["omega"],
+                x.params["T_set"],
+                x.params["T_R"],
+                DR.rise(x.params),
+                eps=eps,
+                t_c=x.metrics["t_contact"],
+            )
             for x in (a, b)
         ]
         return 100 * (ts[1] / ts[0] - 1)
