@@ -218,9 +218,7 @@ def test_surface_bound_holds_for_the_model(name, kind):
     assert not b["lift_off"]
     assert b["gap_equivalent"] > D.case(name)["gap"]
     ph = "phi_e" if kind == "runout" else "phi_o"
-    kd = max(
-        D.simulate(D.case(name, **{ph: a})).metrics["Kd_torque"] for a in (0.0, 2.1, 4.2)
-    )
+    kd = max(D.simulate(D.case(name, **{ph: a})).metrics["Kd_torque"] for a in (0.0, 2.1, 4.2))
     # the bound is an upper bound: the model itself (any phase) must stay below it
     assert kd <= b["Kd_bound"]
     assert b["Kd_steady"] < 1.15  # a few per cent of the static force, not the paper's x2.5
@@ -253,3 +251,14 @@ def test_kd_ignores_J_mu_TR_without_friction_arm():
         t_end=0.35,
     ).metrics["Kd_torque"]
     assert b == pytest.approx(a, rel=0.02)
+
+
+def test_joint_fit_finds_a_pair_that_generates_its_targets():
+    """Targets made by the model at one lever pair are fitted exactly at that pair."""
+    m = D.simulate(D.case("table4", m_L=3.0, h_M=0.1), t_end=0.35).metrics["Kd"]
+    k9 = D.simulate(D.case("fig9", gap=1.0e-3, m_L=3.0, h_M=0.1), t_end=0.35).metrics["Kd_max"]
+    j = D.joint_fit_fig8_fig9(
+        (m["lever1"], m["lever2"], k9), gap_fig9=1.0e-3, m_L=(1.0, 3.0), h_M=(0.1,)
+    )
+    assert j["best"][:2] == (3.0, 0.1) and j["best"][2] < 1e-12
+    assert len(j["table"]) == 2 and j["table"][0][-1] > 0.01

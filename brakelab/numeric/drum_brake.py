@@ -39,40 +39,57 @@ DATA = "tkt300.toml"
 SPECS: dict[str, ParamSpec] = spec_table(
     operating_specs("drum", "lining"),
     [
-        ParamSpec("ovality", "m", 0, 0.002,
-                  description="ovality: semi-major minus semi-minor axis"),
-        ParamSpec("rise_time", "s", 0.005, 2.0,
-                  description="time over which the spring force develops (magnet)"),
-        ParamSpec("t_piston", "s", 0.005, 3.0,
-                  description="piston descending time of the thruster"),
-        ParamSpec("actuator", "", choices=("magnet", "thruster"),
-                  description="magnet: TKT-300 (MO-300B on lever 1); thruster: TKTG-300M "
-                  "(TGM-50)"),
-        ParamSpec("T_set", "N*m", 1, 5e3,
-                  description="torque setting of the brake (spring preload)"),
+        ParamSpec(
+            "ovality", "m", 0, 0.002, description="ovality: semi-major minus semi-minor axis"
+        ),
+        ParamSpec(
+            "rise_time",
+            "s",
+            0.005,
+            2.0,
+            description="time over which the spring force develops (magnet)",
+        ),
+        ParamSpec(
+            "t_piston", "s", 0.005, 3.0, description="piston descending time of the thruster"
+        ),
+        ParamSpec(
+            "actuator",
+            "",
+            choices=("magnet", "thruster"),
+            description="magnet: TKT-300 (MO-300B on lever 1); thruster: TKTG-300M (TGM-50)",
+        ),
+        ParamSpec(
+            "T_set", "N*m", 1, 5e3, description="torque setting of the brake (spring preload)"
+        ),
         ParamSpec("R_d", "m", 0.05, 1.0, description="drum radius"),
         ParamSpec("width", "m", 0.01, 1.0, description="drum (lining) width"),
         ParamSpec("wrap", "rad", 0.1, 3.0, description="wrap angle of one shoe"),
         ParamSpec("J_drum", "kg*m**2", 0, 100, description="drum inertia (part of J)"),
         ParamSpec("m_M", "kg", 0, 500, description="mass of the electromagnet on lever 1"),
-        ParamSpec("h_M", "m", 0, 2,
-                  description="height of the magnet's centre of mass above the pivot"),
+        ParamSpec(
+            "h_M", "m", 0, 2, description="height of the magnet's centre of mass above the pivot"
+        ),
         ParamSpec("I_M", "kg*m**2", 0, 50, description="magnet inertia about its centre of mass"),
         ParamSpec("m_L", "kg", 0.1, 200, description="mass of one lever"),
         ParamSpec("L_L", "m", 0.05, 3, description="lever length (pivot to rod)"),
         ParamSpec("m_sh", "kg", 0.1, 200, description="mass of one shoe with lining"),
         ParamSpec("h_s", "m", 0.02, 2, description="height of the shoe pins above the pivots"),
         ParamSpec("H", "m", 0.02, 3, description="height of the spring rod above the pivots"),
-        ParamSpec("d_f", "m", -0.2, 0.2,
-                  description="inward offset of the shoe pin from the pivot"),
-        ParamSpec("phi_o", "rad", -10, 10,
-                  description="angle of the oval's major axis at t = 0"),
+        ParamSpec(
+            "d_f", "m", -0.2, 0.2, description="inward offset of the shoe pin from the pivot"
+        ),
+        ParamSpec("phi_o", "rad", -10, 10, description="angle of the oval's major axis at t = 0"),
         ParamSpec("m_drum", "kg", 0, 1e3, description="mass of the brake drum"),
         ParamSpec("m_total", "kg", 0, 1e4, description="total mass of the brake"),
-        ParamSpec("lift_sense", "1", -1, 1,
-                  description="sense of rotation while lifting (and at T_R = 0): +1 energises "
-                  "the magnet lever's shoe, -1 the other; lowering turns the drum the other "
-                  "way"),
+        ParamSpec(
+            "lift_sense",
+            "1",
+            -1,
+            1,
+            description="sense of rotation while lifting (and at T_R = 0): +1 energises "
+            "the magnet lever's shoe, -1 the other; lowering turns the drum the other "
+            "way",
+        ),
     ],
     contact_specs(),
 )
@@ -615,6 +632,39 @@ def identify_fig8(targets=None, m_L=None, h_M=None, fit="both", **changes):
     return dict(best=best, table=rows)
 
 
+def joint_fit_fig8_fig9(
+    targets=None, gap_fig9=1.25e-3, m_L=(1.0, 2.0, 3.0, 5.0), h_M=(0.05, 0.10, 0.20)
+):
+    """Could any lever pair fit Fig. 8's two K_d and Fig. 9's together?
+
+    For each grid point (m_L [kg], h_M [m]) the largest relative deviation of the three:
+    K_d of both levers at the Table 4 inputs (Fig. 8) and K_d_max at ``gap_fig9`` [m]
+    with the Fig. 9 inputs. ``targets``: (Fig. 8 magnet lever, Fig. 8 other lever,
+    Fig. 9), default the paper's values from ``data/targets.toml``.
+    Returns ``best`` (m_L, h_M, error) and ``table`` (m_L, h_M, Kd_1, Kd_2, Kd_9, error).
+    """
+    if targets is None:
+        from brakelab.report.targets import paper_value
+
+        targets = (
+            paper_value("B.fig8.Kd_magnet_lever"),
+            paper_value("B.fig8.Kd_other_lever"),
+            paper_value("B.fig9.Kd_at_1.25mm"),
+        )
+    rows = []
+    for a in m_L:
+        for b in h_M:
+            kd = simulate(case("table4", m_L=float(a), h_M=float(b)), t_end=0.35).metrics["Kd"]
+            k9 = simulate(
+                case("fig9", gap=gap_fig9, m_L=float(a), h_M=float(b)), t_end=0.35
+            ).metrics["Kd_max"]
+            got = (kd["lever1"], kd["lever2"], k9)
+            err = max(abs(g / t - 1) for g, t in zip(got, targets, strict=True))
+            rows.append((float(a), float(b), *got, err))
+    best = min(rows, key=lambda r: r[-1])
+    return dict(best=(best[0], best[1], best[-1]), table=rows)
+
+
 # --- run-out / ovality: an upper bound on K_d --------------------------------------
 def closing_speed(p, gaps) -> np.ndarray:
     """Speed [m/s] of the magnet lever's shoe at its first contact, round drum, per gap [m]."""
@@ -677,10 +727,22 @@ def surface_bound(p, kind: str) -> dict:
     dN = sum(terms.values())
     if not np.isfinite(dN) or terms["inertia"] >= N:
         # at or near the contact resonance: no steady bound, the shoe may lift off
-        return dict(kind=kind, amplitude=a, frequency=W, N_static=N, k_c=k_c, m_eff=m_eff,
-                    m_reduced=m_red, resonance=float(np.sqrt(k_c / m_eff)),
-                    amplification=amp, terms=terms, dN=dN, Kd_steady=float("inf"),
-                    lift_off=True, Kd_bound=float("inf"))
+        return dict(
+            kind=kind,
+            amplitude=a,
+            frequency=W,
+            N_static=N,
+            k_c=k_c,
+            m_eff=m_eff,
+            m_reduced=m_red,
+            resonance=float(np.sqrt(k_c / m_eff)),
+            amplification=amp,
+            terms=terms,
+            dN=dN,
+            Kd_steady=float("inf"),
+            lift_off=True,
+            Kd_bound=float("inf"),
+        )
     gaps = np.linspace(0.5, 5.0, 19) * p["gap"]
     v = closing_speed(p, gaps)
     v_star = float(np.interp(p["gap"] + a, gaps, v)) + a * W

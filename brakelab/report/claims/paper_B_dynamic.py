@@ -70,7 +70,8 @@ TB_DEF = (
 @functools.cache
 def _convergence(name):
     c = DR.convergence(DR.case(name))
-    return f"tenfold tighter tolerances change the metrics by at most {100 * c['max_rel_change']:.2f} %"
+    worst = 100 * c["max_rel_change"]
+    return f"tenfold tighter tolerances change the metrics by at most {worst:.2f} %"
 
 
 def _audit(*runs):
@@ -321,6 +322,25 @@ def table3(ctx):
     }
 
 
+def _kd9_arm(sense):
+    """K_d at 1.25 mm (Fig. 9 inputs) with the friction arm d_f = 0.05 m, either sense."""
+    return _drum("fig9", t_end=0.35, gap=1.25e-3, d_f=0.05, lift_sense=sense).metrics["Kd_max"]
+
+
+@functools.cache
+def _joint_fit():
+    j = DR.joint_fit_fig8_fig9()
+    a, b, e = j["best"]
+    ms = sorted({r[0] for r in j["table"]})
+    hs = sorted({r[1] for r in j["table"]})
+    return (
+        f"over m_L {ms[0]:g}-{ms[-1]:g} kg x h_M {hs[0]:g}-{hs[-1]:g} m "
+        f"({len(j['table'])} pairs) the best pair (m_L {a:g} kg, h_M {b:g} m) still misses one "
+        f"of the three K_d by {100 * e:.1f} %: the model's K_d rises more steeply with the "
+        "gap whatever the levers."
+    )
+
+
 @claim("B.fig9", "B.fig9.Kd_at_1.25mm", "B.fig9.monotonic")
 def fig9(ctx):
     from brakelab.plots import drum_brake as P
@@ -355,10 +375,11 @@ def fig9(ctx):
             "(its Fig. 9 value over its Fig. 8 value at 0.75 mm). Tested and rejected as "
             "the cause: the friction force's moment on the levers (arm d_f = 0.05 m, pivot "
             "outside the lining, energising the magnet lever: "
-            f"{_drum('fig9', t_end=0.35, gap=1.25e-3, d_f=0.05, lift_sense=-1.0).metrics['Kd_max']:.3f}"
+            f"{_kd9_arm(-1.0):.3f}"
             ", de-energising: "
-            f"{_drum('fig9', t_end=0.35, gap=1.25e-3, d_f=0.05, lift_sense=1.0).metrics['Kd_max']:.3f}"
-            "); the lever masses are fixed by Fig. 8. The paper's flatter rise stays "
+            f"{_kd9_arm(1.0):.3f}"
+            "); the lever masses are fixed by Fig. 8, and no other pair fits Fig. 8 and "
+            "Fig. 9 together: " + _joint_fit() + " The paper's flatter rise stays "
             "unexplained by any stated input.",
             "predicted",
         ),
@@ -718,10 +739,11 @@ def fig13_14(ctx):
         "independent of the caliper's position. "
     )
     FB2 = 2 * runs["3"].metrics["F_B_steady"]
+    w1 = 2 * gv["weight"] * np.sin(ang["1"])
     one1 = one + (
         f"Observation (not used): the paper's {paper_value('B.fig14.F_case1'):g} N is within "
-        f"{100 * abs((FB2 - 2 * gv['weight'] * np.sin(ang['1'])) / paper_value('B.fig14.F_case1') - 1):.1f} % "
-        f"of 2 F_B - 2 W sin(17 deg) = {FB2 - 2 * gv['weight'] * np.sin(ang['1']):.0f} N (W: the "
+        f"{100 * abs((FB2 - w1) / paper_value('B.fig14.F_case1') - 1):.1f} % "
+        f"of 2 F_B - 2 W sin(17 deg) = {FB2 - w1:.0f} N (W: the "
         "41 kg brake's weight), as cases 2/2* match W sin(angle): the paper's shaft force "
         "seems to carry a weight component of the calipers."
     )
