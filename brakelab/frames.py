@@ -348,6 +348,43 @@ def _b_drum_torque(gap_mm, mu):
     return fig
 
 
+_D_RUNOUTS = [0.0, 0.1, 0.25, 0.5]           # mm, paper B sec. 4.2: 0.25 mm studied
+_D_GAPS = [0.3, 0.6, 0.9, 1.3]                # mm, paper B sec. 4.2: 0.3-1.3 mm
+_D_RUNS: dict = {}
+
+
+def _b_disc_run(runout_mm, gap_mm):
+    key = (round(runout_mm, 6), round(gap_mm, 6))
+    if key not in _D_RUNS:
+        from brakelab.widgets.brakes import disc_update
+
+        _D_RUNS[key] = disc_update(gap_mm=gap_mm, runout_mm=runout_mm)
+    return _D_RUNS[key]
+
+
+def _b_disc_runout(runout_mm, gap_mm):
+    r = _b_disc_run(runout_mm, gap_mm)
+    ref = _b_disc_run(0.0, _D_GAPS[0])
+    fig, (a, b) = _fig(9, 3.8, 2)
+    a.plot(r.t, r.T_B, color="tab:red", lw=1.0,
+           label=f"run-out {runout_mm:g} mm, gap {gap_mm:g} mm")
+    a.plot(ref.t, ref.T_B, color="0.6", lw=0.8, ls="--",
+           label=f"round disc, gap {_D_GAPS[0]:g} mm")
+    top = max(_b_disc_run(e, g).T_B.max() for e in _D_RUNOUTS for g in _D_GAPS)
+    a.set(xlabel="t [s]", ylabel="braking torque $T_B$ [N·m]", ylim=(0, 1.05 * top),
+          xlim=(0, 0.4), title="SIME 45K disc brake: the engagement")
+    a.legend(fontsize=8, loc="lower right")
+    for e in _D_RUNOUTS:
+        kd = [_b_disc_run(e, g).metrics["Kd_torque"] for g in _D_GAPS]
+        b.plot(_D_GAPS, kd, "o-", lw=1.0, ms=3, label=f"run-out {e:g} mm")
+    b.plot([gap_mm], [r.metrics["Kd_torque"]], "o", ms=11, mfc="none", color="tab:red")
+    kds = [_b_disc_run(e, g).metrics["Kd_torque"] for e in _D_RUNOUTS for g in _D_GAPS]
+    b.set(xlabel="gap [mm]", ylabel="$K_d$ of the braking torque [-]",
+          ylim=(1.0, 1.05 * max(kds)), title="K_d against the gap: run-out barely matters")
+    b.legend(fontsize=8, loc="upper left")
+    return fig
+
+
 def _register_builtin() -> None:
     global _BUILTIN_DONE
     _BUILTIN_DONE = True
@@ -391,3 +428,12 @@ def _register_builtin() -> None:
             caption="TKT-300 multibody model (electromagnet, load descent): the braking "
                     "torque over time and the dynamic coefficient K_d against the shoe gap; "
                     "move the gap and the friction coefficient (paper B, sec. 4.2 ranges)."))
+    if has("brakelab.widgets.brakes") and has("brakelab.numeric.disc_brake"):
+        register(FrameSet(
+            "B-disc-runout-gap", "Disc-brake torque and K_d, over the run-out and the gap",
+            _b_disc_runout, [Slider("runout_mm", "run-out [mm]", _D_RUNOUTS, start=0),
+                             Slider("gap_mm", "gap [mm]", _D_GAPS, start=0)],
+            chapter="B_multibody_disc",
+            caption="SIME 45K multibody model (Table 5 inputs, one caliper): the braking "
+                    "torque over time and K_d against the pad gap for four radial run-outs; "
+                    "the curves lie on each other, the disc's insensitivity to run-out."))
