@@ -130,3 +130,16 @@ def test_required_contact_reads_both_readings():
     lo, mid, hi = out["release"]
     assert lo < mid < hi  # a longer braking time needs an earlier contact
     assert out["contact"][1] > mid  # the load torque acting later asks for a later contact
+
+
+def test_e2_predicts_the_disc_brake_stop():
+    """The identity is not the drum model's: the caliper's pillars obey it too."""
+    from brakelab.numeric import disc_brake as DB
+
+    for gap in (0.3e-3, 1.3e-3):
+        p = DB.case("table5", gap=gap)
+        r = DB.simulate(p)
+        ts = E.stop_time(p["J"], p["omega"], r.static["T_static"], p["T_R"], p["rise_time"])
+        # 0.2 %: the caliper's spring barely relaxes over the gap (eps = 0 used); measured
+        # 0.01 % at 0.3 mm
+        assert r.metrics["t_stop"] == pytest.approx(ts, rel=2e-3)

@@ -688,6 +688,32 @@ def fig15(ctx):
 
 
 # --- SIME 45K ----------------------------------------------------------------------
+def _table5_contact(r):
+    """The first contact Table 5's 3-D braking time asks for, by identity E2."""
+    from brakelab.numeric import engagement as E
+
+    p, m = r.params, r.metrics
+    paper_tb = paper_value("B.table5.t_B.model3d")
+    # the 3-D torque: the model's static torque scaled by the paper's pad friction force
+    T3d = (
+        r.static["T_static"]
+        * paper_value("B.table5.F_B.model3d")
+        / float(np.mean(r.static["F_static"]))
+    )
+    c = [
+        E.contact_for_braking_time(p["J"], p["omega"], T3d, p["T_R"], p["rise_time"], paper_tb + d)
+        for d in (5e-3, 0.0, -5e-3)
+    ]
+    ts = E.stop_time(p["J"], p["omega"], r.static["T_static"], p["T_R"], p["rise_time"])
+    return (
+        f"By the braking-impulse identity E2 (brakelab.numeric.engagement; the caliper stops "
+        f"{1e3 * abs(m['t_stop'] - ts):.1f} ms from it) the paper's {paper_tb} s with its 3-D "
+        f"torque {T3d:.1f} N m needs the pads to touch {c[1]:.3f} s after the release "
+        f"({c[0]:.3f}-{c[2]:.3f} s for +-0.005 s); the planar caliper's touch at "
+        f"{m['t_contact']:.3f} s, hence its longer t_B. "
+    )
+
+
 @claim("B.table5.t_B.model3d", "B.table5.F_N.model3d", "B.table5.F_B.model3d")
 def table5(ctx):
     r = _disc("table5")
@@ -699,7 +725,7 @@ def table5(ctx):
             None,
             f"simulated stop; Eq. (3) with the simulated torque gives "
             f"{tb_cf:.4f} s ({100 * (m['braking_time'] / tb_cf - 1):.2f} % "
-            "less). " + _audit(r),
+            "less). " + _table5_contact(r) + _audit(r),
             "predicted",
         ),
         "B.table5.F_N.model3d": Result(
