@@ -326,26 +326,21 @@ def _b_drum_run(gap_mm, mu):
 
 
 def _b_drum_torque(gap_mm, mu):
+    from brakelab.plots.brake_common import torque_and_kd
+
     r = _b_drum_run(gap_mm, mu)
-    fig, (a, b) = _fig(9, 3.8, 2)
-    a.plot(r.t, r.T_B, color="tab:red", lw=1.0, label=f"gap {gap_mm:g} mm, $\\mu$ = {mu:g}")
-    ref = _b_drum_run(_B_GAPS[0], _B_MUS[0])
-    a.plot(ref.t, ref.T_B, color="0.6", lw=0.8, ls="--",
-           label=f"gap {_B_GAPS[0]:g} mm, $\\mu$ = {_B_MUS[0]:g}")
-    top = max(_b_drum_run(g, max(_B_MUS)).T_B.max() for g in _B_GAPS)
-    a.set(xlabel="t [s]", ylabel="braking torque $T_B$ [N·m]", ylim=(0, 1.05 * top),
-          xlim=(0, max(_b_drum_run(g, min(_B_MUS)).t[-1] for g in _B_GAPS)),
-          title="TKT-300 drum brake: braking torque")
-    a.legend(fontsize=8, loc="lower right")
-    kd = [_b_drum_run(g, mu).metrics["Kd_max"] for g in _B_GAPS]
-    b.plot(_B_GAPS, kd, "o-", color="tab:blue", label=f"$\\mu$ = {mu:g}")
-    b.plot([gap_mm], [r.metrics["Kd_max"]], "o", ms=11, mfc="none", color="tab:red")
-    b.set(xlabel="gap [mm]", ylabel="$K_d$ (max over the shoes) [-]",
-          ylim=(1.0, 1.05 * max(_b_drum_run(g, m).metrics["Kd_max"] for g in _B_GAPS
-                                for m in _B_MUS)),
-          title="dynamic coefficient $K_d$ against the gap")
-    b.legend(fontsize=8, loc="upper left")
-    return fig
+    return torque_and_kd(
+        r, _b_drum_run(_B_GAPS[0], _B_MUS[0]), _B_GAPS,
+        {f"$\\mu$ = {mu:g}": [_b_drum_run(g, mu).metrics["Kd_max"] for g in _B_GAPS]},
+        gap_mm, r.metrics["Kd_max"],
+        label=f"gap {gap_mm:g} mm, $\\mu$ = {mu:g}",
+        ref_label=f"gap {_B_GAPS[0]:g} mm, $\\mu$ = {_B_MUS[0]:g}",
+        title="TKT-300 drum brake: braking torque",
+        kd_title="dynamic coefficient $K_d$ against the gap",
+        kd_label="$K_d$ (max over the shoes) [-]",
+        t_max=max(_b_drum_run(g, min(_B_MUS)).t[-1] for g in _B_GAPS),
+        T_top=max(_b_drum_run(g, max(_B_MUS)).T_B.max() for g in _B_GAPS),
+        kd_top=max(_b_drum_run(g, m).metrics["Kd_max"] for g in _B_GAPS for m in _B_MUS))
 
 
 _D_RUNOUTS = [0.0, 0.1, 0.25, 0.5]           # mm, paper B sec. 4.2: 0.25 mm studied
@@ -363,26 +358,21 @@ def _b_disc_run(runout_mm, gap_mm):
 
 
 def _b_disc_runout(runout_mm, gap_mm):
+    from brakelab.plots.brake_common import torque_and_kd
+
     r = _b_disc_run(runout_mm, gap_mm)
-    ref = _b_disc_run(0.0, _D_GAPS[0])
-    fig, (a, b) = _fig(9, 3.8, 2)
-    a.plot(r.t, r.T_B, color="tab:red", lw=1.0,
-           label=f"run-out {runout_mm:g} mm, gap {gap_mm:g} mm")
-    a.plot(ref.t, ref.T_B, color="0.6", lw=0.8, ls="--",
-           label=f"round disc, gap {_D_GAPS[0]:g} mm")
-    top = max(_b_disc_run(e, g).T_B.max() for e in _D_RUNOUTS for g in _D_GAPS)
-    a.set(xlabel="t [s]", ylabel="braking torque $T_B$ [N·m]", ylim=(0, 1.05 * top),
-          xlim=(0, 0.4), title="SIME 45K disc brake: the engagement")
-    a.legend(fontsize=8, loc="lower right")
-    for e in _D_RUNOUTS:
-        kd = [_b_disc_run(e, g).metrics["Kd_torque"] for g in _D_GAPS]
-        b.plot(_D_GAPS, kd, "o-", lw=1.0, ms=3, label=f"run-out {e:g} mm")
-    b.plot([gap_mm], [r.metrics["Kd_torque"]], "o", ms=11, mfc="none", color="tab:red")
-    kds = [_b_disc_run(e, g).metrics["Kd_torque"] for e in _D_RUNOUTS for g in _D_GAPS]
-    b.set(xlabel="gap [mm]", ylabel="$K_d$ of the braking torque [-]",
-          ylim=(1.0, 1.05 * max(kds)), title="K_d against the gap: run-out barely matters")
-    b.legend(fontsize=8, loc="upper left")
-    return fig
+    runs = {e: [_b_disc_run(e, g) for g in _D_GAPS] for e in _D_RUNOUTS}
+    return torque_and_kd(
+        r, _b_disc_run(0.0, _D_GAPS[0]), _D_GAPS,
+        {f"run-out {e:g} mm": [x.metrics["Kd_torque"] for x in rs] for e, rs in runs.items()},
+        gap_mm, r.metrics["Kd_torque"],
+        label=f"run-out {runout_mm:g} mm, gap {gap_mm:g} mm",
+        ref_label=f"round disc, gap {_D_GAPS[0]:g} mm",
+        title="SIME 45K disc brake: the engagement",
+        kd_title="K_d against the gap: run-out barely matters",
+        kd_label="$K_d$ of the braking torque [-]", t_max=0.4,
+        T_top=max(x.T_B.max() for rs in runs.values() for x in rs),
+        kd_top=max(x.metrics["Kd_torque"] for rs in runs.values() for x in rs))
 
 
 def _register_builtin() -> None:
