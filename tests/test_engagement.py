@@ -143,3 +143,13 @@ def test_e2_predicts_the_disc_brake_stop():
         # 0.2 %: the caliper's spring barely relaxes over the gap (eps = 0 used); measured
         # 0.01 % at 0.3 mm
         assert r.metrics["t_stop"] == pytest.approx(ts, rel=2e-3)
+
+
+def test_stop_increase_and_the_eps_it_needs_invert_each_other():
+    args = (1.245, 73.3, 490.0, 213.2, 0.1, 0.37)
+    base = E.stop_increase(*args)
+    assert base > 0  # a slower force rise stops later
+    assert E.stop_increase(*args, 0.1) > base  # a relaxing spring delays the slow one more
+    e = E.eps_for_increase(*args, E.stop_increase(*args, 0.15))
+    assert e == pytest.approx(0.15, abs=1e-6)
+    assert E.eps_for_increase(*args, base - 10.0) is None  # below the rigid-spring value

@@ -227,3 +227,24 @@ def impulse_check(
     got = float(np.trapezoid(np.asarray(T_B, float)[sel], t[sel]))
     want = float(braking_impulse(t_stop, T_s, r, eps, t_c))
     return dict(impulse=got, identity=want, rel=got / want - 1)
+
+
+def stop_increase(J, omega, T_s, T_R, r1, r2, eps=0.0, t_c=(0.0, 0.0)) -> float:
+    """Increase [%] of the stop instant from the release when the rise time goes from
+    ``r1`` to ``r2`` [s] (e.g. magnet against thruster), by (E2); ``t_c`` the two first
+    contacts (they enter only through ``eps t_c``)."""
+    a = stop_time(J, omega, T_s, T_R, r1, eps=eps, t_c=t_c[0])
+    b = stop_time(J, omega, T_s, T_R, r2, eps=eps, t_c=t_c[1])
+    return 100.0 * (b / a - 1.0)
+
+
+def eps_for_increase(J, omega, T_s, T_R, r1, r2, increase, t_c=(0.0, 0.0)):
+    """The spring relaxation eps at which :func:`stop_increase` reaches ``increase`` [%];
+    None if no eps in [0, 0.9] does."""
+
+    def f(e):
+        return stop_increase(J, omega, T_s, T_R, r1, r2, e, t_c) - increase
+
+    if f(0.0) * f(0.9) > 0:
+        return None
+    return float(brentq(f, 0.0, 0.9, xtol=1e-9))

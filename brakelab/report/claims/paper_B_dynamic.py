@@ -603,37 +603,24 @@ def fig12(ctx):
 
 def _fig15_release(a, b):
     """What identity E2 says of the Fig. 15 increase counted from the release."""
-    from scipy.optimize import brentq
-
     from brakelab.numeric import engagement as E
 
-    def inc(eps):
-        ts = [
-            E.stop_time(
-                x.params["J"],
-                x.params["omega"],
-                x.params["T_set"],
-                x.params["T_R"],
-                DR.rise(x.params),
-                eps=eps,
-                t_c=x.metrics["t_contact"],
-            )
-            for x in (a, b)
-        ]
-        return 100 * (ts[1] / ts[0] - 1)
-
+    p = a.params
+    args = (p["J"], p["omega"], p["T_set"], p["T_R"], DR.rise(a.params), DR.rise(b.params))
+    tc = (a.metrics["t_contact"], b.metrics["t_contact"])
     eps = a.static["eps"]
     target = paper_value("B.fig15.braking_time_increase")
-    need = brentq(lambda e: inc(e) - target, 0.0, 0.9)
+    need = E.eps_for_increase(*args, target, t_c=tc)
     ratio = (need / (1 - need)) / (eps / (1 - eps))  # eps/(1 - eps) ~ (H/h_s)**2
     return (
         "By the braking-impulse identity (E2, brakelab.numeric.engagement) the increase "
         "counted from the release depends on no lever mass or contact datum, only on the "
-        f"spring's relaxation eps over the closing stroke: {inc(0.0):.1f} % for a spring "
-        f"that does not relax, {inc(eps):.1f} % with this model's eps = {eps:.3f} (k_s of "
-        f"paper B, the drawing's spring travel); {target:g} % needs eps = {need:.2f}, a "
-        f"spring travel {np.sqrt(ratio):.1f} times the drawing's. Counted from the contact "
-        "the thruster's later contact lowers it further."
+        f"spring's relaxation eps over the closing stroke: {E.stop_increase(*args):.1f} % "
+        f"for a spring that does not relax, {E.stop_increase(*args, eps, tc):.1f} % with "
+        f"this model's eps = {eps:.3f} (k_s of paper B, the drawing's spring travel); "
+        f"{target:g} % needs eps = {need:.2f}, a spring travel {np.sqrt(ratio):.1f} times "
+        "the drawing's. Counted from the contact the thruster's later contact lowers it "
+        "further."
     )
 
 
