@@ -21,6 +21,7 @@ a hash of brakelab's source), so a rebuild redraws only what changed.
 from __future__ import annotations
 
 import fnmatch
+import functools
 import hashlib
 import itertools
 import json
@@ -313,16 +314,13 @@ def _a_extremes():
 
 _B_GAPS = [0.3, 0.5, 0.7, 0.9, 1.1, 1.3]      # mm, paper B sec. 4.2: 0.3-1.3 mm
 _B_MUS = [0.33, 0.38, 0.44, 0.5]               # paper B sec. 4.2: 0.33-0.5
-_B_RUNS: dict = {}
 
 
+@functools.cache
 def _b_drum_run(gap_mm, mu):
-    key = (round(gap_mm, 6), round(mu, 6))
-    if key not in _B_RUNS:
-        from brakelab.widgets.brakes import drum_update
+    from brakelab.widgets.brakes import drum_update
 
-        _B_RUNS[key] = drum_update(gap_mm=gap_mm, mu=mu)
-    return _B_RUNS[key]
+    return drum_update(gap_mm=gap_mm, mu=mu)
 
 
 def _b_drum_torque(gap_mm, mu):
@@ -345,16 +343,13 @@ def _b_drum_torque(gap_mm, mu):
 
 _D_RUNOUTS = [0.0, 0.1, 0.25, 0.5]           # mm, paper B sec. 4.2: 0.25 mm studied
 _D_GAPS = [0.3, 0.6, 0.9, 1.3]                # mm, paper B sec. 4.2: 0.3-1.3 mm
-_D_RUNS: dict = {}
 
 
+@functools.cache
 def _b_disc_run(runout_mm, gap_mm):
-    key = (round(runout_mm, 6), round(gap_mm, 6))
-    if key not in _D_RUNS:
-        from brakelab.widgets.brakes import disc_update
+    from brakelab.widgets.brakes import disc_update
 
-        _D_RUNS[key] = disc_update(gap_mm=gap_mm, runout_mm=runout_mm)
-    return _D_RUNS[key]
+    return disc_update(gap_mm=gap_mm, runout_mm=runout_mm)
 
 
 def _b_disc_runout(runout_mm, gap_mm):

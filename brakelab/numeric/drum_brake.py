@@ -725,34 +725,7 @@ def surface_bound(p, kind: str) -> dict:
         drum_unbalance=p["m_drum"] * p["runout"] * p["omega"] ** 2,
     )
     dN = sum(terms.values())
-    if not np.isfinite(dN) or terms["inertia"] >= N:
-        # at or near the contact resonance: no steady bound, the shoe may lift off
-        return dict(
-            kind=kind,
-            amplitude=a,
-            frequency=W,
-            N_static=N,
-            k_c=k_c,
-            m_eff=m_eff,
-            m_reduced=m_red,
-            resonance=float(np.sqrt(k_c / m_eff)),
-            amplification=amp,
-            terms=terms,
-            dN=dN,
-            Kd_steady=float("inf"),
-            lift_off=True,
-            Kd_bound=float("inf"),
-        )
-    gaps = np.linspace(0.5, 5.0, 19) * p["gap"]
-    v = closing_speed(p, gaps)
-    v_star = float(np.interp(p["gap"] + a, gaps, v)) + a * W
-    if v_star > v[-1]:
-        raise SolverError(f"closing speed {v_star:g} m/s beyond the gap grid")
-    g_star = float(np.interp(v_star, v, gaps))
-    r = simulate(p.replace(gap=g_star, runout=0.0, ovality=0.0), t_end=0.35)
-    kd_imp = r.metrics["Kd_max"]
-    arc = n * p["wrap"] / 2
-    return dict(
+    common = dict(
         kind=kind,
         amplitude=a,
         frequency=W,
@@ -764,6 +737,21 @@ def surface_bound(p, kind: str) -> dict:
         amplification=amp,
         terms=terms,
         dN=dN,
+    )
+    if not np.isfinite(dN) or terms["inertia"] >= N:
+        # at or near the contact resonance: no steady bound, the shoe may lift off
+        return dict(common, Kd_steady=float("inf"), lift_off=True, Kd_bound=float("inf"))
+    gaps = np.linspace(0.5, 5.0, 19) * p["gap"]
+    v = closing_speed(p, gaps)
+    v_star = float(np.interp(p["gap"] + a, gaps, v)) + a * W
+    if v_star > v[-1]:
+        raise SolverError(f"closing speed {v_star:g} m/s beyond the gap grid")
+    g_star = float(np.interp(v_star, v, gaps))
+    r = simulate(p.replace(gap=g_star, runout=0.0, ovality=0.0), t_end=0.35)
+    kd_imp = r.metrics["Kd_max"]
+    arc = n * p["wrap"] / 2
+    return dict(
+        common,
         Kd_steady=1 + dN / N,
         lift_off=m_eff * a * W**2 * amp >= N,
         arc_factor=float(np.sin(arc) / arc),
