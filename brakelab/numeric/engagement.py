@@ -28,46 +28,32 @@ from brakelab.codegen import numeric_function
 from brakelab.errors import NoStopError, ParameterError
 from brakelab.symbolic import engagement as S
 
+#: what is generated: name -> (expression field of Engagement, summary, unit of the result)
+_OF_T = {
+    "S": ("S_mid", "STEP(t, 0, 0, t_r, 1) for 0 < t < t_r", "[-]"),
+    "Sigma_rise": ("Sigma_rise", "int_0^t STEP(tau, 0, 0, t_r, 1) dtau for 0 <= t <= t_r", "[s]"),
+    "Sigma_full": ("Sigma_full", "int_0^t STEP(tau, 0, 0, t_r, 1) dtau for t >= t_r", "[s]"),
+    "X_rise": ("X_rise", "double integral of the STEP for 0 <= t <= t_r", "[s**2]"),
+    "X_full": ("X_full", "double integral of the STEP for t >= t_r", "[s**2]"),
+}
+
 
 @functools.cache
 def _generated() -> dict:
     e = S.derive()
-    return dict(
-        S=numeric_function(
-            e.S.args[1][0], (S.t, S.t_r), "S", "STEP(t, 0, 0, r, 1), 0 < t < r", "[-]"
-        ),
-        Sigma_rise=numeric_function(
-            e.Sigma_rise,
-            (S.t, S.t_r),
-            "Sigma_rise",
-            "int_0^t STEP(tau, 0, 0, r, 1) dtau for 0 <= t <= r",
-            "[s]",
-        ),
-        Sigma_full=numeric_function(
-            e.Sigma_full,
-            (S.t, S.t_r),
-            "Sigma_full",
-            "int_0^t STEP(tau, 0, 0, r, 1) dtau for t >= r",
-            "[s]",
-        ),
-        X_rise=numeric_function(
-            e.X_rise,
-            (S.t, S.t_r),
-            "X_rise",
-            "double integral of the STEP for 0 <= t <= r",
-            "[s**2]",
-        ),
-        X_full=numeric_function(
-            e.X_full, (S.t, S.t_r), "X_full", "double integral of the STEP for t >= r", "[s**2]"
-        ),
-        t_stop_full=numeric_function(
-            e.t_stop_full,
-            (S.J, S.omega, S.T_s, S.T_R, S.t_r, S.t_R0, S.eps, S.t_c, S.kappa),
-            "t_stop_full",
-            "stop instant from the release when the drum stops after the rise, (E2)",
-            "[s]",
-        ),
+    exprs = dict(vars(e), S_mid=e.S.args[1][0])
+    out = {
+        name: numeric_function(exprs[field], (S.t, S.t_r), name, summary, unit)
+        for name, (field, summary, unit) in _OF_T.items()
+    }
+    out["t_stop_full"] = numeric_function(
+        e.t_stop_full,
+        (S.J, S.omega, S.T_s, S.T_R, S.t_r, S.t_R0, S.eps, S.t_c, S.kappa),
+        "t_stop_full",
+        "stop instant from the release when the drum stops after the rise, (E2)",
+        "[s]",
     )
+    return out
 
 
 def _check_r(r):
