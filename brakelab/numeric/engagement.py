@@ -11,8 +11,8 @@ Generated from :mod:`brakelab.symbolic.engagement` (identities E1, E2 there):
   from that contact requires, under either reading of when the reaction torque starts;
 - :func:`effective_mass_for_contact`: the lever inertia reduced to the shoe that a
   first contact at ``t_c`` requires (free flight under the rising spring force);
-- :func:`impulse_check`: E1 against a simulation of :mod:`brakelab.numeric.drum_brake`
-  or :mod:`brakelab.numeric.disc_brake` (tests show it holds for any lever masses).
+- :func:`stop_increase`, :func:`eps_for_increase`: what E2 says of a slower force rise
+  (magnet against thruster).
 
 Units SI throughout: s, kg*m**2, 1/s, N*m, N, m, kg.
 """
@@ -26,11 +26,11 @@ from scipy.optimize import brentq
 
 from brakelab.codegen import numeric_function
 from brakelab.errors import NoStopError, ParameterError
+from brakelab.numeric.solver_functions import step
 from brakelab.symbolic import engagement as S
 
 #: what is generated: name -> (expression field of Engagement, summary, unit of the result)
 _OF_T = {
-    "S": ("S_mid", "STEP(t, 0, 0, t_r, 1) for 0 < t < t_r", "[-]"),
     "Sigma_rise": ("Sigma_rise", "int_0^t STEP(tau, 0, 0, t_r, 1) dtau for 0 <= t <= t_r", "[s]"),
     "Sigma_full": ("Sigma_full", "int_0^t STEP(tau, 0, 0, t_r, 1) dtau for t >= t_r", "[s]"),
     "X_rise": ("X_rise", "double integral of the STEP for 0 <= t <= t_r", "[s**2]"),
@@ -41,9 +41,8 @@ _OF_T = {
 @functools.cache
 def _generated() -> dict:
     e = S.derive()
-    exprs = dict(vars(e), S_mid=e.S.args[1][0])
     out = {
-        name: numeric_function(exprs[field], (S.t, S.t_r), name, summary, unit)
+        name: numeric_function(getattr(e, field), (S.t, S.t_r), name, summary, unit)
         for name, (field, summary, unit) in _OF_T.items()
     }
     out["t_stop_full"] = numeric_function(
@@ -61,22 +60,23 @@ def _check_r(r):
         raise ParameterError("rise_time", r, "s", "> 0 s (the STEP of the balancing force)")
 
 
-def Sigma(t, r: float):
-    """int_0^t STEP(tau, 0, 0, r, 1) dtau [s]: normal-force impulse / static normal force."""
+def _branches(name: str, t, r: float):
+    """The generated ``name_rise`` for 0 <= t < r, ``name_full`` after; t < 0 as 0."""
     _check_r(r)
     G = _generated()
     tt = np.clip(np.asarray(t, float), 0.0, None)
-    out = np.where(tt < r, G["Sigma_rise"](np.minimum(tt, r), r), G["Sigma_full"](tt, r))
+    out = np.where(tt < r, G[f"{name}_rise"](np.minimum(tt, r), r), G[f"{name}_full"](tt, r))
     return out if out.ndim else float(out)
+
+
+def Sigma(t, r: float):
+    """int_0^t STEP(tau, 0, 0, r, 1) dtau [s]: normal-force impulse / static normal force."""
+    return _branches("Sigma", t, r)
 
 
 def X(t, r: float):
     """int_0^t Sigma dtau [s**2]: free travel of a lever per (static normal force / mass)."""
-    _check_r(r)
-    G = _generated()
-    tt = np.clip(np.asarray(t, float), 0.0, None)
-    out = np.where(tt < r, G["X_rise"](np.minimum(tt, r), r), G["X_full"](tt, r))
-    return out if out.ndim else float(out)
+    return _branches("X", t, r)
 
 
 def _check_eps(eps, kappa):
@@ -185,13 +185,11 @@ def effective_mass_for_contact(
         return float(N_s * X(t_c, r) / gap)
     from scipy.integrate import solve_ivp
 
-    G = _generated()
-
     def reach(m):
         c = N_s / ((1 - eps) * gap * m)
 
         def f(t, y):
-            s = G["S"](min(t, r), r) if t < r else 1.0
+            s = step(t, 0.0, 0.0, r, 1.0)
             return [y[1], c * max(s - eps * (1 + y[0]) / 2, 0.0)]
 
         sol = solve_ivp(f, (0.0, t_c), [0.0, 0.0], rtol=1e-9, atol=1e-12)
@@ -202,17 +200,6 @@ def effective_mass_for_contact(
     if reach(lo) <= 0:  # the relaxed spring cannot close the gap by t_c at all
         return 0.0
     return float(brentq(reach, lo, hi, xtol=1e-9 * hi))
-
-
-def impulse_check(
-    t, T_B, T_s: float, r: float, t_stop: float, eps: float = 0.0, t_c: float = 0.0
-) -> dict:
-    """(E1) on a simulated torque history: int_0^t_stop T_B dt against the identity."""
-    t = np.asarray(t, float)
-    sel = t <= t_stop
-    got = float(np.trapezoid(np.asarray(T_B, float)[sel], t[sel]))
-    want = float(braking_impulse(t_stop, T_s, r, eps, t_c))
-    return dict(impulse=got, identity=want, rel=got / want - 1)
 
 
 def stop_increase(J, omega, T_s, T_R, r1, r2, eps=0.0, t_c=(0.0, 0.0)) -> float:

@@ -223,7 +223,7 @@ def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
     )
     grid3, grid4 = DR.first_contacts(p), DR.first_contacts(p4)
     ratio = grid3 / grid4
-    st, st4 = DR.static_state(p), DR.static_state(p4)
+    st, st4 = r.static, DR.static_state(p4)
     e2 = max(
         abs(
             x.metrics["t_stop"]
