@@ -79,13 +79,27 @@ def prepare_workspace(dest, notebooks=None, reset: bool = False,
     return done
 
 
+#: JupyterLab's application settings for ``brakelab lab`` (shipped with the package):
+#: ``page_config.json`` disables the announcements plugin (the "Would you like to get
+#: notified about official Jupyter news?" pop-up, the news feed and the update check);
+#: ``overrides.json`` sets the notification defaults to never fetch news nor check for
+#: updates, should a student enable the plugin again.
+LAB_SETTINGS = Path(__file__).resolve().parent / "lab_settings"
+
+
 def lab_command(root, port: int | None = None, token: str | None = None,
                 open_browser: bool = True) -> list[str]:
-    """The JupyterLab command line for a workspace: loopback only, no calls home."""
+    """The JupyterLab command line for a workspace: loopback only, no calls home.
+
+    The server neither fetches news nor checks for updates (``news_url=None``,
+    ``NeverCheckForUpdate``), and the page neither asks about news nor shows any
+    (:data:`LAB_SETTINGS` as the application settings directory).
+    """
     cmd = [sys.executable, "-m", "jupyterlab", "--ServerApp.ip=127.0.0.1",
            f"--ServerApp.root_dir={Path(root).resolve()}",
            "--LabApp.news_url=None",
            "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
+           f"--LabApp.app_settings_dir={LAB_SETTINGS}",
            "--LabApp.extension_manager=readonly"]
     if hasattr(os, "geteuid") and os.geteuid() == 0:
         cmd.append("--ServerApp.allow_root=True")   # a CI container

@@ -23,6 +23,7 @@ from pathlib import Path
 
 from brakelab.errors import BrakelabError, DataFileError
 from brakelab.jsonio import dumps
+from brakelab.progress import add_arguments as add_progress_flags
 
 
 class _Parser(argparse.ArgumentParser):
@@ -35,11 +36,16 @@ def _dump(obj) -> str:
 
 
 def cmd_reproduce(a) -> int:
+    from brakelab.progress import ClaimProgress
     from brakelab.report.build import write_report
 
     out = Path(a.out)
-    doc = write_report(out, only=a.only,
-                       log=lambda m: print(f"brakelab: claim error: {m}", file=sys.stderr))
+    bar = ClaimProgress("reproduce")      # one step per claim, on stderr (see --progress)
+    try:
+        doc = write_report(out, only=a.only, progress=bar,
+                           log=lambda m: print(f"brakelab: claim error: {m}", file=sys.stderr))
+    finally:
+        bar.close()
     s = doc["summary"]
     if a.json:
         print(_dump(doc))
@@ -158,6 +164,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", default="build/reproduction", help="output folder")
     r.add_argument("--json", action="store_true", help="also print report.json to stdout")
     r.add_argument("--only", default=None, help="only IDs starting with this (e.g. B.)")
+    add_progress_flags(r)
     r.set_defaults(func=cmd_reproduce)
 
     c = sub.add_parser("closed-form", help="paper B's closed-form relations for one input set")

@@ -30,6 +30,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from brakelab.progress import track
+
 #: every frame set, by name; the built-in ones (bottom of this module) join on :func:`registry`
 REGISTRY: dict[str, FrameSet] = {}
 DPI = 80
@@ -151,7 +153,7 @@ def write_frames(fs: FrameSet, out: Path, log=lambda m: None) -> dict:
         shutil.rmtree(tmp)
     tmp.mkdir(parents=True)
     sizes = []
-    for idx, params in fs.grid():
+    for idx, params in track(fs.grid(), f"frames {fs.name}", total=fs.size, unit="frame"):
         fig = fs.figure(**fs.fixed, **params)
         try:
             fig.savefig(tmp / frame_file(idx), dpi=DPI, metadata={"Software": None})

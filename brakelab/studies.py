@@ -84,13 +84,34 @@ def sample(tolerances: Sequence[Tolerance], n: int, seed: int) -> np.ndarray:
     return np.column_stack(cols) if cols else np.zeros((n, 0))
 
 
+#: in a worker process of the local pool: where each finished sample is counted (a queue
+#: the parent drains for its progress bar), or None
+_DONE_QUEUE = None
+
+
+def _count_into(queue) -> None:
+    """Pool initializer: report every finished sample to ``queue``."""
+    global _DONE_QUEUE
+    _DONE_QUEUE = queue
+
+
 def _evaluate_chunk(model: Callable, names: Sequence[str], base: Mapping, rows: np.ndarray):
     out = []
     for row in rows:
         p = dict(base)
         p.update(zip(names, (float(v) for v in row), strict=True))
         out.append(model(p))
+        if _DONE_QUEUE is not None:
+            _DONE_QUEUE.put(1)
     return out
+
+
+def _drain(queue) -> int:
+    """How many samples the workers reported since the last call."""
+    k = 0
+    while not queue.empty():
+        k += queue.get()
+    return k
 
 
 @dataclass
@@ -161,7 +182,7 @@ class StudyResult:
 
 def run_study(model: Callable[[dict], dict], tolerances: Sequence[Tolerance], n: int,
               seed: int, base: Mapping | None = None, executor="local", chunk: int | None = None,
-              progress: bool = True) -> StudyResult:
+              progress: bool | None = None) -> StudyResult:
     """Monte Carlo over ``tolerances``: ``n`` samples of ``model(params) -> {name: float}``.
 
     Parameters
@@ -179,8 +200,11 @@ def run_study(model: Callable[[dict], dict], tolerances: Sequence[Tolerance], n:
         ``local`` uses a process pool on all local cores.
     chunk : int, optional
         Samples per task (default: about four tasks per worker).
-    progress : bool
-        Show a progress bar (tqdm) on stderr.
+    progress : bool, optional
+        Show a progress bar on stderr; default: as :mod:`brakelab.progress` decides
+        (``--progress``, or stderr is a terminal). It counts samples as they finish:
+        one by one serially and on the local cores, by chunk on Dask or a given
+        Executor; its clock moves every second either way.
     """
     base = dict(base or {})
     names = [t.name for t in tolerances]
@@ -190,12 +214,14 @@ def run_study(model: Callable[[dict], dict], tolerances: Sequence[Tolerance], n:
         workers = max(1, sum(executor.nthreads().values()))
     chunk = chunk or max(1, math.ceil(n / (4 * workers)))
     chunks = [X[i:i + chunk] for i in range(0, n, chunk)]
-    bar = _bar(n, progress)
+    from brakelab import progress as _progress
+
+    bar = _progress.bar(n, "tolerance study", unit="sample", show=progress)
     results: list = []
     if executor == "serial":
-        for c in chunks:
-            results.extend(_evaluate_chunk(model, names, base, c))
-            bar.update(len(c))
+        for row in X:
+            results.extend(_evaluate_chunk(model, names, base, row[None, :]))
+            bar.update(1)
     elif _is_dask_client(executor):
         from distributed import as_completed
 
@@ -209,22 +235,37 @@ def run_study(model: Callable[[dict], dict], tolerances: Sequence[Tolerance], n:
         for p in parts:
             results.extend(p)
     else:
-        from concurrent.futures import Executor, ProcessPoolExecutor
+        import multiprocessing
+        from concurrent.futures import FIRST_COMPLETED, Executor, ProcessPoolExecutor, wait
 
         own = executor == "local"
-        ex = ProcessPoolExecutor(max_workers=workers) if own else executor
+        counted = own and _progress.enabled(progress)   # per sample, through a queue
+        queue = multiprocessing.SimpleQueue() if counted else None
+        ex = (ProcessPoolExecutor(max_workers=workers, initializer=_count_into if counted
+                                  else None, initargs=(queue,) if counted else ())
+              if own else executor)
         if not isinstance(ex, Executor):
             raise ParameterError("executor", executor, "",
                                  "'serial', 'local', a dask Client or an Executor")
         try:
             futs = [ex.submit(_evaluate_chunk, model, names, base, c) for c in chunks]
+            pending = set(futs)
+            while pending:
+                finished, pending = wait(pending, timeout=_progress.TICK / 4,
+                                         return_when=FIRST_COMPLETED)
+                if counted:
+                    bar.update(_drain(queue))
+                else:
+                    bar.update(sum(len(f.result()) for f in finished))
             for f in futs:                      # in order: results line up with inputs
-                r = f.result()
-                results.extend(r)
-                bar.update(len(r))
+                results.extend(f.result())
+            if counted:
+                bar.update(n - bar.n)
         finally:
             if own:
                 ex.shutdown()
+            if queue is not None:
+                queue.close()
     bar.close()
     if len(results) != n:   # pragma: no cover - a lost task
         raise RuntimeError(f"study: {len(results)} results for {n} samples")
@@ -239,22 +280,6 @@ def _is_dask_client(x) -> bool:
     except ImportError:  # dask is an optional extra
         return False
     return isinstance(x, Client)
-
-
-class _NoBar:
-    def update(self, k):
-        pass
-
-    def close(self):
-        pass
-
-
-def _bar(n, show):
-    if not show:
-        return _NoBar()
-    from tqdm.auto import tqdm
-
-    return tqdm(total=n, unit="sample", desc="tolerance study", leave=False)
 
 
 # --- models for studies (module-level, so that worker processes can import them) -----------
@@ -385,7 +410,7 @@ def _warm_tkt300():
 
 def drum_tolerance_study(n: int = 200, seed: int = 1, executor="local",
                          tolerances: str | Path | None = None, chunk: int | None = None,
-                         progress: bool = True):
+                         progress: bool | None = None):
     """Monte Carlo of the TKT-300 over the tolerances of ``tolerances`` (file).
 
     ``executor``: ``"serial"``, ``"local"`` (process pool on the local cores) or a
@@ -459,6 +484,9 @@ def add_parser(sub) -> None:
     s.add_argument("--json", action="store_true", help="print the result as JSON")
     s.add_argument("--out", metavar="DIR", default=None,
                    help="write study.json, samples.csv and study.png/.svg there")
+    from brakelab.progress import add_arguments
+
+    add_arguments(s)
     s.set_defaults(func=cmd_study)
 
 
@@ -485,7 +513,7 @@ def cmd_study(a) -> int:
     client = _connect(a.scheduler) if a.scheduler else None
     try:
         r, ts, nominal = drum_tolerance_study(a.n, a.seed, client or a.executor, a.tolerances,
-                                              progress=a.n >= 50)
+                                              progress=a.progress)
         where = f"dask {a.scheduler}" if client else a.executor
     finally:
         if client is not None:

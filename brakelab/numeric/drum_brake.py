@@ -29,6 +29,7 @@ from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric.brake_common import CaseFile, contact_specs, operating_specs, spec_table
 from brakelab.params import Params, ParamSpec, load_table
+from brakelab.progress import track
 from brakelab.simulate import Model, SimResult
 from brakelab.symbolic import drum_brake as S
 from brakelab.symbolic import solver_functions as SF
@@ -621,13 +622,13 @@ def identify_fig8(targets=None, m_L=None, h_M=None, fit="both", **changes):
     m_L = np.arange(1.0, 8.01, 0.5) if m_L is None else m_L
     h_M = np.arange(0.05, 0.501, 0.025) if h_M is None else h_M
     rows = []
-    for a in m_L:
-        for b in h_M:
-            q = case("table4", **changes, m_L=float(a), h_M=float(b))
-            kd = simulate(q, t_end=0.35).metrics["Kd"]
-            e1, e2 = abs(kd["lever1"] / targets[0] - 1), abs(kd["lever2"] / targets[1] - 1)
-            err = max(e1, e2) if fit == "both" else e1
-            rows.append((float(a), float(b), kd["lever1"], kd["lever2"], err))
+    grid = [(a, b) for a in m_L for b in h_M]
+    for a, b in track(grid, "Fig. 8 fit over m_L x h_M", unit="run"):
+        q = case("table4", **changes, m_L=float(a), h_M=float(b))
+        kd = simulate(q, t_end=0.35).metrics["Kd"]
+        e1, e2 = abs(kd["lever1"] / targets[0] - 1), abs(kd["lever2"] / targets[1] - 1)
+        err = max(e1, e2) if fit == "both" else e1
+        rows.append((float(a), float(b), kd["lever1"], kd["lever2"], err))
     best = min(rows, key=lambda r: r[4])
     return dict(best=best, table=rows)
 
@@ -652,15 +653,15 @@ def joint_fit_fig8_fig9(
             paper_value("B.fig9.Kd_at_1.25mm"),
         )
     rows = []
-    for a in m_L:
-        for b in h_M:
-            kd = simulate(case("table4", m_L=float(a), h_M=float(b)), t_end=0.35).metrics["Kd"]
-            k9 = simulate(
-                case("fig9", gap=gap_fig9, m_L=float(a), h_M=float(b)), t_end=0.35
-            ).metrics["Kd_max"]
-            got = (kd["lever1"], kd["lever2"], k9)
-            err = max(abs(g / t - 1) for g, t in zip(got, targets, strict=True))
-            rows.append((float(a), float(b), *got, err))
+    grid = [(a, b) for a in m_L for b in h_M]
+    for a, b in track(grid, "Fig. 8 + Fig. 9 fit over m_L x h_M", unit="pair"):
+        kd = simulate(case("table4", m_L=float(a), h_M=float(b)), t_end=0.35).metrics["Kd"]
+        k9 = simulate(
+            case("fig9", gap=gap_fig9, m_L=float(a), h_M=float(b)), t_end=0.35
+        ).metrics["Kd_max"]
+        got = (kd["lever1"], kd["lever2"], k9)
+        err = max(abs(g / t - 1) for g, t in zip(got, targets, strict=True))
+        rows.append((float(a), float(b), *got, err))
     best = min(rows, key=lambda r: r[-1])
     return dict(best=(best[0], best[1], best[-1]), table=rows)
 

@@ -37,8 +37,13 @@ def _decide(t: Target, r: Result) -> tuple[str, float | None]:
     return "fail", rel
 
 
-def run_claims(out: Path, only: str | None = None, log=None, ids=None) -> list[dict]:
-    """Run the claim functions (IDs starting with ``only``, or in ``ids``); return rows."""
+def run_claims(out: Path, only: str | None = None, log=None, ids=None,
+               progress=None) -> list[dict]:
+    """Run the claim functions (IDs starting with ``only``, or in ``ids``); return rows.
+
+    ``progress(done, total, id)``, if given, is called once per claim function run
+    (``id``: the first ID of the claim just done).
+    """
     out.mkdir(parents=True, exist_ok=True)
     ctx = Context(out)
     reg = registered()
@@ -52,6 +57,7 @@ def run_claims(out: Path, only: str | None = None, log=None, ids=None) -> list[d
     def wanted(tid):
         return (not only or tid.startswith(only)) and (ids is None or tid in ids)
 
+    total = len({tuple(reg[t][0]) for t in tg if wanted(t) and t in reg})
     for tid in tg:
         if not wanted(tid):
             continue
@@ -69,6 +75,8 @@ def run_claims(out: Path, only: str | None = None, log=None, ids=None) -> list[d
             if log:
                 log(f"{tid}: {type(e).__name__}: {e}")
         timings[tid] = time.perf_counter() - t0
+        if progress is not None:
+            progress(len(timings), total, tid)
         for i in group:
             done.add(i)
             if i not in res:
@@ -187,10 +195,10 @@ def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction repo
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
 
 
-def write_report(out: Path, only: str | None = None, log=None) -> dict:
+def write_report(out: Path, only: str | None = None, log=None, progress=None) -> dict:
     """Run all claims and write ``report.json``/``report.md`` into ``out``."""
     out = Path(out)
-    rows = run_claims(out, only=only, log=log)
+    rows = run_claims(out, only=only, log=log, progress=progress)
     doc = {"claims": rows, "summary": summary(rows)}
     (out / "report.json").write_text(dumps(doc) + "\n", encoding="utf-8")
     write_tables(rows, out)
