@@ -79,50 +79,55 @@ def _load_params(specs, defaults, params_file, sets):
 
 
 def cmd_closed_form(a) -> int:
+    from brakelab import output
     from brakelab.numeric import closed_form_case as case
 
     specs = case.SPECS
-    p = _load_params(specs, case.defaults(a.case), a.params, a.set)
+    defaults = case.defaults(a.case)
+    p = _load_params(specs, defaults, a.params, a.set)
     res = case.evaluate(p)
     if a.json:
         print(_dump({"model": "closed-form", "case": a.case, "parameters": dict(p),
-                     "results": res}))
+                     "results": res, "units": output.closed_form_units(p, specs, res),
+                     "changed": output.changed(p, defaults)}))
     else:
-        for k, v in res.items():
-            print(f"{k:<28} {v}")
+        print(output.closed_form_text(a.case, p, specs, res, defaults))
     return 0
 
 
 def cmd_simulate(a) -> int:
+    from brakelab import output
     from brakelab.simulate import models
 
     ms = models()
     if a.model not in ms:
         raise DataFileError(f"unknown model '{a.model}'; known: {', '.join(sorted(ms))}")
     m = ms[a.model]
-    p = _load_params(m.specs, m.defaults(), a.params, a.set)
+    defaults = m.defaults()
+    p = _load_params(m.specs, defaults, a.params, a.set)
     if a.t_end is not None and not (a.t_end > 0 and math.isfinite(a.t_end)):
         raise DataFileError(f"--t-end = {a.t_end} s is not allowed: must be > 0 s")
     res = m.run(p, a.t_end)
     if a.csv:
         res.write_csv(a.csv)
     if a.json:
-        print(_dump({"model": m.name, "parameters": dict(p), "metrics": res.metrics}))
+        print(_dump({"model": m.name, "case": m.case, "parameters": dict(p),
+                     "metrics": res.metrics,
+                     "units": output.units(m.specs, m.metric_units, res.metrics, names=p),
+                     "changed": output.changed(p, defaults)}))
     else:
-        for k, v in res.metrics.items():
-            print(f"{k:<20} {v}")
+        print(output.simulation_text(m, p, res.metrics, defaults, a.t_end))
         if a.csv:
             print(f"wrote {a.csv}")
     return 0
 
 
 def cmd_models(a) -> int:
+    from brakelab import output
     from brakelab.simulate import models
 
-    for name, m in sorted(models().items()):
-        print(f"{name:<18} {m.summary}")
-        for s in m.specs.values():
-            print(f"    {s.name:<10} [{s.unit or '-'}] {s.description}")
+    for _, m in sorted(models().items()):
+        print(output.model_text(m, m.defaults()))
     return 0
 
 

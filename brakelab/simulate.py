@@ -66,6 +66,13 @@ class Model:
         Returns the default :class:`~brakelab.params.Params` (from ``data/``).
     run : callable
         ``run(params, t_end) -> SimResult``; ``t_end`` may be ``None``.
+    metric_units : mapping
+        ``metric -> SI unit`` (pint spelling, ``"1"`` for a pure number) of every
+        metric ``run`` returns; a metric that is a dict (``Kd`` per lever) has one unit
+        for all its entries. ``brakelab simulate`` prints and ``--json`` gives them.
+    case : str
+        What the defaults are (``"table4"``: paper B's Table 4 inputs), named in the
+        output.
     """
 
     name: str
@@ -73,6 +80,8 @@ class Model:
     specs: Mapping[str, ParamSpec]
     defaults: Callable[[], Params]
     run: Callable[[Params, float | None], SimResult]
+    metric_units: Mapping[str, str] = field(default_factory=dict)
+    case: str = ""
 
 
 def models() -> dict[str, Model]:

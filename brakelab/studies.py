@@ -522,7 +522,7 @@ def cmd_study(a) -> int:
            "tolerances": [{"name": t.name, "nominal": t.nominal, "half_width": t.half_width,
                            "dist": t.dist, "lo": t.lo, "hi": t.hi, "source": t.source}
                           for t in ts.tolerances],
-           "units": DRUM_OUTPUTS, "nominal": nominal, **r.to_dict()}
+           "units": {**DRUM_OUTPUTS, **_input_units(ts)}, "nominal": nominal, **r.to_dict()}
     if a.out:
         import matplotlib
 
@@ -548,22 +548,23 @@ def cmd_study(a) -> int:
     if a.json:
         print(_json({k: v for k, v in doc.items() if k not in ("samples", "outputs")}))
         return 0
-    s, sens, most = doc["summary"], doc["sensitivity"], doc["most_influential"]
-    print(f"{a.name}: {a.n} samples, seed {a.seed}, case {ts.case}, run {where}")
-    print(f"{'output':<14}{'nominal':>10}{'mean':>10}{'std':>10}{'p05':>10}{'p95':>10}"
-          f"   most influential (rank corr.)")
-    for k in ("Kd_max", "braking_time", "T_B_steady", "T_B_static"):
-        if s[k].get("n", 0) == 0:
-            print(f"{k:<14} no finite values")
-            continue
-        m = most[k]
-        print(f"{k:<14}{nominal[k]:>10.4g}{s[k]['mean']:>10.4g}{s[k]['std']:>10.3g}"
-              f"{s[k]['p05']:>10.4g}{s[k]['p95']:>10.4g}   {m} ({sens[k][m]:+.2f})")
+    from brakelab.output import study_text
+
+    print(study_text(doc, a.name, where, ("Kd_max", "braking_time", "T_B_steady",
+                                          "T_B_static"), _input_units(ts)))
     if a.out:
         print(f"wrote {Path(a.out) / 'study.json'}, samples.csv, study.png/.svg")
     sys.stdout.flush()
     del json
     return 0
+
+
+def _input_units(ts: ToleranceSet) -> dict:
+    """The SI unit of each uncertain input of ``ts`` (the drum model's specifications)."""
+    from brakelab.numeric import drum_brake as D
+
+    return {t.name: ("1" if D.SPECS[t.name].dimensionless else D.SPECS[t.name].unit)
+            for t in ts.tolerances}
 
 
 def summary_table(doc: dict, where: str) -> str:

@@ -557,13 +557,20 @@ def _run_differential(p, t_end):
     return simulate(q, t_end=t_end, rtol=1e-8)
 
 
+#: the units of the metrics of :func:`simulate` (SI; "1": a pure number)
+METRIC_UNITS = {"braking_time": "s", "braking_distance": "m", "period": "s",
+                "force_amplitude": "N", "speed_amplitude": "m/s", "decay_time": "s",
+                "energy_residual": "1"}
+
 MODELS = [
     Model("car-standard",
           "paper A: 3-mass car brake, standard system (constant F_T per wheel), Eq. (4)",
           {k: SPECS[k] for k in STANDARD_KEYS},
-          lambda: parameters(STANDARD_KEYS), _run_model),
+          lambda: parameters(STANDARD_KEYS), _run_model,
+          metric_units=METRIC_UNITS, case="gaz3110"),
     Model("car-differential",
           "paper A: 3-mass car brake, differential system (one pressure, Eqs. 4-6)",
           {k: SPECS[k] for k in DIFFERENTIAL_KEYS},
-          lambda: parameters(DIFFERENTIAL_KEYS), _run_differential),
+          lambda: parameters(DIFFERENTIAL_KEYS), _run_differential,
+          metric_units=METRIC_UNITS, case="gaz3110"),
 ]

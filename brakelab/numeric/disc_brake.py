@@ -360,6 +360,11 @@ def _run_cli(p: Params, t_end: float | None) -> SimResult:
     return sim_result(simulate(p, t_end=t_end))
 
 
+#: the units of the CLI metrics of :func:`sim_result` (SI; "1": a pure number)
+METRIC_UNITS = {"braking_time": "s", "T_B_steady": "N*m", "Kd": "1", "Kd_max": "1",
+                "shaft_force_peak": "N", "energy_residual": "1"}
+
+
 MODELS = [
     Model(
         "disc-brake",
@@ -368,6 +373,8 @@ MODELS = [
         SPECS,
         lambda: case("table5"),
         _run_cli,
+        metric_units=METRIC_UNITS,
+        case="table5",
     )
 ]
 
