@@ -12,6 +12,12 @@ question and how to answer::
     >>> check("B.closed.friction-radius", 0.1)      # doctest: +ELLIPSIS
     not right (hint: ... the expected value is larger)
 
+A wrong answer gets a hint: larger or smaller, a unit slip when the number is right in
+another unit (:data:`SLIPS`: min/s, kgf/N, kgf·m/N·m, km/h/m/s, kN/N, mm/m), a typical
+factor (1000, 60, 9.81, 3.6, the sign), the exercise's own likely mistake, or, for an
+answer of the wrong kind, what it is and what is asked ("281.9 N is a force, but the
+question asks for a torque"). Messages are plain words, never the unit library's.
+
 Adding an exercise is one :func:`exercise` entry (bottom of this module): an ID, the
 chapter, the question, the unit, a function computing the expected value with brakelab,
 and optionally a function naming the likely mistake for a wrong answer.
@@ -79,26 +85,165 @@ def for_chapter(chapter: str) -> list[Exercise]:
     return [e for e in REGISTRY.values() if e.chapter == chapter]
 
 
-def _to_unit(answer, unit: str | None, target: str) -> float:
-    from brakelab.units import registry
+# --- reading an answer, and the unit slips a hint names ----------------------------------------
+#: what a quantity of each dimension is called in a message (pint dimensionality -> words)
+_KINDS = {
+    "[mass] * [length] / [time] ** 2": "a force",
+    "[mass] * [length] ** 2 / [time] ** 2": "a torque",
+    "[time]": "a time",
+    "[length]": "a length",
+    "[length] / [time]": "a speed",
+    "1 / [time]": "an angular speed (or a frequency)",
+    "[mass]": "a mass",
+    "[mass] * [length] ** 2": "a moment of inertia",
+    "[mass] / [length] / [time] ** 2": "a pressure",
+    "dimensionless": "a pure number",
+}
 
-    ureg = registry()
-    tgt = "dimensionless" if target in ("", "1") else target
+#: units a student may write for one another: (unit, mixed up with, how they relate)
+SLIPS = (
+    ("s", "min", "1 min = 60 s"),
+    ("s", "h", "1 h = 3600 s"),
+    ("s", "ms", "1 s = 1000 ms"),
+    ("N", "kgf", "1 kgf = 9.807 N"),
+    ("N", "kN", "1 kN = 1000 N"),
+    ("N*m", "kgf*m", "1 kgf·m = 9.807 N·m"),
+    ("N*m", "kN*m", "1 kN·m = 1000 N·m"),
+    ("m/s", "km/h", "1 m/s = 3.6 km/h"),
+    ("m", "mm", "1 m = 1000 mm"),
+)
+
+#: a bare number off by one of these factors: the slip it suggests
+_FACTORS = (
+    (1e3, "a factor 1000: check the unit prefix (mm/m, kN/N)"),
+    (60.0, "a factor 60: minutes or seconds? (1 min = 60 s)"),
+    (3600.0, "a factor 3600: hours or seconds?"),
+    (9.80665, "a factor 9.81: kgf or N? (1 kgf = 9.807 N, 1 kgf·m = 9.807 N·m)"),
+    (3.6, "a factor 3.6: km/h or m/s?"),
+)
+
+
+class AnswerError(ValueError):
+    """An answer that cannot be read as asked; the message is meant for the student."""
+
+
+def is_pure(unit: str) -> bool:
+    """True for an exercise whose answer is a pure number (``""`` or ``"1"``)."""
+    return unit in ("", "1", "dimensionless")
+
+
+def _unit_words(unit: str) -> str:
+    from brakelab.output import unit_text
+
+    return unit_text(unit) or "a pure number"
+
+
+def _kind(unit: str) -> str:
+    from brakelab.units import parse_unit
+
+    dim = str(parse_unit(unit).dimensionality)
+    return _KINDS.get(dim, f"a quantity in {_unit_words(unit)}")
+
+
+def _clean_unit(unit: str) -> str:
+    """Accept the way messages print units: ``N·m`` -> ``N*m``, ``kg·m²`` -> ``kg*m**2``."""
+    u = unit.strip().replace("·", "*").replace("⋅", "*").replace("×", "*")
+    return u.replace("²", "**2").replace("³", "**3").replace("^", "**")
+
+
+def _read(answer, unit: str | None) -> tuple[float, str | None]:
+    """``(number, unit written or None)`` of an answer; AnswerError if it is not one."""
     if isinstance(answer, str):
         from brakelab.params import parse_quantity_string
 
         value, given = parse_quantity_string(answer)
         if isinstance(value, str):
-            raise ValueError(f"'{answer}' is not a number (with an optional unit)")
-        unit = given or unit
-        answer = value
+            raise AnswerError(f"{answer!r} is not a number (with an optional unit, "
+                              "e.g. '0.25 kN*m')")
+        return float(value), _clean_unit(given) if given else (unit and _clean_unit(unit))
     if hasattr(answer, "to") and hasattr(answer, "magnitude"):   # a pint quantity
-        return float(answer.to(tgt).magnitude)
+        return float(answer.magnitude), _clean_unit(f"{answer.units:~C}")
     if isinstance(answer, bool) or not isinstance(answer, int | float):
-        raise ValueError(f"{answer!r} is not a number")
-    if unit is None:
-        return float(answer)
-    return float(ureg.Quantity(float(answer), unit).to(tgt).magnitude)
+        raise AnswerError(f"{answer!r} is not a number")
+    return float(answer), (_clean_unit(unit) if unit else None)
+
+
+def _convert(value: float, given: str | None, target: str) -> float:
+    """``value`` in ``given`` expressed in ``target``; AnswerError (plain words) if not."""
+    from brakelab.units import parse_unit, quantity
+
+    tgt = "dimensionless" if target in ("", "1") else target
+    if given is None:
+        return value
+    try:
+        parse_unit(given)
+    except Exception:  # noqa: BLE001 - any unit pint cannot read
+        raise AnswerError(f"'{given}' is not a unit brakelab knows (write e.g. N*m, kN*m, "
+                          "kgf*m, s, min, mm, m/s, km/h)") from None
+    try:
+        return float(quantity(value, given).to(tgt).magnitude)
+    except Exception:  # noqa: BLE001 - a dimension that does not fit the question
+        asked = _kind(tgt)
+        where = f" (in {_unit_words(tgt)})" if tgt != "dimensionless" else ""
+        raise AnswerError(f"{_echo(value)} {_unit_words(given)} is {_kind(given)}, but "
+                          f"the question asks for {asked}{where}") from None
+
+
+def _echo(value: float) -> str:
+    """A student's number as they typed it (up to 6 digits), for a message."""
+    return f"{value:.6g}"
+
+
+def _to_unit(answer, unit: str | None, target: str) -> float:
+    """An answer (number, string with unit, pint quantity) as a number in ``target``."""
+    value, given = _read(answer, unit)
+    return _convert(value, given, target)
+
+
+def _close(a: float, b: float, rel: float) -> bool:
+    return math.isclose(a, b, rel_tol=rel, abs_tol=1e-12)
+
+
+def unit_slip(value: float, given: str | None, target: str, want: float,
+              rel: float) -> str | None:
+    """The hint for an answer whose number is right in another unit than the one written.
+
+    ``value`` as typed, in ``given`` (``None``: a bare number in ``target``); ``want``
+    in ``target``. E.g. ``"8.6 min"`` where 8.6 s is right: the number is right, the
+    unit is not.
+    """
+    from brakelab.output import unit_text
+
+    written = given or target
+    for a, b, relation in SLIPS:
+        for mine, other in ((a, b), (b, a)):
+            if _clean_unit(written) != mine:
+                continue
+            try:
+                x = _convert(value, other, target)
+            except AnswerError:
+                continue
+            if _close(x, want, rel):
+                mine_u, other_u = unit_text(written) or written, unit_text(other) or other
+                if given is None:
+                    return (f"{_echo(value)} would be right in {other_u}, but the question "
+                            f"asks in {mine_u} ({relation})")
+                return (f"{_echo(value)} {mine_u}: the number would be right in {other_u}, "
+                        f"not in {mine_u} ({relation})")
+    return None
+
+
+def factor_slip(a: float, want: float, rel: float) -> str | None:
+    """The hint for a number off by a typical factor (1000, 60, 3600, 9.81, 3.6, -1)."""
+    if want == 0 or a == 0:
+        return None
+    r = a / want
+    for f, what in _FACTORS:
+        if _close(r, f, 2 * rel) or _close(r, 1 / f, 2 * rel):
+            return what
+    if _close(r, -1, 2 * rel):
+        return "the sign"
+    return None
 
 
 def check(exercise_id: str, answer, unit: str | None = None) -> Verdict:
@@ -120,30 +265,43 @@ def check(exercise_id: str, answer, unit: str | None = None) -> Verdict:
         hint = ex.mistake(got, None) if ex.mistake else None
         return Verdict(False, "not right" + (f" (hint: {hint})" if hint else ""))
     try:
-        a = _to_unit(answer, unit, ex.unit)
-    except Exception as e:  # noqa: BLE001 - a wrong unit is a student's slip, said in a line
-        return Verdict(False, f"not right: cannot read the answer: {e}; {ex.how()}")
+        value, given = _read(answer, unit)
+        a = _convert(value, given, ex.unit)
+    except AnswerError as e:
+        msg = f"not right: {e}"
+        number_only = _number_of(answer)
+        if number_only is not None and _close(number_only, float(ex.expected()), ex.rel_tol):
+            # the number is right in the question's unit; only the unit written is wrong
+            msg += f"; the number would be right in {_unit_words(ex.unit)}"
+        return Verdict(False, f"{msg}; {ex.how()}")
     want = float(ex.expected())
     if not math.isfinite(a):
         return Verdict(False, f"not right: {a} is not a finite number")
-    if math.isclose(a, want, rel_tol=ex.rel_tol, abs_tol=1e-12):
+    if _close(a, want, ex.rel_tol):
         return Verdict(True, f"right (within {100 * ex.rel_tol:g} %)")
     hints = []
-    slip = ex.mistake(a, want) if ex.mistake else None
-    if slip:
-        hints.append(slip)
-    hints.append(f"the expected value is {'larger' if want > a else 'smaller'}")
-    if want != 0 and a != 0:
-        r = a / want
-        for f, what in ((1e3, "a factor 1000: check the unit prefix (mm/m, kN/N)"),
-                        (1e-3, "a factor 1000: check the unit prefix (mm/m, kN/N)"),
-                        (3.6, "a factor 3.6: km/h or m/s?"), (1 / 3.6, "a factor 3.6: "
-                                                              "km/h or m/s?"),
-                        (-1, "the sign")):
-            if math.isclose(r, f, rel_tol=2 * ex.rel_tol):
-                hints.insert(0, what)
-                break
+    unit_hint = unit_slip(value, given, ex.unit, want, ex.rel_tol)
+    if unit_hint:            # the number is right in another unit: that is the whole story
+        hints.append(unit_hint)
+    else:
+        factor = factor_slip(a, want, ex.rel_tol)
+        if factor:
+            hints.append(factor)
+        slip = ex.mistake(a, want) if ex.mistake else None
+        if slip:
+            hints.append(slip)
+    hints.append(f"the expected value is {'larger' if want > a else 'smaller'} (in "
+                 f"{_unit_words(ex.unit)})" if not is_pure(ex.unit) else
+                 f"the expected value is {'larger' if want > a else 'smaller'}")
     return Verdict(False, "not right (hint: " + "; ".join(hints) + ")")
+
+
+def _number_of(answer) -> float | None:
+    """The bare number of an answer (without its unit), or None if there is none."""
+    try:
+        return _read(answer, None)[0]
+    except AnswerError:
+        return None
 
 
 # --- the exercises ------------------------------------------------------------------------------
