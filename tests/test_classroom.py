@@ -1,5 +1,6 @@
 """Classroom set-up: the student workspace, ``brakelab lab --dry-run``, ``check-params``."""
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -71,3 +72,45 @@ def test_check_file_from_a_notebook(tmp_path, capsys):
     assert classroom.check_file(f, "closed-form") is False
     out = capsys.readouterr().out
     assert out.count("\n") == 1 and "error" in out and "omega" in out
+
+
+# --- JupyterLab without its news pop-up; the workspace out of git ---------------------------
+ANNOUNCEMENTS = "@jupyterlab/apputils-extension:announcements"
+NOTIFICATION = "@jupyterlab/apputils-extension:notification"
+
+
+def test_lab_runs_with_brakelab_settings(tmp_path):
+    cmd = classroom.lab_command(tmp_path, open_browser=False)
+    assert f"--LabApp.app_settings_dir={classroom.LAB_SETTINGS}" in cmd
+    assert "--LabApp.news_url=None" in cmd
+    page = json.loads((classroom.LAB_SETTINGS / "page_config.json").read_text())
+    assert ANNOUNCEMENTS in page["disabledExtensions"]
+
+
+def test_lab_settings_fit_the_installed_jupyterlab():
+    """The plugin disabled and the settings overridden exist in this JupyterLab: a rename
+    in a new JupyterLab fails here instead of bringing the pop-up back silently."""
+    import jupyterlab
+
+    lab = Path(jupyterlab.__file__).parent
+    schema = json.loads((lab / "schemas" / "@jupyterlab" / "apputils-extension"
+                         / "notification.json").read_text())
+    overrides = json.loads((classroom.LAB_SETTINGS / "overrides.json").read_text())
+    for key, value in overrides[NOTIFICATION].items():
+        prop = schema["properties"][key]
+        allowed = [c["const"] for c in prop.get("oneOf", [])] or [True, False]
+        assert value in allowed, (key, value, allowed)
+    assert overrides[NOTIFICATION]["fetchNews"] == "false"          # "Never"
+    assert overrides[NOTIFICATION]["checkForUpdates"] is False
+    # the announcements plugin (the one that asks about news) is part of the built app
+    built = "".join(p.read_text(errors="ignore") for p in (lab / "static").glob("*.js"))
+    assert f'"{ANNOUNCEMENTS}"' in built
+
+
+def test_workspace_is_ignored_by_git():
+    import fnmatch
+
+    patterns = [ln.strip() for ln in (ROOT / ".gitignore").read_text().splitlines()
+                if ln.strip() and not ln.startswith("#")]
+    ws = classroom.DEFAULT_WORKSPACE
+    assert any(fnmatch.fnmatch(f"{ws}/", p) or p.rstrip("/") == ws for p in patterns)
