@@ -200,6 +200,16 @@ def _to_unit(answer, unit: str | None, target: str) -> float:
     return _convert(value, given, target)
 
 
+def _same_unit(a: str, b: str) -> bool:
+    """``kgf m``, ``kgf*m`` and ``m*kgf`` are one unit; an unreadable one is none."""
+    from brakelab.units import parse_unit
+
+    try:
+        return parse_unit(_clean_unit(a)) == parse_unit(_clean_unit(b))
+    except Exception:  # noqa: BLE001 - an unknown unit matches nothing
+        return False
+
+
 def _close(a: float, b: float, rel: float) -> bool:
     return math.isclose(a, b, rel_tol=rel, abs_tol=1e-12)
 
@@ -217,14 +227,14 @@ def unit_slip(value: float, given: str | None, target: str, want: float,
     written = given or target
     for a, b, relation in SLIPS:
         for mine, other in ((a, b), (b, a)):
-            if _clean_unit(written) != mine:
+            if not _same_unit(written, mine):
                 continue
             try:
                 x = _convert(value, other, target)
             except AnswerError:
                 continue
             if _close(x, want, rel):
-                mine_u, other_u = unit_text(written) or written, unit_text(other) or other
+                mine_u, other_u = unit_text(mine) or mine, unit_text(other) or other
                 if given is None:
                     return (f"{_echo(value)} would be right in {other_u}, but the question "
                             f"asks in {mine_u} ({relation})")

@@ -111,6 +111,8 @@ def test_kgf_and_kgf_m(want):
     assert "the number would be right in N·m, not in kgf·m (1 kgf·m = 9.807 N·m)" in v, v
     # the exercise's own hint (T_R >= T_B) is not added: the unit explains the answer
     assert "cannot hold" not in v
+    for spelt in ("kgf m", "m*kgf", "kgf·m"):                  # however kgf·m is written
+        assert "not in kgf·m" in repr(E.check(TORQUE, f"{t:.4g} {spelt}")), spelt
     v = repr(E.check(TORQUE, t / 9.80665))                     # a bare number in kgf·m
     assert "would be right in kgf·m, but the question asks in N·m" in v, v
     f = float(E.REGISTRY[FORCE].expected())
