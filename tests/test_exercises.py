@@ -123,7 +123,8 @@ def test_kgf_and_kgf_m(want):
 
 
 def test_km_per_h_or_m_per_s():
-    # no exercise asks for a speed yet: the rules themselves, on a made-up expected value
+    # no exercise asks for a speed yet: the rules themselves, on a made-up expected value;
+    # rel = 0.01 is the exercises' usual 1 % (36 km/h is 10 m/s exactly)
     assert E.unit_slip(36.0, None, "m/s", 12.0, 0.01) is None        # no unit explains it
     hint = E.unit_slip(36.0, None, "m/s", 10.0, 0.01)                # 36 km/h = 10 m/s
     assert hint == "36 would be right in km/h, but the question asks in m/s (1 m/s = 3.6 km/h)"
