@@ -218,55 +218,57 @@ def run_study(model: Callable[[dict], dict], tolerances: Sequence[Tolerance], n:
 
     bar = _progress.bar(n, "tolerance study", unit="sample", show=progress)
     results: list = []
-    if executor == "serial":
-        for row in X:
-            results.extend(_evaluate_chunk(model, names, base, row[None, :]))
-            bar.update(1)
-    elif _is_dask_client(executor):
-        from distributed import as_completed
+    try:
+        if executor == "serial":
+            for row in X:
+                results.extend(_evaluate_chunk(model, names, base, row[None, :]))
+                bar.update(1)
+        elif _is_dask_client(executor):
+            from distributed import as_completed
 
-        futs = [executor.submit(_evaluate_chunk, model, names, base, c, pure=False)
-                for c in chunks]
-        index = {f.key: i for i, f in enumerate(futs)}
-        parts: list = [None] * len(futs)
-        for f in as_completed(futs):
-            parts[index[f.key]] = f.result()
-            bar.update(len(parts[index[f.key]]))
-        for p in parts:
-            results.extend(p)
-    else:
-        import multiprocessing
-        from concurrent.futures import FIRST_COMPLETED, Executor, ProcessPoolExecutor, wait
+            futs = [executor.submit(_evaluate_chunk, model, names, base, c, pure=False)
+                    for c in chunks]
+            index = {f.key: i for i, f in enumerate(futs)}
+            parts: list = [None] * len(futs)
+            for f in as_completed(futs):
+                parts[index[f.key]] = f.result()
+                bar.update(len(parts[index[f.key]]))
+            for p in parts:
+                results.extend(p)
+        else:
+            import multiprocessing
+            from concurrent.futures import FIRST_COMPLETED, Executor, ProcessPoolExecutor, wait
 
-        own = executor == "local"
-        counted = own and _progress.enabled(progress)   # per sample, through a queue
-        queue = multiprocessing.SimpleQueue() if counted else None
-        ex = (ProcessPoolExecutor(max_workers=workers, initializer=_count_into if counted
-                                  else None, initargs=(queue,) if counted else ())
-              if own else executor)
-        if not isinstance(ex, Executor):
-            raise ParameterError("executor", executor, "",
-                                 "'serial', 'local', a dask Client or an Executor")
-        try:
-            futs = [ex.submit(_evaluate_chunk, model, names, base, c) for c in chunks]
-            pending = set(futs)
-            while pending:
-                finished, pending = wait(pending, timeout=_progress.TICK / 4,
-                                         return_when=FIRST_COMPLETED)
+            own = executor == "local"
+            counted = own and _progress.enabled(progress)   # per sample, through a queue
+            queue = multiprocessing.SimpleQueue() if counted else None
+            ex = (ProcessPoolExecutor(max_workers=workers, initializer=_count_into if counted
+                                      else None, initargs=(queue,) if counted else ())
+                  if own else executor)
+            if not isinstance(ex, Executor):
+                raise ParameterError("executor", executor, "",
+                                     "'serial', 'local', a dask Client or an Executor")
+            try:
+                futs = [ex.submit(_evaluate_chunk, model, names, base, c) for c in chunks]
+                pending = set(futs)
+                while pending:
+                    finished, pending = wait(pending, timeout=_progress.TICK / 4,
+                                             return_when=FIRST_COMPLETED)
+                    if counted:
+                        bar.update(_drain(queue))
+                    else:
+                        bar.update(sum(len(f.result()) for f in finished))
+                for f in futs:                      # in order: results line up with inputs
+                    results.extend(f.result())
                 if counted:
-                    bar.update(_drain(queue))
-                else:
-                    bar.update(sum(len(f.result()) for f in finished))
-            for f in futs:                      # in order: results line up with inputs
-                results.extend(f.result())
-            if counted:
-                bar.update(n - bar.n)
-        finally:
-            if own:
-                ex.shutdown()
-            if queue is not None:
-                queue.close()
-    bar.close()
+                    bar.update(n - bar.n)
+            finally:
+                if own:
+                    ex.shutdown()
+                if queue is not None:
+                    queue.close()
+    finally:                                    # also when a sample fails
+        bar.close()
     if len(results) != n:   # pragma: no cover - a lost task
         raise RuntimeError(f"study: {len(results)} results for {n} samples")
     keys = list(results[0]) if results else []
