@@ -169,3 +169,22 @@ def test_frame_sets_report_their_frames(tmp_path, monkeypatch, capsys):
     assert len(list((tmp_path / "out" / fs.name).glob("*.png"))) == 3
     err = capsys.readouterr().err
     assert "frames progress-test" in err and "/3" in err
+
+
+def failing_sample(p):
+    raise ValueError("a sample that fails")
+
+
+def test_a_failing_study_closes_its_bar():
+    import threading
+
+    from brakelab.studies import Tolerance, run_study
+
+    def tickers():
+        return [t for t in threading.enumerate() if t.name == "brakelab-progress"]
+
+    before = len(tickers())
+    with pytest.raises(ValueError, match="a sample that fails"):
+        run_study(failing_sample, [Tolerance("x", 1.0, 0.1)], n=3, seed=1, executor="serial",
+                  progress=True)
+    assert len(tickers()) == before           # no clock left ticking
