@@ -100,3 +100,102 @@ __all__ = [
     "energy_audit",
     "np",
 ]
+
+
+# --- paper B's figures with the paper's printed values overlaid ----------------------------
+# The paper prints numbers, not curves: each value is drawn as a black marker where the
+# figure would show it (a peak at K_d times the static torque, a braking time on the time
+# axis); the caller passes the values (the report's targets), nothing is typed here.
+PAPER = dict(color="k", mfc="white", ms=9, mew=1.4, ls="none", zorder=9)
+
+
+def fig7(run, paper_tb, paper_T):
+    """Fig. 7: braking torque of the Table 4 run; paper: t_B [s] and T_B [N m] of Table 4."""
+    m = run.metrics
+    fig = braking_torque([run], ["brakelab: TKT-300, $J_1$, $\\mu$ = 0.42, gap 0.75 mm"],
+                         "Fig. 7: braking torque, TKT-300")
+    ax = fig.axes[0]
+    t_end = m["t_contact"] + paper_tb
+    ax.plot([0.5 * (m["t_contact"] + t_end)], [paper_T], "s", **PAPER,
+            label=f"paper: $T_B$ = {paper_T:g} N·m (Table 4)")
+    ax.plot([t_end], [0.0], "v", **PAPER, label=f"paper: stop at $t_B$ = {paper_tb:g} s after "
+            "the first contact")
+    ax.set_ylabel("$T_B$ [N·m]")
+    ax.legend(fontsize=8, loc="lower center")
+    return fig
+
+
+def fig9(gaps_mm, kd, paper_gap, paper_kd, paper_gaps=None):
+    """Fig. 9: K_d against the gap; paper: K_d = 2 at 1.2-1.3 mm (ringed), its gaps ticked."""
+    fig = kd_vs_gap(gaps_mm, kd, title="Fig. 9: $K_d$ against the gap, load descent")
+    ax = fig.axes[0]
+    ax.plot([paper_gap], [paper_kd], "s", **PAPER,
+            label=f"paper: $K_d$ = {paper_kd:g} at 1.2–1.3 mm (text)")
+    ax.errorbar([paper_gap], [paper_kd], xerr=[[0.05], [0.05]], color="k", lw=1.2, capsize=4)
+    for g in paper_gaps or []:
+        ax.axvline(g, color="0.7", lw=0.7, ls=":")
+    ax.set_xlabel("gap $\\lambda$ [mm]")
+    ax.set_ylabel("$K_d$ [-]")
+    ax.legend(fontsize=8, loc="upper left")
+    return fig
+
+
+def _peak(ax, run, kd, label, static):
+    """A paper marker at K_d x the static torque, at brakelab's peak time."""
+    i = int(np.argmax(run.T_B))
+    ax.plot([run.t[i]], [kd * static], "D", **PAPER, label=label)
+
+
+def torque_pair(r0, r1, labels, paper_kd, title, paper_label, t_max=0.25):
+    """Figs. 10 and 11: friction moment without and with the surface defect; paper: the
+    defect's K_d, drawn as its peak (K_d x brakelab's static torque)."""
+    fig = braking_torque([r0, r1], labels, title, t_max=t_max)
+    ax = fig.axes[0]
+    ax.lines[0].set(color="0.45", lw=1.0)
+    ax.lines[1].set(color="tab:red", lw=1.1)
+    _peak(ax, r1, paper_kd, paper_label, r1.static["T_static"])
+    ax.set_ylabel("friction moment $T_B$ [N·m]")
+    ax.legend(fontsize=8, loc="lower right")
+    return fig
+
+
+CASE_STYLE = {1: dict(color="tab:red", ls="-"), 2: dict(color="tab:blue", ls="-"),
+              3: dict(color="tab:red", ls="--"), 4: dict(color="tab:blue", ls="--")}
+
+
+def fig12(runs, paper_kd, t_max=0.5):
+    """Fig. 12: braking torque of cases 1-4 (``runs`` and ``paper_kd`` keyed 1..4); drum
+    brake red, disc blue, J_1/J_2 solid, J_1u/J_2u dashed; paper: each K_d as a peak
+    marker (K_d x the case's static torque)."""
+    names = {1: "1 – TKT-300, $J_1$, $\\mu$ 0.42", 2: "2 – SIME 45K, $J_2$, $\\mu$ 0.42",
+             3: "3 – TKT-300, $J_{1u}$, $\\mu$ 0.33", 4: "4 – SIME 45K, $J_{2u}$, $\\mu$ 0.33"}
+    fig, ax = plt.subplots(figsize=(7.5, 4.0), layout="constrained")
+    for k, r in runs.items():
+        ax.plot(r.t, r.T_B, lw=1.1, label=names[k], **CASE_STYLE[k])
+        i = int(np.argmax(r.T_B))
+        ax.plot([r.t[i]], [paper_kd[k] * r.static["T_static"]], "D",
+                **{**PAPER, "mec": CASE_STYLE[k]["color"]},
+                label=f"paper, case {k}: $K_d$ = {paper_kd[k]:g}")
+    ax.set_xlim(0, t_max)
+    _ax(ax, "Fig. 12: braking torque, drum (red) and disc (blue) brake", "$T_B$ [N·m]")
+    ax.legend(fontsize=7, ncol=2, loc="lower right")
+    return fig
+
+
+def fig15(a, b, paper_increase):
+    """Fig. 15: friction force on one shoe, magnet (``a``) vs thruster (``b``); paper: the
+    TKTG-300M's braking time +``paper_increase`` % over brakelab's TKT-300, marked on the
+    time axis."""
+    fig = shoe_force([a, b], ["1 – TKT-300 (magnet, 0.1 s)",
+                              "2 – TKTG-300M (thruster, 0.37 s)"],
+                     "Fig. 15: friction force on a single shoe")
+    ax = fig.axes[0]
+    ta = a.metrics["braking_time"]
+    for r, ls in ((a, "-"), (b, "--")):
+        ax.axvline(r.metrics["t_stop"], color="0.5", lw=0.8, ls=ls)
+    t_paper = b.metrics["t_contact"] + (1 + paper_increase / 100) * ta
+    ax.plot([t_paper], [0.0], "v", **PAPER,
+            label=f"paper: stop of 2 with $t_B$ +{paper_increase:g} %")
+    ax.set_ylabel("friction force $F$ [N]")
+    ax.legend(fontsize=8, loc="upper right")
+    return fig

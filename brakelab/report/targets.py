@@ -5,7 +5,8 @@ Read from ``data/targets.toml``. Kinds of paper value:
 - ``number``: a float in ``unit``; compared with the reproduced value by relative
   error against ``tolerance``;
 - ``range``: ``[lo, hi]`` in ``unit``; the reproduced value must lie inside;
-- ``symbolic``, ``curve``, ``qualitative``, ``table``, ``figure``: decided by the
+- ``symbolic``, ``curve``, ``qualitative``, ``table``, ``figure``, ``drawing`` (a
+  scheme drawn again from the models' geometry): decided by the
   claim function's own stated criterion.
 """
 
@@ -17,7 +18,8 @@ from dataclasses import dataclass
 from brakelab.data import load
 from brakelab.errors import DataFileError
 
-KINDS = ("number", "range", "symbolic", "curve", "qualitative", "table", "figure")
+KINDS = ("number", "range", "symbolic", "curve", "qualitative", "table", "figure",
+         "drawing")
 
 
 @dataclass(frozen=True)
