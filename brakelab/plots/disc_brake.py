@@ -169,3 +169,13 @@ def coinciding(runs: dict, rel=0.01):
             sel = (t > 0.25 * t[-1]) & (t < 0.75 * t[-1])
             groups.append((g, float(np.mean(F[a][sel]))))
     return groups
+
+
+#: the report's target of each arrangement's peak shaft force (Fig. 14)
+FIG14_IDS = {"1": "B.fig14.F_case1", "2": "B.fig14.F_case2", "2*": "B.fig14.F_case2star",
+             "3": "B.fig14.F_case3"}
+
+
+def paper_shaft_forces(value) -> dict:
+    """``{arrangement: paper's peak [N]}``, ``value`` reading a target (``paper_value``)."""
+    return {a: value(t) for a, t in FIG14_IDS.items()}

@@ -92,6 +92,12 @@ def energy_audit(run):
 
 
 __all__ = [
+    "fig7",
+    "fig9",
+    "fig10",
+    "fig11",
+    "fig12",
+    "fig15",
     "braking_torque",
     "friction_forces",
     "kd_vs_gap",
@@ -199,3 +205,17 @@ def fig15(a, b, paper_increase):
     ax.set_ylabel("friction force $F$ [N]")
     ax.legend(fontsize=8, loc="upper right")
     return fig
+
+
+def fig10(r0, re, paper_kd):
+    """Fig. 10: friction moment without (``r0``) and with radial run-out 0.25 mm (``re``)."""
+    return torque_pair(r0, re, ["1 – no radial run-out", "2 – radial run-out 0.25 mm"],
+                       paper_kd, "Fig. 10: friction moment, TKT-300, radial run-out",
+                       f"paper, 2: $K_d$ = {paper_kd:g}")
+
+
+def fig11(r0, ro, paper_kd):
+    """Fig. 11: friction moment of a round (``r0``) and an oval drum, 0.25 mm (``ro``)."""
+    return torque_pair(r0, ro, ["1 – round drum", "2 – ovality 0.25 mm"], paper_kd,
+                       "Fig. 11: friction moment, TKT-300, oval drum",
+                       f"paper, 2: $K_d$ = {paper_kd:g}")

@@ -149,7 +149,7 @@ def fig7_8(ctx):
     tb_cf = _closed_tb(r.params, T)
     f7 = ctx.figure(
         "B_fig7",
-        P.braking_torque([r], ["TKT-300, J_1, mu = 0.42, gap 0.75 mm"], "Braking torque (Fig. 7)"),
+        P.fig7(r, paper_value("B.table4.t_B.model3d"), paper_value("B.table4.T_B.model3d")),
     )
     f8 = ctx.figure("B_fig8", P.friction_forces(r, t_max=0.4))
     ok7 = abs(tb / paper_value("B.table4.t_B.model3d") - 1) < 0.1
@@ -352,7 +352,7 @@ def fig9(ctx):
     mono = all(k[a] < k[b] for a, b in zip(paper_gaps, paper_gaps[1:], strict=False))
     rapid = (k[1.3] - k[0.6]) / 0.7 > (k[0.6] - k[0.3]) / 0.3
     figs = ctx.figure(
-        "B_fig9", P.kd_vs_gap(gaps, kd, ([1.25], [paper_value("B.fig9.Kd_at_1.25mm")]))
+        "B_fig9", P.fig9(gaps, kd, 1.25, paper_value("B.fig9.Kd_at_1.25mm"), paper_gaps)
     )
     ctx.table("B_fig9", ["gap_mm", "Kd"], [[g, f"{x:.4f}"] for g, x in zip(gaps, kd, strict=False)])
     return {
@@ -413,20 +413,8 @@ def fig10_11(ctx):
     ro_all = [_drum("fig11", phi_o=float(a)) for a in PHASES]
     re = max(re_all, key=lambda x: x.metrics["Kd_torque"])
     ro = max(ro_all, key=lambda x: x.metrics["Kd_torque"])
-    f10 = ctx.figure(
-        "B_fig10",
-        P.braking_torque(
-            [r0, re],
-            ["1 - no radial run-out", "2 - radial run-out 0.25 mm"],
-            "Friction moment (Fig. 10)",
-        ),
-    )
-    f11 = ctx.figure(
-        "B_fig11",
-        P.braking_torque(
-            [r0, ro], ["1 - round drum", "2 - ovality 0.25 mm"], "Friction moment (Fig. 11)"
-        ),
-    )
+    f10 = ctx.figure("B_fig10", P.fig10(r0, re, paper_value("B.fig10.Kd_runout")))
+    f11 = ctx.figure("B_fig11", P.fig11(r0, ro, paper_value("B.fig11.Kd_oval")))
     k0, ke, ko = (x.metrics["Kd_torque"] for x in (r0, re, ro))
     rng_e = [x.metrics["Kd_torque"] for x in re_all]
     rng_o = [x.metrics["Kd_torque"] for x in ro_all]
@@ -534,17 +522,8 @@ def fig12(ctx):
     c2, c4 = _disc("table5"), _disc("fig12_case4")
     figs = ctx.figure(
         "B_fig12",
-        P.braking_torque(
-            [c1, c2, c3, c4],
-            [
-                "1 - TKT-300, J_1, mu 0.42",
-                "2 - SIME 45K, J_2, mu 0.42",
-                "3 - TKT-300, J_1u, mu 0.33",
-                "4 - SIME 45K, J_2u, mu 0.33",
-            ],
-            "Braking torque (Fig. 12)",
-            t_max=0.5,
-        ),
+        P.fig12({1: c1, 2: c2, 3: c3, 4: c4},
+                {k: paper_value(f"B.fig12.Kd_case{k}") for k in (1, 2, 3, 4)}),
     )
     k = [x.metrics["Kd_torque"] for x in (c1, c2, c3, c4)]
     ok = k[1] < k[0] and k[3] < k[2]
@@ -632,10 +611,7 @@ def fig15(ctx):
     b = _drum("fig15", actuator="thruster")
     ta, tb = a.metrics["braking_time"], b.metrics["braking_time"]
     inc = 100 * (tb / ta - 1)
-    figs = ctx.figure(
-        "B_fig15",
-        P.shoe_force([a, b], ["1 - TKT-300 (magnet, 0.1 s)", "2 - TKTG-300M (thruster, 0.37 s)"]),
-    )
+    figs = ctx.figure("B_fig15", P.fig15(a, b, paper_value("B.fig15.braking_time_increase")))
     fa, fb = a.F_f[0].max(), b.F_f[0].max()
     return {
         "B.fig15": Result(
@@ -741,8 +717,8 @@ def fig13_14(ctx):
 
     arr = DB.arrangements()
     runs = {a: _disc("table5", arrangement=a) for a in arr}
-    f13 = ctx.figure("B_fig13", P.arrangements(arr))
-    f14 = ctx.figure("B_fig14", P.shaft_force(list(runs.values()), [f"{a}" for a in runs]))
+    f13 = ctx.figure("B_fig13", P.arrangements_sketch(arr))
+    f14 = ctx.figure("B_fig14", P.fig14(runs, P.paper_shaft_forces(paper_value), arr))
     F = {a: r.metrics["shaft_force_peak"] for a, r in runs.items()}
     gv = DB.gravity_asymmetry(DB.case("table5"))
     ang = {a: v[1] for a, v in arr.items()}
