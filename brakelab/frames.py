@@ -279,37 +279,28 @@ _A_V0 = [10, 20, 30, 36, 40, 50, 60, 70, 80, 90, 100, 110, 120]   # km/h; 36 = p
 
 
 def _a_car(v0_kmh):
+    """Paper A at one initial speed; the axes fit this frame (the time axis ends with the
+    slower stop, the force axis at this run's largest link force), so 36 km/h fills the
+    plot as 120 km/h does; the title says what moved."""
     from brakelab.plots import car as plots
     from brakelab.widgets.car import update
 
     std, dif = update({"v0": v0_kmh / 3.6})
     fig = plots.compare(std, dif)
     fig.set_size_inches(9, 5.4)
-    t_max = max(r.metrics.get("braking_time") or r.columns["t"][-1] for r in _a_extremes())
+    runs = (std, dif)
+    t_max = max(r.metrics.get("braking_time") or r.columns["t"][-1] for r in runs)
     axs = fig.axes
     for a in axs:
-        a.set_xlim(0, t_max)
-    f_max = max(max(abs(r.columns["F_C12"]).max(), abs(r.columns["F_C13"]).max())
-                for r in _a_extremes())
+        a.set_xlim(0, 1.05 * t_max)
+    f_max = max(max(abs(r.columns["F_C12"]).max(), abs(r.columns["F_C13"]).max()) for r in runs)
     for a in (axs[0], axs[1]):   # row-major: speeds on top, link forces below
-        a.set_ylim(0, max(_A_V0) / 3.6 * 1.05)
+        a.set_ylim(0, v0_kmh / 3.6 * 1.1)
     for a in (axs[2], axs[3]):
         a.set_ylim(-0.1 * f_max, 1.1 * f_max)
-    fig.suptitle(f"Paper A at $v_0$ = {v0_kmh:g} km/h: standard (left) and differential "
-                 "(right) brake", fontsize=11)
+    fig.suptitle(f"Paper A, braking from $v_0$ = {v0_kmh:g} km/h: standard (left) and "
+                 "differential (right) brake; axes fit this speed", fontsize=11)
     return fig
-
-
-_A_CACHE: list = []
-
-
-def _a_extremes():
-    """The runs at the largest v0 (they set common axes for every frame)."""
-    if not _A_CACHE:
-        from brakelab.widgets.car import update
-
-        _A_CACHE.extend(update({"v0": max(_A_V0) / 3.6}))
-    return _A_CACHE
 
 
 _B_GAPS = [0.3, 0.5, 0.7, 0.9, 1.1, 1.3]      # mm, paper B sec. 4.2: 0.3-1.3 mm
@@ -327,14 +318,16 @@ def _b_drum_torque(gap_mm, mu):
     from brakelab.plots.brake_common import torque_and_kd
 
     r = _b_drum_run(gap_mm, mu)
+    start = (gap_mm, mu) == (_B_GAPS[0], _B_MUS[0])
     return torque_and_kd(
-        r, _b_drum_run(_B_GAPS[0], _B_MUS[0]), _B_GAPS,
-        {f"$\\mu$ = {mu:g}": [_b_drum_run(g, mu).metrics["Kd_max"] for g in _B_GAPS]},
+        r, None if start else _b_drum_run(_B_GAPS[0], _B_MUS[0]), _B_GAPS,
+        {f"$K_d$ at $\\mu$ = {mu:g} (moves with μ)": [_b_drum_run(g, mu).metrics["Kd_max"]
+                                                    for g in _B_GAPS]},
         gap_mm, r.metrics["Kd_max"],
-        label=f"gap {gap_mm:g} mm, $\\mu$ = {mu:g}",
-        ref_label=f"gap {_B_GAPS[0]:g} mm, $\\mu$ = {_B_MUS[0]:g}",
-        title="TKT-300 drum brake: braking torque",
-        kd_title="dynamic coefficient $K_d$ against the gap",
+        label=f"this frame: gap {gap_mm:g} mm, $\\mu$ = {mu:g}",
+        ref_label=f"start of the sliders: gap {_B_GAPS[0]:g} mm, $\\mu$ = {_B_MUS[0]:g}",
+        title=f"TKT-300: braking torque, gap {gap_mm:g} mm, $\\mu$ = {mu:g}",
+        kd_title="$K_d$ against the gap (ring: this frame)",
         kd_label="$K_d$ (max over the shoes) [-]",
         t_max=max(_b_drum_run(g, min(_B_MUS)).t[-1] for g in _B_GAPS),
         T_top=max(_b_drum_run(g, max(_B_MUS)).T_B.max() for g in _B_GAPS),
@@ -357,17 +350,19 @@ def _b_disc_runout(runout_mm, gap_mm):
 
     r = _b_disc_run(runout_mm, gap_mm)
     runs = {e: [_b_disc_run(e, g) for g in _D_GAPS] for e in _D_RUNOUTS}
+    start = (runout_mm, gap_mm) == (0.0, _D_GAPS[0])
     return torque_and_kd(
-        r, _b_disc_run(0.0, _D_GAPS[0]), _D_GAPS,
+        r, None if start else _b_disc_run(0.0, _D_GAPS[0]), _D_GAPS,
         {f"run-out {e:g} mm": [x.metrics["Kd_torque"] for x in rs] for e, rs in runs.items()},
         gap_mm, r.metrics["Kd_torque"],
-        label=f"run-out {runout_mm:g} mm, gap {gap_mm:g} mm",
-        ref_label=f"round disc, gap {_D_GAPS[0]:g} mm",
-        title="SIME 45K disc brake: the engagement",
-        kd_title="K_d against the gap: run-out barely matters",
+        label=f"this frame: run-out {runout_mm:g} mm, gap {gap_mm:g} mm",
+        ref_label=f"start of the sliders: round disc, gap {_D_GAPS[0]:g} mm",
+        title=f"SIME 45K: braking torque, run-out {runout_mm:g} mm, gap {gap_mm:g} mm",
+        kd_title="$K_d$ against the gap, 4 run-outs (ring: this frame)",
         kd_label="$K_d$ of the braking torque [-]", t_max=0.4,
         T_top=max(x.T_B.max() for rs in runs.values() for x in rs),
-        kd_top=max(x.metrics["Kd_torque"] for rs in runs.values() for x in rs))
+        kd_top=max(x.metrics["Kd_torque"] for rs in runs.values() for x in rs),
+        same_note="run-out moves the friction radius,\nnot the pad forces (the lesson)")
 
 
 def _register_builtin() -> None:
@@ -403,7 +398,8 @@ def _register_builtin() -> None:
             chapter="A_differential_brake",
             caption="Paper A's three-mass model with the GAZ-3110 set: the standard "
                     "(constant-force) brake against the differential brake; move the speed "
-                    "at which braking starts (36 km/h is the paper's)."))
+                    "at which braking starts (36 km/h is the paper's). The axes fit each "
+                    "speed: read the numbers on the axes, not the heights, across frames."))
     if has("brakelab.widgets.brakes") and has("brakelab.numeric.drum_brake"):
         register(FrameSet(
             "B-drum-gap-mu", "Drum-brake torque and K_d, over the gap and μ",
@@ -420,5 +416,7 @@ def _register_builtin() -> None:
                              Slider("gap_mm", "gap [mm]", _D_GAPS, start=0)],
             chapter="B_multibody_disc",
             caption="SIME 45K multibody model (Table 5 inputs, one caliper): the braking "
-                    "torque over time and K_d against the pad gap for four radial run-outs; "
-                    "the curves lie on each other, the disc's insensitivity to run-out."))
+                    "torque over time and K_d against the pad gap for four radial run-outs. "
+                    "The four K_d curves lie on each other: that is the lesson. Radial run-out "
+                    "moves the disc's friction radius, not the pad forces, so the disc brake "
+                    "does not feel it (the drum brake does, Fig. 10)."))

@@ -7,6 +7,7 @@ Figure; nothing is solved here.
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
+import numpy as np
 
 
 def _ax(ax, title, ylabel):
@@ -85,4 +86,72 @@ def compare(std, diff, t_max=None, axs=None):
     if t_max:
         for a in axs.flat:
             a.set_xlim(0, t_max)
+    return fig
+
+
+# --- paper A's figures with its printed numbers overlaid (values passed by the caller) ------
+PAPER = dict(color="k", mfc="white", ms=9, mew=1.4, ls="none", zorder=9)
+
+
+def fig4a(res, paper_tb):
+    """Fig. 4a: speeds of the differential brake; paper: the stop after ``paper_tb`` [s]."""
+    fig = speed(res, "Fig. 4a: differential brake, speed of the braking drum")
+    ax = fig.axes[0]
+    ax.plot([paper_tb], [0.0], "v", **PAPER, label=f"paper: stop after {paper_tb:g} s")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def fig4b(res, paper_decay):
+    """Fig. 4b: link forces of the differential brake; paper: loads die out by ``paper_decay``."""
+    fig = link_forces(res, "Fig. 4b: differential brake, efforts in the elastic links")
+    ax = fig.axes[0]
+    ax.axvline(paper_decay, color="k", lw=1.2, ls="--",
+               label=f"paper: dynamic loads gone after {paper_decay:g} s")
+    ax.set_xlim(0, 4 * paper_decay)
+    ax.legend(fontsize=8)
+    return fig
+
+
+def _first_peak(t, y, t_max):
+    sel = t < t_max
+    i = int(np.argmax(y[sel]))
+    return float(t[sel][i]), float(y[sel][i])
+
+
+def fig6a(res, paper_amp, t_max=1.5):
+    """Fig. 6a: speeds of the standard brake; paper: the speed amplitude ``paper_amp``
+    [m/s], drawn as a bar of +-amplitude about the car's speed at the first swing."""
+    fig = speed(res, "Fig. 6a: standard brake, speed of the braking drum")
+    ax = fig.axes[0]
+    c = res.columns
+    sel = (c["t"] > 0.02) & (c["t"] < 0.5)
+    tp = float(c["t"][sel][int(np.argmax(np.abs(c["v2"] - c["v1"])[sel]))])
+    v1 = float(np.interp(tp, c["t"], c["v1"]))
+    ax.errorbar([tp], [v1], yerr=[[paper_amp], [paper_amp]], color="k", lw=1.6, capsize=5,
+                label=f"paper: amplitude {paper_amp:g} m/s")
+    ax.set_xlim(0, t_max)
+    ax.legend(fontsize=8)
+    return fig
+
+
+def fig6b(res, paper_amp, paper_period, t_max=1.5):
+    """Fig. 6b: link forces of the standard brake; paper: force amplitude ``paper_amp`` [N]
+    about the mean and period ``paper_period`` [s], as a bar and a span from the first peak."""
+    fig = link_forces(res, "Fig. 6b: standard brake, efforts in the elastic links")
+    ax = fig.axes[0]
+    c = res.columns
+    sel = c["t"] < t_max
+    mean = float(np.mean(c["F_C12"][sel]))
+    tp, _ = _first_peak(c["t"], c["F_C12"], 0.3)
+    ax.errorbar([tp], [mean], yerr=[[paper_amp], [paper_amp]], color="k", lw=1.6, capsize=5,
+                label=f"paper: amplitude {paper_amp:g} N")
+    top = float(np.max(c["F_C12"][sel]))
+    y = 1.08 * top
+    ax.annotate("", (tp + paper_period, y), (tp, y),
+                arrowprops=dict(arrowstyle="<->", color="k", lw=1.2))
+    ax.plot([], [], color="k", lw=1.2, label=f"paper: period {paper_period:g} s (arrow)")
+    ax.set_xlim(0, t_max)
+    ax.set_ylim(-0.08 * top, 1.2 * top)
+    ax.legend(fontsize=8, loc="lower right")
     return fig

@@ -91,3 +91,52 @@ def animate(run, frames=60, t_max=None, exaggerate=40.0):
         return ()
 
     return FuncAnimation(fig, update, frames=frames, interval=80, blit=False)
+
+
+def html_player(run, frames=40, t_max=None, exaggerate=40.0, interval_ms=120, dpi=70) -> str:
+    """The closing as a self-contained HTML player: ``frames`` PNGs of :func:`draw` embedded
+    as data URIs, a range slider and play/pause buttons (plain text, a few lines of inline
+    script). Nothing is loaded from anywhere: no stylesheet, font or script link. Without
+    script (an untrusted notebook) the first frame shows."""
+    import base64
+    import io
+    import json
+    import uuid
+
+    t_max = t_max or min(run.t[-1], 0.2)
+    ts = np.linspace(0, t_max, frames)
+    idx = np.searchsorted(run.t, ts).clip(0, len(run.t) - 1)
+    fig, ax = plt.subplots(figsize=(4.6, 5.4), layout="constrained")
+    uris = []
+    for i in idx:
+        draw(run, int(i), ax=ax, exaggerate=exaggerate)
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None})
+        uris.append("data:image/png;base64," + base64.b64encode(buf.getvalue()).decode())
+    plt.close(fig)
+    uid = "bl" + uuid.uuid5(uuid.NAMESPACE_OID, f"{t_max}-{frames}-{len(run.t)}").hex[:10]
+    labels = [f"t = {t:.3f} s" for t in run.t[idx]]
+    return f"""<div id="{uid}" style="display:inline-block;text-align:center">
+<img src="{uris[0]}" alt="TKT-300 closing, frame 0" style="display:block">
+<button type="button" data-act="play">&#9654; play</button>
+<button type="button" data-act="pause">&#10074;&#10074; pause</button>
+<input type="range" min="0" max="{frames - 1}" value="0" step="1" style="width:60%">
+<span>{labels[0]}</span>
+</div>
+<script>
+(function() {{
+  var root = document.getElementById("{uid}"); if (!root) return;
+  var F = {json.dumps(uris)}, L = {json.dumps(labels)};
+  var img = root.querySelector("img"), s = root.querySelector("input"),
+      out = root.querySelector("span"), timer = null;
+  function show(k) {{ img.src = F[k]; s.value = k; out.textContent = L[k]; }}
+  s.addEventListener("input", function() {{ show(+s.value); }});
+  root.querySelector('[data-act="play"]').onclick = function() {{
+    if (timer) return;
+    timer = setInterval(function() {{ show((+s.value + 1) % F.length); }}, {interval_ms});
+  }};
+  root.querySelector('[data-act="pause"]').onclick = function() {{
+    clearInterval(timer); timer = null;
+  }};
+}})();
+</script>"""

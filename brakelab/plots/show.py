@@ -7,14 +7,20 @@ The notebooks tag each such cell ``figure:ID`` (tests/test_figures.py counts the
 
 from __future__ import annotations
 
+DPI = 90   # the stored notebooks carry every picture: enough to read, small on disk
+
 
 def figure(tid: str, fig, caption: str) -> None:
     """Display ``fig`` and ``caption`` (Markdown) for the target ``tid`` (e.g. ``B.fig7``)."""
-    import matplotlib.pyplot as plt
-    from IPython.display import Markdown, display
+    import io
 
-    display(fig)
+    import matplotlib.pyplot as plt
+    from IPython.display import Image, Markdown, display
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight", metadata={"Software": None})
     plt.close(fig)
+    display(Image(data=buf.getvalue(), format="png"))
     display(Markdown(f"**{_title(tid)}** {caption}"))
 
 
