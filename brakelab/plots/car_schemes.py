@@ -87,10 +87,9 @@ def hydro_kinematic(p):
         _node(ax, (xP, pc[1] + 20))
     _line(ax, [(xP, 60), (xP, pumps[0][1] + 20), (xP, 165)])
     d.sym(ax, (xP + 6, 124), "$P$", name="P", fs=d.FS + 3, ha="left")
-    d.note(ax, (xP + 6, 114), "one pressure for both pumps:\nlines in parallel =\n"
-           "hydraulic differential", fs=d.FS - 2, ha="left", va="top")
-    d.sym(ax, (xP + 6, 90), "liquid elasticity $\\beta V$", name="beta V", fs=d.FS - 2,
-          ha="left")
+    d.sym(ax, (xP + 6, 108), "one pressure for both\npumps: lines in parallel\n"
+          "= hydraulic differential;\nliquid elasticity $\\beta V$", name="beta V",
+          fs=d.FS - 2, ha="left", va="top")
     # accumulator (pre-pressure P_0)
     _line(ax, [(xP, 165), (xP - 14, 165)])
     ax.add_patch(Ellipse((xP - 22, 168), 15, 20, fc="white", ec=d.INK, lw=d.BODY, zorder=4))
