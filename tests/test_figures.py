@@ -103,3 +103,22 @@ def test_no_output_refers_to_a_remote_url(path):
                 assert not m, (path.name, mime, text[max(0, m.start() - 60):m.end() + 40])
             text = "".join(o.get("text", ""))
             assert not REMOTE.search(text), (path.name, text[:120])
+
+
+def test_chapter_a_renders_the_mass_and_stiffness_matrices():
+    # sp.Eq(Symbol, Matrix) evaluates to False: the chapter once printed "False False"
+    cell = next(c for c in _cells("A_differential_brake")
+                if "S.mass_stiffness()" in "".join(c["source"]))
+    latex = ["".join(o["data"]["text/latex"]) for o in cell["outputs"]
+             if "text/latex" in o.get("data", {})]
+    assert any("M = " in s and "matrix" in s for s in latex)
+    assert any("K = " in s and "C_{T}" in s for s in latex)
+    shown = ["".join(o.get("data", {}).get("text/plain", "")) + "".join(o.get("text", ""))
+             for o in cell["outputs"]]
+    assert not any(s.strip() == "False" for s in shown) and "False" not in " ".join(latex)
+
+
+def test_animation_is_stored_offline():
+    cell = next(c for c in _cells("B_multibody_drum") if "html_player" in "".join(c["source"]))
+    html = "".join(cell["outputs"][0]["data"]["text/html"])
+    assert html.count("data:image/png;base64,") > 10 and "<link" not in html

@@ -195,15 +195,15 @@ def differential_gear(p):
             d.balloon(ax, "a", pts[0], (-R_T + 5, R_T * 0.82))
             d.balloon(ax, "b", pts[1], (-R_T + 5, -R_T * 0.82))
             d.balloon(ax, "c", ic, (-28, 40))
-            d.radius(ax, pts[1], R_r, -90, "", "R_r")
+            d.radius(ax, pts[1], R_r, 0, "", "R_r")
             d.sym(ax, (pts[1][0] + R_r + 10, pts[1][1] - 0.6 * R_r), f"$R_r$ = {R_r:g} mm",
                   name="R_r", fs=d.FS - 1, ha="left")
         else:
             d.balloon(ax, "d", pts[0], (R_T - 5, R_T * 0.82))
     # working cylinder at the top, springs top and bottom, anchor (basic racks) at the bottom
     d.block(ax, (-30, R_T - 42), 60, 14, fc="white")
-    for x in (-14, 14):
-        ax.plot([x, x * 2.2], [R_T - 35, R_T - 30], color=d.INK, lw=d.BODY)
+    for x in (-1, 1):       # the pistons push the shoes' upper ends apart
+        ax.plot([30 * x, 52 * x], [R_T - 35, R_T - 35], color=d.INK, lw=2.0)
     d.note(ax, (0, R_T - 35), "working cylinder", fs=d.FS - 3)
     d.spring(ax, (-40, R_T - 55), (40, R_T - 55), n=8, w=4)
     d.note(ax, (0, R_T - 64), "top spring", fs=d.FS - 2)
@@ -213,7 +213,7 @@ def differential_gear(p):
     d.note(ax, (0, -R_T + 36), "basic rack", fs=d.FS - 2)
     ax.plot([-40, 40], [-8, -8], color="0.4", lw=3, solid_capstyle="butt")
     d.note(ax, (0, -16), "spacer strap / tightening levers", fs=d.FS - 2)
-    d.sym(ax, (-20, 6), "gear ratio $i$ (roller : pump)", name="i", fs=d.FS - 1)
+    d.sym(ax, (-48, 22), "gear ratio $i$\n(roller : pump)", name="i", fs=d.FS - 1)
     legend = ("a  driving roller: its shaft drives the pump ($q$) through a clutch\n"
               "b  driven roller\n"
               "c  parasitic (idler) gear: both rollers turn one way\n"

@@ -174,10 +174,11 @@ def radius(ax, c, r, angle_deg, text, name, fs=FS - 1, text_frac=0.55):
     """A radius dimension from the centre ``c`` to the circle of radius ``r`` at ``angle``."""
     a = math.radians(angle_deg)
     e = np.array([c[0] + r * math.cos(a), c[1] + r * math.sin(a)])
-    (line,) = ax.plot([c[0], e[0]], [c[1], e[1]], color="0.25", lw=THIN)
+    (line,) = ax.plot([c[0], e[0]], [c[1], e[1]], color="0.25", lw=THIN, zorder=7)
     line.set_gid("dim:" + name)
     ax.add_patch(FancyArrowPatch(np.asarray(c, float) + 0.9 * (e - c), e, arrowstyle="-|>",
-                                 mutation_scale=8, color="0.25", lw=THIN, shrinkA=0, shrinkB=0))
+                                 mutation_scale=8, color="0.25", lw=THIN, shrinkA=0, shrinkB=0,
+                                 zorder=7))
     m = np.asarray(c, float) + text_frac * (e - c)
     rot = angle_deg if -90 <= angle_deg <= 90 else angle_deg - 180
     t = ax.text(*m, text, ha="center", va="bottom", rotation=rot, rotation_mode="anchor",
