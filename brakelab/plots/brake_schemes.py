@@ -53,8 +53,9 @@ def pad_annulus(R_o, R_i, R_disc, pad_angle, k_f=1.0, R_d_drum=None):
     R_ave = 0.5 * (Ro + Ri)
     ax.add_patch(Arc(c, 2 * R_ave, 2 * R_ave, theta1=th1 - 18, theta2=th2 + 18, lw=d.THIN,
                      ls="--", color=d.MOVE, zorder=5))
-    d.sym(ax, (R_ave * math.cos(math.radians(th1 - 20)) + 4,
-               R_ave * math.sin(math.radians(th1 - 20))),
+    end = (R_ave * math.cos(math.radians(th1 - 18)), R_ave * math.sin(math.radians(th1 - 18)))
+    ax.plot([end[0], Rd + 8], [end[1], 0.62 * Rd], color=d.MOVE, lw=d.THIN)
+    d.sym(ax, (Rd + 10, 0.62 * Rd),
           f"$R_{{ave}}$ = {R_ave:g} mm (Eq. 7)\n$R_e = k_f R_{{ave}}$ = {k_f * R_ave:.4g} mm",
           name="R_ave", color=d.MOVE, fs=d.FS - 2, ha="left")
     # radii: R_o and R_i along the pad edges, R_d of the disc on the other side
@@ -69,9 +70,9 @@ def pad_annulus(R_o, R_i, R_disc, pad_angle, k_f=1.0, R_d_drum=None):
         q = (r * math.cos(math.radians(th)), r * math.sin(math.radians(th)))
         ax.plot(*q, "o", ms=2.5, color="0.25")
         lab = "\\theta_1" if nm == "theta_1" else "\\theta_2"
-        m = math.radians(th / 2 + (8 if nm == "theta_1" else 35))
-        d.sym(ax, (1.18 * r * math.cos(m), 1.18 * r * math.sin(m)), f"${lab}$", name=nm,
-              fs=d.FS)
+        m = math.radians(th / 2 + 8 if nm == "theta_1" else th + 14)
+        k = 1.18 if nm == "theta_1" else 1.35
+        d.sym(ax, (k * r * math.cos(m), k * r * math.sin(m)), f"${lab}$", name=nm, fs=d.FS)
     ax.add_patch(Arc(c, 2.15 * Ro, 2.15 * Ro, theta1=th1, theta2=th2, lw=d.THIN, color="0.25"))
     d.sym(ax, (0, 1.13 * Ro), f"$\\theta_2 - \\theta_1$ = {a:g}°", name="pad angle", fs=d.FS - 1)
     if R_d_drum is not None:
