@@ -2,27 +2,36 @@
 
 ``report.json`` holds ``{"claims": [...], "summary": {...}}`` with one object per ID
 of the targets file, always, in its order: ``id, quantity, unit, paper,
-reproduced, rel_error, tolerance, status, note, source`` (and ``basis`` and
-``figures``). ``report.md`` is the same as a table, for people.
+reproduced, rel_error, tolerance, status, note, source, basis, figures, score, scored,
+diagnosis, quotes, readings, criterion, detail, latex, extra`` (see
+:class:`~brakelab.report.registry.Result`). ``rel_error`` is that of the scored quantity
+(``score``: the overshoot K_d - 1 of a dynamic coefficient, else the value); ``scored``
+gives both scored quantities. The summary counts claims by status, by basis x status
+and carries the headline ``predictions: N of M pass``. ``report.md`` is the same for
+people: the counts first, one narrow table per paper, the details below it.
 """
 
 from __future__ import annotations
 
 import math
-import time
+import re
 import traceback
 from pathlib import Path
 
 from brakelab.jsonio import dumps
-from brakelab.report.registry import Context, Result, registered
-from brakelab.report.targets import Target, targets
+from brakelab.report.registry import BASES, STATUSES, Context, Result, registered
+from brakelab.report.targets import Target, scored, targets
 
 
 def _decide(t: Target, r: Result) -> tuple[str, float | None]:
-    """Status and relative error of result ``r`` against target ``t``."""
+    """Status and relative error of result ``r`` against target ``t``.
+
+    A number's relative error is that of its scored quantity (:func:`scored`: the
+    overshoot ``K_d - 1`` of a dynamic coefficient, else the value).
+    """
     rel = r.rel_error
     if t.kind == "number" and isinstance(r.reproduced, int | float) and rel is None:
-        rel = (float(r.reproduced) - float(t.paper)) / float(t.paper)
+        rel = _rel(t, r.reproduced)
     if r.status is not None:
         return r.status, rel
     if t.kind == "number":
@@ -33,12 +42,58 @@ def _decide(t: Target, r: Result) -> tuple[str, float | None]:
         lo, hi = t.paper
         x = float(r.reproduced)
         return ("pass" if lo <= x <= hi else "fail"), None
-    # curves, symbolic, qualitative: the claim function must decide
+    # curves, symbolic, qualitative, drawings: the claim function must decide
     return "fail", rel
 
 
-def run_claims(out: Path, only: str | None = None, log=None, ids=None) -> list[dict]:
-    """Run the claim functions (IDs starting with ``only``, or in ``ids``); return rows."""
+def _rel(t: Target, x) -> float | None:
+    """Relative error of ``x`` against the paper's value, on the scored quantity."""
+    if t.kind != "number" or not isinstance(x, int | float) or isinstance(x, bool):
+        return None
+    ref = scored(t.score, t.paper)
+    if ref == 0:
+        return None
+    return (scored(t.score, x) - ref) / ref
+
+
+def _readings(t: Target, r: Result) -> list[dict]:
+    out = []
+    for rd in r.readings:
+        v = _jsonable(rd["value"])
+        out.append(dict(name=rd["name"], value=v,
+                        rel_error=rd.get("rel_error", _rel(t, v)),
+                        primary=bool(rd.get("primary", False))))
+    return out
+
+
+def _row(t: Target, r: Result | None) -> dict:
+    """One claim row of ``report.json`` (every key always present)."""
+    row = dict(id=t.id, quantity=t.quantity, unit=t.unit, paper=t.paper, reproduced=None,
+               rel_error=None, tolerance=t.tolerance, status="todo",
+               note="not implemented yet", source=t.source, basis=None, figures=[],
+               score=t.score if t.kind == "number" else None, scored=None, diagnosis=None,
+               quotes=[], readings=[], criterion="", detail="", latex="", extra={})
+    if r is None:
+        return row
+    status, rel = _decide(t, r)
+    rep = _jsonable(r.reproduced)
+    row.update(reproduced=rep, rel_error=rel, status=status, note=r.note, basis=r.basis,
+               figures=list(r.figures), diagnosis=r.diagnosis if status == "fail" else None,
+               quotes=list(r.quotes), readings=_readings(t, r), criterion=r.criterion,
+               detail=r.detail, latex=r.latex,
+               extra={k: _jsonable(v) for k, v in r.extra.items()})
+    if t.kind == "number" and isinstance(rep, int | float):
+        row["scored"] = {"paper": scored(t.score, t.paper), "brakelab": scored(t.score, rep)}
+    return row
+
+
+def run_claims(out: Path, only: str | None = None, log=None, ids=None,
+               progress=None) -> list[dict]:
+    """Run the claim functions (IDs starting with ``only``, or in ``ids``); return rows.
+
+    ``progress``, if given, is called once per claim function as
+    ``progress(done, total, id)`` (``done`` counts the functions run so far).
+    """
     out.mkdir(parents=True, exist_ok=True)
     ctx = Context(out)
     reg = registered()
@@ -47,18 +102,20 @@ def run_claims(out: Path, only: str | None = None, log=None, ids=None) -> list[d
     if unknown:
         raise KeyError(f"claims registered for IDs not in targets.toml: {unknown}")
     results: dict[str, Result] = {}
-    timings: dict[str, float] = {}
     done: set = set()
+
     def wanted(tid):
         return (not only or tid.startswith(only)) and (ids is None or tid in ids)
 
+    todo = []
     for tid in tg:
-        if not wanted(tid):
+        if wanted(tid) and tid in reg and reg[tid][0] not in todo:
+            todo.append(reg[tid][0])
+    for n, group in enumerate(todo):
+        tid = group[0]
+        if tid in done:
             continue
-        if tid not in reg or tid in done:
-            continue
-        group, func = reg[tid]
-        t0 = time.perf_counter()
+        func = reg[tid][1]
         try:
             res = func(ctx)
             if not isinstance(res, dict):
@@ -68,30 +125,14 @@ def run_claims(out: Path, only: str | None = None, log=None, ids=None) -> list[d
             res = {i: Result(None, "fail", f"claim function raised: {tb}") for i in group}
             if log:
                 log(f"{tid}: {type(e).__name__}: {e}")
-        timings[tid] = time.perf_counter() - t0
         for i in group:
             done.add(i)
             if i not in res:
                 res[i] = Result(None, "fail", "claim function returned no result for this ID")
         results.update(res)
-    rows = []
-    for tid, t in tg.items():
-        if not wanted(tid):
-            continue
-        r = results.get(tid)
-        if r is None:
-            row = dict(id=tid, quantity=t.quantity, unit=t.unit, paper=t.paper,
-                       reproduced=None, rel_error=None, tolerance=t.tolerance,
-                       status="todo", note="not implemented yet", source=t.source,
-                       basis=None, figures=[])
-        else:
-            status, rel = _decide(t, r)
-            row = dict(id=tid, quantity=t.quantity, unit=t.unit, paper=t.paper,
-                       reproduced=_jsonable(r.reproduced), rel_error=rel,
-                       tolerance=t.tolerance, status=status, note=r.note, source=t.source,
-                       basis=r.basis, figures=list(r.figures))
-        rows.append(row)
-    return rows
+        if progress is not None:
+            progress(n + 1, len(todo), tid)
+    return [_row(t, results.get(tid)) for tid, t in tg.items() if wanted(tid)]
 
 
 def _jsonable(x):
@@ -130,67 +171,203 @@ def print_rows(rows, digits: int = 6) -> None:
 
 
 def summary(rows: list[dict]) -> dict:
-    """Counts of each status."""
-    out = {s: 0 for s in ("pass", "fail", "erratum", "todo")}
+    """Counts by status, by basis, and by basis x status; the predictions headline.
+
+    ``{"pass": n, ..., "total": n, "by_basis": {basis: {status: n, "total": n}},
+    "predictions": {"pass": n, "total": m}, "headline": "predictions: n of m pass"}``
+    (a claim without a basis counts under ``"none"``).
+    """
+    out: dict = {s: 0 for s in STATUSES}
+    by: dict = {}
+    for b in BASES:
+        by[b or "none"] = {s: 0 for s in STATUSES} | {"total": 0}
     for r in rows:
         out[r["status"]] += 1
+        cell = by[r["basis"] or "none"]
+        cell[r["status"]] += 1
+        cell["total"] += 1
     out["total"] = len(rows)
+    out["by_basis"] = {b: c for b, c in by.items() if c["total"] or b != "none"}
+    pr = by["predicted"]
+    out["predictions"] = {"pass": pr["pass"], "total": pr["total"]}
+    out["headline"] = f"predictions: {pr['pass']} of {pr['total']} pass"
     return out
 
 
-def _fmt(x, unit=""):
+def _fmt(x, digits: int = 4):
     if x is None:
         return ""
+    if isinstance(x, bool):
+        return str(x)
     if isinstance(x, float):
-        return f"{x:.6g}"
+        return f"{x:.{digits}g}"
     if isinstance(x, list | tuple):
-        return "–".join(_fmt(v) for v in x)
+        return "–".join(_fmt(v, digits) for v in x)
+    if isinstance(x, dict):
+        return ", ".join(f"{k}: {_fmt(v, digits)}" for k, v in x.items())
     return str(x)
 
 
-def _md_escape(s: str) -> str:
-    return str(s).replace("|", "\\|").replace("\n", " ")
+_MD_SPECIAL = str.maketrans({c: "\\" + c for c in "\\`*_{}[]<>()#+!|$~"})
+
+
+def md_text(s) -> str:
+    """Plain text for Markdown: every character Markdown could read as markup escaped, so
+    ``J*omega`` stays ``J*omega`` (never emphasis) and ``|`` never splits a table cell."""
+    return str(s).replace("\n", " ").translate(_MD_SPECIAL)
+
+
+_SENTENCE_END = re.compile(r"(?<![A-Z][a-z])(?<!\b[a-z])(?<!e\.g)(?<!i\.e)(?<!\bvs)"
+                           r"(?<!\bref)(?<!\bNo)[.!?](?=\s+[A-Z])")
+
+
+def first_sentence(note: str) -> str:
+    """The note's first sentence (up to the first '.', '!' or '?' before a capital)."""
+    m = _SENTENCE_END.search(note)
+    return note if m is None else note[: m.end()]
+
+
+def _scored_cell(row, which: str) -> str:
+    x = row["paper"] if which == "paper" else row["reproduced"]
+    if row["score"] == "overshoot" and isinstance(x, int | float):
+        return f"{_fmt(x)} (+{_fmt(x - 1, 3)})"
+    if row["latex"] and which == "brakelab":
+        return "formula, below"
+    if isinstance(x, str):
+        return md_text(x) if len(x) <= 24 else "below"
+    if isinstance(x, dict | list) and len(_fmt(x)) > 24:
+        return "below"
+    return md_text(_fmt(x))
+
+
+def _status_cell(row) -> str:
+    s = f"**{row['status']}**"
+    return s + (f" ({row['diagnosis']})" if row["diagnosis"] else "")
+
+
+RULES = [
+    "**Scored on the effect.** A number is compared on the quantity it is about: a dynamic "
+    "coefficient on its overshoot K_d − 1 (a brake without overshoot misses by −100 %), an "
+    "increase on the increase, a residual force on the residual. Relative error = "
+    "(brakelab − paper) / paper of that quantity; the table shows the value and, for K_d, "
+    "the overshoot in brackets.",
+    "**Tolerances** on the scored quantity: closed-form values 0.5 %, simulated values of "
+    "paper A 5 %, of paper B 10 % (``data/targets.toml``).",
+    "**Basis**: `input` (a value the computation starts from), `structural` (true by the "
+    "model's construction), `fitted` (a parameter was identified from it), `derived` (a "
+    "closed-form consequence of the stated data), `predicted` (a number the dynamics could "
+    "have got wrong). The headline counts the predictions.",
+    "**Status**: `pass` within the tolerance or by the claim's stated criterion; `fail` "
+    "with a diagnosis — `bounded` (no model of the stated class reaches it with the stated "
+    "inputs; the bound is given), `underdetermined` (it needs data the paper does not give; "
+    "which, and what value would reach it), `model` (brakelab lacks a feature the paper "
+    "states); `erratum` only where the paper contradicts itself, both printed statements "
+    "quoted.",
+    "**Readings**: where the text allows several readings with no free parameter, each is "
+    "computed and listed; the primary one is chosen by a criterion stated before the "
+    "comparison.",
+]
+
+
+def _summary_table(s: dict) -> list[str]:
+    cols = [c for c in STATUSES if c != "todo" or s["todo"]]
+    lines = ["| basis | " + " | ".join(cols) + " | all |",
+             "|---|" + "---:|" * (len(cols) + 1)]
+    for b, c in s["by_basis"].items():
+        lines.append(f"| {b} | " + " | ".join(str(c[k]) for k in cols) + f" | {c['total']} |")
+    lines.append("| **all** | " + " | ".join(f"**{s[k]}**" for k in cols)
+                 + f" | **{s['total']}** |")
+    return lines
+
+
+def _detail(row, fig_no: list) -> list[str]:
+    tid = row["id"]
+    out = [f"### {tid}", "",
+           f"{_status_cell(row)} · {row['basis'] or 'no basis'} · {md_text(row['quantity'])} "
+           f"· source: {md_text(row['source'])}", ""]
+    if row["scored"] is not None:
+        sc = row["scored"]
+        rel = ("" if row["rel_error"] is None
+               else f", relative error {100 * row['rel_error']:+.2f} %")
+        what = {"overshoot": "overshoot K_d − 1", "value": "value", "increase": "increase",
+                "residual": "residual"}[row["score"]]
+        unit = f" {md_text(row['unit'])}" if row["unit"] else ""
+        out += [f"Paper {_fmt(row['paper'], 6)}{unit}, brakelab {_fmt(row['reproduced'], 6)}"
+                f"{unit}; scored on the {what}: {_fmt(sc['paper'], 4)} against "
+                f"{_fmt(sc['brakelab'], 4)}{rel} (tolerance "
+                f"{_fmt(100 * (row['tolerance'] or 0), 3)} %).", ""]
+    elif row["reproduced"] is not None and not row["latex"]:
+        out += [f"brakelab: {md_text(_fmt(row['reproduced'], 6))}", ""]
+    out += [md_text(row["note"]), ""]
+    if row["latex"]:
+        out += ["$$", row["latex"], "$$", ""]
+    if row["quotes"]:
+        out += ["The paper's two statements:", ""]
+        for q in row["quotes"]:
+            out += [f"> {md_text(q)}", ""]
+    if row["readings"]:
+        out += [f"Readings (primary by the stated criterion: {md_text(row['criterion'])}):", "",
+                "| reading | brakelab | error |", "|---|---:|---:|"]
+        for rd in row["readings"]:
+            rel = "" if rd["rel_error"] is None else f"{100 * rd['rel_error']:+.1f} %"
+            name = md_text(rd["name"]) + (" (primary)" if rd["primary"] else "")
+            out.append(f"| {name} | {md_text(_fmt(rd['value']))} | {rel} |")
+        out.append("")
+    if row["extra"]:
+        out += ["Also reported: " + md_text(_fmt(row["extra"], 4)) + ".", ""]
+    if row["detail"]:
+        out += [md_text(row["detail"]), ""]
+    for f in row["figures"]:
+        if f.endswith(".png"):
+            fig_no[0] += 1
+            cap = (f"Figure {fig_no[0]} ({tid}): {row['quantity']}. "
+                   f"{first_sentence(row['note'])}")
+            out += [f"![{md_text(tid)}]({f})", "", f"*{md_text(cap)}*", ""]
+        elif f.endswith(".csv"):
+            out += [f"Table: [{md_text(f)}]({f})", ""]
+    return out
 
 
 def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction report") -> None:
-    """``report.md``: a summary and one table row per claim, by paper."""
+    """``report.md``: the headline and the counts by basis x status first, the scoring
+    rules, one narrow table per paper (status, basis, ID, paper, brakelab, error, the
+    note's first sentence) and below it each claim in detail (note, formula as math,
+    quotes, readings, figures with captions)."""
     s = summary(rows)
     lines = [f"# {title}", "",
+             f"**{s['headline']}** (numbers the dynamics could have got wrong). "
              f"{s['total']} claims: {s['pass']} pass, {s['fail']} fail, "
-             f"{s['erratum']} erratum (the paper is inconsistent; see the note), "
-             f"{s['todo']} todo.", "",
-             "Relative error = (brakelab − paper) / paper. Tolerances: closed-form values "
-             "0.5 %, simulated values of paper A 5 %, of paper B 10 %.", ""]
+             f"{s['erratum']} erratum, {s['todo']} todo.", ""]
+    lines += _summary_table(s) + ["", "## How the claims are scored", ""]
+    lines += [f"- {r}" for r in RULES] + [""]
+    fig_no = [0]
+    details = []
     for paper, name in (("A", "Paper A — differential braking device"),
                         ("B", "Paper B — crane drum and disc brakes")):
         part = [r for r in rows if r["id"].startswith(paper + ".")]
         if not part:
             continue
         lines += [f"## {name}", "",
-                  "| ID | quantity | paper | brakelab | unit | rel. error | tol. | status "
-                  "| basis | note |",
-                  "|---|---|---|---|---|---|---|---|---|---|"]
+                  "| status | basis | claim | paper | brakelab | error | note |",
+                  "|---|---|---|---:|---:|---:|---|"]
         for r in part:
-            rel = "" if r["rel_error"] is None else f"{100 * r['rel_error']:+.2f} %"
-            tol = "" if r["tolerance"] is None else f"{100 * r['tolerance']:g} %"
-            rep = r["reproduced"]
-            rep = _fmt(rep) if not isinstance(rep, str) or len(rep) < 60 else "see note"
-            lines.append("| " + " | ".join(_md_escape(c) for c in (
-                r["id"], r["quantity"], _fmt(r["paper"]), rep, r["unit"], rel, tol,
-                f"**{r['status']}**", r["basis"] or "", r["note"])) + " |")
+            rel = "" if r["rel_error"] is None else f"{100 * r['rel_error']:+.1f} %"
+            lines.append("| " + " | ".join((
+                _status_cell(r), r["basis"] or "", md_text(r["id"]),
+                _scored_cell(r, "paper"), _scored_cell(r, "brakelab"), rel,
+                md_text(first_sentence(r["note"])))) + " |")
         lines.append("")
-    figs = [(r["id"], f) for r in rows for f in r["figures"] if f.endswith(".png")]
-    if figs:
-        lines += ["## Figures", ""]
-        for tid, f in figs:
-            lines += [f"![{tid}]({f})", ""]
+        details += [f"## Details, paper {paper}", ""]
+        for r in part:
+            details += _detail(r, fig_no)
+    lines += details
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
 
 
-def write_report(out: Path, only: str | None = None, log=None) -> dict:
+def write_report(out: Path, only: str | None = None, log=None, progress=None) -> dict:
     """Run all claims and write ``report.json``/``report.md`` into ``out``."""
     out = Path(out)
-    rows = run_claims(out, only=only, log=log)
+    rows = run_claims(out, only=only, log=log, progress=progress)
     doc = {"claims": rows, "summary": summary(rows)}
     (out / "report.json").write_text(dumps(doc) + "\n", encoding="utf-8")
     write_tables(rows, out)

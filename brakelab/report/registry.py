@@ -9,8 +9,9 @@ e.g. several numbers from one simulation)::
         return Result(reproduced=braking_time(...), note="Eq. (3), lifting")
 
 Status: if the result sets ``status`` it is kept (it must then say why in
-``note``); otherwise a ``number`` target passes when ``|rel_error| <= tolerance``
-and a ``range`` target when the value lies inside the range.
+``note``); otherwise a ``number`` target passes when the relative error of its scored
+quantity (``score`` of the target: the value, or the overshoot ``K_d - 1``) is within
+``tolerance``, and a ``range`` target when the value lies inside the range.
 """
 
 from __future__ import annotations
@@ -20,7 +21,18 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 STATUSES = ("pass", "fail", "erratum", "todo")
-BASES = ("fitted", "predicted", "input", "derived", None)
+#: what a claim rests on, from the weakest evidence to the strongest:
+#: ``input`` (a value the paper's computation starts from), ``structural`` (true by the
+#: model's construction: a model of that form cannot get it wrong), ``fitted`` (a parameter
+#: was identified from this claim), ``derived`` (a closed-form consequence of stated data),
+#: ``predicted`` (a number the dynamics could have got wrong)
+BASES = ("input", "structural", "fitted", "derived", "predicted", None)
+#: why a value is out of brakelab's reach (only with status ``fail``):
+#: ``bounded`` (no model of the stated class with the stated inputs reaches it; the note
+#: gives the bound), ``underdetermined`` (it needs data the paper does not give: which, and
+#: what value of it would reach the paper's number), ``model`` (brakelab lacks a feature the
+#: paper states: named in the note)
+DIAGNOSES = ("bounded", "underdetermined", "model")
 
 
 @dataclass
@@ -31,18 +43,37 @@ class Result:
     ----------
     reproduced : float, str, list or None
         The computed value (in the target's unit), or for symbolic claims the
-        derived relation as text.
+        derived relation as text (``sympy.sstr``).
     status : str or None
         ``pass``/``fail``/``erratum``; ``None`` lets the report decide by tolerance.
+        ``erratum`` only where the paper contradicts itself: ``quotes`` then holds
+        the two printed statements.
     note : str
-        How the value was computed, the criterion used, or the paper's inconsistency.
+        One or two sentences: what was computed and the verdict (the report's table
+        shows the first sentence).
     basis : str or None
-        ``fitted`` (a parameter was identified from this claim), ``predicted``,
-        ``input`` (the value is an input of the paper's computation) or ``derived``.
+        One of :data:`BASES`.
     figures : list of str
         Files written for this claim, relative to the report folder.
     rel_error : float or None
         Set only where the report cannot compute it (it does for numbers).
+    diagnosis : str or None
+        One of :data:`DIAGNOSES`, kept when the claim fails.
+    quotes : list of str
+        The paper's own printed statements an ``erratum`` rests on (exactly two).
+    readings : list of dict
+        Where the text allows several readings with no free parameter:
+        ``{"name", "value"}`` each (the report adds ``rel_error``); the primary one,
+        chosen by ``criterion`` before any comparison with the paper, is ``reproduced``.
+    criterion : str
+        How the primary reading was chosen (it may not look at the paper's value).
+    detail : str
+        The derivation, the checks and the observations behind the note (shown below
+        the table).
+    latex : str
+        The reproduced relation as LaTeX (symbolic claims), rendered as math.
+    extra : dict
+        Further numbers the claim reports on its own (name -> value), e.g. a decay rate.
     """
 
     reproduced: object = None
@@ -51,12 +82,25 @@ class Result:
     basis: str | None = None
     figures: list = field(default_factory=list)
     rel_error: float | None = None
+    diagnosis: str | None = None
+    quotes: list = field(default_factory=list)
+    readings: list = field(default_factory=list)
+    criterion: str = ""
+    detail: str = ""
+    latex: str = ""
+    extra: dict = field(default_factory=dict)
 
     def __post_init__(self):
         if self.status not in (*STATUSES, None):
             raise ValueError(f"unknown status {self.status!r}")
         if self.basis not in BASES:
             raise ValueError(f"unknown basis {self.basis!r}")
+        if self.diagnosis not in (*DIAGNOSES, None):
+            raise ValueError(f"unknown diagnosis {self.diagnosis!r}")
+        if self.status == "erratum" and len(self.quotes) != 2:
+            raise ValueError("an erratum quotes the paper's two contradicting statements")
+        if self.readings and not self.criterion:
+            raise ValueError("readings side by side need the criterion of the primary one")
 
 
 @dataclass

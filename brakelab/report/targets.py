@@ -5,8 +5,12 @@ Read from ``data/targets.toml``. Kinds of paper value:
 - ``number``: a float in ``unit``; compared with the reproduced value by relative
   error against ``tolerance``;
 - ``range``: ``[lo, hi]`` in ``unit``; the reproduced value must lie inside;
-- ``symbolic``, ``curve``, ``qualitative``, ``table``, ``figure``: decided by the
-  claim function's own stated criterion.
+- ``symbolic``, ``curve``, ``qualitative``, ``table``, ``figure``, ``drawing``: decided by
+  the claim function's own stated criterion.
+
+A ``number`` is scored on the effect it is about (``score``, :data:`SCORES`): the value
+itself, or for a dynamic coefficient its overshoot ``K_d - 1``; an increase or a
+residual force is already the effect. :func:`scored` maps a value to its scored quantity.
 """
 
 from __future__ import annotations
@@ -17,7 +21,11 @@ from dataclasses import dataclass
 from brakelab.data import load
 from brakelab.errors import DataFileError
 
-KINDS = ("number", "range", "symbolic", "curve", "qualitative", "table", "figure")
+KINDS = ("number", "range", "symbolic", "curve", "qualitative", "table", "figure", "drawing")
+#: what a number is scored on: ``value`` (the number), ``overshoot`` (``x - 1``, a dynamic
+#: coefficient), ``increase`` (the number is an increase), ``residual`` (the number is what
+#: is left when large forces cancel)
+SCORES = ("value", "overshoot", "increase", "residual")
 
 
 @dataclass(frozen=True)
@@ -29,6 +37,7 @@ class Target:
     kind: str
     tolerance: float | None
     source: str
+    score: str = "value"
 
 
 @functools.cache
@@ -44,8 +53,12 @@ def targets() -> dict[str, Target]:
                 raise DataFileError(f"targets.toml entry {tid}: unknown kind {kind!r}")
             if tid in out:
                 raise DataFileError(f"targets.toml: ID {tid} appears twice")
+            score = t.get("score", "value")
+            if score not in SCORES:
+                raise DataFileError(f"targets.toml entry {tid}: unknown score {score!r}; "
+                                    f"allowed: {', '.join(SCORES)}")
             out[tid] = Target(tid, t["quantity"], t.get("paper", kind), t.get("unit", ""),
-                              kind, t.get("tolerance"), t["source"])
+                              kind, t.get("tolerance"), t["source"], score)
         except KeyError as e:
             raise DataFileError(f"targets.toml entry {i}: missing key {e}") from None
     return out
@@ -54,3 +67,10 @@ def targets() -> dict[str, Target]:
 def paper_value(tid: str):
     """The paper's value for ``tid`` (a float for kind ``number``)."""
     return targets()[tid].paper
+
+
+def scored(score: str, x):
+    """The quantity a number is scored on: ``x - 1`` for an overshoot, else ``x``."""
+    if x is None:
+        return None
+    return float(x) - 1.0 if score == "overshoot" else float(x)
