@@ -16,6 +16,7 @@ from brakelab.numeric import car as C
 from brakelab.numeric import car_identify as ID
 from brakelab.plots import car as plots
 from brakelab.report.registry import Result, claim
+from brakelab.report.targets import paper_value
 from brakelab.symbolic import car as S
 
 
@@ -53,14 +54,15 @@ def energies(ctx):
     ok1 = sp.simplify(T_back - S.T_eq1) == 0
     ok2 = sp.simplify(Pi_back - S.Pi_eq2) == 0
     return {
-        "A.eq1": Result(sp.latex(S.T_eq1), "pass" if ok1 else "fail",
+        "A.eq1": Result(sp.sstr(S.T_eq1), "pass" if ok1 else "fail",
                         "T = m1/2 X1'^2 + m2/2 X2'^2 + m3/2 X3'^2; its Hessian is the mass matrix "
                         f"M = {sp.sstr(M)}; v'Mv/2 gives T back (simplify == 0). The print lost "
-                        "the dots and the squares' placement.", "derived"),
-        "A.eq2": Result(sp.latex(S.Pi_eq2), "pass" if ok2 else "fail",
+                        "the dots and the squares' placement.", "derived", latex=sp.latex(S.T_eq1)),
+        "A.eq2": Result(sp.sstr(S.Pi_eq2), "pass" if ok2 else "fail",
                         "Pi = C_T/2 (X1 - X2)^2 + C_T/2 (X1 - X3)^2; Hessian K = "
                         f"{sp.sstr(K)}; x'Kx/2 gives Pi back (simplify == 0). The print lost "
-                        "the minus signs in (X1 - X2), (X1 - X3) and the squares.", "derived"),
+                        "the minus signs in (X1 - X2), (X1 - X3) and the squares.", "derived",
+                        latex=sp.latex(S.Pi_eq2)),
     }
 
 
@@ -74,14 +76,23 @@ def eq3(ctx):
     (m2_5,) = sp.solve(sp.Eq(S.n_p * S.J_r * w_r5**2 / 2, m * S.v**2 / 2), m)
     ratio = sp.simplify(m2_5 / S.m2_eq3_printed)
     status = "erratum" if ok and ratio != 1 else ("pass" if ok else "fail")
-    return Result(sp.latex(d.result), status,
-                  "Derived from the roller kinetic energy n_p J_r w_r^2/2 = m2 v^2/2 with "
-                  "w_r = i v/R_r: m2 = J_r i^2 n_p/R_r^2, as printed. But Eq. (5) implies the "
-                  "pump turns at w_p = i R_T v/(R_r R_K) for the wheel speed v (see A.eq5); "
-                  f"with that one coordinate the same energy gives m2 = {sp.sstr(m2_5)}, i.e. "
-                  f"Eq. (3) times {sp.sstr(ratio)}. Eqs. (3) and (5) use different reduction "
-                  "points (drum surface vs wheel). brakelab identifies m2 directly, so no "
-                  "number depends on it.", "derived")
+    return Result(sp.sstr(d.result), status,
+                  "Eq. (3) is derived as printed, but with the pump speed that Eq. (5) implies "
+                  f"for the wheel speed the same kinetic energy gives Eq. (3) times "
+                  f"{sp.sstr(ratio)}: the two printed equations reduce the pump to different "
+                  "points (drum surface vs wheel).",
+                  "derived", latex=sp.latex(d.result),
+                  quotes=["Eq. (3): m2 = m3 = J_r i^2 n_p / R_r^2, with 'm2, m3 - the mass of "
+                          "the first and second hydraulic pumps correspondently are specified "
+                          "to a wheel shaft' (sec. 3)",
+                          "Eq. (5): F_T = P q eta R_T i / (2 pi R_r R_K), 'the braking force on "
+                          "a car wheel' (sec. 3), whose power balance F_T v = eta P q w_p/(2 pi) "
+                          "needs the pump at w_p = i R_T v/(R_r R_K)"],
+                  detail="Derived from the roller kinetic energy n_p J_r w_r^2/2 = m2 v^2/2 "
+                  "with w_r = i v/R_r: m2 = J_r i^2 n_p/R_r^2, as printed. Eq. (5) implies "
+                  "the pump turns at w_p = i R_T v/(R_r R_K) for the wheel speed v (A.eq5); "
+                  f"with that one coordinate the same energy gives m2 = {sp.sstr(m2_5)}. "
+                  "brakelab identifies m2 directly, so no number depends on the choice.")
 
 
 @claim("A.eq4")
@@ -91,26 +102,27 @@ def eq4(ctx):
     ok = all(sp.simplify((a.lhs - a.rhs) - (b.lhs - b.rhs)) == 0
              for a, b in zip(derived, hand, strict=True))
     latex = r" \\ ".join(sp.latex(e) for e in derived)
-    return Result(latex, "pass" if ok else "fail",
+    return Result("; ".join(sp.sstr(e) for e in derived), "pass" if ok else "fail",
                   "Lagrange's equations of the 2nd kind from T (Eq. 1), Pi (Eq. 2) and the "
                   "virtual work dW = -F_B dX1 - (F_T2 + F_CT) dX2 - (F_T3 + F_CT) dX3 equal the "
-                  "printed Eq. (4) after restoring what the print lost: the second-derivative "
-                  "dots, the minus signs in (X1 - X2), (X1 - X3), the '=' signs and the minus "
+                  "printed Eq. (4) after restoring what the print lost. Restored: the "
+                  "second-derivative dots, the minus signs in (X1 - X2), (X1 - X3), the '=' signs "
+                  "and the minus "
                   "signs of -F_B and -F_T - F_CT (forces oppose forward motion). F_CT is kept on "
                   "the pump/wheel rows as printed (simplify(derived - printed) == 0 row by row).",
-                  "derived")
+                  "derived", latex=r"\begin{aligned}" + latex.replace("=", "&=") + r"\end{aligned}")
 
 
 @claim("A.eq5")
 def eq5(ctx):
     d = S.braking_force()
     ok = sp.simplify(d.result.rhs - S.F_T_eq5_printed) == 0
-    return Result(sp.latex(d.result), "pass" if ok else "fail",
+    return Result(sp.sstr(d.result), "pass" if ok else "fail",
                   "From the pump power balance F_T v = eta P q w_p/(2 pi) with w_p = i R_T v/"
                   "(R_r R_K) (wheel at v/R_K, drum surface R_T v/R_K, roller over R_r, gearing "
                   "i): F_T = P q eta i R_T/(2 pi R_r R_K), as printed (simplify == 0). Note: for "
                   "a pump driven by the wheel, losses would divide by eta; only the product "
-                  "eta q i R_T/(R_r R_K) enters the results.", "derived")
+                  "eta q i R_T/(R_r R_K) enters the results.", "derived", latex=sp.latex(d.result))
 
 
 @claim("A.eq6")
@@ -124,13 +136,14 @@ def eq6(ctx):
     Pf = sp.Function("P")(S.t)
     (dP,) = sp.solve(dyn, Pf.diff(S.t))
     ok2 = sp.simplify(dP.subs(Pf, st.rhs)) == 0
-    return Result(sp.latex(dyn) + r" \quad " + sp.latex(st), "pass" if ok and ok2 else "fail",
+    return Result(sp.sstr(dyn) + "; " + sp.sstr(st), "pass" if ok and ok2 else "fail",
                   "Flow balance of the common pressure line: beta V P' = sum q w_j/(2 pi) - "
                   "(C_DR + C_U)(P - P_0). Its steady state with P_0 = 0 is the printed Eq. (6), "
                   "P = sum q w_j/(2 pi (C_DR + C_U)) (simplify == 0); the print's extra "
                   "'beta V' in the denominator is the Laplace-operator form (C_DR + C_U + beta V "
                   "s). P_0 is the accumulator pre-pressure of sec. 2 (the line is charged to it). "
-                  "Both readings are solved; the report uses the compressible one.", "derived")
+                  "Both readings are solved; the report uses the compressible one.", "derived",
+                  latex=sp.latex(dyn) + r" \quad " + sp.latex(st))
 
 
 # --- figures -----------------------------------------------------------------------------------
@@ -213,15 +226,17 @@ def figs_standard(ctx):
         "figure", "pass" if ok_a else "fail",
         f"drum speed v2 oscillates about the car's v1 (v1 - v2 between {w.min():.3f} and "
         f"{w.max():.3f} m/s) with undiminished amplitude ({100 * ratio:.2f} % at t = "
-        f"{t_slide:.3g} s when the drums first stop) until the stop at {m['braking_time']:.3g} s.",
-        "predicted", ctx.figure("A_fig6a", plots.speed(r, "Fig. 6a: standard brake, drum speed")))}
+        f"{t_slide:.3g} s when the drums first stop) until the stop at {m['braking_time']:.3g} s. "
+        "Structural: Eq. (4) with a constant F_T has no damping.",
+        "structural", ctx.figure("A_fig6a", plots.speed(r, "Fig. 6a: standard brake, drum speed")))}
     F = c["F_C12"][sl]
     ok_b = F.min() >= -0.01 * F.max() and abs(F.max() / 2 - m["force_amplitude"]) <= 0.01 * F.max()
     out["A.fig6b"] = Result(
         "figure", "pass" if ok_b else "fail",
         f"link force swings between {F.min():.4g} N and {F.max():.4g} N (0 to twice its "
-        f"amplitude, as a step load on an undamped oscillator gives) for the whole braking.",
-        "predicted", ctx.figure("A_fig6b", plots.link_forces(r, "Fig. 6b: standard brake, "
+        f"amplitude, as a step load on an undamped oscillator gives) for the whole braking. "
+        "Structural: Eq. (4) with a constant F_T has no damping.",
+        "structural", ctx.figure("A_fig6b", plots.link_forces(r, "Fig. 6b: standard brake, "
                                                                 "link forces")))
     return out
 
@@ -250,29 +265,58 @@ def differential_numbers(ctx):
     sv = ident["differential"]
     col = {k: j for j, k in enumerate(sv["params"])}
     sens_V = abs(sv["S"][:, col["V"]]).max()
-    note_id = (f"identified: i, C_DR from braking time and distance (scipy least_squares on the "
-               f"compressible simulation); stop = v1 falls to 0 (terminal event). Sensitivity "
-               f"table {tab}; the fluid volume V moves no claim by more than "
-               f"{sens_V:.1e} per unit log change (not identifiable).")
+    p = R["p_dif"]
+    w_p = p["i"] * p["R_T"] * p["v0"] / (p["R_r"] * p["R_K"])  # pump speed at v0, Eq. (5)
+    note_id = ("Fitted: the product i*q and C_DR are identified from the braking time and "
+               "distance (scipy least_squares on the compressible simulation).")
+    detail_id = (f"Only the product is identifiable: i*q = {p['i'] * p['q'] * 1e6:.6g} cm^3; "
+                 f"data/gaz3110.toml stores the plausible split q = {p['q'] * 1e6:g} cm^3, "
+                 f"i = {p['i']:.6g} (flagged there), which runs the pump at "
+                 f"{w_p * 60 / (2 * np.pi):.0f} rpm at v0. The stop is v1 falling to 0 "
+                 f"(terminal event). Sensitivity tables {tab}; the fluid volume V moves no "
+                 f"claim by more than {sens_V:.1e} per unit log change (not identifiable).")
+    extra = {"i*q [cm^3]": p["i"] * p["q"] * 1e6, "pump speed at v0 [rpm]":
+             w_p * 60 / (2 * np.pi)}
     res = {
-        "A.text.braking_time": Result(m["braking_time"], None, note_id, "fitted"),
+        "A.text.braking_time": Result(m["braking_time"], None, note_id, "fitted",
+                                      detail=detail_id, extra=extra),
         "A.text.braking_distance": Result(m["braking_distance"], None,
-                                          "X1 at the stop event; " + note_id, "fitted"),
+                                          note_id + " The distance is X1 at the stop event.",
+                                          "fitted", detail=detail_id, extra=extra),
     }
-    # how the prediction depends on the stated criterion
+    # readings of "dynamic loads die out": the band is not stated; the primary one is the
+    # band fixed in brakelab.numeric.car (DECAY_FRACTION), whatever the comparison gives
     r = R["dif"]
     A = C.amplitude_history(r, R["p_dif"])
     t = r.columns["t"]
-    alt = {f: float(t[np.argmax((A < f * r.info["A0"]) & (t > 0.05))]) for f in (0.1, 0.02)}
+    A0 = r.info["A0"]
+    alt = {f: float(t[np.argmax((A < f * A0) & (t > 0.05))]) for f in (0.1, 0.02)}
+    # the decay rate: the slope of ln A over the decay (between 50 % and 2 % of A0), which
+    # depends on no band; the paper's 2.18 s implies ln(1/f)/2.18 s for a band f
+    sel = (t > 0.05) & (A < 0.5 * A0) & (A > 0.02 * A0) & (t < m["braking_time"])
+    rate = float(-np.polyfit(t[sel], np.log(A[sel]), 1)[0])
+    t_paper = float(paper_value("A.text.diff_decay_time"))
+    implied = [float(np.log(1 / f) / t_paper) for f in (0.1, 0.05, 0.02)]
     res["A.text.diff_decay_time"] = Result(
         m["decay_time"], None,
-        "predicted (no parameter fitted to it): time when the elastic-mode amplitude "
-        "sqrt((F_C12 - F_qs)^2 + (C_T (v1 - v2)/w)^2) falls to 5 % of the initial force step "
-        f"(event). With 10 % it would be {alt[0.1]:.3g} s, with 2 % {alt[0.02]:.3g} s "
-        "(sampled): the paper does not state its criterion. Caveat: the 5 % band (a "
-        "conventional settling criterion) was chosen with the paper's value in view, so this "
-        "is a weak prediction: the model predicts the decay, the band sets its number.",
-        "predicted")
+        "Predicted (no parameter fitted to it): the elastic-mode amplitude falls to 5 % of "
+        f"the initial force step at {m['decay_time']:.3g} s, at a decay rate of {rate:.3g} 1/s "
+        "that depends on no band.", "predicted",
+        readings=[dict(name="band 10 %", value=alt[0.1]),
+                  dict(name=f"band {100 * C.DECAY_FRACTION:g} %", value=m["decay_time"],
+                       primary=True),
+                  dict(name="band 2 %", value=alt[0.02])],
+        criterion=f"the band fixed in brakelab.numeric.car.DECAY_FRACTION "
+        f"({100 * C.DECAY_FRACTION:g} %, a conventional settling band)",
+        extra={"decay_rate [1/s]": rate, "paper's 2.18 s as a rate, bands 10/5/2 % [1/s]":
+               implied},
+        detail="The amplitude sqrt((F_C12 - F_qs)^2 + (C_T (v1 - v2)/w)^2) of the elastic mode "
+        "decays by the pumps' viscous damping (an event finds the 5 % crossing). The paper "
+        "does not state its criterion for 'dynamic loads die out'; the bands are listed side by "
+        "side. Caveat: the 5 % band was fixed with the paper's value in view, so the time is a "
+        f"weak prediction; the decay rate ({rate:.4g} 1/s, the slope of ln A between 50 % and "
+        "2 % of the initial amplitude) is the cross-prediction: the paper's 2.18 s means "
+        f"{implied[0]:.3g}, {implied[1]:.3g} or {implied[2]:.3g} 1/s for a 10, 5 or 2 % band.")
     return res
 
 
@@ -311,8 +355,9 @@ def std_undamped(ctx):
     return Result(ratio, "pass" if ratio >= 0.95 else "fail",
                   f"elastic-mode amplitude at t = {t1:.3g} s (when the drums first stop) is "
                   f"{100 * ratio:.2f} % of that at t = 0; criterion >= 95 %. No damping in Eq. "
-                  "(4) with constant F_T: the oscillation is permanent until the wheels stop.",
-                  "predicted")
+                  "(4) with constant F_T: the oscillation is permanent until the wheels stop "
+                  "(structural: the model has no damping).",
+                  "structural")
 
 
 @claim("A.text.diff_equal_forces")
@@ -327,7 +372,8 @@ def equal_forces(ctx):
     return Result(float(dF), "pass" if ok else "fail",
                   "differential brake with unequal wheels (m3 = 1.25 m2): the wheel speeds "
                   f"differ by up to {dv:.3g} m/s, yet max|F_T2 - F_T3|/max F_T2 = {dF:.1e} "
-                  "(criterion <= 1e-9): one pressure P acts on every pump (Eq. 6).", "predicted")
+                  "(criterion <= 1e-9): one pressure P acts on every pump (Eq. 6; structural: "
+                  "true by the model's construction).", "structural")
 
 
 @claim("A.text.accumulator_pressure")
