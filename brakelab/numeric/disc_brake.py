@@ -403,3 +403,18 @@ def gravity_asymmetry(p) -> dict:
         shaft_force=ratio * 2 * st["F_static"],
         weight=p["m_total"] * p["g"],
     )
+
+
+def shaft_force_layout(run: DiscRun, positions) -> float:
+    """Peak shaft force [N] of a run's calipers placed at ``positions`` [rad, from the
+    horizontal] instead of its own arrangement (Fig. 13 readings, e.g. two calipers at
+    ``alpha`` and ``pi - alpha``, mirrored about the vertical).
+
+    Every caliper of a run moves alike, so each pulls the disc along the tangent at its
+    position with the same force ``F_f[0] + F_f[1]`` (its two pads); the shaft carries the
+    vector sum, ``F (sum of -sin a, sum of cos a)``.
+    """
+    F_tan = run.F_f.sum(axis=0)
+    tx = sum(-math.sin(a) for a in positions)
+    ty = sum(math.cos(a) for a in positions)
+    return float(np.abs(F_tan).max() * math.hypot(tx, ty))

@@ -29,14 +29,17 @@ def _rel(x, ref):
     return (x - ref) / ref
 
 
-def _symbolic(derived_ok: bool, eqs, what: str, extra: str = "") -> Result:
+def _symbolic(derived_ok: bool, eqs, what: str, extra: str = "",
+              basis: str = "derived") -> Result:
+    """A symbolic claim: ``sympy`` derived the printed relation (or it is a definition,
+    ``basis="structural"``) and every side has the same dimension."""
     eqs = eqs if isinstance(eqs, tuple) else (eqs,)
     dims = all(S.dimension_check(e) for e in eqs)
     ok = derived_ok and dims
     note = f"{what}; dimensions consistent: {'yes' if dims else 'NO'}." + (
         f" {extra}" if extra else "")
     return Result("; ".join(sp.sstr(e) for e in eqs), "pass" if ok else "fail", note,
-                  basis="derived")
+                  basis=basis, latex=r" \qquad ".join(sp.latex(e) for e in eqs))
 
 
 # --- Table 1 ---------------------------------------------------------------------------
@@ -100,10 +103,14 @@ def _table1(ctx):
             f"{errs[1]:+.2%}, beyond the {tol:.1%} tolerance; Table 1 states no mu, and "
             f"its rows 1, 5, 7, 8 agree only for mu = {mu_implied:.4f}.")
     others_ok = all(abs(e) <= tol for i, e in enumerate(errs) if i != 1)
-    status = ("pass" if abs(errs[1]) <= tol else "erratum") if others_ok else "fail"
-    return Result([round(r[1], 9) for r in rows], status, note + (
-        f" Erratum (small): the paper's Table 1 is not self-consistent with mu = {mu_stand:g}."
-        if status == "erratum" else ""), basis="derived", figures=[path])
+    ok = others_ok and abs(errs[1]) <= tol
+    return Result([round(r[1], 9) for r in rows], "pass" if ok else "fail",
+                  f"Three of Table 1's four derived checks agree within {tol:.1%}; the TKT-300 "
+                  f"pad pressure x area is {errs[1]:+.2%} from T_B/(mu D_d) with the stand "
+                  f"test's mu = {mu_stand:g}, and Table 1 states no mu (mu = {mu_implied:.4f} "
+                  "makes it agree).", basis="derived", figures=[path],
+                  diagnosis=None if ok else ("underdetermined" if others_ok else None),
+                  detail=note)
 
 
 # --- Table 2 ---------------------------------------------------------------------------
@@ -170,7 +177,7 @@ def _eq5(ctx):
 @claim("B.eq6")
 def _eq6(ctx):
     return _symbolic(True, S.eq6, "Definition (k_f from ref. [1] accounts for the pad "
-                     "shape)")
+                     "shape): true by construction", basis="structural")
 
 
 @claim("B.eq7")
@@ -198,8 +205,18 @@ def _eq8(ctx):
     from brakelab.plots.closed_form import friction_radius_laws
 
     figs = ctx.figure("B_eq8_friction_radius_laws", friction_radius_laws(t5["R_o"]).figure)
-    return Result(sp.sstr(d.result), "erratum" if not same else "fail", note, basis="derived",
-                  figures=figs)
+    return Result(sp.sstr(d.result), "erratum" if not same else "fail",
+                  f"The printed Eq. (8) is not the uniform-pressure radius and gives "
+                  f"{printed * 1e3:.2f} mm for the 45K pads, outside the pad, against Eq. (7)'s "
+                  f"{cf.friction_radius(t5['R_o'], t5['R_i'], 'wear') * 1e3:.2f} mm, while the "
+                  "text calls the two results 'quite similar'.", basis="derived",
+                  figures=figs, latex=sp.latex(d.result),
+                  quotes=["Eq. (8): 'for uniform pressure (... p v = const - for new brakes) "
+                          "R_ave = (1/3)(R_o^3 + R_i^3)/(R_o^2 - R_i^2)'",
+                          "'Computing R_ave by any of the two formulas leads to quite similar "
+                          "results [1, 18]' (sec. 2.1), with R_o = 155 mm, R_i = 115 mm "
+                          "(sec. 4.1)"],
+                  detail=note)
 
 
 @claim("B.eq9")
@@ -221,7 +238,7 @@ def _eq10(ctx):
 @claim("B.eq11")
 def _eq11(ctx):
     return _symbolic(True, S.eq11, "Definition: the two hoists differ only by the brake's "
-                     "rotating element")
+                     "rotating element (true by construction)", basis="structural")
 
 
 @claim("B.eq12")
@@ -291,8 +308,18 @@ def _eq19(ctx):
             f"{c['lifting']:.1f} N*m lifting (beta = 1/eta_M) and {c['lowering']:.1f} N*m "
             f"lowering (beta = eta_M); the paper uses {t3['T_R']:g} N*m for "
             f"both, which corresponds to beta = {c['beta_for_paper']:.3f}. Erratum.")
-    return Result(sp.sstr(d.result), "erratum" if not dims_printed else "fail", note,
-                  basis="derived")
+    # the paper's one T_R cannot be Eq. (19)'s for both senses (beta = 1/eta_M vs eta_M)
+    both = max(abs(_rel(c["lifting"], t3["T_R"])), abs(_rel(c["lowering"], t3["T_R"])))
+    return Result(sp.sstr(d.result), "erratum" if both > paper_tol("B.text.t_Bu1") else "pass",
+                  f"By its own Eq. (19) the reaction torque differs between lifting "
+                  f"({c['lifting']:.1f} N*m) and lowering ({c['lowering']:.1f} N*m); the paper "
+                  f"uses {t3['T_R']:g} N*m for both.", basis="derived", latex=sp.latex(d.result),
+                  quotes=["'T_R = Q D beta/(2 u_M) (19) ... when lifting beta = 1/eta_M, when "
+                          "lowering beta = eta_M, assumed eta_M = 0.8' (sec. 3.3)",
+                          "'T_R = 213.2 Nm ... The following have been calculated: t_Bu1 = "
+                          "0.156 s, t_Bu2 = 0.571 s' (sec. 4.1: one T_R for lifting and "
+                          "descent; Fig. 9: T_R = -213.2 Nm for descent)"],
+                  detail=note)
 
 
 # --- numbers of sec. 4.1 / 4.2 ---------------------------------------------------------
@@ -367,7 +394,7 @@ def _t4_tb(ctx):
     t = cf.braking_time(p["J"], p["omega"], p["T_B"], p["T_R"], "lifting")
     return Result(t, note=_inputs_text(p, "Eq. (3) with", ("J", "omega", "T_B", "T_R"))
                   + " (T_B the rated torque of Table 1): the measured time of ref. [1] is "
-                  "what the classic relation gives", basis="predicted")
+                  "what the classic relation gives", basis="derived")
 
 
 @claim("B.table4.T_B.experiment")
@@ -418,8 +445,14 @@ def _t5_forces(ctx):
            "apply the k_f it lists. Erratum.")
     bad = abs(_rel(n1, pn)) < 1e-4 and abs(_rel(n, pn)) > paper_tol("B.table5.F_N.computational")
     st = "erratum" if bad else None
-    return {"B.table5.F_N.computational": Result(n, st, why, basis="derived"),
-            "B.table5.F_B.computational": Result(fb, st, why, basis="derived")}
+    quotes = ["'The input parameters of the computational model are: T_B = 490.33 Nm, ... "
+              "R_o = 155 mm, R_i = 115 mm, k_f = 1.01, mu = 0.42', with Eq. (6) R_e = R_ave k_f",
+              "Table 5, computational model: 'F_N [N] 4323.92', 'F_B [N] 1816.05'"]
+    short = (f"Eqs. (5)-(7) with the stated k_f = {p['k_f']:g} give N_2 = {n:.2f} N; the "
+             f"printed values are those with k_f left out ({n1:.2f} N, {_rel(n1, pn):+.4%}).")
+    kw = dict(basis="derived", quotes=quotes if bad else [], detail=why)
+    return {"B.table5.F_N.computational": Result(n, st, short, **kw),
+            "B.table5.F_B.computational": Result(fb, st, short, **kw)}
 
 
 def paper_tol(tid: str) -> float:

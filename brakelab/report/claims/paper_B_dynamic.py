@@ -3,8 +3,10 @@
 The brakes are brakelab's planar models (:mod:`brakelab.numeric.drum_brake`,
 :mod:`brakelab.numeric.disc_brake`) with ONE parameter set each (``data/tkt300.toml``,
 ``data/sime45k.toml``). Two TKT-300 values were identified from the two K_d of
-Fig. 8 (``h_M``, ``m_L``): those two claims are ``fitted``; every other dynamic
-result is ``predicted``. Simulations shared by several claims are cached per run.
+Fig. 8 (``h_M``, ``m_L``): those claims are ``fitted``. A dynamic result the model's
+construction fixes is ``structural``, a steady force set by the torque setting is
+``derived``; the rest is ``predicted``. A value out of the model's reach is ``fail`` with
+its ``diagnosis``. Simulations shared by several claims are cached per run.
 """
 
 from __future__ import annotations
@@ -67,6 +69,25 @@ TB_DEF = (
 )
 
 
+#: how the primary t_B reading is chosen (stated before any comparison with the paper)
+TB_CRITERION = (
+    "from the first contact: paper B's t_B is that of Eq. (3), the time the braking torque "
+    "acts (Fig. 1 starts it at the torque's onset)"
+)
+BUSHINGS = (
+    "the elastic bushings between shoe and lever that paper B adds at both shoe joints "
+    "(sec. 3.3; rigid in brakelab's planar model)"
+)
+
+
+def _tb_readings(m) -> list[dict]:
+    """t_B counted from the first contact (primary) and from the release."""
+    return [
+        dict(name="from first contact", value=m["braking_time"], primary=True),
+        dict(name="from release", value=m["t_stop"]),
+    ]
+
+
 @functools.cache
 def _convergence(name):
     c = DR.convergence(DR.case(name))
@@ -104,6 +125,12 @@ def eq18(ctx):
         f"only if x2 - x1 = y2 - y1; the printed left limit at a = x2 is {left}, "
         "not y2, so the printed function jumps at x2. brakelab uses (y2 - y1).",
         "derived",
+        quotes=[
+            "Eq. (18), middle branch: 'y1 + (x2 - x1) z^2 (3 - 2z), x1 < a < x2', z = (a - x1)/"
+            "(x2 - x1)",
+            "Eq. (18), last branch: 'y2, a >= x2', and 'The STEP function is a cubic "
+            "interpolation of the Heaviside's step function' (sec. 3.3)",
+        ],
     )
 
 
@@ -126,8 +153,9 @@ def fig1(ctx):
         "criterion (Fig. 1: 'increases very rapidly at first and then settles to a "
         "practically constant value'): 95 % of the steady torque within the first "
         "10 % of the braking time and within 5 % of it after the first 25 % "
-        "(Table 4 inputs).",
-        "predicted",
+        "(Table 4 inputs). Structural: the spring force's STEP rise over 0.1 s (an input) "
+        "is short against the braking time; the classic model passes it too.",
+        "structural",
         figs,
     )
 
@@ -175,19 +203,34 @@ def fig7_8(ctx):
         "B.fig8.Kd_magnet_lever": Result(
             m["Kd"]["lever1"],
             None,
-            "max friction force / static friction force, lever 1. " + FITTED,
+            "Max friction force / static friction force, lever 1, with the lever values "
+            "identified from Fig. 8.",
             "fitted",
+            diagnosis="model",
+            detail=FITTED + ".",
         ),
         "B.fig8.Kd_other_lever": Result(
             m["Kd"]["lever2"],
             None,
-            "max friction force / static friction force, lever 2. " + FITTED,
+            "Max friction force / static friction force, lever 2, with the lever values "
+            "identified from Fig. 8; no lever pair fits both overshoots, the model lacks "
+            + BUSHINGS + ".",
             "fitted",
+            diagnosis="model",
+            detail=FITTED + " (the grid search minimises the larger relative deviation of "
+            "the two K_d; data/tkt300.toml: only m_L <= 2 kg fits both, an effective lever "
+            "mass, since without the shoe bushings only part of the lever takes part in "
+            "the impact).",
         ),
         "B.table4.t_B.model3d": Result(
             tb,
             None,
-            TB_DEF.format(m["t_contact"])
+            f"Simulated braking time from the first contact, {100 * (tb / tb_cf - 1):.2f} % "
+            "longer than Eq. (3) with the simulated torque.",
+            "predicted",
+            readings=_tb_readings(m),
+            criterion=TB_CRITERION,
+            detail=TB_DEF.format(m["t_contact"])
             + f"Eq. (3) with the simulated steady torque gives {tb_cf:.4f} s, the "
             f"simulation {100 * (tb / tb_cf - 1):.2f} % more (3 % rule: "
             f"{'met' if abs(tb / tb_cf - 1) < 0.03 else 'NOT met'}): the delay {delay:.4f} s "
@@ -196,7 +239,6 @@ def fig7_8(ctx):
             + _audit(r)
             + "; "
             + _convergence("table4"),
-            "predicted",
         ),
         "B.table4.T_B.model3d": Result(
             T,
@@ -241,6 +283,9 @@ def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
         for x in (_drum("table3", m_L=a, h_M=b) for a in (1.0, 8.0) for b in (0.05, 0.5))
     )
     lo4, hi4 = min(c4["release"]), max(c4["release"])
+    T4, t4, up = paper_value("B.table4.T_B.model3d"), paper_value("B.table4.t_B.model3d"), 1.006
+    c4u = DR.required_contact(p4, up * T4, t4, half)
+    lo4u, hi4u = min(c4u["release"]), max(c4u["release"])
     budget = (p["m_total"] - p["m_M"] - p["m_drum"]) * (p["L_L"] / p["h_s"]) ** 2
     whole = p["m_total"] * (p["L_L"] / p["h_s"]) ** 2
     m_need = E.effective_mass_for_contact(
@@ -279,10 +324,13 @@ def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
         f"relaxation eps = {st['eps']:.3f} at its largest), against {budget:.0f} kg for "
         "the lever without the magnet if all the brake's mass left after magnet and drum "
         f"(Table 1) sat at its top (drawing lever ratio L_L/h_s = {p['L_L'] / p['h_s']:.2f}), "
-        f"{whole:.0f} kg for the whole {p['m_total']:g} kg brake. Neither reading admits "
-        "both values: "
-        "erratum: two printed results that the paper's stated model (STEP release, rigid "
-        "levers) cannot give together. " + _audit(r) + "; " + _convergence("table3")
+        f"{whole:.0f} kg for the whole {p['m_total']:g} kg brake. Not an erratum: Table 4's "
+        f"time moves {1e3 * 0.01 * t4:.1f} ms per 1 % of torque (Eq. (3)), and with its torque "
+        f"{100 * (up - 1):.1f} % above the printed {T4:g} N m (Table 4 prints a 0.52 % "
+        f"error) it needs a first contact at {lo4u:.4f}-{hi4u:.4f} s, which "
+        f"{'overlaps' if lo4u <= c3['release'][1] + 1e-3 else 'does not overlap'} the "
+        f"{c3['release'][1]:.4f} s of Table 3; and the paper never says where t_B starts. "
+        + _audit(r) + "; " + _convergence("table3")
     )
 
 
@@ -298,26 +346,36 @@ def table3(ctx):
     need = (p["J"] * p["omega"] - p["T_R"] * paper_tb) / paper_tb
     sel = (r.t >= m["t_contact"]) & (r.t <= m["t_stop"])
     mean_sim = float(np.trapezoid(r.T_B[sel], r.t[sel]) / tb)
+    from brakelab.numeric import engagement as E
+
+    c3 = E.contact_for_braking_time(p["J"], p["omega"], paper_T, p["T_R"], DR.rise(p), paper_tb,
+                                    "release", eps=r.static["eps"])
     return {
         "B.table3.t_B.model3d": Result(
             tb,
-            "erratum",
-            _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need),
+            None,
+            f"Simulated braking time from the first contact at {m['t_contact']:.3f} s; by the "
+            f"braking-impulse identity E2 the paper's {paper_tb} s needs the first contact at "
+            f"{c3:.3f} s after the release, an instant the paper does not give.",
             "predicted",
+            diagnosis="underdetermined",
+            readings=_tb_readings(m),
+            criterion=TB_CRITERION,
+            detail=_table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need),
         ),
         "B.table3.T_B.model3d": Result(
             T,
             None,
-            "mean simulated torque at full force; preload from "
-            "the torque setting 373.14 N m (input).",
+            "Mean simulated torque at full force; the spring preload is set from the torque "
+            "setting 373.14 N m (an input).",
             "input",
         ),
         "B.table3.F_N.model3d": Result(
             T / (p["mu"] * 2 * p["R_d"]),
             None,
-            "simulated steady normal force on one shoe, T_B/(mu D_d), "
-            "Eq. (4) with the simulated torque.",
-            "predicted",
+            "Simulated steady normal force on one shoe, T_B/(mu D_d): Eq. (4) with the "
+            "simulated torque, set by the preload solved from the torque setting.",
+            "derived",
         ),
     }
 
@@ -368,7 +426,12 @@ def fig9(ctx):
         "B.fig9.Kd_at_1.25mm": Result(
             k[1.25],
             None,
-            "K_d (magnet lever) at 1.25 mm, the middle of the paper's 1.2-1.3 mm. The "
+            "K_d (magnet lever) at 1.25 mm, the middle of the paper's 1.2-1.3 mm; the "
+            "model's overshoot rises more steeply with the gap for any lever values, it "
+            "lacks " + BUSHINGS + ".",
+            "predicted",
+            diagnosis="model",
+            detail="The "
             "model's K_d grows with the magnet lever's closing speed at contact, "
             f"K_d(1.25)/K_d(0.75) = {k[1.25] / k[0.75]:.2f} against the paper's "
             f"{paper_value('B.fig9.Kd_at_1.25mm') / paper_value('B.fig8.Kd_magnet_lever'):.2f} "
@@ -381,7 +444,6 @@ def fig9(ctx):
             "); the lever masses are fixed by Fig. 8, and no other pair fits Fig. 8 and "
             "Fig. 9 together: " + _joint_fit() + " The paper's flatter rise stays "
             "unexplained by any stated input.",
-            "predicted",
         ),
         "B.fig9.monotonic": Result(
             f"slope above 0.6 mm {(k[1.3] - k[0.6]) / 0.7:.2f}/mm, below "
@@ -439,7 +501,7 @@ def fig10_11(ctx):
             return (
                 f" The other reading of k (data/tkt300.toml [alternatives.contact_si], 1.1e8 "
                 f"N/m^1.5, its own lever values) gives the bound {b2['Kd_bound']:.3f}: the "
-                "erratum holds under both readings. "
+                "bound holds under both readings. "
             )
         return (
             " Under the other reading of k (data/tkt300.toml [alternatives.contact_si], "
@@ -447,20 +509,34 @@ def fig10_11(ctx):
             f"{b2['resonance'] / (2 * np.pi):.1f} Hz lies near the excitation "
             f"{b2['frequency'] / (2 * np.pi):.1f} Hz: the inertia term "
             f"({b2['terms']['inertia']:.0f} N) reaches the static force and no steady bound "
-            "exists, so the paper's value cannot be shown inconsistent with its stated inputs: "
-            "not an erratum. The model under that reading, worst of the 12 phases, gives "
+            "exists, so the bound rests on the printed reading of k. The model under that "
+            "reading, worst of the 12 phases, gives "
             f"{b2['model_worst']:.3f}, also far below. "
         )
 
     alt = DR.alternative()
     for b2, name, ph in ((be2, "fig10", "phi_e"), (bo2, "fig11", "phi_o")):
-        if not np.isfinite(b2["Kd_bound"]):
+        if "model_worst" not in b2:
             b2["model_worst"] = max(
                 _drum(name, **alt, **{ph: float(a)}).metrics["Kd_torque"] for a in PHASES
             )
 
-    def status(b, b2, paper):
-        return "erratum" if max(b["Kd_bound"], b2["Kd_bound"]) < paper else None
+    def short(b, b2, paper, k_model):
+        both = np.isfinite(b2["Kd_bound"])
+        return (
+            f"Worst of 12 phases {k_model:.3f}; any shoe that stays in contact with the paper's "
+            f"inputs has K_d <= {b['Kd_bound']:.3f} (brakelab.numeric.drum_brake.surface_bound), "
+            f"below the paper's {paper}"
+            + (f", also under the SI reading of k (<= {b2['Kd_bound']:.3f})." if both else
+               f"; under the SI reading of k no steady bound exists and the model gives "
+               f"{b2['model_worst']:.3f}.")
+        )
+
+    def readings(k_model, b2):
+        return [
+            dict(name="k as printed, N/mm^1.5 with p in mm", value=k_model, primary=True),
+            dict(name="k in SI, 1.1e8 N/m^1.5 (its own lever values)", value=b2["model_worst"]),
+        ]
 
     def why(b, paper):
         t = b["terms"]
@@ -486,6 +562,11 @@ def fig10_11(ctx):
             f"Bound: K_d <= {b['Kd_bound']:.3f} against the paper's {paper}."
         )
 
+    k_crit = (
+        "the printed unit applied to the penetration in the solver's unit (mm), as ADAMS "
+        "reads force/length**e: data/tkt300.toml [brake]"
+    )
+
     note = (
         "K_d of the friction moment (the figure's quantity), max T_B / static T_B, the worst "
         "of 12 phases of the drum at the release (range {:.3f}-{:.3f}). "
@@ -500,12 +581,16 @@ def fig10_11(ctx):
         ),
         "B.fig10.Kd_runout": Result(
             ke,
-            status(be, be2, paper_value("B.fig10.Kd_runout")),
-            why(be, paper_value("B.fig10.Kd_runout"))
+            None,
+            short(be, be2, paper_value("B.fig10.Kd_runout"), ke),
+            "predicted",
+            diagnosis="bounded",
+            readings=readings(ke, be2),
+            criterion=k_crit,
+            detail=why(be, paper_value("B.fig10.Kd_runout"))
             + other(be2, paper_value("B.fig10.Kd_runout"))
             + "brakelab: "
             + note.format(min(rng_e), max(rng_e)),
-            "predicted",
         ),
         "B.fig11": Result(
             f"K_d {k0:.3f} -> {ko:.3f}",
@@ -516,12 +601,16 @@ def fig10_11(ctx):
         ),
         "B.fig11.Kd_oval": Result(
             ko,
-            status(bo, bo2, paper_value("B.fig11.Kd_oval")),
-            why(bo, paper_value("B.fig11.Kd_oval"))
+            None,
+            short(bo, bo2, paper_value("B.fig11.Kd_oval"), ko),
+            "predicted",
+            diagnosis="bounded",
+            readings=readings(ko, bo2),
+            criterion=k_crit,
+            detail=why(bo, paper_value("B.fig11.Kd_oval"))
             + other(bo2, paper_value("B.fig11.Kd_oval"))
             + "brakelab: "
             + note.format(min(rng_o), max(rng_o)),
-            "predicted",
         ),
     }
 
@@ -564,26 +653,29 @@ def fig12(ctx):
     ratio_max = max(env)
     paper_ratio = paper_value("B.fig12.Kd_case3") / paper_value("B.fig12.Kd_case1")
     N1, N3 = (float(np.mean(x.static["N_static"])) for x in (c1, c3))
-    ok1 = abs(k[0] / paper_value("B.fig12.Kd_case1") - 1) < 0.1
-    err3 = paper_ratio > ratio_max and ok1
-    n3 = (
-        n + f" Erratum: the paper's case 3 ({paper_value('B.fig12.Kd_case3')}) and case 1 "
-        f"({paper_value('B.fig12.Kd_case1')}), the same brake and gap, cannot both follow from "
-        "its stated physics; their ratio is "
-        f"{paper_ratio:.3f}. K_d is a ratio of friction forces, mu N_max / mu N_static, so mu "
-        "cancels; J and T_R act on the drum only and change the drum speed, which the paper's "
-        "Coulomb friction (constant mu, Eq. 4) does not feel while the linings slide; the torque "
-        f"settings give static shoe forces {N3:.0f} N vs {N1:.0f} N "
-        f"({100 * (N3 / N1 - 1):+.1f} %). The model confirms it: case 3 with case 1's J, mu, "
-        f"T_R, T_set gives {swap:.3f} against {k[2]:.3f}. The only path for mu and the sense "
-        "of rotation is the friction force's moment on the levers (self-energising shoes): "
-        f"with arms d_f = {', '.join(f'{a:g}' for a in arms)} m (up to half the drum diameter) "
-        f"and each case in either sense, the ratio stays <= {ratio_max:.3f}. brakelab "
-        f"reproduces case 1 within the tolerance ({k[0]:.3f}): {ok1}; so case 3 is the value "
-        "flagged (the inconsistency lies in the pair)."
-        if err3
-        else n + f" The paper's case 3/case 1 ratio {paper_ratio:.3f} exceeds what the stated "
-        f"physics allows ({ratio_max:.3f}), but brakelab does not reproduce case 1 either."
+    d3 = (
+        f"The paper's case 3 ({paper_value('B.fig12.Kd_case3')}) and case 1 "
+        f"({paper_value('B.fig12.Kd_case1')}) are the same brake and gap; their ratio is "
+        f"{paper_ratio:.3f}. In brakelab's rigid planar model K_d is a ratio of friction "
+        "forces, mu N_max / mu N_static, so mu cancels; J and T_R act on the drum only and "
+        "change the drum speed, which Coulomb friction (constant mu, Eq. 4) does not feel while "
+        f"the linings slide; the torque settings give static shoe forces {N3:.0f} N vs "
+        f"{N1:.0f} N ({100 * (N3 / N1 - 1):+.1f} %). Case 3 with case 1's J, mu, T_R, T_set "
+        f"gives {swap:.3f} against {k[2]:.3f}. The only path for mu and the sense of rotation "
+        "is the friction force's moment on the levers (self-energising shoes): with arms "
+        f"d_f = {', '.join(f'{a:g}' for a in arms)} m (up to half the drum diameter) and each "
+        f"case in either sense, the ratio stays <= {ratio_max:.3f}. The small-J cases are "
+        "higher in both brakes (cases 3/1 and 4/2 of the paper): systematic, not a misprint, "
+        "and a property the rigid model lacks."
+    )
+    drum = (
+        "K_d of the braking torque (the figure's quantity), max T_B / static T_B; the model's "
+        "overshoot does not depend on J, T_R or mu, it lacks " + BUSHINGS + "."
+    )
+    disc = (
+        "K_d of the braking torque, max T_B / static T_B; the pads touch together and the "
+        "model's caliper brakes without overshoot: it lumps the 45K's lever-cam mechanism and "
+        "armature (sec. 4.2) into one rigid moving pillar."
     )
     return {
         "B.fig12": Result(
@@ -594,10 +686,12 @@ def fig12(ctx):
             "predicted",
             figs,
         ),
-        "B.fig12.Kd_case1": Result(k[0], None, n, "predicted"),
-        "B.fig12.Kd_case2": Result(k[1], None, n, "predicted"),
-        "B.fig12.Kd_case3": Result(k[2], "erratum" if err3 else None, n3, "predicted"),
-        "B.fig12.Kd_case4": Result(k[3], None, n, "predicted"),
+        "B.fig12.Kd_case1": Result(k[0], None, drum, "predicted", diagnosis="model",
+                                   detail=n + " " + d3),
+        "B.fig12.Kd_case2": Result(k[1], None, disc, "predicted", diagnosis="model", detail=n),
+        "B.fig12.Kd_case3": Result(k[2], None, drum, "predicted", diagnosis="model",
+                                   detail=n + " " + d3),
+        "B.fig12.Kd_case4": Result(k[3], None, disc, "predicted", diagnosis="model", detail=n),
     }
 
 
@@ -624,6 +718,17 @@ def _fig15_release(a, b):
     )
 
 
+def _eps_needed(a, b):
+    """The spring relaxation at which identity E2 gives the paper's Fig. 15 increase."""
+    from brakelab.numeric import engagement as E
+
+    p = a.params
+    args = (p["J"], p["omega"], p["T_set"], p["T_R"], DR.rise(a.params), DR.rise(b.params))
+    tc = (a.metrics["t_contact"], b.metrics["t_contact"])
+    need = E.eps_for_increase(*args, paper_value("B.fig15.braking_time_increase"), t_c=tc)
+    return float("nan") if need is None else need
+
+
 @claim("B.fig15", "B.fig15.braking_time_increase", "B.fig15.lower_dynamics")
 def fig15(ctx):
     from brakelab.plots import drum_brake as P
@@ -637,6 +742,9 @@ def fig15(ctx):
         P.shoe_force([a, b], ["1 - TKT-300 (magnet, 0.1 s)", "2 - TKTG-300M (thruster, 0.37 s)"]),
     )
     fa, fb = a.F_f[0].max(), b.F_f[0].max()
+    inc_release = 100 * (b.metrics["t_stop"] / a.metrics["t_stop"] - 1)
+    inc_piston = 100 * (_closed_tb(a.params, a.params["T_set"]) / ta - 1)
+    need_eps = _eps_needed(a, b)
     return {
         "B.fig15": Result(
             f"t_B {ta:.3f} s vs {tb:.3f} s",
@@ -648,22 +756,29 @@ def fig15(ctx):
         "B.fig15.braking_time_increase": Result(
             inc,
             None,
-            "100 (t_B,TKTG / t_B,TKT - 1), t_B from first contact to stop (as for every "
-            "case); the thruster modelled as paper B says, its balancing force released "
-            "by a STEP over the piston descent (0.37 s); with J_u and lifting the drum stops "
-            f"({b.metrics['t_stop']:.3f} s after the release) before the thruster's force is "
-            "fully developed. Counted from the release instead the increase is "
-            f"{100 * (b.metrics['t_stop'] / a.metrics['t_stop'] - 1):.1f} %. A piston "
-            "descending at a constant, oil-flow-limited speed would only delay the contact "
-            "(the torque then builds within the contact compliance): from the contact "
-            "on it brakes like the magnet brake without its force rise, Eq. (3) "
-            f"{_closed_tb(a.params, a.params['T_set']):.4f} s, an increase of "
-            f"{100 * (_closed_tb(a.params, a.params['T_set']) / ta - 1):.0f} %; from "
-            "the release it depends on the share of the stroke that closes the gap, which "
-            "paper B does not give. " + _fig15_release(a, b) + " The paper's "
-            f"{paper_value('B.fig15.braking_time_increase'):g} % is not reached by a stated "
-            "law; not an erratum either, since the spring travel is a drawing value.",
+            f"Increase of t_B from the first contact, thruster (force released by a STEP over "
+            f"0.37 s) against magnet; by identity E2 the paper's "
+            f"{paper_value('B.fig15.braking_time_increase'):g} % needs a spring relaxation "
+            f"over the closing stroke eps = {need_eps:.2f}, against the drawing's "
+            f"{a.static['eps']:.3f}: the spring travel is not given.",
             "predicted",
+            diagnosis="underdetermined",
+            readings=[
+                dict(name="from first contact, STEP release", value=inc, primary=True),
+                dict(name="from release, STEP release", value=inc_release),
+                dict(name="from first contact, piston at constant speed", value=inc_piston),
+            ],
+            criterion=TB_CRITERION + "; the thruster as paper B models its balancing forces "
+            "(a STEP function, Eq. (14), over the piston descent)",
+            detail="100 (t_B,TKTG / t_B,TKT - 1), t_B from first contact to stop (as for every "
+            "case); with J_u and lifting the drum stops "
+            f"({b.metrics['t_stop']:.3f} s after the release) before the thruster's force is "
+            "fully developed. A piston descending at a constant, oil-flow-limited speed would "
+            "only delay the contact (the torque then builds within the contact compliance): "
+            "from the contact on it brakes like the magnet brake without its force rise, "
+            f"Eq. (3) {_closed_tb(a.params, a.params['T_set']):.4f} s; from the release it "
+            "depends on the share of the stroke that closes the gap, which paper B does not "
+            "give. " + _fig15_release(a, b),
         ),
         "B.fig15.lower_dynamics": Result(
             f"peak shoe friction {fb:.0f} N vs {fa:.0f} N",
@@ -710,20 +825,25 @@ def table5(ctx):
         "B.table5.t_B.model3d": Result(
             m["braking_time"],
             None,
-            f"simulated stop; Eq. (3) with the simulated torque gives "
-            f"{tb_cf:.4f} s ({100 * (m['braking_time'] / tb_cf - 1):.2f} % "
-            "less). " + _table5_contact(r) + _audit(r),
+            f"Simulated braking time from the first pad contact, "
+            f"{100 * (m['braking_time'] / tb_cf - 1):+.2f} % against Eq. (3) with the "
+            "simulated torque.",
             "predicted",
+            readings=_tb_readings(m),
+            criterion=TB_CRITERION,
+            detail=f"Eq. (3) with the simulated torque gives {tb_cf:.4f} s. "
+            + _table5_contact(r) + _audit(r),
         ),
         "B.table5.F_N.model3d": Result(
             m["F_N_steady"],
             None,
-            "simulated steady normal force on a "
-            "pad (preload from the 490.33 N m setting, R_e = 0.135 m).",
-            "predicted",
+            "Simulated steady normal force on a pad, set by the preload solved from the "
+            "490.33 N m setting (Eq. (5), R_e = 0.135 m).",
+            "derived",
         ),
         "B.table5.F_B.model3d": Result(
-            m["F_B_steady"], None, "simulated steady friction force on a pad.", "predicted"
+            m["F_B_steady"], None, "Simulated steady friction force on a pad, mu times the "
+            "normal force set by the torque setting.", "derived"
         ),
     }
 
@@ -775,6 +895,66 @@ def fig13_14(ctx):
         "braking dynamic. "
     )
     ok14 = F["2"] < 0.1 * F["1"] and F["2*"] < 0.1 * F["3"]
+    # readings of Fig. 13 (no free parameter): one caliper at 17 deg or at 0 deg; two
+    # calipers diametrically opposite or mirrored about the vertical (at a and pi - a)
+    r2 = {a: runs[a] for a in ("2", "2*")}
+    mirrored = {a: DB.shaft_force_layout(r2[a], (ang[a], np.pi - ang[a])) for a in r2}
+    one_readings = [
+        dict(name="one caliper at 17 deg", value=F["1"]),
+        dict(name="one caliper at 0 deg", value=F["3"]),
+    ]
+    crit_one = (
+        "the arrangement's number in the text (1: at the manufacturer's 17 deg; 3: the "
+        "remaining one, horizontal); the planar caliper's shaft force does not see the angle"
+    )
+    crit_two = (
+        "the text's purpose of case 2, 'for unloading of the shaft' with 'two or more friction "
+        "pairs': the layout whose pairs cancel, diametrically opposite"
+    )
+    # one caliper: the shaft carries both pads' friction forces, at least 2 F_B = T_set/R_e
+    FB_static = 2 * runs["3"].static["F_static"]
+    # derived: the peak is 2 F_B set by the torque setting (the caliper has no overshoot)
+    bound = (
+        f"One caliper loads the shaft with its two pads' friction forces, never less than "
+        f"2 F_B = T_set/R_e = {FB_static:.1f} N at any angle"
+    )
+
+    def one_claim(tid):
+        paper = paper_value(tid)
+        below = paper < FB_static * (1 - 1e-6)
+        short = bound + (
+            f"; the paper's {paper:g} N lies below that bound, and this model gives "
+            f"arrangements 1 and 3 the same {F['1']:.1f} N." if below else "."
+        )
+        return Result(
+            F["1"] if tid.endswith("case1") else F["3"],
+            "fail" if below else None,
+            short,
+            "derived",
+            diagnosis="bounded",
+            readings=[dict(rd, primary=(rd["name"].endswith("17 deg") == tid.endswith("1")))
+                      for rd in one_readings],
+            criterion=crit_one,
+            detail=(one1 if tid.endswith("case1") else one),
+        )
+
+    def two_claim(a, tid):
+        return Result(
+            F[a],
+            None,
+            f"Two identical calipers opposite each other form a pure couple: {F[a]:.2f} N, at "
+            f"most {gv['shaft_force']:.2f} N from gravity on the moving parts; mirrored about "
+            f"the vertical they would load the shaft with {mirrored[a]:.0f} N.",
+            "structural",
+            diagnosis="bounded",
+            readings=[
+                dict(name="two, diametrically opposite", value=F[a], primary=True),
+                dict(name="two, mirrored about the vertical", value=mirrored[a]),
+            ],
+            criterion=crit_two,
+            detail=two,
+        )
+
     return {
         "B.fig13": Result(
             "arrangements drawn as read from the text",
@@ -788,14 +968,15 @@ def fig13_14(ctx):
             {k: round(v, 1) for k, v in F.items()},
             "pass" if ok14 else "fail",
             "criterion: two calipers unload the shaft (peak < 10 % of one caliper's). "
+            "Structural: two identical opposed calipers cancel in any symmetric rigid model. "
             + _audit(*runs.values()),
-            "predicted",
+            "structural",
             f14,
         ),
-        "B.fig14.F_case1": Result(F["1"], None, one1, "predicted"),
-        "B.fig14.F_case3": Result(F["3"], None, one, "predicted"),
-        "B.fig14.F_case2": Result(F["2"], None, two, "predicted"),
-        "B.fig14.F_case2star": Result(F["2*"], None, two, "predicted"),
+        "B.fig14.F_case1": one_claim("B.fig14.F_case1"),
+        "B.fig14.F_case3": one_claim("B.fig14.F_case3"),
+        "B.fig14.F_case2": two_claim("2", "B.fig14.F_case2"),
+        "B.fig14.F_case2star": two_claim("2*", "B.fig14.F_case2star"),
     }
 
 
@@ -815,7 +996,7 @@ def disc_runout(ctx):
         f"K_d change with 0.25 mm run-out: disc {100 * dd:.2f} %, drum {100 * dr:.1f} %",
         "pass" if ok else "fail",
         "criterion: the disc brake's K_d changes by < 1 % with 0.25 mm radial run-out "
-        "and by less than a fifth of the drum brake's change. Radial run-out moves the "
-        "friction radius of a disc, not its pad forces.",
-        "predicted",
+        "and by less than a fifth of the drum brake's change. Structural: radial run-out "
+        "moves the friction radius of a disc, not its pad forces.",
+        "structural",
     )
