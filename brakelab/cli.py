@@ -1,6 +1,7 @@
 """The ``brakelab`` command: thin, over the package.
 
-    brakelab reproduce [--out DIR] [--json] [--only PREFIX]
+    brakelab reproduce [--out DIR] [--json] [--only PREFIX] [--check | --record]
+                       [--expected FILE]
     brakelab closed-form [--case NAME] [--params FILE] [--set NAME=VALUE ...] [--json]
     brakelab simulate MODEL [--params FILE] [--set NAME=VALUE ...] [--t-end S]
                             [--csv FILE] [--json]
@@ -11,7 +12,9 @@
     brakelab check-params FILE [--model NAME]
 
 Bad input exits with status 2 and one line on stderr naming the parameter, the
-value, the unit and what is allowed. ``reproduce`` exits 1 if any claim fails.
+value, the unit and what is allowed. ``reproduce`` exits 0 once the report is written,
+whatever the claims' statuses; ``reproduce --check`` exits 1 when a claim's status or
+basis differs from the committed record ``data/expected_claims.toml``.
 """
 
 from __future__ import annotations
@@ -35,22 +38,45 @@ def _dump(obj) -> str:
 
 
 def cmd_reproduce(a) -> int:
-    from brakelab.report.build import write_report
+    """Run every claim and write the report; exit 0 when it is written, whatever the
+    claims' statuses; with ``--check`` exit 1 when a status or basis differs from the
+    committed record (``--record`` rewrites it)."""
+    from brakelab.report import expected
+    from brakelab.report.build import console_lines, write_report
+    from brakelab.report.targets import targets
 
+    if a.only and not any(t.startswith(a.only) for t in targets()):
+        raise DataFileError(f"--only = {a.only!r} matches no claim ID; IDs start with 'A.' "
+                            "or 'B.' (data/targets.toml)")
+    if a.record and (a.only or a.check):
+        raise DataFileError("--record rewrites the whole record: it is not allowed with "
+                            "--only or --check")
     out = Path(a.out)
+    if out.exists() and not out.is_dir():
+        raise DataFileError(f"--out = {out} is a file; give a folder for the report")
+    record = expected.read(a.expected) if a.check else None
     doc = write_report(out, only=a.only,
                        log=lambda m: print(f"brakelab: claim error: {m}", file=sys.stderr))
-    s = doc["summary"]
     if a.json:
         print(_dump(doc))
     else:
-        print(f"wrote {out / 'report.md'} and {out / 'report.json'}: {s['pass']} pass, "
-              f"{s['fail']} fail, {s['erratum']} erratum, {s['todo']} todo "
-              f"(of {s['total']})")
-        for r in doc["claims"]:
-            if r["status"] == "fail":
-                print(f"  FAIL {r['id']}: {r['note']}")
-    return 1 if s["fail"] else 0
+        print("\n".join(console_lines(doc, out)))
+    if a.record:
+        path = expected.write(doc["claims"], a.expected)
+        print(f"recorded the status and basis of {len(doc['claims'])} claims in {path}",
+              file=sys.stderr)
+    if record is not None:
+        diffs = expected.compare(doc["claims"], record, full=not a.only)
+        for d in diffs[:20]:
+            print(f"brakelab: check: {d}", file=sys.stderr)
+        if len(diffs) > 20:
+            print(f"brakelab: check: ... and {len(diffs) - 20} more", file=sys.stderr)
+        if diffs:
+            print(f"brakelab: check failed: {len(diffs)} difference(s) from the record "
+                  f"{a.expected or expected.record_path()}", file=sys.stderr)
+            return 1
+        print("brakelab: check: every status and basis as recorded", file=sys.stderr)
+    return 0
 
 
 def _load_params(specs, defaults, params_file, sets):
@@ -158,6 +184,12 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", default="build/reproduction", help="output folder")
     r.add_argument("--json", action="store_true", help="also print report.json to stdout")
     r.add_argument("--only", default=None, help="only IDs starting with this (e.g. B.)")
+    r.add_argument("--check", action="store_true", help="exit 1 if a claim's status or "
+                   "basis differs from the committed record (data/expected_claims.toml)")
+    r.add_argument("--record", action="store_true", help="rewrite that record from this run")
+    r.add_argument("--expected", default=None, metavar="FILE",
+                   help="the record to check against or write (default: "
+                   "data/expected_claims.toml)")
     r.set_defaults(func=cmd_reproduce)
 
     c = sub.add_parser("closed-form", help="paper B's closed-form relations for one input set")

@@ -240,6 +240,21 @@ def _scored_cell(row, which: str) -> str:
     return md_text(_fmt(x))
 
 
+#: characters of a note's first sentence shown in the table (the whole note is below)
+TABLE_NOTE = 160
+
+
+def _clip(text: str, n: int) -> str:
+    return text if len(text) <= n else text[: n - 1].rstrip() + "…"
+
+
+def _pct(rel) -> str:
+    if rel is None:
+        return ""
+    x = 100 * rel
+    return "0.0 %" if abs(x) < 0.05 else f"{x:+.1f} %"
+
+
 def _status_cell(row) -> str:
     s = f"**{row['status']}**"
     return s + (f" ({row['diagnosis']})" if row["diagnosis"] else "")
@@ -309,9 +324,8 @@ def _detail(row, fig_no: list) -> list[str]:
         out += [f"Readings (primary by the stated criterion: {md_text(row['criterion'])}):", "",
                 "| reading | brakelab | error |", "|---|---:|---:|"]
         for rd in row["readings"]:
-            rel = "" if rd["rel_error"] is None else f"{100 * rd['rel_error']:+.1f} %"
             name = md_text(rd["name"]) + (" (primary)" if rd["primary"] else "")
-            out.append(f"| {name} | {md_text(_fmt(rd['value']))} | {rel} |")
+            out.append(f"| {name} | {md_text(_fmt(rd['value']))} | {_pct(rd['rel_error'])} |")
         out.append("")
     if row["extra"]:
         out += ["Also reported: " + md_text(_fmt(row["extra"], 4)) + ".", ""]
@@ -351,11 +365,10 @@ def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction repo
                   "| status | basis | claim | paper | brakelab | error | note |",
                   "|---|---|---|---:|---:|---:|---|"]
         for r in part:
-            rel = "" if r["rel_error"] is None else f"{100 * r['rel_error']:+.1f} %"
             lines.append("| " + " | ".join((
                 _status_cell(r), r["basis"] or "", md_text(r["id"]),
-                _scored_cell(r, "paper"), _scored_cell(r, "brakelab"), rel,
-                md_text(first_sentence(r["note"])))) + " |")
+                _scored_cell(r, "paper"), _scored_cell(r, "brakelab"), _pct(r["rel_error"]),
+                md_text(_clip(first_sentence(r["note"]), TABLE_NOTE)))) + " |")
         lines.append("")
         details += [f"## Details, paper {paper}", ""]
         for r in part:
@@ -408,3 +421,45 @@ def write_tables(rows: list[dict], out: Path) -> None:
             groups.setdefault(f"{m.group(1)}_table{m.group(2)}.csv", []).append(r)
     for name, part in groups.items():
         dump(name, part)
+
+
+def _short(x, unit: str = "", score: str = "value") -> str:
+    if isinstance(x, int | float) and not isinstance(x, bool):
+        x = 0.0 if abs(x) < 1e-9 else x
+        if score == "overshoot":
+            return f"{x:.3f} (+{x - 1:.2g})"
+        return f"{x:.4g}" + (f" {unit}" if unit else "")
+    if isinstance(x, str):
+        return x if len(x) <= 12 else "see report"
+    return "see report"
+
+
+def console_lines(doc: dict, where: Path, max_lines: int = 30, width: int = 120) -> list[str]:
+    """What ``brakelab reproduce`` prints: counts by status and basis, the headline, one
+    line (at most ``width`` characters) per claim that does not pass (ID, status,
+    diagnosis, paper vs brakelab), and where the report is; at most ``max_lines`` lines."""
+    s = doc["summary"]
+    head = [f"brakelab reproduce: {s['total']} claims: {s['pass']} pass, {s['fail']} fail, "
+            f"{s['erratum']} erratum, {s['todo']} todo; {s['headline']}",
+            "by basis: " + "; ".join(
+                f"{b} {c['total']} ({c['pass']} pass)" for b, c in s["by_basis"].items()
+                if c["total"])]
+    tail = [f"report: {Path(where) / 'report.md'} (with report.json, figures/, tables/)"]
+    rows = [r for r in doc["claims"] if r["status"] != "pass"]
+    body = []
+    for r in rows:
+        diag = f" ({r['diagnosis']})" if r["diagnosis"] else ""
+        if isinstance(r["paper"], int | float):
+            sc = r["score"] or "value"
+            vs = (f": paper {_short(r['paper'], r['unit'], sc)} vs brakelab "
+                  f"{_short(r['reproduced'], r['unit'], sc)}")
+        else:
+            vs = ": " + first_sentence(r["note"])
+        line = f"  {r['id']:<31} {r['status']}{diag}{vs}"
+        body.append(line if len(line) <= width else line[: width - 1] + "…")
+    room = max_lines - len(head) - len(tail) - 1
+    if body:
+        if len(body) > room:
+            body = body[: room - 1] + [f"  ... and {len(body) - room + 1} more (see report.md)"]
+        body = ["not pass:"] + body
+    return head + body + tail
