@@ -19,7 +19,7 @@ import traceback
 from pathlib import Path
 
 from brakelab.jsonio import dumps
-from brakelab.report.registry import BASES, STATUSES, Context, Result, registered
+from brakelab.report.registry import BASES, STATUSES, Context, Result, registered, sentences
 from brakelab.report.targets import Target, scored, targets
 
 
@@ -217,14 +217,9 @@ def md_text(s) -> str:
     return str(s).replace("\n", " ").translate(_MD_SPECIAL)
 
 
-_SENTENCE_END = re.compile(r"(?<![A-Z][a-z])(?<!\b[a-z])(?<!e\.g)(?<!i\.e)(?<!\bvs)"
-                           r"(?<!\bref)(?<!\bNo)[.!?](?=\s+[A-Z])")
-
-
 def first_sentence(note: str) -> str:
     """The note's first sentence (up to the first '.', '!' or '?' before a capital)."""
-    m = _SENTENCE_END.search(note)
-    return note if m is None else note[: m.end()]
+    return sentences(note, 1)[0]
 
 
 def _scored_cell(row, which: str) -> str:
@@ -328,7 +323,9 @@ def _detail(row, fig_no: list) -> list[str]:
             out.append(f"| {name} | {md_text(_fmt(rd['value']))} | {_pct(rd['rel_error'])} |")
         out.append("")
     if row["extra"]:
-        out += ["Also reported: " + md_text(_fmt(row["extra"], 4)) + ".", ""]
+        items = "; ".join(f"{k} = " + (" / ".join(_fmt(x) for x in v) if isinstance(v, list)
+                                       else _fmt(v)) for k, v in row["extra"].items())
+        out += ["Also reported: " + md_text(items) + ".", ""]
     if row["detail"]:
         out += [md_text(row["detail"]), ""]
     for f in row["figures"]:
@@ -391,7 +388,6 @@ def write_report(out: Path, only: str | None = None, log=None, progress=None) ->
 def write_tables(rows: list[dict], out: Path) -> None:
     """``tables/claims.csv`` (every row) and one CSV per paper table (``B_table3.csv``...)."""
     import csv
-    import re
 
     d = out / "tables"
     d.mkdir(parents=True, exist_ok=True)

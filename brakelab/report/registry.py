@@ -16,6 +16,7 @@ quantity (``score`` of the target: the value, or the overshoot ``K_d - 1``) is w
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -33,6 +34,26 @@ BASES = ("input", "structural", "fitted", "derived", "predicted", None)
 #: what value of it would reach the paper's number), ``model`` (brakelab lacks a feature the
 #: paper states: named in the note)
 DIAGNOSES = ("bounded", "underdetermined", "model")
+
+
+#: a note longer than this, with no ``detail``, keeps its first two sentences; the rest
+#: moves to ``detail`` (shown below the report's table)
+NOTE_MAX = 300
+
+_SENTENCE_END = re.compile(r"(?<![A-Z][a-z])(?<!\b[a-z])(?<!e\.g)(?<!i\.e)(?<!\bvs)"
+                           r"(?<!\bref)(?<!\bNo)[.!?](?=\s+[A-Z])")
+
+
+def sentences(text: str, n: int = 1) -> tuple[str, str]:
+    """``text`` split after its ``n``-th sentence (a '.', '!' or '?' before a capital
+    letter, not an abbreviation such as 'Eq.' or 'e.g.'): ``(head, rest)``."""
+    pos = 0
+    for _ in range(n):
+        m = _SENTENCE_END.search(text, pos)
+        if m is None:
+            return text, ""
+        pos = m.end()
+    return text[:pos], text[pos:].strip()
 
 
 @dataclass
@@ -101,6 +122,8 @@ class Result:
             raise ValueError("an erratum quotes the paper's two contradicting statements")
         if self.readings and not self.criterion:
             raise ValueError("readings side by side need the criterion of the primary one")
+        if len(self.note) > NOTE_MAX and not self.detail:
+            self.note, self.detail = sentences(self.note, 2)
 
 
 @dataclass

@@ -178,7 +178,9 @@ def figs_differential(ctx):
         "figure", "pass" if ok else "fail",
         f"link forces F_C12 = F_C13 (to 1e-9); the elastic-mode amplitude starts at "
         f"{A0:.4g} N and stays below {100 * C.DECAY_FRACTION:g} % of it after t = {td:.3g} s "
-        f"(max afterwards {after.max() / A0 * 100:.2f} %): the oscillation fades.", "predicted",
+        f"(max afterwards {after.max() / A0 * 100:.2f} %): the oscillation fades. Structural: "
+        "the two links carry equal forces by symmetry and the 5 % band defines the decay "
+        "time (its value is A.text.diff_decay_time).", "structural",
         ctx.figure("A_fig4b", plots.link_forces(r, "Fig. 4b: differential brake, link forces")))
     Fper = float(C.generated("compressible")["F_per_P"](*[p[k] for k in
                                                            C.generated("compressible")["params"]]))
@@ -191,8 +193,9 @@ def figs_differential(ctx):
         "figure", "pass" if ok else "fail",
         f"braking efforts F_T2 = F_T3 (one pressure); they rise to {pk:.4g} N with the pressure "
         f"and fall with the speed to the floor eta q u P_0/(2 pi) = {F_floor:.4g} N set by the "
-        f"accumulator (end value {c['F_T2'][moving][-1]:.4g} N, within 2 % of the peak).",
-        "predicted",
+        f"accumulator (end value {c['F_T2'][moving][-1]:.4g} N, within 2 % of the peak). "
+        "Structural: one pressure acts on both pumps and P_0 (an input) sets the floor.",
+        "structural",
         ctx.figure("A_fig5a", plots.braking_forces(r, "Fig. 5a: differential brake, braking "
                                                      "efforts")))
     rel = np.abs(c["a2"] - c["a1"])

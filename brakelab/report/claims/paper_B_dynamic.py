@@ -749,8 +749,10 @@ def fig15(ctx):
         "B.fig15": Result(
             f"t_B {ta:.3f} s vs {tb:.3f} s",
             "pass" if tb > ta else "fail",
-            "criterion: the thruster brake stops later. " + _audit(a, b),
-            "predicted",
+            "criterion: the thruster brake stops later. Derived: by the braking-impulse "
+            "identity E2 a slower force rise delays the stop of any STEP-released brake. "
+            + _audit(a, b),
+            "derived",
             figs,
         ),
         "B.fig15.braking_time_increase": Result(
