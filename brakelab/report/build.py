@@ -236,7 +236,7 @@ def _scored_cell(row, which: str) -> str:
 
 
 #: characters of a note's first sentence shown in the table (the whole note is below)
-TABLE_NOTE = 160
+TABLE_NOTE = 120
 
 
 def _clip(text: str, n: int) -> str:
@@ -248,6 +248,29 @@ def _pct(rel) -> str:
         return ""
     x = 100 * rel
     return "0.0 %" if abs(x) < 0.05 else f"{x:+.1f} %"
+
+
+_BREAK = re.compile(r"(\.(?=[^\s\d])|[/,=*](?=\S)|\\_(?=\S))")
+
+
+def _breakable(text: str) -> str:
+    """Markdown text that may wrap after its dots, slashes, commas, '=', '*' and
+    underscores (``<wbr>``: an allowed break, never copied), so that no long token (a
+    claim ID, a module path, a formula) widens a table beyond the page."""
+    return _BREAK.sub(r"\1<wbr>", md_text(text))
+
+
+def _breakable_id(tid: str) -> str:
+    return _breakable(tid)
+
+
+def _values_cell(row) -> str:
+    """``paper → brakelab (error)`` for a number; for other claims what fits in a word."""
+    pap, rep = _scored_cell(row, "paper"), _scored_cell(row, "brakelab")
+    err = _pct(row["rel_error"])
+    if not isinstance(row["paper"], int | float | list):
+        return rep if rep not in ("below", "figure") else ""
+    return f"{pap} → {rep}" + (f", {err}" if err else "")
 
 
 def _status_cell(row) -> str:
@@ -326,8 +349,6 @@ def _detail(row, fig_no: list) -> list[str]:
         items = "; ".join(f"{k} = " + (" / ".join(_fmt(x) for x in v) if isinstance(v, list)
                                        else _fmt(v)) for k, v in row["extra"].items())
         out += ["Also reported: " + md_text(items) + ".", ""]
-    if row["detail"]:
-        out += [md_text(row["detail"]), ""]
     for f in row["figures"]:
         if f.endswith(".png"):
             fig_no[0] += 1
@@ -336,14 +357,19 @@ def _detail(row, fig_no: list) -> list[str]:
             out += [f"![{md_text(tid)}]({f})", "", f"*{md_text(cap)}*", ""]
         elif f.endswith(".csv"):
             out += [f"Table: [{md_text(f)}]({f})", ""]
+    if row["detail"]:
+        # folded: the derivation behind the note (raw HTML, closed before the next heading)
+        out += ["<details>", "<summary>Derivation and checks</summary>", "",
+                md_text(row["detail"]), "", "</details>", ""]
     return out
 
 
 def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction report") -> None:
     """``report.md``: the headline and the counts by basis x status first, the scoring
-    rules, one narrow table per paper (status, basis, ID, paper, brakelab, error, the
-    note's first sentence) and below it each claim in detail (note, formula as math,
-    quotes, readings, figures with captions)."""
+    rules, one narrow table per paper (status and basis, ID, paper → brakelab with the
+    error, the diagnosis and the note's first sentence) and below it each claim in detail
+    (note, formula as math, quotes, readings, figures with captions, the derivation
+    folded)."""
     s = summary(rows)
     lines = [f"# {title}", "",
              f"**{s['headline']}** (numbers the dynamics could have got wrong). "
@@ -359,13 +385,14 @@ def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction repo
         if not part:
             continue
         lines += [f"## {name}", "",
-                  "| status | basis | claim | paper | brakelab | error | note |",
-                  "|---|---|---|---:|---:|---:|---|"]
+                  "| status, basis | claim | paper → brakelab | note |",
+                  "|---|---|---|---|"]
         for r in part:
+            diag = f"{r['diagnosis']}: " if r["diagnosis"] else ""
             lines.append("| " + " | ".join((
-                _status_cell(r), r["basis"] or "", md_text(r["id"]),
-                _scored_cell(r, "paper"), _scored_cell(r, "brakelab"), _pct(r["rel_error"]),
-                md_text(_clip(first_sentence(r["note"]), TABLE_NOTE)))) + " |")
+                f"**{r['status']}**, {r['basis'] or '-'}", _breakable_id(r["id"]),
+                _values_cell(r),
+                _breakable(diag + _clip(first_sentence(r["note"]), TABLE_NOTE)))) + " |")
         lines.append("")
         details += [f"## Details, paper {paper}", ""]
         for r in part:
