@@ -54,6 +54,11 @@ def cmd_reproduce(a) -> int:
     out = Path(a.out)
     if out.exists() and not out.is_dir():
         raise DataFileError(f"--out = {out} is a file; give a folder for the report")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise DataFileError(f"--out = {out}: cannot make the report folder "
+                            f"({e.strerror}); give a writable folder") from None
     record = expected.read(a.expected) if a.check else None
     doc = write_report(out, only=a.only,
                        log=lambda m: print(f"brakelab: claim error: {m}", file=sys.stderr))
