@@ -24,6 +24,7 @@ return {tables: tables, ems: ems, firstTop: firstTop, firstHead: first ?
         Array.from(first.querySelectorAll('th')).map(h => h.textContent.trim()) : [],
         captions: imgs, math: main.querySelectorAll('.math').length,
         mjx: main.querySelectorAll('mjx-container').length,
+        merror: main.querySelectorAll('mjx-merror').length,
         view: window.innerHeight};
 """
 
@@ -49,5 +50,6 @@ def test_report_page_scans(chromium, book, screenshots):
     assert len(claims) == 2                     # one per paper, status and basis first
     assert not f["ems"], f"formulas read as emphasis: {f['ems'][:3]}"
     assert f["math"] > 0 and f["mjx"] >= f["math"]   # sympy's LaTeX, typeset
+    assert f["merror"] == 0                           # and valid TeX
     assert f["captions"] and all(c.startswith("Figure ") for c in f["captions"]), \
         f["captions"][:3]
