@@ -283,9 +283,14 @@ def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
         for x in (_drum("table3", m_L=a, h_M=b) for a in (1.0, 8.0) for b in (0.05, 0.5))
     )
     lo4, hi4 = min(c4["release"]), max(c4["release"])
-    T4, t4, up = paper_value("B.table4.T_B.model3d"), paper_value("B.table4.t_B.model3d"), 1.006
-    c4u = DR.required_contact(p4, up * T4, t4, half)
-    lo4u, hi4u = min(c4u["release"]), max(c4u["release"])
+    # the smallest rise of Table 4's torque (0.1 % steps, up to 1 %) at which the first
+    # contacts the two printed braking times need (each +- half its last digit) overlap
+    T4, t4 = paper_value("B.table4.T_B.model3d"), paper_value("B.table4.t_B.model3d")
+    for up in 1 + 1e-3 * np.arange(11):
+        c4u = DR.required_contact(p4, up * T4, t4, half)
+        lo4u, hi4u = min(c4u["release"]), max(c4u["release"])
+        if lo4u <= max(c3["release"]):
+            break
     budget = (p["m_total"] - p["m_M"] - p["m_drum"]) * (p["L_L"] / p["h_s"]) ** 2
     whole = p["m_total"] * (p["L_L"] / p["h_s"]) ** 2
     m_need = E.effective_mass_for_contact(
@@ -326,11 +331,12 @@ def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
         "the lever without the magnet if all the brake's mass left after magnet and drum "
         f"(Table 1) sat at its top (drawing lever ratio L_L/h_s = {p['L_L'] / p['h_s']:.2f}), "
         f"{whole:.0f} kg for the whole {p['m_total']:g} kg brake. Not an erratum: Table 4's "
-        f"time moves {1e3 * 0.01 * t4:.1f} ms per 1 % of torque (Eq. (3)), and with its torque "
-        f"{100 * (up - 1):.1f} % above the printed {T4:g} N m (Table 4 prints a 0.52 % "
-        f"error) it needs a first contact at {lo4u:.4f}-{hi4u:.4f} s, which "
-        f"{'overlaps' if lo4u <= c3['release'][1] + 1e-3 else 'does not overlap'} the "
-        f"{c3['release'][1]:.4f} s of Table 3; and the paper never says where t_B starts. "
+        f"time moves {1e3 * 0.01 * t4:.1f} ms per 1 % of torque (Eq. (3)); Table 3 needs "
+        f"{min(c3['release']):.4f}-{max(c3['release']):.4f} s (+- half its last digit), and "
+        f"with its torque {100 * (up - 1):.1f} % above the printed {T4:g} N m (a 3-D "
+        f"torque the paper prints 0.52 % off its input) Table 4 needs {lo4u:.4f}-{hi4u:.4f} "
+        f"s, which {'overlaps' if lo4u <= max(c3['release']) else 'still misses'} it; and the "
+        "paper never says where t_B starts. "
         + _audit(r) + "; " + _convergence("table3")
     )
 
