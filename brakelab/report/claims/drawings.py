@@ -42,14 +42,15 @@ def _judge(ctx, name, fig, syms=(), parts=(), dims=None, words=()):
     ok = not missing and not off
     what = (f"{len(syms)} symbols, {len(parts)} part numbers, {len(words)} named components, "
             f"{len(dims or {})} dimensions")
-    note = (f"criterion: every symbol of the equations, part number of the paper's caption and "
-            f"component named in its text is on the sheet, and every dimension line is drawn at "
-            f"its parameter's length in the data file ({what}). ")
-    note += "All present and to scale." if ok else (
-        "Missing: " + ", ".join(missing) + ". " if missing else "") + (
-        "Off scale: " + "; ".join(off) + "." if off else "")
+    criterion = ("every symbol of the equations, part number of the paper's caption and "
+                 "component named in its text is on the sheet, and every dimension line is "
+                 f"drawn at its parameter's length in the data file ({what})")
+    note = "All present and to scale." if ok else (
+        ("Missing: " + ", ".join(missing) + ". " if missing else "")
+        + ("Off scale: " + "; ".join(off) + "." if off else ""))
     return Result(what + (" checked" if ok else " - see note"), "pass" if ok else "fail", note,
-                  "input", figs)
+                  "input", figs, criterion=criterion,
+                  diagnosis=None if ok else "model")
 
 
 @claim("A.fig1")
