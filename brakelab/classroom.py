@@ -113,28 +113,47 @@ def _models() -> dict:
 def validate_file(path, model: str | None = None):
     """Load ``path`` as the CLI's ``--params`` does; return ``(model name, Params)``.
 
-    Without ``model``, the file is tried against every model; it must fit one. Raises
+    Without ``model``, the file is tried against every model; it must fit one. The file's
+    values, put over the model's defaults, must pass the same physical checks as a run
+    (:func:`brakelab.validate.check`: R_i < R_o, J_drum <= J, whole counts, a brake
+    that can press its shoes, ...). A file without parameters is refused. Raises
     :class:`~brakelab.errors.BrakelabError` with the CLI's one-line message otherwise.
     """
-    from brakelab.cli import _load_params
-    from brakelab.params import Params, read_toml
+    from brakelab.params import Params, load_params, parameter_table, read_toml
 
     ms = _models()
-    if model is not None:
-        if model not in ms:
-            raise DataFileError(f"unknown model '{model}'; known: {', '.join(sorted(ms))}")
-        specs, _ = ms[model]
-        return model, _load_params(specs, Params(), path, [])
+    if model is not None and model not in ms:
+        raise DataFileError(f"unknown model '{model}'; known: {', '.join(sorted(ms))}")
     raw = read_toml(path)
-    keys = set(raw.get("parameters", raw)) - {"description", "source", "note"}
+    table = parameter_table(raw, path)
+    keys = set(table) - {"description", "source", "note"}
+    if not keys:
+        raise DataFileError(f"{path}: no parameters found; write them as NAME = value lines "
+                            "under [parameters] (see 'brakelab models')")
+
+    def one(name):
+        specs, defaults = ms[name]
+        p = load_params(specs, Params(), path, [])
+        _physics(name, defaults, p)
+        return name, p
+
+    if model is not None:
+        return one(model)
     first_error = None
     # the model that knows most of the file's keys first: its error is the helpful one
-    for name, (specs, _) in sorted(ms.items(), key=lambda kv: -len(keys & set(kv[1][0]))):
+    for name, _entry in sorted(ms.items(), key=lambda kv: -len(keys & set(kv[1][0]))):
         try:
-            return name, _load_params(specs, Params(), path, [])
+            return one(name)
         except BrakelabError as e:
             first_error = first_error or e
     raise first_error
+
+
+def _physics(model: str, defaults, p) -> None:
+    """The checks of a run on the model's defaults changed by the file's values ``p``."""
+    from brakelab.validate import check
+
+    check(model, defaults().replace(**p.values))
 
 
 def check_file(path, model: str | None = None, specs=None, echo: bool = True) -> bool:
@@ -149,13 +168,14 @@ def check_file(path, model: str | None = None, specs=None, echo: bool = True) ->
     p.toml: error: parameter mu = 1.5 ... must be 0 < mu <= 1...
     False
     """
-    from brakelab.cli import _load_params
-    from brakelab.params import Params
+    from brakelab.params import Params, load_params
 
     name = Path(path).name
     try:
         if specs is not None:
-            model, p = "given specs", _load_params(specs, Params(), path, [])
+            model, p = "given specs", load_params(specs, Params(), path, [])
+            if not p:
+                raise DataFileError(f"{path}: no parameters found")
         else:
             model, p = validate_file(path, model)
     except BrakelabError as e:

@@ -1,5 +1,6 @@
 """The ``brakelab`` command: thin, over the package.
 
+    brakelab [--debug] COMMAND ...
     brakelab reproduce [--out DIR] [--json] [--only PREFIX]
     brakelab closed-form [--case NAME] [--params FILE] [--set NAME=VALUE ...] [--json]
     brakelab simulate MODEL [--params FILE] [--set NAME=VALUE ...] [--t-end S]
@@ -10,19 +11,48 @@
     brakelab lab [--dir WORKSPACE] [--reset] [--port N] [--no-browser] [--dry-run]
     brakelab check-params FILE [--model NAME]
 
-Bad input exits with status 2 and one line on stderr naming the parameter, the
-value, the unit and what is allowed. ``reproduce`` exits 1 if any claim fails.
+Exit status (:mod:`brakelab.errors`):
+
+- 0: the command ran to the end (also when its output pipe closed early);
+- 1: only ``reproduce``: a claim failed (``--check``: a claim changed its status);
+- 2: bad input: one line on stderr naming the parameter or path, the value, the unit
+  and what is allowed (also a run the inputs make impossible: a brake that does not
+  stop within the time budget, a contact too stiff for the solver's budget, a result
+  that is not physical);
+- 3: an internal error (a bug): one line saying so and how to report it; the
+  traceback only with ``--debug``.
+
+Output paths (``--csv``, ``--out``, ``--dir``) are checked before the work starts, and
+every file is written atomically (a reader never sees it half-written).
 """
 
 from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
+import traceback
+import warnings
 from pathlib import Path
 
-from brakelab.errors import BrakelabError, DataFileError
-from brakelab.jsonio import dumps
+from brakelab.errors import (
+    EXIT_BAD_INPUT,
+    EXIT_BUG,
+    EXIT_OK,
+    REPORT_BUGS,
+    BrakelabError,
+    DataFileError,
+    ParameterError,
+    ResultError,
+)
+from brakelab.jsonio import check_output_dir, check_output_file, dumps
+from brakelab.params import option_type
+
+EXIT_CODES = ("exit status: 0 the command ran to the end; 1 only 'reproduce': a claim "
+              "failed or changed; 2 bad input (one line on stderr: the parameter or path, "
+              "the value, the unit, what is allowed); 3 an internal error (a bug; "
+              "--debug shows the traceback)")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -54,22 +84,10 @@ def cmd_reproduce(a) -> int:
 
 
 def _load_params(specs, defaults, params_file, sets):
-    from brakelab.params import load_table, parse_assignment, read_toml
+    """The CLI's parameters: ``defaults``, a ``--params`` file, ``--set`` (checked)."""
+    from brakelab.params import load_params
 
-    p = defaults
-    if params_file:
-        raw = read_toml(params_file)
-        table = raw.get("parameters", raw)
-        extra = set(raw) - {"parameters", "meta"} if "parameters" in raw else set()
-        if extra:
-            raise DataFileError(f"{params_file}: unknown section(s) {sorted(extra)}; "
-                                "put parameters under [parameters]")
-        loaded = load_table(table, specs, str(params_file))
-        p = p.replace(**loaded.values)
-    for s in sets or []:
-        k, v = parse_assignment(s, specs)
-        p = p.replace(**{k: v})
-    return p
+    return load_params(specs, defaults, params_file, sets)
 
 
 def cmd_closed_form(a) -> int:
@@ -77,7 +95,10 @@ def cmd_closed_form(a) -> int:
 
     specs = case.SPECS
     p = _load_params(specs, case.defaults(a.case), a.params, a.set)
-    res = case.evaluate(p)
+    from brakelab.validate import check
+
+    check("closed-form", p)
+    res = _checked_results(case.evaluate(p))
     if a.json:
         print(_dump({"model": "closed-form", "case": a.case, "parameters": dict(p),
                      "results": res}))
@@ -85,6 +106,15 @@ def cmd_closed_form(a) -> int:
         for k, v in res.items():
             print(f"{k:<28} {v}")
     return 0
+
+
+def _checked_results(res: dict) -> dict:
+    """Closed-form results: each finite and, being a time, force or radius, > 0."""
+    for k, v in res.items():
+        if not (math.isfinite(v) and v > 0):
+            raise ResultError(f"closed-form: the result {k} = {v} is not physical (a time, "
+                              "force, radius or ratio must be a finite number > 0)")
+    return res
 
 
 def cmd_simulate(a) -> int:
@@ -95,9 +125,7 @@ def cmd_simulate(a) -> int:
         raise DataFileError(f"unknown model '{a.model}'; known: {', '.join(sorted(ms))}")
     m = ms[a.model]
     p = _load_params(m.specs, m.defaults(), a.params, a.set)
-    if a.t_end is not None and not (a.t_end > 0 and math.isfinite(a.t_end)):
-        raise DataFileError(f"--t-end = {a.t_end} s is not allowed: must be > 0 s")
-    res = m.run(p, a.t_end)
+    res = m.checked_run(p, a.t_end)
     if a.csv:
         res.write_csv(a.csv)
     if a.json:
@@ -150,7 +178,10 @@ def cmd_check_params(a) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="brakelab", description="Reproduce and explore two friction-brake papers.")
+    p = _Parser(prog="brakelab", description="Reproduce and explore two friction-brake papers.",
+                epilog=EXIT_CODES)
+    p.add_argument("--debug", action="store_true",
+                   help="show the traceback of an internal error (exit status 3)")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     r = sub.add_parser("reproduce", help="compute every claim; write report.md/json, figures, "
@@ -174,7 +205,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--params", help="TOML parameter file ([parameters] table)")
     s.add_argument("--set", action="append", metavar="NAME=VALUE",
                    help="change one parameter (bare numbers are SI; or give a unit)")
-    s.add_argument("--t-end", type=float, default=None, metavar="SECONDS")
+    s.add_argument("--t-end", type=option_type("--t-end", float, 0, math.inf, "s", lo_open=True),
+                   default=None, metavar="SECONDS",
+                   help="end time; default: until the brake stops (at most 60 s for a brake, "
+                   "600 s for the car)")
     s.add_argument("--csv", help="write the time series to this CSV file")
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=cmd_simulate)
@@ -191,7 +225,8 @@ def build_parser() -> argparse.ArgumentParser:
                      help="the workspace folder (made if missing; a student's files are kept)")
     lab.add_argument("--reset", action="store_true",
                      help="restore the pristine notebooks (changed ones are backed up first)")
-    lab.add_argument("--port", type=int, default=None, help="port (default: JupyterLab's)")
+    lab.add_argument("--port", type=option_type("--port", int, 1, 65535), default=None,
+                     help="port 1..65535 (default: JupyterLab's)")
     lab.add_argument("--no-browser", action="store_true", help="do not open a web browser")
     lab.add_argument("--dry-run", action="store_true", help="print what would be run; change "
                      "nothing")
@@ -205,13 +240,104 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-def main(argv=None) -> int:
-    a = build_parser().parse_args(argv)
+#: options that take a value: ``--t-end -inf`` is read as ``--t-end=-inf`` (argparse
+#: would take the negative value for an option and answer without it)
+VALUE_OPTIONS = ("--t-end", "--n", "--seed", "--port", "--set", "--out", "--csv", "--dir",
+                 "--params", "--only", "--case", "--model", "--tolerances", "--scheduler",
+                 "--executor")
+
+
+def _join_values(argv: list[str]) -> list[str]:
+    out, i = [], 0
+    while i < len(argv):
+        tok = argv[i]
+        if tok in VALUE_OPTIONS and i + 1 < len(argv) and argv[i + 1].startswith("-") \
+                and argv[i + 1] not in VALUE_OPTIONS and not argv[i + 1].startswith("--"):
+            out.append(f"{tok}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(tok)
+        i += 1
+    return out
+
+
+def _check_arguments(a) -> None:
+    """What can be checked before the work starts: output paths, the claim prefix."""
+    cmd = a.command
+    if cmd == "simulate" and a.csv is not None:
+        check_output_file(a.csv, "--csv")
+    elif cmd == "reproduce":
+        check_output_dir(a.out, "--out")
+        if getattr(a, "only", None) is not None:
+            from brakelab.report.targets import targets
+
+            ids = list(targets())
+            if not any(t.startswith(a.only) for t in ids):
+                heads = sorted({".".join(t.split(".")[:2]) for t in ids})
+                raise ParameterError("--only", repr(a.only), "", "a prefix of a claim ID "
+                                     f"(e.g. {', '.join(heads[:6])}, ...): none starts with it")
+    elif cmd == "study" and a.out is not None:
+        check_output_dir(a.out, "--out")
+    elif cmd == "lab":
+        check_output_dir(a.dir, "--dir")
+
+
+def _one_line(text: str, limit: int = 400) -> str:
+    s = " ".join(str(text).split())
+    return s if len(s) <= limit else s[:limit] + " ..."
+
+
+def _quiet_stdout() -> None:
+    """After a closed pipe: point stdout at /dev/null so the exit flush stays quiet."""
     try:
-        return a.func(a)
-    except BrakelabError as e:
-        print(f"brakelab: error: {e}", file=sys.stderr)
-        return 2
+        fd = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(fd, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
+def main(argv=None) -> int:
+    """Run one ``brakelab`` command; return its exit status (see the module docstring)."""
+    argv = [str(x) for x in (sys.argv[1:] if argv is None else argv)]
+    debug = "--debug" in argv        # anywhere on the line, before or after the command
+    argv = [x for x in argv if x != "--debug"]
+    try:
+        a = build_parser().parse_args(_join_values(argv))
+    except SystemExit as e:          # --help (0) or a usage error (2, one line)
+        return e.code if isinstance(e.code, int) else EXIT_BAD_INPUT
+    with warnings.catch_warnings():
+        if not debug:   # numpy/scipy warnings: every result shown is checked instead
+            warnings.simplefilter("ignore")
+        try:
+            _check_arguments(a)
+            code = a.func(a)
+            sys.stdout.flush()
+            return code
+        except BrokenPipeError:      # brakelab models | head -n 1
+            _quiet_stdout()
+            return EXIT_OK
+        except BrakelabError as e:
+            print(f"brakelab: error: {_one_line(e)}", file=sys.stderr)
+            return EXIT_BAD_INPUT
+        except KeyboardInterrupt:
+            print("brakelab: interrupted", file=sys.stderr)
+            return 130
+        except OSError as e:
+            if e.filename is None:
+                return _bug(e, debug)
+            print(f"brakelab: error: cannot use {e.filename}: {e.strerror or e}",
+                  file=sys.stderr)
+            return EXIT_BAD_INPUT
+        except Exception as e:  # noqa: BLE001 - every other exception is a bug
+            return _bug(e, debug)
+
+
+def _bug(e: BaseException, debug: bool) -> int:
+    if debug:
+        traceback.print_exc()
+    print(f"brakelab: internal error (a bug, not your input): {type(e).__name__}: "
+          f"{_one_line(e, 200)}; {REPORT_BUGS}", file=sys.stderr)
+    return EXIT_BUG
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -22,10 +22,8 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import pint
-
 from brakelab.errors import DataFileError, ParameterError
-from brakelab.units import registry
+from brakelab.units import UnitError, to_unit
 
 
 @dataclass(frozen=True)
@@ -60,6 +58,15 @@ class ParamSpec:
     choices: tuple = ()
 
     @property
+    def floor(self) -> float:
+        """The smallest value accepted above an open lower end at 0: ``FLOOR`` times the
+        range's upper end (a smaller positive value is a slip, a zero or a wrong unit,
+        and would divide by almost zero; e.g. ``m2 = 1e-300 kg``); else ``lo``."""
+        if self.lo == 0 and self.lo_open and math.isfinite(self.hi) and self.hi > 0:
+            return FLOOR * self.hi
+        return self.lo
+
+    @property
     def dimensionless(self) -> bool:
         return self.unit in ("", "1", "dimensionless")
 
@@ -82,16 +89,66 @@ class ParamSpec:
             if value_si not in self.choices:
                 raise ParameterError(self.name, value_si, "", self.allowed(), where)
             return value_si
-        v = float(value_si)
+        try:
+            v = float(value_si)
+        except (OverflowError, TypeError, ValueError):
+            raise ParameterError(self.name, value_si, given_unit or self.unit,
+                                 "must be a finite number; " + self.allowed(),
+                                 where) from None
         ok = math.isfinite(v)
         ok = ok and (v > self.lo if self.lo_open else v >= self.lo)
         ok = ok and (v < self.hi if self.hi_open else v <= self.hi)
+        allowed = self.allowed()
+        if ok and v < self.floor:
+            ok = False
+            u = "" if self.dimensionless else f" {self.unit}"
+            allowed += (f", and not below {self.floor:g}{u} (a smaller value would divide "
+                        "by almost zero: a zero or a wrong unit?)")
         if not ok:
             shown = given if given is not None else v
             shown = f"{shown:.12g}" if isinstance(shown, float) else shown
-            raise ParameterError(self.name, shown, given_unit or self.unit,
-                                 self.allowed(), where)
+            raise ParameterError(self.name, shown, given_unit or self.unit, allowed, where)
         return v
+
+
+#: a positive value below FLOOR times the range's upper end is refused (ParamSpec.floor)
+FLOOR = 1e-9
+
+#: the largest parameter or tolerance file read [bytes]; TOML nested deeper than this
+#: many levels is refused (tomllib would recurse until Python's limit)
+MAX_FILE_BYTES = 1_000_000
+MAX_DEPTH = 20
+
+
+def option_type(flag: str, kind=float, lo: float = -math.inf, hi: float = math.inf,
+                unit: str = "", lo_open: bool = False):
+    """An argparse ``type=`` for a numeric option: the value and its allowed range in the
+    one-line message (``argument --port: --port = 70000 is not allowed: ...``).
+
+    >>> option_type("--port", int, 1, 65535)("8888")
+    8888
+    """
+    import argparse
+
+    spec = ParamSpec(flag, unit, lo, hi, lo_open=lo_open)
+    u = f" {unit}" if unit else ""
+    what = "a whole number" if kind is int else "a number"
+
+    def parse(text: str):
+        try:
+            x = kind(text)
+        except (ValueError, OverflowError):
+            raise argparse.ArgumentTypeError(
+                f"{flag} = {text!r}{u} is not allowed: must be {what}; "
+                f"{spec.allowed()}") from None
+        ok = math.isfinite(x) and (x > lo if lo_open else x >= lo) and x <= hi
+        if not ok:
+            raise argparse.ArgumentTypeError(f"{flag} = {text}{u} is not allowed: "
+                                             f"{spec.allowed()}")
+        return x
+
+    parse.__name__ = flag.lstrip("-").replace("-", "_")
+    return parse
 
 
 def _fmt(x: float) -> str:
@@ -140,35 +197,35 @@ def convert(spec: ParamSpec, value, unit: str | None, where: str = ""):
     """Convert ``value`` given in ``unit`` to ``spec.unit`` and check it.
 
     ``unit=None`` means the value came without a unit: allowed only for a
-    dimensionless parameter (or a parameter with ``choices``).
+    dimensionless parameter (or a parameter with ``choices``). The conversion is
+    :func:`brakelab.units.to_unit` (angles and hertz handled strictly).
     """
     if spec.choices:
         return spec.check(value, where=where)
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise ParameterError(spec.name, repr(value), unit or "", "must be a number", where)
-    if unit is None or unit == "":
+    if isinstance(value, int):
+        try:
+            float(value)
+        except OverflowError:
+            raise ParameterError(spec.name, value, unit or spec.unit,
+                                 "too large a number; " + spec.allowed(), where) from None
+    if unit is not None and not isinstance(unit, str):
+        raise ParameterError(spec.name, value, repr(unit),
+                             f"the unit must be text such as \"{spec.unit}\"", where)
+    if unit is None or unit.strip() == "":
         if not spec.dimensionless:
             raise ParameterError(
                 spec.name, value, "(no unit)",
                 f"a value in {spec.unit} needs its unit, e.g. \"{value} {spec.unit}\"",
                 where)
         unit = "dimensionless"
-    ureg = registry()
-    try:
-        q = ureg.Quantity(float(value), unit)
-    except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError,
-            AttributeError, TypeError, ValueError, AssertionError):
-        raise ParameterError(spec.name, value, unit,
-                             f"unknown unit '{unit}'; expected a unit of {spec.unit}",
-                             where) from None
     target = spec.unit if not spec.dimensionless else "dimensionless"
     try:
-        v = q.to(target).magnitude
-    except pint.errors.DimensionalityError:
-        dim = ureg.Quantity(1, target).dimensionality
-        raise ParameterError(spec.name, value, unit,
-                             f"wrong dimension: expected {dim} (e.g. {spec.unit})",
-                             where) from None
+        v = to_unit(value, unit, target)
+    except UnitError as e:
+        raise ParameterError(spec.name, value, unit, f"{e}; expected a unit of {spec.unit}"
+                             if "expected" not in str(e) else str(e), where) from None
     return spec.check(v, given=value, given_unit=unit, where=where)
 
 
@@ -243,19 +300,89 @@ def load_table(table: Mapping, specs: Mapping[str, ParamSpec], where: str,
     return out
 
 
-def read_toml(path: str | Path) -> dict:
-    """Read a TOML file; a malformed one raises DataFileError with the position."""
+def read_toml(path: str | Path, what: str = "parameter file") -> dict:
+    """Read a TOML file; every problem raises DataFileError (one line, with the path).
+
+    Refused: a missing file, a folder or special file (``/dev/zero``), more than
+    :data:`MAX_FILE_BYTES`, text that is not UTF-8 (latin-1, UTF-16, binary), TOML
+    that does not parse (with its position), nesting deeper than :data:`MAX_DEPTH`.
+    """
     p = Path(path)
+    if str(path).strip() == "":
+        raise DataFileError(f"{what}: an empty path is not allowed")
     try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise DataFileError(f"parameter file {p} does not exist") from None
+        if not p.exists():
+            raise DataFileError(f"{what} {p} does not exist")
+        if not p.is_file():
+            raise DataFileError(f"{what} {p} is not a regular file")
+        with p.open("rb") as f:
+            data = f.read(MAX_FILE_BYTES + 1)
     except OSError as e:
-        raise DataFileError(f"parameter file {p} cannot be read: {e.strerror}") from None
+        raise DataFileError(f"{what} {p} cannot be read: {e.strerror or e}") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise DataFileError(f"{what} {p} is larger than {MAX_FILE_BYTES // 1000} kB; "
+                            "a parameter file is a few lines of TOML")
     try:
-        return tomllib.loads(text)
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise DataFileError(f"{what} {p} is not UTF-8 text (byte {e.start}: "
+                            f"{data[e.start:e.start + 1]!r}); save it as UTF-8") from None
+    if text.startswith("\ufeff"):
+        text = text[1:]               # a byte-order mark some editors write
+    try:
+        raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
-        raise DataFileError(f"parameter file {p} is not valid TOML: {e}") from None
+        raise DataFileError(f"{what} {p} is not valid TOML: {e}") from None
+    except RecursionError:
+        raise DataFileError(f"{what} {p}: arrays or tables nested too deeply "
+                            f"(at most {MAX_DEPTH} levels)") from None
+    if _depth(raw) > MAX_DEPTH:
+        raise DataFileError(f"{what} {p}: arrays or tables nested too deeply "
+                            f"(at most {MAX_DEPTH} levels)")
+    return raw
+
+
+def _depth(x, level: int = 0) -> int:
+    if level > MAX_DEPTH:
+        return level
+    if isinstance(x, dict):
+        return max((_depth(v, level + 1) for v in x.values()), default=level + 1)
+    if isinstance(x, list):
+        return max((_depth(v, level + 1) for v in x), default=level + 1)
+    return level
+
+
+def parameter_table(raw: Mapping, path) -> Mapping:
+    """The ``[parameters]`` table of a parameter file read by :func:`read_toml` (or the
+    top level if it has none); DataFileError for any other structure."""
+    if "parameters" not in raw:
+        return raw
+    table = raw["parameters"]
+    if not isinstance(table, Mapping):
+        kind = "an array of tables" if isinstance(table, list) else type(table).__name__
+        raise DataFileError(f"{path}: 'parameters' must be one table [parameters] of "
+                            f"NAME = value lines, not {kind}")
+    extra = set(raw) - {"parameters", "meta"}
+    if extra:
+        raise DataFileError(f"{path}: unknown section(s) {sorted(extra)}; "
+                            "put parameters under [parameters]")
+    return table
+
+
+def load_params(specs: Mapping[str, ParamSpec], defaults: Params, params_file=None,
+                sets: Iterable[str] = ()) -> Params:
+    """``defaults`` changed by a parameter file (``--params``) and ``--set`` assignments,
+    each value unit- and range-checked (the CLI's and the notebooks' one loader)."""
+    p = defaults
+    if params_file:
+        raw = read_toml(params_file)
+        table = parameter_table(raw, params_file)
+        loaded = load_table(table, specs, str(params_file))
+        p = p.replace(**loaded.values)
+    for s in sets or []:
+        k, v = parse_assignment(s, specs)
+        p = p.replace(**{k: v})
+    return p
 
 
 def parse_assignment(text: str, specs: Mapping[str, ParamSpec]):

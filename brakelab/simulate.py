@@ -11,11 +11,14 @@ from __future__ import annotations
 
 import csv
 import importlib
+import io
+import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from brakelab.errors import ResultError
 from brakelab.params import Params, ParamSpec
 
 #: modules that define simulation models (each has a list ``MODELS``)
@@ -40,14 +43,69 @@ class SimResult:
     metrics: dict
     info: dict = field(default_factory=dict)
 
-    def write_csv(self, path) -> None:
+    def write_csv(self, path, max_rows: int | None = None) -> None:
+        """Write the columns to ``path`` atomically (:func:`brakelab.jsonio.atomic_write_text`);
+        at most ``max_rows`` rows (default :data:`brakelab.numeric.budget.MAX_OUTPUT_ROWS`),
+        evenly thinned with the first and the last kept."""
+        from brakelab.jsonio import atomic_write_text
+        from brakelab.numeric.budget import MAX_OUTPUT_ROWS
+
         names = list(self.columns)
         data = np.column_stack([np.asarray(self.columns[n], dtype=float) for n in names])
-        with open(path, "w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(names)
-            for row in data:
-                w.writerow([f"{x:.10g}" for x in row])
+        limit = max_rows or MAX_OUTPUT_ROWS
+        if len(data) > limit:
+            data = data[np.unique(np.linspace(0, len(data) - 1, limit).round().astype(int))]
+        buf = io.StringIO(newline="")
+        w = csv.writer(buf, lineterminator="\n")
+        w.writerow(names)
+        for row in data:
+            w.writerow([f"{x:.10g}" for x in row])
+        atomic_write_text(path, buf.getvalue())
+
+
+#: metrics that cannot be negative (times, distances, forces, torques, amplitudes) and
+#: those that must be positive (dynamic coefficients: a ratio of two friction forces)
+NON_NEGATIVE = ("braking_time", "t_stop", "braking_distance", "period", "force_amplitude",
+                "speed_amplitude", "decay_time", "T_B_steady", "shaft_force_peak",
+                "t_contact")
+POSITIVE = ("Kd", "Kd_max", "Kd_torque")
+#: the energy audit must close to this [-]: the default runs close to 1e-7 or better
+ENERGY_RESIDUAL_MAX = 1e-2
+
+
+def check_metrics(model: str, metrics: dict) -> dict:
+    """``metrics`` if every value is plausible, else ResultError (one line with the reason).
+
+    ``None`` means "does not apply" (e.g. no braking time for a run that did not stop
+    within ``t_end``); a number must be finite, of its possible sign, and the energy
+    residual within :data:`ENERGY_RESIDUAL_MAX`.
+    """
+    def bad(name, v, why):
+        raise ResultError(f"{model}: the result {name} = {v} is not physical ({why}); the "
+                          "inputs are outside what the model resolves")
+
+    def one(name, v, key):
+        if v is None:
+            return
+        x = float(v)
+        if not math.isfinite(x):
+            bad(name, v, "not a finite number")
+        if key in POSITIVE and not x > 0:
+            bad(name, f"{x:.6g}", "a dynamic coefficient is a ratio of forces > 0")
+        if key in NON_NEGATIVE and x < 0:
+            bad(name, f"{x:.6g}", "it cannot be negative")
+        if key == "energy_residual" and abs(x) > ENERGY_RESIDUAL_MAX:
+            bad(name, f"{x:.3g}", f"the energy audit does not close to {ENERGY_RESIDUAL_MAX:g}")
+
+    for k, v in metrics.items():
+        if isinstance(v, dict):
+            for kk, vv in v.items():
+                one(f"{k}.{kk}", vv, k)
+        elif isinstance(v, bool | str):
+            continue
+        else:
+            one(k, v, k)
+    return metrics
 
 
 @dataclass
@@ -73,6 +131,16 @@ class Model:
     specs: Mapping[str, ParamSpec]
     defaults: Callable[[], Params]
     run: Callable[[Params, float | None], SimResult]
+
+    def checked_run(self, params: Params, t_end: float | None = None) -> SimResult:
+        """:attr:`run` after :func:`brakelab.validate.check`, its metrics checked by
+        :func:`check_metrics` (the CLI's path: every result shown is plausible)."""
+        from brakelab.validate import check
+
+        check(self.name, params)
+        res = self.run(params, t_end)
+        check_metrics(self.name, res.metrics)
+        return res
 
 
 def models() -> dict[str, Model]:

@@ -49,6 +49,7 @@ from scipy.integrate import solve_ivp
 
 from brakelab.codegen import numeric_function
 from brakelab.errors import ParameterError, SolverError
+from brakelab.numeric.budget import CAR_T_MAX, MAX_RHS, RhsBudget, car_stiffness, check_t_end
 from brakelab.params import Params, ParamSpec, load_table
 from brakelab.simulate import Model, SimResult
 from brakelab.symbolic import car as S
@@ -284,6 +285,10 @@ class _Run:
         method = "Radau" if self.system == "compressible" else "RK45"
         atol = self.rtol * self.scale
         n_seg = 0
+        f = RhsBudget(MAX_RHS["car"], "car model", "the link is too stiff for the masses "
+                      f"(C_T = {p['C_T']:g} N/m, m2 = {p['m2']:g} kg, m3 = {p['m3']:g} kg) "
+                      "or the pressure too fast (beta, V); shorten --t-end", self.t_end
+                      ).wrap(self.f)
         while t0 < self.t_end and stopped is None:
             n_seg += 1
             if n_seg > 200:
@@ -291,7 +296,7 @@ class _Run:
                                   "the pumps chatter (check F_T, C_T and the masses)")
             events, kinds = self._events()
             kw = {"jac": self.jac} if method == "Radau" else {}
-            sol = solve_ivp(self.f, (t0, self.t_end), y, method=method, rtol=self.rtol,
+            sol = solve_ivp(f, (t0, self.t_end), y, method=method, rtol=self.rtol,
                             atol=atol, events=events, dense_output=True, **kw)
             if sol.status < 0:
                 raise SolverError(f"car model: the ODE solver failed at t = {sol.t[-1]:.4g} s "
@@ -430,8 +435,11 @@ def simulate(p, t_end=None, rtol=1e-8, system=None, extrema=True, decay=True,
         ``speed_amplitude`` [m/s], ``decay_time`` [s], ``energy_residual`` [-].
     """
     system = system or _system(p)
-    horizon = 120.0 if t_end is None else float(t_end)
+    horizon = 120.0 if t_end is None else check_t_end(float(t_end), CAR_T_MAX)
     r = _Run(p, system, rtol, horizon, extrema, decay)
+    if system == "standard":     # the stop Eq. (4) predicts without air drag, or t_end
+        stop = p["v0"] * (p["m1"] + p["m2"] + p["m3"]) / (2 * (p["F_T"] + p["F_CT"]))
+        car_stiffness(p, min(horizon, stop))
     # keep the raw extrema events for classification
     r.run()
     return _result(r, samples)

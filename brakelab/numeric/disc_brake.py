@@ -21,6 +21,7 @@ from brakelab.codegen import numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, SolverError
 from brakelab.numeric.brake_common import CaseFile, contact_specs, operating_specs, spec_table
+from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
 from brakelab.numeric.closed_form import friction_radius
 from brakelab.params import Params, ParamSpec
 from brakelab.simulate import Model, SimResult
@@ -246,7 +247,12 @@ def simulate(
         return Jm.copy()
 
     net = p["T_set"] + p["T_R"]
-    T = t_end if t_end is not None else 4 * p["J"] * p["omega"] / max(net, 1.0) + 2 * t_r + 0.2
+    T = brake_span("disc", p["J"], p["omega"], p["T_set"], p["T_R"], t_r, t_end,
+                   4 * p["J"] * p["omega"] / max(net, 1.0) + 2 * t_r + 0.2)
+    budget = RhsBudget(MAX_RHS["disc-brake"], "disc-brake",
+                       f"the contact is too stiff for this span (k = {p['k']:g} N/m**1.5, "
+                       f"n = {p['n']:g}, k_s = {p['k_s']:g} N/m, d_max = {p['d_max']:g} "
+                       "N*s/m); soften it or shorten --t-end", T)
     y0 = np.array([0.0, 0.0, p["omega"], 0.0, 0.0, 0.0])
     ang_tol = 1e-9 / p["h_p"]
     atol = atol_scale * np.array([1e-7, ang_tol, 1e-6, 1e-5, 1e-3, 1e-3])
@@ -258,7 +264,8 @@ def simulate(
 
     stop.terminal, stop.direction = True, -1
     sol = solve_ivp(
-        rhs, (0.0, T), y0, method=method, jac=jac, rtol=rtol, atol=atol, events=stop, max_step=0.01
+        budget.wrap(rhs), (0.0, T), y0, method=method, jac=jac, rtol=rtol, atol=atol,
+        events=stop, max_step=0.01,
     )
     if sol.status < 0:
         raise SolverError(f"disc-brake integration failed: {sol.message}")

@@ -28,6 +28,7 @@ from brakelab.codegen import numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric.brake_common import CaseFile, contact_specs, operating_specs, spec_table
+from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
 from brakelab.params import Params, ParamSpec, load_table
 from brakelab.simulate import Model, SimResult
 from brakelab.symbolic import drum_brake as S
@@ -410,7 +411,12 @@ def simulate(
     rhs, jac, forces = _rhs_factory(p, st["F_s0"])
     net = p["T_set"] + p["T_R"]
     t_guess = p["J"] * p["omega"] / net if net > 0 else 1.0
-    T = t_end if t_end is not None else 4 * t_guess + 2 * rise(p) + 0.2
+    T = brake_span("drum", p["J"], p["omega"], p["T_set"], p["T_R"], rise(p), t_end,
+                   4 * t_guess + 2 * rise(p) + 0.2)
+    budget = RhsBudget(MAX_RHS["drum-brake"], "drum-brake",
+                       f"the contact is too stiff for this span (k = {p['k']:g} N/m**1.5, "
+                       f"n = {p['n']:g}, k_s = {p['k_s']:g} N/m, d_max = {p['d_max']:g} "
+                       "N*s/m); soften it or shorten --t-end", T)
     y0 = np.array([0.0, 0.0, 0.0, p["omega"], 0.0, 0.0, 0.0, 0.0])
     ang = 1e-9 / p["h_s"]
     atol = atol_scale * np.array([1e-7, ang, ang, 1e-6, 1e-5, 1e-5, 1e-3, 1e-3])
@@ -425,7 +431,7 @@ def simulate(
     try:
         with np.errstate(over="raise"):
             sol = solve_ivp(
-                rhs,
+                budget.wrap(rhs),
                 (0.0, T),
                 y0,
                 method=method,
