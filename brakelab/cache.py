@@ -56,6 +56,45 @@ def _source_hash(func) -> str:
     return h.hexdigest()[:16]
 
 
+#: the envelope every entry is stored in: (FORMAT, the function's qualified name, the
+#: type of the result, the result); an entry that does not unpack to it is derived again
+FORMAT = "brakelab-derivation-1"
+
+
+def load_entry(path: Path, func):
+    """The cached result of ``func`` at ``path``, or ``None`` if the entry is missing,
+    truncated, garbage, stale or holds the wrong object (then it is derived again)."""
+    try:
+        with path.open("rb") as f:
+            env = pickle.load(f)
+    except Exception:  # noqa: BLE001 - any unreadable entry is derived again
+        return None
+    if not (isinstance(env, tuple) and len(env) == 4 and env[0] == FORMAT
+            and env[1] == f"{func.__module__}.{func.__qualname__}"):
+        return None
+    kind, result = env[2], env[3]
+    if f"{type(result).__module__}.{type(result).__qualname__}" != kind:
+        return None
+    return (result,)
+
+
+def store_entry(path: Path, func, result) -> None:
+    """Store ``result`` of ``func`` at ``path`` atomically (temporary file in the same
+    folder, ``os.replace``); a cache that cannot be written only costs time."""
+    from brakelab.errors import OutputPathError
+    from brakelab.jsonio import atomic_write_bytes
+
+    kind = f"{type(result).__module__}.{type(result).__qualname__}"
+    try:
+        data = pickle.dumps((FORMAT, f"{func.__module__}.{func.__qualname__}", kind, result),
+                            protocol=pickle.HIGHEST_PROTOCOL)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write_bytes(path, data)
+    except (OSError, OutputPathError, pickle.PicklingError, TypeError, AttributeError,
+            RecursionError):
+        pass
+
+
 def derivation(func):
     """Cache ``func``'s result in memory and on disk (see module docstring)."""
     memo: dict = {}
@@ -66,25 +105,15 @@ def derivation(func):
         if key in memo:
             return memo[key]
         path = cache_path(func, *args, **kwargs)
-        if path is not None:
-            if path.is_file():
-                try:
-                    with path.open("rb") as f:
-                        memo[key] = pickle.load(f)
-                    return memo[key]
-                except Exception:  # a corrupt or stale entry: derive again
-                    pass
+        if path is not None and path.is_file():
+            hit = load_entry(path, func)
+            if hit is not None:
+                memo[key] = hit[0]
+                return memo[key]
         result = func(*args, **kwargs)
         memo[key] = result
         if path is not None:
-            try:
-                path.parent.mkdir(parents=True, exist_ok=True)
-                tmp = path.with_suffix(f".tmp{os.getpid()}")
-                with tmp.open("wb") as f:
-                    pickle.dump(result, f, protocol=pickle.HIGHEST_PROTOCOL)
-                tmp.replace(path)
-            except (OSError, pickle.PicklingError, TypeError, AttributeError):
-                pass
+            store_entry(path, func, result)
         return result
 
     wrapper.cache_clear = memo.clear

@@ -302,7 +302,11 @@ def main(argv=None) -> int:
     debug = "--debug" in argv        # anywhere on the line, before or after the command
     argv = [x for x in argv if x != "--debug"]
     try:
-        a = build_parser().parse_args(_join_values(argv))
+        parser = build_parser()
+    except Exception as e:  # noqa: BLE001 - a parser that cannot be built is a bug
+        return _bug(e, debug)
+    try:
+        a = parser.parse_args(_join_values(argv))
     except SystemExit as e:          # --help (0) or a usage error (2, one line)
         return e.code if isinstance(e.code, int) else EXIT_BAD_INPUT
     with warnings.catch_warnings():

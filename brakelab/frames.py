@@ -25,6 +25,7 @@ import functools
 import hashlib
 import itertools
 import json
+import os
 import shutil
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -165,9 +166,11 @@ def write_frames(fs: FrameSet, out: Path, log=lambda m: None) -> dict:
     tmp.rename(target)
     if cached is not None:
         try:
+            part = cached.with_name(f"{cached.name}.partial{os.getpid()}")
+            shutil.copytree(target, part)        # complete before it gets its name
             if cached.exists():
                 shutil.rmtree(cached)
-            shutil.copytree(target, cached)
+            part.rename(cached)
         except OSError:  # a read-only cache only costs time
             pass
     log(f"frames: {fs.name}: {fs.size} frame(s)")

@@ -130,21 +130,23 @@ def option_type(flag: str, kind=float, lo: float = -math.inf, hi: float = math.i
     """
     import argparse
 
-    spec = ParamSpec(flag, unit, lo, hi, lo_open=lo_open)
     u = f" {unit}" if unit else ""
     what = "a whole number" if kind is int else "a number"
+    if kind is int:                      # whole numbers printed whole (not 9.22337e+18)
+        allowed = (f"must be {lo:d} {'<' if lo_open else '<='} {flag}"
+                   + (f" <= {hi:d}" if hi < math.inf else "") + u)
+    else:
+        allowed = ParamSpec(flag, unit, lo, hi, lo_open=lo_open).allowed()
 
     def parse(text: str):
         try:
             x = kind(text)
         except (ValueError, OverflowError):
             raise argparse.ArgumentTypeError(
-                f"{flag} = {text!r}{u} is not allowed: must be {what}; "
-                f"{spec.allowed()}") from None
+                f"{flag} = {text!r}{u} is not allowed: must be {what}; {allowed}") from None
         ok = math.isfinite(x) and (x > lo if lo_open else x >= lo) and x <= hi
         if not ok:
-            raise argparse.ArgumentTypeError(f"{flag} = {text}{u} is not allowed: "
-                                             f"{spec.allowed()}")
+            raise argparse.ArgumentTypeError(f"{flag} = {text}{u} is not allowed: {allowed}")
         return x
 
     parse.__name__ = flag.lstrip("-").replace("-", "_")

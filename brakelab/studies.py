@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 import os
+import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -31,6 +32,18 @@ from pathlib import Path
 import numpy as np
 
 from brakelab.errors import DataFileError, ParameterError
+
+#: samples per task at most: a TKT-300 sample takes ~0.1 s, so a finished task (and the
+#: progress bar) moves about once a second
+CHUNK_MAX = 8
+#: the sample count of ``brakelab study``: at least 3 (a rank correlation needs 3), at
+#: most 100,000 (~1 h on two cores at ~0.07 s a sample)
+N_MIN, N_MAX = 3, 100_000
+#: ``brakelab study`` warns (one line on stderr) when its estimate exceeds this [s], and
+#: refuses when it exceeds STUDY_MAX_SECONDS (estimate: the nominal sample's time x n /
+#: workers)
+STUDY_WARN_SECONDS = 60.0
+STUDY_MAX_SECONDS = 4 * 3600.0
 
 
 @dataclass(frozen=True)
@@ -178,7 +191,8 @@ def run_study(model: Callable[[dict], dict], tolerances: Sequence[Tolerance], n:
         ``concurrent.futures.Executor``
         ``local`` uses a process pool on all local cores.
     chunk : int, optional
-        Samples per task (default: about four tasks per worker).
+        Samples per task (default: about four tasks per worker, at most
+        :data:`CHUNK_MAX`, so that the progress moves about once a second).
     progress : bool
         Show a progress bar (tqdm) on stderr.
     """
@@ -188,7 +202,7 @@ def run_study(model: Callable[[dict], dict], tolerances: Sequence[Tolerance], n:
     workers = os.cpu_count() or 1
     if _is_dask_client(executor):
         workers = max(1, sum(executor.nthreads().values()))
-    chunk = chunk or max(1, math.ceil(n / (4 * workers)))
+    chunk = chunk or max(1, min(CHUNK_MAX, math.ceil(n / (4 * workers))))
     chunks = [X[i:i + chunk] for i in range(0, n, chunk)]
     bar = _bar(n, progress)
     results: list = []
@@ -305,13 +319,20 @@ def load_tolerances(path: str | Path | None = None) -> ToleranceSet:
     from brakelab.params import ParamSpec, convert, read_toml, read_value
 
     p = Path(path) if path is not None else data_path(DRUM_TOLERANCES)
-    raw = read_toml(p)
+    raw = read_toml(p, "tolerance file")
+    extra = set(raw) - {"meta", "tolerances"}
+    if extra:
+        raise DataFileError(f"{p}: unknown section(s) {sorted(extra)}; a tolerance file has "
+                            "[meta] and [tolerances.NAME] tables")
     meta = raw.get("meta", {})
+    if not isinstance(meta, dict):
+        raise DataFileError(f"{p}: 'meta' must be a table [meta] (model, case, description), "
+                            f"not {type(meta).__name__}")
     if meta.get("model", "drum-brake") != "drum-brake":
         raise DataFileError(f"{p}: [meta] model = {meta.get('model')!r}: only 'drum-brake' "
                             "has a tolerance study")
     case = meta.get("case", "table3")
-    if case not in D.case_names():
+    if not isinstance(case, str) or case not in D.case_names():
         raise ParameterError("case", case, "", "one of " + ", ".join(D.case_names()), str(p))
     tabs = raw.get("tolerances")
     if not isinstance(tabs, dict) or not tabs:
@@ -319,6 +340,9 @@ def load_tolerances(path: str | Path | None = None) -> ToleranceSet:
     tols = []
     for name, t in tabs.items():
         where = f"{p.name} [tolerances.{name}]"
+        if not isinstance(t, dict):
+            raise DataFileError(f"{where}: must be a table with nominal, half_width, source "
+                                f"(optional dist, lo, hi), not {type(t).__name__} {t!r}"[:300])
         if name not in D.SPECS or D.SPECS[name].choices:
             raise DataFileError(f"{where}: '{name}' is not a numeric parameter of the "
                                 "drum-brake model (see 'brakelab models')")
@@ -339,7 +363,14 @@ def load_tolerances(path: str | Path | None = None) -> ToleranceSet:
         bounds = {}
         for b, default in (("lo", spec.lo), ("hi", spec.hi)):
             bounds[b] = (read_value(spec, t[b], f"{where}, {b}")[0] if b in t else default)
-        tols.append(Tolerance(name, nominal, hw, t.get("dist", "uniform"), bounds["lo"],
+        if not bounds["lo"] <= nominal <= bounds["hi"]:
+            raise ParameterError(f"{name}.lo/hi", f"[{bounds['lo']:g}, {bounds['hi']:g}]",
+                                 spec.unit, f"lo <= nominal = {nominal:g} <= hi", where)
+        dist = t.get("dist", "uniform")
+        if dist not in ("uniform", "normal"):
+            raise ParameterError(f"{name}.dist", repr(dist)[:60], "", "uniform or normal",
+                                 where)
+        tols.append(Tolerance(name, nominal, hw, dist, bounds["lo"],
                               bounds["hi"], str(t["source"])))
     return ToleranceSet("drum-brake", case, tuple(tols), str(meta.get("description", "")),
                         str(p))
@@ -385,12 +416,14 @@ def _warm_tkt300():
 
 def drum_tolerance_study(n: int = 200, seed: int = 1, executor="local",
                          tolerances: str | Path | None = None, chunk: int | None = None,
-                         progress: bool = True):
+                         progress: bool = True, estimate=None):
     """Monte Carlo of the TKT-300 over the tolerances of ``tolerances`` (file).
 
     ``executor``: ``"serial"``, ``"local"`` (process pool on the local cores) or a
     ``distributed.Client``. Returns ``(StudyResult, ToleranceSet, nominal_outputs)``;
     for the same ``n`` and ``seed`` the result is the same bit for bit however it runs.
+    ``estimate(seconds, workers)``, if given, is called with the expected run time (the
+    nominal sample's time x n / workers) before the samples run; it may raise.
     """
     ts = load_tolerances(tolerances)
     _warm_tkt300()          # forked pool workers inherit the generated functions
@@ -400,7 +433,12 @@ def drum_tolerance_study(n: int = 200, seed: int = 1, executor="local",
     mu_t = [t for t in ts.tolerances if t.name == "mu"]
     if mu_t:
         base["mu_set"] = mu_t[0].nominal     # the spring is set for the nominal mu
+    t0 = time.perf_counter()
     nominal = tkt300_model({**base, **{t.name: t.nominal for t in ts.tolerances}})
+    if estimate is not None:
+        workers = (max(1, sum(executor.nthreads().values())) if _is_dask_client(executor)
+                   else 1 if executor == "serial" else os.cpu_count() or 1)
+        estimate(n * (time.perf_counter() - t0) / workers, workers)
     r = run_study(tkt300_model, ts.tolerances, n, seed, base=base, executor=executor,
                   chunk=chunk, progress=progress)
     return r, ts, nominal
@@ -444,12 +482,16 @@ STUDIES = {"drum-tolerance": "TKT-300 drum brake: Monte Carlo over gap, mu, run-
 
 def add_parser(sub) -> None:
     """Add the ``study`` subcommand to the ``brakelab`` parser's subparsers ``sub``."""
+    from brakelab.params import option_type
+
     s = sub.add_parser("study", help="a tolerance study (Monte Carlo), serial, on the local "
                        "cores or on a Dask cluster; the same result for the same seed")
     s.add_argument("name", choices=sorted(STUDIES), help="; ".join(
         f"{k}: {v}" for k, v in STUDIES.items()))
-    s.add_argument("--n", type=int, default=200, help="number of samples (default 200)")
-    s.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
+    s.add_argument("--n", type=option_type("--n", int, N_MIN, N_MAX), default=200,
+                   help=f"number of samples, {N_MIN}..{N_MAX} (default 200)")
+    s.add_argument("--seed", type=option_type("--seed", int, 0, 2**63 - 1), default=1,
+                   help="random seed >= 0 (default 1)")
     s.add_argument("--executor", choices=("serial", "local"), default="local",
                    help="serial, or a process pool on the local cores (default)")
     s.add_argument("--scheduler", metavar="ADDRESS", default=None,
@@ -480,12 +522,22 @@ def cmd_study(a) -> int:
     import json
     import sys
 
-    if a.n < 1:
-        raise ParameterError("--n", a.n, "", "must be >= 1 samples")
+    if not N_MIN <= a.n <= N_MAX:
+        raise ParameterError("--n", a.n, "", f"must be {N_MIN} <= --n <= {N_MAX} samples")
+
+    def estimate(seconds, workers):
+        if seconds > STUDY_MAX_SECONDS:
+            raise ParameterError("--n", a.n, "", f"at most ~{STUDY_MAX_SECONDS / 3600:g} h of "
+                                 f"work: {a.n} samples would take ~{seconds / 3600:.2g} h on "
+                                 f"{workers} worker(s); use fewer samples or a cluster")
+        if seconds > STUDY_WARN_SECONDS:
+            print(f"brakelab: study: {a.n} samples will take about {seconds / 60:.2g} min on "
+                  f"{workers} worker(s)", file=sys.stderr, flush=True)
+
     client = _connect(a.scheduler) if a.scheduler else None
     try:
         r, ts, nominal = drum_tolerance_study(a.n, a.seed, client or a.executor, a.tolerances,
-                                              progress=a.n >= 50)
+                                              progress=a.n >= 50, estimate=estimate)
         where = f"dask {a.scheduler}" if client else a.executor
     finally:
         if client is not None:
@@ -496,27 +548,7 @@ def cmd_study(a) -> int:
                           for t in ts.tolerances],
            "units": DRUM_OUTPUTS, "nominal": nominal, **r.to_dict()}
     if a.out:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        out = Path(a.out)
-        try:
-            out.mkdir(parents=True, exist_ok=True)
-            (out / "study.json").write_text(_json(doc) + "\n")
-        except OSError as e:
-            raise DataFileError(f"--out {out}: cannot write there ({e.strerror})") from None
-        cols = r.names + list(r.outputs)
-        rows = np.column_stack([r.inputs] + [r.outputs[k] for k in r.outputs])
-        np.savetxt(out / "samples.csv", rows, delimiter=",", header=",".join(cols),
-                   comments="", fmt="%.17g")
-        plt.rcParams["svg.hashsalt"] = "brakelab"          # stable SVG ids
-        fig = plot_study(r)
-        fig.savefig(out / "study.png", dpi=110)
-        fig.savefig(out / "study.svg", metadata={"Date": None})
-        plt.close(fig)
-        (out / "summary.txt").write_text(summary_table(doc, where))
+        _write_outputs(Path(a.out), doc, r, where)
     if a.json:
         print(_json({k: v for k, v in doc.items() if k not in ("samples", "outputs")}))
         return 0
@@ -528,14 +560,53 @@ def cmd_study(a) -> int:
         if s[k].get("n", 0) == 0:
             print(f"{k:<14} no finite values")
             continue
-        m = most[k]
         print(f"{k:<14}{nominal[k]:>10.4g}{s[k]['mean']:>10.4g}{s[k]['std']:>10.3g}"
-              f"{s[k]['p05']:>10.4g}{s[k]['p95']:>10.4g}   {m} ({sens[k][m]:+.2f})")
+              f"{s[k]['p05']:>10.4g}{s[k]['p95']:>10.4g}   {_most(sens, most, k)}")
     if a.out:
         print(f"wrote {Path(a.out) / 'study.json'}, samples.csv, study.png/.svg")
     sys.stdout.flush()
     del json
     return 0
+
+
+def _most(sens: dict, most: dict, k: str) -> str:
+    """``"input (+0.83)"``, or ``"none (no variation)"`` when nothing correlates."""
+    m = most.get(k)
+    return f"{m} ({sens[k][m]:+.2f})" if m is not None else "none (no variation)"
+
+
+def _write_outputs(out: Path, doc: dict, r, where: str) -> None:
+    """study.json, samples.csv, study.png/.svg and summary.txt in ``out``, each written
+    atomically (:func:`brakelab.jsonio.atomic_write_bytes`)."""
+    import io
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from brakelab.jsonio import atomic_write_bytes, atomic_write_text
+
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise DataFileError(f"--out {out}: cannot write there ({e.strerror})") from None
+    atomic_write_text(out / "study.json", _json(doc) + "\n")
+    cols = r.names + list(r.outputs)
+    rows = np.column_stack([r.inputs] + [r.outputs[k] for k in r.outputs])
+    buf = io.StringIO()
+    np.savetxt(buf, rows, delimiter=",", header=",".join(cols), comments="", fmt="%.17g")
+    atomic_write_text(out / "samples.csv", buf.getvalue())
+    plt.rcParams["svg.hashsalt"] = "brakelab"          # stable SVG ids
+    fig = plot_study(r)
+    try:
+        for ext, kw in (("png", {"dpi": 110}), ("svg", {"metadata": {"Date": None}})):
+            b = io.BytesIO()
+            fig.savefig(b, format=ext, **kw)
+            atomic_write_bytes(out / f"study.{ext}", b.getvalue())
+    finally:
+        plt.close(fig)
+    atomic_write_text(out / "summary.txt", summary_table(doc, where))
 
 
 def summary_table(doc: dict, where: str) -> str:
@@ -547,10 +618,9 @@ def summary_table(doc: dict, where: str) -> str:
     for k, u in DRUM_OUTPUTS.items():
         if s[k].get("n", 0) == 0:
             continue
-        m = most[k]
         unit = "" if u in ("", "1") else f" [{u}]"
         L.append(f"| {k}{unit} | {nom[k]:.4g} | {s[k]['mean']:.4g} | {s[k]['std']:.3g} | "
-                 f"{s[k]['p05']:.4g} | {s[k]['p95']:.4g} | {m} ({sens[k][m]:+.2f}) |")
+                 f"{s[k]['p05']:.4g} | {s[k]['p95']:.4g} | {_most(sens, most, k)} |")
     L += ["", "Rank correlation of each output with each input:", "",
           "| output | " + " | ".join(doc["inputs"]) + " |",
           "|---|" + "---|" * len(doc["inputs"])]
