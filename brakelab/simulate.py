@@ -90,6 +90,10 @@ def check_metrics(model: str, metrics: dict) -> dict:
         x = float(v)
         if not math.isfinite(x):
             bad(name, v, "not a finite number")
+        if key in POSITIVE and x == 0:
+            raise ResultError(f"{model}: no friction contact during the run ({name} = 0): "
+                              "the rotor stopped, or --t-end ended, before the first "
+                              "contact; raise omega or --t-end")
         if key in POSITIVE and not x > 0:
             bad(name, f"{x:.6g}", "a dynamic coefficient is a ratio of forces > 0")
         if key in NON_NEGATIVE and x < 0:
@@ -135,8 +139,10 @@ class Model:
     def checked_run(self, params: Params, t_end: float | None = None) -> SimResult:
         """:attr:`run` after :func:`brakelab.validate.check`, its metrics checked by
         :func:`check_metrics` (the CLI's path: every result shown is plausible)."""
+        from brakelab.numeric.budget import BRAKE_T_MAX, CAR_T_MAX, check_t_end
         from brakelab.validate import check
 
+        check_t_end(t_end, CAR_T_MAX if self.name.startswith("car") else BRAKE_T_MAX)
         check(self.name, params)
         res = self.run(params, t_end)
         check_metrics(self.name, res.metrics)

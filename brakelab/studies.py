@@ -527,7 +527,7 @@ def cmd_study(a) -> int:
 
     def estimate(seconds, workers):
         if seconds > STUDY_MAX_SECONDS:
-            raise ParameterError("--n", a.n, "", f"at most ~{STUDY_MAX_SECONDS / 3600:g} h of "
+            raise ParameterError("--n", a.n, "", f"at most ~{STUDY_MAX_SECONDS / 3600:.3g} h of "
                                  f"work: {a.n} samples would take ~{seconds / 3600:.2g} h on "
                                  f"{workers} worker(s); use fewer samples or a cluster")
         if seconds > STUDY_WARN_SECONDS:

@@ -32,8 +32,11 @@ BRAKE_T_MAX = 60.0
 #: at 0.3 g in 24 s; the default horizon is 120 s
 CAR_T_MAX = 600.0
 #: right-hand-side evaluations allowed per run; the default runs need ~5e3 (drum,
-#: disc) and ~1.4e4 (car); at ~15-20 us per evaluation the limits cost <= ~10 s
-MAX_RHS = {"drum-brake": 400_000, "disc-brake": 400_000, "car": 500_000}
+#: disc), ~8.5e3 (car, standard, RK45) and ~1.4e4 (car, differential, Radau); at
+#: ~15-20 us per evaluation (~50 us with Radau's Jacobian work for the differential car)
+#: each limit costs <= ~10 s
+MAX_RHS = {"drum-brake": 250_000, "disc-brake": 250_000, "car": 500_000,
+           "car-differential": 200_000}
 #: RK45 right-hand-side evaluations per elastic period of the car at rtol 1e-8
 #: (measured: 8.5e3 evaluations for 30 periods of the default run), for the estimate
 CAR_RHS_PER_PERIOD = 300

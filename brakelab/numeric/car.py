@@ -285,7 +285,8 @@ class _Run:
         method = "Radau" if self.system == "compressible" else "RK45"
         atol = self.rtol * self.scale
         n_seg = 0
-        f = RhsBudget(MAX_RHS["car"], "car model", "the link is too stiff for the masses "
+        f = RhsBudget(MAX_RHS["car" if self.system == "standard" else "car-differential"],
+                      "car model", "the link is too stiff for the masses "
                       f"(C_T = {p['C_T']:g} N/m, m2 = {p['m2']:g} kg, m3 = {p['m3']:g} kg) "
                       "or the pressure too fast (beta, V); shorten --t-end", self.t_end
                       ).wrap(self.f)
