@@ -414,6 +414,9 @@ def parse_assignment(text: str, specs: Mapping[str, ParamSpec]):
     if isinstance(v, str):
         raise ParameterError(name, repr(value.strip()), "", "must be a number (with an "
                              f"optional unit; bare numbers are in {spec.unit})", where)
+    if math.isinf(v) and "inf" not in value.lower():      # 1e999, a 500-digit number
+        raise ParameterError(name, value.strip(), "", "too large a number; "
+                             + spec.allowed(), where)
     if unit is None:
         unit = "dimensionless" if spec.dimensionless else spec.unit
     return name, convert(spec, v, unit, where)
