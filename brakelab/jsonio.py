@@ -78,6 +78,8 @@ def atomic_write_bytes(path, data: bytes) -> Path:
     (b'one', ['x.txt'])
     """
     p = Path(path)
+    if p.exists() and not p.is_file():       # never replace /dev/null or a folder
+        raise OutputPathError(f"cannot write {p}: it exists and is not a regular file")
     tmp = None
     try:
         fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
@@ -117,6 +119,9 @@ def check_output_file(path, flag: str) -> Path:
         raise OutputPathError(f"{flag}: an empty path is not allowed: give a file name")
     if p.is_dir():
         raise OutputPathError(f"{where}: is a directory; give a file name")
+    if p.exists() and not p.is_file():
+        raise OutputPathError(f"{where}: exists and is not a regular file (a device or a "
+                              "pipe); give a file name")
     parent = p.parent
     if not parent.exists():
         _refuse_ancestors(parent, where)

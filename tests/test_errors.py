@@ -41,6 +41,11 @@ def test_csv_paths_refused_before_the_run(tmp_path, capsys):
     (tmp_path / "afile").write_text("x")
     rejected(capsys, ["simulate", "car-standard", "--csv", tmp_path / "afile" / "x.csv"],
              r"afile is a file, not a folder")
+    # never replaced by a regular file (os.replace onto /dev/null would, as root)
+    rejected(capsys, ["simulate", "car-standard", "--csv", "/dev/null"],
+             r"--csv /dev/null: exists and is not a regular file")
+    with pytest.raises(OutputPathError, match="not a regular file"):
+        jsonio.atomic_write_text("/dev/null", "x")
     # a place nobody can write in, also as root (a read-only chmod would not stop root)
     rejected(capsys, ["simulate", "car-standard", "--csv", "/proc/brakelab-x.csv"],
              r"--csv /proc/brakelab-x.csv: cannot write in /proc")
