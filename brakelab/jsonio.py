@@ -119,6 +119,8 @@ def check_output_file(path, flag: str) -> Path:
         raise OutputPathError(f"{flag}: an empty path is not allowed: give a file name")
     if p.is_dir():
         raise OutputPathError(f"{where}: is a directory; give a file name")
+    if str(path).endswith(("/", os.sep)):
+        raise OutputPathError(f"{flag} {path}: ends with '/', a folder; give a file name")
     if p.exists() and not p.is_file():
         raise OutputPathError(f"{where}: exists and is not a regular file (a device or a "
                               "pipe); give a file name")

@@ -379,6 +379,9 @@ def load_params(specs: Mapping[str, ParamSpec], defaults: Params, params_file=No
     if params_file:
         raw = read_toml(params_file)
         table = parameter_table(raw, params_file)
+        if not set(table) - {"description", "source", "note"}:
+            raise DataFileError(f"{params_file}: no parameters found; write them as NAME = "
+                                "value lines under [parameters] (see 'brakelab models')")
         loaded = load_table(table, specs, str(params_file))
         p = p.replace(**loaded.values)
     for s in sets or []:

@@ -38,6 +38,8 @@ def test_csv_paths_refused_before_the_run(tmp_path, capsys):
     rejected(capsys, ["simulate", "car-standard", "--csv", tmp_path / "missing" / "x.csv"],
              r"--csv .*missing does not exist")
     rejected(capsys, ["simulate", "car-standard", "--csv", tmp_path], r"is a directory")
+    rejected(capsys, ["simulate", "car-standard", "--csv", f"{tmp_path}/x.csv/"],
+             r"ends with '/', a folder")
     (tmp_path / "afile").write_text("x")
     rejected(capsys, ["simulate", "car-standard", "--csv", tmp_path / "afile" / "x.csv"],
              r"afile is a file, not a folder")
@@ -89,6 +91,15 @@ def test_parameter_files(tmp_path, capsys, data, pattern):
     f = tmp_path / "p.toml"
     f.write_bytes(data)
     rejected(capsys, ["check-params", f], pattern)
+
+
+@pytest.mark.parametrize("text", ["", "# only a comment\n", "[parameters]\n",
+                                  "[parameters]\ndescription = 'mine'\n"])
+def test_empty_parameter_file_refused_by_every_command(tmp_path, capsys, text):
+    f = tmp_path / "p.toml"
+    f.write_text(text)
+    rejected(capsys, ["closed-form", "--params", f], r"no parameters found")
+    rejected(capsys, ["simulate", "drum-brake", "--params", f], r"no parameters found")
 
 
 def test_parameter_file_not_a_file(tmp_path, capsys):
