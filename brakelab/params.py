@@ -361,7 +361,8 @@ def parameter_table(raw: Mapping, path) -> Mapping:
         return raw
     table = raw["parameters"]
     if not isinstance(table, Mapping):
-        kind = "an array of tables" if isinstance(table, list) else type(table).__name__
+        kind = (("an array of tables" if all(isinstance(x, dict) for x in table)
+                 else "an array") if isinstance(table, list) else type(table).__name__)
         raise DataFileError(f"{path}: 'parameters' must be one table [parameters] of "
                             f"NAME = value lines, not {kind}")
     extra = set(raw) - {"parameters", "meta"}
@@ -376,7 +377,7 @@ def load_params(specs: Mapping[str, ParamSpec], defaults: Params, params_file=No
     """``defaults`` changed by a parameter file (``--params``) and ``--set`` assignments,
     each value unit- and range-checked (the CLI's and the notebooks' one loader)."""
     p = defaults
-    if params_file:
+    if params_file is not None:
         raw = read_toml(params_file)
         table = parameter_table(raw, params_file)
         if not set(table) - {"description", "source", "note"}:

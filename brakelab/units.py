@@ -54,6 +54,9 @@ def parse_unit(unit: str):
 _POWER = re.compile(r"(\*\*|\^)\s*[-+(]*\s*(\d{3,}|\d*\.\d*e|\d+e)")
 _CHAINED = re.compile(r"(\*\*|\^)[^*/^]*(\*\*|\^)")
 MAX_UNIT_CHARS = 80
+#: a unit is letters, digits, blanks and * / ^ ( ) . + - % ° ·; pint would skip a
+#: comment (``# ...``) or a stray ``;`` silently
+_FORBIDDEN = re.compile(r"[^\w\s*/^().+\-%°·]")
 
 
 def _parse(unit: str):
@@ -66,6 +69,9 @@ def _parse(unit: str):
     if len(s) > MAX_UNIT_CHARS:
         raise UnitError(f"a unit of {len(s)} characters cannot be read "
                         f"(at most {MAX_UNIT_CHARS})")
+    bad = _FORBIDDEN.search(s)
+    if bad:
+        raise UnitError(f"unit '{s}': the character {bad.group()!r} has no place in a unit")
     if _POWER.search(s) or _CHAINED.search(s):
         raise UnitError(f"unit '{s}': powers must be small integers, not chained")
     try:
@@ -111,13 +117,15 @@ def to_unit(value: float, unit: str | None, target: str) -> float:
     a_t = _angles(t)
     factor = 1.0
     a_g = _angles(q)
+    named = a_g != 0 or _hertz(q) != 0      # the unit names an angle (rad, deg, Hz, rpm)
     if a_t != 0:
         hz = _hertz(q)
         a_g += hz
         factor = (2 * math.pi) ** hz         # a hertz is one cycle (2 pi rad) per second
-    if a_g != a_t and a_g != 0:
+    if a_g != a_t and (a_g != 0 or (named and a_t != 0)):
         shown = unit.strip()
-        what = "is an angle" if a_g > 0 else "holds an inverse angle"
+        what = ("is an angle" if a_g > 0 else "holds an inverse angle" if a_g < 0
+                else "mixes angle units")
         has = "this quantity has none" if a_t == 0 else f"this quantity has rad**{a_t}"
         raise UnitError(f"unit '{shown}' {what}; {has} (expected {target})")
     try:

@@ -103,6 +103,7 @@ def test_empty_parameter_file_refused_by_every_command(tmp_path, capsys, text):
 
 
 def test_parameter_file_not_a_file(tmp_path, capsys):
+    rejected(capsys, ["closed-form", "--params", ""], r"an empty path is not allowed")
     rejected(capsys, ["closed-form", "--params", tmp_path], r"is not a regular file")
     rejected(capsys, ["closed-form", "--params", "/dev/zero"], r"is not a regular file")
     rejected(capsys, ["closed-form", "--params", tmp_path / "nope.toml"], r"does not exist")
@@ -151,6 +152,9 @@ def test_tolerance_file_not_utf8(tmp_path, capsys):
     ("mu=0.3 rad", r"parameter mu = 0.3 rad .*is an angle; this quantity has none"),
     ("mu=0.3 deg", r"is an angle"),
     ("J=1 furlong", r"unknown unit 'furlong'|wrong dimension"),
+    ("J=1.2 kg*m**2;", r"the character ';' has no place in a unit"),    # pint skips it
+    ("J=1.2 kg*m**2 # c", r"the character '#' has no place"),          # pint: a comment
+    ("omega=10 Hz/rad", r"unit 'Hz/rad' mixes angle units"),
     ("omega=10 m", r"wrong dimension"),
 ])
 def test_unit_strings(capsys, value, pattern):
