@@ -416,8 +416,9 @@ def parse_assignment(text: str, specs: Mapping[str, ParamSpec]):
         return name, spec.check(value.strip(), where=where)
     v, unit = parse_quantity_string(value)
     if isinstance(v, str):
-        raise ParameterError(name, repr(value.strip()), "", "must be a number (with an "
-                             f"optional unit; bare numbers are in {spec.unit})", where)
+        raise ParameterError(name, repr(value.strip()), "", "must be a number" + (
+            " (dimensionless)" if spec.dimensionless else
+            f" (with an optional unit; bare numbers are in {spec.unit})"), where)
     if math.isinf(v) and "inf" not in value.lower():      # 1e999, a 500-digit number
         raise ParameterError(name, value.strip(), "", "too large a number; "
                              + spec.allowed(), where)
