@@ -146,9 +146,9 @@ def _car_differential(p) -> None:
 
     _integer(p, "n_p")
     m = A.reduced_mass(p["J_r"], p["i"], p["n_p"], p["R_r"])
-    for k in ("m2", "m3"):
-        if getattr(p, "sources", {}).get(k) == "set by user":
-            return                           # a mass given explicitly wins over Eq. (3)
+    src = getattr(p, "sources", {})
+    if all(src.get(k) == "set by user" for k in ("m2", "m3")):
+        return                               # masses given explicitly win over Eq. (3)
     spec = A.SPECS["m2"]
     try:
         spec.check(m)

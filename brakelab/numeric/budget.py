@@ -36,10 +36,16 @@ CAR_T_MAX = 600.0
 #: ~15-20 us per evaluation (~50 us with Radau's Jacobian work for the differential car)
 #: each limit costs <= ~10 s
 MAX_RHS = {"drum-brake": 250_000, "disc-brake": 250_000, "car": 500_000,
-           "car-differential": 200_000}
+           "car-differential": 150_000}
 #: RK45 right-hand-side evaluations per elastic period of the car at rtol 1e-8
 #: (measured: 8.5e3 evaluations for 30 periods of the default run), for the estimate
 CAR_RHS_PER_PERIOD = 300
+#: the estimate of :func:`car_stiffness` is rough (within ~2x): it refuses up front only
+#: a run that needs this many times the budget; the counter decides the rest
+PRECHECK_FACTOR = 3.0
+#: the span [s] the estimate of :func:`car_stiffness` assumes for the differential brake
+#: (no closed-form stop time): it stops the car within ~12 s at the stored parameters
+CAR_DIFFERENTIAL_SPAN = 20.0
 #: rows written to a CSV file at most (evenly thinned, first and last kept)
 MAX_OUTPUT_ROWS = 200_000
 
@@ -97,18 +103,20 @@ class RhsBudget:
         return counted
 
 
-def car_stiffness(p, span: float) -> None:
+def car_stiffness(p, span: float, system: str = "car") -> None:
     """Refuse a car whose elastic period is too short for ``span`` [s] within the budget.
 
     The in-phase period ``2 pi / sqrt(C_T (1/m2 + 2/m1))`` (paper A, Eqs. 1, 2) sets
-    RK45's step; the run needs about :data:`CAR_RHS_PER_PERIOD` evaluations per period.
+    RK45's step; the run needs about :data:`CAR_RHS_PER_PERIOD` evaluations per period;
+    refused when that is :data:`PRECHECK_FACTOR` times the budget.
     """
     w = math.sqrt(p["C_T"] * (1 / p["m2"] + 2 / p["m1"]))
     period = 2 * math.pi / w
     need = CAR_RHS_PER_PERIOD * span / period
-    if need > MAX_RHS["car"]:
+    limit = MAX_RHS[system]
+    if need > PRECHECK_FACTOR * limit:
         raise BudgetError(
             f"the link is too stiff for the masses: C_T = {p['C_T']:g} N/m with "
             f"m2 = {p['m2']:g} kg, m1 = {p['m1']:g} kg gives an elastic period of "
             f"{period:.3g} s; {span:.4g} s of braking would need ~{need:.2g} solver "
-            f"evaluations (budget {MAX_RHS['car']}): lower C_T or raise m2, m3")
+            f"evaluations (budget {limit}): lower C_T or raise m2, m3")

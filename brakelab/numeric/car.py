@@ -49,7 +49,14 @@ from scipy.integrate import solve_ivp
 
 from brakelab.codegen import numeric_function
 from brakelab.errors import ParameterError, SolverError
-from brakelab.numeric.budget import CAR_T_MAX, MAX_RHS, RhsBudget, car_stiffness, check_t_end
+from brakelab.numeric.budget import (
+    CAR_DIFFERENTIAL_SPAN,
+    CAR_T_MAX,
+    MAX_RHS,
+    RhsBudget,
+    car_stiffness,
+    check_t_end,
+)
 from brakelab.params import Params, ParamSpec, load_table
 from brakelab.simulate import Model, SimResult
 from brakelab.symbolic import car as S
@@ -440,7 +447,9 @@ def simulate(p, t_end=None, rtol=1e-8, system=None, extrema=True, decay=True,
     r = _Run(p, system, rtol, horizon, extrema, decay)
     if system == "standard":     # the stop Eq. (4) predicts without air drag, or t_end
         stop = p["v0"] * (p["m1"] + p["m2"] + p["m3"]) / (2 * (p["F_T"] + p["F_CT"]))
-        car_stiffness(p, min(horizon, stop))
+    else:
+        stop = CAR_DIFFERENTIAL_SPAN
+    car_stiffness(p, min(horizon, stop), "car" if system == "standard" else "car-differential")
     # keep the raw extrema events for classification
     r.run()
     return _result(r, samples)
