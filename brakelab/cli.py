@@ -271,13 +271,21 @@ def _check_arguments(a) -> None:
         if getattr(a, "only", None) is not None:
             from brakelab.report.targets import targets
 
+            if not a.only.strip():
+                raise ParameterError("--only", repr(a.only), "", "a prefix of a claim ID "
+                                     "(e.g. B.table3); leave --only out for every claim")
+
             ids = list(targets())
             if not any(t.startswith(a.only) for t in ids):
                 heads = sorted({".".join(t.split(".")[:2]) for t in ids})
                 raise ParameterError("--only", repr(a.only), "", "a prefix of a claim ID "
                                      f"(e.g. {', '.join(heads[:6])}, ...): none starts with it")
-    elif cmd == "study" and a.out is not None:
-        check_output_dir(a.out, "--out")
+    elif cmd == "study":
+        if a.out is not None:
+            check_output_dir(a.out, "--out")
+        if a.scheduler is not None and not a.scheduler.strip():
+            raise ParameterError("--scheduler", repr(a.scheduler), "", "a Dask scheduler "
+                                 "address such as tcp://127.0.0.1:8786")
     elif cmd == "lab":
         check_output_dir(a.dir, "--dir")
 

@@ -217,6 +217,8 @@ def test_t_end_values_in_message(capsys, args, pattern):
     (["closed-form", "--case", "table5", "--set", "z=1.5"], r"z = 1.5 .*whole number"),
     (["simulate", "car-differential", "--set", "n_p=2.5"], r"n_p = 2.5 .*whole number"),
     (["reproduce", "--only", "ZZZ"], r"--only = 'ZZZ' .*none starts with it"),
+    (["reproduce", "--only", ""], r"--only = '' .*leave --only out"),
+    (["study", "drum-tolerance", "--scheduler", ""], r"--scheduler = '' .*address"),
     (["lab", "--port", "-1", "--dry-run"], r"--port = -1 is not allowed: must be 1 <="),
     (["lab", "--port", "70000", "--dry-run"], r"--port = 70000 .*<= 65535"),
     (["study", "drum-tolerance", "--seed", "-1"], r"--seed = -1 is not allowed: must be 0"),
