@@ -319,7 +319,8 @@ def main(argv=None) -> int:
         return e.code if isinstance(e.code, int) else EXIT_BAD_INPUT
     with warnings.catch_warnings():
         if not debug:   # numpy/scipy warnings: every result shown is checked instead
-            warnings.simplefilter("ignore")
+            warnings.simplefilter("ignore", RuntimeWarning)
+            warnings.simplefilter("ignore", UserWarning)     # scipy's IntegrationWarning
         try:
             _check_arguments(a)
             code = a.func(a)
