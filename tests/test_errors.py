@@ -310,6 +310,16 @@ def test_study_estimate_refuses(monkeypatch, capsys):
              r"--n = 3 .*at most ~2.78e-10 h of work: 3 samples would take")
 
 
+def test_study_estimate_warns(monkeypatch, capsys):
+    from brakelab import studies
+
+    monkeypatch.setattr(studies, "STUDY_WARN_SECONDS", 0.0)
+    assert main(["study", "drum-tolerance", "--n", "3", "--executor", "serial", "--json"]) == 0
+    err = capsys.readouterr().err
+    assert re.fullmatch(r"brakelab: study: 3 samples will take about .* min on 1 worker\(s\)\n",
+                        err), err
+
+
 def test_constant_output_does_not_crash(capsys):
     """n = 3 with an input that does not vary (half-width 0): no sensitivity, no crash."""
     import numpy as np
