@@ -293,10 +293,10 @@ def study_text(doc: Mapping, name: str, where: str, outputs: Iterable[str],
         if s[k].get("n", 0) == 0:
             table.append((label, "no finite values", "", "", "", "", ""))
             continue
-        m = most[k]
+        m = most.get(k)
         table.append((label, number(nom[k]), number(s[k]["mean"]), number(s[k]["std"]),
                       number(s[k]["p05"]), number(s[k]["p95"]),
-                      f"{m} ({sens[k][m]:+.2f})" if m is not None else "-"))
+                      f"{m} ({sens[k][m]:+.2f})" if m is not None else "none (no variation)"))
     w0 = max(len(head[0]), *(len(r[0]) for r in table)) if table else len(head[0])
     lines.append("results:")
     lines.append(f"  {head[0]:<{w0}}" + "".join(f"{h:>10}" for h in head[1:])

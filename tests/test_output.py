@@ -172,12 +172,12 @@ def test_models_lists_defaults_with_units(capsys):
 
 
 def test_study_prints_units_case_and_inputs(capsys):
-    assert main(["study", "drum-tolerance", "--n", "2", "--executor", "serial"]) == 0
+    assert main(["study", "drum-tolerance", "--n", "3", "--executor", "serial"]) == 0
     out = capsys.readouterr().out
     assert ", case " in out.splitlines()[0]
     assert "braking_time [s]" in out and "T_B_steady [N·m]" in out
     assert re.search(r"^  gap +\d", out, re.M)              # the uncertain inputs, shown
     assert " mm ± " in out
-    doc = _json(capsys, "study", "drum-tolerance", "--n", "2", "--executor", "serial",
+    doc = _json(capsys, "study", "drum-tolerance", "--n", "3", "--executor", "serial",
                 "--json")
     assert doc["case"] and doc["units"]["gap"] == "m" and doc["units"]["braking_time"] == "s"

@@ -13,12 +13,13 @@ people: the counts first, one narrow table per paper, the details below it.
 
 from __future__ import annotations
 
+import io
 import math
 import re
 import traceback
 from pathlib import Path
 
-from brakelab.jsonio import dumps
+from brakelab.jsonio import atomic_write_text, dumps
 from brakelab.report.registry import BASES, STATUSES, Context, Result, registered, sentences
 from brakelab.report.targets import Target, scored, targets
 
@@ -398,7 +399,7 @@ def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction repo
         for r in part:
             details += _detail(r, fig_no)
     lines += details
-    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    atomic_write_text(path, "\n".join(lines) + "\n")
 
 
 def write_report(out: Path, only: str | None = None, log=None, progress=None) -> dict:
@@ -406,7 +407,7 @@ def write_report(out: Path, only: str | None = None, log=None, progress=None) ->
     out = Path(out)
     rows = run_claims(out, only=only, log=log, progress=progress)
     doc = {"claims": rows, "summary": summary(rows)}
-    (out / "report.json").write_text(dumps(doc) + "\n", encoding="utf-8")
+    atomic_write_text(out / "report.json", dumps(doc) + "\n")
     write_tables(rows, out)
     write_markdown(rows, out / "report.md")
     return doc
@@ -429,12 +430,13 @@ def write_tables(rows: list[dict], out: Path) -> None:
         return "" if x is None else str(x)
 
     def dump(name, part):
-        with (d / name).open("w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(cols)
-            for r in part:
-                w.writerow([cell(r[c]) if not (c == "reproduced" and isinstance(r[c], str))
-                            else "symbolic" for c in cols])
+        f = io.StringIO(newline="")
+        w = csv.writer(f)
+        w.writerow(cols)
+        for r in part:
+            w.writerow([cell(r[c]) if not (c == "reproduced" and isinstance(r[c], str))
+                        else "symbolic" for c in cols])
+        atomic_write_text(d / name, f.getvalue())
 
     dump("claims.csv", rows)
     groups: dict[str, list] = {}

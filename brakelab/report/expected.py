@@ -13,6 +13,7 @@ from pathlib import Path
 
 from brakelab.data import data_path
 from brakelab.errors import DataFileError
+from brakelab.jsonio import atomic_write_text
 
 RECORD = "expected_claims.toml"
 
@@ -56,7 +57,7 @@ def write(rows: list[dict], path: Path | None = None) -> Path:
     for r in rows:
         lines.append(f'"{r["id"]}" = {{ status = "{r["status"]}", basis = '
                      f'"{r["basis"] or ""}" }}')
-    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    atomic_write_text(path, "\n".join(lines) + "\n")
     return path
 
 

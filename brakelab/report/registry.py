@@ -16,10 +16,13 @@ quantity (``score`` of the target: the value, or the overshoot ``K_d - 1``) is w
 
 from __future__ import annotations
 
+import io
 import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from brakelab.jsonio import atomic_write_bytes, atomic_write_text
 
 STATUSES = ("pass", "fail", "erratum", "todo")
 #: what a claim rests on, from the weakest evidence to the strongest:
@@ -140,10 +143,14 @@ class Context:
         d = self.out / "figures"
         d.mkdir(parents=True, exist_ok=True)
         paths = []
-        for ext in self.formats:
-            fig.savefig(d / f"{name}.{ext}", dpi=110, metadata=_metadata(ext))
-            paths.append(f"figures/{name}.{ext}")
-        plt.close(fig)
+        try:
+            for ext in self.formats:
+                buf = io.BytesIO()
+                fig.savefig(buf, format=ext, dpi=110, metadata=_metadata(ext))
+                atomic_write_bytes(d / f"{name}.{ext}", buf.getvalue())
+                paths.append(f"figures/{name}.{ext}")
+        finally:
+            plt.close(fig)
         return paths
 
     def table(self, name: str, header, rows) -> str:
@@ -152,10 +159,11 @@ class Context:
 
         d = self.out / "tables"
         d.mkdir(parents=True, exist_ok=True)
-        with (d / f"{name}.csv").open("w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(header)
-            w.writerows(rows)
+        f = io.StringIO(newline="")
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+        atomic_write_text(d / f"{name}.csv", f.getvalue())
         return f"tables/{name}.csv"
 
 
