@@ -1,14 +1,24 @@
-"""A figure kept by a slider panel: made once, redrawn on every move, rendered to PNG.
+"""A figure kept by a slider panel: made once, its data updated on every move.
 
 Making a matplotlib figure and laying it out costs more than the simulations behind a
-slider; :class:`KeptFigure` pays that once. The layout of the first draw is kept and the
-PNG is rendered without ``bbox_inches="tight"``, for an ``ipywidgets.Image``.
+slider; :class:`KeptFigure` pays that once. The layout of the first draw is kept, the
+figure has its own Agg canvas at the panel's resolution (no re-layout, no second canvas
+per frame as ``savefig`` makes), and the frame is encoded as a PNG with fast
+compression (zlib level 1: a 2 x 2 panel in about 5 ms instead of about 100 ms for
+``savefig``'s default) for an ``ipywidgets.Image``. :attr:`KeptFigure.timings` holds the
+split of the last frame: ``redraw`` (new data into the artists), ``draw`` (Agg) and
+``encode`` (PNG), in seconds.
 """
 
 from __future__ import annotations
 
 import io
+import time
 from collections.abc import Callable
+
+#: zlib level of the panels' PNGs: 1 is 5-20x faster than the default 6 and the file
+#: about 1.3x larger, which the local kernel-to-browser link carries in well under 1 ms
+PNG_LEVEL = 1
 
 
 class KeptFigure:
@@ -25,34 +35,159 @@ class KeptFigure:
     >>> x = np.linspace(0, 1, 5)
     >>> k.png(x, x).startswith(b"\\x89PNG") and k.png(x, 2 * x).startswith(b"\\x89PNG")
     True
+    >>> sorted(k.timings)
+    ['draw', 'encode', 'redraw']
     """
 
     def __init__(self, make: Callable, redraw: Callable, dpi: int = 90):
         self.make, self.redraw, self.dpi = make, redraw, dpi
         self.fig = None
+        self.last: bytes | None = None
+        self.timings: dict[str, float] = {}
+
+    def draw(self, *data) -> None:
+        """Put ``data`` into the figure (the first call makes it) and render it with Agg.
+
+        If the redraw left every axes' limits and artists as they were at the last full
+        draw, only the curves (and the legends over them) are drawn onto the kept
+        background of that draw (blitting); otherwise the whole figure is drawn and
+        its background kept anew.
+        """
+        t0 = time.perf_counter()
+        if self.fig is None:
+            import matplotlib.pyplot as plt
+            from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+            self.fig = self.make(*data)
+            plt.close(self.fig)                # not managed by pyplot
+            FigureCanvasAgg(self.fig)          # its own canvas, kept across frames
+            self.fig.set_dpi(self.dpi)
+            self.fig.canvas.draw()
+            self.fig.set_layout_engine(None)   # keep the layout of the first draw
+            self._bg = None
+        else:
+            self.redraw(self.fig, *data)
+        t1 = time.perf_counter()
+        if self._bg is not None and self._state() == self._bg_state:
+            self._draw_curves(restore=True)
+            blit = True
+        else:
+            self._full_draw()
+            blit = False
+        self.timings = {"redraw": t1 - t0, "draw": time.perf_counter() - t1}
+        self.blitted = blit
+
+    def _state(self):
+        """What the background depends on: each axes' limits and its artists."""
+        return [(ax.get_xlim(), ax.get_ylim(), tuple(map(id, ax.get_children())))
+                for ax in self.fig.axes]
+
+    def _full_draw(self) -> None:
+        lines = [ln for ax in self.fig.axes for ln in ax.lines if ln.get_visible()]
+        legends = [ax.get_legend() for ax in self.fig.axes if ax.get_legend()]
+        for a in lines + legends:
+            a.set_visible(False)
+        self.fig.canvas.draw()
+        self._bg = self.fig.canvas.copy_from_bbox(self.fig.bbox)
+        self._bg_state = self._state()
+        for a in lines + legends:
+            a.set_visible(True)
+        self._draw_curves(restore=False)
+
+    def _draw_curves(self, restore: bool) -> None:
+        canvas = self.fig.canvas
+        if restore:
+            canvas.restore_region(self._bg)
+        for ax in self.fig.axes:
+            for ln in ax.lines:
+                ax.draw_artist(ln)
+            if ax.get_legend():
+                ax.draw_artist(ax.get_legend())
+
+    def encode(self) -> bytes:
+        """The last drawn frame as PNG bytes (RGB, zlib level :data:`PNG_LEVEL`)."""
+        import numpy as np
+        from PIL import Image
+
+        t0 = time.perf_counter()
+        rgba = np.asarray(self.fig.canvas.buffer_rgba())
+        buf = io.BytesIO()
+        Image.fromarray(rgba[..., :3]).save(buf, format="PNG", compress_level=PNG_LEVEL)
+        self.last = buf.getvalue()
+        self.timings["encode"] = time.perf_counter() - t0
+        return self.last
 
     def png(self, *data) -> bytes:
         """Draw ``data`` (the first call makes the figure) and return the PNG bytes."""
-        import matplotlib.pyplot as plt
-
-        if self.fig is None:
-            self.fig = self.make(*data)
-            self.fig.canvas.draw()
-            self.fig.set_layout_engine(None)   # keep the layout of the first draw
-            plt.close(self.fig)                # not managed by pyplot; still drawable
-        else:
-            self.redraw(self.fig, *data)
-        buf = io.BytesIO()
-        self.fig.savefig(buf, format="png", dpi=self.dpi)
-        return buf.getvalue()
+        self.draw(*data)
+        return self.encode()
 
 
-def set_curves(ax, x, ys) -> None:
-    """Give the first ``len(ys)`` lines of ``ax`` the data ``(x, y)`` and rescale."""
+#: the axes limits stay while the new data span at least this fraction of them (and lie
+#: inside): the frame holds still under a slider, the curves still fill most of it
+KEEP_LIMITS = 0.6
+
+
+def set_curves(ax, x, ys, keep: float = KEEP_LIMITS) -> None:
+    """Give the first ``len(ys)`` lines of ``ax`` the data ``(x, y)`` and rescale.
+
+    The limits that autoscaling gives are taken only if the data leave the present
+    ones or fill less than ``keep`` of them (``keep=0``: always rescale). Steady limits
+    let :class:`KeptFigure` redraw only the curves.
+    """
+    old = (ax.get_xlim(), ax.get_ylim())
     for line, y in zip(ax.lines, ys, strict=False):
         line.set_data(x, y)
     ax.relim()
     ax.autoscale_view()
+    for (lo, hi), (nlo, nhi), setter in zip(old, (ax.get_xlim(), ax.get_ylim()),
+                                            (ax.set_xlim, ax.set_ylim), strict=True):
+        if lo <= nlo and nhi <= hi and (nhi - nlo) >= keep * (hi - lo):
+            setter(lo, hi)
+
+
+def set_marker(ax, index: int, x) -> bool:
+    """Move the vertical marker line ``ax.lines[index]`` (an ``axvline``) to ``x``.
+
+    Returns False if there is no such line or ``x`` is None (the caller then draws the
+    panel anew: a marker appears or disappears).
+    """
+    if x is None or index >= len(ax.lines):
+        return False
+    ax.lines[index].set_xdata([x, x])
+    return True
+
+
+def thin(x, *ys, n: int = 600):
+    """At most about ``n`` points of the curves ``(x, y...)``: every k-th sample, each
+    curve's extremes between them kept (a peak a slider moves stays visible).
+
+    ``n`` = 600 is the width of a panel's axes in pixels at the widgets' resolution:
+    more points than pixels are not seen.
+
+    >>> import numpy as np
+    >>> x = np.arange(10000.0); y = np.zeros(10000); y[5003] = 1.0
+    >>> tx, (ty,) = thin(x, y, n=100)
+    >>> bool(len(tx) < 400 and ty.max() == 1.0 and tx[0] == 0 and tx[-1] == 9999)
+    True
+    """
+    import numpy as np
+
+    x = np.asarray(x)
+    if len(x) <= n:
+        return x, [np.asarray(y) for y in ys]
+    k = int(np.ceil(len(x) / n))
+    keep = np.zeros(len(x), bool)
+    keep[::k] = True
+    keep[-1] = True
+    m = (len(x) // k) * k
+    for y in ys:
+        y = np.asarray(y)
+        blocks = y[:m].reshape(-1, k)
+        base = np.arange(0, m, k)
+        keep[base + blocks.argmax(axis=1)] = True
+        keep[base + blocks.argmin(axis=1)] = True
+    return x[keep], [np.asarray(y)[keep] for y in ys]
 
 
 def grid_axes(fig, rows: int, cols: int):

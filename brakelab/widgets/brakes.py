@@ -43,15 +43,20 @@ def drum_update(
 def drum_figure(title="Friction forces and braking torque"):
     """The drum widget's kept figure: Fig. 8's friction forces and braking torque."""
     from brakelab.plots import drum_brake as P
-    from brakelab.plots.kept import KeptFigure, set_curves
+    from brakelab.plots.kept import KeptFigure, set_curves, thin
 
-    return KeptFigure(lambda r: P.friction_forces(r, title=title),
-                      lambda fig, r: set_curves(fig.axes[0], r.t, (r.F_f[0], r.T_B, r.F_f[1])))
+    def redraw(fig, r):
+        t, ys = thin(r.t, r.F_f[0], r.T_B, r.F_f[1])
+        set_curves(fig.axes[0], t, ys)
+
+    return KeptFigure(lambda r: P.friction_forces(r, title=title), redraw)
 
 
 def drum_widget():
     """Interactive TKT-300/TKTG-300M: T_B(t), the friction forces and the metrics."""
     import ipywidgets as W
+
+    from brakelab.widgets.panel import Panel, timing_note
 
     s = dict(
         gap_mm=W.FloatSlider(value=0.3, min=0.3, max=1.3, step=0.05, description="gap [mm]"),
@@ -74,18 +79,18 @@ def drum_widget():
         except BrakelabError as e:  # a bad combination (e.g. cannot stop): one line
             msg.value = f"<b>Not possible:</b> {e}"
             return
+        solve = time.perf_counter() - t0
         img.value = drawn.png(r)
-        dt = time.perf_counter() - t0
         m = r.metrics
         kd = ", ".join(f"{k} {v:.3f}" for k, v in m["Kd"].items())
         msg.value = (f"t_B = {m['braking_time']:.4g} s, K_d: {kd}, energy residual "
-                     f"{m['energy_residual']:.1e}  ({1000 * dt:.0f} ms)")
+                     f"{m['energy_residual']:.1e}  {timing_note(solve, drawn)}")
 
     for w in s.values():
         w.observe(show, names="value")
     show()
-    return W.VBox([W.HBox([W.VBox(list(s.values())[:4]), W.VBox(list(s.values())[4:])]),
-                   img, msg])
+    return Panel([W.HBox([W.VBox(list(s.values())[:4]), W.VBox(list(s.values())[4:])]),
+                  img, msg], drawn)
 
 
 def disc_update(gap_mm=0.3, mu=0.42, runout_mm=0.0, J=10.9, T_R=0.0, arrangement="3"):
@@ -105,14 +110,20 @@ def disc_update(gap_mm=0.3, mu=0.42, runout_mm=0.0, J=10.9, T_R=0.0, arrangement
 def disc_figure():
     """The disc widget's kept figure: pad friction forces, braking torque, shaft force."""
     from brakelab.plots import disc_brake as P
-    from brakelab.plots.kept import KeptFigure, set_curves
+    from brakelab.plots.kept import KeptFigure, set_curves, thin
 
-    return KeptFigure(P.forces, lambda fig, r: set_curves(fig.axes[0], r.t, P.force_curves(r)))
+    def redraw(fig, r):
+        t, ys = thin(r.t, *P.force_curves(r))
+        set_curves(fig.axes[0], t, ys)
+
+    return KeptFigure(P.forces, redraw)
 
 
 def disc_widget():
     """Interactive SIME 45K: gap, mu, run-out, inertia, T_R and the Fig. 13 arrangement."""
     import ipywidgets as W
+
+    from brakelab.widgets.panel import Panel, timing_note
 
     s = dict(
         gap_mm=W.FloatSlider(value=0.3, min=0.3, max=1.3, step=0.05, description="gap [mm]"),
@@ -134,14 +145,15 @@ def disc_widget():
         except BrakelabError as e:
             msg.value = f"<b>Not possible:</b> {e}"
             return
+        solve = time.perf_counter() - t0
         img.value = drawn.png(r)
         m = r.metrics
         kd = ", ".join(f"{k} {v:.3f}" for k, v in m["Kd"].items())
         msg.value = (f"t_B = {m['braking_time']:.4g} s, K_d: {kd}, shaft force peak "
-                     f"{m['shaft_force_peak']:.0f} N  ({1000 * (time.perf_counter() - t0):.0f} ms)")
+                     f"{m['shaft_force_peak']:.0f} N  {timing_note(solve, drawn)}")
 
     for w in s.values():
         w.observe(show, names="value")
     show()
-    return W.VBox([W.HBox([W.VBox(list(s.values())[:3]), W.VBox(list(s.values())[3:])]),
-                   img, msg])
+    return Panel([W.HBox([W.VBox(list(s.values())[:3]), W.VBox(list(s.values())[3:])]),
+                  img, msg], drawn)

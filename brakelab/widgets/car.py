@@ -57,12 +57,31 @@ def summary(std, dif) -> str:
             f"{f(d['decay_time'], '.2f')} s")
 
 
+def _redraw(fig, std, dif) -> None:
+    """New data into the kept 2 x 2 figure of :func:`brakelab.plots.car.compare`: the
+    curves thinned to what the panel resolves, the braking- and decay-time markers
+    moved; drawn anew only if a marker appears or disappears."""
+    from brakelab.plots.kept import grid_axes, set_curves, set_marker, thin
+
+    axs = grid_axes(fig, 2, 2)
+    same = True
+    for col, r in enumerate((std, dif)):
+        c = r.columns
+        t, (v2, v1, f12, f13) = thin(c["t"], c["v2"], c["v1"], c["F_C12"], c["F_C13"])
+        for ax, ys, marker in ((axs[0, col], (v2, v1), r.metrics.get("braking_time")),
+                               (axs[1, col], (f12, f13), r.metrics.get("decay_time"))):
+            set_curves(ax, t, ys)
+            has = len(ax.lines) > 2
+            same &= set_marker(ax, 2, marker) if marker else not has
+    if not same:
+        plots.compare(std, dif, axs=axs)
+
+
 def compare_figure():
     """The panel's kept 2 x 2 figure (:func:`brakelab.plots.car.compare`)."""
-    from brakelab.plots.kept import KeptFigure, grid_axes
+    from brakelab.plots.kept import KeptFigure
 
-    return KeptFigure(plots.compare, lambda fig, std, dif: plots.compare(
-        std, dif, axs=grid_axes(fig, 2, 2)), dpi=80)
+    return KeptFigure(plots.compare, _redraw, dpi=80)
 
 
 def explorer(base=None):
@@ -70,6 +89,7 @@ def explorer(base=None):
     import ipywidgets as W
 
     from brakelab.errors import BrakelabError
+    from brakelab.widgets.panel import Panel, timing_note
 
     p = dict(base or C.parameters())
     sliders = {}
@@ -93,14 +113,13 @@ def explorer(base=None):
         except BrakelabError as e:  # a bad combination: say so in one line, keep the panel
             info.value = f"<b>cannot simulate:</b> {e}"
             return
+        solve = time.perf_counter() - t0
         img.value = drawn.png(std, dif)
-        dt = time.perf_counter() - t0
-        info.value = ("<pre>" + summary(std, dif) + f"\n(computed and drawn in {1000 * dt:.0f} "
-                      "ms)</pre>")
+        info.value = "<pre>" + summary(std, dif) + "\n" + timing_note(solve, drawn) + "</pre>"
 
     for s in sliders.values():
         s.observe(redraw, names="value")
     couple.observe(redraw, names="value")
     redraw()
-    return W.VBox([W.HBox([W.VBox(list(sliders.values())[:4]),
-                           W.VBox([*list(sliders.values())[4:], couple])]), info, img])
+    return Panel([W.HBox([W.VBox(list(sliders.values())[:4]),
+                          W.VBox([*list(sliders.values())[4:], couple])]), info, img], drawn)

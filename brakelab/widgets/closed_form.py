@@ -11,6 +11,7 @@ import ipywidgets as w
 
 from brakelab.errors import BrakelabError
 from brakelab.plots import closed_form as plots
+from brakelab.widgets.panel import Panel, timing_note
 
 
 def paper_defaults() -> dict:
@@ -76,16 +77,17 @@ def explorer(defaults: dict | None = None) -> w.Widget:
             if vals["R_i"] >= vals["R_o"]:
                 raise BrakelabError(f"R_i = {vals['R_i']:g} mm must be below R_o = "
                                     f"{vals['R_o']:g} mm")
-            img.value = drawn.png(vals)
-            msg.value = ""
+            img.value = drawn.png(vals)   # the relations are evaluated inside the redraw
         except BrakelabError as e:
             msg.value = f"<b>Not possible:</b> {e}"
-        lowering_ok = vals["T_R"] < vals["T_B"]
-        if not lowering_ok and not msg.value:
-            msg.value = ("<b>Lowering:</b> T_R ≥ T_B, the brake cannot hold the load "
-                         "(no stop).")
+            return
+        note = f"<small>{timing_note(0.0, drawn)}</small>"
+        if vals["T_R"] >= vals["T_B"]:
+            note = ("<b>Lowering:</b> T_R ≥ T_B, the brake cannot hold the load "
+                    "(no stop).<br>" + note)
+        msg.value = note
 
     for sl in s.values():
         sl.observe(update, names="value")
     update()
-    return w.HBox([w.VBox([*s.values(), msg]), img])
+    return Panel([w.HBox([w.VBox([*s.values(), msg]), img])], drawn)
