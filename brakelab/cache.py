@@ -20,8 +20,6 @@ import pickle
 import sys
 from pathlib import Path
 
-import sympy
-
 #: every function decorated with :func:`derivation` in this process (imported modules only)
 REGISTRY: list = []
 
@@ -44,6 +42,8 @@ def cache_path(func, *args, **kwargs) -> Path | None:
 
 
 def _source_hash(func) -> str:
+    import sympy  # here, not at import: a warm process loads generated code without sympy
+
     mod = sys.modules[func.__module__]
     try:
         src = inspect.getsource(mod)

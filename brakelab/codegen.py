@@ -5,16 +5,27 @@ common-subexpression elimination, vectorised over numpy arrays, and writes a
 docstring that states the argument order and each argument's unit, taken from the
 notation registry (:mod:`brakelab.symbolic.notation`). Formulas are written once,
 in the symbolic layer; numeric code calls what this module generates.
+
+:func:`generated` keeps what a builder of such functions returns on disk as an
+importable Python module, keyed by the derivation's hash (the sources of
+``brakelab/symbolic/``, of this module and of the builder's module, the sympy and
+Python versions, the builder's arguments). A warm process imports that module: it
+derives nothing, lambdifies nothing and does not import sympy. The folder is
+``<cache>/generated`` (:func:`brakelab.cache.cache_dir`; ``BRAKELAB_CACHE=off``:
+built in every process).
 """
 
 from __future__ import annotations
 
+import functools
+import hashlib
+import importlib.util
 import inspect
+import os
+import sys
+from pathlib import Path
 
 import numpy as np
-import sympy as sp
-
-from brakelab.symbolic.notation import unit_of
 
 _DOC = """{summary}
 
@@ -50,6 +61,10 @@ def numeric_function(expr, args, name: str, summary: str = "", returns: str = ""
         lambdify's modules; ``"math"`` gives a fast scalar-only function (for ODE
         right-hand sides; Piecewise becomes Python conditionals).
     """
+    import sympy as sp
+
+    from brakelab.symbolic.notation import unit_of
+
     args = list(args)
     f = sp.lambdify(args, expr, modules=modules, cse=True, docstring_limit=0)
     arg_lines = "\n".join(
@@ -72,6 +87,8 @@ DOC_MAX_OPS = 400
 
 def _shown(expr) -> str:
     """The expression as text for the docstring, or a pointer to ``f.expr`` if it is large."""
+    import sympy as sp
+
     try:
         n = sp.count_ops(expr) if not isinstance(expr, list | tuple) else sum(
             sp.count_ops(e) for e in expr)
@@ -85,3 +102,214 @@ def _shown(expr) -> str:
 def as_array(*xs):
     """Broadcast inputs to float arrays (helper for vectorised wrappers)."""
     return np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in xs])
+
+
+# --- generated code kept on disk as importable source -----------------------------------
+#: the folder whose sources every derivation may use (hashed into every key)
+_SYMBOLIC = Path(__file__).resolve().parent / "symbolic"
+#: how the generated modules mark themselves (and what this loader understands)
+FORMAT = "brakelab-generated-1"
+
+
+def _version(dist: str) -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version(dist)
+    except PackageNotFoundError:  # pragma: no cover - sympy is a dependency
+        return "?"
+
+
+def derivation_hash(builder, args=()) -> str:
+    """The key of ``builder(*args)``'s generated code: a hash of every source it can
+    depend on (``brakelab/symbolic/*.py``, this module, the builder's module file), the
+    sympy and Python versions and the arguments."""
+    h = hashlib.sha256(FORMAT.encode())
+    files = sorted(_SYMBOLIC.glob("*.py")) + [Path(__file__).resolve()]
+    mod = sys.modules.get(builder.__module__)
+    if mod is not None and getattr(mod, "__file__", None):
+        files.append(Path(mod.__file__))
+    for f in files:
+        h.update(f.name.encode())
+        h.update(f.read_bytes())
+    h.update(_version("sympy").encode())
+    h.update(sys.version.split()[0].encode())
+    h.update(f"{builder.__module__}.{builder.__qualname__}{args!r}".encode())
+    return h.hexdigest()[:20]
+
+
+def generated_dir() -> Path | None:
+    from brakelab.cache import cache_dir
+
+    d = cache_dir()
+    return None if d is None else d / "generated"
+
+
+def generated(builder):
+    """Decorator: ``builder(*args)`` returns numeric functions (one, or a dict / tuple of
+    them and of plain values); the result is memoised and kept on disk as a Python module
+    (see the module docstring). Loaded functions have the same ``__name__``, docstring,
+    signature and ``args``; ``expr`` (the sympy expression) only when built in-process.
+
+    ``wrapper.path(*args)`` is the module file of those arguments (None if the cache is
+    off); ``wrapper.cache_clear()`` empties the memo.
+    """
+    memo: dict = {}
+
+    def path(*args) -> Path | None:
+        d = generated_dir()
+        if d is None:
+            return None
+        name = f"{builder.__module__}.{builder.__qualname__}".replace(".", "_")
+        return d / f"{name}_{derivation_hash(builder, args)}.py"
+
+    @functools.wraps(builder)
+    def wrapper(*args):
+        if args in memo:
+            return memo[args]
+        file = path(*args)
+        out = _load(file) if file is not None and file.is_file() else None
+        if out is None:
+            out = builder(*args)
+            if file is not None:
+                _store(file, out, f"{builder.__module__}.{builder.__qualname__}{args!r}")
+        memo[args] = out
+        return out
+
+    wrapper.path = path
+    wrapper.cache_clear = memo.clear
+    return wrapper
+
+
+class _NotSource(Exception):
+    """A value that cannot be written as importable source (then nothing is stored)."""
+
+
+def _imports(f) -> list[str]:
+    """Import lines for the global names the generated function ``f`` uses."""
+    import builtins
+    import cmath
+    import dis
+    import math
+
+    names: set[str] = set()
+    stack = [f.__code__]
+    while stack:
+        c = stack.pop()
+        names.update(i.argval for i in dis.get_instructions(c)
+                     if i.opname in ("LOAD_GLOBAL", "LOAD_NAME"))
+        stack.extend(k for k in c.co_consts if inspect.iscode(k))
+    lines = []
+    for n in sorted(names):
+        if n not in f.__globals__:
+            if hasattr(builtins, n):
+                continue
+            raise _NotSource(n)
+        v = f.__globals__[n]
+        if getattr(builtins, n, object()) is v:
+            continue
+        if inspect.ismodule(v):
+            lines.append(f"import {v.__name__} as {n}")
+            continue
+        for mod in (math, np, cmath, builtins):
+            attr = getattr(v, "__name__", None)
+            if attr and getattr(mod, attr, None) is v:
+                lines.append(f"from {mod.__name__} import {attr} as {n}")
+                break
+        else:
+            if isinstance(v, int | float | complex) and not isinstance(v, bool):
+                lines.append(f"{n} = {type(v).__name__}({str(v)!r})")  # nan, inf too
+            else:
+                raise _NotSource(n)
+    return lines
+
+
+def function_source(f, ident: str) -> tuple[str, list[str]]:
+    """The source of the generated function ``f`` renamed ``ident``, with its name,
+    docstring and ``args`` set below the definition, and the import lines it needs
+    (``f`` built in this process or loaded from a generated module)."""
+    import re
+
+    src = inspect.getsource(f)
+    m = re.match(r"def [A-Za-z_][A-Za-z_0-9]*\(", src)
+    if m is None:
+        raise _NotSource(f.__name__)
+    body = f"def {ident}(" + src[m.end():]
+    meta = (f"{ident}.__name__ = {ident}.__qualname__ = {f.__name__!r}\n"
+            f"{ident}.__doc__ = {f.__doc__!r}\n"
+            f"{ident}.args = {tuple(f.args)!r}\n")
+    return body + "\n\n" + meta, _imports(f)
+
+
+def _literal(v) -> str:
+    import ast
+
+    r = repr(v)
+    try:
+        if ast.literal_eval(r) == v:
+            return r
+    except (ValueError, SyntaxError):
+        pass
+    raise _NotSource(type(v).__name__)
+
+
+def _store(file: Path, out, what: str) -> None:
+    """Write ``out`` as a module (silently nothing if a value is not representable or
+    the folder is not writable: the process keeps its in-memory result)."""
+    funcs: list[str] = []
+    imports: set[str] = set()
+
+    def emit(v) -> str:
+        if callable(v) and hasattr(v, "args"):
+            ident = f"_f{len(funcs)}"
+            body, imp = function_source(v, ident)
+            funcs.append(body)
+            imports.update(imp)
+            return ident
+        if isinstance(v, dict):
+            return "{" + ", ".join(f"{k!r}: {emit(x)}" for k, x in v.items()) + "}"
+        if isinstance(v, tuple | list):
+            inner = ", ".join(emit(x) for x in v)
+            return f"({inner},)" if isinstance(v, tuple) else f"[{inner}]"
+        return _literal(v)
+
+    try:
+        result = emit(out)
+    except (_NotSource, OSError, TypeError):
+        return
+    text = "\n".join([f'"""Generated by brakelab.codegen from {what}; do not edit."""',
+                      f"FORMAT = {FORMAT!r}", *sorted(imports), "", *funcs,
+                      f"RESULT = {result}", ""])
+    try:
+        file.parent.mkdir(parents=True, exist_ok=True)
+        tmp = file.with_suffix(f".tmp{os.getpid()}")
+        tmp.write_text(text)
+        tmp.replace(file)
+    except OSError:
+        return
+
+
+def _load(file: Path):
+    """The RESULT of a generated module, its functions given their signatures; None if
+    the file is not a loadable module of this format (it is then built again)."""
+    try:
+        spec = importlib.util.spec_from_file_location(f"_brakelab_gen_{file.stem}", file)
+        mod = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(mod)
+        if getattr(mod, "FORMAT", None) != FORMAT:
+            return None
+        result = mod.RESULT
+    except Exception:  # noqa: BLE001 - any broken file: derive again
+        return None
+    stack = [result]
+    while stack:
+        v = stack.pop()
+        if isinstance(v, dict):
+            stack.extend(v.values())
+        elif isinstance(v, tuple | list):
+            stack.extend(v)
+        elif callable(v) and hasattr(v, "args"):
+            v.__signature__ = inspect.Signature(
+                [inspect.Parameter(a, inspect.Parameter.POSITIONAL_OR_KEYWORD) for a in v.args])
+            v.expr = None
+    return result

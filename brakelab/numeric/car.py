@@ -44,14 +44,13 @@ import functools
 import math
 
 import numpy as np
-import sympy as sp
 from scipy.integrate import solve_ivp
 
+from brakelab.codegen import generated as _kept_source
 from brakelab.codegen import numeric_function
 from brakelab.errors import ParameterError, SolverError
 from brakelab.params import Params, ParamSpec, load_table
 from brakelab.simulate import Model, SimResult
-from brakelab.symbolic import car as S
 
 DECAY_FRACTION = 0.05   # "dynamic loads reduced": elastic amplitude below 5 % of initial
 
@@ -138,9 +137,13 @@ def check(p) -> None:
 
 
 # --- generated functions ----------------------------------------------------------------
-@functools.cache
+@_kept_source   # kept on disk as source: a warm process neither derives nor imports sympy
 def generated(system: str) -> dict:
     """Lambdified right-hand side, Jacobian and force expressions of ``system``."""
+    import sympy as sp
+
+    from brakelab.symbolic import car as S
+
     sm = S.state_model(system)
     args = [*sm.states, *sm.modes, *sm.params]
     out = {
@@ -522,8 +525,10 @@ def amplitude_history(res: SimResult, p) -> np.ndarray:
     return np.hypot(c["F_C12"] - Fqs, p["C_T"] * (c["v1"] - c["v2"]) / om)
 
 
-@functools.cache
+@_kept_source
 def _eq3():
+    from brakelab.symbolic import car as S
+
     d = S.reduced_pump_mass().result
     return numeric_function(d.rhs, [S.J_r, S.i, S.n_p, S.R_r], "m2_eq3",
                             "Reduced pump mass, paper A Eq. (3).", "m2 [kg]")

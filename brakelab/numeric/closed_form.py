@@ -11,15 +11,12 @@ References: paper B, Eqs. (3)-(8), (12), (13), (19).
 
 from __future__ import annotations
 
-import functools
-
 import numpy as np
-import sympy as sp
 
+from brakelab.codegen import generated as _kept_source
 from brakelab.codegen import numeric_function
 from brakelab.errors import NoStopError, ParameterError
 from brakelab.params import ParamSpec
-from brakelab.symbolic import closed_form as S
 
 #: What each closed-form parameter may be (SI units).
 SPECS: dict[str, ParamSpec] = {p.name: p for p in (
@@ -68,9 +65,13 @@ def check(**values):
             raise ParameterError(name, f"{v:g}", spec.unit, spec.allowed())
 
 
-# --- generated functions (built once, on first use) -----------------------------------
-@functools.cache
+# --- generated functions (built once, on first use; kept on disk as source) -------------
+@_kept_source
 def _generated():
+    import sympy as sp
+
+    from brakelab.symbolic import closed_form as S
+
     bt = S.braking_time().result.rhs
     (n1,) = sp.solve(S.drum_torque().result, S.N_1)
     (n2,) = sp.solve(S.eq5, S.N_2)

@@ -9,23 +9,19 @@ caliper's position (the pads' axial normal forces cancel pairwise).
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
-import sympy as sp
 from scipy.integrate import solve_ivp
 
-from brakelab.codegen import numeric_function
+from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, SolverError
 from brakelab.numeric.brake_common import CaseFile, contact_specs, operating_specs, spec_table
 from brakelab.numeric.closed_form import friction_radius
 from brakelab.params import Params, ParamSpec
 from brakelab.simulate import Model, SimResult
-from brakelab.symbolic import disc_brake as S
-from brakelab.symbolic import solver_functions as SF
 
 DATA = "sime45k.toml"
 
@@ -78,8 +74,15 @@ def case(name: str, **changes) -> Params:
     return _CASES.case(name, **changes)
 
 
-@functools.cache
+# built from the symbolic model on first use and kept on disk as source
+# (brakelab.codegen.generated): a warm process neither derives nor imports sympy
+@generated
 def _generated():
+    import sympy as sp
+
+    from brakelab.symbolic import disc_brake as S
+    from brakelab.symbolic import solver_functions as SF
+
     m = S.derive()
     y = list(S.Q) + list(S.U)
     args = y + [S.N_a, S.N_b, S.F_b] + list(S.PARAMS)
@@ -111,12 +114,15 @@ def _generated():
     )
 
 
-t_r = sp.Symbol("t_r", positive=True)
-
-
-@functools.cache
+@generated
 def _fused():
     """Scalar right-hand side and exact Jacobian (contact and STEP substituted), math module."""
+    import sympy as sp
+
+    from brakelab.symbolic import disc_brake as S
+    from brakelab.symbolic import solver_functions as SF
+
+    t_r = sp.Symbol("t_r", positive=True)
     m = S.derive()
     y = list(S.Q) + list(S.U)
     cf = SF.contact_force()
@@ -172,7 +178,8 @@ def _vals(p, F_s0, n_c):
         v_eps=p["v_eps"],
         n_c=n_c,
     )
-    return [float(v[s.name]) for s in S.PARAMS]
+    # S.PARAMS order: the generated functions' arguments after the 4 states and N_a, N_b, F_b
+    return [float(v[name]) for name in _generated()["acc"].args[7:]]
 
 
 def static_state(p, n_c):
@@ -196,6 +203,7 @@ class DiscRun:
     static: dict
     metrics: dict = field(default_factory=dict)
     stopped: bool = False
+    info: dict = field(default_factory=dict)
 
 
 def simulate(
@@ -203,9 +211,14 @@ def simulate(
     t_end: float | None = None,
     rtol: float = 1e-6,
     atol_scale: float = 1.0,
-    method: str = "LSODA",
+    method: str | None = None,
 ) -> DiscRun:
-    """Simulate one braking of the SIME 45K with parameters ``p`` (see :data:`SPECS`)."""
+    """Simulate one braking of the SIME 45K with parameters ``p`` (see :data:`SPECS`).
+
+    ``method``: ``"compiled"`` (default where numba is installed,
+    :mod:`brakelab.numeric.compiled`) or a scipy integrator (``"LSODA"``, the default
+    without numba; ``"Radau"``), as in :func:`brakelab.numeric.drum_brake.simulate`.
+    """
     for name in ("J", "omega", "mu", "T_R", "gap", "runout", "T_set"):
         SPECS[name].check(p[name])
     SPECS["arrangement"].check(p["arrangement"])
@@ -253,16 +266,33 @@ def simulate(
 
     w_stop = p["v_eps"] / R_e(p)  # below the regularisation speed the pads stick
 
-    def stop(t, y):
-        return y[2] - w_stop
+    if method is None:
+        from brakelab.numeric import compiled
 
-    stop.terminal, stop.direction = True, -1
-    sol = solve_ivp(
-        rhs, (0.0, T), y0, method=method, jac=jac, rtol=rtol, atol=atol, events=stop, max_step=0.01
-    )
-    if sol.status < 0:
-        raise SolverError(f"disc-brake integration failed: {sol.message}")
-    t, y = sol.t, sol.y
+        method = "compiled" if compiled.available() else "LSODA"
+    if method == "compiled":
+        from brakelab.numeric import compiled
+
+        with np.errstate(all="ignore"):
+            t, y, status, nfev = compiled.integrate(f_rhs, 2, extra, TR, y0, T, rtol, atol,
+                                                    0.01, 2, w_stop)
+        if status < 0 or not np.isfinite(y).all():
+            raise SolverError(f"disc-brake integration failed: {compiled.STATUS.get(status)}")
+        stopped, info = status == 1, dict(nfev=int(nfev), njev=0, steps=len(t),
+                                           method="compiled")
+    else:
+
+        def stop(t, y):
+            return y[2] - w_stop
+
+        stop.terminal, stop.direction = True, -1
+        sol = solve_ivp(rhs, (0.0, T), y0, method=method, jac=jac, rtol=rtol, atol=atol,
+                        events=stop, max_step=0.01)
+        if sol.status < 0:
+            raise SolverError(f"disc-brake integration failed: {sol.message}")
+        t, y = sol.t, sol.y
+        stopped = bool(sol.t_events[0].size)
+        info = dict(nfev=sol.nfev, njev=sol.njev, steps=len(sol.t), method=method)
     z = np.zeros_like(t)
     a = (*y[:4], z, z, z, *vals)
     pen = np.asarray(G["pen"](*a), float).reshape(2, -1)
@@ -282,7 +312,7 @@ def simulate(
     tx = sum(-math.sin(a) for a in pos)
     ty = sum(math.cos(a) for a in pos)
     shaft = np.vstack([F_tan * tx, F_tan * ty])
-    run = DiscRun(t, y, N, F_f, T_B, shaft, p, st, stopped=bool(sol.t_events[0].size))
+    run = DiscRun(t, y, N, F_f, T_B, shaft, p, st, stopped=stopped, info=info)
     run.metrics = metrics(run)
     return run
 

@@ -17,21 +17,17 @@ re-run with tolerances tightened tenfold (:func:`convergence`).
 
 from __future__ import annotations
 
-import functools
 from dataclasses import dataclass, field
 
 import numpy as np
-import sympy as sp
 from scipy.integrate import solve_ivp
 
-from brakelab.codegen import numeric_function
+from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric.brake_common import CaseFile, contact_specs, operating_specs, spec_table
 from brakelab.params import Params, ParamSpec, load_table
 from brakelab.simulate import Model, SimResult
-from brakelab.symbolic import drum_brake as S
-from brakelab.symbolic import solver_functions as SF
 
 DATA = "tkt300.toml"
 
@@ -125,8 +121,15 @@ def alternative(name: str = "contact_si") -> dict:
 
 
 # --- generated functions ----------------------------------------------------------
-@functools.cache
+# built from the symbolic model on first use and kept on disk as source
+# (brakelab.codegen.generated): a warm process neither derives nor imports sympy
+@generated
 def _generated():
+    import sympy as sp
+
+    from brakelab.symbolic import drum_brake as S
+    from brakelab.symbolic import solver_functions as SF
+
     m = S.derive()
     y = list(S.Q) + list(S.U)
     args = y + [S.N_1, S.N_2, S.F_b] + list(S.PARAMS)
@@ -194,13 +197,15 @@ def _generated():
     return out
 
 
-@functools.cache
+@generated
 def _fused():
     """One scalar function for the right-hand side and one for its Jacobian.
 
     The expressions come from :func:`brakelab.symbolic.drum_brake.fused_rhs` (cached on
     disk); generated with ``modules="math"``: fast for the scalar calls of the integrator.
     """
+    from brakelab.symbolic import drum_brake as S
+
     exprs, jac, args = S.fused_rhs()
     f = numeric_function(
         exprs,
@@ -271,7 +276,7 @@ def _sym_values(p, F_s0) -> list:
         v_eps=p["v_eps"],
         s_w=sense(p),
     )
-    return [float(vals[s.name]) for s in S.PARAMS]
+    return [float(vals[name]) for name in _generated()["static"].args[1:]]  # S.PARAMS order
 
 
 def sense(p) -> float:
@@ -379,7 +384,7 @@ def simulate(
     rtol: float = 1e-6,
     atol_scale: float = 1.0,
     n_out: int | None = None,
-    method: str = "LSODA",
+    method: str | None = None,
 ) -> DrumRun:
     """Simulate one braking of the drum brake with parameters ``p`` (see :data:`SPECS`).
 
@@ -393,10 +398,13 @@ def simulate(
     rtol, atol_scale : float
         Integrator tolerances (``atol_scale`` multiplies the per-state absolute
         tolerances); :func:`convergence` tightens both tenfold.
-    method : str
-        scipy integrator: ``"LSODA"`` (default; switches to BDF when the contact
-        makes the system stiff, analytic Jacobian) or ``"Radau"`` (implicit
-        Runge-Kutta); the tests check that both give the same metrics.
+    method : str, optional
+        ``"compiled"`` (default where numba is installed: the generated right-hand side
+        and a Dormand-Prince 5(4) integrator compiled together,
+        :mod:`brakelab.numeric.compiled`), or a scipy integrator: ``"LSODA"`` (the
+        default without numba; switches to BDF when the contact makes the system stiff,
+        analytic Jacobian) or ``"Radau"`` (implicit Runge-Kutta); the tests check that
+        all give the same metrics.
     """
     for name in ("J", "omega", "mu", "T_R", "gap", "runout", "ovality", "T_set"):
         SPECS[name].check(p[name])
@@ -416,34 +424,14 @@ def simulate(
     atol = atol_scale * np.array([1e-7, ang, ang, 1e-6, 1e-5, 1e-5, 1e-3, 1e-3])
 
     w_stop = p["v_eps"] / p["R_d"]  # below the regularisation speed the linings stick
+    if method is None:
+        from brakelab.numeric import compiled
 
-    def stop(t, y):
-        return y[3] - w_stop
-
-    stop.terminal = True
-    stop.direction = -1
-    try:
-        with np.errstate(over="raise"):
-            sol = solve_ivp(
-                rhs,
-                (0.0, T),
-                y0,
-                method=method,
-                jac=jac,
-                rtol=rtol,
-                atol=atol,
-                events=stop,
-                dense_output=False,
-                max_step=0.01,
-            )
-    except FloatingPointError:
-        raise SolverError(
-            "drum-brake integration overflowed; check the parameters "
-            "(contact stiffness, gap, forces)"
-        ) from None
-    if sol.status < 0:
-        raise SolverError(f"drum-brake integration failed: {sol.message}")
-    t, y = sol.t, sol.y
+        method = "compiled" if compiled.available() else "LSODA"
+    if method == "compiled":
+        t, y, stopped, info = _integrate_compiled(p, st["F_s0"], y0, T, rtol, atol, w_stop)
+    else:
+        t, y, stopped, info = _integrate_scipy(rhs, jac, y0, T, rtol, atol, w_stop, method)
     if n_out is not None and len(t) > n_out:
         keep = np.unique(np.linspace(0, len(t) - 1, n_out).astype(int))
         t, y = t[keep], y[:, keep]
@@ -475,11 +463,58 @@ def simulate(
         pen,
         p,
         st,
-        stopped=bool(sol.t_events[0].size),
-        info=dict(nfev=sol.nfev, njev=sol.njev, steps=len(sol.t)),
+        stopped=stopped,
+        info=info,
     )
     run.metrics = metrics(run)
     return run
+
+
+def _integrate_compiled(p, F_s0, y0, T, rtol, atol, w_stop):
+    """The compiled path (:mod:`brakelab.numeric.compiled`): states x steps, stop flag."""
+    from brakelab.numeric import compiled
+
+    extra = (*_sym_values(p, F_s0), p["k"], p["n"], p["d_max"], p["p_max"], rise(p))
+    with np.errstate(all="ignore"):
+        t, y, status, nfev = compiled.integrate(_fused()[0], 3, extra, p["T_R"], y0, T, rtol,
+                                                atol, 0.01, 3, w_stop)
+    if status < 0 or not np.isfinite(y).all():
+        raise SolverError(f"drum-brake integration failed: {compiled.STATUS.get(status)}; "
+                          "check the parameters (contact stiffness, gap, forces)")
+    return t, y, status == 1, dict(nfev=int(nfev), njev=0, steps=len(t), method="compiled")
+
+
+def _integrate_scipy(rhs, jac, y0, T, rtol, atol, w_stop, method):
+    """scipy's ``solve_ivp`` with the stop event: states x steps, stop flag."""
+
+    def stop(t, y):
+        return y[3] - w_stop
+
+    stop.terminal = True
+    stop.direction = -1
+    try:
+        with np.errstate(over="raise"):
+            sol = solve_ivp(
+                rhs,
+                (0.0, T),
+                y0,
+                method=method,
+                jac=jac,
+                rtol=rtol,
+                atol=atol,
+                events=stop,
+                dense_output=False,
+                max_step=0.01,
+            )
+    except FloatingPointError:
+        raise SolverError(
+            "drum-brake integration overflowed; check the parameters "
+            "(contact stiffness, gap, forces)"
+        ) from None
+    if sol.status < 0:
+        raise SolverError(f"drum-brake integration failed: {sol.message}")
+    return sol.t, sol.y, bool(sol.t_events[0].size), dict(
+        nfev=sol.nfev, njev=sol.njev, steps=len(sol.t), method=method)
 
 
 def metrics(run: DrumRun) -> dict:
