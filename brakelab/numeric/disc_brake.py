@@ -387,7 +387,9 @@ def sim_result(run: DiscRun) -> SimResult:
 
 
 def _run_cli(p: Params, t_end: float | None) -> SimResult:
-    return sim_result(simulate(p, t_end=t_end))
+    # one solve per process: scipy's path (~0.1 s) beats loading numba and the compiled
+    # code (~1 s); the two agree to 1e-3 (tests/test_compiled.py)
+    return sim_result(simulate(p, t_end=t_end, method="LSODA"))
 
 
 MODELS = [

@@ -1,0 +1,100 @@
+"""The compiled solver path (brakelab.numeric.compiled) against scipy's path and an exact
+solution."""
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from brakelab.codegen import numeric_function
+from brakelab.numeric import compiled
+from brakelab.numeric import disc_brake as DB
+from brakelab.numeric import drum_brake as D
+
+#: agreement of the compiled run's metrics with scipy's LSODA run. Both solve at
+#: rtol 1e-6 by different methods; against a run at 1000x tighter tolerances each is
+#: within 2e-3 for these cases (K_d, t_B, torques are maxima and instants read off the
+#: output points), so they differ by at most twice that; 5e-3 is still below the
+#: effect of any parameter step of interest (a 0.05 mm gap step moves K_d by ~1 %).
+AGREE = 5e-3
+KEYS = ("braking_time", "Kd_max", "Kd_torque", "T_B_steady", "shaft_force_peak")
+
+
+def _rel(a: dict, b: dict) -> dict:
+    return {k: abs(a[k] - b[k]) / abs(b[k]) for k in KEYS if b.get(k)}
+
+
+def test_numba_is_there():
+    # numba is a dependency (pyproject): the default path is the compiled one
+    assert compiled.available()
+
+
+@pytest.mark.parametrize("name,t_end", [("table4", None), ("table3", None), ("fig9", 0.35),
+                                        ("fig12_case3", None)])
+def test_drum_compiled_matches_scipy(name, t_end):
+    p = D.case(name)
+    a = D.simulate(p, t_end=t_end, method="compiled")
+    b = D.simulate(p, t_end=t_end, method="LSODA")
+    assert a.info["method"] == "compiled" and b.info["method"] == "LSODA"
+    assert a.stopped == b.stopped
+    if t_end is None:
+        assert a.stopped          # the stop event is kept
+    rel = _rel(a.metrics, b.metrics)
+    assert rel and max(rel.values()) < AGREE, rel
+    for lv in ("lever1", "lever2"):
+        assert abs(a.metrics["Kd"][lv] / b.metrics["Kd"][lv] - 1) < AGREE
+
+
+@pytest.mark.parametrize("changes", [{}, {"arrangement": "1"}, {"gap": 1.0e-3, "T_R": 200.0}])
+def test_disc_compiled_matches_scipy(changes):
+    p = DB.case("table5", **changes)
+    a = DB.simulate(p, method="compiled")
+    b = DB.simulate(p, method="LSODA")
+    assert a.stopped and b.stopped
+    rel = _rel(a.metrics, b.metrics)
+    assert rel and max(rel.values()) < AGREE, rel
+
+
+def test_default_is_compiled_and_off_switch(monkeypatch):
+    p = D.case("table3")
+    assert D.simulate(p).info["method"] == "compiled"
+    monkeypatch.setenv("BRAKELAB_COMPILED", "off")
+    assert not compiled.available()
+    assert D.simulate(p).info["method"] == "LSODA"
+
+
+def _oscillator():
+    """q'' = -w**2 q as a 'model' with one coordinate (the fused-function layout: t, q,
+    u, parameters -> acceleration, torque); torque 0."""
+    t, q, u, w = sp.symbols("t q u w")
+    return numeric_function([-(w**2) * q, sp.Integer(0)], [t, q, u, w], "oscillator",
+                            modules="math")
+
+
+def test_integrator_against_the_exact_solution():
+    w = 7.0
+    core = _oscillator()
+    y0 = np.array([1.0, 0.0, 0.0, 0.0])
+    atol = np.full(4, 1e-12)
+    t, y, status, nfev = compiled.integrate(core, 1, (w,), 0.0, y0, 2.0, 1e-10, atol, 0.05,
+                                            1, -1e9)
+    assert status == 0 and t[-1] == pytest.approx(2.0, abs=1e-12)
+    # Dormand-Prince 5(4) at rtol 1e-10: global error of order 1e-9 over 2.2 periods;
+    # a wrong tableau coefficient gives 1e-3 or worse
+    err = np.max(np.abs(y[0] - np.cos(w * t)))
+    assert err < 1e-7, err
+    assert np.all(np.diff(t) > 0)
+
+
+def test_event_located_on_the_interpolant():
+    # u = -w sin(w t) falls through -w/2 first at w t = pi/6
+    w = 7.0
+    core = _oscillator()
+    y0 = np.array([1.0, 0.0, 0.0, 0.0])
+    t, y, status, _ = compiled.integrate(core, 1, (w,), 0.0, y0, 2.0, 1e-8, np.full(4, 1e-10),
+                                         0.05, 1, -w / 2)
+    assert status == 1
+    # cubic Hermite interpolant of a step of at most 0.05 s: error ~ (w h)**4 / 384
+    assert t[-1] == pytest.approx(math.pi / 6 / w, abs=1e-6)
+    assert y[1, -1] == pytest.approx(-w / 2, abs=1e-6)
