@@ -90,3 +90,132 @@ def derivation(func):
     wrapper.cache_clear = memo.clear
     REGISTRY.append(wrapper)
     return wrapper
+
+
+# --- heavy numeric results ---------------------------------------------------------------
+#: the sources every numeric result may depend on (hashed into every key, with the data
+#: files and the versions of the numeric libraries): an edit anywhere there recomputes
+#: everything
+_RESULT_SOURCES = ("numeric", "symbolic", "codegen.py", "params.py", "simulate.py",
+                   "cache.py", "errors.py")
+_RESULT_LIBS = ("numpy", "scipy", "sympy", "numba")
+
+
+class Unhashable(TypeError):
+    """An argument the results cache cannot fingerprint (the call is then not cached)."""
+
+
+def fingerprint(obj) -> str:
+    """A canonical text of ``obj`` for a cache key: numbers by their float repr, mappings
+    (``Params`` by its values) sorted by key, arrays by dtype, shape and bytes.
+
+    >>> fingerprint({"b": 1, "a": 2.0}) == fingerprint({"a": 2, "b": 1.0})
+    True
+    >>> fingerprint([0.1, "x", None, (True,)])
+    "[0.1,'x',None,(True)]"
+    """
+    import numbers
+    from collections.abc import Mapping
+
+    import numpy as np
+
+    if obj is None or isinstance(obj, bool | str):
+        return repr(obj)
+    if isinstance(obj, numbers.Real):
+        return repr(float(obj))
+    if isinstance(obj, np.ndarray):
+        return f"array({obj.dtype.str},{obj.shape},{hashlib.sha256(obj.tobytes()).hexdigest()})"
+    if isinstance(obj, Mapping):
+        items = sorted((str(k), fingerprint(v)) for k, v in obj.items())
+        return "{" + ",".join(f"{k}:{v}" for k, v in items) + "}"
+    if isinstance(obj, list | tuple):
+        inner = ",".join(fingerprint(x) for x in obj)
+        return f"[{inner}]" if isinstance(obj, list) else f"({inner})"
+    raise Unhashable(type(obj).__name__)
+
+
+@functools.cache
+def _results_code_hash() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    root = Path(__file__).resolve().parent
+    h = hashlib.sha256()
+    for name in _RESULT_SOURCES:
+        path = root / name
+        for f in sorted(path.rglob("*.py")) if path.is_dir() else [path]:
+            h.update(str(f.relative_to(root)).encode())
+            h.update(f.read_bytes())
+    from brakelab.data import data_dir  # defaults read inside (the papers' values, cases)
+
+    for f in sorted(data_dir().rglob("*.toml")):
+        h.update(f.name.encode())
+        h.update(f.read_bytes())
+    for lib in _RESULT_LIBS:
+        try:
+            h.update(f"{lib}={version(lib)}".encode())
+        except PackageNotFoundError:
+            h.update(f"{lib}=-".encode())
+    h.update(sys.version.split()[0].encode())
+    h.update(os.environ.get("BRAKELAB_COMPILED", "").encode())  # which solver path
+    return h.hexdigest()[:16]
+
+
+def results_path(func, *args, **kwargs) -> Path | None:
+    """The file of ``func(*args, **kwargs)`` in the results cache (None: cache off, or an
+    argument without a fingerprint)."""
+    d = cache_dir()
+    if d is None:
+        return None
+    try:
+        key = fingerprint((args, kwargs))
+    except Unhashable:
+        return None
+    k = hashlib.sha256(f"{_results_code_hash()}|{key}".encode()).hexdigest()[:24]
+    return d / "results" / f"{func.__module__}.{func.__qualname__}" / f"{k}.pkl"
+
+
+#: counts of the results cache in this process: {"hit": n, "miss": n} (for the benchmarks)
+RESULT_STATS = {"hit": 0, "miss": 0}
+
+
+def results(func):
+    """Keep ``func``'s results on disk, keyed by the hash of its inputs and of the numeric
+    code (:func:`results_path`): a sweep or a simulation run once by a chapter, a claim
+    or a frame set is loaded, not recomputed, by every later process. Each call returns
+    a fresh copy (callers may change what they get). Exceptions are not kept.
+    ``BRAKELAB_CACHE=off`` computes every call.
+    """
+
+    sig = inspect.signature(func)
+
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        try:   # one key however the arguments are passed (positional, keyword, default)
+            bound = sig.bind(*args, **kwargs)
+            bound.apply_defaults()
+            path = results_path(func, **bound.arguments)
+        except TypeError:
+            path = None
+        if path is not None and path.is_file():
+            try:
+                with path.open("rb") as f:
+                    out = pickle.load(f)
+                RESULT_STATS["hit"] += 1
+                return out
+            except Exception:  # noqa: BLE001 - a corrupt or stale entry: compute again
+                pass
+        RESULT_STATS["miss"] += 1
+        out = func(*args, **kwargs)
+        if path is not None:
+            try:
+                path.parent.mkdir(parents=True, exist_ok=True)
+                tmp = path.with_suffix(f".tmp{os.getpid()}")
+                with tmp.open("wb") as f:
+                    pickle.dump(out, f, protocol=pickle.HIGHEST_PROTOCOL)
+                tmp.replace(path)
+            except (OSError, pickle.PicklingError, TypeError, AttributeError):
+                pass
+        return out
+
+    wrapper.uncached = func
+    return wrapper

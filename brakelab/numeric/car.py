@@ -46,6 +46,7 @@ import math
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from brakelab.cache import results
 from brakelab.codegen import generated as _kept_source
 from brakelab.codegen import numeric_function
 from brakelab.errors import ParameterError, SolverError
@@ -407,6 +408,7 @@ def _split_extrema(r):
 
 
 # --- public API -----------------------------------------------------------------------------
+@results   # kept on disk by its inputs' hash: chapters, claims and frame sets share the runs
 def simulate(p, t_end=None, rtol=1e-8, system=None, extrema=True, decay=True,
              samples=2000) -> SimResult:
     """Simulate paper A's brake with parameters ``p`` (mapping, SI).

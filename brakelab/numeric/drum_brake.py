@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from brakelab.cache import results
 from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
@@ -626,6 +627,7 @@ MODELS = [
 
 
 # --- identification -------------------------------------------------------------------
+@results   # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
 def identify_fig8(targets=None, m_L=None, h_M=None, fit="both", **changes):
     """Grid search of the two values no source gives, from Fig. 8's dynamic coefficients.
 
@@ -669,6 +671,7 @@ def identify_fig8(targets=None, m_L=None, h_M=None, fit="both", **changes):
     return dict(best=best, table=rows)
 
 
+@results   # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
 def joint_fit_fig8_fig9(
     targets=None, gap_fig9=1.25e-3, m_L=(1.0, 2.0, 3.0, 5.0), h_M=(0.05, 0.10, 0.20)
 ):
@@ -703,6 +706,7 @@ def joint_fit_fig8_fig9(
 
 
 # --- run-out / ovality: an upper bound on K_d --------------------------------------
+@results   # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
 def closing_speed(p, gaps) -> np.ndarray:
     """Speed [m/s] of the magnet lever's shoe at its first contact, round drum, per gap [m]."""
     out = []
@@ -715,6 +719,7 @@ def closing_speed(p, gaps) -> np.ndarray:
     return np.asarray(out)
 
 
+@results   # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
 def surface_bound(p, kind: str) -> dict:
     """Upper bound on the dynamic coefficient caused by radial run-out or ovality.
 
@@ -827,6 +832,7 @@ def required_contact(p, T_s: float, t_B: float, half_unit: float = 0.0) -> dict:
     return out
 
 
+@results   # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
 def first_contacts(p, m_L=(1.0, 2.0, 5.0, 8.0), h_M=(0.05, 0.10, 0.30, 0.50)) -> np.ndarray:
     """This model's first lining contact [s after the release] over a grid of the two
     identified lever values (rows m_L [kg], columns h_M [m]); the levers fly on the spring
