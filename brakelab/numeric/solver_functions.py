@@ -8,17 +8,17 @@ The generated functions broadcast over numpy arrays.
 
 from __future__ import annotations
 
-import functools
-
 import numpy as np
-import sympy as sp
 
-from brakelab.codegen import numeric_function
-from brakelab.symbolic import solver_functions as S
+from brakelab.codegen import generated, numeric_function
 
 
-@functools.cache
+@generated   # kept on disk as source: a warm process neither derives nor imports sympy
 def _generated():
+    import sympy as sp
+
+    from brakelab.symbolic import solver_functions as S
+
     xa, xb, ha, hb, xf, xf2 = S.x0, S.x1, S.h0, S.h1, S.x1, S.x2
     kk, e, cmax, d = S.k, S.n, S.d_max, S.p_max
     cf = S.contact_force()
