@@ -116,51 +116,22 @@ def drum_widget_update(**values):
     return r
 
 
-# --- prototypes of the recommended widget redraw (figure made once, lines updated) ---------
-class ReusedFigure:
-    """A widget redraw that keeps one figure: on each update only the line data change,
-    the layout computed at the first draw is kept, and the PNG is rendered without
-    ``bbox_inches="tight"`` (shown e.g. in an ``ipywidgets.Image``).
+# --- the slider panels: one move split into solve, draw and encode ------------------------
+def panels() -> dict:
+    """For each slider panel: ``(solve(k), kept_figure())`` where ``solve(k)`` is the
+    solving half of one move for the k-th of two neighbouring slider positions (one
+    slider step apart, as a student moves) and returns the arguments of the kept
+    figure's draw; the figure is the panel's own (brakelab.widgets.*)."""
+    from brakelab.widgets import brakes as WB
+    from brakelab.widgets import car as WC
+    from brakelab.widgets import closed_form as WF
 
-    ``make(result)`` builds the figure (the owners' plot function); ``lines(result)``
-    gives the new (x, y) of every line of every axes, in the order the plot made them.
-    """
-
-    def __init__(self, make, lines, first):
-        import matplotlib.pyplot as plt
-
-        self.fig = make(first)
-        self.fig.canvas.draw()
-        self.fig.set_layout_engine(None)     # freeze the constrained layout
-        self._lines = lines
-        plt.close(self.fig)                  # not managed by pyplot; still drawable
-
-    def update(self, result) -> int:
-        import io
-
-        data = iter(self._lines(result))
-        for ax in self.fig.axes:
-            for ln in ax.lines:
-                if len(ln.get_xdata()) > 2:  # the curves, not the vertical markers
-                    ln.set_data(*next(data))
-            ax.relim()
-            ax.autoscale_view()
-        buf = io.BytesIO()
-        self.fig.savefig(buf, format="png")
-        return buf.tell()
-
-
-def drum_lines(r):
-    return [(r.t, r.F_f[0]), (r.t, r.T_B), (r.t, r.F_f[1])]
-
-
-def car_lines(pair):
-    """The curves of brakelab.plots.car.compare in fig.axes order (the dotted markers of
-    braking and decay time stay: moving them is one set_xdata each, negligible)."""
-    std, dif = pair
-    c = [std.columns, dif.columns]
-    # compare(): axes order [0,0] std speed, [0,1] dif speed, [1,0] std links, [1,1] dif links
-    return [(c[0]["t"], c[0]["v2"]), (c[0]["t"], c[0]["v1"]),
-            (c[1]["t"], c[1]["v2"]), (c[1]["t"], c[1]["v1"]),
-            (c[0]["t"], c[0]["F_C12"]), (c[0]["t"], c[0]["F_C13"]),
-            (c[1]["t"], c[1]["F_C12"]), (c[1]["t"], c[1]["F_C13"])]
+    d = WF.paper_defaults()
+    start = {k: s.value for k, s in WF.sliders(d).items()}
+    return {
+        "paper_A": (lambda k: WC.update({"v0": (50 + k) / 3.6}), WC.compare_figure),
+        "drum": (lambda k: (WB.drum_update(gap_mm=0.5 + 0.05 * k),), WB.drum_figure),
+        "disc": (lambda k: (WB.disc_update(gap_mm=0.5 + 0.05 * k),), WB.disc_figure),
+        "closed_form": (lambda k: ({**start, "J": start["J"] + 0.005 * k},),
+                        lambda: WF.overview_figure(d)),
+    }

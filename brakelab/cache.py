@@ -164,7 +164,7 @@ def results_path(func, *args, **kwargs) -> Path | None:
     """The file of ``func(*args, **kwargs)`` in the results cache (None: cache off, or an
     argument without a fingerprint)."""
     d = cache_dir()
-    if d is None:
+    if d is None or os.environ.get("BRAKELAB_RESULTS") == "off":
         return None
     try:
         key = fingerprint((args, kwargs))
@@ -183,7 +183,8 @@ def results(func):
     code (:func:`results_path`): a sweep or a simulation run once by a chapter, a claim
     or a frame set is loaded, not recomputed, by every later process. Each call returns
     a fresh copy (callers may change what they get). Exceptions are not kept.
-    ``BRAKELAB_CACHE=off`` computes every call.
+    ``BRAKELAB_CACHE=off`` or ``BRAKELAB_RESULTS=off`` (results only; the benchmarks
+    time the computation) computes every call.
     """
 
     sig = inspect.signature(func)

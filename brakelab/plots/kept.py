@@ -49,9 +49,10 @@ class KeptFigure:
         """Put ``data`` into the figure (the first call makes it) and render it with Agg.
 
         If the redraw left every axes' limits and artists as they were at the last full
-        draw, only the curves (and the legends over them) are drawn onto the kept
-        background of that draw (blitting); otherwise the whole figure is drawn and
-        its background kept anew.
+        draw, only the curves are drawn onto the kept background of that draw
+        (blitting) and the legends' kept pixels put over them; otherwise the whole
+        figure is drawn and background and legends kept anew. Either way a legend covers
+        the curves under it (as an opaque box).
         """
         t0 = time.perf_counter()
         if self.fig is None:
@@ -78,31 +79,53 @@ class KeptFigure:
         self.blitted = blit
 
     def _state(self):
-        """What the background depends on: each axes' limits and its artists."""
-        return [(ax.get_xlim(), ax.get_ylim(), tuple(map(id, ax.get_children())))
+        """What the background depends on: each axes' limits, its artists, its texts."""
+        from matplotlib.text import Text
+
+        def texts(ax):
+            out = [t.get_text() for t in ax.get_children() if isinstance(t, Text)]
+            leg = ax.get_legend()
+            return tuple(out + ([t.get_text() for t in leg.get_texts()] if leg else []))
+
+        return [(ax.get_xlim(), ax.get_ylim(), tuple(map(id, ax.get_children())), texts(ax))
                 for ax in self.fig.axes]
 
+    def _dynamic(self, ax) -> list:
+        """The artists of ``ax`` drawn every frame (in z-order): curves, filled areas,
+        patches; everything else is background."""
+        arts = [*ax.lines, *ax.collections, *ax.patches]
+        return sorted(arts, key=lambda a: a.get_zorder())
+
     def _full_draw(self) -> None:
-        lines = [ln for ax in self.fig.axes for ln in ax.lines if ln.get_visible()]
+        """Draw the background (all but the :meth:`_dynamic` artists and the legends),
+        keep it and each legend's pixels drawn on it, then put the curves on top."""
+        dyn = [a for ax in self.fig.axes for a in self._dynamic(ax) if a.get_visible()]
         legends = [ax.get_legend() for ax in self.fig.axes if ax.get_legend()]
-        for a in lines + legends:
+        for a in dyn + legends:
             a.set_visible(False)
-        self.fig.canvas.draw()
-        self._bg = self.fig.canvas.copy_from_bbox(self.fig.bbox)
+        canvas = self.fig.canvas
+        canvas.draw()
+        self._bg = canvas.copy_from_bbox(self.fig.bbox)
         self._bg_state = self._state()
-        for a in lines + legends:
+        for a in dyn + legends:
             a.set_visible(True)
-        self._draw_curves(restore=False)
+        renderer = canvas.get_renderer()
+        self._legends = []
+        for leg in legends:   # a legend's text is the slow part of a frame: drawn once
+            leg.axes.draw_artist(leg)
+            self._legends.append(canvas.copy_from_bbox(leg.get_window_extent(renderer)))
+        self._draw_curves(restore=True)
 
     def _draw_curves(self, restore: bool) -> None:
+        """The kept background, the dynamic artists, the kept legends over them."""
         canvas = self.fig.canvas
         if restore:
             canvas.restore_region(self._bg)
         for ax in self.fig.axes:
-            for ln in ax.lines:
-                ax.draw_artist(ln)
-            if ax.get_legend():
-                ax.draw_artist(ax.get_legend())
+            for a in self._dynamic(ax):
+                ax.draw_artist(a)
+        for region in self._legends:
+            canvas.restore_region(region)
 
     def encode(self) -> bytes:
         """The last drawn frame as PNG bytes (RGB, zlib level :data:`PNG_LEVEL`)."""
@@ -188,6 +211,60 @@ def thin(x, *ys, n: int = 600):
         keep[base + blocks.argmax(axis=1)] = True
         keep[base + blocks.argmin(axis=1)] = True
     return x[keep], [np.asarray(y)[keep] for y in ys]
+
+
+def _hold(ax, lims) -> None:
+    """Set ``ax``'s limits to ``lims`` ((x0, x1), (y0, y1)) unless the present ones
+    contain them and they span at least :data:`KEEP_LIMITS` of the present ones."""
+    for (lo, hi), (nlo, nhi), setter in zip((ax.get_xlim(), ax.get_ylim()), lims,
+                                            (ax.set_xlim, ax.set_ylim), strict=True):
+        if not (lo <= nlo and nhi <= hi and (nhi - nlo) >= KEEP_LIMITS * (hi - lo)):
+            setter(nlo, nhi)
+
+
+def transplant(src, dst) -> bool:
+    """Give the figure ``dst`` the data of ``src``, a figure drawn by the same plot
+    function into axes of the same layout: the curves' data, the filled areas' paths,
+    the patches' geometry, the texts (titles, labels, legend entries) and the limits
+    (held as :func:`set_curves` holds them). Returns False (nothing changed) if the two
+    do not have the same artists in the same order; the caller then draws anew.
+
+    Re-plotting into a scratch figure that is never drawn costs little; drawing is what
+    costs. With the data moved over, :class:`KeptFigure` blits the curves while axes and
+    texts stay.
+    """
+    from matplotlib.collections import Collection
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch, Rectangle
+    from matplotlib.text import Text
+
+    pairs = []
+    if len(src.axes) != len(dst.axes):
+        return False
+    for a, b in zip(src.axes, dst.axes, strict=True):
+        ca, cb = a.get_children(), b.get_children()
+        if [type(x) for x in ca] != [type(x) for x in cb]:
+            return False
+        pairs.append((a, b, ca, cb))
+    for a, b, ca, cb in pairs:
+        for x, y in zip(ca, cb, strict=True):
+            if isinstance(x, Line2D):
+                y.set_data(*x.get_data())
+            elif isinstance(x, Collection):
+                y.set_paths(x.get_paths())
+            elif isinstance(x, Rectangle):
+                y.set_bounds(x.get_x(), x.get_y(), x.get_width(), x.get_height())
+            elif isinstance(x, Patch) and hasattr(x, "get_xy"):
+                y.set_xy(x.get_xy())
+            elif isinstance(x, Text) and x.get_text() != y.get_text():
+                y.set_text(x.get_text())
+        la, lb = a.get_legend(), b.get_legend()
+        if la is not None and lb is not None:
+            for x, y in zip(la.get_texts(), lb.get_texts(), strict=False):
+                if x.get_text() != y.get_text():
+                    y.set_text(x.get_text())
+        _hold(b, (a.get_xlim(), a.get_ylim()))
+    return True
 
 
 def grid_axes(fig, rows: int, cols: int):

@@ -56,11 +56,25 @@ def render(values: dict, fixed: dict, axs=None):
 
 
 def overview_figure(fixed: dict):
-    """The explorer's kept figure: :func:`render` made once, redrawn into its axes."""
-    from brakelab.plots.kept import KeptFigure, grid_axes
+    """The explorer's kept figure: :func:`render` made once; a move re-plots into a
+    scratch copy that is never drawn and moves its data over
+    (:func:`brakelab.plots.kept.transplant`), so only the curves are drawn again."""
+    from brakelab.plots.kept import KeptFigure, grid_axes, transplant
 
-    return KeptFigure(lambda v: render(v, fixed),
-                      lambda fig, v: render(v, fixed, axs=grid_axes(fig, 2, 2)), dpi=80)
+    scratch = {}
+
+    def redraw(fig, v):
+        if "fig" not in scratch:
+            import matplotlib.pyplot as plt
+
+            scratch["fig"] = render(v, fixed)
+            plt.close(scratch["fig"])
+        s = scratch["fig"]
+        render(v, fixed, axs=grid_axes(s, 2, 2))
+        if not transplant(s, fig):          # another set of artists: draw it in place
+            render(v, fixed, axs=grid_axes(fig, 2, 2))
+
+    return KeptFigure(lambda v: render(v, fixed), redraw, dpi=80)
 
 
 def explorer(defaults: dict | None = None) -> w.Widget:
