@@ -12,13 +12,10 @@ import pytest
 from _common import (
     FIG9_FINE_GAPS_MM,
     FIG9_PAPER_GAPS_MM,
-    ReusedFigure,
-    car_lines,
     car_params,
     car_widget_plot,
     car_widget_solve,
     car_widget_update,
-    drum_lines,
     drum_widget_plot,
     drum_widget_update,
     fig9_sweep,
@@ -93,8 +90,15 @@ def test_sim_car_differential(benchmark):
 
 
 def test_sim_drum_brake(benchmark):
-    """The CLI model drum-brake with its defaults (Table 4 inputs, electromagnet)."""
+    """The CLI model drum-brake with its defaults (Table 4 inputs, electromagnet), on the
+    default (compiled) path."""
     r = benchmark(D.simulate, D.case("table4"))
+    assert r.stopped
+
+
+def test_sim_drum_brake_scipy(benchmark):
+    """The same on scipy's path (LSODA, what the one-shot CLI uses)."""
+    r = benchmark(D.simulate, D.case("table4"), method="LSODA")
     assert r.stopped
 
 
@@ -105,8 +109,13 @@ def test_sim_drum_brake_thruster(benchmark):
 
 
 def test_sim_disc_brake(benchmark):
-    """The CLI model disc-brake with its defaults (Table 5 inputs)."""
+    """The CLI model disc-brake with its defaults (Table 5 inputs), compiled path."""
     r = benchmark(DB.simulate, DB.case("table5"))
+    assert r.stopped
+
+
+def test_sim_disc_brake_scipy(benchmark):
+    r = benchmark(DB.simulate, DB.case("table5"), method="LSODA")
     assert r.stopped
 
 
@@ -144,30 +153,6 @@ def test_widget_drum_plot_only(benchmark):
 
     r = drum_update(gap_mm=0.5)
     assert benchmark(drum_widget_plot, r) > 1000
-
-
-def test_widget_car_reused_figure(benchmark):
-    """Prototype of the recommended redraw (benchmarks/_common.ReusedFigure): re-solve,
-    update the lines of one kept figure, render the PNG."""
-    from brakelab.plots import car as P
-
-    view = ReusedFigure(lambda r: P.compare(*r), car_lines, car_widget_solve({}))
-
-    def update():
-        return view.update(car_widget_solve({"v0": 50 / 3.6}))
-    assert benchmark(update) > 1000
-
-
-def test_widget_drum_reused_figure(benchmark):
-    from brakelab.plots import drum_brake as P
-    from brakelab.widgets.brakes import drum_update
-
-    view = ReusedFigure(lambda r: P.friction_forces(r, title="Friction forces and braking "
-                                                    "torque"), drum_lines, drum_update())
-
-    def update():
-        return view.update(drum_update(gap_mm=0.5))
-    assert benchmark(update) > 1000
 
 
 # --- Fig. 9 gap sweep -------------------------------------------------------------------------

@@ -1,5 +1,6 @@
 """Peers side by side: brakelab's generated functions against a hand-written numpy
-version and PyDy (lambdify and Cython), and the TKT-300 against a hand-written RK45.
+version and PyDy (lambdify and Cython), and the TKT-300 (compiled path and scipy path)
+against a hand-written RK45.
 
     .venv/bin/python benchmarks/run.py -k bench_peers     # with the ratio table
 
@@ -71,8 +72,18 @@ def drum_checked():
 
 
 def test_drum_solve_brakelab(benchmark, drum_checked):
+    """brakelab's default path: the compiled RHS and integrator (brakelab.numeric.compiled)."""
     benchmark.group = "peers: TKT-300 solve"
-    benchmark(D.simulate, drum_checked)
+    r = benchmark(D.simulate, drum_checked)
+    assert r.info["method"] == "compiled" and r.stopped
+
+
+def test_drum_solve_brakelab_scipy(benchmark, drum_checked):
+    """brakelab's scipy path: the generated RHS and Jacobian, solve_ivp(LSODA)."""
+    benchmark.group = "peers: TKT-300 solve"
+    r = benchmark.pedantic(D.simulate, (drum_checked,), {"method": "LSODA"}, rounds=5,
+                           iterations=1)
+    assert r.stopped
 
 
 def test_drum_solve_hand_rk45(benchmark, drum_checked):

@@ -5,10 +5,12 @@ The hand-written version types the model of :mod:`brakelab.symbolic.drum_brake`
 matrix, Eq. (17) contact, the STEP release of Eq. (14), regularised Coulomb
 friction) as one Python/numpy function and integrates it with
 ``solve_ivp(method="RK45")`` at the same tolerances, maximum step and stop event as
-:func:`brakelab.numeric.drum_brake.simulate`, which uses the generated, fused RHS,
-its exact Jacobian and Radau. The parameters (lever properties, the spring preload
-F_s0 for the torque setting) come from the brakelab functions that compute them, so
-only the equations of motion and the solver differ.
+:func:`brakelab.numeric.drum_brake.simulate`, which uses the generated, fused RHS compiled
+together with the same Dormand-Prince method (:mod:`brakelab.numeric.compiled`, the
+default) or with its exact Jacobian and LSODA (``method="LSODA"``). The parameters
+(lever properties, the spring preload F_s0 for the torque setting) come from the
+brakelab functions that compute them, so only the equations of motion and the solver
+differ.
 
     .venv/bin/python benchmarks/peers_drum.py      # check, then print the ratio
 
@@ -182,10 +184,12 @@ def main() -> int:
         d = check(p)
         D.simulate(p)
         tb = _time(lambda p=p: D.simulate(p))
+        ts = _time(lambda p=p: D.simulate(p, method="LSODA"))
         th = _time(lambda p=p: simulate_hand(p), repeat=1)
-        print(f"TKT-300 {name}: brakelab simulate {tb * 1e3:.1f} ms, hand-written RK45 "
-              f"{th * 1e3:.1f} ms ({d['nfev_hand']} RHS calls): brakelab {th / tb:.1f}x faster;"
-              f" max rel diff {max(v for k, v in d.items() if k != 'nfev_hand'):.1e}")
+        print(f"TKT-300 {name}: brakelab compiled {tb * 1e3:.1f} ms, brakelab LSODA "
+              f"{ts * 1e3:.1f} ms, hand-written RK45 {th * 1e3:.1f} ms ({d['nfev_hand']} RHS "
+              f"calls): compiled {th / tb:.1f}x faster than the hand-written RK45; max rel "
+              f"diff {max(v for k, v in d.items() if k != 'nfev_hand'):.1e}")
     return 0
 
 

@@ -4,16 +4,21 @@
     .venv/bin/python benchmarks/run.py --save-baseline # make this run the baseline
     .venv/bin/python benchmarks/run.py -k widget       # only benchmarks matching "widget"
     .venv/bin/python benchmarks/run.py --peers         # only the peers, with the ratio table
-    .venv/bin/python benchmarks/run.py --quick         # all but the whole-reproduce runs
+    .venv/bin/python benchmarks/run.py --quick         # without reproduce and chapters
 
 The benchmarks are the ``bench_*.py`` files beside this one (pytest-benchmark):
 ``bench_codegen`` (derivation and code generation, cold and cached), ``bench_models``
 (one RHS evaluation, one simulation per model, widget updates, Fig. 9 sweeps),
-``bench_reproduce`` (the whole ``brakelab reproduce``, cold and warm cache),
-``bench_peers`` (brakelab vs hand-written numpy and PyDy; the TKT-300 vs a hand-written
-RK45), ``bench_closed_form``, ``bench_car``, ``bench_brakes``. Figures are named
-``file::test``. The baseline is ``benchmarks/baseline.json``: one median per
-benchmark, in seconds, with the machine and the load it was taken at. A figure more
+``bench_widgets`` (every slider panel's move: solve, draw, encode), ``bench_startup``
+(the CLI process against importing numpy + scipy + matplotlib), ``bench_chapters``
+(Run All of every notebook, cold and warm), ``bench_reproduce`` (the whole ``brakelab
+reproduce``, cold and warm cache), ``bench_peers`` (brakelab vs hand-written numpy and
+PyDy; the TKT-300's compiled and scipy paths vs a hand-written RK45),
+``bench_closed_form``, ``bench_car``, ``bench_brakes``. Figures are named
+``file::test``. The browser test (tests/browser/test_browser_lab.py) writes the slider
+latencies it measured to ``benchmarks/results/browser_sliders.json``; they are shown as
+``browser::...`` figures (with the panel's in-process split) whenever that file exists.
+The baseline is ``benchmarks/baseline.json``: one median per benchmark, in seconds, with the machine and the load it was taken at. A figure more
 than ``--worse`` times its baseline (default 1.3: run-to-run noise on a shared
 2-core machine is about +-15 %) is reported as worse, and the exit status is 1.
 
@@ -36,18 +41,43 @@ HERE = Path(__file__).resolve().parent
 BASELINE = HERE / "baseline.json"
 BOOK = HERE.parent / "book" / "performance"
 
-#: speed targets of issue 6 (median wall time [s], or a ratio): figure -> (limit, what)
-TARGETS = {
-    "bench_models::test_widget_car": (0.050, "paper A widget update (re-solve + redraw) < 50 ms"),
-    "bench_models::test_widget_drum": (0.150, "TKT-300 widget update (re-solve + redraw) < 150 ms"),
-    "bench_reproduce::test_reproduce_warm": (60.0, "brakelab reproduce, warm cache, < 60 s"),
-    "bench_reproduce::test_reproduce_cold": (60.0, "brakelab reproduce, cold cache, < 60 s"),
-}
-#: ratio targets: (slow figure, fast figure, minimum ratio, what)
+#: speed targets (issue 14): (figure or prefix*, limit [s], what); a figure meets its
+#: target when its median is at most the limit
+TARGETS = [
+    ("browser::*", 0.100, "slider move -> updated plot in the DOM, JupyterLab in Chromium"),
+    ("bench_widgets::test_move[*", 0.100, "one slider move in-process (solve, draw, encode)"),
+    ("bench_widgets::test_solve[paper_A]", 0.020, "paper A panel: solve"),
+    ("bench_widgets::test_draw[paper_A]", 0.030, "paper A panel: draw"),
+    ("bench_chapters::*", 10.0, "Run All of a chapter, warm cache"),
+    ("bench_reproduce::test_reproduce_warm", 10.0, "brakelab reproduce, warm cache"),
+    ("bench_reproduce::test_reproduce_cold", 60.0, "brakelab reproduce, cold cache"),
+]
+#: ratio targets: (slow figure, fast figure, minimum slow/fast, what)
 RATIO_TARGETS = [
     ("bench_peers::test_drum_solve_hand_rk45", "bench_peers::test_drum_solve_brakelab", 10.0,
      "TKT-300 braking >= 10x faster than the hand-written RK45"),
 ]
+#: ratio limits: (figure, peer figure, maximum figure/peer, what)
+MAX_RATIO_TARGETS = [
+    ("bench_startup::test_startup_brakelab", "bench_startup::test_startup_imports", 1.5,
+     "brakelab simulate drum-brake --json <= 1.5x importing numpy + scipy + matplotlib"),
+]
+#: where tests/browser/test_browser_lab.py writes what it measured (not tracked)
+BROWSER = HERE / "results" / "browser_sliders.json"
+
+
+def browser_figures(path: Path = BROWSER) -> dict:
+    """The browser test's slider latencies as figures ``browser::<notebook>::widget<i>``
+    (median = slider change -> updated plot in the DOM [s]; the in-process split solve,
+    redraw, draw, encode as the panel reported it; transfer = the rest)."""
+    if not path.is_file():
+        return {}
+    raw = json.loads(path.read_text())
+    out = {}
+    for name, r in raw.get("panels", {}).items():
+        out[f"browser::{name}"] = {"median": r["latency"], "min": r["latency"], "rounds": 1,
+                                   "group": None, "split": r.get("split", {})}
+    return out
 
 
 def run(select: str | None, files=None) -> dict:
@@ -100,24 +130,89 @@ def peer_table(res: dict) -> list[str]:
     return lines
 
 
+def _matches(name: str, pattern: str) -> bool:
+    return name.startswith(pattern[:-1]) if pattern.endswith("*") else name == pattern
+
+
 def target_lines(res: dict) -> list[str]:
     """One line per speed target whose figures were measured: met or missed."""
     out = []
-    for name, (limit, what) in TARGETS.items():
-        if name in res:
+    for pattern, limit, what in TARGETS:
+        for name in sorted(n for n in res if _matches(n, pattern)):
             v = res[name]["median"]
-            out.append(f"  {'met   ' if v < limit else 'MISSED'} {what}: {fmt(v).strip()}")
+            which = name.split("::", 1)[1]
+            out.append(f"  {'met   ' if v <= limit else 'MISSED'} {what} ({which}): "
+                       f"{fmt(v).strip()} (target {fmt(limit).strip()})")
     for slow, fast, ratio, what in RATIO_TARGETS:
         if slow in res and fast in res:
             r = res[slow]["median"] / res[fast]["median"]
             out.append(f"  {'met   ' if r >= ratio else 'MISSED'} {what}: {r:.1f}x")
+    for fig, peer, ratio, what in MAX_RATIO_TARGETS:
+        if fig in res and peer in res:
+            r = res[fig]["median"] / res[peer]["median"]
+            out.append(f"  {'met   ' if r <= ratio else 'MISSED'} {what}: {r:.2f}x")
     return out
 
 
+def target_table(res: dict) -> list[str]:
+    """Markdown rows: every target with its measured figure (and its peer's, for ratios)."""
+    L = ["| target | figure | measured | limit | |", "|---|---|---|---|---|"]
+    for pattern, limit, what in TARGETS:
+        for name in sorted(n for n in res if _matches(n, pattern)):
+            v = res[name]["median"]
+            L.append(f"| {what} | `{name.split('::', 1)[1]}` | {fmt(v).strip()} | "
+                     f"{fmt(limit).strip()} | {'met' if v <= limit else '**missed**'} |")
+    for slow, fast, ratio, what in RATIO_TARGETS:
+        if slow in res and fast in res:
+            r = res[slow]["median"] / res[fast]["median"]
+            L.append(f"| {what} | `{fast.split('::', 1)[1]}` {fmt(res[fast]['median']).strip()}"
+                     f" vs peer `{slow.split('::', 1)[1]}` {fmt(res[slow]['median']).strip()} | "
+                     f"{r:.1f}x | >= {ratio:g}x | {'met' if r >= ratio else '**missed**'} |")
+    for fig, peer, ratio, what in MAX_RATIO_TARGETS:
+        if fig in res and peer in res:
+            r = res[fig]["median"] / res[peer]["median"]
+            L.append(f"| {what} | `{fig.split('::', 1)[1]}` {fmt(res[fig]['median']).strip()} "
+                     f"vs peer `{peer.split('::', 1)[1]}` {fmt(res[peer]['median']).strip()} | "
+                     f"{r:.2f}x | <= {ratio:g}x | {'met' if r <= ratio else '**missed**'} |")
+    return L
+
+
+def panel_table(res: dict) -> list[str]:
+    """Markdown rows: each slider panel's move split in-process (bench_widgets) and, where
+    the browser test ran, its latency in the browser and what the browser's side took."""
+    names = sorted({n.split("[", 1)[1].rstrip("]") for n in res
+                    if n.startswith("bench_widgets::test_move[")})
+    L = ["| panel | solve | draw | encode | move (in-process) |", "|---|---|---|---|---|"]
+    for p in names:
+        row = [res.get(f"bench_widgets::test_{k}[{p}]", {}).get("median")
+               for k in ("solve", "draw", "encode", "move")]
+        L.append(f"| {p} | " + " | ".join("-" if v is None else fmt(v).strip() for v in row)
+                 + " |")
+    br = sorted(n for n in res if n.startswith("browser::"))
+    if br:
+        L += ["", "In JupyterLab in headless Chromium (tests/browser/test_browser_lab.py): "
+              "slider released -> new figure in the DOM, and the split the panel reported "
+              "for that move (transfer and paint = the rest):", "",
+              "| panel | in the DOM | solve | redraw | draw | encode | transfer + paint |",
+              "|---|---|---|---|---|---|---|"]
+        for n in br:
+            r = res[n]
+            sp = r.get("split", {})
+            rest = r["median"] - sum(sp.values()) if sp else None
+            cells = [sp.get(k) for k in ("solve", "redraw", "draw", "encode")] + [rest]
+            L.append(f"| {n.split('::', 1)[1]} | {fmt(r['median']).strip()} | "
+                     + " | ".join("-" if v is None else fmt(v).strip() for v in cells) + " |")
+    return L
+
+
 def write_book_fragment(results: dict, m: dict) -> None:
-    """``book/performance/benchmarks.inc``: the baseline as Markdown tables (the book page
-    includes it; the numbers are the measured ones, never typed)."""
-    L = ["| benchmark | median |", "|---|---|"]
+    """``book/performance/benchmarks.inc``: targets, the panels' split, every benchmark and
+    the peers as Markdown tables (the book page includes it; the numbers are the
+    measured ones, never typed)."""
+    L = ["Speed targets (issue 14), each against its limit or its peer in the same run:", ""]
+    L += target_table(results)
+    L += ["", "Slider panels, one move:", ""] + panel_table(results)
+    L += ["", "Every benchmark (median):", "", "| benchmark | median |", "|---|---|"]
     for name, r in sorted(results.items()):
         if not (r.get("group") or "").startswith("peers"):
             L.append(f"| `{name}` | {fmt(r['median']).strip()} |")
@@ -132,11 +227,10 @@ def write_book_fragment(results: dict, m: dict) -> None:
         for n, v in sorted(rows, key=lambda x: x[1]):
             L.append(f"| {g.removeprefix('peers: ')} | `{n.split('::', 1)[1]}` | "
                      f"{fmt(v).strip()} | {v / ref:.2f} |" if ref else "")
-    L += ["", "Speed targets:", ""]
-    L += [f"- {x.strip()}" for x in target_lines(results)]
     L += ["", f"Baseline taken with `benchmarks/run.py --save-baseline` on {m['cpus']} CPUs "
           f"(Python {m['python']}), load average {m['load_1min_before']:.2f} before and "
-          f"{m['load_1min']:.2f} after."]
+          f"{m['load_1min']:.2f} after (the machine is shared: the ratios to a peer in the "
+          "same run are what to compare)."]
     BOOK.mkdir(parents=True, exist_ok=True)
     (BOOK / "benchmarks.inc").write_text("\n".join(L) + "\n")
 
@@ -147,15 +241,18 @@ def main(argv=None) -> int:
     a.add_argument("--worse", type=float, default=1.3)
     a.add_argument("-k", dest="select", default=None)
     a.add_argument("--peers", action="store_true", help="only bench_peers.py, with the table")
-    a.add_argument("--quick", action="store_true", help="skip bench_reproduce.py")
+    a.add_argument("--quick", action="store_true", help="skip bench_reproduce.py and bench_chapters.py")
     args = a.parse_args(argv)
     files = None
     if args.peers:
         files = ["bench_peers.py"]
     elif args.quick:
-        files = sorted(p.name for p in HERE.glob("bench_*.py") if p.name != "bench_reproduce.py")
+        files = sorted(p.name for p in HERE.glob("bench_*.py")
+                       if p.name not in ("bench_reproduce.py", "bench_chapters.py"))
     load0 = machine()["load_1min"]
     res = run(args.select, files)
+    if not args.select or "browser" in args.select:
+        res.update(browser_figures())
     base = json.loads(BASELINE.read_text()) if BASELINE.is_file() else {"results": {}}
     worse = []
     print(f"\n{'benchmark':<66} {'median':>13} {'baseline':>13} {'ratio':>7}")
@@ -179,7 +276,8 @@ def main(argv=None) -> int:
           f"{m['cpus']} cpus")
     if args.save_baseline:
         merged = {**base.get("results", {}),
-                  **{k: {"median": v["median"], "min": v["min"], "group": v.get("group")}
+                  **{k: {"median": v["median"], "min": v["min"], "group": v.get("group"),
+                         **({"split": v["split"]} if v.get("split") else {})}
                      for k, v in res.items()}}
         BASELINE.write_text(json.dumps({"machine": {**m, "load_1min_before": load0},
                                         "results": merged}, indent=1, sort_keys=True) + "\n")

@@ -42,14 +42,33 @@ def test_drum_hand_written_agrees_with_brakelab():
 def test_peer_table_and_targets():
     res = {"bench_peers::test_x[brakelab]": {"median": 2e-3, "group": "peers: x"},
            "bench_peers::test_x[hand]": {"median": 5e-3, "group": "peers: x"},
-           "bench_models::test_widget_drum": {"median": 0.2, "group": None},
+           "bench_widgets::test_move[drum]": {"median": 0.2, "group": None},
+           "bench_widgets::test_move[disc]": {"median": 0.05, "group": None},
            "bench_peers::test_drum_solve_brakelab": {"median": 0.01, "group": "peers: d"},
-           "bench_peers::test_drum_solve_hand_rk45": {"median": 0.2, "group": "peers: d"}}
+           "bench_peers::test_drum_solve_hand_rk45": {"median": 0.2, "group": "peers: d"},
+           "bench_startup::test_startup_brakelab": {"median": 1.0, "group": "peers: s"},
+           "bench_startup::test_startup_imports": {"median": 0.5, "group": "peers: s"}}
     text = "\n".join(run.peer_table(res))
     assert "2.50 x brakelab" in text and "1.00 x brakelab" in text
     t = run.target_lines(res)
-    assert any(x.strip().startswith("MISSED") and "150 ms" in x for x in t)
-    assert any(x.strip().startswith("met") and "10x" in x for x in t)     # 20x
+    assert any(x.strip().startswith("MISSED") and "[drum]" in x for x in t)   # 200 > 100 ms
+    assert any(x.strip().startswith("met") and "[disc]" in x for x in t)      # 50 <= 100 ms
+    assert any(x.strip().startswith("met") and "10x" in x for x in t)         # 20x
+    assert any(x.strip().startswith("MISSED") and "1.5x" in x for x in t)     # 2.0x
+    rows = "\n".join(run.target_table(res))
+    assert "**missed**" in rows and "| met |" in rows
+
+
+def test_browser_figures_read_back(tmp_path):
+    import json
+
+    f = tmp_path / "b.json"
+    f.write_text(json.dumps({"panels": {"A.ipynb::widget0": {
+        "latency": 0.08, "split": {"solve": 0.02, "draw": 0.01}}}}))
+    res = run.browser_figures(f)
+    assert res["browser::A.ipynb::widget0"]["median"] == 0.08
+    rows = "\n".join(run.panel_table(res))
+    assert "50.000 ms" in rows        # transfer + paint = 80 - 20 - 10 ms
 
 
 def test_growth_exponent():
