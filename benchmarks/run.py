@@ -18,12 +18,12 @@ PyDy; the TKT-300's compiled and scipy paths vs a hand-written RK45),
 ``file::test``. The browser test (tests/browser/test_browser_lab.py) writes the slider
 latencies it measured to ``benchmarks/results/browser_sliders.json``; they are shown as
 ``browser::...`` figures (with the panel's in-process split) whenever that file exists.
-The baseline is ``benchmarks/baseline.json``: one median per benchmark, in seconds, with the machine and the load it was taken at. A figure more
-than ``--worse`` times its baseline (default 1.3: run-to-run noise on a shared
-2-core machine is about +-15 %) is reported as worse, and the exit status is 1.
-
-The peer table: every benchmark of a group named ``peers: ...`` as a ratio to the
-group's brakelab entry (> 1: slower than brakelab).
+The baseline is ``benchmarks/baseline.json``: one median per benchmark, in seconds, with
+the machine and the load it was taken at. A figure more than ``--worse`` times its
+baseline (default 1.3: run-to-run noise on a shared 2-core machine is about +-15 %) is
+reported as worse, and the exit status is 1. The peer table: every benchmark of a group
+named ``peers: ...`` as a ratio to the group's brakelab entry (> 1: slower than
+brakelab).
 """
 
 from __future__ import annotations
@@ -241,7 +241,7 @@ def main(argv=None) -> int:
     a.add_argument("--worse", type=float, default=1.3)
     a.add_argument("-k", dest="select", default=None)
     a.add_argument("--peers", action="store_true", help="only bench_peers.py, with the table")
-    a.add_argument("--quick", action="store_true", help="skip bench_reproduce.py and bench_chapters.py")
+    a.add_argument("--quick", action="store_true", help="skip reproduce and chapters")
     args = a.parse_args(argv)
     files = None
     if args.peers:
