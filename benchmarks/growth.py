@@ -1,5 +1,6 @@
-"""How the cost grows: with the simulated duration, the contact stiffness and the
-number of sweep points. Writes plots (PNG + SVG), the numbers (JSON) and a Markdown
+"""How the cost grows: with the simulated duration, the contact stiffness, the number
+of sweep points and the number of contact points (the disc brake's calipers). Writes
+plots (PNG + SVG), the numbers (JSON) and a Markdown
 table fragment into ``book/performance/`` (shown by ``book/performance.md``).
 
     .venv/bin/python benchmarks/growth.py            # about 2-4 minutes on 2 cores
@@ -13,13 +14,16 @@ from __future__ import annotations
 
 import json
 import os
-import platform
-import sys
-import time
-from concurrent.futures import ProcessPoolExecutor
-from pathlib import Path
 
-import matplotlib
+os.environ["BRAKELAB_RESULTS"] = "off"    # time the computations, not the results cache
+
+import platform  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+from concurrent.futures import ProcessPoolExecutor  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -55,11 +59,14 @@ def duration():
     p = D.case("table4")
     D.simulate(p, t_end=0.1)
     T = [0.05, 0.1, 0.2, 0.4, 0.8, 1.6]
-    rows = []
-    for t_end in T:
-        s, r = _median_time(lambda t_end=t_end: D.simulate(p, t_end=t_end))
-        rows.append({"t_end": t_end, "time": s, "steps": r.info["steps"], "nfev": r.info["nfev"]})
-    res["drum_table4"] = rows
+    for key, method in (("drum_table4", None), ("drum_table4_scipy", "LSODA")):
+        rows = []
+        for t_end in T:
+            s, r = _median_time(lambda t_end=t_end, m=method: D.simulate(p, t_end=t_end,
+                                                                         method=m))
+            rows.append({"t_end": t_end, "time": s, "steps": r.info["steps"],
+                         "nfev": r.info["nfev"]})
+        res[key] = rows
     pc = car_params("standard")
     C.simulate(pc, t_end=0.5)
     rows = []
@@ -79,7 +86,8 @@ def duration():
 
 def stiffness():
     """Wall time vs the contact stiffness k of Eq. (17) (TKT-300, Table 3 case):
-    brakelab's simulate (stiff solver, analytic Jacobian) and the hand-written RK45."""
+    brakelab's compiled path (explicit Dormand-Prince), its scipy path (LSODA, analytic
+    Jacobian) and the hand-written RK45."""
     import peers_drum as PD
 
     from brakelab.numeric import drum_brake as D
@@ -91,9 +99,11 @@ def stiffness():
         p = p0.replace(k=k0 * f)
         D.simulate(p)
         s, r = _median_time(lambda p=p: D.simulate(p))
+        ss, rs = _median_time(lambda p=p: D.simulate(p, method="LSODA"), repeat=1)
         sh, sol = _median_time(lambda p=p: PD.simulate_hand(p)[0], repeat=1)
         rows.append({"k_factor": f, "k": k0 * f, "time": s, "steps": r.info["steps"],
-                     "nfev": r.info["nfev"], "time_hand_rk45": sh, "nfev_hand_rk45": sol.nfev,
+                     "nfev": r.info["nfev"], "time_scipy": ss, "steps_scipy": rs.info["steps"],
+                     "time_hand_rk45": sh, "nfev_hand_rk45": sol.nfev,
                      "Kd_max": r.metrics["Kd_max"]})
     return {"drum_table3": rows}
 
@@ -121,6 +131,25 @@ def sweep():
     return {"fig9": rows, "t_end": FIG9_T_END}
 
 
+def contacts():
+    """Wall time vs the number of contact points: the SIME 45K with the Fig. 13
+    arrangements (2 pads per caliper), compiled and scipy paths."""
+    from brakelab.numeric import disc_brake as DB
+
+    by_n = {}
+    for name, (n_c, _) in DB.arrangements().items():
+        by_n.setdefault(n_c, name)
+    rows = []
+    for n_c, name in sorted(by_n.items()):
+        p = DB.case("table5", arrangement=name)
+        DB.simulate(p)
+        s, r = _median_time(lambda p=p: DB.simulate(p))
+        ss, _ = _median_time(lambda p=p: DB.simulate(p, method="LSODA"), repeat=1)
+        rows.append({"arrangement": name, "contact_points": 2 * n_c, "time": s,
+                     "steps": r.info["steps"], "time_scipy": ss})
+    return {"disc_table5": rows}
+
+
 def _plot(ax, x, y, label, marker="o"):
     ax.loglog(x, y, marker=marker, label=f"{label} (slope {_slope(x, y):.2f})")
 
@@ -128,7 +157,8 @@ def _plot(ax, x, y, label, marker="o"):
 def plots(d):
     figs = {}
     fig, ax = plt.subplots(figsize=(6, 4), layout="constrained")
-    for key, label in (("drum_table4", "TKT-300, Table 4 case"),
+    for key, label in (("drum_table4", "TKT-300, Table 4 case, compiled"),
+                       ("drum_table4_scipy", "TKT-300, Table 4 case, scipy LSODA"),
                        ("car_standard", "paper A, standard brake"),
                        ("car_differential", "paper A, differential brake")):
         rows = d["duration"][key]
@@ -141,7 +171,8 @@ def plots(d):
     fig, ax = plt.subplots(figsize=(6, 4), layout="constrained")
     rows = d["stiffness"]["drum_table3"]
     k = [r["k"] for r in rows]
-    _plot(ax, k, [r["time"] for r in rows], "brakelab simulate (stiff solver)")
+    _plot(ax, k, [r["time"] for r in rows], "brakelab, compiled")
+    _plot(ax, k, [r["time_scipy"] for r in rows], "brakelab, scipy LSODA", "^")
     _plot(ax, k, [r["time_hand_rk45"] for r in rows], "hand-written RK45", "s")
     ax.axvline(rows[2]["k"], color="0.6", lw=0.8, ls="--")
     ax.set_xlabel("contact stiffness k of Eq. (17) [N/m^1.5] (dashed: data/tkt300.toml)")
@@ -160,6 +191,16 @@ def plots(d):
     ax.set_title("Fig. 9 sweep: cost vs number of points", fontsize=10)
     ax.legend(fontsize=8)
     figs["growth_sweep"] = fig
+    fig, ax = plt.subplots(figsize=(6, 4), layout="constrained")
+    rows = d["contacts"]["disc_table5"]
+    n = [r["contact_points"] for r in rows]
+    _plot(ax, n, [r["time"] for r in rows], "compiled")
+    _plot(ax, n, [r["time_scipy"] for r in rows], "scipy LSODA", "s")
+    ax.set_xlabel("contact points (2 pads per caliper, Fig. 13 arrangements)")
+    ax.set_ylabel("wall time [s]")
+    ax.set_title("SIME 45K (Table 5 case): cost vs contact points", fontsize=10)
+    ax.legend(fontsize=8)
+    figs["growth_contacts"] = fig
     return figs
 
 
@@ -167,7 +208,8 @@ def table(d) -> str:
     """The Markdown fragment book/performance.md includes."""
     L = ["| quantity | model | range | wall time | exponent b (time ~ x^b) |",
          "|---|---|---|---|---|"]
-    for key, label in (("drum_table4", "TKT-300, Table 4 case"),
+    for key, label in (("drum_table4", "TKT-300, Table 4 case, compiled"),
+                       ("drum_table4_scipy", "TKT-300, Table 4 case, scipy"),
                        ("car_standard", "paper A, standard"),
                        ("car_differential", "paper A, differential")):
         rows = d["duration"][key]
@@ -176,7 +218,9 @@ def table(d) -> str:
                  f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {_slope(x, y):.2f} |")
     rows = d["stiffness"]["drum_table3"]
     x = [r["k"] for r in rows]
-    for key, label in (("time", "TKT-300 brakelab"), ("time_hand_rk45", "TKT-300 hand RK45")):
+    for key, label in (("time", "TKT-300 brakelab compiled"),
+                       ("time_scipy", "TKT-300 brakelab scipy"),
+                       ("time_hand_rk45", "TKT-300 hand RK45")):
         y = [r[key] for r in rows]
         L.append(f"| contact stiffness k | {label} | {x[0]:.2g}-{x[-1]:.2g} N/m^1.5 | "
                  f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {_slope(x, y):.2f} |")
@@ -187,6 +231,13 @@ def table(d) -> str:
         y = [r[key] for r in rows]
         L.append(f"| sweep points | {label} | {x[0]}-{x[-1]} points | "
                  f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {_slope(x, y):.2f} |")
+    rows = d["contacts"]["disc_table5"]
+    x = [r["contact_points"] for r in rows]
+    for key, label in (("time", "SIME 45K compiled"), ("time_scipy", "SIME 45K scipy")):
+        y = [r[key] for r in rows]
+        b = f"{_slope(x, y):.2f}" if len(set(x)) > 1 else "-"
+        L.append(f"| contact points | {label} | {x[0]}-{x[-1]} points | "
+                 f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {b} |")
     m = d["machine"]
     L.append("")
     L.append(f"Measured by `benchmarks/growth.py` on {m['cpus']} CPUs, Python {m['python']}, "
@@ -198,7 +249,8 @@ def table(d) -> str:
 def main() -> int:
     t0 = time.perf_counter()
     load0 = os.getloadavg()[0]
-    d = {"duration": duration(), "stiffness": stiffness(), "sweep": sweep()}
+    d = {"duration": duration(), "stiffness": stiffness(), "sweep": sweep(),
+         "contacts": contacts()}
     d["elapsed"] = time.perf_counter() - t0
     d["machine"] = {"cpus": os.cpu_count(), "python": platform.python_version(),
                     "load_before": load0, "load_after": os.getloadavg()[0]}
@@ -207,7 +259,7 @@ def main() -> int:
                      for k, v in d["duration"].items()},
         "stiffness": {k: _slope([r["k"] for r in d["stiffness"]["drum_table3"]],
                                 [r[k] for r in d["stiffness"]["drum_table3"]])
-                      for k in ("time", "time_hand_rk45")},
+                      for k in ("time", "time_scipy", "time_hand_rk45")},
         "sweep": {k: _slope([r["points"] for r in d["sweep"]["fig9"]],
                             [r[k] for r in d["sweep"]["fig9"]])
                   for k in ("time_serial", "time_pool")}}

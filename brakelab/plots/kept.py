@@ -155,18 +155,46 @@ def set_curves(ax, x, ys, keep: float = KEEP_LIMITS) -> None:
     """Give the first ``len(ys)`` lines of ``ax`` the data ``(x, y)`` and rescale.
 
     The limits that autoscaling gives are taken only if the data leave the present
-    ones or fill less than ``keep`` of them (``keep=0``: always rescale). Steady limits
-    let :class:`KeptFigure` redraw only the curves.
+    ones or fill less than ``keep`` of them (``keep=0``: always rescale); see
+    :func:`hold_limits`. Steady limits let :class:`KeptFigure` redraw only the curves.
     """
     old = (ax.get_xlim(), ax.get_ylim())
     for line, y in zip(ax.lines, ys, strict=False):
         line.set_data(x, y)
     ax.relim()
     ax.autoscale_view()
-    for (lo, hi), (nlo, nhi), setter in zip(old, (ax.get_xlim(), ax.get_ylim()),
-                                            (ax.set_xlim, ax.set_ylim), strict=True):
-        if lo <= nlo and nhi <= hi and (nhi - nlo) >= keep * (hi - lo):
-            setter(lo, hi)
+    new = (ax.get_xlim(), ax.get_ylim())
+    for (lo, hi), (nlo, nhi), setter in zip(old, new, (ax.set_xlim, ax.set_ylim),
+                                            strict=True):
+        setter(*hold_limits((lo, hi), (nlo, nhi), keep))
+
+
+#: when the data leave the limits, the new limits leave this much room (a fraction of
+#: the span) on the side they left by: the next move the same way fits without a redraw
+HEADROOM = 0.25
+
+
+def hold_limits(old, new, keep: float = KEEP_LIMITS):
+    """The limits to show: ``old`` while they contain ``new`` (what autoscaling asks
+    for) and ``new`` spans at least ``keep`` of them; else ``new``, widened by
+    :data:`HEADROOM` on each side where it goes beyond ``old``.
+
+    >>> hold_limits((0, 10), (1, 9))          # fits and fills 80 %: kept
+    (0, 10)
+    >>> hold_limits((0, 10), (0, 12))         # leaves at the top: room made above
+    (0, 15.0)
+    >>> hold_limits((0, 10), (4, 6))          # fills 20 %: rescaled
+    (4, 6)
+    """
+    (lo, hi), (nlo, nhi) = old, new
+    if lo <= nlo and nhi <= hi and (nhi - nlo) >= keep * (hi - lo):
+        return lo, hi
+    span = nhi - nlo
+    if nhi > hi:
+        nhi = nhi + HEADROOM * span
+    if nlo < lo:
+        nlo = nlo - HEADROOM * span
+    return nlo, nhi
 
 
 def set_marker(ax, index: int, x) -> bool:
@@ -214,12 +242,12 @@ def thin(x, *ys, n: int = 600):
 
 
 def _hold(ax, lims) -> None:
-    """Set ``ax``'s limits to ``lims`` ((x0, x1), (y0, y1)) unless the present ones
-    contain them and they span at least :data:`KEEP_LIMITS` of the present ones."""
-    for (lo, hi), (nlo, nhi), setter in zip((ax.get_xlim(), ax.get_ylim()), lims,
-                                            (ax.set_xlim, ax.set_ylim), strict=True):
-        if not (lo <= nlo and nhi <= hi and (nhi - nlo) >= KEEP_LIMITS * (hi - lo)):
-            setter(nlo, nhi)
+    """Set ``ax``'s limits to ``lims`` ((x0, x1), (y0, y1)) as :func:`hold_limits` says."""
+    for old, new, setter in zip((ax.get_xlim(), ax.get_ylim()), lims,
+                                (ax.set_xlim, ax.set_ylim), strict=True):
+        held = hold_limits(old, new)
+        if tuple(held) != tuple(old):
+            setter(*held)
 
 
 def transplant(src, dst) -> bool:

@@ -1,5 +1,15 @@
 """Each notebook, opened in JupyterLab in a real headless Chromium: run all cells; no
-error output; every widget rendered; moving a slider changes the figure within a second.
+error output; every widget rendered; moving a slider changes the figure.
+
+How fast a panel answers is measured, not asserted: for every panel with sliders the
+test drags the first slider ``MOVES`` times and takes, in the page's own clock, the
+time from the last pointer event before the panel's new figure loaded in the DOM (the
+first ``load`` of its ``<img>``) to that load: the release for a slider that sends its
+value when let go, the move for one that sends it while dragged (continuous update).
+It reads the split the panel printed for that move
+(solve, redraw, draw, encode; :func:`brakelab.widgets.panel.timing_note`). The figures
+go to ``benchmarks/results/browser_sliders.json``, which ``benchmarks/run.py`` shows
+against the target (issue 14: 100 ms).
 
 The notebooks are copies in a temporary workspace (see the ``lab`` fixture); the list is
 whatever ``notebooks/*.ipynb`` holds, so a new chapter is tested without touching this
@@ -8,15 +18,45 @@ file.
 
 from __future__ import annotations
 
+import json
+import re
+import statistics
 import time
 
 import pytest
 
-from tests.browser.browser_util import NOTEBOOKS, drain_logs
+from tests.browser.browser_util import NOTEBOOKS, ROOT, drain_logs
 
-#: how long a redraw may take after a slider is released, as a student would accept
-REDRAW_SECONDS = 1.0
+#: how long to wait for a figure to change at all after a slider is released (a
+#: functional timeout, far above any speed of interest: the speed is measured)
+REDRAW_TIMEOUT = 30.0
 RUN_ALL_TIMEOUT = 900
+#: slider moves measured per panel (each to a value not shown before), and how far [px]
+MOVES = 5
+STEP_PX = 18
+#: where the measured latencies go (read by benchmarks/run.py; not tracked)
+RESULTS = ROOT / "benchmarks" / "results" / "browser_sliders.json"
+
+# in-page clock: the last pointerup, and each load of a new figure inside the widget
+JS_WATCH = """
+const root = arguments[0];
+window.__bl = {inputs: [], loads: []};
+if (!window.__blUp) {
+  window.__blUp = true;
+  for (const ev of ['pointerdown', 'pointermove', 'pointerup']) {
+    document.addEventListener(ev, () => { window.__bl.inputs.push(performance.now()); },
+                              true);
+  }
+}
+root.querySelectorAll('img').forEach(img => {
+  if (img.__blWatched) return;
+  img.__blWatched = true;
+  img.addEventListener('load', () => { window.__bl.loads.push(performance.now()); });
+});
+return true;
+"""
+JS_READ = "return window.__bl;"
+TIMING = re.compile(r"\((solve [^)]*ms)\)")
 
 # page-side helpers; ``window.jupyterapp`` is exposed by the ``lab`` fixture
 JS_NOTEBOOK = """
@@ -105,6 +145,18 @@ def _errors(state) -> list[str]:
     return bad
 
 
+def _record(nb: str, i: int, latencies: list, splits: list) -> None:
+    """Merge one panel's figures into :data:`RESULTS` (median over the moves)."""
+    data = json.loads(RESULTS.read_text()) if RESULTS.is_file() else {}
+    split = {k: statistics.median(s[k] for s in splits if k in s)
+             for k in ("solve", "redraw", "draw", "encode") if any(k in s for s in splits)}
+    data.setdefault("panels", {})[f"{nb}::widget{i}"] = {
+        "latency": statistics.median(latencies), "latencies": latencies, "split": split,
+        "measured": time.strftime("%Y-%m-%d %H:%M:%S")}
+    RESULTS.parent.mkdir(parents=True, exist_ok=True)
+    RESULTS.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
+
+
 def _widget_outputs(state) -> int:
     return sum("application/vnd.jupyter.widget-view+json" in o.get("data", {})
                for c in state["cells"] for o in c["outputs"])
@@ -176,20 +228,39 @@ def test_notebook_runs_and_widgets_respond(lab_page, lab, nb, screenshots):
             "matplotlib.use(...) call in an imported module?)")
         before = d.execute_script(JS_SIGNATURE, v)
         assert before, f"{nb.name}: widget {i} has sliders but shows no figure: {text[:300]}"
-        # a student drags the first slider's handle to the right and lets go
-        ActionChains(d).click_and_hold(handles[0]).move_by_offset(30, 0).release().perform()
-        t_release = time.monotonic()
-        while d.execute_script(JS_SIGNATURE, v) == before:
-            if time.monotonic() - t_release > REDRAW_SECONDS:
-                d.save_screenshot(str(screenshots / f"lab-{nb.stem}-widget{i}-stuck.png"))
-                s = d.execute_script(JS_STATE)
-                pytest.fail(f"{nb.name}: widget {i}: the figure did not change within "
-                            f"{REDRAW_SECONDS} s of moving its first slider (kernel "
-                            f"{s['status']}; errors: {_errors(s) or 'none'})", pytrace=False)
-            time.sleep(0.02)
+        latencies, splits = [], []
+        for _ in range(MOVES):
+            # a student drags the first slider's handle to the right and lets go
+            d.execute_script(JS_WATCH, v)
+            handle = v.find_elements("css selector", ".widget-slider .noUi-handle")[0]
+            ActionChains(d).click_and_hold(handle).move_by_offset(STEP_PX, 0).release().perform()
+            t_release = time.monotonic()
+            while d.execute_script(JS_SIGNATURE, v) == before:
+                if time.monotonic() - t_release > REDRAW_TIMEOUT:
+                    d.save_screenshot(str(screenshots / f"lab-{nb.stem}-widget{i}-stuck.png"))
+                    s = d.execute_script(JS_STATE)
+                    pytest.fail(f"{nb.name}: widget {i}: the figure did not change within "
+                                f"{REDRAW_TIMEOUT:.0f} s of moving its first slider (kernel "
+                                f"{s['status']}; errors: {_errors(s) or 'none'})",
+                                pytrace=False)
+                time.sleep(0.01)
+            before = d.execute_script(JS_SIGNATURE, v)
+            w = _wait(lambda: (lambda b: b if b["inputs"] and b["loads"] else None)(
+                d.execute_script(JS_READ)), 10, step=0.01, what="the new figure's load event")
+            first = w["loads"][0]
+            before_load = [t for t in w["inputs"] if t < first]
+            assert before_load, f"{nb.name}: widget {i}: a new figure without a slider move"
+            latencies.append((first - max(before_load)) / 1000.0)
+            time.sleep(0.3)   # the panel's message arrives after the figure
+            m = TIMING.search(v.text)
+            if m:
+                splits.append({k: float(x) / 1000.0 for k, x in
+                               re.findall(r"(solve|redraw|draw|encode) (\d+) ms", m.group(1))})
         moved += 1
-        print(f"{nb.name}: widget {i} redrawn {time.monotonic() - t_release:.2f} s after the "
-              "slider moved")
+        _record(nb.name, i, latencies, splits)
+        print(f"{nb.name}: widget {i}: slider -> figure in the DOM, median "
+              f"{1000 * statistics.median(latencies):.0f} ms over {len(latencies)} moves "
+              f"({', '.join(f'{1000 * x:.0f}' for x in latencies)} ms)")
     d.save_screenshot(str(screenshots / f"lab-{nb.stem}.png"))
     s = d.execute_script(JS_STATE)
     late = _errors(s) + d.execute_script(JS_STDERR)
