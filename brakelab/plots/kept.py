@@ -171,7 +171,7 @@ def set_curves(ax, x, ys, keep: float = KEEP_LIMITS) -> None:
 
 #: when the data leave the limits, the new limits leave this much room (a fraction of
 #: the span) on the side they left by: the next move the same way fits without a redraw
-HEADROOM = 0.25
+HEADROOM = 0.5
 
 
 def hold_limits(old, new, keep: float = KEEP_LIMITS):
@@ -182,19 +182,17 @@ def hold_limits(old, new, keep: float = KEEP_LIMITS):
     >>> hold_limits((0, 10), (1, 9))          # fits and fills 80 %: kept
     (0, 10)
     >>> hold_limits((0, 10), (0, 12))         # leaves at the top: room made above
-    (0, 15.0)
+    (0, 18.0)
     >>> hold_limits((0, 10), (4, 6))          # fills 20 %: rescaled
     (4, 6)
     """
     (lo, hi), (nlo, nhi) = old, new
-    if lo <= nlo and nhi <= hi and (nhi - nlo) >= keep * (hi - lo):
+    tol = 0.02 * (hi - lo)     # autoscaling's margins move a little with the data
+    lo_ok, hi_ok = nlo >= lo - tol, nhi <= hi + tol
+    if lo_ok and hi_ok and (nhi - nlo) >= keep * (hi - lo):
         return lo, hi
     span = nhi - nlo
-    if nhi > hi:
-        nhi = nhi + HEADROOM * span
-    if nlo < lo:
-        nlo = nlo - HEADROOM * span
-    return nlo, nhi
+    return (nlo if lo_ok else nlo - HEADROOM * span), (nhi if hi_ok else nhi + HEADROOM * span)
 
 
 def set_marker(ax, index: int, x) -> bool:

@@ -56,6 +56,15 @@ root.querySelectorAll('img').forEach(img => {
 return true;
 """
 JS_READ = "return window.__bl;"
+# the measured moves solve: the kernel's results cache is switched off (an earlier run
+# with the same cache folder would have kept the same slider values' results)
+JS_NO_RESULTS_CACHE = """
+const done = arguments[arguments.length - 1];
+const k = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+const f = k.requestExecute({code: "import os; os.environ['BRAKELAB_RESULTS'] = 'off'",
+                            silent: true, store_history: false});
+f.done.then(() => done('ok'), e => done('error: ' + e));
+"""
 TIMING = re.compile(r"\((solve [^)]*ms)\)")
 
 # page-side helpers; ``window.jupyterapp`` is exposed by the ``lab`` fixture
@@ -212,6 +221,7 @@ def test_notebook_runs_and_widgets_respond(lab_page, lab, nb, screenshots):
     broken = d.execute_script(JS_WIDGET_ERRORS)
     assert not broken, f"{nb.name}: widgets not displayed: {broken}"
     moved = 0
+    assert d.execute_async_script(JS_NO_RESULTS_CACHE) == "ok"
     for i, v in enumerate(views):
         d.execute_script("arguments[0].scrollIntoView({block: 'center'})", v)
         text = v.text
