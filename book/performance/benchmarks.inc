@@ -1,78 +1,142 @@
+Speed targets (issue 14), each against its limit or its peer in the same run:
+
+| target | figure | measured | limit | |
+|---|---|---|---|---|
+| slider move -> updated plot in the DOM, JupyterLab in Chromium | `A_differential_brake.ipynb::widget0` | 386.300 ms | 100.000 ms | **missed** |
+| slider move -> updated plot in the DOM, JupyterLab in Chromium | `B_closed_form.ipynb::widget0` | 809.500 ms | 100.000 ms | **missed** |
+| slider move -> updated plot in the DOM, JupyterLab in Chromium | `B_multibody_disc.ipynb::widget0` | 106.200 ms | 100.000 ms | **missed** |
+| slider move -> updated plot in the DOM, JupyterLab in Chromium | `B_multibody_drum.ipynb::widget0` | 75.100 ms | 100.000 ms | met |
+| one slider move in-process (solve, draw, encode) | `test_move[closed_form]` | 53.847 ms | 100.000 ms | met |
+| one slider move in-process (solve, draw, encode) | `test_move[disc]` | 16.347 ms | 100.000 ms | met |
+| one slider move in-process (solve, draw, encode) | `test_move[drum]` | 11.442 ms | 100.000 ms | met |
+| one slider move in-process (solve, draw, encode) | `test_move[paper_A]` | 109.008 ms | 100.000 ms | **missed** |
+| paper A panel: solve | `test_solve[paper_A]` | 92.470 ms | 20.000 ms | **missed** |
+| paper A panel: draw | `test_draw[paper_A]` | 7.638 ms | 30.000 ms | met |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[A_differential_brake]` | 6758.686 ms | 10.00 s | met |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_closed_form]` | 6272.995 ms | 10.00 s | met |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_disc]` | 6475.281 ms | 10.00 s | met |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_drum]` | 12.54 s | 10.00 s | **missed** |
+| brakelab reproduce, warm cache | `test_reproduce_warm` | 16.66 s | 10.00 s | **missed** |
+| brakelab reproduce, cold cache | `test_reproduce_cold` | 45.60 s | 60.00 s | met |
+| TKT-300 braking >= 10x faster than the hand-written RK45 | `test_drum_solve_brakelab` 10.736 ms vs peer `test_drum_solve_hand_rk45` 306.975 ms | 28.6x | >= 10x | met |
+| brakelab simulate drum-brake --json <= 1.5x importing numpy + scipy + matplotlib | `test_startup_brakelab` 1068.397 ms vs peer `test_startup_imports` 940.328 ms | 1.14x | <= 1.5x | met |
+
+Slider panels, one move:
+
+| panel | solve | draw | encode | move (in-process) |
+|---|---|---|---|---|
+| closed_form | 0.39 us | 34.964 ms | 11.720 ms | 53.847 ms |
+| disc | 7.568 ms | 2.186 ms | 5.027 ms | 16.347 ms |
+| drum | 1.709 ms | 2.196 ms | 6.421 ms | 11.442 ms |
+| paper_A | 92.470 ms | 7.638 ms | 13.612 ms | 109.008 ms |
+
+In JupyterLab in headless Chromium (tests/browser/test_browser_lab.py): slider released -> new figure in the DOM, and the split the panel reported for that move (transfer and paint = the rest):
+
+| panel | in the DOM | solve | redraw | draw | encode | transfer + paint |
+|---|---|---|---|---|---|---|
+| A_differential_brake.ipynb::widget0 | 386.300 ms | 279.000 ms | 7.000 ms | 20.000 ms | 40.000 ms | 40.300 ms |
+| B_closed_form.ipynb::widget0 | 809.500 ms | 0.00 us | 232.000 ms | 514.000 ms | 58.000 ms | 5.500 ms |
+| B_multibody_disc.ipynb::widget0 | 106.200 ms | 37.000 ms | 2.000 ms | 3.000 ms | 20.000 ms | 44.200 ms |
+| B_multibody_drum.ipynb::widget0 | 75.100 ms | 4.000 ms | 1.000 ms | 4.000 ms | 17.000 ms | 49.100 ms |
+
+Every benchmark (median):
+
 | benchmark | median |
 |---|---|
-| `bench_brakes::test_fig9_sweep` | 229.673 ms |
-| `bench_brakes::test_tkt300_table4_braking` | 63.809 ms |
-| `bench_brakes::test_widget_update` | 37.051 ms |
-| `bench_car::test_rhs_generated` | 2.61 us |
+| `bench_brakes::test_fig9_sweep` | 21.657 ms |
+| `bench_brakes::test_tkt300_table4_braking` | 14.424 ms |
+| `bench_brakes::test_widget_update` | 2.239 ms |
+| `bench_car::test_rhs_generated` | 2.64 us |
 | `bench_car::test_rhs_hand_written` | 2.71 us |
-| `bench_car::test_simulate_differential_compressible` | 349.870 ms |
-| `bench_car::test_simulate_differential_steady` | 80.447 ms |
-| `bench_car::test_simulate_standard` | 102.705 ms |
-| `bench_car::test_widget_figure` | 222.435 ms |
-| `bench_car::test_widget_update` | 77.590 ms |
-| `bench_closed_form::test_braking_time_scalar` | 20.41 us |
-| `bench_closed_form::test_braking_time_vector_1e5` | 223.78 us |
-| `bench_closed_form::test_derivations_cold` | 113.219 ms |
-| `bench_closed_form::test_widget_update` | 254.551 ms |
-| `bench_codegen::test_car_derivation_only_cached` | 774.97 us |
-| `bench_codegen::test_car_derivation_only_cold` | 363.234 ms |
-| `bench_codegen::test_derive_and_codegen_cached[car]` | 52.005 ms |
-| `bench_codegen::test_derive_and_codegen_cached[disc]` | 345.177 ms |
-| `bench_codegen::test_derive_and_codegen_cached[drum]` | 1902.759 ms |
-| `bench_codegen::test_derive_and_codegen_cold[car]` | 495.149 ms |
-| `bench_codegen::test_derive_and_codegen_cold[disc]` | 2049.626 ms |
-| `bench_codegen::test_derive_and_codegen_cold[drum]` | 5281.571 ms |
-| `bench_codegen::test_drum_derivation_only_cached` | 323.02 us |
-| `bench_codegen::test_drum_derivation_only_cold` | 3539.375 ms |
-| `bench_models::test_fig9_sweep_fine` | 858.504 ms |
-| `bench_models::test_fig9_sweep_paper_gaps` | 227.100 ms |
-| `bench_models::test_jac_drum_tkt300` | 15.05 us |
-| `bench_models::test_rhs_car_compressible` | 3.48 us |
-| `bench_models::test_rhs_car_standard` | 2.68 us |
-| `bench_models::test_rhs_drum_tkt300` | 6.46 us |
-| `bench_models::test_sim_car_differential` | 365.974 ms |
-| `bench_models::test_sim_car_standard` | 106.688 ms |
-| `bench_models::test_sim_disc_brake` | 48.050 ms |
-| `bench_models::test_sim_drum_brake` | 65.761 ms |
-| `bench_models::test_sim_drum_brake_thruster` | 46.328 ms |
-| `bench_models::test_widget_car` | 267.358 ms |
-| `bench_models::test_widget_car_plot_only` | 347.825 ms |
+| `bench_car::test_simulate_differential_compressible` | 859.822 ms |
+| `bench_car::test_simulate_differential_steady` | 183.577 ms |
+| `bench_car::test_simulate_standard` | 261.607 ms |
+| `bench_car::test_widget_figure` | 356.105 ms |
+| `bench_car::test_widget_update` | 165.555 ms |
+| `bench_chapters::test_run_all_cold_then_warm[A_differential_brake]` | 6758.686 ms |
+| `bench_chapters::test_run_all_cold_then_warm[B_closed_form]` | 6272.995 ms |
+| `bench_chapters::test_run_all_cold_then_warm[B_multibody_disc]` | 6475.281 ms |
+| `bench_chapters::test_run_all_cold_then_warm[B_multibody_drum]` | 12.54 s |
+| `bench_closed_form::test_braking_time_scalar` | 28.48 us |
+| `bench_closed_form::test_braking_time_vector_1e5` | 278.20 us |
+| `bench_closed_form::test_derivations_cold` | 181.395 ms |
+| `bench_closed_form::test_widget_update` | 54.219 ms |
+| `bench_codegen::test_car_derivation_only_cached` | 852.55 us |
+| `bench_codegen::test_car_derivation_only_cold` | 727.300 ms |
+| `bench_codegen::test_derive_and_codegen_cached[car]` | 6.913 ms |
+| `bench_codegen::test_derive_and_codegen_cached[disc]` | 14.102 ms |
+| `bench_codegen::test_derive_and_codegen_cached[drum]` | 7.248 ms |
+| `bench_codegen::test_derive_and_codegen_cold[car]` | 596.885 ms |
+| `bench_codegen::test_derive_and_codegen_cold[disc]` | 2650.647 ms |
+| `bench_codegen::test_derive_and_codegen_cold[drum]` | 5525.816 ms |
+| `bench_codegen::test_drum_derivation_only_cached` | 300.35 us |
+| `bench_codegen::test_drum_derivation_only_cold` | 5272.925 ms |
+| `bench_models::test_fig9_sweep_fine` | 62.733 ms |
+| `bench_models::test_fig9_sweep_paper_gaps` | 15.186 ms |
+| `bench_models::test_jac_drum_tkt300` | 15.95 us |
+| `bench_models::test_rhs_car_compressible` | 3.44 us |
+| `bench_models::test_rhs_car_standard` | 2.62 us |
+| `bench_models::test_rhs_drum_tkt300` | 6.57 us |
+| `bench_models::test_sim_car_differential` | 599.814 ms |
+| `bench_models::test_sim_car_standard` | 233.965 ms |
+| `bench_models::test_sim_disc_brake` | 11.869 ms |
+| `bench_models::test_sim_disc_brake_scipy` | 75.452 ms |
+| `bench_models::test_sim_drum_brake` | 10.509 ms |
+| `bench_models::test_sim_drum_brake_scipy` | 99.241 ms |
+| `bench_models::test_sim_drum_brake_thruster` | 10.588 ms |
+| `bench_models::test_widget_car` | 166.018 ms |
+| `bench_models::test_widget_car_plot_only` | 624.163 ms |
 | `bench_models::test_widget_car_reused_figure` | 215.748 ms |
-| `bench_models::test_widget_car_solve_only` | 80.966 ms |
-| `bench_models::test_widget_drum` | 102.975 ms |
-| `bench_models::test_widget_drum_plot_only` | 146.025 ms |
+| `bench_models::test_widget_car_solve_only` | 189.841 ms |
+| `bench_models::test_widget_drum` | 20.411 ms |
+| `bench_models::test_widget_drum_plot_only` | 264.089 ms |
 | `bench_models::test_widget_drum_reused_figure` | 106.202 ms |
-| `bench_models::test_widget_drum_solve_only` | 37.745 ms |
-| `bench_reproduce::test_reproduce_cold` | 25.28 s |
-| `bench_reproduce::test_reproduce_warm` | 21.64 s |
-| `bench_studies::test_study_dask_local_cluster` | 499.479 ms |
-| `bench_studies::test_study_local_pool` | 438.368 ms |
-| `bench_studies::test_study_serial` | 665.246 ms |
+| `bench_models::test_widget_drum_solve_only` | 1.777 ms |
+| `bench_reproduce::test_reproduce_cold` | 45.60 s |
+| `bench_reproduce::test_reproduce_warm` | 16.66 s |
+| `bench_studies::test_study_dask_local_cluster` | 99.414 ms |
+| `bench_studies::test_study_local_pool` | 42.739 ms |
+| `bench_studies::test_study_serial` | 34.858 ms |
+| `bench_widgets::test_draw[closed_form]` | 34.964 ms |
+| `bench_widgets::test_draw[disc]` | 2.186 ms |
+| `bench_widgets::test_draw[drum]` | 2.196 ms |
+| `bench_widgets::test_draw[paper_A]` | 7.638 ms |
+| `bench_widgets::test_encode[closed_form]` | 11.720 ms |
+| `bench_widgets::test_encode[disc]` | 5.027 ms |
+| `bench_widgets::test_encode[drum]` | 6.421 ms |
+| `bench_widgets::test_encode[paper_A]` | 13.612 ms |
+| `bench_widgets::test_move[closed_form]` | 53.847 ms |
+| `bench_widgets::test_move[disc]` | 16.347 ms |
+| `bench_widgets::test_move[drum]` | 11.442 ms |
+| `bench_widgets::test_move[paper_A]` | 109.008 ms |
+| `bench_widgets::test_solve[closed_form]` | 0.39 us |
+| `bench_widgets::test_solve[disc]` | 7.568 ms |
+| `bench_widgets::test_solve[drum]` | 1.709 ms |
+| `bench_widgets::test_solve[paper_A]` | 92.470 ms |
+| `browser::A_differential_brake.ipynb::widget0` | 386.300 ms |
+| `browser::B_closed_form.ipynb::widget0` | 809.500 ms |
+| `browser::B_multibody_disc.ipynb::widget0` | 106.200 ms |
+| `browser::B_multibody_drum.ipynb::widget0` | 75.100 ms |
 
 Peers (median, and the ratio to brakelab in the same group; > 1 is slower):
 
 | group | version | median | x brakelab |
 |---|---|---|---|
-| TKT-300 solve | `test_drum_solve_brakelab` | 62.511 ms | 1.00 |
-| TKT-300 solve | `test_drum_solve_hand_rk45` | 179.433 ms | 2.87 |
-| paper A rhs | `test_car_rhs[hand-written numpy]` | 2.08 us | 0.80 |
-| paper A rhs | `test_car_rhs[brakelab]` | 2.61 us | 1.00 |
-| paper A rhs | `test_car_rhs[pydy cython]` | 7.57 us | 2.90 |
-| paper A rhs | `test_car_rhs[pydy lambdify]` | 13.11 us | 5.02 |
-| paper A solve | `test_car_solve_pydy_integrate[cython]` | 31.070 ms | 0.75 |
-| paper A solve | `test_car_solve[hand-written numpy]` | 37.105 ms | 0.90 |
-| paper A solve | `test_car_solve[brakelab]` | 41.319 ms | 1.00 |
-| paper A solve | `test_car_solve_pydy_integrate[lambdify]` | 51.506 ms | 1.25 |
-| paper A solve | `test_car_solve_brakelab_simulate` | 98.922 ms | 2.39 |
-| paper A solve | `test_car_solve[pydy cython]` | 99.653 ms | 2.41 |
-| paper A solve | `test_car_solve[pydy lambdify]` | 146.765 ms | 3.55 |
+| TKT-300 solve | `test_drum_solve_brakelab` | 10.736 ms | 1.00 |
+| TKT-300 solve | `test_drum_solve_brakelab_scipy` | 113.079 ms | 10.53 |
+| TKT-300 solve | `test_drum_solve_hand_rk45` | 306.975 ms | 28.59 |
+| paper A rhs | `test_car_rhs[hand-written numpy]` | 2.12 us | 0.81 |
+| paper A rhs | `test_car_rhs[brakelab]` | 2.63 us | 1.00 |
+| paper A rhs | `test_car_rhs[pydy cython]` | 8.11 us | 3.08 |
+| paper A rhs | `test_car_rhs[pydy lambdify]` | 13.17 us | 5.01 |
+| paper A solve | `test_car_solve_pydy_integrate[cython]` | 34.356 ms | 0.47 |
+| paper A solve | `test_car_solve[hand-written numpy]` | 62.816 ms | 0.86 |
+| paper A solve | `test_car_solve[brakelab]` | 73.055 ms | 1.00 |
+| paper A solve | `test_car_solve_pydy_integrate[lambdify]` | 94.392 ms | 1.29 |
+| paper A solve | `test_car_solve_brakelab_simulate` | 114.269 ms | 1.56 |
+| paper A solve | `test_car_solve[pydy cython]` | 166.631 ms | 2.28 |
+| paper A solve | `test_car_solve[pydy lambdify]` | 244.434 ms | 3.35 |
+| start-up | `test_startup_imports` | 940.328 ms | 0.88 |
+| start-up | `test_startup_brakelab` | 1068.397 ms | 1.00 |
 
-Speed targets:
-
-- MISSED paper A widget update (re-solve + redraw) < 50 ms: 267.358 ms
-- met    TKT-300 widget update (re-solve + redraw) < 150 ms: 102.975 ms
-- met    brakelab reproduce, warm cache, < 60 s: 21.64 s
-- met    brakelab reproduce, cold cache, < 60 s: 25.28 s
-- MISSED TKT-300 braking >= 10x faster than the hand-written RK45: 2.9x
-
-Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 0.56 before and 0.71 after.
+Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 2.95 before and 3.10 after (the machine is shared: the ratios to a peer in the same run are what to compare).
