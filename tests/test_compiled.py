@@ -62,6 +62,9 @@ def test_default_is_compiled_and_off_switch(monkeypatch):
     monkeypatch.setenv("BRAKELAB_COMPILED", "off")
     assert not compiled.available()
     assert D.simulate(p).info["method"] == "LSODA"
+    monkeypatch.delenv("BRAKELAB_COMPILED")
+    monkeypatch.setenv("BRAKELAB_CACHE", "off")      # nowhere to keep the machine code
+    assert not compiled.available()
 
 
 def _oscillator():

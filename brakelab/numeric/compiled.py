@@ -21,9 +21,9 @@ most of the run). The stop is an event on the drum speed, located inside the ste
 the cubic Hermite interpolant of the two step ends (no re-solve); the state at the stop
 is that interpolant's.
 
-``BRAKELAB_COMPILED=off`` (or numba missing) makes :func:`available` False; the models
-then solve with scipy as before, and ``tests/test_compiled.py`` checks that both paths
-give the same metrics.
+``BRAKELAB_COMPILED=off``, ``BRAKELAB_CACHE=off`` or numba missing make :func:`available`
+False; the models then solve with scipy as before, and ``tests/test_compiled.py``
+checks that both paths give the same metrics.
 """
 
 from __future__ import annotations
@@ -177,8 +177,12 @@ def integrate(t0, T, y0, P, TR, rtol, atol, max_step, ev_i, ev_level, max_steps,
 
 
 def available() -> bool:
-    """numba importable and the compiled path not switched off (``BRAKELAB_COMPILED``)."""
+    """numba importable, the compiled path not switched off (``BRAKELAB_COMPILED=off``)
+    and a cache folder to keep the machine code in (with ``BRAKELAB_CACHE=off`` every
+    process would compile anew, about 10 s per model: the scipy path is used instead)."""
     if os.environ.get("BRAKELAB_COMPILED", "").lower() in ("off", "0", "no"):
+        return False
+    if generated_dir() is None:
         return False
     return importlib.util.find_spec("numba") is not None
 
@@ -206,6 +210,10 @@ def module_source(core, nq: int, n_extra: int) -> str:
                       "core = njit(cache=True)(_core)", integ])
 
 
+def file_name(core, key: str) -> str:
+    return f"compiled_{core.__name__}_{key}.py"
+
+
 @functools.cache
 def solver(core, nq: int, n_extra: int):
     """The compiled ``integrate`` of the fused function ``core`` (written and imported
@@ -214,16 +222,20 @@ def solver(core, nq: int, n_extra: int):
     key = hashlib.sha256((src + _numba_version() + Path(__file__).read_text())
                          .encode()).hexdigest()[:20]
     d = generated_dir()
-    if d is None:   # no disk cache: a private temporary folder for this process
-        import tempfile
+    file = None if d is None else d / file_name(core, key)
+    if file is None or not file.is_file():
+        try:
+            if file is None:
+                raise OSError("no cache folder")
+            d.mkdir(parents=True, exist_ok=True)
+            tmp = file.with_suffix(f".tmp{os.getpid()}")
+            tmp.write_text(src)
+            tmp.replace(file)
+        except OSError:   # no (writable) cache folder: a private one for this process
+            import tempfile
 
-        d = Path(tempfile.mkdtemp(prefix="brakelab-compiled-"))
-    file = d / f"compiled_{core.__name__}_{key}.py"
-    if not file.is_file():
-        d.mkdir(parents=True, exist_ok=True)
-        tmp = file.with_suffix(f".tmp{os.getpid()}")
-        tmp.write_text(src)
-        tmp.replace(file)
+            file = Path(tempfile.mkdtemp(prefix="brakelab-compiled-")) / file_name(core, key)
+            file.write_text(src)
     name = f"_brakelab_compiled_{key}"
     if name in sys.modules:
         return sys.modules[name].integrate
