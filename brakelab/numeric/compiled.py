@@ -14,12 +14,13 @@ The integrator is the one of scipy's ``RK45`` (the same tableau, the error norm
 ``rms(err / (atol + rtol max(|y|, |y_new|)))``, step factor ``0.9 err**(-1/5)`` within
 [0.2, 10], no growth right after a rejected step, the same first-step rule and
 ``max_step``), so the hand-written RK45 peer differs from it only in being interpreted.
-An explicit method suits the impact here: the linings' contact is stiff only over a few
-hundred microseconds, where the accuracy the peaks need sets a step as small as the
-stability limit would (at ``rtol = 1e-6`` LSODA too stays in its non-stiff Adams mode for
-most of the run). The stop is an event on the drum speed, located inside the step on
-the cubic Hermite interpolant of the two step ends (no re-solve); the state at the stop
-is that interpolant's.
+An explicit method suits the impact: while the linings strike the drum the accuracy
+the peaks need sets a step as small as the stability limit would. After it, with the
+linings pressed on the stiff contact, stability bounds the step (LSODA switches to BDF
+and steps over it), so the cost grows linearly with the braking time; each step costs a
+few microseconds here, against tens for a step of ``solve_ivp``. The stop is an event
+on the drum speed, located inside the step on the cubic Hermite interpolant of the two
+step ends (no re-solve); the state at the stop is that interpolant's.
 
 ``BRAKELAB_COMPILED=off``, ``BRAKELAB_CACHE=off`` or numba missing make :func:`available`
 False; the models then solve with scipy as before, and ``tests/test_compiled.py``
