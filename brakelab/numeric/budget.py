@@ -96,11 +96,20 @@ class RhsBudget:
         def counted(t, y):
             self.n += 1
             if self.n > self.limit:
-                raise BudgetError(
-                    f"{self.what}: the solver's budget of {self.limit} evaluations is spent "
-                    f"at t = {t:.4g} s of {self.span:.4g} s: {self.hint}")
+                self.spent(t)
             return f(t, y)
         return counted
+
+    def steps(self, evaluations_per_step: int = 6) -> int:
+        """The step limit of an integrator that counts steps, not evaluations (the
+        compiled Dormand-Prince pair makes 6 evaluations per step)."""
+        return max(1, self.limit // evaluations_per_step)
+
+    def spent(self, t: float):
+        """Raise the :class:`BudgetError` of a run that used its budget at ``t`` [s]."""
+        raise BudgetError(
+            f"{self.what}: the solver's budget of {self.limit} evaluations is spent "
+            f"at t = {t:.4g} s of {self.span:.4g} s: {self.hint}")
 
 
 def car_stiffness(p, span: float, system: str = "car") -> None:

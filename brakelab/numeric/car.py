@@ -44,9 +44,10 @@ import functools
 import math
 
 import numpy as np
-import sympy as sp
 from scipy.integrate import solve_ivp
 
+from brakelab.cache import results
+from brakelab.codegen import generated as _kept_source
 from brakelab.codegen import numeric_function
 from brakelab.errors import ParameterError, SolverError
 from brakelab.numeric.budget import (
@@ -59,7 +60,6 @@ from brakelab.numeric.budget import (
 )
 from brakelab.params import Params, ParamSpec, load_table
 from brakelab.simulate import Model, SimResult
-from brakelab.symbolic import car as S
 
 DECAY_FRACTION = 0.05   # "dynamic loads reduced": elastic amplitude below 5 % of initial
 
@@ -146,9 +146,13 @@ def check(p) -> None:
 
 
 # --- generated functions ----------------------------------------------------------------
-@functools.cache
+@_kept_source   # kept on disk as source: a warm process neither derives nor imports sympy
 def generated(system: str) -> dict:
     """Lambdified right-hand side, Jacobian and force expressions of ``system``."""
+    import sympy as sp
+
+    from brakelab.symbolic import car as S
+
     sm = S.state_model(system)
     args = [*sm.states, *sm.modes, *sm.params]
     out = {
@@ -417,6 +421,7 @@ def _split_extrema(r):
 
 
 # --- public API -----------------------------------------------------------------------------
+@results   # kept on disk by its inputs' hash: chapters, claims and frame sets share the runs
 def simulate(p, t_end=None, rtol=1e-8, system=None, extrema=True, decay=True,
              samples=2000) -> SimResult:
     """Simulate paper A's brake with parameters ``p`` (mapping, SI).
@@ -540,8 +545,10 @@ def amplitude_history(res: SimResult, p) -> np.ndarray:
     return np.hypot(c["F_C12"] - Fqs, p["C_T"] * (c["v1"] - c["v2"]) / om)
 
 
-@functools.cache
+@_kept_source
 def _eq3():
+    from brakelab.symbolic import car as S
+
     d = S.reduced_pump_mass().result
     return numeric_function(d.rhs, [S.J_r, S.i, S.n_p, S.R_r], "m2_eq3",
                             "Reduced pump mass, paper A Eq. (3).", "m2 [kg]")
