@@ -34,6 +34,9 @@ root_doc = "index"
 # notebooks are shown with the outputs stored in them (nbval keeps those current)
 nb_execution_mode = "off"
 nb_ipywidgets_js = {}          # no widget manager from a CDN
+# with no widget manager a stored widget view renders as nothing: the slider panels carry
+# their figure as image/png beside the view, and the static page shows that instead
+nb_mime_priority_overrides = [("html", "application/vnd.jupyter.widget-view+json", None)]
 nb_output_stderr = "remove"
 nb_merge_streams = True
 myst_enable_extensions = ["dollarmath", "amsmath"]
