@@ -1,0 +1,511 @@
+"""The TKT-300 with paper B's multibody elements: simulation, audit, ablation.
+
+The equations come from :mod:`brakelab.symbolic.drum_brake_mbs` (Lagrange): shoes on
+steel bushings, Eq. (17) contact at ``n_c`` points over the lining's wrap, the
+armature as a body released by the decay of the magnet's pull (or, as an
+alternative, the STEP balancing force of Fig. 6), gravity on every body. They are
+generated with :func:`brakelab.codegen.numeric_function` with their Jacobian and
+integrated by scipy's LSODA.
+
+The stop: while the drum slides the friction is Coulomb's ``mu N`` (``stop="stick"``);
+the run ends when the drum's speed reaches zero, and the drum is *held* if static
+friction can carry the load, ``mu_s R_d sum N >= |T_R|`` (Karnopp's stick condition).
+``stop="regularized"`` is the two-lever model's reading: friction
+``mu N v / sqrt(v**2 + v_eps**2)``, the run ends at ``v = v_eps``.
+
+Every run carries an energy audit over all bodies (kinetic and potential energy of
+drum, levers, shoes, armature, spring, bushings and push rod, against the integrated
+power of the contacts, the friction, ``T_R`` and the release force) and
+:func:`convergence` repeats it with tolerances tightened tenfold.
+
+The variant of the model is chosen by four parameters: ``bushings`` ("on"/"off"),
+``n_c`` (contact points per lining), ``release`` ("armature"/"step"), ``stop``
+("stick"/"regularized"); :func:`ablation` walks from the two-lever model
+(off, 1, step, regularized) to the full one.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.optimize import fsolve
+
+from brakelab.codegen import numeric_function
+from brakelab.data import load
+from brakelab.errors import NoStopError, ParameterError, SolverError
+from brakelab.numeric import drum_brake as D2
+from brakelab.numeric.brake_common import spec_table
+from brakelab.params import Params, ParamSpec, load_table
+from brakelab.simulate import Model, SimResult  # noqa: F401 (CLI model below)
+from brakelab.symbolic import drum_brake_mbs as S
+
+DATA = D2.DATA
+
+#: the two-lever model's parameters and the new elements' (SI units)
+SPECS: dict[str, ParamSpec] = spec_table(
+    list(D2.SPECS.values()),
+    [
+        ParamSpec("d_p", "m", 1e-3, 0.2, description="diameter of the shoe pin (bushing)"),
+        ParamSpec("L_p", "m", 1e-3, 0.5, description="span of the shoe pin between lever cheeks"),
+        ParamSpec("E_st", "Pa", 1e9, 1e12, description="Young's modulus of steel"),
+        ParamSpec("G_st", "Pa", 1e9, 1e12, description="shear modulus of steel"),
+        ParamSpec("kappa_s", "1", 0.1, 1.0, description="shear coefficient of the pin section"),
+        ParamSpec("n_c", "1", 1, 15, description="contact points over one lining's wrap"),
+        ParamSpec("mu_s", "1", 0.05, 1.0, description="static friction coefficient (the stop)"),
+        ParamSpec("m_a", "kg", 0.01, 100, description="armature inertia reduced to the push rod"),
+        ParamSpec(
+            "bushings",
+            "",
+            choices=("on", "off"),
+            description="on: shoes on steel bushings; off: fused to the levers",
+        ),
+        ParamSpec(
+            "release",
+            "",
+            choices=("armature", "step"),
+            description="armature: the magnet's pull decays and the armature moves; "
+            "step: the balancing force of Fig. 6 decays at the lever tops",
+        ),
+        ParamSpec(
+            "stop",
+            "",
+            choices=("stick", "regularized"),
+            description="stick: Coulomb friction, run ends when the drum is held; "
+            "regularized: v/sqrt(v**2+v_eps**2), run ends at v_eps",
+        ),
+    ],
+)
+
+_DEFAULTS = dict(bushings="on", release="armature", stop="stick")
+#: the variant of the two-lever model, and the elements added one at a time
+BASE_VARIANT = dict(bushings="off", n_c=1.0, release="step", stop="regularized")
+
+
+@functools.cache
+def _mbs_table() -> Params:
+    raw = load(DATA)["mbs"]
+    return load_table(raw, SPECS, f"{DATA} [mbs]")
+
+
+def case(name: str, **changes) -> Params:
+    """Paper B's case ``name`` (``data/tkt300.toml`` [cases]) with [brake], then [mbs], SI."""
+    base = D2.case(name)
+    mb = _mbs_table()
+    p = Params(
+        {**_DEFAULTS, **base.values, **mb.values},
+        {**{k: "default" for k in _DEFAULTS}, **base.sources, **mb.sources},
+        {**base.given, **mb.given},
+    )
+    for k, v in changes.items():
+        if k not in SPECS:
+            raise ParameterError(k, v, "", "a parameter of the drum-brake-mbs model")
+    return p.replace(**changes) if changes else p
+
+
+def variant(p) -> tuple:
+    """(bushings, n_c, armature) of the symbolic model for parameters ``p``."""
+    n = p["n_c"]
+    if n != int(n):
+        raise ParameterError("n_c", n, "", "a whole number 1-15")
+    return (p["bushings"] == "on", int(n), p["release"] == "armature")
+
+
+# --- generated functions -----------------------------------------------------------
+@functools.cache
+def _stiffness_functions():
+    a = [S.d_p, S.L_p, S.E_st, S.G_st, S.kappa_s]
+    return (
+        numeric_function(S.pin_stiffness(), a, "k_bushing", "Bushing stiffness (pin).", "[N/m]"),
+    )
+
+
+def bushing_stiffness(p) -> float:
+    """k_b [N/m] of the steel shoe pin (:func:`brakelab.symbolic.drum_brake_mbs.pin_stiffness`)."""
+    return float(_stiffness_functions()[0](p["d_p"], p["L_p"], p["E_st"], p["G_st"], p["kappa_s"]))
+
+
+@functools.cache
+def _generated(var: tuple) -> dict:
+    outs, jac, args, nq = S.fused(*var)
+    name = "drum_mbs_{}_{}_{}".format("b" if var[0] else "f", var[1], "a" if var[2] else "s")
+    f = numeric_function(
+        outs,
+        args,
+        name + "_rhs",
+        "Accelerations, T_B, power of the non-potential forces, shoe friction and normal "
+        "forces of the TKT-300 multibody model.",
+        f"{nq} accelerations, T_B [N*m], P [W], F_f1, F_f2, N_1, N_2 [N]",
+        modules="math",
+    )
+    jf = numeric_function(
+        jac,
+        args,
+        name + "_jac",
+        "Jacobian of the accelerations over (q, u), row-major.",
+        f"{nq * 2 * nq}",
+        modules="math",
+    )
+    E, eargs = S.energy_function(*var)
+    ef = numeric_function(E, eargs, name + "_energy", "Kinetic + potential energy.", "[J]")
+    res, sj, sargs, _ = S.static_equations(*var)
+    sf = numeric_function(
+        res, sargs, name + "_static", "Static residuals.", f"{nq - 1}", modules="math"
+    )
+    sjf = numeric_function(sj, sargs, name + "_static_jac", "Their Jacobian.", "", modules="math")
+    return dict(rhs=f, jac=jf, energy=ef, static=sf, static_jac=sjf, nq=nq)
+
+
+def lever_properties(p) -> dict:
+    """Mass, centre-of-mass height and inertia about the pivot of each lever without its
+    shoe (the shoe is a body of its own): lever a slender rod m_L, L_L; the magnet
+    (lever 1, actuator ``magnet``) m_M at h_M with its own I_M."""
+    m_M = p["m_M"] if p["actuator"] == "magnet" else 0.0
+    I_M = p["I_M"] if m_M > 0 else 0.0
+    mL, L = p["m_L"], p["L_L"]
+    I0 = mL * L**2 / 3
+    m1 = mL + m_M
+    return dict(
+        I_L1=I0 + m_M * p["h_M"] ** 2 + I_M,
+        I_L2=I0,
+        m_L1=m1,
+        m_L2=mL,
+        h_L1=(mL * L / 2 + m_M * p["h_M"]) / m1,
+        h_L2=L / 2,
+    )
+
+
+def _values(p, F_s0: float, stick: bool) -> list:
+    lev = lever_properties(p)
+    vals = dict(
+        J=p["J"],
+        **lev,
+        m_sh=p["m_sh"],
+        m_a=p["m_a"],
+        g=p["g"],
+        h_s=p["h_s"],
+        H=p["H"],
+        d_f=p["d_f"],
+        k_s=p["k_s"],
+        F_s0=F_s0,
+        k_b=bushing_stiffness(p),
+        lam=p["gap"],
+        R_d=p["R_d"],
+        beta=p["wrap"],
+        mu=p["mu"],
+        T_R=p["T_R"],
+        e_r=p["runout"],
+        o_v=p["ovality"],
+        phi_e=p["phi_e"],
+        phi_o=p["phi_o"],
+        v_eps=0.0 if stick else p["v_eps"],
+        s_w=D2.sense(p),
+    )
+    return [float(vals[s.name]) for s in S.PARAMS]
+
+
+def _contact(p) -> tuple:
+    return (p["k"], p["n"], p["d_max"], p["p_max"], D2.rise(p))
+
+
+def static_state(p) -> dict:
+    """The spring preload F_s0 giving the torque setting T_set, and the static forces.
+
+    Every body but the drum in equilibrium (the release complete, the drum sliding,
+    gravity on), Eq. (17) without damping at each contact point; F_s0 such that
+    mu R_d (N_1 + N_2) = T_set (Eq. (4) with the actual shoe forces), by the secant
+    method (N is nearly linear in F_s0).
+    """
+    var = variant(p)
+    G = _generated(var)
+    nq = G["nq"]
+    kk, nn = p["k"], p["n"]
+    target = p["T_set"] / (p["mu"] * p["R_d"])
+
+    def solve(Fs, x0):
+        vals = _values(p, Fs, True)
+
+        def f(x):
+            return G["static"](*x, 0.0, *vals, kk, nn)
+
+        def fj(x):
+            return np.reshape(G["static_jac"](*x, 0.0, *vals, kk, nn), (nq - 1, nq - 1))
+
+        with np.errstate(invalid="ignore"):
+            x, info, ier, msg = fsolve(f, x0, fprime=fj, full_output=True, xtol=1e-13)
+        if ier != 1 and np.max(np.abs(f(x))) > 1e-6 * Fs:
+            raise SolverError(f"drum-brake-mbs static state not found: {msg}")
+        u = np.zeros(nq)
+        u[0] = 1e-12  # a sliding drum; its speed enters only the contact damping
+        st = G["rhs"](0.0, 0.0, *x, *u, *vals, *_contact(p))
+        # outs: nq accelerations, T_B, P, F_f1, F_f2, N_1, N_2 (at omega = 0 the friction
+        # sign is that of the sliding drum: recompute from N)
+        N = np.array(st[nq + 4 : nq + 6], float)
+        return x, N
+
+    x0 = np.zeros(nq - 1)
+    p_est = (target / 2 / kk) ** (1 / nn)  # static penetration at the target force
+    x0[0] = x0[1] = (p["gap"] + p_est) / p["h_s"]
+    if var[0]:  # shoes at their pins
+        x0[2] = x0[4] = p["gap"] + p_est
+    F_a, F_b_ = 1000.0, 3000.0
+    xa, Na = solve(F_a, x0)
+    xb, Nb = solve(F_b_, xa)
+    for _ in range(30):
+        sa, sb = Na.sum() - target, Nb.sum() - target
+        if abs(sb) < 1e-10 * target:
+            break
+        F_n = F_b_ - sb * (F_b_ - F_a) / (sb - sa)
+        F_a, xa, Na = F_b_, xb, Nb
+        F_b_ = F_n
+        xb, Nb = solve(F_b_, xb)
+    return dict(
+        F_s0=float(F_b_),
+        q_static=xb,
+        N_static=Nb,
+        F_static=p["mu"] * Nb,
+        T_static=float(p["mu"] * p["R_d"] * Nb.sum()),
+        theta_c=float(xb[0]),
+    )
+
+
+def _initial_state(p, F_s0, G, vals) -> np.ndarray:
+    """Released equilibrium at t = 0 (spring held, no contact): shoes sag on their
+    bushings by their weight, the levers' weight moments balanced."""
+    nq = G["nq"]
+    cp = _contact(p)
+
+    u = np.zeros(nq)
+    u[0] = p["omega"]
+
+    def f(x):
+        y = np.concatenate([[0.0], x, u])
+        return np.asarray(G["rhs"](0.0, *y, *vals, *cp)[1:nq], float)
+
+    def fj(x):
+        y = np.concatenate([[0.0], x, u])
+        Jm = np.reshape(G["jac"](0.0, *y, *vals, *cp), (nq, 2 * nq))
+        return Jm[1:nq, 1:nq]
+
+    with np.errstate(invalid="ignore"):
+        x = fsolve(f, np.zeros(nq - 1), fprime=fj, xtol=1e-14)
+    y0 = np.concatenate([[0.0], x, np.zeros(nq)])
+    y0[nq] = p["omega"]
+    return y0
+
+
+@dataclass
+class MBSRun:
+    """One simulation: time series (SI) and metrics."""
+
+    t: np.ndarray
+    y: np.ndarray  # q, u, W (work of the non-potential forces)
+    N: np.ndarray  # 2 x len(t): normal force on each shoe (sum over its points)
+    F_f: np.ndarray  # 2 x len(t): friction force on each shoe
+    T_B: np.ndarray
+    params: Params
+    static: dict
+    q_names: tuple
+    metrics: dict = field(default_factory=dict)
+    stopped: bool = False
+    held: bool | None = None
+    info: dict = field(default_factory=dict)
+
+
+def simulate(
+    p: Params,
+    t_end: float | None = None,
+    rtol: float = 1e-6,
+    atol_scale: float = 1.0,
+    n_out: int | None = None,
+    method: str = "LSODA",
+) -> MBSRun:
+    """Simulate one braking with parameters ``p`` (see :data:`SPECS`, :func:`case`).
+
+    ``t_end`` [s]: default until the drum stops (at most 4 x the closed-form braking time
+    plus twice the rise time). ``rtol``, ``atol_scale``: tolerances (:func:`convergence`
+    tightens both tenfold). ``method``: ``"LSODA"`` or ``"Radau"``.
+    """
+    for name in ("J", "omega", "mu", "T_R", "gap", "runout", "ovality", "T_set", "n_c", "m_a"):
+        SPECS[name].check(p[name])
+    for name in ("bushings", "release", "stop", "actuator"):
+        SPECS[name].check(p[name])
+    if p["T_R"] < 0 and p["T_set"] <= -p["T_R"] and t_end is None:
+        raise NoStopError(
+            f"parameter T_set = {p['T_set']:g} N*m is not allowed while lowering "
+            f"with T_R = {p['T_R']:g} N*m: the brake cannot stop the load "
+            "(T_set must exceed |T_R|; or give --t-end)"
+        )
+    var = variant(p)
+    G = _generated(var)
+    nq = G["nq"]
+    stick = p["stop"] == "stick"
+    st = static_state(p)
+    vals = _values(p, st["F_s0"], stick)
+    cp = _contact(p)
+    extra = (*vals, *cp)
+    f_rhs, f_jac = G["rhs"], G["jac"]
+
+    n2 = 2 * nq
+
+    def rhs(t, y):
+        yl = y[:n2].tolist()  # Python floats: the generated scalar code runs 2x faster
+        if yl[nq] == 0.0:  # Coulomb's sign at rest: take the sliding one (the event is here)
+            yl[nq] = 1e-150
+        o = f_rhs(t, *yl, *extra)
+        return np.array(yl[nq:] + o[:nq] + [o[nq + 1]])
+
+    n = 2 * nq + 1
+    Jm = np.zeros((n, n))
+    for i in range(nq):
+        Jm[i, nq + i] = 1.0
+
+    def jac(t, y):
+        yl = y[:n2].tolist()
+        if yl[nq] == 0.0:
+            yl[nq] = 1e-150
+        Jm[nq:n2, :n2] = np.reshape(f_jac(t, *yl, *extra), (nq, n2))
+        return Jm.copy()
+
+    net = p["T_set"] + p["T_R"]
+    t_guess = p["J"] * p["omega"] / net if net > 0 else 1.0
+    T = t_end if t_end is not None else 4 * t_guess + 2 * D2.rise(p) + 0.2
+    y0 = np.concatenate([_initial_state(p, st["F_s0"], G, vals), [0.0]])
+    ang = 1e-9 / p["h_s"]
+    atol_q = [1e-7, ang, ang] + [1e-9] * (nq - 3)
+    atol_u = [1e-6, 1e-5, 1e-5] + [1e-5] * (nq - 3)
+    atol = atol_scale * np.array(atol_q + atol_u + [1e-3])
+    w_stop = 0.0 if stick else p["v_eps"] / p["R_d"]
+
+    def stop(t, y):
+        return y[nq] - w_stop
+
+    stop.terminal = True
+    stop.direction = -1
+    try:
+        with np.errstate(over="raise", invalid="ignore"):
+            sol = solve_ivp(
+                rhs,
+                (0.0, T),
+                y0,
+                method=method,
+                jac=jac,
+                rtol=rtol,
+                atol=atol,
+                events=stop,
+                max_step=0.01,
+            )
+    except (FloatingPointError, OverflowError, ValueError):
+        raise SolverError(
+            "drum-brake-mbs integration overflowed; check the parameters "
+            "(contact stiffness, gap, forces)"
+        ) from None
+    if sol.status < 0:
+        raise SolverError(f"drum-brake-mbs integration failed: {sol.message}")
+    t, y = sol.t, sol.y
+    if n_out is not None and len(t) > n_out:
+        keep = np.unique(np.linspace(0, len(t) - 1, n_out).astype(int))
+        t, y = t[keep], y[:, keep]
+    yo = y[: 2 * nq].copy()
+    yo[nq] = np.where(yo[nq] == 0.0, 1e-150, yo[nq])
+    with np.errstate(invalid="ignore"):
+        outs = np.array(
+            [f_rhs(tt, *yy, *extra) for tt, yy in zip(t.tolist(), yo.T.tolist(), strict=True)]
+        )
+    outs = np.atleast_2d(outs)
+    T_B = outs[:, nq]
+    F_f = outs[:, nq + 2 : nq + 4].T
+    N = outs[:, nq + 4 : nq + 6].T
+    if stick:  # at omega = 0 the Coulomb sign is undefined: the friction of the sliding drum
+        F_f = p["mu"] * N
+        T_B = p["R_d"] * F_f.sum(axis=0)
+    stopped = bool(sol.t_events[0].size)
+    held = None
+    if stopped:
+        held = bool(p["mu_s"] * p["R_d"] * N[:, -1].sum() >= abs(p["T_R"]))
+    run = MBSRun(
+        t,
+        y,
+        N,
+        F_f,
+        T_B,
+        p,
+        st,
+        tuple(s.name for s in S.derive(*var).q),
+        stopped=stopped,
+        held=held,
+        info=dict(nfev=sol.nfev, njev=sol.njev, steps=len(sol.t)),
+    )
+    run.metrics = metrics(run, G, vals)
+    return run
+
+
+def metrics(run: MBSRun, G=None, vals=None) -> dict:
+    """Braking time, steady torque, dynamic coefficients and the energy audit.
+
+    As :func:`brakelab.numeric.drum_brake.metrics`: ``braking_time`` from the first
+    lining contact to the stop (``t_stop``, from the release), ``T_B_steady`` the mean
+    torque over the second half of full force, ``Kd`` per shoe max friction / static
+    friction; ``held`` whether static friction holds the stopped drum; and
+    ``energy_residual`` = (E(t_end) - E(0) - W) / (1/2 J w0**2 + |T_R phi|) with E the
+    kinetic + potential energy of every body and W the integrated power of the contact,
+    friction, load and release forces.
+    """
+    p = run.params
+    t, y = run.t, run.y
+    nq = len(run.q_names)
+    t_stop = float(t[-1]) if run.stopped else None
+    contact = np.flatnonzero((run.N > 0).any(axis=0))
+    t_c = float(t[contact[0]]) if contact.size else None
+    tb = t_stop - t_c if (t_stop is not None and t_c is not None) else None
+    t_win_end = t_stop if t_stop is not None else float(t[-1])
+    if t_c is not None:
+        t_full = t_c + D2.rise(p)
+        lo = t_full + 0.5 * max(t_win_end - t_full, 0.0)
+        win = (t >= lo) & (t <= t_win_end)
+        if win.sum() < 3:
+            win = t >= t_c
+        tw, Tw = t[win], run.T_B[win]
+        T_ss = float(np.trapezoid(Tw, tw) / (tw[-1] - tw[0])) if tw[-1] > tw[0] else float(Tw[-1])
+    else:
+        T_ss = 0.0
+    Fst = run.static["F_static"]
+    Kd = {"lever1": float(run.F_f[0].max() / Fst[0]), "lever2": float(run.F_f[1].max() / Fst[1])}
+    if G is None:
+        G = _generated(variant(p))
+        vals = _values(p, run.static["F_s0"], p["stop"] == "stick")
+    E0 = float(G["energy"](*y[: 2 * nq, 0], *vals))
+    E1 = float(G["energy"](*y[: 2 * nq, -1], *vals))
+    W = float(y[-1, -1])
+    scale = 0.5 * p["J"] * p["omega"] ** 2 + abs(p["T_R"] * y[0, -1])
+    # first contact of each shoe
+    tc_each = []
+    for i in range(2):
+        k = np.flatnonzero(run.N[i] > 0)
+        tc_each.append(float(t[k[0]]) if k.size else None)
+    return dict(
+        braking_time=tb,
+        t_stop=t_stop,
+        held=run.held,
+        T_B_steady=T_ss,
+        Kd=Kd,
+        Kd_max=max(Kd.values()),
+        Kd_torque=float(run.T_B.max() / run.static["T_static"]),
+        energy_residual=float((E1 - E0 - W) / scale),
+        t_contact=t_c,
+        t_contact_shoe=tuple(tc_each),
+        T_B_static=run.static["T_static"],
+        N_mean_steady=T_ss / (p["mu"] * 2 * p["R_d"]),
+        shaft_force_peak=float(np.hypot(run.F_f[1] - run.F_f[0], run.N[0] - run.N[1]).max()),
+    )
+
+
+def convergence(p: Params, **kw) -> dict:
+    """Metrics at the default and at tenfold tighter tolerances, and the largest change."""
+    a = simulate(p, **kw).metrics
+    b = simulate(p, rtol=1e-7, atol_scale=0.1, **kw).metrics
+    keys = ["braking_time", "T_B_steady", "Kd_max", "Kd_torque", "t_contact"]
+    rel = {k: abs(a[k] - b[k]) / abs(b[k]) for k in keys if a[k] is not None and b[k]}
+    return dict(default=a, tight=b, rel_change=rel, max_rel_change=max(rel.values()))
