@@ -509,3 +509,111 @@ def convergence(p: Params, **kw) -> dict:
     keys = ["braking_time", "T_B_steady", "Kd_max", "Kd_torque", "t_contact"]
     rel = {k: abs(a[k] - b[k]) / abs(b[k]) for k in keys if a[k] is not None and b[k]}
     return dict(default=a, tight=b, rel_change=rel, max_rel_change=max(rel.values()))
+
+
+# --- the second formulation (Kane) -----------------------------------------------------
+@functools.cache
+def _kane_generated(var: tuple) -> dict:
+    import sympy as sp
+
+    from brakelab.symbolic import drum_brake_kane as K
+    from brakelab.symbolic import solver_functions as SF
+
+    m = K.derive(*var)
+    y = list(m.q) + list(m.u)
+    args = y + list(m.F_c) + [m.F_rel] + list(S.PARAMS)
+    name = "drum_kane_{}_{}_{}".format("b" if var[0] else "f", var[1], "a" if var[2] else "s")
+    cf = SF.contact_force()
+    return dict(
+        mass=numeric_function(m.mass, args, name + "_mass", "Kane's mass matrix.", "n x n"),
+        forcing=numeric_function(m.forcing, args, name + "_forcing", "Kane's forcing.", "n"),
+        pen=numeric_function(sp.Matrix(m.pen), args, name + "_pen", "Penetrations.", "[m]"),
+        rate=numeric_function(sp.Matrix(m.pen_rate), args, name + "_rate", "Rates.", "[m/s]"),
+        contact=numeric_function(
+            cf, [SF.p, SF.pdot, SF.k, SF.n, SF.d_max, SF.p_max], "eq17", "Eq. (17).", "[N]"
+        ),
+        n=len(m.q),
+        n_c=len(m.F_c),
+    )
+
+
+def formulations_agree(p: Params, t_end: float = 0.03, rtol: float = 1e-10) -> dict:
+    """Integrate the Lagrange model and the Kane model of the same variant from the same
+    released state to ``t_end`` [s] (through the closing and the impact) with LSODA at
+    ``rtol`` (absolute tolerance 1e-15 on every state), and compare.
+
+    Returns ``max_rel``: the largest state difference over the run, each state relative
+    to its largest magnitude on the run; ``rhs_rel``: the largest difference of the two
+    right-hand sides evaluated on the Lagrange trajectory, relative to its largest
+    component; both trajectories; the first contact and the peak normal force. The
+    contact law (Eq. (17)) and the release force (the STEP of Eq. (14)) are the
+    project's single definitions; the equations of motion are formed independently.
+    """
+    var = variant(p)
+    G = _generated(var)
+    Kg = _kane_generated(var)
+    nq = G["nq"]
+    st = static_state(p)
+    vals = _values(p, st["F_s0"], p["stop"] == "stick")
+    cp = _contact(p)
+    extra = (*vals, *cp)
+    y0 = _initial_state(p, st["F_s0"], G, vals)
+    t_r = D2.rise(p)
+    step_f = D2._generated()["step"]
+    ncp = var[1]  # points per lining: each carries k / n_c, d_max / n_c
+    kk, nn, dm, pm = p["k"], p["n"], p["d_max"], p["p_max"]
+    zeros = np.zeros(Kg["n_c"])
+
+    def lag(t, y):
+        o = G["rhs"](t, *y.tolist(), *extra)
+        return np.concatenate([y[nq:], o[:nq]])
+
+    def lag_jac(t, y):
+        Jm = np.reshape(G["jac"](t, *y.tolist(), *extra), (nq, 2 * nq))
+        return np.vstack([np.hstack([np.zeros((nq, nq)), np.eye(nq)]), Jm])
+
+    def kane(t, y):
+        a = (*y, *zeros, 0.0, *vals)
+        pen = np.asarray(Kg["pen"](*a), float).ravel()
+        rate = np.asarray(Kg["rate"](*a), float).ravel()
+        F = np.asarray(Kg["contact"](pen, rate, kk / ncp, nn, dm / ncp, pm), float).ravel()
+        F_rel = st["F_s0"] * (1.0 - float(step_f(t, 0.0, 0.0, t_r, 1.0)))
+        a = (*y, *F, F_rel, *vals)
+        Mm = np.asarray(Kg["mass"](*a), float)
+        f = np.asarray(Kg["forcing"](*a), float).ravel()
+        return np.concatenate([y[nq:], np.linalg.solve(Mm, f)])
+
+    te = np.linspace(0.0, t_end, 121)
+    out = {}
+    with np.errstate(invalid="ignore"):
+        for name, fun, jac in (("lagrange", lag, lag_jac), ("kane", kane, None)):
+            sol = solve_ivp(
+                fun, (0.0, t_end), y0, method="LSODA", rtol=rtol, atol=1e-15, t_eval=te, jac=jac
+            )
+            if sol.status < 0:
+                raise SolverError(f"{name} integration failed: {sol.message}")
+            out[name] = sol.y
+        scale = np.maximum(np.abs(out["lagrange"]).max(axis=1), 1e-300)
+        rel = np.abs(out["lagrange"] - out["kane"]).max(axis=1) / scale
+        rhs_rel = max(
+            float(np.abs(lag(tt, yy) - kane(tt, yy)).max() / np.abs(lag(tt, yy)).max())
+            for tt, yy in zip(te, out["lagrange"].T, strict=True)
+        )
+        o = np.array(
+            [
+                G["rhs"](tt, *yy, *extra)
+                for tt, yy in zip(te.tolist(), out["lagrange"].T.tolist(), strict=True)
+            ]
+        )
+    contact = np.flatnonzero(o[:, nq + 4 : nq + 6].max(axis=1) > 0)
+    names = [s.name for s in S.derive(*var).q + S.derive(*var).u]
+    return dict(
+        max_rel=float(rel.max()),
+        rel=dict(zip(names, rel.tolist(), strict=True)),
+        rhs_rel=rhs_rel,
+        t=te,
+        lagrange=out["lagrange"],
+        kane=out["kane"],
+        t_contact=float(te[contact[0]]) if contact.size else None,
+        N_peak=float(o[:, nq + 4 : nq + 6].max()),
+    )
