@@ -289,8 +289,10 @@ def _initial_state(p, F_s0, G, vals) -> np.ndarray:
         Jm = np.reshape(G["jac"](0.0, *y, *vals, *cp), (nq, 2 * nq))
         return Jm[1:nq, 1:nq]
 
+    x = np.zeros(nq - 1)
     with np.errstate(invalid="ignore"):
-        x = fsolve(f, np.zeros(nq - 1), fprime=fj, xtol=1e-14)
+        for _ in range(3):  # Newton: the sag on the bushings is linear in the loads
+            x = x - np.linalg.solve(fj(x), f(x))
     y0 = np.concatenate([[0.0], x, np.zeros(nq)])
     y0[nq] = p["omega"]
     return y0
@@ -617,3 +619,394 @@ def formulations_agree(p: Params, t_end: float = 0.03, rtol: float = 1e-10) -> d
         t_contact=float(te[contact[0]]) if contact.size else None,
         N_peak=float(o[:, nq + 4 : nq + 6].max()),
     )
+
+
+# --- declared identification ---------------------------------------------------------
+#: the values no source gives, identified together: name -> (lower, upper bound, why)
+IDENTIFIED = {
+    "m_L": (
+        2.0,
+        6.85,
+        "one lever [kg]: at least a 0.6 m steel flat of 40 x 10 mm (1.9 kg); at most half "
+        "of Table 1's 92 kg less magnet 40, drum 30.3 and two shoes 2 x 4 (13.7 kg for "
+        "two levers, rod, spring and base)",
+    ),
+    "h_M": (
+        0.24,
+        0.60,
+        "magnet's centre of mass above the pivot [m]: between the shoe pin (h_s) and just "
+        "above the spring rod (H = 0.55 m), paper B Fig. 3",
+    ),
+    "m_a": (
+        0.1,
+        10.0,
+        "armature inertia reduced to the rod line [kg]: at most a quarter of the 40 kg "
+        "MO-300B turning at the rod's radius",
+    ),
+}
+
+#: the declared claims: (name, case, what is scored)
+CLAIMS = (
+    ("Fig. 8 K_d - 1, magnet lever", "table4", "overshoot of lever 1"),
+    ("Fig. 8 K_d - 1, other lever", "table4", "overshoot of lever 2"),
+    ("Table 3 first contact by E2", "table3", "first lining contact [s]"),
+    ("Table 4 first contact by E2", "table4", "first lining contact [s]"),
+)
+
+
+def spring_relaxation(p, st=None) -> float:
+    """eps = k_s Delta x_c / F_s0: the spring's relaxation at the static contact, relative
+    to its preload (:mod:`brakelab.symbolic.engagement`)."""
+    st = static_state(p) if st is None else st
+    th1, th2 = st["q_static"][0], st["q_static"][1]
+    return float(p["k_s"] * p["H"] * (np.sin(th1) + np.sin(th2)) / st["F_s0"])
+
+
+def identification_targets() -> dict:
+    """The values of the declared claims (:data:`CLAIMS`), from the paper's values.
+
+    The first-contact instants are what Tables 3 and 4's 3-D braking times and torques
+    require by the braking-impulse identity (E2, :mod:`brakelab.numeric.engagement`,
+    the load torque acting from the release), with this model's spring relaxation; each
+    with the band of its last printed digit. Returns ``{claim: (target, lo, hi)}``.
+    """
+    from brakelab.numeric import engagement as E
+    from brakelab.report.targets import paper_value  # the papers' values live there
+
+    out = {
+        CLAIMS[0][0]: (paper_value("B.fig8.Kd_magnet_lever") - 1,) * 3,
+        CLAIMS[1][0]: (paper_value("B.fig8.Kd_other_lever") - 1,) * 3,
+    }
+    for claim, tab, half in ((CLAIMS[2][0], "table3", 0.5e-3), (CLAIMS[3][0], "table4", 5e-3)):
+        p = case(tab)
+        t_B = paper_value(f"B.{tab}.t_B.model3d")
+        T_s = paper_value(f"B.{tab}.T_B.model3d")
+        eps = spring_relaxation(p)
+        c = [
+            E.contact_for_braking_time(
+                p["J"], p["omega"], T_s, p["T_R"], D2.rise(p), t_B + d, "release", eps=eps
+            )
+            for d in (0.0, half, -half)
+        ]
+        out[claim] = tuple(c)
+    return out
+
+
+def claim_values(**values) -> dict:
+    """The model's values of the declared claims with the given identified values."""
+    r4 = simulate(case("table4", **values), t_end=0.35)
+    r3 = simulate(case("table3", **values), t_end=0.08)
+    return {
+        CLAIMS[0][0]: r4.metrics["Kd"]["lever1"] - 1,
+        CLAIMS[1][0]: r4.metrics["Kd"]["lever2"] - 1,
+        CLAIMS[2][0]: r3.metrics["t_contact"],
+        CLAIMS[3][0]: r4.metrics["t_contact"],
+    }
+
+
+def _residuals(values: dict, targets: dict) -> np.ndarray:
+    got = claim_values(**values)
+    return np.array([got[c] / targets[c][0] - 1.0 for c, _, _ in CLAIMS])
+
+
+def identify(x0=None, max_nfev: int = 40) -> dict:
+    """Identify m_L, h_M and m_a together from the declared claims, within the bounds.
+
+    Least squares (scipy ``least_squares``, trust region within :data:`IDENTIFIED`'s
+    bounds) of the relative errors of the claims' values (:data:`CLAIMS`:
+    Fig. 8's two overshoots K_d - 1, the first contacts Tables 3 and 4 imply).
+    Identifiability: the singular values of the Jacobian of those errors with respect
+    to the logarithms of the parameters, at the optimum; a singular value near zero is
+    a parameter combination the claims do not fix.
+
+    Returns ``values``, ``residuals`` (per claim), ``claim_values``, ``targets``,
+    ``singular_values``, ``directions`` (rows: parameter combinations, in the order of
+    :data:`IDENTIFIED`), ``jacobian`` (claims x parameters, d error / d ln value),
+    ``at_bound``, ``nfev``.
+    """
+    from scipy.optimize import least_squares
+
+    names = list(IDENTIFIED)
+    lo = np.array([IDENTIFIED[k][0] for k in names])
+    hi = np.array([IDENTIFIED[k][1] for k in names])
+    tg = identification_targets()
+
+    def fun(z):
+        return _residuals(dict(zip(names, np.exp(z).tolist(), strict=True)), tg)
+
+    scan = []
+    if x0 is None:  # start from the best of the box's corners and centre (a local method)
+        import itertools
+
+        starts = [np.array(c) for c in itertools.product(*zip(lo, hi, strict=True))]
+        starts.append(np.sqrt(lo * hi))
+        for x in starts:
+            r = fun(np.log(x))
+            scan.append((x.tolist(), float(0.5 * r @ r)))
+        x0 = min(scan, key=lambda a: a[1])[0]
+    z0 = np.log(np.clip(np.array(x0, float), lo, hi))
+
+    sol = least_squares(
+        fun,
+        z0,
+        bounds=(np.log(lo), np.log(hi)),
+        diff_step=0.03,
+        max_nfev=max_nfev,
+        x_scale=1.0,
+        xtol=1e-4,
+        ftol=1e-6,
+    )
+    values = dict(zip(names, np.exp(sol.x).tolist(), strict=True))
+    return dict(
+        values=values,
+        residuals=dict(zip([c for c, _, _ in CLAIMS], sol.fun.tolist(), strict=True)),
+        claim_values=claim_values(**values),
+        targets=tg,
+        **identifiability(sol.jac),
+        at_bound=[
+            k
+            for k, v in values.items()
+            if min(abs(v / IDENTIFIED[k][0] - 1), abs(v / IDENTIFIED[k][1] - 1)) < 1e-3
+        ],
+        nfev=int(sol.nfev),
+        cost=float(sol.cost),
+        scan=scan,
+    )
+
+
+def identifiability(jac) -> dict:
+    """Singular values and parameter directions of a Jacobian (claims x ln-parameters)."""
+    Jm = np.asarray(jac, float)
+    U, s, Vt = np.linalg.svd(Jm, full_matrices=False)
+    return dict(singular_values=s.tolist(), directions=Vt.tolist(), jacobian=Jm.tolist())
+
+
+def identification_jacobian(values: dict, rel_step: float = 0.03) -> np.ndarray:
+    """d (claim error) / d ln(value) at ``values`` by central differences (claims x params)."""
+    names = list(IDENTIFIED)
+    tg = identification_targets()
+    cols = []
+    for k in names:
+        up = _residuals({**values, k: values[k] * np.exp(rel_step)}, tg)
+        dn = _residuals({**values, k: values[k] * np.exp(-rel_step)}, tg)
+        cols.append((up - dn) / (2 * rel_step))
+    return np.array(cols).T
+
+
+# --- ablation: from the two-lever model to the paper's elements ------------------------
+#: the steps, each adding one element to the one before
+ABLATION_STEPS = (
+    ("two-lever model", dict(BASE_VARIANT)),
+    ("+ bushings", dict(BASE_VARIANT, bushings="on")),
+    ("+ lining contact", dict(BASE_VARIANT, bushings="on", n_c=None)),
+    ("+ armature", dict(BASE_VARIANT, bushings="on", n_c=None, release="armature")),
+    ("+ stop", dict(bushings="on", n_c=None, release="armature", stop="stick")),
+)
+
+#: gaps of the ablation table [m]
+ABLATION_GAPS = (0.3e-3, 0.75e-3, 1.25e-3)
+
+
+def ablation(gaps=ABLATION_GAPS, kd_case: str = "fig9", tb_case: str = "table3", **values):
+    """K_d at each gap, first contact and t_B as the paper's elements are added one by one.
+
+    Every step uses the same parameters (``data/tkt300.toml`` [brake] + [mbs], with
+    ``values`` on top, e.g. the two-lever model's m_L and h_M), so a change between
+    rows is the element's. ``K_d`` is the larger shoe's, from the ``kd_case`` inputs
+    (default Fig. 9's: lowering, J_1u, mu 0.33) run for 0.35 s at each gap [m]; the first
+    contact [s] and t_B [s] (from first contact to the stop) from the ``tb_case``
+    inputs (default Table 3's) run to the stop. ``n_c`` of a step that has the lining
+    contact is [mbs]'s.
+
+    Returns a list of rows ``dict(step, Kd={gap: K_d}, t_contact, t_B, energy_residual)``.
+    """
+    rows = []
+    n_c = case(tb_case)["n_c"]
+    for name, var in ABLATION_STEPS:
+        v = {k: (n_c if (k == "n_c" and x is None) else x) for k, x in var.items()}
+        kd = {}
+        for gp in gaps:
+            r = simulate(case(kd_case, gap=float(gp), **v, **values), t_end=0.35)
+            kd[float(gp)] = r.metrics["Kd_max"]
+        r = simulate(case(tb_case, **v, **values))
+        rows.append(
+            dict(
+                step=name,
+                Kd=kd,
+                t_contact=r.metrics["t_contact"],
+                t_B=r.metrics["braking_time"],
+                energy_residual=r.metrics["energy_residual"],
+            )
+        )
+    return rows
+
+
+# --- the drum claims under this model ------------------------------------------------
+PHASES = (0.0, 2.1, 4.2)  # run-out / major-axis angles at t = 0 [rad] (the claims' set)
+FIG9_GAPS = (0.6e-3, 0.75e-3, 1.0e-3, 1.25e-3, 1.3e-3)
+
+
+@functools.lru_cache(maxsize=64)
+def _run(name: str, t_end, kw: tuple) -> MBSRun:
+    return simulate(case(name, **dict(kw)), t_end=t_end)
+
+
+def run(name: str, t_end=None, **kw) -> MBSRun:
+    """:func:`simulate` of case ``name`` with ``kw`` on top, memoised per process."""
+    return _run(name, t_end, tuple(sorted(kw.items())))
+
+
+def fig9_curve(gaps=FIG9_GAPS, **kw) -> dict:
+    """K_d (larger shoe) against the gap [m], Fig. 9 inputs, 0.35 s runs; and the ratio of
+    K_d at 1.25 mm to K_d at 0.75 mm (the paper's shape: 2.0 / 1.67)."""
+    kd = {float(g): run("fig9", 0.35, gap=float(g), **kw).metrics["Kd_max"] for g in gaps}
+    k125 = run("fig9", 0.35, gap=1.25e-3, **kw).metrics["Kd_max"]
+    k075 = run("fig9", 0.35, gap=0.75e-3, **kw).metrics["Kd_max"]
+    return dict(Kd=kd, Kd_1p25=k125, ratio_1p25_0p75=k125 / k075)
+
+
+def surface_kd(name: str, kind: str, **kw) -> float:
+    """Largest K_d of the braking torque over the run-out / ovality phases (Figs. 10, 11)."""
+    ph = "phi_e" if kind == "runout" else "phi_o"
+    return max(run(name, **kw, **{ph: a}).metrics["Kd_torque"] for a in PHASES)
+
+
+def fig15_increase(**kw) -> float:
+    """Increase [%] of t_B (first contact to stop) of the TKTG-300M over the TKT-300, Fig. 15
+    inputs (no magnet or thruster mass): the thruster's piston descent taken as the STEP
+    release over t_piston (the armature belongs to the magnet brake only)."""
+    a = run("fig15", **kw).metrics["braking_time"]
+    b = run("fig15", actuator="thruster", release="step", **kw).metrics["braking_time"]
+    return 100.0 * (b / a - 1.0)
+
+
+def drum_claims(**kw) -> dict:
+    """This model's value for each TKT-300 dynamic claim of paper B (claim ID -> value).
+
+    K_d of Figs. 8, 9 per shoe's friction force (the paper's definition); Figs. 10-12 on
+    the braking torque, as the two-lever model's claims; t_B from the first contact to
+    the stop; T_B the steady torque; F_N = T_B / (mu D_d).
+    """
+    r4 = run("table4", **kw)
+    r3 = run("table3", **kw)
+    f9 = fig9_curve(**kw)
+    out = {
+        "B.fig8.Kd_magnet_lever": run("table4", 0.35, **kw).metrics["Kd"]["lever1"],
+        "B.fig8.Kd_other_lever": run("table4", 0.35, **kw).metrics["Kd"]["lever2"],
+        "B.fig9.Kd_at_1.25mm": f9["Kd_1p25"],
+        "B.fig9.ratio_1.25_0.75": f9["ratio_1p25_0p75"],
+        "B.fig9.monotonic": bool(np.all(np.diff(list(f9["Kd"].values())) > 0)),
+        "B.fig10.Kd_runout": surface_kd("fig10", "runout", **kw),
+        "B.fig11.Kd_oval": surface_kd("fig11", "ovality", **kw),
+        "B.fig12.Kd_case1": run("fig12_case1", 0.35, **kw).metrics["Kd_torque"],
+        "B.fig12.Kd_case3": run("fig12_case3", 0.35, **kw).metrics["Kd_torque"],
+        "B.fig15.braking_time_increase": fig15_increase(**kw),
+        "B.table3.t_B.model3d": r3.metrics["braking_time"],
+        "B.table3.T_B.model3d": r3.metrics["T_B_steady"],
+        "B.table3.F_N.model3d": r3.metrics["N_mean_steady"],
+        "B.table4.t_B.model3d": r4.metrics["braking_time"],
+        "B.table4.T_B.model3d": r4.metrics["T_B_steady"],
+    }
+    return out
+
+
+# --- what it takes -------------------------------------------------------------------
+#: unknown (or ambiguously stated) inputs to try: name -> (lo, hi, plausible lo, hi, why)
+LEVERS = {
+    "k": (
+        1e7,
+        1e11,
+        1.1e8,
+        3.5e9,
+        "contact stiffness [N/m**1.5]: paper B's 1.1e5 N/mm read "
+        "in SI (1.1e8) or in the solver's mm units (3.48e9, brakelab's)",
+    ),
+    "m_a": (0.01, 100.0, 0.1, 10.0, "armature inertia reduced to the rod [kg] (IDENTIFIED)"),
+    "m_L": (0.2, 50.0, 2.0, 6.85, "lever mass [kg] (IDENTIFIED)"),
+    "rise_time": (0.01, 1.0, 0.05, 0.2, "rise of the spring force [s]: paper B 'about 0.1 s'"),
+}
+
+#: the claims still missed and the inputs tried for each: (ID, value function, inputs)
+MISSED = (
+    (
+        "B.fig9.Kd_at_1.25mm",
+        lambda **kw: fig9_curve(gaps=(1.25e-3,), **kw)["Kd_1p25"],
+        ("k", "rise_time"),
+    ),
+    ("B.fig10.Kd_runout", lambda **kw: surface_kd("fig10", "runout", **kw), ("k", "m_L")),
+    ("B.fig11.Kd_oval", lambda **kw: surface_kd("fig11", "ovality", **kw), ("k", "m_L")),
+    (
+        "B.fig12.Kd_case1",
+        lambda **kw: run("fig12_case1", 0.35, **kw).metrics["Kd_torque"],
+        ("k", "m_a"),
+    ),
+    (
+        "B.fig12.Kd_case3",
+        lambda **kw: run("fig12_case3", 0.35, **kw).metrics["Kd_torque"],
+        ("k", "m_a"),
+    ),
+    ("B.fig15.braking_time_increase", lambda **kw: fig15_increase(**kw), ("rise_time", "k")),
+    (
+        "B.table3.t_B.model3d",
+        lambda **kw: run("table3", **kw).metrics["braking_time"],
+        ("m_a", "rise_time"),
+    ),
+)
+
+
+def what_it_takes(claims=None, n_grid: int = 5, scored_on_overshoot: bool = True) -> list:
+    """For each missed claim and each input of :data:`MISSED`: the value that reaches the
+    paper's, and whether it is plausible (inside :data:`LEVERS`' plausible range).
+
+    The input is scanned on a log grid of ``n_grid`` points over its range; where the
+    claim crosses the paper's value between two points the crossing is refined by the
+    secant on the log (two more runs). K_d claims are scored on the overshoot K_d - 1.
+    Returns rows ``dict(claim, paper, model, input, needed, plausible, range, note)``;
+    ``needed`` is None if no value in the range reaches the paper's.
+    """
+    from brakelab.report.targets import paper_value
+
+    rows = []
+    for cid, fn, inputs in MISSED:
+        if claims is not None and cid not in claims:
+            continue
+        target = paper_value(cid)
+        off = 1.0 if (scored_on_overshoot and "Kd" in cid) else 0.0
+        base = fn()
+        for name in inputs:
+            lo, hi, plo, phi_, why = LEVERS[name]
+            xs = np.geomspace(lo, hi, n_grid)
+            ys = [fn(**{name: float(x)}) for x in xs]
+            needed = None
+            for i in range(n_grid - 1):
+                a, b = ys[i] - target, ys[i + 1] - target
+                if a == 0 or a * b < 0:
+                    za, zb = np.log(xs[i]), np.log(xs[i + 1])
+                    for _ in range(2):  # secant refinement on ln(x)
+                        zc = za - a * (zb - za) / (b - a) if b != a else za
+                        c = fn(**{name: float(np.exp(zc))}) - target
+                        if a * c <= 0:
+                            zb, b = zc, c
+                        else:
+                            za, a = zc, c
+                    needed = (
+                        float(np.exp(za - a * (zb - za) / (b - a))) if b != a else float(np.exp(za))
+                    )
+                    break
+            plausible = None if needed is None else bool(plo <= needed <= phi_)
+            rows.append(
+                dict(
+                    claim=cid,
+                    paper=target,
+                    model=base,
+                    error=(base - off) / (target - off) - 1.0,
+                    input=name,
+                    needed=needed,
+                    plausible=plausible,
+                    range=(lo, hi),
+                    plausible_range=(plo, phi_),
+                    scan=list(zip(xs.tolist(), [float(y) for y in ys], strict=True)),
+                    note=why,
+                )
+            )
+    return rows

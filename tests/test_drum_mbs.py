@@ -1,0 +1,188 @@
+"""The TKT-300 with paper B's multibody elements (brakelab.numeric.drum_brake_mbs)."""
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from brakelab.errors import ParameterError
+from brakelab.numeric import drum_brake as D2
+from brakelab.numeric import drum_brake_mbs as M
+from brakelab.symbolic import drum_brake_mbs as S
+from brakelab.symbolic import solver_functions as SF
+
+
+@pytest.fixture(scope="module")
+def run_t3():
+    return M.simulate(M.case("table3"))
+
+
+def test_degrees_of_freedom_are_table2s_in_plane_ones():
+    m = S.derive(True, 5, True)
+    # Table 2: 11 = 7 in-plane (drum 1, levers 2, shoes 2 x 2) + 4 out of the plane
+    assert [s.name for s in m.q] == [
+        "phi",
+        "theta_1",
+        "theta_2",
+        "x_sh1",
+        "y_sh1",
+        "x_sh2",
+        "y_sh2",
+    ]
+    assert 7 * 6 - 3 * 5 - 2 * 6 - 2 * 2 == 11
+    assert len(S.derive(False, 1, False).q) == 3  # the two-lever model
+
+
+def test_contact_points_split_the_paper_force():
+    """Uniform penetration: n_c points with k / n_c give the paper's k p**n (Eq. 17)."""
+    outs, _, args, nq = S.fused(True, 5, True)
+    N1 = outs[nq + 4]  # normal force of shoe 1
+    pv = sp.Rational(1, 10000)
+    sub = {a: 0 for a in args}
+    sub.update({S.omega: 1, S.R_d: 1})
+    sub.update(
+        {
+            S.x_1: sp.Rational(3, 10000) + pv,
+            S.lam: sp.Rational(3, 10000),
+            S.beta: 0,
+            SF.k: 10**9,
+            SF.n: sp.Rational(3, 2),
+            SF.d_max: 1,
+            SF.p_max: sp.Rational(1, 10000),
+        }
+    )
+    # beta = 0: every point on the centre line, penetration pv
+    assert float(N1.subs(sub)) == pytest.approx(1e9 * 1e-4**1.5, rel=1e-12)
+
+
+def test_generated_vs_evalf_full_model():
+    p = M.case("fig10")
+    var = M.variant(p)
+    G = M._generated(var)
+    outs, _, args, nq = S.fused(*var)
+    st = M.static_state(p)
+    vals = M._values(p, st["F_s0"], True)
+    y = [0.3, *st["q_static"].tolist(), 50.0, 0.01, -0.02, 1e-3, 2e-3, -1e-3, 3e-3]
+    num = G["rhs"](0.05, *y, *vals, *M._contact(p))
+    sub = dict(zip(args, [0.05, *y, *vals, *M._contact(p)], strict=True))
+    ref = [float(e.evalf(subs=sub)) for e in outs[: nq + 2]]
+    np.testing.assert_allclose(num[: nq + 2], ref, rtol=1e-9, atol=1e-9)  # round-off only
+
+
+def test_bushing_stiffness_is_the_pins():
+    p = M.case("table4")
+    d, L, E, G, kap = p["d_p"], p["L_p"], p["E_st"], p["G_st"], p["kappa_s"]
+    bend = L**3 / (48 * E * math.pi * d**4 / 64)  # simply supported, load at mid-span
+    shear = L / (4 * kap * G * math.pi * d**2 / 4)
+    assert M.bushing_stiffness(p) == pytest.approx(1 / (bend + shear), rel=1e-12)
+
+
+def test_two_lever_variant_is_the_two_lever_model():
+    """The first ablation step (no bushings, one point, STEP, regularized stop) with the
+    two-lever model's lever data and no gravity is that model."""
+    b = D2.brake_params()
+    for name in ("table4", "fig12_case3"):
+        a = M.simulate(M.case(name, m_L=b["m_L"], h_M=b["h_M"], g=0.0, **M.BASE_VARIANT)).metrics
+        o = D2.simulate(D2.case(name, g=0.0)).metrics
+        for k in ("braking_time", "T_B_steady", "Kd_max", "Kd_torque", "t_contact"):
+            # the two solve the same equations; the static preload differs by the old
+            # model's fixed-point iteration on the contact angle (< 0.1 %), and the first
+            # contact is sampled at the solver's steps
+            assert a[k] == pytest.approx(o[k], rel=5e-3), (name, k)
+
+
+def test_energy_audit_whole_system(run_t3):
+    m = run_t3.metrics
+    assert abs(m["energy_residual"]) < 1e-4  # the charter's 1 %, with a wide margin
+
+
+def test_stop_is_an_event_and_the_drum_is_held(run_t3):
+    m = run_t3.metrics
+    assert run_t3.stopped and m["held"]
+    nq = len(run_t3.q_names)
+    assert abs(run_t3.y[nq, -1]) < 1e-9  # the drum's speed is zero at the stop
+    # not held: static friction below the load (lowering, mu_s R_d sum N < |T_R|)
+    r = M.simulate(M.case("fig9", mu_s=0.05))
+    assert r.stopped and r.held is False
+
+
+def test_stick_stop_close_to_the_regularized_one():
+    a = M.simulate(M.case("fig12_case3")).metrics
+    b = M.simulate(M.case("fig12_case3", stop="regularized")).metrics
+    # the regularized run ends at v_eps = 1 mm/s: J (v_eps / R_d) / (T_B + T_R) later
+    # here, 1e-5 s of 0.17 s
+    assert a["t_stop"] > b["t_stop"]
+    assert a["t_stop"] - b["t_stop"] < 1e-3
+
+
+@pytest.mark.slow
+def test_convergence_tenfold_tolerances():
+    c = M.convergence(M.case("table3"))
+    assert c["max_rel_change"] < 0.01  # the charter's 1 %
+
+
+@pytest.mark.slow
+def test_kane_and_lagrange_agree_through_the_impact():
+    p = M.case("fig12_case3", runout=0.25e-3)
+    r = M.formulations_agree(p, t_end=0.03)
+    assert r["t_contact"] is not None and r["t_contact"] < 0.025  # the impact is in the run
+    assert r["N_peak"] > 1000.0  # the shoes are pressed, not just touched
+    assert r["rhs_rel"] < 1e-10  # the two right-hand sides: round-off
+    assert r["max_rel"] < 1e-6  # the issue's 1e-6 on the states
+
+
+def test_bad_inputs_one_line():
+    with pytest.raises(ParameterError) as e:
+        M.simulate(M.case("table3", n_c=2.5))
+    assert "n_c" in str(e.value) and "\n" not in str(e.value)
+    with pytest.raises(ParameterError) as e:
+        M.case("table3", release="magnet").values and M.simulate(M.case("table3", release="magnet"))
+    assert "release" in str(e.value)
+    with pytest.raises(ParameterError):
+        M.case("table3", nonsense=1.0)
+
+
+@pytest.mark.slow
+def test_stored_identification_reproduces_its_targets():
+    from brakelab.data import load
+
+    rec = load("tkt300.toml")["mbs_identification"]
+    p = M.case("table4")
+    vals = {k: p[k] for k in M.IDENTIFIED}
+    got = M.claim_values(**vals)
+    c = [c for c, _, _ in M.CLAIMS]
+    # the record is rounded to 5 digits, the first contacts are sampled at the steps
+    assert got[c[0]] == pytest.approx(rec["Kd1_overshoot"], rel=1e-3)
+    assert got[c[1]] == pytest.approx(rec["Kd2_overshoot"], rel=1e-3)
+    assert got[c[2]] == pytest.approx(rec["t_contact_table3"], rel=1e-3)
+    assert got[c[3]] == pytest.approx(rec["t_contact_table4"], rel=1e-3)
+    # the stored values are the optimum within the bounds: each one moved inward by
+    # 10 % makes the declared claims' squared error larger
+    tg = M.identification_targets()
+    cost = float(np.sum(M._residuals(vals, tg) ** 2))
+    for k, (_lo, hi, _) in M.IDENTIFIED.items():
+        inward = vals[k] * (1.1 if vals[k] < hi else 0.9)
+        moved = float(np.sum(M._residuals({**vals, k: inward}, tg) ** 2))
+        assert moved > cost, k
+
+
+def test_identification_targets_follow_from_e2():
+    from brakelab.numeric import engagement as E
+
+    tg = M.identification_targets()
+    c = tg["Table 3 first contact by E2"][0]
+    p = M.case("table3")
+    from brakelab.report.targets import paper_value
+
+    ts = E.stop_time(
+        p["J"],
+        p["omega"],
+        paper_value("B.table3.T_B.model3d"),
+        p["T_R"],
+        D2.rise(p),
+        eps=M.spring_relaxation(p),
+        t_c=c,
+    )
+    # the contact instant and Table 3's braking time add up to E2's stop instant
+    assert ts - c == pytest.approx(paper_value("B.table3.t_B.model3d"), rel=1e-9)
