@@ -186,3 +186,17 @@ def test_identification_targets_follow_from_e2():
     )
     # the contact instant and Table 3's braking time add up to E2's stop instant
     assert ts - c == pytest.approx(paper_value("B.table3.t_B.model3d"), rel=1e-9)
+
+
+def test_cli_model_and_bad_input(capsys):
+    import json
+
+    from brakelab.cli import main
+
+    args = ["simulate", "drum-brake-mbs", "--set", "J=1.245", "--set", "T_R=213.2"]
+    assert main([*args, "--set", "gap=0.3mm", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["metrics"]["held"] is True and out["metrics"]["braking_time"] > 0
+    assert main([*args, "--set", "n_c=2.5"]) == 2
+    assert main([*args, "--set", "release=magnet"]) == 2
+    assert "drum-brake" in __import__("brakelab.simulate").simulate.models()  # the old one

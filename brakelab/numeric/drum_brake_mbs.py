@@ -39,7 +39,7 @@ from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric import drum_brake as D2
 from brakelab.numeric.brake_common import spec_table
 from brakelab.params import Params, ParamSpec, load_table
-from brakelab.simulate import Model, SimResult  # noqa: F401 (CLI model below)
+from brakelab.simulate import Model, SimResult
 from brakelab.symbolic import drum_brake_mbs as S
 
 DATA = D2.DATA
@@ -193,7 +193,7 @@ def _values(p, F_s0: float, stick: bool) -> list:
         k_b=bushing_stiffness(p),
         lam=p["gap"],
         R_d=p["R_d"],
-        beta=p["wrap"],
+        beta_w=p["wrap"],
         mu=p["mu"],
         T_R=p["T_R"],
         e_r=p["runout"],
@@ -292,7 +292,9 @@ def _initial_state(p, F_s0, G, vals) -> np.ndarray:
     x = np.zeros(nq - 1)
     with np.errstate(invalid="ignore"):
         for _ in range(3):  # Newton: the sag on the bushings is linear in the loads
-            x = x - np.linalg.solve(fj(x), f(x))
+            # least squares: without gravity the levers' block is singular (the spring
+            # alone cannot tell the two levers apart); the minimum-norm step keeps them at 0
+            x = x - np.linalg.lstsq(fj(x), f(x), rcond=None)[0]
     y0 = np.concatenate([[0.0], x, np.zeros(nq)])
     y0[nq] = p["omega"]
     return y0
@@ -1010,3 +1012,45 @@ def what_it_takes(claims=None, n_grid: int = 5, scored_on_overshoot: bool = True
                 )
             )
     return rows
+
+
+# --- CLI model ------------------------------------------------------------------------
+def sim_result(r: MBSRun) -> SimResult:
+    """Columns t, phi, omega, T_B, N_1, F_1, N_2, F_2 (SI) and the CLI metrics."""
+    nq = len(r.q_names)
+    cols = dict(
+        t=r.t,
+        phi=r.y[0],
+        omega=r.y[nq],
+        T_B=r.T_B,
+        N_1=r.N[0],
+        F_1=r.F_f[0],
+        N_2=r.N[1],
+        F_2=r.F_f[1],
+    )
+    m = r.metrics
+    keys = (
+        "braking_time",
+        "t_stop",
+        "held",
+        "T_B_steady",
+        "Kd",
+        "Kd_max",
+        "Kd_torque",
+        "t_contact",
+        "energy_residual",
+    )
+    return SimResult(cols, {k: m[k] for k in keys}, dict(r.info))
+
+
+MODELS = [
+    Model(
+        "drum-brake-mbs",
+        "TKT-300 with paper B's elements: shoe bushings, lining contact, armature, stick "
+        "stop (--set bushings=off, n_c=1, release=step, stop=regularized: the two-lever "
+        "model's readings); defaults: Table 4 inputs",
+        SPECS,
+        lambda: case("table4"),
+        lambda p, t_end: sim_result(simulate(p, t_end=t_end)),
+    )
+]

@@ -4,8 +4,9 @@ An independent formulation of the mechanism of :mod:`brakelab.symbolic.drum_brak
 (same bodies, joints and forces, same generalized coordinates), built from frames,
 points, rigid bodies and particles, and loads applied at points, with
 :class:`sympy.physics.mechanics.KanesMethod`; no energy function and no Lagrangian
-enter. :func:`brakelab.numeric.drum_brake_mbs.formulations_agree` integrates both
-through the closing and the impact and compares the states.
+enter (the symbols are the Lagrange module's, e.g. the wrap angle ``beta_w``).
+:func:`brakelab.numeric.drum_brake_mbs.formulations_agree` integrates both through the
+closing and the impact and compares the states.
 
 Bodies: the drum (rotation ``phi`` about the fixed axis ``N.z``); lever 1 (frame
 rotated by ``-theta_1`` about ``N.z``: its top moves towards the drum) and lever 2
