@@ -200,3 +200,11 @@ def test_cli_model_and_bad_input(capsys):
     assert main([*args, "--set", "n_c=2.5"]) == 2
     assert main([*args, "--set", "release=magnet"]) == 2
     assert "drum-brake" in __import__("brakelab.simulate").simulate.models()  # the old one
+
+
+def test_lsoda_and_radau_agree():
+    p = M.case("fig12_case3")
+    a = M.simulate(p, method="LSODA").metrics
+    b = M.simulate(p, method="Radau").metrics
+    for k in ("braking_time", "T_B_steady", "Kd_max", "Kd_torque"):
+        assert b[k] == pytest.approx(a[k], rel=0.01), k  # the charter's 1 %

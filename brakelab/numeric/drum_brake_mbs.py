@@ -324,13 +324,18 @@ def simulate(
     rtol: float = 1e-6,
     atol_scale: float = 1.0,
     n_out: int | None = None,
-    method: str = "LSODA",
+    method: str = "auto",
 ) -> MBSRun:
     """Simulate one braking with parameters ``p`` (see :data:`SPECS`, :func:`case`).
 
     ``t_end`` [s]: default until the drum stops (at most 4 x the closed-form braking time
     plus twice the rise time). ``rtol``, ``atol_scale``: tolerances (:func:`convergence`
-    tightens both tenfold). ``method``: ``"LSODA"`` or ``"Radau"``.
+    tightens both tenfold). ``method``: ``"LSODA"``, ``"Radau"`` or ``"auto"``: LSODA
+    for runs shorter than 0.5 s, Radau for longer ones. LSODA stays in its non-stiff
+    mode with the shoes' bushing modes (about 1.5 kHz) and takes ~20 000 steps per
+    second of braking; Radau takes ~2 000 but each costs more (Table 4, 1.7 s: LSODA
+    3.0 s, Radau 1.35 s; Table 3, 0.19 s: LSODA 0.35 s, Radau 0.88 s). The two agree on
+    the metrics within 0.2 % (tests).
     """
     for name in ("J", "omega", "mu", "T_R", "gap", "runout", "ovality", "T_set", "n_c", "m_a"):
         SPECS[name].check(p[name])
@@ -376,6 +381,9 @@ def simulate(
     net = p["T_set"] + p["T_R"]
     t_guess = p["J"] * p["omega"] / net if net > 0 else 1.0
     T = t_end if t_end is not None else 4 * t_guess + 2 * D2.rise(p) + 0.2
+    if method == "auto":
+        expected = t_end if t_end is not None else t_guess + D2.rise(p)
+        method = "LSODA" if expected < 0.5 else "Radau"
     y0 = np.concatenate([_initial_state(p, st["F_s0"], G, vals), [0.0]])
     ang = 1e-9 / p["h_s"]
     atol_q = [1e-7, ang, ang] + [1e-9] * (nq - 3)
