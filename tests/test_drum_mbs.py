@@ -208,3 +208,11 @@ def test_lsoda_and_radau_agree():
     b = M.simulate(p, method="Radau").metrics
     for k in ("braking_time", "T_B_steady", "Kd_max", "Kd_torque"):
         assert b[k] == pytest.approx(a[k], rel=0.01), k  # the charter's 1 %
+
+
+@pytest.mark.slow
+def test_five_contact_points_are_enough():
+    a = M.simulate(M.case("fig12_case3")).metrics
+    b = M.simulate(M.case("fig12_case3", n_c=9.0)).metrics
+    for k in ("braking_time", "Kd_max", "Kd_torque"):
+        assert b[k] == pytest.approx(a[k], rel=0.01), k  # the charter's 1 %
