@@ -216,3 +216,16 @@ def test_five_contact_points_are_enough():
     b = M.simulate(M.case("fig12_case3", n_c=9.0)).metrics
     for k in ("braking_time", "Kd_max", "Kd_torque"):
         assert b[k] == pytest.approx(a[k], rel=0.01), k  # the charter's 1 %
+
+
+def test_fig15_piston_share_estimate():
+    r = M.fig15_piston_share()
+    q = M.case("fig15")
+    T_s = M.run("fig15").static["T_static"]
+    # Eq. (1) integrated: the load decelerates the drum from the release, the brake from
+    # the contact with its full torque
+    lhs = q["J"] * q["omega"]
+    rhs = q["T_R"] * r["t_stop_thruster"] + T_s * r["t_B_thruster"]
+    assert rhs == pytest.approx(lhs, rel=1e-12)
+    assert 0 < r["sigma"] < 1  # a share of the stroke
+    assert r["t_B_thruster"] < r["t_B_magnet"]  # from the contact the thruster is faster

@@ -1062,3 +1062,39 @@ MODELS = [
         lambda p, t_end: sim_result(simulate(p, t_end=t_end)),
     )
 ]
+
+
+def fig15_piston_share(increase: float | None = None) -> dict:
+    """What Fig. 15's increase asks of a piston law for the TKTG-300M (an estimate).
+
+    The law: the TGM-50's piston descends at constant speed over ``t_piston`` and the
+    levers follow it until the shoes touch, at the share ``sigma`` of its stroke; the
+    piston then leaves the levers and the spring's force reaches the shoes at once.
+    The thruster brake then stops ``J omega / (T_s + T_R)`` after ``sigma t_piston``
+    (Eq. (3) from the contact, the load acting from the release: (E2) with the drum
+    decelerated by T_R before it). Counted from the first contact its braking time
+    is shorter than the magnet brake's (whose force still rises after contact), so the
+    paper's increase can only be read from the release: ``sigma`` is where the
+    thruster's stop instant is ``1 + increase / 100`` times this model's magnet brake's.
+    ``increase`` [%]: default paper B's (``B.fig15.braking_time_increase``). Returns
+    ``sigma``, both stop instants and the braking times from the contact.
+    """
+    if increase is None:
+        from brakelab.report.targets import paper_value
+
+        increase = paper_value("B.fig15.braking_time_increase")
+    a = run("fig15")
+    q = case("fig15", actuator="thruster")
+    T_s, TR = a.static["T_static"], q["T_R"]
+    t_mag = a.metrics["t_stop"]
+    t_thr = (1 + increase / 100.0) * t_mag
+    # J w = T_R t_s + T_s (t_s - t_c): the drum decelerated by T_R from the release
+    t_c = (T_s * t_thr + TR * t_thr - q["J"] * q["omega"]) / T_s
+    return dict(
+        sigma=t_c / q["t_piston"],
+        t_contact_thruster=t_c,
+        t_stop_magnet=t_mag,
+        t_stop_thruster=t_thr,
+        t_B_magnet=a.metrics["braking_time"],
+        t_B_thruster=t_thr - t_c,
+    )
