@@ -229,3 +229,33 @@ def test_fig15_piston_share_estimate():
     assert rhs == pytest.approx(lhs, rel=1e-12)
     assert 0 < r["sigma"] < 1  # a share of the stroke
     assert r["t_B_thruster"] < r["t_B_magnet"]  # from the contact the thruster is faster
+
+
+def test_piston_law_thruster():
+    with pytest.raises(ParameterError) as e:
+        M.simulate(M.case("fig15", release="piston"))  # the magnet brake has no piston
+    assert "release" in str(e.value)
+    r = M.run("fig15", actuator="thruster", release="piston")
+    assert r.stopped and r.held
+    assert abs(r.metrics["energy_residual"]) < 1e-4  # the charter's 1 %, with margin
+    p = r.params
+    # the levers follow the piston until the shoes touch: the tops' closing is the
+    # piston's, c_T t / t_piston, within the link's give F / k_p
+    k_p, c_T = M._piston_args(p, r.static)
+    i = int(np.flatnonzero((r.N > 0).any(axis=0))[0])
+    c = p["H"] * (np.sin(r.y[1, i]) + np.sin(r.y[2, i]))
+    assert c == pytest.approx(c_T * r.t[i] / p["t_piston"], rel=1e-3)
+    # they touch before the piston reaches sigma_T, where the static closing (with the
+    # linings pressed in) is
+    assert r.t[i] < p["sigma_T"] * p["t_piston"]
+
+
+@pytest.mark.slow
+def test_stored_sigma_reproduces_fig15():
+    from brakelab.report.targets import paper_value
+
+    f = M.fig15_piston()
+    # secant tolerance 1e-4 on sigma, value rounded to 3 digits in data: 0.5 % on the increase
+    target = paper_value("B.fig15.braking_time_increase")
+    assert f["increase_release"] == pytest.approx(target, rel=5e-3)
+    assert f["Kd"][1] < f["Kd"][0]  # predicted: the thruster brake is the less dynamic

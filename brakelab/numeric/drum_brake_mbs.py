@@ -57,6 +57,13 @@ SPECS: dict[str, ParamSpec] = spec_table(
         ParamSpec("mu_s", "1", 0.05, 1.0, description="static friction coefficient (the stop)"),
         ParamSpec("m_a", "kg", 0.01, 100, description="armature inertia reduced to the push rod"),
         ParamSpec(
+            "sigma_T",
+            "1",
+            0.01,
+            1.0,
+            description="share of the thruster piston's descent that closes the gap",
+        ),
+        ParamSpec(
             "bushings",
             "",
             choices=("on", "off"),
@@ -65,9 +72,10 @@ SPECS: dict[str, ParamSpec] = spec_table(
         ParamSpec(
             "release",
             "",
-            choices=("armature", "step"),
+            choices=("armature", "step", "piston"),
             description="armature: the magnet's pull decays and the armature moves; "
-            "step: the balancing force of Fig. 6 decays at the lever tops",
+            "step: the balancing force of Fig. 6 decays at the lever tops; piston: the "
+            "thruster's piston descends at constant speed over t_piston (TKTG-300M)",
         ),
         ParamSpec(
             "stop",
@@ -128,9 +136,10 @@ def bushing_stiffness(p) -> float:
 
 
 @functools.cache
-def _generated(var: tuple) -> dict:
-    outs, jac, args, nq = S.fused(*var)
+def _generated(var: tuple, piston: bool = False) -> dict:
+    outs, jac, args, nq = S.fused(*var, piston=piston) if piston else S.fused(*var)
     name = "drum_mbs_{}_{}_{}".format("b" if var[0] else "f", var[1], "a" if var[2] else "s")
+    name += "_piston" if piston else ""
     f = numeric_function(
         outs,
         args,
@@ -210,6 +219,20 @@ def _contact(p) -> tuple:
     return (p["k"], p["n"], p["d_max"], p["p_max"], D2.rise(p))
 
 
+def _piston(p) -> bool:
+    return p["release"] == "piston"
+
+
+def _piston_args(p, st) -> tuple:
+    """(k_p, c_T) of the piston law: the link as stiff as a shoe pin; the piston's full
+    descent closes the lever tops by the static contact's closing over ``sigma_T``."""
+    if not _piston(p):
+        return ()
+    th1, th2 = st["q_static"][0], st["q_static"][1]
+    c_c = p["H"] * (np.sin(th1) + np.sin(th2))
+    return (bushing_stiffness(p), float(c_c / p["sigma_T"]))
+
+
 def static_state(p) -> dict:
     """The spring preload F_s0 giving the torque setting T_set, and the static forces.
 
@@ -271,11 +294,11 @@ def static_state(p) -> dict:
     )
 
 
-def _initial_state(p, F_s0, G, vals) -> np.ndarray:
+def _initial_state(p, F_s0, G, vals, extra_args=()) -> np.ndarray:
     """Released equilibrium at t = 0 (spring held, no contact): shoes sag on their
     bushings by their weight, the levers' weight moments balanced."""
     nq = G["nq"]
-    cp = _contact(p)
+    cp = (*_contact(p), *extra_args)
 
     u = np.zeros(nq)
     u[0] = p["omega"]
@@ -347,13 +370,18 @@ def simulate(
             f"with T_R = {p['T_R']:g} N*m: the brake cannot stop the load "
             "(T_set must exceed |T_R|; or give --t-end)"
         )
+    if _piston(p) and p["actuator"] != "thruster":
+        raise ParameterError(
+            "release", "piston", "", "the thruster's law: give actuator=thruster with it"
+        )
     var = variant(p)
-    G = _generated(var)
+    G = _generated(var, _piston(p))
     nq = G["nq"]
     stick = p["stop"] == "stick"
     st = static_state(p)
     vals = _values(p, st["F_s0"], stick)
-    cp = _contact(p)
+    pa = _piston_args(p, st)
+    cp = (*_contact(p), *pa)
     extra = (*vals, *cp)
     f_rhs, f_jac = G["rhs"], G["jac"]
 
@@ -384,7 +412,7 @@ def simulate(
     if method == "auto":
         expected = t_end if t_end is not None else t_guess + D2.rise(p)
         method = "LSODA" if expected < 0.5 else "Radau"
-    y0 = np.concatenate([_initial_state(p, st["F_s0"], G, vals), [0.0]])
+    y0 = np.concatenate([_initial_state(p, st["F_s0"], G, vals, pa), [0.0]])
     ang = 1e-9 / p["h_s"]
     atol_q = [1e-7, ang, ang] + [1e-9] * (nq - 3)
     atol_u = [1e-6, 1e-5, 1e-5] + [1e-5] * (nq - 3)
@@ -893,6 +921,12 @@ def fig15_increase(**kw) -> float:
 def drum_claims(**kw) -> dict:
     """This model's value for each TKT-300 dynamic claim of paper B (claim ID -> value).
 
+    Fig. 15 three ways: ``B.fig15.braking_time_increase`` with the thruster's force
+    released by a STEP over t_piston, from the first contact (predicted);
+    ``B.fig15.piston_increase_release`` with the piston law, from the release (fitted:
+    ``sigma_T`` comes from it); ``B.fig15.lower_dynamics``: (magnet, piston thruster)
+    K_d of the shoes (predicted).
+
     K_d of Figs. 8, 9 per shoe's friction force (the paper's definition); Figs. 10-12 on
     the braking torque, as the two-lever model's claims; t_B from the first contact to
     the stop; T_B the steady torque; F_N = T_B / (mu D_d).
@@ -911,6 +945,8 @@ def drum_claims(**kw) -> dict:
         "B.fig12.Kd_case1": run("fig12_case1", 0.35, **kw).metrics["Kd_torque"],
         "B.fig12.Kd_case3": run("fig12_case3", 0.35, **kw).metrics["Kd_torque"],
         "B.fig15.braking_time_increase": fig15_increase(**kw),
+        "B.fig15.piston_increase_release": fig15_piston(**kw)["increase_release"],
+        "B.fig15.lower_dynamics": fig15_piston(**kw)["Kd"],
         "B.table3.t_B.model3d": r3.metrics["braking_time"],
         "B.table3.T_B.model3d": r3.metrics["T_B_steady"],
         "B.table3.F_N.model3d": r3.metrics["N_mean_steady"],
@@ -1098,3 +1134,43 @@ def fig15_piston_share(increase: float | None = None) -> dict:
         t_B_magnet=a.metrics["braking_time"],
         t_B_thruster=t_thr - t_c,
     )
+
+
+def fig15_piston(sigma_T: float | None = None, **kw) -> dict:
+    """Fig. 15 with the piston law (``release="piston"``) against the magnet brake.
+
+    Returns the stop instants from the release, the braking times from the first
+    contact, their increases [%] and the shoes' K_d of both brakes (Fig. 15 inputs).
+    """
+    extra = {} if sigma_T is None else {"sigma_T": float(sigma_T)}
+    a = run("fig15", **kw)
+    b = run("fig15", actuator="thruster", release="piston", **extra, **kw)
+    ma, mb = a.metrics, b.metrics
+    return dict(
+        t_stop=(ma["t_stop"], mb["t_stop"]),
+        t_B=(ma["braking_time"], mb["braking_time"]),
+        increase_release=100 * (mb["t_stop"] / ma["t_stop"] - 1),
+        increase_contact=100 * (mb["braking_time"] / ma["braking_time"] - 1),
+        Kd=(ma["Kd_max"], mb["Kd_max"]),
+        t_contact=(ma["t_contact"], mb["t_contact"]),
+    )
+
+
+def identify_sigma_T(increase: float | None = None) -> dict:
+    """The piston's share ``sigma_T`` that gives Fig. 15's braking-time increase, read from
+    the release (the only reading the law can meet, :func:`fig15_piston_share`), by the
+    secant method on the dynamic simulations, started from that estimate."""
+    from scipy.optimize import brentq
+
+    if increase is None:
+        from brakelab.report.targets import paper_value
+
+        increase = paper_value("B.fig15.braking_time_increase")
+    s0 = fig15_piston_share(increase)["sigma"]
+
+    def f(s):
+        return fig15_piston(s)["increase_release"] - increase
+
+    lo, hi = 0.8 * s0, min(1.0, 1.25 * s0)
+    sig = brentq(f, lo, hi, xtol=1e-4)
+    return dict(sigma_T=float(sig), estimate=float(s0), **fig15_piston(sig))

@@ -327,16 +327,37 @@ def release_force():
     return F_s0 * (1 - SF.step(t, 0, 0, t_r, 1))
 
 
+k_p = symbol("k_p", "N/m", "stiffness of the thruster's link to the lever tops", positive=True)
+c_T = symbol(
+    "c_T", "m", "closing of the lever tops at the end of the piston's descent", positive=True
+)
+
+
+def piston_force(c):
+    """The TKTG-300M's hold on the levers [N]: the TGM-50's piston descends at constant
+    speed over ``t_r`` (its descending time) to the closing ``c_T``; the levers follow
+    it through the link of stiffness ``k_p``, which only pushes:
+    ``max(0, F_s0 + k_p (c - c_T min(t / t_r, 1)))`` (``F_s0`` at rest: the spring held)."""
+    z = sp.Piecewise((t / t_r, t < t_r), (1, True))
+    f = F_s0 + k_p * (c - c_T * z)
+    return sp.Piecewise((f, f > 0), (0, True))
+
+
 @derivation
-def fused(bushings: bool = True, n_c: int = 5, armature: bool = True):
+def fused(bushings: bool = True, n_c: int = 5, armature: bool = True, piston: bool = False):
     """The right-hand side with Eq. (17) and the release substituted, and its Jacobian.
 
     Each contact point carries ``k / n_c`` and ``d_max / n_c`` with the paper's exponent
     and ``p_max``. Returns ``(exprs, jac, args, n_q)``: the accelerations, then ``T_B``,
     the power of :attr:`MBSModel.power`, the shoes' friction forces (2) and normal
     forces (2); the Jacobian of the accelerations over the state ``(q, u)``, row-major;
-    the arguments ``(t, q, u, PARAMS, CONTACT)``.
+    the arguments ``(t, q, u, PARAMS, CONTACT)``, then ``(k_p, c_T)`` for the piston.
+
+    ``piston=True`` (STEP reading only): the balancing force is the thruster's
+    :func:`piston_force` instead of the STEP.
     """
+    if piston and armature:
+        raise ValueError("the piston replaces the balancing force of the STEP reading")
     m = derive(bushings, n_c, armature)
     cf = SF.contact_force()
     sub = {}
@@ -345,6 +366,8 @@ def fused(bushings: bool = True, n_c: int = 5, armature: bool = True):
             {SF.p: p, SF.pdot: r, SF.k: SF.k / n_c, SF.d_max: SF.d_max / n_c}, simultaneous=True
         )
     rel = release_force()
+    if piston:
+        rel = piston_force(H * (sp.sin(theta_1) + sp.sin(theta_2)))
     sub[F_M if armature else F_b] = rel
     acc = [a.subs(sub) for a in m.acc]
     y = list(m.q) + list(m.u)
@@ -355,7 +378,7 @@ def fused(bushings: bool = True, n_c: int = 5, armature: bool = True):
     fric = [mu * f * _reg() for f in Fsh]
     outs = acc + [m.T_B.subs(sub), m.power.subs(sub)] + fric + Fsh
     jac = [sp.diff(a, v) for a in acc for v in y]
-    args = [t] + y + list(PARAMS) + list(CONTACT)
+    args = [t] + y + list(PARAMS) + list(CONTACT) + ([k_p, c_T] if piston else [])
     return outs, jac, args, len(m.q)
 
 
