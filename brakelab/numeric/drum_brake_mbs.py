@@ -747,7 +747,7 @@ def _residuals(values: dict, targets: dict) -> np.ndarray:
     return np.array([got[c] / targets[c][0] - 1.0 for c, _, _ in CLAIMS])
 
 
-def identify(x0=None, max_nfev: int = 40) -> dict:
+def identify(x0=None, max_nfev: int = 40, fixed: dict | None = None) -> dict:
     """Identify m_L, h_M and m_a together from the declared claims, within the bounds.
 
     Least squares (scipy ``least_squares``, trust region within :data:`IDENTIFIED`'s
@@ -760,7 +760,8 @@ def identify(x0=None, max_nfev: int = 40) -> dict:
     Returns ``values``, ``residuals`` (per claim), ``claim_values``, ``targets``,
     ``singular_values``, ``directions`` (rows: parameter combinations, in the order of
     :data:`IDENTIFIED`), ``jacobian`` (claims x parameters, d error / d ln value),
-    ``at_bound``, ``nfev``.
+    ``at_bound``, ``nfev``. ``fixed``: other parameters held at given values (e.g. the
+    contact stiffness of the other reading, ``{"k": 1.1e8}``).
     """
     from scipy.optimize import least_squares
 
@@ -769,8 +770,10 @@ def identify(x0=None, max_nfev: int = 40) -> dict:
     hi = np.array([IDENTIFIED[k][1] for k in names])
     tg = identification_targets()
 
+    fixed = dict(fixed or {})
+
     def fun(z):
-        return _residuals(dict(zip(names, np.exp(z).tolist(), strict=True)), tg)
+        return _residuals({**fixed, **dict(zip(names, np.exp(z).tolist(), strict=True))}, tg)
 
     scan = []
     if x0 is None:  # start from the best of the box's corners and centre (a local method)
@@ -798,7 +801,8 @@ def identify(x0=None, max_nfev: int = 40) -> dict:
     return dict(
         values=values,
         residuals=dict(zip([c for c, _, _ in CLAIMS], sol.fun.tolist(), strict=True)),
-        claim_values=claim_values(**values),
+        claim_values=claim_values(**fixed, **values),
+        fixed=fixed,
         targets=tg,
         **identifiability(sol.jac),
         at_bound=[
