@@ -36,7 +36,10 @@ CAR_T_MAX = 600.0
 #: ~15-20 us per evaluation (~50 us with Radau's Jacobian work for the differential car)
 #: each limit costs <= ~10 s
 MAX_RHS = {"drum-brake": 250_000, "disc-brake": 250_000, "car": 500_000,
-           "car-differential": 150_000}
+           "car-differential": 150_000,
+           # the multibody TKT-300 (drum_brake_mbs): its default runs need ~2e4 (Table 4
+           # with Radau); ~40 us per evaluation, so the limit costs <= ~10 s
+           "drum-brake-mbs": 250_000}
 #: RK45 right-hand-side evaluations per elastic period of the car at rtol 1e-8
 #: (measured: 8.5e3 evaluations for 30 periods of the default run), for the estimate
 CAR_RHS_PER_PERIOD = 300

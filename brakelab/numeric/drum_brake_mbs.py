@@ -38,6 +38,7 @@ from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric import drum_brake as D2
 from brakelab.numeric.brake_common import spec_table
+from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
 from brakelab.params import Params, ParamSpec, load_table
 from brakelab.simulate import Model, SimResult
 from brakelab.symbolic import drum_brake_mbs as S
@@ -408,7 +409,12 @@ def simulate(
 
     net = p["T_set"] + p["T_R"]
     t_guess = p["J"] * p["omega"] / net if net > 0 else 1.0
-    T = t_end if t_end is not None else 4 * t_guess + 2 * D2.rise(p) + 0.2
+    T = brake_span("drum", p["J"], p["omega"], p["T_set"], p["T_R"], D2.rise(p), t_end,
+                   4 * t_guess + 2 * D2.rise(p) + 0.2)
+    budget = RhsBudget(MAX_RHS["drum-brake-mbs"], "drum-brake-mbs",
+                       f"the contact or the bushings are too stiff for this span (k = "
+                       f"{p['k']:g} N/m**1.5, k_s = {p['k_s']:g} N/m); soften them or shorten "
+                       "--t-end", T)
     if method == "auto":
         expected = t_end if t_end is not None else t_guess + D2.rise(p)
         method = "LSODA" if expected < 0.5 else "Radau"
@@ -427,7 +433,7 @@ def simulate(
     try:
         with np.errstate(over="raise", invalid="ignore"):
             sol = solve_ivp(
-                rhs,
+                budget.wrap(rhs),
                 (0.0, T),
                 y0,
                 method=method,
@@ -1091,6 +1097,12 @@ def sim_result(r: MBSRun) -> SimResult:
     return SimResult(cols, {k: m[k] for k in keys}, dict(r.info))
 
 
+#: the units of the CLI metrics of :func:`sim_result` (SI; "1": a pure number)
+METRIC_UNITS = {"braking_time": "s", "t_stop": "s", "held": "1", "T_B_steady": "N*m",
+                "Kd": "1", "Kd_max": "1", "Kd_torque": "1", "t_contact": "s",
+                "energy_residual": "1"}
+
+
 MODELS = [
     Model(
         "drum-brake-mbs",
@@ -1100,6 +1112,8 @@ MODELS = [
         SPECS,
         lambda: case("table4"),
         lambda p, t_end: sim_result(simulate(p, t_end=t_end)),
+        metric_units=METRIC_UNITS,
+        case="table4",
     )
 ]
 
