@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import functools
 
+import numpy as np
+
 from brakelab.data import load
 from brakelab.errors import ParameterError
 from brakelab.params import Params, ParamSpec, load_table
@@ -92,3 +94,32 @@ class CaseFile:
         """The parameters of case ``name`` (SI), with ``changes`` applied."""
         p = self._case(name)
         return p.replace(**changes) if changes else p
+
+
+def engagement_metrics(t, N, T_B, F_f, F_static, stopped: bool, t_rise: float) -> dict:
+    """The braking metrics both drum models report (paper B's definitions).
+
+    ``t`` [s] the samples from the release, ``N`` [N] the shoes' normal forces (shoes x
+    samples), ``T_B`` [N*m] the braking torque, ``F_f`` [N] the shoes' friction forces,
+    ``F_static`` [N] their static values, ``stopped`` whether the run ended at the stop,
+    ``t_rise`` [s] the spring force's rise time. Returns ``t_stop``, ``t_contact``
+    (first lining contact), ``braking_time`` (contact to stop), ``T_B_steady`` (mean
+    torque over the second half of the interval from full spring force to the stop)
+    and ``Kd`` per shoe (max friction / static friction), ``None`` where undefined.
+    """
+    t_stop = float(t[-1]) if stopped else None
+    contact = np.flatnonzero((N > 0).any(axis=0))
+    t_c = float(t[contact[0]]) if contact.size else None
+    tb = t_stop - t_c if (t_stop is not None and t_c is not None) else None
+    t_end_window = t_stop if t_stop is not None else float(t[-1])
+    T_ss = 0.0
+    if t_c is not None:
+        t_full = t_c + t_rise
+        lo = t_full + 0.5 * max(t_end_window - t_full, 0.0)
+        win = (t >= lo) & (t <= t_end_window)
+        if win.sum() < 3:
+            win = t >= t_c
+        tw, Tw = t[win], T_B[win]     # time average (trapezoid) over the window
+        T_ss = float(np.trapezoid(Tw, tw) / (tw[-1] - tw[0])) if tw[-1] > tw[0] else float(Tw[-1])
+    Kd = {f"lever{i + 1}": float(F_f[i].max() / F_static[i]) for i in range(len(F_static))}
+    return dict(t_stop=t_stop, t_contact=t_c, braking_time=tb, T_B_steady=T_ss, Kd=Kd)

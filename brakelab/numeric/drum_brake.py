@@ -26,7 +26,13 @@ from brakelab.cache import results
 from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
-from brakelab.numeric.brake_common import CaseFile, contact_specs, operating_specs, spec_table
+from brakelab.numeric.brake_common import (
+    CaseFile,
+    contact_specs,
+    engagement_metrics,
+    operating_specs,
+    spec_table,
+)
 from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
 from brakelab.params import Params, ParamSpec, load_table
 from brakelab.progress import track
@@ -548,24 +554,10 @@ def metrics(run: DrumRun) -> dict:
     """
     p = run.params
     t, y = run.t, run.y
-    t_stop = float(t[-1]) if run.stopped else None
-    contact = np.flatnonzero((run.N > 0).any(axis=0))
-    t_c = float(t[contact[0]]) if contact.size else None
-    tb = t_stop - t_c if (t_stop is not None and t_c is not None) else None
-    t_end_window = t_stop if t_stop is not None else float(t[-1])
-    if t_c is not None:
-        t_full = t_c + rise(p)
-        lo = t_full + 0.5 * max(t_end_window - t_full, 0.0)
-        win = (t >= lo) & (t <= t_end_window)
-        if win.sum() < 3:
-            win = t >= t_c
-        # time average (trapezoid) over the window
-        tw, Tw = t[win], run.T_B[win]
-        T_ss = float(np.trapezoid(Tw, tw) / (tw[-1] - tw[0])) if tw[-1] > tw[0] else float(Tw[-1])
-    else:
-        T_ss = 0.0
-    Fst = run.static["F_static"]
-    Kd = {"lever1": float(run.F_f[0].max() / Fst[0]), "lever2": float(run.F_f[1].max() / Fst[1])}
+    e = engagement_metrics(t, run.N, run.T_B, run.F_f, run.static["F_static"], run.stopped,
+                           rise(p))
+    t_stop, t_c, tb, T_ss, Kd = (e[k] for k in ("t_stop", "t_contact", "braking_time",
+                                                "T_B_steady", "Kd"))
     E0 = 0.5 * p["J"] * p["omega"] ** 2
     W_f, W_R = float(y[6, -1]), float(y[7, -1])
     E1 = 0.5 * p["J"] * float(y[3, -1]) ** 2

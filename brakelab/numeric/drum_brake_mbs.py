@@ -37,7 +37,7 @@ from brakelab.codegen import numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric import drum_brake as D2
-from brakelab.numeric.brake_common import spec_table
+from brakelab.numeric.brake_common import engagement_metrics, spec_table
 from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
 from brakelab.params import Params, ParamSpec, load_table
 from brakelab.simulate import Model, SimResult
@@ -502,23 +502,10 @@ def metrics(run: MBSRun, G=None, vals=None) -> dict:
     p = run.params
     t, y = run.t, run.y
     nq = len(run.q_names)
-    t_stop = float(t[-1]) if run.stopped else None
-    contact = np.flatnonzero((run.N > 0).any(axis=0))
-    t_c = float(t[contact[0]]) if contact.size else None
-    tb = t_stop - t_c if (t_stop is not None and t_c is not None) else None
-    t_win_end = t_stop if t_stop is not None else float(t[-1])
-    if t_c is not None:
-        t_full = t_c + D2.rise(p)
-        lo = t_full + 0.5 * max(t_win_end - t_full, 0.0)
-        win = (t >= lo) & (t <= t_win_end)
-        if win.sum() < 3:
-            win = t >= t_c
-        tw, Tw = t[win], run.T_B[win]
-        T_ss = float(np.trapezoid(Tw, tw) / (tw[-1] - tw[0])) if tw[-1] > tw[0] else float(Tw[-1])
-    else:
-        T_ss = 0.0
-    Fst = run.static["F_static"]
-    Kd = {"lever1": float(run.F_f[0].max() / Fst[0]), "lever2": float(run.F_f[1].max() / Fst[1])}
+    e = engagement_metrics(t, run.N, run.T_B, run.F_f, run.static["F_static"], run.stopped,
+                           D2.rise(p))
+    t_stop, t_c, tb, T_ss, Kd = (e[k] for k in ("t_stop", "t_contact", "braking_time",
+                                                "T_B_steady", "Kd"))
     if G is None:
         G = _generated(variant(p))
         vals = _values(p, run.static["F_s0"], p["stop"] == "stick")
