@@ -33,6 +33,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import fsolve
 
+from brakelab.cache import results
 from brakelab.codegen import numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
@@ -1060,6 +1061,33 @@ def what_it_takes(claims=None, n_grid: int = 5, scored_on_overshoot: bool = True
                 )
             )
     return rows
+
+
+#: the missed claims :func:`evidence` asks :func:`what_it_takes` about (Figs. 10, 11 left
+#: out: their 3-phase scans cost most and the two-lever model's surface bound covers them)
+EVIDENCE_MISSED = ("B.fig9.Kd_at_1.25mm", "B.fig12.Kd_case1", "B.fig12.Kd_case3",
+                   "B.table3.t_B.model3d")
+
+
+@results   # the report's heavy runs: kept on disk by the inputs' and the code's hash
+def evidence(missed=EVIDENCE_MISSED) -> dict:
+    """What the report quotes of this model, in plain numbers (picklable).
+
+    ``claims``: :func:`drum_claims`; ``ablation``: :func:`ablation` (gaps in m);
+    ``identification``: the declared claims' targets (target, lo, hi) and this model's
+    values at the stored ``m_L``, ``h_M``, ``m_a`` with their :data:`IDENTIFIED` bounds;
+    ``what_it_takes``: :func:`what_it_takes` of ``missed`` (rows without the scans).
+    """
+    p = case("table4")
+    ident = dict(
+        targets={k: list(v) for k, v in identification_targets().items()},
+        values=claim_values(),
+        params={k: (float(p[k]), float(IDENTIFIED[k][0]), float(IDENTIFIED[k][1]))
+                for k in IDENTIFIED},
+    )
+    wit = [{k: v for k, v in r.items() if k != "scan"} for r in what_it_takes(claims=missed)]
+    return dict(claims=drum_claims(), ablation=ablation(), identification=ident,
+                what_it_takes=wit)
 
 
 # --- CLI model ------------------------------------------------------------------------

@@ -7,6 +7,10 @@ Fig. 8 (``h_M``, ``m_L``): those claims are ``fitted``. A dynamic result the mod
 construction fixes is ``structural``, a steady force set by the torque setting is
 ``derived``; the rest is ``predicted``. A value out of the model's reach is ``fail`` with
 its ``diagnosis``. Simulations shared by several claims are cached per run.
+
+The TKT-300 claims also show, as a non-primary reading, the value of the model with the
+paper's elements (:mod:`brakelab.numeric.drum_brake_mbs`: bushings, lining contact,
+armature, stop), whose heavy runs are kept on disk (``drum_brake_mbs.evidence``).
 """
 
 from __future__ import annotations
@@ -17,6 +21,7 @@ import numpy as np
 
 from brakelab.numeric import disc_brake as DB
 from brakelab.numeric import drum_brake as DR
+from brakelab.numeric import drum_brake_mbs as MB
 from brakelab.numeric.closed_form import braking_time
 from brakelab.report.registry import Result, claim
 from brakelab.report.targets import paper_value
@@ -74,10 +79,104 @@ TB_CRITERION = (
     "from the first contact: paper B's t_B is that of Eq. (3), the time the braking torque "
     "acts (Fig. 1 starts it at the torque's onset)"
 )
-BUSHINGS = (
-    "the elastic bushings between shoe and lever that paper B adds at both shoe joints "
-    "(sec. 3.3; rigid in brakelab's planar model)"
+#: which of the two TKT-300 models is primary (stated before any comparison with the paper)
+MODEL_CRITERION = (
+    "primary: the model whose undeclared lever data are identified within physical bounds "
+    "from the declared identification claims (the two-lever model, from Fig. 8); the "
+    "multibody model's identification ends at its bounds"
 )
+MBS_READING = "with the paper's elements (drum-brake-mbs)"
+
+
+@functools.cache
+def _mbs():
+    """The multibody model's numbers (brakelab.numeric.drum_brake_mbs.evidence, on disk)."""
+    return MB.evidence()
+
+
+def _mbs_reading(cid):
+    return dict(name=MBS_READING, value=_mbs()["claims"][cid])
+
+
+def _kd_readings(value, cid):
+    """The two-lever model (primary) and the multibody model's value of a K_d claim."""
+    return [dict(name="two-lever model (drum-brake)", value=value, primary=True),
+            _mbs_reading(cid)]
+
+
+def _ablation_text():
+    """One sentence: the paper's elements added one at a time do not close the gaps."""
+    a = _mbs()["ablation"]
+    g = max(a[0]["Kd"])
+    return (
+        "The paper's elements (elastic shoe bushings, 5-point lining contact, armature, "
+        "Coulomb stop; brakelab.numeric.drum_brake_mbs) added one at a time move K_d at "
+        f"{1e3 * g:g} mm (Fig. 9 inputs) from {a[0]['Kd'][g]:.3f} to {a[-1]['Kd'][g]:.3f} and "
+        f"Table 3's t_B from {a[0]['t_B']:.4f} to {a[-1]['t_B']:.4f} s: they do not close "
+        "the gap, the lever data matter far more."
+    )
+
+
+def _ablation_rows():
+    a = _mbs()["ablation"]
+    gaps = sorted(a[0]["Kd"])
+    return gaps, [[r["step"], *(f"{r['Kd'][x]:.4f}" for x in gaps), f"{r['t_contact']:.5f}",
+                   f"{r['t_B']:.5f}", f"{r['energy_residual']:.1e}"] for r in a]
+
+
+def _ablation_detail():
+    gaps, rows = _ablation_rows()
+    head = "/".join(f"{1e3 * x:g}" for x in gaps)
+    return (
+        f"Ablation (K_d at {head} mm, Fig. 9 inputs; first contact and t_B, Table 3 inputs; "
+        "same parameters in every row): "
+        + "; ".join(f"{r[0]}: {'/'.join(r[1:1 + len(gaps)])}, {r[-3]} s, {r[-2]} s"
+                    for r in rows)
+        + ". "
+    )
+
+
+def _e(x):
+    """A number like 7.2e8 or 27 (two significant digits, no '+' or leading zeros)."""
+    if 1e-2 <= abs(x) < 1e3:
+        return f"{x:.2g}"
+    m, e = f"{x:.1e}".split("e")
+    return f"{m}e{int(e)}"
+
+
+def _wit(cid, inp):
+    return next(r for r in _mbs()["what_it_takes"] if r["claim"] == cid and r["input"] == inp)
+
+
+def _wit_text(cid):
+    """What each unknown input of the multibody model must be to reach the paper's value."""
+    out = []
+    for r in (x for x in _mbs()["what_it_takes"] if x["claim"] == cid):
+        lo, hi = r["plausible_range"]
+        if r["needed"] is None:
+            out.append(f"no {r['input']} in {r['range'][0]:g}-{r['range'][1]:g} reaches it")
+        else:
+            out.append(f"{r['input']} = {_e(r['needed'])} ("
+                       + ("plausible" if r["plausible"] else "implausible")
+                       + f", range {_e(lo)}-{_e(hi)})")
+    return ("With the paper's elements (brakelab.numeric.drum_brake_mbs.what_it_takes, "
+            f"model {_mbs()['claims'][cid]:.4g}) the paper's value needs: " + "; ".join(out)
+            + ". ")
+
+
+def _identification_detail():
+    i = _mbs()["identification"]
+    miss = "; ".join(f"{k}: {i['values'][k]:.4g} against {v[0]:.4g} "
+                     f"({100 * (i['values'][k] / v[0] - 1):+.0f} %)"
+                     for k, v in i["targets"].items())
+    at = ", ".join(f"{k} {v:g} in [{lo:g}, {hi:g}]" for k, (v, lo, hi) in i["params"].items())
+    return (
+        " The multibody model with the paper's elements identifies m_L, h_M, m_a together "
+        "from the declared claims (brakelab.numeric.drum_brake_mbs.identify, least squares "
+        f"within physical bounds); it ends at its bounds ({at}), where it gives {miss}: no "
+        "physical lever, magnet or armature of that model meets the declared claims, so it "
+        "is not the primary reading. " + _ablation_text()
+    )
 
 
 def _tb_readings(m) -> list[dict]:
@@ -207,20 +306,27 @@ def fig7_8(ctx):
             "identified from Fig. 8.",
             "fitted",
             diagnosis="model",
-            detail=FITTED + ".",
+            readings=_kd_readings(m["Kd"]["lever1"], "B.fig8.Kd_magnet_lever"),
+            criterion=MODEL_CRITERION,
+            detail=FITTED + "." + _identification_detail(),
         ),
         "B.fig8.Kd_other_lever": Result(
             m["Kd"]["lever2"],
             None,
             "Max friction force / static friction force, lever 2, with the lever values "
-            "identified from Fig. 8; no lever pair fits both overshoots, the model lacks "
-            + BUSHINGS + ".",
+            "identified from Fig. 8: no lever pair fits both overshoots. With the paper's "
+            "elements (bushings included) the identification ends at its physical bounds "
+            f"with the overshoot {_mbs()['identification']['values'][MB.CLAIMS[1][0]]:.3f} "
+            f"against the paper's {paper_value('B.fig8.Kd_other_lever') - 1:.2f}: no physical "
+            "lever meets it.",
             "fitted",
-            diagnosis="model",
+            diagnosis="bounded",
+            readings=_kd_readings(m["Kd"]["lever2"], "B.fig8.Kd_other_lever"),
+            criterion=MODEL_CRITERION,
             detail=FITTED + " (the grid search minimises the larger relative deviation of "
             "the two K_d; data/tkt300.toml: only m_L <= 2 kg fits both, an effective lever "
             "mass, since without the shoe bushings only part of the lever takes part in "
-            "the impact).",
+            "the impact)." + _identification_detail(),
         ),
         "B.table4.t_B.model3d": Result(
             tb,
@@ -228,8 +334,8 @@ def fig7_8(ctx):
             f"Simulated braking time from the first contact, {100 * (tb / tb_cf - 1):.2f} % "
             "longer than Eq. (3) with the simulated torque.",
             "predicted",
-            readings=_tb_readings(m),
-            criterion=TB_CRITERION,
+            readings=[*_tb_readings(m), _mbs_reading("B.table4.t_B.model3d")],
+            criterion=TB_CRITERION + "; " + MODEL_CRITERION,
             detail=TB_DEF.format(m["t_contact"])
             + f"Eq. (3) with the simulated steady torque gives {tb_cf:.4f} s, the "
             f"simulation {100 * (tb / tb_cf - 1):.2f} % more (3 % rule: "
@@ -366,9 +472,10 @@ def table3(ctx):
             f"{c3:.3f} s after the release, an instant the paper does not give.",
             "predicted",
             diagnosis="underdetermined",
-            readings=_tb_readings(m),
-            criterion=TB_CRITERION,
-            detail=_table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need),
+            readings=[*_tb_readings(m), _mbs_reading("B.table3.t_B.model3d")],
+            criterion=TB_CRITERION + "; " + MODEL_CRITERION,
+            detail=_table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need) + ". "
+            + _wit_text("B.table3.t_B.model3d") + _ablation_text(),
         ),
         "B.table3.T_B.model3d": Result(
             T,
@@ -420,6 +527,10 @@ def fig9(ctx):
         "B_fig9", P.fig9(gaps, kd, 1.25, paper_value("B.fig9.Kd_at_1.25mm"), paper_gaps)
     )
     ctx.table("B_fig9", ["gap_mm", "Kd"], [[g, f"{x:.4f}"] for g, x in zip(gaps, kd, strict=False)])
+    ab_gaps, ab_rows = _ablation_rows()
+    ab = ctx.table("drum_ablation", ["step", *(f"Kd_{1e3 * x:g}mm" for x in ab_gaps),
+                                     "t_contact_s", "t_B_s", "energy_residual"], ab_rows)
+    w = _wit("B.fig9.Kd_at_1.25mm", "k")
     return {
         "B.fig9": Result(
             [round(x, 3) for x in kd],
@@ -434,11 +545,17 @@ def fig9(ctx):
             k[1.25],
             None,
             "K_d (magnet lever) at 1.25 mm, the middle of the paper's 1.2-1.3 mm; the "
-            "model's overshoot rises more steeply with the gap for any lever values, it "
-            "lacks " + BUSHINGS + ".",
+            "overshoot rises more steeply with the gap for any lever values, and the paper's "
+            "elements do not change that. With them the paper's value needs the contact "
+            f"stiffness k = {_e(w['needed'])} N/m^1.5 (the two readings of its printed unit: "
+            f"{_e(w['plausible_range'][0])} and {_e(w['plausible_range'][1])}).",
             "predicted",
-            diagnosis="model",
-            detail="The "
+            diagnosis="underdetermined" if w["plausible"] else "bounded",
+            figures=[ab],
+            readings=_kd_readings(k[1.25], "B.fig9.Kd_at_1.25mm"),
+            criterion=MODEL_CRITERION,
+            detail=_ablation_detail() + _ablation_text() + " "
+            + _wit_text("B.fig9.Kd_at_1.25mm") + "Two-lever model: the "
             "model's K_d grows with the magnet lever's closing speed at contact, "
             f"K_d(1.25)/K_d(0.75) = {k[1.25] / k[0.75]:.2f} against the paper's "
             f"{paper_value('B.fig9.Kd_at_1.25mm') / paper_value('B.fig8.Kd_magnet_lever'):.2f} "
@@ -469,6 +586,15 @@ PHASES = np.linspace(0, 2 * np.pi, 12, endpoint=False)
 @functools.cache
 def _surface_bound(name, kind, alt=False):
     return DR.surface_bound(DR.case(name, **(DR.alternative() if alt else {})), kind)
+
+
+def _mbs_surface(cid):
+    v = _mbs()["claims"][cid]
+    return (
+        f"With the paper's elements (bushings, 5-point lining contact, armature; worst of "
+        f"{len(MB.PHASES)} phases) the multibody model gives {v:.3f}, also below the paper's "
+        f"{paper_value(cid)}: the elements do not lift the bound."
+    )
 
 
 @claim("B.fig10", "B.fig10.Kd_runout", "B.fig11", "B.fig11.Kd_oval")
@@ -527,10 +653,11 @@ def fig10_11(ctx):
                f"{b2['model_worst']:.3f}.")
         )
 
-    def readings(k_model, b2):
+    def readings(k_model, b2, cid):
         return [
             dict(name="k as printed, N/mm^1.5 with p in mm", value=k_model, primary=True),
             dict(name="k in SI, 1.1e8 N/m^1.5 (its own lever values)", value=b2["model_worst"]),
+            _mbs_reading(cid),
         ]
 
     def why(b, paper):
@@ -580,12 +707,12 @@ def fig10_11(ctx):
             short(be, be2, paper_value("B.fig10.Kd_runout"), ke),
             "predicted",
             diagnosis="bounded",
-            readings=readings(ke, be2),
-            criterion=k_crit,
+            readings=readings(ke, be2, "B.fig10.Kd_runout"),
+            criterion=k_crit + "; " + MODEL_CRITERION,
             detail=why(be, paper_value("B.fig10.Kd_runout"))
             + other(be2, paper_value("B.fig10.Kd_runout"))
             + "brakelab: "
-            + note.format(min(rng_e), max(rng_e)),
+            + note.format(min(rng_e), max(rng_e)) + _mbs_surface("B.fig10.Kd_runout"),
         ),
         "B.fig11": Result(
             f"K_d {k0:.3f} -> {ko:.3f}",
@@ -600,12 +727,12 @@ def fig10_11(ctx):
             short(bo, bo2, paper_value("B.fig11.Kd_oval"), ko),
             "predicted",
             diagnosis="bounded",
-            readings=readings(ko, bo2),
-            criterion=k_crit,
+            readings=readings(ko, bo2, "B.fig11.Kd_oval"),
+            criterion=k_crit + "; " + MODEL_CRITERION,
             detail=why(bo, paper_value("B.fig11.Kd_oval"))
             + other(bo2, paper_value("B.fig11.Kd_oval"))
             + "brakelab: "
-            + note.format(min(rng_o), max(rng_o)),
+            + note.format(min(rng_o), max(rng_o)) + _mbs_surface("B.fig11.Kd_oval"),
         ),
     }
 
@@ -654,10 +781,32 @@ def fig12(ctx):
         "higher in both brakes (cases 3/1 and 4/2 of the paper): systematic, not a misprint, "
         "and a property the rigid model lacks."
     )
-    drum = (
-        "K_d of the braking torque (the figure's quantity), max T_B / static T_B; the model's "
-        "overshoot does not depend on J, T_R or mu, it lacks " + BUSHINGS + "."
+    def drum(cid):
+        w = _wit(cid, "k")
+        return (
+            "K_d of the braking torque (the figure's quantity), max T_B / static T_B; the "
+            "two-lever overshoot does not depend on J, T_R or mu, and the paper's elements "
+            f"give {_mbs()['claims'][cid]:.3f}. With them the paper's value needs the contact "
+            f"stiffness k = {_e(w['needed'])} N/m^1.5 (the two readings of its printed unit: "
+            f"{_e(w['plausible_range'][0])} and {_e(w['plausible_range'][1])})."
+        )
+
+    def drum_diag(cid):
+        return "underdetermined" if _wit(cid, "k")["plausible"] else "bounded"
+
+    k1, k3 = (_wit(f"B.fig12.Kd_case{c}", "k")["needed"] for c in (1, 3))
+    one_k = (
+        f"The two cases need different contact stiffnesses (case 1 {_e(k1)}, case 3 "
+        f"{_e(k3)} N/m^1.5): with the paper's elements no single k gives both. "
     )
+
+    def drum_detail(cid):
+        return n + " " + d3 + " " + _wit_text(cid) + one_k + _ablation_text()
+
+    def drum_result(cid, value):
+        return Result(value, None, drum(cid), "predicted", diagnosis=drum_diag(cid),
+                      readings=_kd_readings(value, cid), criterion=MODEL_CRITERION,
+                      detail=drum_detail(cid))
     disc = (
         "K_d of the braking torque, max T_B / static T_B; the pads touch together and the "
         "model's caliper brakes without overshoot: it lumps the 45K's lever-cam mechanism and "
@@ -672,11 +821,9 @@ def fig12(ctx):
             "predicted",
             figs,
         ),
-        "B.fig12.Kd_case1": Result(k[0], None, drum, "predicted", diagnosis="model",
-                                   detail=n + " " + d3),
+        "B.fig12.Kd_case1": drum_result("B.fig12.Kd_case1", k[0]),
         "B.fig12.Kd_case2": Result(k[1], None, disc, "predicted", diagnosis="model", detail=n),
-        "B.fig12.Kd_case3": Result(k[2], None, drum, "predicted", diagnosis="model",
-                                   detail=n + " " + d3),
+        "B.fig12.Kd_case3": drum_result("B.fig12.Kd_case3", k[2]),
         "B.fig12.Kd_case4": Result(k[3], None, disc, "predicted", diagnosis="model", detail=n),
     }
 
