@@ -1005,7 +1005,8 @@ MISSED = (
 )
 
 
-def what_it_takes(claims=None, n_grid: int = 5, scored_on_overshoot: bool = True) -> list:
+def what_it_takes(claims=None, n_grid: int = 5, scored_on_overshoot: bool = True,
+                  inputs=None) -> list:
     """For each missed claim and each input of :data:`MISSED`: the value that reaches the
     paper's, and whether it is plausible (inside :data:`LEVERS`' plausible range).
 
@@ -1013,18 +1014,20 @@ def what_it_takes(claims=None, n_grid: int = 5, scored_on_overshoot: bool = True
     claim crosses the paper's value between two points the crossing is refined by the
     secant on the log (two more runs). K_d claims are scored on the overshoot K_d - 1.
     Returns rows ``dict(claim, paper, model, input, needed, plausible, range, note)``;
-    ``needed`` is None if no value in the range reaches the paper's.
+    ``needed`` is None if no value in the range reaches the paper's. ``inputs``: only
+    those of :data:`LEVERS` (default: every input :data:`MISSED` names for the claim).
     """
     from brakelab.report.targets import paper_value
 
     rows = []
-    for cid, fn, inputs in MISSED:
+    for cid, fn, names in MISSED:
         if claims is not None and cid not in claims:
             continue
+        tried = [x for x in names if inputs is None or x in inputs]
         target = paper_value(cid)
         off = 1.0 if (scored_on_overshoot and "Kd" in cid) else 0.0
         base = fn()
-        for name in inputs:
+        for name in tried:
             lo, hi, plo, phi_, why = LEVERS[name]
             xs = np.geomspace(lo, hi, n_grid)
             ys = [fn(**{name: float(x)}) for x in xs]
@@ -1063,20 +1066,27 @@ def what_it_takes(claims=None, n_grid: int = 5, scored_on_overshoot: bool = True
     return rows
 
 
-#: the missed claims :func:`evidence` asks :func:`what_it_takes` about (Figs. 10, 11 left
-#: out: their 3-phase scans cost most and the two-lever model's surface bound covers them)
-EVIDENCE_MISSED = ("B.fig9.Kd_at_1.25mm", "B.fig12.Kd_case1", "B.fig12.Kd_case3",
-                   "B.table3.t_B.model3d")
+#: the missed claims :func:`evidence` asks :func:`what_it_takes` about, with the inputs
+#: (Figs. 10, 11 left out: their 3-phase scans cost most and the two-lever model's surface
+#: bound covers them; the rise time, outside its stated range for both, left out)
+EVIDENCE_MISSED = (
+    ("B.fig9.Kd_at_1.25mm", ("k",)),
+    ("B.fig12.Kd_case1", ("k", "m_a")),
+    ("B.fig12.Kd_case3", ("k", "m_a")),
+    ("B.table3.t_B.model3d", ("m_a",)),
+)
 
 
 @results   # the report's heavy runs: kept on disk by the inputs' and the code's hash
 def evidence(missed=EVIDENCE_MISSED) -> dict:
     """What the report quotes of this model, in plain numbers (picklable).
 
-    ``claims``: :func:`drum_claims`; ``ablation``: :func:`ablation` (gaps in m);
+    ``claims``: the K_d and t_B values of :func:`drum_claims` (Figs. 8-12, Tables 3, 4;
+    not Fig. 15's); ``ablation``: :func:`ablation` (gaps in m);
     ``identification``: the declared claims' targets (target, lo, hi) and this model's
     values at the stored ``m_L``, ``h_M``, ``m_a`` with their :data:`IDENTIFIED` bounds;
-    ``what_it_takes``: :func:`what_it_takes` of ``missed`` (rows without the scans).
+    ``what_it_takes``: :func:`what_it_takes` of each ``(claim, inputs)`` of ``missed``
+    (rows without the scans).
     """
     p = case("table4")
     ident = dict(
@@ -1085,9 +1095,21 @@ def evidence(missed=EVIDENCE_MISSED) -> dict:
         params={k: (float(p[k]), float(IDENTIFIED[k][0]), float(IDENTIFIED[k][1]))
                 for k in IDENTIFIED},
     )
-    wit = [{k: v for k, v in r.items() if k != "scan"} for r in what_it_takes(claims=missed)]
-    return dict(claims=drum_claims(), ablation=ablation(), identification=ident,
-                what_it_takes=wit)
+    wit = [{k: v for k, v in r.items() if k != "scan"}
+           for cid, ins in missed for r in what_it_takes(claims=(cid,), inputs=ins)]
+    r4 = run("table4", 0.35)
+    claims = {
+        "B.fig8.Kd_magnet_lever": r4.metrics["Kd"]["lever1"],
+        "B.fig8.Kd_other_lever": r4.metrics["Kd"]["lever2"],
+        "B.fig9.Kd_at_1.25mm": run("fig9", 0.35, gap=1.25e-3).metrics["Kd_max"],
+        "B.fig10.Kd_runout": surface_kd("fig10", "runout"),
+        "B.fig11.Kd_oval": surface_kd("fig11", "ovality"),
+        "B.fig12.Kd_case1": run("fig12_case1", 0.35).metrics["Kd_torque"],
+        "B.fig12.Kd_case3": run("fig12_case3", 0.35).metrics["Kd_torque"],
+        "B.table3.t_B.model3d": run("table3").metrics["braking_time"],
+        "B.table4.t_B.model3d": run("table4").metrics["braking_time"],
+    }
+    return dict(claims=claims, ablation=ablation(), identification=ident, what_it_takes=wit)
 
 
 # --- CLI model ------------------------------------------------------------------------
