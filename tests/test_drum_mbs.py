@@ -259,3 +259,17 @@ def test_stored_sigma_reproduces_fig15():
     target = paper_value("B.fig15.braking_time_increase")
     assert f["increase_release"] == pytest.approx(target, rel=5e-3)
     assert f["Kd"][1] < f["Kd"][0]  # predicted: the thruster brake is the less dynamic
+
+
+def test_a_run_prints_no_runtime_warning():
+    # a chapter cell that writes to stderr fails nbval and the browser test: the contact
+    # points that do not touch evaluate k p**n at p < 0, which must stay silent (their
+    # force is switched off), in the static state as in the integration; a stiff contact
+    # (k = 1e10 N/m**1.5, as the "what it takes" scans try) leaves points off the drum
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        st = M.static_state(M.case("fig9", k=1e10))
+        r = M.simulate(M.case("table3"), t_end=0.05)
+    assert min(st["N_static"]) > 0 and r.t[-1] > 0.04

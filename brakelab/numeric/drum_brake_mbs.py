@@ -264,7 +264,8 @@ def static_state(p) -> dict:
             raise SolverError(f"drum-brake-mbs static state not found: {msg}")
         u = np.zeros(nq)
         u[0] = 1e-12  # a sliding drum; its speed enters only the contact damping
-        st = G["rhs"](0.0, 0.0, *x, *u, *vals, *_contact(p))
+        with np.errstate(invalid="ignore"):   # k p**n of a contact point not touching
+            st = G["rhs"](0.0, 0.0, *x, *u, *vals, *_contact(p))
         # outs: nq accelerations, T_B, P, F_f1, F_f2, N_1, N_2 (at omega = 0 the friction
         # sign is that of the sliding drum: recompute from N)
         N = np.array(st[nq + 4 : nq + 6], float)
