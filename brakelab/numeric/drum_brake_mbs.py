@@ -895,7 +895,8 @@ def run(name: str, t_end=None, **kw) -> MBSRun:
 
 def fig9_curve(gaps=FIG9_GAPS, **kw) -> dict:
     """K_d (larger shoe) against the gap [m], Fig. 9 inputs, 0.35 s runs; and the ratio of
-    K_d at 1.25 mm to K_d at 0.75 mm (the paper's shape: 2.0 / 1.67)."""
+    K_d at 1.25 mm to K_d at 0.75 mm (the paper's shape: its Fig. 9 value over its Fig. 8
+    magnet-lever value)."""
     kd = {float(g): run("fig9", 0.35, gap=float(g), **kw).metrics["Kd_max"] for g in gaps}
     k125 = run("fig9", 0.35, gap=1.25e-3, **kw).metrics["Kd_max"]
     k075 = run("fig9", 0.35, gap=0.75e-3, **kw).metrics["Kd_max"]

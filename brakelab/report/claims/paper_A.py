@@ -295,7 +295,7 @@ def differential_numbers(ctx):
     A0 = r.info["A0"]
     alt = {f: float(t[np.argmax((A < f * A0) & (t > 0.05))]) for f in (0.1, 0.02)}
     # the decay rate: the slope of ln A over the decay (between 50 % and 2 % of A0), which
-    # depends on no band; the paper's 2.18 s implies ln(1/f)/2.18 s for a band f
+    # depends on no band; the paper's time t_p implies ln(1/f)/t_p for a band f
     sel = (t > 0.05) & (A < 0.5 * A0) & (A > 0.02 * A0) & (t < m["braking_time"])
     rate = float(-np.polyfit(t[sel], np.log(A[sel]), 1)[0])
     t_paper = float(paper_value("A.text.diff_decay_time"))
@@ -311,14 +311,14 @@ def differential_numbers(ctx):
                   dict(name="band 2 %", value=alt[0.02])],
         criterion=f"the band fixed in brakelab.numeric.car.DECAY_FRACTION "
         f"({100 * C.DECAY_FRACTION:g} %, a conventional settling band)",
-        extra={"decay_rate [1/s]": rate, "paper's 2.18 s as a rate, bands 10/5/2 % [1/s]":
-               implied},
+        extra={"decay_rate [1/s]": rate,
+               "paper's decay time as a rate, bands 10/5/2 % [1/s]": implied},
         detail="The amplitude sqrt((F_C12 - F_qs)^2 + (C_T (v1 - v2)/w)^2) of the elastic mode "
         "decays by the pumps' viscous damping (an event finds the 5 % crossing). The paper "
         "does not state its criterion for 'dynamic loads die out'; the bands are listed side by "
         "side. Caveat: the 5 % band was fixed with the paper's value in view, so the time is a "
         f"weak prediction; the decay rate ({rate:.4g} 1/s, the slope of ln A between 50 % and "
-        "2 % of the initial amplitude) is the cross-prediction: the paper's 2.18 s means "
+        f"2 % of the initial amplitude) is the cross-prediction: the paper's {t_paper:g} s means "
         f"{implied[0]:.3g}, {implied[1]:.3g} or {implied[2]:.3g} 1/s for a 10, 5 or 2 % band.")
     return res
 

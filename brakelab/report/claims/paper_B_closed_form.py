@@ -316,9 +316,10 @@ def _eq19(ctx):
                   f"uses {t3['T_R']:g} N*m for both.", basis="derived", latex=sp.latex(d.result),
                   quotes=["'T_R = Q D beta/(2 u_M) (19) ... when lifting beta = 1/eta_M, when "
                           "lowering beta = eta_M, assumed eta_M = 0.8' (sec. 3.3)",
-                          "'T_R = 213.2 Nm ... The following have been calculated: t_Bu1 = "
-                          "0.156 s, t_Bu2 = 0.571 s' (sec. 4.1: one T_R for lifting and "
-                          "descent; Fig. 9: T_R = -213.2 Nm for descent)"],
+                          f"'T_R = {t3['T_R']:g} Nm ... The following have been calculated: "
+                          f"t_Bu1 = {paper_value('B.text.t_Bu1'):g} s, t_Bu2 = "
+                          f"{paper_value('B.text.t_Bu2'):g} s' (sec. 4.1: one T_R for lifting "
+                          f"and descent; Fig. 9: T_R = {-t3['T_R']:g} Nm for descent)"],
                   detail=note)
 
 
@@ -445,9 +446,10 @@ def _t5_forces(ctx):
            "apply the k_f it lists. Erratum.")
     bad = abs(_rel(n1, pn)) < 1e-4 and abs(_rel(n, pn)) > paper_tol("B.table5.F_N.computational")
     st = "erratum" if bad else None
-    quotes = ["'The input parameters of the computational model are: T_B = 490.33 Nm, ... "
-              "R_o = 155 mm, R_i = 115 mm, k_f = 1.01, mu = 0.42', with Eq. (6) R_e = R_ave k_f",
-              "Table 5, computational model: 'F_N [N] 4323.92', 'F_B [N] 1816.05'"]
+    quotes = [f"'The input parameters of the computational model are: T_B = {p['T_B']:g} Nm, "
+              f"... R_o = {1e3 * p['R_o']:g} mm, R_i = {1e3 * p['R_i']:g} mm, k_f = "
+              f"{p['k_f']:g}, mu = {p['mu']:g}', with Eq. (6) R_e = R_ave k_f",
+              f"Table 5, computational model: 'F_N [N] {pn:g}', 'F_B [N] {pb:g}'"]
     short = (f"Eqs. (5)-(7) with the stated k_f = {p['k_f']:g} give N_2 = {n:.2f} N; the "
              f"printed values are those with k_f left out ({n1:.2f} N, {_rel(n1, pn):+.4%}).")
     kw = dict(basis="derived", quotes=quotes if bad else [], detail=why)

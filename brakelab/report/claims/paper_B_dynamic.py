@@ -693,6 +693,22 @@ def fig10_11(ctx):
         "K_d of the friction moment (the figure's quantity), max T_B / static T_B, the worst "
         "of 12 phases of the drum at the release (range {:.3f}-{:.3f}). "
     )
+
+    def bounded(cid, k_model, b, b2, rng):
+        """The Fig. 10 / Fig. 11 K_d claim: a fail by the bound of ``b``, the SI reading ``b2``."""
+        paper = paper_value(cid)
+        return Result(
+            k_model,
+            None,
+            short(b, b2, paper, k_model),
+            "predicted",
+            diagnosis="bounded",
+            readings=readings(k_model, b2, cid),
+            criterion=k_crit + "; " + MODEL_CRITERION,
+            detail=why(b, paper) + other(b2, paper) + "brakelab: "
+            + note.format(min(rng), max(rng)) + _mbs_surface(cid),
+        )
+
     return {
         "B.fig10": Result(
             f"K_d {k0:.3f} -> {ke:.3f}",
@@ -701,19 +717,7 @@ def fig10_11(ctx):
             "predicted",
             f10,
         ),
-        "B.fig10.Kd_runout": Result(
-            ke,
-            None,
-            short(be, be2, paper_value("B.fig10.Kd_runout"), ke),
-            "predicted",
-            diagnosis="bounded",
-            readings=readings(ke, be2, "B.fig10.Kd_runout"),
-            criterion=k_crit + "; " + MODEL_CRITERION,
-            detail=why(be, paper_value("B.fig10.Kd_runout"))
-            + other(be2, paper_value("B.fig10.Kd_runout"))
-            + "brakelab: "
-            + note.format(min(rng_e), max(rng_e)) + _mbs_surface("B.fig10.Kd_runout"),
-        ),
+        "B.fig10.Kd_runout": bounded("B.fig10.Kd_runout", ke, be, be2, rng_e),
         "B.fig11": Result(
             f"K_d {k0:.3f} -> {ko:.3f}",
             "pass" if ko > k0 else "fail",
@@ -721,19 +725,7 @@ def fig10_11(ctx):
             "predicted",
             f11,
         ),
-        "B.fig11.Kd_oval": Result(
-            ko,
-            None,
-            short(bo, bo2, paper_value("B.fig11.Kd_oval"), ko),
-            "predicted",
-            diagnosis="bounded",
-            readings=readings(ko, bo2, "B.fig11.Kd_oval"),
-            criterion=k_crit + "; " + MODEL_CRITERION,
-            detail=why(bo, paper_value("B.fig11.Kd_oval"))
-            + other(bo2, paper_value("B.fig11.Kd_oval"))
-            + "brakelab: "
-            + note.format(min(rng_o), max(rng_o)) + _mbs_surface("B.fig11.Kd_oval"),
-        ),
+        "B.fig11.Kd_oval": bounded("B.fig11.Kd_oval", ko, bo, bo2, rng_o),
     }
 
 
