@@ -273,3 +273,94 @@ def test_a_run_prints_no_runtime_warning():
         st = M.static_state(M.case("fig9", k=1e10))
         r = M.simulate(M.case("table3"), t_end=0.05)
     assert min(st["N_static"]) > 0 and r.t[-1] > 0.04
+
+
+# --- the compiled path (brakelab.numeric.compiled) against scipy's ------------------------
+#: agreement of the compiled run's metrics with scipy's (LSODA / Radau, the "auto" choice).
+#: Measured against runs at 1000x tighter tolerances (rtol 1e-9, atol / 1000), the compiled
+#: path is within 1.0e-3 and scipy's within 1.7e-3 on these cases (K_d, t_B, first contact
+#: are maxima and instants read off the output points), so they differ by less than the
+#: sum; 5e-3 is below the effect of any step of interest (0.05 mm of gap moves K_d ~1 %).
+#: The piston law: scipy's LSODA is 4e-3 from the tight run there (the law's kink at the
+#: end of the descent), so the charter's 1 % is the bound for that case.
+MBS_AGREE = 5e-3
+MBS_KEYS = ("braking_time", "t_stop", "Kd_max", "Kd_torque", "T_B_steady", "t_contact")
+
+
+@pytest.mark.parametrize("name,t_end,changes,tol", [
+    ("table3", None, {}, MBS_AGREE),
+    ("table4", 0.35, {}, MBS_AGREE),
+    ("fig9", 0.35, {"gap": 1.25e-3}, MBS_AGREE),
+    ("table3", None, dict(M.BASE_VARIANT), MBS_AGREE),
+    ("fig15", None, dict(actuator="thruster", release="piston"), 1e-2),
+])
+def test_compiled_matches_scipy(name, t_end, changes, tol):
+    p = M.case(name, **changes)
+    a = M.simulate(p, t_end=t_end, method="compiled")
+    b = M.simulate(p, t_end=t_end, method="auto")
+    assert a.info["method"] == "compiled" and b.info["method"] in ("LSODA", "Radau")
+    assert a.stopped == b.stopped and a.held == b.held
+    if t_end is None:
+        assert a.stopped and a.held          # the stop event and the stick condition kept
+    for k in MBS_KEYS:
+        if b.metrics[k] is not None:
+            assert a.metrics[k] == pytest.approx(b.metrics[k], rel=tol), k
+    for lv in ("lever1", "lever2"):
+        assert a.metrics["Kd"][lv] == pytest.approx(b.metrics["Kd"][lv], rel=tol), lv
+    assert abs(a.metrics["energy_residual"]) < 1e-4  # the charter's 1 %, with a margin
+    nq = len(a.q_names)
+    if a.stopped:   # the drum's speed at the stop: zero (stick) or v_eps / R_d
+        w_stop = 0.0 if p["stop"] == "stick" else p["v_eps"] / p["R_d"]
+        assert abs(a.y[nq, -1] - w_stop) < 1e-9
+
+
+def test_compiled_is_the_default_and_off_switch(monkeypatch):
+    p = M.case("table3")
+    assert M.simulate(p, t_end=0.05).info["method"] == "compiled"
+    monkeypatch.setenv("BRAKELAB_COMPILED", "off")
+    assert M.simulate(p, t_end=0.05).info["method"] == "LSODA"
+
+
+def test_compiled_keeps_the_run_time_budget(monkeypatch):
+    from brakelab.errors import BudgetError
+    from brakelab.numeric import budget
+
+    monkeypatch.setitem(budget.MAX_RHS, "drum-brake-mbs", 600)   # 100 steps: too few
+    with pytest.raises(BudgetError, match="budget of 600 evaluations is spent"):
+        M.simulate(M.case("table3"), method="compiled")
+
+
+# a fresh process: one multibody run; whether sympy was imported and whether numba
+# compiled anything (its dispatchers' cache misses) in this process
+_WARM_PROBE = """
+import json, sys
+from brakelab.numeric import compiled
+from brakelab.numeric import drum_brake_mbs as M
+r = M.simulate(M.case("table3"))
+G = M._generated(M.variant(r.params))
+mod = compiled._module(G["rhs"], G["nq"], len(G["params"]) + 5, G["nq"] + 1, G["nq"] + 6)
+miss = sum(sum(f.stats.cache_misses.values()) for f in (mod.integrate, mod.outputs))
+print(json.dumps({"sympy": "sympy" in sys.modules, "misses": miss,
+                  "method": r.info["method"], "t_B": r.metrics["braking_time"]}))
+"""
+
+
+def _warm_probe():
+    import json
+    import subprocess
+    import sys
+
+    p = subprocess.run([sys.executable, "-c", _WARM_PROBE], capture_output=True, text=True,
+                       timeout=900)
+    assert p.returncode == 0, p.stderr[-3000:]
+    return json.loads(p.stdout.strip().splitlines()[-1])
+
+
+@pytest.mark.slow
+def test_warm_process_neither_derives_nor_compiles():
+    first = _warm_probe()          # may build (cold cache): derive, lambdify, compile
+    warm = _warm_probe()
+    assert warm["method"] == "compiled"
+    assert not warm["sympy"]       # the generated functions loaded as source
+    assert warm["misses"] == 0     # numba's machine code loaded from its cache
+    assert warm["t_B"] == first["t_B"]

@@ -44,7 +44,8 @@ from brakelab.codegen import FORMAT, function_source, generated_dir
 STATUS = {0: "reached the end time", 1: "stopped by the event", -1: "step size too small",
           -2: "too many steps"}
 
-_INTEGRATOR = '''
+#: the right-hand side of a two-lever model: the works of friction (T_B omega) and of T_R
+_RHS_WORKS = '''
 @njit(cache=True)
 def rhs(t, y, P, TR):
     r = core(t, {ys}, {ps})
@@ -53,6 +54,45 @@ def rhs(t, y, P, TR):
     dy[{w_f}] = r[{nq}] * y[{nq}]
     dy[{w_r}] = -TR * y[{nq}]
     return dy
+'''
+
+#: the right-hand side of a model whose fused function returns the power of its
+#: non-potential forces (output ``power``): one work state; the drum speed exactly 0
+#: (the stop) taken as the sliding one (Coulomb's sign), as the scipy path does
+_RHS_POWER = '''
+@njit(cache=True)
+def _args(y):
+    w = y[{nq}]
+    if w == 0.0:
+        w = 1e-150
+    return w
+
+
+@njit(cache=True)
+def rhs(t, y, P, TR):
+    w = _args(y)
+    r = core(t, {ys_w}, {ps})
+    dy = np.empty({n})
+{assign}
+    dy[{w_f}] = r[{power}]
+    return dy
+
+
+@njit(cache=True)
+def outputs(ts, ys, P):
+    """every output of the fused function at each point (points x outputs)"""
+    out = np.empty((ts.shape[0], {n_out}))
+    for k in range(ts.shape[0]):
+        y = ys[:, k]
+        w = _args(y)
+        t = ts[k]
+        r = core(t, {ys_w}, {ps})
+        for j in range({n_out}):
+            out[k, j] = r[j]
+    return out
+'''
+
+_INTEGRATOR = '''
 
 
 @njit(cache=True)
@@ -194,21 +234,31 @@ def _numba_version() -> str:
     return version("numba")
 
 
-def module_source(core, nq: int, n_extra: int) -> str:
-    """The source of the compiled module: the fused function ``core`` (returning the
-    ``nq`` accelerations and T_B) and the integrator over ``2 nq + 2`` states (positions,
-    speeds, friction work, work of T_R)."""
+def module_source(core, nq: int, n_extra: int, power: int | None = None,
+                  n_out: int | None = None) -> str:
+    """The source of the compiled module: the fused function ``core`` and the integrator.
+
+    Without ``power``: ``core`` returns the ``nq`` accelerations and T_B, the states are
+    ``2 nq + 2`` (positions, speeds, friction work, work of T_R). With ``power`` (the
+    index of the output that is the power of the non-potential forces, the multibody
+    drum): ``2 nq + 1`` states (positions, speeds, that work), and ``outputs`` evaluates
+    the ``n_out`` outputs of ``core`` at every output point."""
     body, imports = function_source(core, "_core")
-    n = 2 * nq + 2
     assign = "\n".join([f"    dy[{i}] = y[{nq + i}]" for i in range(nq)]
                        + [f"    dy[{nq + i}] = r[{i}]" for i in range(nq)])
-    integ = _INTEGRATOR.format(ys=", ".join(f"y[{i}]" for i in range(2 * nq)),
-                               ps=", ".join(f"P[{i}]" for i in range(n_extra)), n=n,
-                               assign=assign, nq=nq, w_f=2 * nq, w_r=2 * nq + 1)
+    ys = ", ".join(f"y[{i}]" for i in range(2 * nq))
+    ps = ", ".join(f"P[{i}]" for i in range(n_extra))
+    if power is None:
+        rhs = _RHS_WORKS.format(ys=ys, ps=ps, n=2 * nq + 2, assign=assign, nq=nq,
+                                w_f=2 * nq, w_r=2 * nq + 1)
+    else:
+        ys_w = ", ".join("w" if i == nq else f"y[{i}]" for i in range(2 * nq))
+        rhs = _RHS_POWER.format(ys_w=ys_w, ps=ps, n=2 * nq + 1, assign=assign, nq=nq,
+                                w_f=2 * nq, power=power, n_out=n_out)
     return "\n".join([f'"""Compiled by brakelab.numeric.compiled from {core.__name__}; '
                       'do not edit."""', f"FORMAT = {FORMAT!r}", "import numpy as np",
                       "from numba import njit", *sorted(imports), "", body,
-                      "core = njit(cache=True)(_core)", integ])
+                      "core = njit(cache=True)(_core)", rhs, _INTEGRATOR])
 
 
 def file_name(core, key: str) -> str:
@@ -216,10 +266,21 @@ def file_name(core, key: str) -> str:
 
 
 @functools.cache
-def solver(core, nq: int, n_extra: int):
+def solver(core, nq: int, n_extra: int, power: int | None = None, n_out: int | None = None):
     """The compiled ``integrate`` of the fused function ``core`` (written and imported
     once per process; numba's cache keeps the machine code across processes)."""
-    src = module_source(core, nq, n_extra)
+    return _module(core, nq, n_extra, power, n_out).integrate
+
+
+def outputs_function(core, nq: int, n_extra: int, power: int, n_out: int):
+    """The compiled ``outputs(ts, ys, P)`` of a model with a power output (see
+    :func:`module_source`)."""
+    return _module(core, nq, n_extra, power, n_out).outputs
+
+
+@functools.cache
+def _module(core, nq, n_extra, power, n_out):
+    src = module_source(core, nq, n_extra, power, n_out)
     key = hashlib.sha256((src + _numba_version() + Path(__file__).read_text())
                          .encode()).hexdigest()[:20]
     d = generated_dir()
@@ -239,12 +300,12 @@ def solver(core, nq: int, n_extra: int):
             file.write_text(src)
     name = f"_brakelab_compiled_{key}"
     if name in sys.modules:
-        return sys.modules[name].integrate
+        return sys.modules[name]
     spec = importlib.util.spec_from_file_location(name, file)
     mod = importlib.util.module_from_spec(spec)
     sys.modules[name] = mod     # numba's cache finds the module's globals by its name
     spec.loader.exec_module(mod)
-    return mod.integrate
+    return mod
 
 
 #: output points inside each step, on the cubic Hermite interpolant of its ends: the
@@ -255,15 +316,15 @@ DENSE = 3
 
 
 def integrate(core, nq, extra, T_R, y0, T, rtol, atol, max_step, ev_i, ev_level,
-              max_steps=200_000, dense=DENSE):
+              max_steps=200_000, dense=DENSE, power=None, n_out=None):
     """Integrate the model of ``core`` from 0 to ``T`` [s] with the stop event
     ``y[ev_i]`` falling through ``ev_level``.
 
     Returns ``(t, y, status, nfev)``: every accepted step and ``dense`` points inside
     each (``y`` states x points), the last one at the event if it occurred; ``status`` as
-    in :data:`STATUS`.
+    in :data:`STATUS`. ``power``, ``n_out``: see :func:`module_source`.
     """
-    f = solver(core, nq, len(extra))
+    f = solver(core, nq, len(extra), power, n_out)
     return f(0.0, float(T), np.asarray(y0, float), np.asarray(extra, float), float(T_R),
              float(rtol), np.asarray(atol, float), float(max_step), int(ev_i),
              float(ev_level), int(max_steps), int(dense))

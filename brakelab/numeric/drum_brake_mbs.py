@@ -34,7 +34,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import fsolve
 
 from brakelab.cache import results
-from brakelab.codegen import numeric_function
+from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric import drum_brake as D2
@@ -42,7 +42,14 @@ from brakelab.numeric.brake_common import engagement_metrics, spec_table
 from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
 from brakelab.params import Params, ParamSpec, load_table
 from brakelab.simulate import Model, SimResult
-from brakelab.symbolic import drum_brake_mbs as S
+
+
+def _symbolic():
+    """The symbolic model (imported where it is used: a warm process loads the generated
+    functions and never imports sympy)."""
+    from brakelab.symbolic import drum_brake_mbs
+
+    return drum_brake_mbs
 
 DATA = D2.DATA
 
@@ -124,8 +131,11 @@ def variant(p) -> tuple:
 
 
 # --- generated functions -----------------------------------------------------------
-@functools.cache
+# built from the symbolic model on first use and kept on disk as importable source
+# (brakelab.codegen.generated), keyed by the derivation's hash
+@generated
 def _stiffness_functions():
+    S = _symbolic()
     a = [S.d_p, S.L_p, S.E_st, S.G_st, S.kappa_s]
     return (
         numeric_function(S.pin_stiffness(), a, "k_bushing", "Bushing stiffness (pin).", "[N/m]"),
@@ -137,8 +147,17 @@ def bushing_stiffness(p) -> float:
     return float(_stiffness_functions()[0](p["d_p"], p["L_p"], p["E_st"], p["G_st"], p["kappa_s"]))
 
 
-@functools.cache
 def _generated(var: tuple, piston: bool = False) -> dict:
+    """The generated functions of a variant ``(bushings, n_c, armature)`` (and the piston
+    law): ``rhs`` (accelerations, T_B, power, shoe friction and normal forces), ``jac``,
+    ``energy``, ``static``, ``static_jac``, ``nq``, ``params`` (the constants' names in
+    their order), ``q_names``."""
+    return _generated_variant(tuple(var), bool(piston))
+
+
+@generated
+def _generated_variant(var: tuple, piston: bool) -> dict:
+    S = _symbolic()
     outs, jac, args, nq = S.fused(*var, piston=piston) if piston else S.fused(*var)
     name = "drum_mbs_{}_{}_{}".format("b" if var[0] else "f", var[1], "a" if var[2] else "s")
     name += "_piston" if piston else ""
@@ -166,7 +185,9 @@ def _generated(var: tuple, piston: bool = False) -> dict:
         res, sargs, name + "_static", "Static residuals.", f"{nq - 1}", modules="math"
     )
     sjf = numeric_function(sj, sargs, name + "_static_jac", "Their Jacobian.", "", modules="math")
-    return dict(rhs=f, jac=jf, energy=ef, static=sf, static_jac=sjf, nq=nq)
+    return dict(rhs=f, jac=jf, energy=ef, static=sf, static_jac=sjf, nq=nq,
+                params=tuple(s.name for s in S.PARAMS),
+                q_names=tuple(s.name for s in S.derive(*var).q))
 
 
 def lever_properties(p) -> dict:
@@ -188,7 +209,9 @@ def lever_properties(p) -> dict:
     )
 
 
-def _values(p, F_s0: float, stick: bool) -> list:
+def _values(p, F_s0: float, stick: bool, names: tuple | None = None) -> list:
+    """The constants of the generated functions, in their order (``names``: a generated
+    set's ``params``; default the symbolic model's)."""
     lev = lever_properties(p)
     vals = dict(
         J=p["J"],
@@ -214,7 +237,9 @@ def _values(p, F_s0: float, stick: bool) -> list:
         v_eps=0.0 if stick else p["v_eps"],
         s_w=D2.sense(p),
     )
-    return [float(vals[s.name]) for s in S.PARAMS]
+    if names is None:
+        names = tuple(s.name for s in _symbolic().PARAMS)
+    return [float(vals[n]) for n in names]
 
 
 def _contact(p) -> tuple:
@@ -250,7 +275,7 @@ def static_state(p) -> dict:
     target = p["T_set"] / (p["mu"] * p["R_d"])
 
     def solve(Fs, x0):
-        vals = _values(p, Fs, True)
+        vals = _values(p, Fs, True, G["params"])
 
         def f(x):
             return G["static"](*x, 0.0, *vals, kk, nn)
@@ -350,7 +375,7 @@ def simulate(
     rtol: float = 1e-6,
     atol_scale: float = 1.0,
     n_out: int | None = None,
-    method: str = "auto",
+    method: str | None = None,
 ) -> MBSRun:
     """Simulate one braking with parameters ``p`` (see :data:`SPECS`, :func:`case`).
 
@@ -382,7 +407,7 @@ def simulate(
     nq = G["nq"]
     stick = p["stop"] == "stick"
     st = static_state(p)
-    vals = _values(p, st["F_s0"], stick)
+    vals = _values(p, st["F_s0"], stick, G["params"])
     pa = _piston_args(p, st)
     cp = (*_contact(p), *pa)
     extra = (*vals, *cp)
@@ -417,6 +442,10 @@ def simulate(
                        f"the contact or the bushings are too stiff for this span (k = "
                        f"{p['k']:g} N/m**1.5, k_s = {p['k_s']:g} N/m); soften them or shorten "
                        "--t-end", T)
+    if method is None:
+        from brakelab.numeric import compiled
+
+        method = "compiled" if compiled.available() else "auto"
     if method == "auto":
         expected = t_end if t_end is not None else t_guess + D2.rise(p)
         method = "LSODA" if expected < 0.5 else "Radau"
@@ -432,10 +461,73 @@ def simulate(
 
     stop.terminal = True
     stop.direction = -1
+    if method == "compiled":
+        t, y, stopped, outs, info = _integrate_compiled(G, extra, y0, T, rtol, atol, w_stop,
+                                                        budget, n_out)
+    else:
+        t, y, stopped, outs, info = _integrate_scipy(
+            budget.wrap(rhs), jac, y0, T, rtol, atol, stop, method, n_out, f_rhs, extra, nq)
+    T_B = outs[:, nq]
+    F_f = outs[:, nq + 2 : nq + 4].T
+    N = outs[:, nq + 4 : nq + 6].T
+    if stick:  # at omega = 0 the Coulomb sign is undefined: the friction of the sliding drum
+        F_f = p["mu"] * N
+        T_B = p["R_d"] * F_f.sum(axis=0)
+    held = None
+    if stopped:
+        held = bool(p["mu_s"] * p["R_d"] * N[:, -1].sum() >= abs(p["T_R"]))
+    run = MBSRun(
+        t,
+        y,
+        N,
+        F_f,
+        T_B,
+        p,
+        st,
+        G["q_names"],
+        stopped=stopped,
+        held=held,
+        info=info,
+    )
+    run.metrics = metrics(run, G, vals)
+    return run
+
+
+def _integrate_compiled(G, extra, y0, T, rtol, atol, w_stop, budget, n_out):
+    """The compiled path (:mod:`brakelab.numeric.compiled`): the generated right-hand
+    side and the Dormand-Prince pair in machine code, the stop (the drum speed falling
+    through ``w_stop``) located on the step's interpolant, the outputs (T_B, the shoe
+    forces) evaluated there too. Returns ``t, y, stopped, outputs, info``."""
+    from brakelab.numeric import compiled
+
+    nq = G["nq"]
+    n_o = nq + 6
+    with np.errstate(all="ignore"):
+        t, y, status, nfev = compiled.integrate(G["rhs"], nq, extra, 0.0, y0, T, rtol, atol,
+                                                0.01, nq, w_stop, max_steps=budget.steps(),
+                                                power=nq + 1, n_out=n_o)
+    if status == -2:
+        budget.spent(float(t[-1]))
+    if status < 0 or not np.isfinite(y).all():
+        raise SolverError(f"drum-brake-mbs integration failed: {compiled.STATUS.get(status)}; "
+                          "check the parameters (contact stiffness, gap, forces)")
+    steps = len(t)
+    if n_out is not None and len(t) > n_out:
+        keep = np.unique(np.linspace(0, len(t) - 1, n_out).astype(int))
+        t, y = t[keep], y[:, keep]
+    out_f = compiled.outputs_function(G["rhs"], nq, len(extra), nq + 1, n_o)
+    with np.errstate(all="ignore"):
+        outs = out_f(np.ascontiguousarray(t), np.ascontiguousarray(y), np.asarray(extra, float))
+    return t, y, status == 1, outs, dict(nfev=int(nfev), njev=0, steps=steps,
+                                         method="compiled")
+
+
+def _integrate_scipy(rhs, jac, y0, T, rtol, atol, stop, method, n_out, f_rhs, extra, nq):
+    """scipy's ``solve_ivp`` with the stop event; the outputs evaluated point by point."""
     try:
         with np.errstate(over="raise", invalid="ignore"):
             sol = solve_ivp(
-                budget.wrap(rhs),
+                rhs,
                 (0.0, T),
                 y0,
                 method=method,
@@ -463,31 +555,8 @@ def simulate(
             [f_rhs(tt, *yy, *extra) for tt, yy in zip(t.tolist(), yo.T.tolist(), strict=True)]
         )
     outs = np.atleast_2d(outs)
-    T_B = outs[:, nq]
-    F_f = outs[:, nq + 2 : nq + 4].T
-    N = outs[:, nq + 4 : nq + 6].T
-    if stick:  # at omega = 0 the Coulomb sign is undefined: the friction of the sliding drum
-        F_f = p["mu"] * N
-        T_B = p["R_d"] * F_f.sum(axis=0)
-    stopped = bool(sol.t_events[0].size)
-    held = None
-    if stopped:
-        held = bool(p["mu_s"] * p["R_d"] * N[:, -1].sum() >= abs(p["T_R"]))
-    run = MBSRun(
-        t,
-        y,
-        N,
-        F_f,
-        T_B,
-        p,
-        st,
-        tuple(s.name for s in S.derive(*var).q),
-        stopped=stopped,
-        held=held,
-        info=dict(nfev=sol.nfev, njev=sol.njev, steps=len(sol.t)),
-    )
-    run.metrics = metrics(run, G, vals)
-    return run
+    return t, y, bool(sol.t_events[0].size), outs, dict(
+        nfev=sol.nfev, njev=sol.njev, steps=len(sol.t), method=method)
 
 
 def metrics(run: MBSRun, G=None, vals=None) -> dict:
@@ -510,7 +579,7 @@ def metrics(run: MBSRun, G=None, vals=None) -> dict:
                                                 "T_B_steady", "Kd"))
     if G is None:
         G = _generated(variant(p))
-        vals = _values(p, run.static["F_s0"], p["stop"] == "stick")
+        vals = _values(p, run.static["F_s0"], p["stop"] == "stick", G["params"])
     E0 = float(G["energy"](*y[: 2 * nq, 0], *vals))
     E1 = float(G["energy"](*y[: 2 * nq, -1], *vals))
     W = float(y[-1, -1])
@@ -556,7 +625,7 @@ def _kane_generated(var: tuple) -> dict:
 
     m = K.derive(*var)
     y = list(m.q) + list(m.u)
-    args = y + list(m.F_c) + [m.F_rel] + list(S.PARAMS)
+    args = y + list(m.F_c) + [m.F_rel] + list(_symbolic().PARAMS)
     name = "drum_kane_{}_{}_{}".format("b" if var[0] else "f", var[1], "a" if var[2] else "s")
     cf = SF.contact_force()
     return dict(
@@ -589,7 +658,7 @@ def formulations_agree(p: Params, t_end: float = 0.03, rtol: float = 1e-10) -> d
     Kg = _kane_generated(var)
     nq = G["nq"]
     st = static_state(p)
-    vals = _values(p, st["F_s0"], p["stop"] == "stick")
+    vals = _values(p, st["F_s0"], p["stop"] == "stick", G["params"])
     cp = _contact(p)
     extra = (*vals, *cp)
     y0 = _initial_state(p, st["F_s0"], G, vals)
@@ -641,7 +710,8 @@ def formulations_agree(p: Params, t_end: float = 0.03, rtol: float = 1e-10) -> d
             ]
         )
     contact = np.flatnonzero(o[:, nq + 4 : nq + 6].max(axis=1) > 0)
-    names = [s.name for s in S.derive(*var).q + S.derive(*var).u]
+    m = _symbolic().derive(*var)
+    names = [s.name for s in m.q + m.u]
     return dict(
         max_rel=float(rel.max()),
         rel=dict(zip(names, rel.tolist(), strict=True)),
