@@ -24,6 +24,7 @@ from _common import (
 from brakelab.numeric import car as C
 from brakelab.numeric import disc_brake as DB
 from brakelab.numeric import drum_brake as D
+from brakelab.numeric import drum_brake_mbs as M
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -33,6 +34,8 @@ def warm():
     DB.simulate(DB.case("table5"))
     car_widget_update()
     drum_widget_update()
+    M.simulate(M.case("table4"), t_end=0.05)
+    drum_widget_update(model="multibody")
 
 
 # --- one right-hand-side evaluation -----------------------------------------------------
@@ -108,6 +111,20 @@ def test_sim_drum_brake_thruster(benchmark):
     assert r.stopped
 
 
+def test_sim_drum_brake_mbs(benchmark):
+    """The CLI model drum-brake-mbs with its defaults (Table 4 inputs, to the stop at
+    ~1.7 s), on the default (compiled) path."""
+    r = benchmark(M.simulate, M.case("table4"))
+    assert r.info["method"] == "compiled" and r.stopped
+
+
+def test_sim_drum_brake_mbs_scipy(benchmark):
+    """The same on scipy's path (Radau for a run this long: LSODA takes twice as long)."""
+    r = benchmark.pedantic(M.simulate, (M.case("table4"),), {"method": "auto"}, rounds=2,
+                           iterations=1)
+    assert r.stopped
+
+
 def test_sim_disc_brake(benchmark):
     """The CLI model disc-brake with its defaults (Table 5 inputs), compiled path."""
     r = benchmark(DB.simulate, DB.case("table5"))
@@ -146,6 +163,18 @@ def test_widget_drum_solve_only(benchmark):
     from brakelab.widgets.brakes import drum_update
 
     benchmark(drum_update, gap_mm=0.5)
+
+
+def test_widget_drum_mbs(benchmark):
+    """The drum slider on the multibody model: one simulation and Fig. 8's plot."""
+    r = benchmark(drum_widget_update, gap_mm=0.5, model="multibody")
+    assert r.stopped
+
+
+def test_widget_drum_mbs_solve_only(benchmark):
+    from brakelab.widgets.brakes import drum_update
+
+    benchmark(drum_update, gap_mm=0.5, model="multibody")
 
 
 def test_widget_drum_plot_only(benchmark):

@@ -1,6 +1,7 @@
 """Peers side by side: brakelab's generated functions against a hand-written numpy
-version and PyDy (lambdify and Cython), and the TKT-300 (compiled path and scipy path)
-against a hand-written RK45.
+version and PyDy (lambdify and Cython), the TKT-300 (compiled path and scipy path)
+against a hand-written RK45, and the multibody TKT-300 (compiled and scipy paths) against
+a PyDy-like peer (Kane's equations, mass matrix solved per call, RK45).
 
     .venv/bin/python benchmarks/run.py -k bench_peers     # with the ratio table
 
@@ -16,6 +17,7 @@ import pytest
 
 from brakelab.numeric import car as C
 from brakelab.numeric import drum_brake as D
+from brakelab.numeric import drum_brake_mbs as M
 
 CYTHON = PC.cython_status()
 CAR_VERSIONS = ["brakelab", "hand-written numpy", "pydy lambdify", "pydy cython"]
@@ -90,3 +92,33 @@ def test_drum_solve_hand_rk45(benchmark, drum_checked):
     benchmark.group = "peers: TKT-300 solve"
     sol = benchmark.pedantic(PD.simulate_hand, (drum_checked,), rounds=3, iterations=1)[0]
     assert np.isfinite(sol.y).all()
+
+
+@pytest.fixture(scope="module")
+def mbs_checked():
+    p = M.case("table3")
+    PD.check_mbs(p)         # the same trajectory's metrics within 1 %: else nothing is timed
+    return p
+
+
+def test_mbs_solve_brakelab(benchmark, mbs_checked):
+    """The multibody TKT-300 (bushings, 5 contact points per lining, armature, Coulomb
+    stop), Table 3 to the stop: brakelab's default (compiled) path."""
+    benchmark.group = "peers: TKT-300 multibody solve"
+    r = benchmark(M.simulate, mbs_checked)
+    assert r.info["method"] == "compiled" and r.stopped
+
+
+def test_mbs_solve_brakelab_scipy(benchmark, mbs_checked):
+    """The same on scipy's path (generated RHS and Jacobian, LSODA)."""
+    benchmark.group = "peers: TKT-300 multibody solve"
+    r = benchmark.pedantic(M.simulate, (mbs_checked,), {"method": "auto"}, rounds=3,
+                           iterations=1)
+    assert r.stopped
+
+
+def test_mbs_solve_kane_rk45(benchmark, mbs_checked):
+    """PyDy-like: KanesMethod's mass matrix and forcing by numpy, solved per call, RK45."""
+    benchmark.group = "peers: TKT-300 multibody solve"
+    sol = benchmark.pedantic(PD.simulate_mbs_kane, (mbs_checked,), rounds=1, iterations=1)[0]
+    assert sol.status == 1

@@ -173,6 +173,119 @@ def check(p=None) -> dict:
     return out
 
 
+# --- the multibody TKT-300 (brakelab.numeric.drum_brake_mbs): a PyDy-like peer ----------
+#: agreement of the Kane/RK45 peer with brakelab's compiled run: the same mechanism
+#: formulated independently (KanesMethod; the two agree to 1e-10 on the right-hand side,
+#: tests/test_drum_mbs.py), the same Dormand-Prince 5(4) method at the same tolerances,
+#: metrics read off different output points (brakelab adds 3 points inside each step):
+#: the charter's 1 %, as for the two-lever peer
+MBS_AGREE = 1e-2
+MBS_KEYS = ("braking_time", "t_contact", "T_B_steady")
+
+
+def mbs_kane_rhs(p):
+    """The multibody TKT-300 the way PyDy's ``System`` runs a KanesMethod model with its
+    lambdify generator: the mass matrix and forcing of Kane's equations
+    (:mod:`brakelab.symbolic.drum_brake_kane`) evaluated by numpy and solved at every
+    call; Eq. (17) at each contact point and the STEP release (Eq. 14) between.
+
+    Returns ``(rhs, y0, extra)``: the right-hand side over ``(q, u)`` (no work state),
+    the released state brakelab starts from, and what :func:`mbs_outputs` needs.
+    """
+    from brakelab.numeric import drum_brake as D
+    from brakelab.numeric import drum_brake_mbs as M
+
+    var = M.variant(p)
+    G = M._generated(var)
+    Kg = M._kane_generated(var)
+    st = M.static_state(p)
+    vals = M._values(p, st["F_s0"], p["stop"] == "stick", G["params"])
+    y0 = M._initial_state(p, st["F_s0"], G, vals)
+    n_c, kk, nn, dm, pm = var[1], p["k"], p["n"], p["d_max"], p["p_max"]
+    t_r, F_s0 = D.rise(p), st["F_s0"]
+    zeros = np.zeros(Kg["n_c"])
+    nq = Kg["n"]
+
+    def step01(x, x1):
+        if x <= 0:
+            return 0.0
+        if x >= x1:
+            return 1.0
+        z = x / x1
+        return z * z * (3 - 2 * z)
+
+    def rhs(t, y):
+        a = (*y, *zeros, 0.0, *vals)
+        pen = np.asarray(Kg["pen"](*a), float).ravel()
+        rate = np.asarray(Kg["rate"](*a), float).ravel()
+        with np.errstate(invalid="ignore"):
+            F = np.asarray(Kg["contact"](pen, rate, kk / n_c, nn, dm / n_c, pm), float).ravel()
+        a = (*y, *F, F_s0 * (1.0 - step01(t, t_r)), *vals)
+        Mm = np.asarray(Kg["mass"](*a), float)
+        f = np.asarray(Kg["forcing"](*a), float).ravel()
+        return np.concatenate([y[nq:], np.linalg.solve(Mm, f)])
+
+    return rhs, y0, dict(G=G, vals=vals, st=st, nq=nq)
+
+
+def simulate_mbs_kane(p, t_end=None, rtol=1e-6):
+    """Integrate the PyDy-like peer with ``solve_ivp(RK45)`` at brakelab's tolerances,
+    maximum step and stop event (the drum speed through zero)."""
+    from brakelab.numeric import drum_brake as D
+
+    rhs, y0, ex = mbs_kane_rhs(p)
+    nq = ex["nq"]
+    net = p["T_set"] + p["T_R"]
+    T = t_end if t_end is not None else 4 * (p["J"] * p["omega"] / net) + 2 * D.rise(p) + 0.2
+    ang = 1e-9 / p["h_s"]
+    atol = np.array([1e-7, ang, ang] + [1e-9] * (nq - 3) + [1e-6, 1e-5, 1e-5]
+                    + [1e-5] * (nq - 3))
+
+    def stop(t, y):
+        return y[nq]
+    stop.terminal, stop.direction = True, -1
+    sol = solve_ivp(rhs, (0.0, T), y0, method="RK45", rtol=rtol, atol=atol, events=stop,
+                    max_step=0.01)
+    return sol, ex
+
+
+def mbs_metrics(p, sol, ex) -> dict:
+    """brakelab's braking metrics (brake_common.engagement_metrics) of the peer's
+    trajectory; the shoe forces at its states from the Lagrange model's outputs."""
+    from brakelab.numeric import drum_brake as D
+    from brakelab.numeric.brake_common import engagement_metrics
+
+    G, nq = ex["G"], ex["nq"]
+    cp = (p["k"], p["n"], p["d_max"], p["p_max"], D.rise(p))
+    yo = sol.y.copy()
+    yo[nq] = np.where(yo[nq] == 0.0, 1e-150, yo[nq])
+    with np.errstate(invalid="ignore"):
+        o = np.array([G["rhs"](t, *y, *ex["vals"], *cp) for t, y in zip(sol.t.tolist(),
+                                                                         yo.T.tolist())])
+    N = o[:, nq + 4: nq + 6].T
+    F_f = p["mu"] * N
+    return engagement_metrics(sol.t, N, p["R_d"] * F_f.sum(axis=0), F_f,
+                              ex["st"]["F_static"], bool(sol.t_events[0].size), D.rise(p))
+
+
+def check_mbs(p=None, t_end=None) -> dict:
+    """Relative differences of the Kane/RK45 peer from brakelab's multibody run."""
+    from brakelab.numeric import drum_brake_mbs as M
+
+    p = p or M.case("table3")
+    ref = M.simulate(p, t_end=t_end).metrics
+    sol, ex = simulate_mbs_kane(p, t_end)
+    assert sol.status >= 0, sol.message
+    m = mbs_metrics(p, sol, ex)
+    out = {k: abs(m[k] - ref[k]) / abs(ref[k]) for k in MBS_KEYS if ref[k]}
+    out.update({f"Kd_{lv}": abs(m["Kd"][lv] - ref["Kd"][lv]) / ref["Kd"][lv]
+                for lv in ("lever1", "lever2")})
+    bad = {k: v for k, v in out.items() if not v < MBS_AGREE}
+    assert not bad, f"the Kane/RK45 multibody peer differs from brakelab: {bad}"
+    out["nfev_peer"] = sol.nfev
+    return out
+
+
 def _time(fn, repeat=3) -> float:
     from _common import median_time
 
@@ -193,6 +306,17 @@ def main() -> int:
               f"{ts * 1e3:.1f} ms, hand-written RK45 {th * 1e3:.1f} ms ({d['nfev_hand']} RHS "
               f"calls): compiled {th / tb:.1f}x faster than the hand-written RK45; max rel "
               f"diff {max(v for k, v in d.items() if k != 'nfev_hand'):.1e}")
+    from brakelab.numeric import drum_brake_mbs as M
+
+    p = M.case("table3")
+    d = check_mbs(p)
+    tb = _time(lambda: M.simulate(p))
+    ts = _time(lambda: M.simulate(p, method="auto"), repeat=1)
+    th = _time(lambda: simulate_mbs_kane(p), repeat=1)
+    print(f"TKT-300 multibody, table3: brakelab compiled {tb * 1e3:.1f} ms, scipy "
+          f"{ts * 1e3:.1f} ms, Kane + RK45 (PyDy-like) {th * 1e3:.1f} ms ({d['nfev_peer']} "
+          f"RHS calls): compiled {th / tb:.1f}x faster; max rel diff "
+          f"{max(v for k, v in d.items() if k != 'nfev_peer'):.1e}")
     return 0
 
 

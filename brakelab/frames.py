@@ -313,30 +313,39 @@ _B_MUS = [0.33, 0.38, 0.44, 0.5]               # paper B sec. 4.2: 0.33-0.5
 
 
 @functools.cache
-def _b_drum_run(gap_mm, mu):
+def _b_drum_run(gap_mm, mu, model="two-lever"):
     from brakelab.widgets.brakes import drum_update
 
-    return drum_update(gap_mm=gap_mm, mu=mu)
+    return drum_update(gap_mm=gap_mm, mu=mu, model=model)
 
 
-def _b_drum_torque(gap_mm, mu):
+def _b_drum_torque(gap_mm, mu, model="two-lever"):
+    """The drum frame set's figure; ``model`` as the drum widget's (two-lever, multibody)."""
     from brakelab.plots.brake_common import torque_and_kd
 
-    r = _b_drum_run(gap_mm, mu)
+    def run(g, m):
+        return _b_drum_run(g, m, model)
+
+    r = run(gap_mm, mu)
     start = (gap_mm, mu) == (_B_GAPS[0], _B_MUS[0])
+    name = "TKT-300" if model == "two-lever" else "TKT-300 multibody"
     return torque_and_kd(
-        r, None if start else _b_drum_run(_B_GAPS[0], _B_MUS[0]), _B_GAPS,
-        {f"$K_d$ at $\\mu$ = {mu:g} (moves with μ)": [_b_drum_run(g, mu).metrics["Kd_max"]
+        r, None if start else run(_B_GAPS[0], _B_MUS[0]), _B_GAPS,
+        {f"$K_d$ at $\\mu$ = {mu:g} (moves with μ)": [run(g, mu).metrics["Kd_max"]
                                                     for g in _B_GAPS]},
         gap_mm, r.metrics["Kd_max"],
         label=f"this frame: gap {gap_mm:g} mm, $\\mu$ = {mu:g}",
         ref_label=f"start of the sliders: gap {_B_GAPS[0]:g} mm, $\\mu$ = {_B_MUS[0]:g}",
-        title=f"TKT-300: braking torque, gap {gap_mm:g} mm, $\\mu$ = {mu:g}",
+        title=f"{name}: braking torque, gap {gap_mm:g} mm, $\\mu$ = {mu:g}",
         kd_title="$K_d$ against the gap (ring: this frame)",
         kd_label="$K_d$ (max over the shoes) [-]",
-        t_max=max(_b_drum_run(g, min(_B_MUS)).t[-1] for g in _B_GAPS),
-        T_top=max(_b_drum_run(g, max(_B_MUS)).T_B.max() for g in _B_GAPS),
-        kd_top=max(_b_drum_run(g, m).metrics["Kd_max"] for g in _B_GAPS for m in _B_MUS))
+        t_max=max(run(g, min(_B_MUS)).t[-1] for g in _B_GAPS),
+        T_top=max(run(g, max(_B_MUS)).T_B.max() for g in _B_GAPS),
+        kd_top=max(run(g, m).metrics["Kd_max"] for g in _B_GAPS for m in _B_MUS))
+
+
+def _b_drum_mbs_torque(gap_mm, mu):
+    return _b_drum_torque(gap_mm, mu, model="multibody")
 
 
 _D_RUNOUTS = [0.0, 0.1, 0.25, 0.5]           # mm, paper B sec. 4.2: 0.25 mm studied
@@ -411,9 +420,18 @@ def _register_builtin() -> None:
             _b_drum_torque, [Slider("gap_mm", "gap [mm]", _B_GAPS, start=0),
                              Slider("mu", "μ [-]", _B_MUS, start=0)],
             chapter="B_multibody_drum",
-            caption="TKT-300 multibody model (electromagnet, load descent): the braking "
+            caption="TKT-300, two-lever model (electromagnet, load descent): the braking "
                     "torque over time and the dynamic coefficient K_d against the shoe gap; "
                     "move the gap and the friction coefficient (paper B, sec. 4.2 ranges)."))
+    if has("brakelab.widgets.brakes") and has("brakelab.numeric.drum_brake_mbs"):
+        register(FrameSet(
+            "B-drum-mbs-gap-mu", "Multibody drum-brake torque and K_d, over the gap and μ",
+            _b_drum_mbs_torque, [Slider("gap_mm", "gap [mm]", _B_GAPS, start=0),
+                                 Slider("mu", "μ [-]", _B_MUS, start=0)],
+            chapter="B_multibody_drum",
+            caption="TKT-300 with paper B's elements (shoe bushings, lining contact at 5 "
+                    "points, armature, Coulomb stop), the same inputs and figure as the "
+                    "two-lever frames: move the gap and the friction coefficient."))
     if has("brakelab.widgets.brakes") and has("brakelab.numeric.disc_brake"):
         register(FrameSet(
             "B-disc-runout-gap", "Disc-brake torque and K_d, over the run-out and the gap",

@@ -27,9 +27,26 @@ def _geometry(p, th1, th2, phi, exaggerate):
     return out
 
 
+def _shoe_shifts(run, i, pins, exaggerate):
+    """Horizontal shift of each shoe's arc from its released place [m, drawn]: the pin's
+    (two-lever model: the shoe is fused to its lever), or the shoe's own inward
+    displacement ``x_sh`` (multibody model: the shoe on its bushing)."""
+    names = tuple(getattr(run, "q_names", ()))
+    out = []
+    for k, (pin, s) in enumerate(zip(pins, (-1, 1), strict=True)):
+        name = f"x_sh{k + 1}"
+        if name in names:
+            out.append(-s * exaggerate * float(run.y[names.index(name), i]))
+        else:
+            out.append(pin[0] - s * (run.params["R_d"] + 0.03))
+    return out
+
+
 def draw(run, i=-1, ax=None, exaggerate=40.0):
     """Draw the brake at sample ``i`` of ``run`` (a
-    :class:`~brakelab.numeric.drum_brake.DrumRun`)."""
+    :class:`~brakelab.numeric.drum_brake.DrumRun` or a multibody
+    :class:`~brakelab.numeric.drum_brake_mbs.MBSRun`: the first three states of both are
+    the drum angle and the lever angles)."""
     p = run.params
     if ax is None:
         fig, ax = plt.subplots(figsize=(4.6, 5.4), layout="constrained")
@@ -44,6 +61,7 @@ def draw(run, i=-1, ax=None, exaggerate=40.0):
     ax.fill(cx + r * np.cos(tt), cy + r * np.sin(tt), color="0.85", ec="k", lw=1)
     ax.plot([cx, cx + R * math.cos(phi)], [cy, cy + R * math.sin(phi)], "k-", lw=1)
     geo = _geometry(p, th1, th2, phi, exaggerate)
+    shifts = _shoe_shifts(run, i, [g[1] for g in geo], exaggerate)
     for k, ((piv, pin, top), s) in enumerate(zip(geo, (-1, 1), strict=False)):
         ax.plot(
             *zip(piv, top, strict=False), color="C0" if k else "C3", lw=4, solid_capstyle="round"
@@ -52,7 +70,7 @@ def draw(run, i=-1, ax=None, exaggerate=40.0):
         # shoe: an arc of the wrap angle, at the gap from the drum, moved with the pin
         half = p["wrap"] / 2
         ang = np.linspace(-half, half, 30) + (math.pi if s < 0 else 0.0)
-        du = pin[0] - (s * (R + 0.03))
+        du = shifts[k]
         rr = R + lam
         ax.plot(
             rr * np.cos(ang) + du, rr * np.sin(ang), color="C1", lw=6

@@ -1,8 +1,10 @@
 """Sliders for the drum and disc brake models (paper B, sec. 4.2 ranges).
 
 gap 0.3-1.3 mm, spring-force rise time 0.1-0.4 s, mu 0.33-0.5, run-out and ovality
-0-0.5 mm, inertia J, T_R lifting/lowering, magnet vs thruster. Each slider move runs
-one simulation (Table 3-like inputs answer in about 0.2 s).
+0-0.5 mm, inertia J, T_R lifting/lowering, magnet vs thruster, and the model: the
+two-lever model for teaching (:mod:`brakelab.numeric.drum_brake`) or the multibody
+TKT-300 with paper B's elements (:mod:`brakelab.numeric.drum_brake_mbs`). Each slider
+move runs one simulation on the compiled path (a few tens of ms for either model).
 """
 
 from __future__ import annotations
@@ -11,7 +13,21 @@ import time
 
 from brakelab.errors import BrakelabError
 from brakelab.numeric import disc_brake as DB
-from brakelab.numeric import drum_brake as DR
+
+#: the drum widget's models: name -> the numeric module (both have ``case`` and
+#: ``simulate``, and runs with ``t``, ``T_B``, ``F_f``, ``N``, the lever angles in ``y``)
+DRUM_MODELS = {"two-lever": "drum_brake", "multibody": "drum_brake_mbs"}
+
+
+def drum_model(model: str = "two-lever"):
+    """The numeric module of the drum widget's ``model`` (see :data:`DRUM_MODELS`)."""
+    import importlib
+
+    if model not in DRUM_MODELS:
+        from brakelab.errors import ParameterError
+
+        raise ParameterError("model", model, "", " or ".join(DRUM_MODELS))
+    return importlib.import_module(f"brakelab.numeric.{DRUM_MODELS[model]}")
 
 
 def drum_update(
@@ -24,9 +40,18 @@ def drum_update(
     T_R=213.2,
     actuator="magnet",
     t_end=None,
+    model="two-lever",
 ):
-    """One widget update without the display: simulate and return the run [SI inside]."""
-    p = DR.case(
+    """One widget update without the display: simulate and return the run [SI inside].
+
+    ``model``: ``"two-lever"`` or ``"multibody"`` (:data:`DRUM_MODELS`); the multibody
+    thruster brake is released by the STEP over the piston's descent, as paper B models
+    it (the armature belongs to the magnet)."""
+    mod = drum_model(model)
+    extra = {}
+    if model == "multibody" and actuator != "magnet":
+        extra["release"] = "step"
+    p = mod.case(
         "fig12_case3",
         gap=gap_mm * 1e-3,
         rise_time=rise_time,
@@ -36,8 +61,9 @@ def drum_update(
         J=J,
         T_R=T_R,
         actuator=actuator,
+        **extra,
     )
-    return DR.simulate(p, t_end=t_end)
+    return mod.simulate(p, t_end=t_end)
 
 
 def drum_figure(title="Friction forces and braking torque"):
@@ -67,6 +93,7 @@ def drum_widget():
         J=W.FloatSlider(value=1.245, min=0.5, max=12, step=0.1, description="J [kg m2]"),
         T_R=W.FloatSlider(value=213.2, min=-300, max=300, step=10, description="T_R [N m]"),
         actuator=W.ToggleButtons(options=["magnet", "thruster"], description="actuator"),
+        model=W.ToggleButtons(options=list(DRUM_MODELS), description="model"),
     )
     img = W.Image(format="png")
     msg = W.HTML()
