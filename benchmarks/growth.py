@@ -1,9 +1,12 @@
 """How the cost grows: with the simulated duration, the contact stiffness, the number
-of sweep points and the number of contact points (the disc brake's calipers). Writes
-plots (PNG + SVG), the numbers (JSON) and a Markdown
-table fragment into ``book/performance/`` (shown by ``book/performance.md``).
+of sweep points and the number of contact points (the disc brake's calipers, the
+multibody drum's points over each lining). Writes plots (PNG + SVG), the numbers (JSON)
+and a Markdown table fragment into ``book/performance/`` (shown by
+``book/performance.md``).
 
     .venv/bin/python benchmarks/growth.py            # about 2-4 minutes on 2 cores
+    .venv/bin/python benchmarks/growth.py mbs        # only the multibody drum's n_c, the
+                                                     # rest kept from growth.json
 
 Each point is the median wall time of ``REPEAT`` runs (one for the slow ones) in
 this process, after one warm-up run (code generation excluded). The exponent ``b`` of
@@ -150,6 +153,28 @@ def contacts():
     return {"disc_table5": rows}
 
 
+#: contact points per lining of the multibody TKT-300 timed by :func:`mbs_contacts`
+MBS_N_C = (1, 3, 5, 9)
+
+
+def mbs_contacts():
+    """Wall time vs the number of contact points n_c per lining of the multibody TKT-300
+    (Table 3 case, to the stop): compiled and scipy paths (each n_c is its own generated
+    and compiled model; the first run of each, not timed, builds it)."""
+    from brakelab.numeric import drum_brake_mbs as M
+
+    rows = []
+    for n_c in MBS_N_C:
+        p = M.case("table3", n_c=float(n_c))
+        M.simulate(p)
+        s, r = _median_time(lambda p=p: M.simulate(p))
+        ss, rs = _median_time(lambda p=p: M.simulate(p, method="auto"), repeat=1)
+        rows.append({"n_c": n_c, "contact_points": 2 * n_c, "time": s,
+                     "steps": r.info["steps"], "time_scipy": ss, "steps_scipy": rs.info["steps"],
+                     "t_B": r.metrics["braking_time"]})
+    return {"drum_mbs_table3": rows}
+
+
 def _plot(ax, x, y, label, marker="o"):
     ax.loglog(x, y, marker=marker, label=f"{label} (slope {_slope(x, y):.2f})")
 
@@ -194,11 +219,18 @@ def plots(d):
     fig, ax = plt.subplots(figsize=(6, 4), layout="constrained")
     rows = d["contacts"]["disc_table5"]
     n = [r["contact_points"] for r in rows]
-    _plot(ax, n, [r["time"] for r in rows], "compiled")
-    _plot(ax, n, [r["time_scipy"] for r in rows], "scipy LSODA", "s")
-    ax.set_xlabel("contact points (2 pads per caliper, Fig. 13 arrangements)")
+    _plot(ax, n, [r["time"] for r in rows], "SIME 45K, compiled")
+    _plot(ax, n, [r["time_scipy"] for r in rows], "SIME 45K, scipy LSODA", "s")
+    if "drum_mbs_table3" in d["contacts"]:
+        rows = d["contacts"]["drum_mbs_table3"]
+        n = [r["contact_points"] for r in rows]
+        _plot(ax, n, [r["time"] for r in rows], "TKT-300 multibody, compiled", "D")
+        _plot(ax, n, [r["time_scipy"] for r in rows], "TKT-300 multibody, scipy", "v")
+    ax.set_xlabel("contact points (SIME 45K: 2 pads per caliper, Fig. 13 arrangements; "
+                  "TKT-300: 2 n_c over the linings)")
     ax.set_ylabel("wall time [s]")
-    ax.set_title("SIME 45K (Table 5 case): cost vs contact points", fontsize=10)
+    ax.set_title("SIME 45K (Table 5), TKT-300 multibody (Table 3): cost vs contact points",
+                 fontsize=10)
     ax.legend(fontsize=8)
     figs["growth_contacts"] = fig
     return figs
@@ -238,6 +270,15 @@ def table(d) -> str:
         b = f"{_slope(x, y):.2f}" if len(set(x)) > 1 else "-"
         L.append(f"| contact points | {label} | {x[0]}-{x[-1]} points | "
                  f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {b} |")
+    rows = d["contacts"].get("drum_mbs_table3", [])
+    x = [r["contact_points"] for r in rows]
+    for key, label in (("time", "TKT-300 multibody compiled"),
+                       ("time_scipy", "TKT-300 multibody scipy")):
+        if not rows:
+            break
+        y = [r[key] for r in rows]
+        L.append(f"| contact points | {label} | {x[0]}-{x[-1]} points | "
+                 f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {_slope(x, y):.2f} |")
     m = d["machine"]
     L.append("")
     L.append(f"Measured by `benchmarks/growth.py` on {m['cpus']} CPUs, Python {m['python']}, "
@@ -249,8 +290,16 @@ def table(d) -> str:
 def main() -> int:
     t0 = time.perf_counter()
     load0 = os.getloadavg()[0]
-    d = {"duration": duration(), "stiffness": stiffness(), "sweep": sweep(),
-         "contacts": contacts()}
+    only = sys.argv[1:]           # e.g. "mbs_contacts": only that part, the rest from the
+    old = {}                      # last growth.json
+    if only and (OUT / "growth.json").is_file():
+        old = json.loads((OUT / "growth.json").read_text())
+    if only:
+        d = {k: old[k] for k in ("duration", "stiffness", "sweep", "contacts")}
+        d["contacts"] = {**d["contacts"], **mbs_contacts()}
+    else:
+        d = {"duration": duration(), "stiffness": stiffness(), "sweep": sweep(),
+             "contacts": {**contacts(), **mbs_contacts()}}
     d["elapsed"] = time.perf_counter() - t0
     d["machine"] = {"cpus": os.cpu_count(), "python": platform.python_version(),
                     "load_before": load0, "load_after": os.getloadavg()[0]}

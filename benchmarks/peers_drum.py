@@ -260,8 +260,8 @@ def mbs_metrics(p, sol, ex) -> dict:
     yo = sol.y.copy()
     yo[nq] = np.where(yo[nq] == 0.0, 1e-150, yo[nq])
     with np.errstate(invalid="ignore"):
-        o = np.array([G["rhs"](t, *y, *ex["vals"], *cp) for t, y in zip(sol.t.tolist(),
-                                                                         yo.T.tolist())])
+        o = np.array([G["rhs"](t, *y, *ex["vals"], *cp)
+                      for t, y in zip(sol.t.tolist(), yo.T.tolist(), strict=True)])
     N = o[:, nq + 4: nq + 6].T
     F_f = p["mu"] * N
     return engagement_metrics(sol.t, N, p["R_d"] * F_f.sum(axis=0), F_f,

@@ -364,3 +364,21 @@ def test_warm_process_neither_derives_nor_compiles():
     assert not warm["sympy"]       # the generated functions loaded as source
     assert warm["misses"] == 0     # numba's machine code loaded from its cache
     assert warm["t_B"] == first["t_B"]
+
+
+def test_table2_dof_map_from_the_joint_inventory():
+    from brakelab.data import load
+    from brakelab.symbolic.kinematics import gruebler_dof
+
+    d = M.dof_map()
+    raw = load("paper_B/closed_form_inputs.toml")["table2"]
+    n = {k: int(v["value"]) for k, v in raw.items() if isinstance(v, dict)}
+    # the inventory's count is Table 2's Gruebler count
+    assert d["total"] == gruebler_dof(n["moving_parts"], {
+        "revolute": n["revolute"], "fixed": n["fixed"],
+        "parallel_primitive": n["parallel_primitive"]}, redundant=n["redundant"])
+    # the in-plane freedoms are this model's coordinates, in its order
+    assert d["coordinates"] == [s.name for s in S.derive(True, 5, True).q]
+    # the others: each shoe's axial translation and its turn about the vertical
+    assert d["out_of_plane"] == [("shoe 1", "tz"), ("shoe 1", "ry"), ("shoe 2", "tz"),
+                                 ("shoe 2", "ry")]

@@ -900,6 +900,52 @@ def identification_jacobian(values: dict, rel_step: float = 0.03) -> np.ndarray:
     return np.array(cols).T
 
 
+# --- Table 2's degrees of freedom and this model's ------------------------------------
+#: the freedoms of a body and which of them move in the brake's plane (x, y)
+FREEDOMS = ("tx", "ty", "tz", "rx", "ry", "rz")
+IN_PLANE = ("tx", "ty", "rz")
+#: this model's coordinate of each in-plane freedom Table 2's model leaves
+COORDINATE = {("drum", "rz"): "phi", ("lever 1", "rz"): "theta_1",
+              ("lever 2", "rz"): "theta_2", ("shoe 1", "tx"): "x_sh1",
+              ("shoe 1", "ty"): "y_sh1", ("shoe 2", "tx"): "x_sh2", ("shoe 2", "ty"): "y_sh2"}
+
+
+def _removed(kind: str, axis: str) -> set:
+    """The freedoms (relative to what the body is joined to) a joint of ``kind`` removes:
+    a revolute all but the rotation about its axis; on a bushing none (the bushing's
+    elastic force replaces the joint); a fixed joint all; a parallel primitive (two
+    planes kept parallel, normal ``axis``) the two rotations about the other axes."""
+    if kind == "revolute":
+        return set(FREEDOMS) - {"r" + axis}
+    if kind == "revolute on bushing":
+        return set()
+    if kind == "fixed":
+        return set(FREEDOMS)
+    if kind == "parallel primitive":
+        return {"r" + a for a in "xyz" if a != axis}
+    raise ValueError(f"unknown joint type {kind!r} in data/tkt300.toml [table2_joints]")
+
+
+def dof_map() -> dict:
+    """Table 2's 11 degrees of freedom, body by body, from the joint inventory
+    (``data/tkt300.toml`` [table2_joints]): what each body keeps, which of it moves in
+    the brake's plane (this model's coordinates) and which out of it.
+
+    Returns ``total``, ``in_plane`` and ``out_of_plane`` (lists of ``(body, freedom)``),
+    ``coordinates`` (this model's coordinate of each in-plane freedom) and ``bodies``.
+    """
+    joints = load(DATA)["table2_joints"]["joints"]
+    bodies: dict = {}
+    for j in joints:
+        left = bodies.setdefault(j["body"], set(FREEDOMS))
+        left -= _removed(j["type"], j["axis"])
+    inp = [(b, f) for b, fs in bodies.items() for f in FREEDOMS if f in fs and f in IN_PLANE]
+    out = [(b, f) for b, fs in bodies.items() for f in FREEDOMS if f in fs and f not in IN_PLANE]
+    return dict(total=len(inp) + len(out), in_plane=inp, out_of_plane=out,
+                coordinates=[COORDINATE.get(x) for x in inp],
+                bodies={b: [f for f in FREEDOMS if f in fs] for b, fs in bodies.items()})
+
+
 # --- ablation: from the two-lever model to the paper's elements ------------------------
 #: the steps, each adding one element to the one before
 ABLATION_STEPS = (
@@ -1151,14 +1197,26 @@ def evidence(missed=EVIDENCE_MISSED) -> dict:
     ``identification``: the declared claims' targets (target, lo, hi) and this model's
     values at the stored ``m_L``, ``h_M``, ``m_a`` with their :data:`IDENTIFIED` bounds;
     ``what_it_takes``: :func:`what_it_takes` of each ``(claim, inputs)`` of ``missed``
-    (rows without the scans).
+    (rows without the scans); ``identification`` also holds the sensitivity of the
+    claims' relative errors to the logarithms of the identified values at the stored ones
+    (``jacobian``, its ``singular_values`` and ``directions``, the ``gradient`` of half
+    the squared error); ``fig15_piston``: :func:`fig15_piston` (the thruster's piston law
+    with the stored ``sigma_T``).
     """
     p = case("table4")
+    stored = {k: float(p[k]) for k in IDENTIFIED}
+    tg = identification_targets()
+    jac = identification_jacobian(stored)
+    res = _residuals(stored, tg)
     ident = dict(
-        targets={k: list(v) for k, v in identification_targets().items()},
+        targets={k: list(v) for k, v in tg.items()},
         values=claim_values(),
         params={k: (float(p[k]), float(IDENTIFIED[k][0]), float(IDENTIFIED[k][1]))
                 for k in IDENTIFIED},
+        residuals=res.tolist(),
+        # d (1/2 |r|**2) / d ln value: positive where the claims ask for a smaller value
+        gradient=dict(zip(IDENTIFIED, (jac.T @ res).tolist(), strict=True)),
+        **identifiability(jac),
     )
     wit = [{k: v for k, v in r.items() if k != "scan"}
            for cid, ins in missed for r in what_it_takes(claims=(cid,), inputs=ins)]
@@ -1174,7 +1232,10 @@ def evidence(missed=EVIDENCE_MISSED) -> dict:
         "B.table3.t_B.model3d": run("table3").metrics["braking_time"],
         "B.table4.t_B.model3d": run("table4").metrics["braking_time"],
     }
-    return dict(claims=claims, ablation=ablation(), identification=ident, what_it_takes=wit)
+    f15 = fig15_piston()
+    return dict(claims=claims, ablation=ablation(), identification=ident, what_it_takes=wit,
+                fig15_piston={k: (list(v) if isinstance(v, tuple) else v)
+                              for k, v in f15.items()})
 
 
 # --- CLI model ------------------------------------------------------------------------

@@ -62,7 +62,7 @@ def draw(run, i=-1, ax=None, exaggerate=40.0):
     ax.plot([cx, cx + R * math.cos(phi)], [cy, cy + R * math.sin(phi)], "k-", lw=1)
     geo = _geometry(p, th1, th2, phi, exaggerate)
     shifts = _shoe_shifts(run, i, [g[1] for g in geo], exaggerate)
-    for k, ((piv, pin, top), s) in enumerate(zip(geo, (-1, 1), strict=False)):
+    for k, ((piv, _pin, top), s) in enumerate(zip(geo, (-1, 1), strict=False)):
         ax.plot(
             *zip(piv, top, strict=False), color="C0" if k else "C3", lw=4, solid_capstyle="round"
         )

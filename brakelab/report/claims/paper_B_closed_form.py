@@ -125,7 +125,25 @@ def _table2(ctx):
             f"6*{n['fixed']} (fixed) - 2*{n['parallel_primitive']} (parallel primitive) = "
             f"{dof}. The text counts 5 revolute joints; two sit on elastic bushings and "
             "remove no freedom, which is why Table 2 lists 3.")
-    return Result(dof, None, note, basis="derived")
+    return Result(dof, None, note, basis="derived", detail=_table2_map())
+
+
+def _table2_map() -> str:
+    """How Table 2's count maps onto the planar multibody model's coordinates."""
+    from brakelab.numeric.drum_brake_mbs import dof_map
+
+    d = dof_map()
+    inp = ", ".join(f"{b} {f} ({c})" for (b, f), c in zip(d["in_plane"], d["coordinates"],
+                                                           strict=True))
+    out = ", ".join(f"{b} {f}" for b, f in d["out_of_plane"])
+    return (f"From the joint inventory (data/tkt300.toml [table2_joints]; "
+            "brakelab.numeric.drum_brake_mbs.dof_map): the joints leave "
+            f"{d['total']} freedoms, {len(d['in_plane'])} in the brake's plane, which are "
+            f"the multibody model's coordinates: {inp}; and {len(d['out_of_plane'])} out of "
+            f"it: {out} (each shoe's axial translation and its turn about the vertical, "
+            "left free by the bushing on its revolute and by the parallel primitive, which "
+            "holds only the turns about the other two axes). No in-plane load excites "
+            "them, so the planar model drops them.")
 
 
 # --- equations ------------------------------------------------------------------------

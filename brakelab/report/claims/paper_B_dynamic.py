@@ -164,6 +164,30 @@ def _wit_text(cid):
             + ". ")
 
 
+def _identifiability_text():
+    """Which parameter combinations the declared claims fix, and where they pull."""
+    i = _mbs()["identification"]
+    names = list(i["params"])
+    sv = i["singular_values"]
+    weak = i["directions"][-1]
+    comb = " ".join(f"{c:+.2f} ln {n}" for c, n in zip(weak, names, strict=True)
+                    if abs(c) > 0.05)
+    rows = dict(zip(i["targets"], i["jacobian"], strict=True))
+    contact = max(abs(x) for k, r in rows.items() if "contact" in k for x in r)
+    down = [n for n, g in i["gradient"].items() if g > 0]
+    return (
+        "Identifiability (d relative error / d ln value at the stored values, central "
+        f"differences of 3 %): singular values {', '.join(f'{x:.3g}' for x in sv)}, so "
+        f"the claims fix two combinations and barely the third ({comb}, condition number "
+        f"{sv[0] / sv[-1]:.0f}); the first-contact claims hardly depend on any of the three "
+        f"(|d error / d ln value| <= {contact:.2g}: they are set by the release and the gap, "
+        "not by the masses, hence diagnosis model for them); the squared error falls as "
+        f"{', '.join(down)} fall, so the optimum lies below the lower bounds: the overshoot "
+        "claims ask for levers, magnet and armature lighter or lower than the physical "
+        "bounds allow (not plausible, diagnosis bounded). "
+    )
+
+
 def _identification_detail():
     i = _mbs()["identification"]
     miss = "; ".join(f"{k}: {i['values'][k]:.4g} against {v[0]:.4g} "
@@ -173,9 +197,12 @@ def _identification_detail():
     return (
         " The multibody model with the paper's elements identifies m_L, h_M, m_a together "
         "from the declared claims (brakelab.numeric.drum_brake_mbs.identify, least squares "
-        f"within physical bounds); it ends at its bounds ({at}), where it gives {miss}: no "
-        "physical lever, magnet or armature of that model meets the declared claims, so it "
-        "is not the primary reading. " + _ablation_text()
+        "within physical bounds: "
+        + "; ".join(f"{k} {why}" for k, (_lo, _hi, why) in MB.IDENTIFIED.items())
+        + f"); the fitted values sit at the lower bound of all three ({at}), where the "
+        f"model gives {miss}: no physical lever, magnet or armature of that model meets the "
+        "declared claims, so it is not the primary reading. " + _identifiability_text()
+        + _ablation_text()
     )
 
 
@@ -843,6 +870,28 @@ def _fig15_release(a, b):
     )
 
 
+def _piston_text():
+    """The TKTG-300M's piston law in the multibody model, with its basis."""
+    f = _mbs()["fig15_piston"]
+    sigma = MB.case("fig15")["sigma_T"]
+    return (
+        "The thruster as the multibody model's piston law (brakelab.numeric.drum_brake_mbs, "
+        "release=piston: the TGM-50's piston descends at constant speed over its "
+        f"{MB.case('fig15')['t_piston']:g} s and "
+        "the levers follow it until the shoes touch, at the share sigma_T of its stroke): "
+        f"with sigma_T = {sigma:g} the stop comes {f['increase_release']:.1f} % later than the "
+        f"magnet brake's, counted from the release ({f['increase_contact']:+.1f} % from the "
+        "first contact, where the piston brake is always the faster). That reading is "
+        "fitted, not predicted: sigma_T was identified from this claim's "
+        f"{paper_value('B.fig15.braking_time_increase'):g} % (identify_sigma_T), because "
+        "the share of the stroke that closes the gap needs the "
+        "thruster's stroke and the TKTG-300M's linkage ratio, which neither paper B nor a "
+        "public drawing or specification in data/ gives. The same law's lower shoe K_d "
+        f"({f['Kd'][1]:.3f} against the magnet brake's {f['Kd'][0]:.3f}) is its prediction "
+        "for Fig. 15's lower dynamics."
+    )
+
+
 def _eps_needed(a, b):
     """The spring relaxation at which identity E2 gives the paper's Fig. 15 increase."""
     from brakelab.numeric import engagement as E
@@ -891,6 +940,10 @@ def fig15(ctx):
                 dict(name="from first contact, STEP release", value=inc, primary=True),
                 dict(name="from release, STEP release", value=inc_release),
                 dict(name="from first contact, piston at constant speed", value=inc_piston),
+                dict(name="from release, multibody piston law (sigma_T fitted to this claim)",
+                     value=_mbs()["fig15_piston"]["increase_release"]),
+                dict(name="from first contact, multibody piston law (same sigma_T)",
+                     value=_mbs()["fig15_piston"]["increase_contact"]),
             ],
             criterion=TB_CRITERION + "; the thruster as paper B models its balancing forces "
             "(a STEP function, Eq. (14), over the piston descent)",
@@ -902,7 +955,7 @@ def fig15(ctx):
             "from the contact on it brakes like the magnet brake without its force rise, "
             f"Eq. (3) {_closed_tb(a.params, a.params['T_set']):.4f} s; from the release it "
             "depends on the share of the stroke that closes the gap, which paper B does not "
-            "give. " + _fig15_release(a, b),
+            "give. " + _fig15_release(a, b) + " " + _piston_text(),
         ),
         "B.fig15.lower_dynamics": Result(
             f"peak shoe friction {fb:.0f} N vs {fa:.0f} N",
