@@ -292,6 +292,7 @@ MBS_KEYS = ("braking_time", "t_stop", "Kd_max", "Kd_torque", "T_B_steady", "t_co
     ("table4", 0.35, {}, MBS_AGREE),
     ("fig9", 0.35, {"gap": 1.25e-3}, MBS_AGREE),
     ("table3", None, dict(M.BASE_VARIANT), MBS_AGREE),
+    ("fig9", None, {"mu_s": 0.05}, MBS_AGREE),     # lowering to the stop, not held
     ("fig15", None, dict(actuator="thruster", release="piston"), 1e-2),
 ])
 def test_compiled_matches_scipy(name, t_end, changes, tol):
@@ -301,7 +302,7 @@ def test_compiled_matches_scipy(name, t_end, changes, tol):
     assert a.info["method"] == "compiled" and b.info["method"] in ("LSODA", "Radau")
     assert a.stopped == b.stopped and a.held == b.held
     if t_end is None:
-        assert a.stopped and a.held          # the stop event and the stick condition kept
+        assert a.stopped                     # the stop event and the stick condition kept
     for k in MBS_KEYS:
         if b.metrics[k] is not None:
             assert a.metrics[k] == pytest.approx(b.metrics[k], rel=tol), k
@@ -382,3 +383,28 @@ def test_table2_dof_map_from_the_joint_inventory():
     # the others: each shoe's axial translation and its turn about the vertical
     assert d["out_of_plane"] == [("shoe 1", "tz"), ("shoe 1", "ry"), ("shoe 2", "tz"),
                                  ("shoe 2", "ry")]
+
+
+def test_drum_widget_frames_and_drawing_take_either_model():
+    from brakelab import frames
+    from brakelab.plots import mechanism
+    from brakelab.widgets.brakes import drum_update
+
+    a = drum_update(gap_mm=0.5, model="two-lever")
+    b = drum_update(gap_mm=0.5, model="multibody")
+    assert isinstance(b, M.MBSRun) and b.stopped and b.held
+    # the same inputs: t_B is set by J, omega and the torque setting in both (Eq. 3);
+    # the paper's elements move it by < 0.5 % (the ablation), the lever data by ~1 %
+    assert b.metrics["braking_time"] == pytest.approx(a.metrics["braking_time"], rel=0.02)
+    with pytest.raises(ParameterError) as e:
+        drum_update(model="3-d")
+    assert "model" in str(e.value) and "\n" not in str(e.value)
+    # the multibody thruster brake: the STEP over the piston descent, as paper B models it
+    assert drum_update(actuator="thruster", model="multibody").params["release"] == "step"
+    # the drawing places each shoe by its own displacement on the bushing
+    i = int(np.argmax(b.N[0] > 0))
+    shifts = mechanism._shoe_shifts(b, i, [None, None], 40.0)
+    assert shifts[0] == pytest.approx(40.0 * b.y[3, i])         # x_sh1, inward (+x)
+    assert shifts[1] == pytest.approx(-40.0 * b.y[5, i])        # x_sh2, inward (-x)
+    assert mechanism.draw(b, i).axes
+    assert "B-drum-mbs-gap-mu" in frames.registry()

@@ -57,13 +57,17 @@ def rhs(t, y, P, TR):
 '''
 
 #: the right-hand side of a model whose fused function returns the power of its
-#: non-potential forces (output ``power``): one work state; the drum speed exactly 0
-#: (the stop) taken as the sliding one (Coulomb's sign), as the scipy path does
+#: non-potential forces (output ``power``): one work state. The drum speed is taken at
+#: least 1e-150 rad/s: Coulomb's friction keeps the sense of sliding up to the stop (the
+#: terminal event at zero speed), so the trial step that crosses zero sees no switch of
+#: its sign (which would make the error estimate reject every step ever closer to the
+#: stop); what else the speed enters is continuous there, and the state at the stop is
+#: the interpolant's at the crossing
 _RHS_POWER = '''
 @njit(cache=True)
 def _args(y):
     w = y[{nq}]
-    if w == 0.0:
+    if w <= 0.0:
         w = 1e-150
     return w
 

@@ -4,8 +4,13 @@ The equations come from :mod:`brakelab.symbolic.drum_brake_mbs` (Lagrange): shoe
 steel bushings, Eq. (17) contact at ``n_c`` points over the lining's wrap, the
 armature as a body released by the decay of the magnet's pull (or, as an
 alternative, the STEP balancing force of Fig. 6), gravity on every body. They are
-generated with :func:`brakelab.codegen.numeric_function` with their Jacobian and
-integrated by scipy's LSODA.
+generated with :func:`brakelab.codegen.numeric_function` with their Jacobian (kept on
+disk as importable source: a warm process imports no sympy) and integrated on the
+compiled path (:mod:`brakelab.numeric.compiled`: the fused right-hand side and a
+Dormand-Prince 5(4) pair in machine code by numba, the stop located inside the step,
+the output forces evaluated there too; the default where numba is installed), or by
+scipy (``method="LSODA"``, ``"Radau"``, ``"auto"``); ``tests/test_drum_mbs.py`` checks
+that they agree.
 
 The stop: while the drum slides the friction is Coulomb's ``mu N`` (``stop="stick"``);
 the run ends when the drum's speed reaches zero, and the drum is *held* if static
@@ -381,7 +386,10 @@ def simulate(
 
     ``t_end`` [s]: default until the drum stops (at most 4 x the closed-form braking time
     plus twice the rise time). ``rtol``, ``atol_scale``: tolerances (:func:`convergence`
-    tightens both tenfold). ``method``: ``"LSODA"``, ``"Radau"`` or ``"auto"``: LSODA
+    tightens both tenfold). ``method``: ``None`` (default): ``"compiled"`` where numba is
+    installed (:mod:`brakelab.numeric.compiled`; Table 3 to the stop ~25 ms, Table 4 to
+    the stop ~0.2 s, its metrics within 1e-3 of a run at 1000x tighter tolerances),
+    else ``"auto"``; scipy's ``"LSODA"``, ``"Radau"`` or ``"auto"``: LSODA
     for runs shorter than 0.5 s, Radau for longer ones. LSODA stays in its non-stiff
     mode with the shoes' bushing modes (about 1.5 kHz) and takes ~20 000 steps per
     second of braking; Radau takes ~2 000 but each costs more (Table 4, 1.7 s: LSODA
