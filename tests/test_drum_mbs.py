@@ -326,7 +326,7 @@ def test_compiled_keeps_the_run_time_budget(monkeypatch):
     from brakelab.errors import BudgetError
     from brakelab.numeric import budget
 
-    monkeypatch.setitem(budget.MAX_RHS, "drum-brake-mbs", 600)   # 100 steps: too few
+    monkeypatch.setitem(budget.MAX_RHS, "drum-brake-mbs-compiled", 600)   # 100 steps: too few
     with pytest.raises(BudgetError, match="budget of 600 evaluations is spent"):
         M.simulate(M.case("table3"), method="compiled")
 

@@ -39,7 +39,10 @@ MAX_RHS = {"drum-brake": 250_000, "disc-brake": 250_000, "car": 500_000,
            "car-differential": 150_000,
            # the multibody TKT-300 (drum_brake_mbs): its default runs need ~2e4 (Table 4
            # with Radau); ~40 us per evaluation, so the limit costs <= ~10 s
-           "drum-brake-mbs": 250_000}
+           "drum-brake-mbs": 250_000,
+           # its compiled path: explicit steps bounded by the stiff contact, ~1e5
+           # evaluations for Table 4's 1.7 s, ~1-3 us each: the same ~10 s
+           "drum-brake-mbs-compiled": 3_000_000}
 #: RK45 right-hand-side evaluations per elastic period of the car at rtol 1e-8
 #: (measured: 8.5e3 evaluations for 30 periods of the default run), for the estimate
 CAR_RHS_PER_PERIOD = 300

@@ -446,14 +446,15 @@ def simulate(
     t_guess = p["J"] * p["omega"] / net if net > 0 else 1.0
     T = brake_span("drum", p["J"], p["omega"], p["T_set"], p["T_R"], D2.rise(p), t_end,
                    4 * t_guess + 2 * D2.rise(p) + 0.2)
-    budget = RhsBudget(MAX_RHS["drum-brake-mbs"], "drum-brake-mbs",
-                       f"the contact or the bushings are too stiff for this span (k = "
-                       f"{p['k']:g} N/m**1.5, k_s = {p['k_s']:g} N/m); soften them or shorten "
-                       "--t-end", T)
     if method is None:
         from brakelab.numeric import compiled
 
         method = "compiled" if compiled.available() else "auto"
+    budget = RhsBudget(MAX_RHS["drum-brake-mbs-compiled" if method == "compiled"
+                               else "drum-brake-mbs"], "drum-brake-mbs",
+                       f"the contact or the bushings are too stiff for this span (k = "
+                       f"{p['k']:g} N/m**1.5, k_s = {p['k_s']:g} N/m); soften them or shorten "
+                       "--t-end", T)
     if method == "auto":
         expected = t_end if t_end is not None else t_guess + D2.rise(p)
         method = "LSODA" if expected < 0.5 else "Radau"
