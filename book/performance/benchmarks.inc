@@ -82,6 +82,8 @@ Every benchmark (median):
 | `bench_models::test_sim_disc_brake` | 11.869 ms |
 | `bench_models::test_sim_disc_brake_scipy` | 75.452 ms |
 | `bench_models::test_sim_drum_brake` | 10.509 ms |
+| `bench_models::test_sim_drum_brake_mbs` | 146.891 ms |
+| `bench_models::test_sim_drum_brake_mbs_scipy` | 4669.122 ms |
 | `bench_models::test_sim_drum_brake_scipy` | 99.241 ms |
 | `bench_models::test_sim_drum_brake_thruster` | 10.588 ms |
 | `bench_models::test_widget_car` | 166.018 ms |
@@ -89,6 +91,8 @@ Every benchmark (median):
 | `bench_models::test_widget_car_reused_figure` | 215.748 ms |
 | `bench_models::test_widget_car_solve_only` | 189.841 ms |
 | `bench_models::test_widget_drum` | 20.411 ms |
+| `bench_models::test_widget_drum_mbs` | 54.354 ms |
+| `bench_models::test_widget_drum_mbs_solve_only` | 26.604 ms |
 | `bench_models::test_widget_drum_plot_only` | 264.089 ms |
 | `bench_models::test_widget_drum_reused_figure` | 106.202 ms |
 | `bench_models::test_widget_drum_solve_only` | 1.777 ms |
@@ -122,6 +126,9 @@ Peers (median, and the ratio to brakelab in the same group; > 1 is slower):
 
 | group | version | median | x brakelab |
 |---|---|---|---|
+| TKT-300 multibody solve | `test_mbs_solve_brakelab` | 24.059 ms | 1.00 |
+| TKT-300 multibody solve | `test_mbs_solve_brakelab_scipy` | 1067.301 ms | 44.36 |
+| TKT-300 multibody solve | `test_mbs_solve_kane_rk45` | 3043.378 ms | 126.49 |
 | TKT-300 solve | `test_drum_solve_brakelab` | 10.736 ms | 1.00 |
 | TKT-300 solve | `test_drum_solve_brakelab_scipy` | 113.079 ms | 10.53 |
 | TKT-300 solve | `test_drum_solve_hand_rk45` | 306.975 ms | 28.59 |
@@ -139,4 +146,4 @@ Peers (median, and the ratio to brakelab in the same group; > 1 is slower):
 | start-up | `test_startup_imports` | 940.328 ms | 0.88 |
 | start-up | `test_startup_brakelab` | 1068.397 ms | 1.00 |
 
-Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 2.95 before and 3.10 after (the machine is shared: the ratios to a peer in the same run are what to compare).
+Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 6.17 before and 5.67 after (the machine is shared: the ratios to a peer in the same run are what to compare).
