@@ -226,8 +226,7 @@ def plots(d):
         n = [r["contact_points"] for r in rows]
         _plot(ax, n, [r["time"] for r in rows], "TKT-300 multibody, compiled", "D")
         _plot(ax, n, [r["time_scipy"] for r in rows], "TKT-300 multibody, scipy", "v")
-    ax.set_xlabel("contact points (SIME 45K: 2 pads per caliper, Fig. 13 arrangements; "
-                  "TKT-300: 2 n_c over the linings)")
+    ax.set_xlabel("contact points (SIME 45K: pads, Fig. 13; TKT-300: 2 n_c on the linings)")
     ax.set_ylabel("wall time [s]")
     ax.set_title("SIME 45K (Table 5), TKT-300 multibody (Table 3): cost vs contact points",
                  fontsize=10)
@@ -303,6 +302,9 @@ def main() -> int:
     d["elapsed"] = time.perf_counter() - t0
     d["machine"] = {"cpus": os.cpu_count(), "python": platform.python_version(),
                     "load_before": load0, "load_after": os.getloadavg()[0]}
+    if only:    # the table's machine line stays the full run's; this part's is kept apart
+        d["mbs_contacts_run"] = {"elapsed": d["elapsed"], **d["machine"]}
+        d["elapsed"], d["machine"] = old["elapsed"], old["machine"]
     d["exponents"] = {
         "duration": {k: _slope([r["t_end"] for r in v], [r["time"] for r in v])
                      for k, v in d["duration"].items()},

@@ -11,5 +11,7 @@
 | sweep points | Fig. 9 pool of 2 | 1-16 points | 8-65 ms | 0.71 |
 | contact points | SIME 45K compiled | 2-4 points | 16-16 ms | -0.04 |
 | contact points | SIME 45K scipy | 2-4 points | 102-108 ms | 0.09 |
+| contact points | TKT-300 multibody compiled | 2-18 points | 24-38 ms | 0.22 |
+| contact points | TKT-300 multibody scipy | 2-18 points | 765-2575 ms | 0.53 |
 
 Measured by `benchmarks/growth.py` on 2 CPUs, Python 3.11.7, load average 2.71 before and 3.28 after; took 19 s.
