@@ -56,6 +56,8 @@ TARGETS = [
 RATIO_TARGETS = [
     ("bench_peers::test_drum_solve_hand_rk45", "bench_peers::test_drum_solve_brakelab", 10.0,
      "TKT-300 braking >= 10x faster than the hand-written RK45"),
+    ("bench_peers::test_mbs_solve_kane_rk45", "bench_peers::test_mbs_solve_brakelab", 10.0,
+     "multibody TKT-300 braking >= 10x faster than the PyDy-like Kane/RK45 peer"),
 ]
 #: ratio limits: (figure, peer figure, maximum figure/peer, what)
 MAX_RATIO_TARGETS = [

@@ -39,6 +39,14 @@ def test_drum_hand_written_agrees_with_brakelab():
     assert all(v < peers_drum.AGREE for k, v in d.items() if k != "nfev_hand")
 
 
+@pytest.mark.slow
+def test_mbs_kane_peer_agrees_with_brakelab():
+    """The PyDy-like multibody peer (Kane's equations, RK45) gives brakelab's metrics."""
+    d = peers_drum.check_mbs()
+    assert all(v < peers_drum.MBS_AGREE for k, v in d.items() if k != "nfev_peer")
+    assert d["nfev_peer"] > 1000      # it integrated the braking, not a stub
+
+
 def test_peer_table_and_targets():
     res = {"bench_peers::test_x[brakelab]": {"median": 2e-3, "group": "peers: x"},
            "bench_peers::test_x[hand]": {"median": 5e-3, "group": "peers: x"},
