@@ -4,7 +4,10 @@ compiled together by numba.
 scipy's ``solve_ivp`` returns to Python at every step and calls the right-hand side as a
 Python function: for the TKT-300 braking (about 2,300 steps) that is nearly all of its
 time. Here the fused right-hand side that :mod:`brakelab.codegen` generated for a model
-(``_fused()`` of :mod:`brakelab.numeric.drum_brake` / ``disc_brake``) and an explicit
+(``_fused()`` of :mod:`brakelab.numeric.drum_brake` / ``disc_brake``; the ``rhs`` of a
+variant of :mod:`brakelab.numeric.drum_brake_mbs`, whose work state is the integrated
+power of its non-potential forces and whose output forces are evaluated by the
+compiled ``outputs``) and an explicit
 Dormand-Prince 5(4) integrator are written into one module beside the generated code
 (``<cache>/generated/compiled_*.py``, keyed by the generated source, this module and the
 numba version) and compiled by numba with its on-disk cache, so a warm process loads
