@@ -23,7 +23,8 @@ from brakelab.params import Params, ParamSpec
 
 #: modules that define simulation models (each has a list ``MODELS``)
 PROVIDERS: list[str] = ["brakelab.numeric.car", "brakelab.numeric.drum_brake",
-                         "brakelab.numeric.drum_brake_mbs", "brakelab.numeric.disc_brake"]
+                         "brakelab.numeric.drum_brake_mbs", "brakelab.numeric.disc_brake",
+                         "brakelab.numeric.disc_brake_mbs"]
 
 
 @dataclass
