@@ -279,8 +279,8 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
 
     ``t_end`` [s]: default until the disc stops. ``rtol``, ``atol_scale``: tolerances
     (:func:`convergence` tightens both tenfold). ``method``: ``"LSODA"``, ``"Radau"`` or
-    ``"auto"`` (LSODA for runs expected shorter than 0.5 s, Radau for longer ones: the
-    pins' modes, 4-8 kHz, make the long quasi-static braking stiff). ``position``: the
+    ``"auto"`` (Radau: the pins' modes, 4-8 kHz, make the runs stiff; LSODA takes 2-20x
+    longer). ``position``: the
     simulated caliper's angle on the disc [rad from the horizontal] (default the
     arrangement's; it sets the gravity along its pillar).
     """
@@ -332,9 +332,8 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
                        f"the contact or the pins are too stiff for this span (k = "
                        f"{p['k']:g} N/m**1.5, d_p = {p['d_p']:g} m); soften them or shorten "
                        "--t-end", T)
-    if method == "auto":
-        expected = t_end if t_end is not None else t_guess + t_r
-        method = "LSODA" if expected < 0.5 else "Radau"
+    if method == "auto":  # the pins' modes make every run stiff (LSODA 2-20x slower)
+        method = "Radau"
     y0 = np.zeros(n)
     y0[nq] = p["omega"]  # released: every body at rest where the magnet holds it
     ang = 1e-9 / p["h_p"]
@@ -600,14 +599,17 @@ def _run(name: str, t_end, kw: tuple) -> DiscMBSRun:
 
 
 def run(name: str, t_end=None, **kw) -> DiscMBSRun:
-    """:func:`simulate` of case ``name`` with ``kw`` on top, memoised per process."""
+    """:func:`simulate` of case ``name`` with ``kw`` on top, memoised per process (a change
+    equal to the case's own value is dropped from the key)."""
+    p = case(name)
+    kw = {k: v for k, v in kw.items() if k not in p.values or p[k] != v}
     return _run(name, t_end, tuple(sorted(kw.items())))
 
 
 # --- what it takes ---------------------------------------------------------------------
 #: unknown inputs to try: name -> (lo, hi, plausible lo, hi, why)
 LEVERS = {
-    "m_a": (0.01, 100.0, 0.2, 2.0, "armature mass [kg] (drawing: 0.6 kg anchor plate)"),
+    "m_a": (0.1, 30.0, 0.2, 2.0, "armature mass [kg] (drawing: 0.6 kg anchor plate)"),
     "k": (1e7, 1e11, 1.1e8, 3.5e9, "contact stiffness [N/m**1.5]: paper B's 1.1e5 N/mm "
           "read in SI (1.1e8) or in the solver's mm units (3.48e9, brakelab's)"),
     "rise_time": (0.005, 0.4, 0.1, 0.4, "rise of the spring force [s]: paper B 'about "
@@ -621,11 +623,12 @@ MISSED = (
 )
 
 
-def what_it_takes(claims=None, n_grid: int = 5) -> list:
+def what_it_takes(claims=None, n_grid: int = 3) -> list:
     """For each missed claim of :data:`MISSED` and each input: the value that reaches the
     paper's overshoot K_d - 1, and whether it is plausible (inside :data:`LEVERS`'
     plausible range). The input is scanned on a log grid of ``n_grid`` points over its
-    range (each a 0.35 s run); a crossing is refined by one secant step on the log.
+    range (each run over the rise and the impact); a crossing is refined by three
+    regula-falsi steps on the log (Illinois); ``bracket`` holds the crossing.
     Returns rows ``dict(claim, paper, model, input, needed, plausible, range, note)``.
     """
     from brakelab.report.targets import paper_value
@@ -636,29 +639,39 @@ def what_it_takes(claims=None, n_grid: int = 5) -> list:
             continue
         target = paper_value(cid) - 1.0
 
-        def fn(**kw):
-            return run(name, 0.35, **kw).metrics["Kd_torque"] - 1.0
+        def fn(**kw):  # the peak comes within the rise of the force and the impact
+            t_end = 0.15 + kw.get("rise_time", 0.0)
+            return run(name, t_end, **kw).metrics["Kd_torque"] - 1.0
 
         base = fn()
         for inp in inputs:
             lo, hi, plo, phi_, why = LEVERS[inp]
             xs = np.geomspace(lo, hi, n_grid)
             ys = [fn(**{inp: float(x)}) for x in xs]
-            needed = None
+            needed = bracket = None
             for i in range(n_grid - 1):
                 a, b = ys[i] - target, ys[i + 1] - target
                 if a == 0 or a * b < 0:
                     za, zb = np.log(xs[i]), np.log(xs[i + 1])
-                    zc = za - a * (zb - za) / (b - a)
-                    c = fn(**{inp: float(np.exp(zc))}) - target
-                    if a * c <= 0:
-                        zb, b = zc, c
-                    else:
-                        za, a = zc, c
+                    side = 0
+                    for _ in range(3):  # regula falsi on ln(x), Illinois variant
+                        zc = za - a * (zb - za) / (b - a)
+                        c = fn(**{inp: float(np.exp(zc))}) - target
+                        if a * c <= 0:
+                            zb, b = zc, c
+                            if side == -1:
+                                a /= 2
+                            side = -1
+                        else:
+                            za, a = zc, c
+                            if side == 1:
+                                b /= 2
+                            side = 1
                     needed = float(np.exp(za - a * (zb - za) / (b - a))) if b != a else None
+                    bracket = (float(np.exp(min(za, zb))), float(np.exp(max(za, zb))))
                     break
             rows.append(dict(claim=cid, paper=target + 1.0, model=base + 1.0, input=inp,
-                             needed=needed,
+                             needed=needed, bracket=bracket,
                              plausible=None if needed is None else bool(plo <= needed <= phi_),
                              range=(lo, hi), plausible_range=(plo, phi_),
                              scan=list(zip(xs.tolist(), [float(y) + 1 for y in ys],
@@ -673,14 +686,14 @@ def evidence() -> dict:
 
     ``claims``: Fig. 12 cases 2 and 4 (K_d of the braking torque), Table 5 (t_B from the
     first contact, F_N and F_B per pad), Fig. 14 (peak shaft force per arrangement);
-    ``audit``: the largest energy residual of those runs and the convergence of Table
-    5's run; ``ablation``: :func:`ablation`; ``what_it_takes``: :func:`what_it_takes`
+    ``audit``: the largest energy residual of those runs (the convergence under tenfold
+    tighter tolerances is tested, tests/test_disc_mbs.py); ``ablation``: :func:`ablation`; ``what_it_takes``: :func:`what_it_takes`
     (rows without the scans); ``first_contact``: Table 5's first contact per pad [s].
     """
     r5 = run("table5")
     r4 = run("fig12_case4")
     m5 = r5.metrics
-    arr = {a: shaft_force(case("table5", arrangement=a)) for a in D1.arrangements()}
+    arr = {a: shaft_force(case("table5", arrangement=a), t_end=0.2) for a in D1.arrangements()}
     claims = {
         "B.fig12.Kd_case2": m5["Kd_torque"],
         "B.fig12.Kd_case4": r4.metrics["Kd_torque"],
@@ -694,10 +707,9 @@ def evidence() -> dict:
     }
     res = [abs(m5["energy_residual"]), abs(r4.metrics["energy_residual"])]
     res += [a["energy_residual"] for a in arr.values()]
-    conv = convergence(case("table5"))
     wit = [{k: v for k, v in r.items() if k != "scan"} for r in what_it_takes()]
     return dict(claims=claims, ablation=ablation(), what_it_takes=wit,
-                audit=dict(energy_residual=max(res), convergence=conv["max_rel_change"]),
+                audit=dict(energy_residual=max(res)),
                 first_contact=m5["t_contact_pad"], t_contact=m5["t_contact"],
                 t_stop=m5["t_stop"], held=m5["held"])
 

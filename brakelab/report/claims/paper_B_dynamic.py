@@ -10,7 +10,10 @@ its ``diagnosis``. Simulations shared by several claims are cached per run.
 
 The TKT-300 claims also show, as a non-primary reading, the value of the model with the
 paper's elements (:mod:`brakelab.numeric.drum_brake_mbs`: bushings, lining contact,
-armature, stop), whose heavy runs are kept on disk (``drum_brake_mbs.evidence``).
+armature, stop), whose heavy runs are kept on disk (``drum_brake_mbs.evidence``); the
+SIME 45K claims likewise the value of :mod:`brakelab.numeric.disc_brake_mbs` (pillar,
+lever-cam and pads on steel pins, distributed pads, armature, stop;
+``disc_brake_mbs.evidence``).
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ import functools
 import numpy as np
 
 from brakelab.numeric import disc_brake as DB
+from brakelab.numeric import disc_brake_mbs as MD
 from brakelab.numeric import drum_brake as DR
 from brakelab.numeric import drum_brake_mbs as MB
 from brakelab.numeric.closed_form import braking_time
@@ -197,6 +201,61 @@ def _convergence(name):
 def _audit(*runs):
     r = max(abs(x.metrics["energy_residual"]) for x in runs)
     return f"energy residual max {r:.1e}"
+
+
+#: which SIME 45K model is primary (stated before any comparison with the paper)
+DISC_CRITERION = (
+    "primary: the lumped model (disc-brake), on which every SIME 45K claim is scored; the "
+    "multibody model with the paper's elements takes its added data from the drawing's "
+    "proportions (none identified) and is shown beside it"
+)
+DISC_MBS_READING = "with the paper's elements (disc-brake-mbs)"
+
+
+@functools.cache
+def _dmbs():
+    """The SIME 45K multibody model's numbers (disc_brake_mbs.evidence, on disk)."""
+    return MD.evidence()
+
+
+def _disc_readings(value, cid, name="lumped model (disc-brake)"):
+    return [dict(name=name, value=value, primary=True),
+            dict(name=DISC_MBS_READING, value=_dmbs()["claims"][cid])]
+
+
+def _disc_ablation_rows():
+    a = _dmbs()["ablation"]
+    cases = list(a[0]["Kd"])
+    return cases, [[r["step"], *(f"{r['Kd'][c] - 1:.5f}" for c in cases),
+                    f"{r['t_contact']:.5f}", f"{r['t_B']:.5f}", f"{r['energy_residual']:.1e}"]
+                   for r in a]
+
+
+def _disc_ablation_detail():
+    _, rows = _disc_ablation_rows()
+    return (
+        "Ablation of the SIME 45K (brakelab.numeric.disc_brake_mbs.ablation; K_d - 1 of "
+        "Fig. 12 cases 2/4, first contact and t_B of Table 5): "
+        + "; ".join(f"{r[0]}: {r[1]}/{r[2]}, {r[3]} s, {r[4]} s" for r in rows)
+        + ". The pads still touch together and the force rises with the spring's 0.1 s "
+        "release: the paper's elements leave the overshoot near zero. "
+    )
+
+
+def _disc_wit_text(cid):
+    out = []
+    for r in (x for x in _dmbs()["what_it_takes"] if x["claim"] == cid):
+        lo, hi = r["plausible_range"]
+        if r["needed"] is None:
+            out.append(f"no {r['input']} in {r['range'][0]:g}-{r['range'][1]:g} reaches it")
+        else:
+            b0, b1 = r["bracket"]
+            out.append(f"{r['input']} = {_e(r['needed'])} (between {_e(b0)} and {_e(b1)}; "
+                       + ("plausible" if r["plausible"] else "implausible")
+                       + f", range {_e(lo)}-{_e(hi)})")
+    return ("With the paper's elements (brakelab.numeric.disc_brake_mbs.what_it_takes, "
+            f"model {_dmbs()['claims'][cid]:.5f}) the paper's overshoot needs: "
+            + "; ".join(out) + ". ")
 
 
 # --- solver functions --------------------------------------------------------------
@@ -801,9 +860,19 @@ def fig12(ctx):
                       detail=drum_detail(cid))
     disc = (
         "K_d of the braking torque, max T_B / static T_B; the pads touch together and the "
-        "model's caliper brakes without overshoot: it lumps the 45K's lever-cam mechanism and "
-        "armature (sec. 4.2) into one rigid moving pillar."
+        "caliper brakes without overshoot, also with the paper's elements (pillar, lever-cam "
+        "and pads on steel pins, distributed pads, armature, stop: {:.4f})."
     )
+    disc_tab = ctx.table("disc_ablation", ["step", "Kd_minus_1_case2", "Kd_minus_1_case4",
+                                           "t_contact_s", "t_B_s", "energy_residual"],
+                         _disc_ablation_rows()[1])
+
+    def disc_result(cid, value):
+        return Result(value, None, disc.format(_dmbs()["claims"][cid]), "predicted",
+                      diagnosis="model", figures=[disc_tab],
+                      readings=_disc_readings(value, cid), criterion=DISC_CRITERION,
+                      detail=n + " " + _disc_ablation_detail() + _disc_wit_text(cid)
+                      + f"Multibody energy residual max {_dmbs()['audit']['energy_residual']:.1e}.")
     return {
         "B.fig12": Result(
             [round(x, 3) for x in k],
@@ -814,9 +883,9 @@ def fig12(ctx):
             figs,
         ),
         "B.fig12.Kd_case1": drum_result("B.fig12.Kd_case1", k[0]),
-        "B.fig12.Kd_case2": Result(k[1], None, disc, "predicted", diagnosis="model", detail=n),
+        "B.fig12.Kd_case2": disc_result("B.fig12.Kd_case2", k[1]),
         "B.fig12.Kd_case3": drum_result("B.fig12.Kd_case3", k[2]),
-        "B.fig12.Kd_case4": Result(k[3], None, disc, "predicted", diagnosis="model", detail=n),
+        "B.fig12.Kd_case4": disc_result("B.fig12.Kd_case4", k[3]),
     }
 
 
@@ -953,9 +1022,12 @@ def table5(ctx):
             f"{100 * (m['braking_time'] / tb_cf - 1):+.2f} % against Eq. (3) with the "
             "simulated torque.",
             "predicted",
-            readings=_tb_readings(m),
-            criterion=TB_CRITERION,
+            readings=_tb_readings(m) + [dict(
+                name=DISC_MBS_READING + ", from first contact",
+                value=_dmbs()["claims"]["B.table5.t_B.model3d"])],
+            criterion=TB_CRITERION + "; " + DISC_CRITERION,
             detail=f"Eq. (3) with the simulated torque gives {tb_cf:.4f} s. "
+            f"With the paper's elements the pads touch at {_dmbs()['t_contact']:.4f} s. "
             + _table5_contact(r) + _audit(r),
         ),
         "B.table5.F_N.model3d": Result(
@@ -964,10 +1036,17 @@ def table5(ctx):
             "Simulated steady normal force on a pad, set by the preload solved from the "
             "490.33 N m setting (Eq. (5), R_e = 0.135 m).",
             "derived",
+            readings=_disc_readings(m["F_N_steady"], "B.table5.F_N.model3d"),
+            criterion=DISC_CRITERION,
+            detail="With the paper's elements the steel pins share the spring's force "
+            "unequally between the pads (statically indeterminate) and the distributed "
+            "contact's mean radius is the annulus' area mean: pad a's force is the reading.",
         ),
         "B.table5.F_B.model3d": Result(
             m["F_B_steady"], None, "Simulated steady friction force on a pad, mu times the "
-            "normal force set by the torque setting.", "derived"
+            "normal force set by the torque setting.", "derived",
+            readings=_disc_readings(m["F_B_steady"], "B.table5.F_B.model3d"),
+            criterion=DISC_CRITERION,
         ),
     }
 
@@ -1057,8 +1136,9 @@ def fig13_14(ctx):
             "derived",
             diagnosis="bounded",
             readings=[dict(rd, primary=(rd["name"].endswith("17 deg") == tid.endswith("1")))
-                      for rd in one_readings],
-            criterion=crit_one,
+                      for rd in one_readings]
+            + [dict(name=DISC_MBS_READING, value=_dmbs()["claims"][tid])],
+            criterion=crit_one + "; " + DISC_CRITERION,
             detail=(one1 if tid.endswith("case1") else one),
         )
 
@@ -1074,8 +1154,10 @@ def fig13_14(ctx):
             readings=[
                 dict(name="two, diametrically opposite", value=F[a], primary=True),
                 dict(name="two, mirrored about the vertical", value=mirrored[a]),
+                dict(name=DISC_MBS_READING + ", two opposite (gravity along each pillar)",
+                     value=_dmbs()["claims"][tid]),
             ],
-            criterion=crit_two,
+            criterion=crit_two + "; " + DISC_CRITERION,
             detail=two,
         )
 

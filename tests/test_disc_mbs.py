@@ -1,0 +1,149 @@
+"""The SIME 45K with paper B's multibody elements (brakelab.numeric.disc_brake_mbs)."""
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from brakelab.errors import ParameterError
+from brakelab.numeric import disc_brake as D1
+from brakelab.numeric import disc_brake_mbs as M
+from brakelab.symbolic import disc_brake_mbs as S
+from brakelab.symbolic import solver_functions as SF
+
+
+@pytest.fixture(scope="module")
+def run_c4():
+    return M.run("fig12_case4")
+
+
+def test_degrees_of_freedom():
+    m = S.derive(True, 6, True, True)
+    assert [s.name for s in m.q] == ["phi", "theta", "x_P", "psi", "x_a", "x_b"]
+    assert len(S.derive(False, 1, False, False).q) == 2  # the lumped model's
+
+
+def test_contact_points_split_the_paper_force_and_area():
+    """Uniform penetration: n_c points with k / n_c give Eq. (17)'s k p**n; the points'
+    mean radius is the annulus' area-weighted mean radius (equal-area cells)."""
+    outs, _, args, nq = S.fused(True, 6, True, True)
+    N_a = outs[nq + 2]
+    sub = {a: 0 for a in args}
+    sub.update({S.omega: 1, S.R_o: sp.Rational(155, 1000), S.R_i: sp.Rational(115, 1000),
+                S.x_a: sp.Rational(4, 10000), S.lam: sp.Rational(3, 10000),
+                SF.k: 10**9, SF.n: sp.Rational(3, 2), SF.d_max: 1,
+                SF.p_max: sp.Rational(1, 10000)})
+    assert float(N_a.subs(sub)) == pytest.approx(1e9 * 1e-4**1.5, rel=1e-12)
+    Ro, Ri = 0.155, 0.115
+    r = [float(x.subs({S.R_o: Ro, S.R_i: Ri})) for x, _ in S.contact_points(6)]
+    assert np.mean(r) == pytest.approx(2 / 3 * (Ro**3 - Ri**3) / (Ro**2 - Ri**2), rel=1e-12)
+
+
+def test_generated_vs_evalf():
+    p = M.case("fig12_case4", lateral=1e-4, runout=1e-4, arrangement="1")
+    var = M.variant(p)
+    G = M._generated(var)
+    outs, _, args, nq = S.fused(*var)
+    z, g_r, _ = M.layout(p)
+    st = M.static_state(p)
+    vals = M._values(p, st["F_s0"], False, g_r, z)
+    y = [0.3, *st["q_static"].tolist(), 50.0, 0.01, 1e-3, -0.02, 2e-3, -1e-3]
+    num = G["rhs"](0.05, *y, *vals, *M._contact(p))
+    sub = dict(zip(args, [0.05, *y, *vals, *M._contact(p)], strict=True))
+    ref = [float(e.evalf(subs=sub)) for e in outs[: nq + 2]]
+    # round-off only: the lever-cam's acceleration here is the difference of pin forces
+    # of ~1e5 N over an inertia of ~3e-4 kg m**2, which cancel to ~1e-9
+    np.testing.assert_allclose(num[: nq + 2], ref, rtol=1e-9, atol=1e-6)
+
+
+def test_base_variant_is_the_lumped_model():
+    """The lumped structure (no pins, rigid lever-cam, one point, STEP, regularized stop)
+    with the lumped inertia gives back disc_brake's metrics."""
+    for name in ("table5", "fig12_case4"):
+        p = M.case(name)
+        a = M.simulate(M.case(name, **M.BASE_VARIANT, **M.lumped_values(p))).metrics
+        o = D1.simulate(D1.case(name), method="LSODA").metrics
+        for k in ("braking_time", "T_B_steady", "Kd_torque", "t_contact", "F_N_steady"):
+            # the same equations; the other bodies' 1e-4 kg and the sampled first contact
+            # (the solvers' steps) leave < 0.5 %
+            assert a[k] == pytest.approx(o[k], rel=5e-3), (name, k)
+
+
+def test_energy_audit_and_stop(run_c4):
+    m = run_c4.metrics
+    assert abs(m["energy_residual"]) < 1e-4  # the charter's 1 %, with a wide margin
+    assert run_c4.stopped and m["held"]
+    nq = len(run_c4.names) // 2
+    assert abs(run_c4.y[nq, -1]) < 1e-9  # the disc's speed is zero at the stop
+
+
+def test_pads_touch_together(run_c4):
+    # the lever-cam's cam arm makes pad b travel as pad a: "simultaneously contacting"
+    ta, tb = run_c4.metrics["t_contact_pad"]
+    assert abs(ta - tb) < 1e-3
+
+
+@pytest.mark.slow
+def test_convergence_tenfold_tolerances():
+    c = M.convergence(M.case("fig12_case4"))
+    assert c["max_rel_change"] < 0.01  # the charter's 1 %
+
+
+@pytest.mark.slow
+def test_kane_and_lagrange_agree_through_the_impact():
+    p = M.case("fig12_case4", lateral=0.1e-3, runout=0.1e-3, arrangement="1")
+    r = M.formulations_agree(p, t_end=0.03)
+    assert r["t_contact"] is not None and r["t_contact"] < 0.025  # the impact is in the run
+    assert r["N_peak"] > 1000.0  # the pads are pressed, not just touched
+    assert r["rhs_rel"] < 1e-10  # the two right-hand sides: round-off
+    assert r["max_rel"] < 1e-6  # the issue's 1e-6 on the states
+
+
+@pytest.mark.slow
+def test_more_contact_points_change_little():
+    a = M.run("fig12_case4", 0.2).metrics
+    b = M.run("fig12_case4", 0.2, n_c=12.0).metrics
+    for k in ("Kd_torque", "t_contact", "F_N_steady"):
+        assert b[k] == pytest.approx(a[k], rel=1e-3), k  # [mbs] n_c's source: < 0.1 %
+
+
+def test_pin_stiffness_is_the_steel_pins():
+    p = M.case("table5")
+    d, L, E, G, kap = p["d_p"], p["L_p"], p["E_st"], p["G_st"], p["kappa_s"]
+    bend = L**3 / (48 * E * math.pi * d**4 / 64)
+    shear = L / (4 * kap * G * math.pi * d**2 / 4)
+    assert M.pin_stiffness(p) == pytest.approx(1 / (bend + shear), rel=1e-12)
+
+
+def test_bad_inputs_one_line():
+    with pytest.raises(ParameterError) as e:
+        M.simulate(M.case("table5", n_c=2.5))
+    assert "n_c" in str(e.value) and "\n" not in str(e.value)
+    with pytest.raises(ParameterError):
+        M.simulate(M.case("table5", levercam="maybe"))
+    with pytest.raises(ParameterError):
+        M.case("table5", nonsense=1.0)
+
+
+def test_cli_model_and_bad_input(capsys):
+    import json
+
+    from brakelab.cli import main
+
+    args = ["simulate", "disc-brake-mbs", "--set", "J=0.987", "--set", "T_R=213.2",
+            "--set", "mu=0.33", "--set", "T_set=373.14"]
+    assert main([*args, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["metrics"]["held"] is True and out["metrics"]["braking_time"] > 0
+    assert main([*args, "--set", "n_c=2.5"]) == 2
+    assert main([*args, "--set", "release=magnet"]) == 2
+    assert main([*args, "--set", "d_p=-1mm"]) == 2
+
+
+def test_two_opposed_calipers_nearly_cancel():
+    # gravity along the pillars differs (+-g sin 17 deg): the only asymmetry left
+    f2 = M.shaft_force(M.case("table5", arrangement="2"), t_end=0.2)
+    f3 = M.shaft_force(M.case("table5", arrangement="3"), t_end=0.2)
+    assert f2["peak"] < 1e-3 * f3["peak"]
+    assert f3["peak"] > 2 * M.run("table5", 0.2).static["F_static"].mean()
