@@ -15,7 +15,7 @@ from brakelab.units import parse_unit
 MODELS = models()
 #: a short run is enough for the keys and units (the values are tested elsewhere)
 T_END = {"car-standard": "0.5", "car-differential": "0.5", "drum-brake": "0.3",
-         "drum-brake-mbs": "0.3", "disc-brake": "0.3"}
+         "drum-brake-mbs": "0.3", "disc-brake": "0.3", "disc-brake-mbs": "0.3"}
 
 
 @pytest.mark.parametrize("x, text", [

@@ -210,8 +210,12 @@ def static_state(p, position: float | None = None) -> dict:
         def fj(x):
             return np.reshape(G["static_jac"](*x, 0.0, *vals, kk, nn), (nq - 1, nq - 1))
 
-        with np.errstate(invalid="ignore"):
-            x, _, ier, msg = fsolve(f, x0, fprime=fj, full_output=True, xtol=1e-13)
+        with np.errstate(all="ignore"):
+            try:
+                x, _, ier, msg = fsolve(f, x0, fprime=fj, full_output=True, xtol=1e-13)
+            except (ZeroDivisionError, OverflowError, ValueError):
+                raise SolverError("disc-brake-mbs static state not found (the contact "
+                                  "or the geometry)") from None
             if ier != 1 and np.max(np.abs(f(x))) > 1e-6 * Fs:
                 raise SolverError(f"disc-brake-mbs static state not found: {msg}")
             u = np.zeros(nq)
@@ -237,10 +241,16 @@ def static_state(p, position: float | None = None) -> dict:
     for _ in range(30):
         if abs(Tb - target) < 1e-10 * target:
             break
+        if not (np.isfinite(Tb) and np.isfinite(Ta)) or Tb == Ta:
+            raise SolverError("disc-brake-mbs static state not found: the braking torque "
+                              "does not follow the spring's preload (check the geometry)")
         F_n = F_b - (Tb - target) * (F_b - F_a) / (Tb - Ta)
         F_a, xa, Ta = F_b, xb, Tb
         F_b = F_n
         xb, Tb, Nb = solve(F_b, xb)
+    if not (abs(Tb - target) < 1e-6 * target and np.all(Nb > 0)):
+        raise SolverError("disc-brake-mbs static state not found: no preload gives the "
+                          f"torque setting T_set = {target:g} N*m with both pads pressed")
     return dict(F_s0=float(F_b), q_static=xb, N_static=Nb, F_static=p["mu"] * Nb,
                 T_static=float(Tb), theta_c=float(xb[0]))
 
@@ -351,7 +361,8 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
         with np.errstate(over="raise", invalid="ignore"):
             sol = solve_ivp(budget.wrap(rhs), (0.0, T), y0, method=method, jac=jac, rtol=rtol,
                             atol=atol, events=stop, max_step=0.01)
-    except (FloatingPointError, OverflowError, ValueError):
+    except (FloatingPointError, OverflowError, ValueError, ZeroDivisionError,
+            np.linalg.LinAlgError):
         raise SolverError("disc-brake-mbs integration overflowed; check the parameters "
                           "(contact stiffness, gap, forces)") from None
     if sol.status < 0:
@@ -533,12 +544,14 @@ def shaft_force(p: Params, t_end: float | None = 0.35) -> dict:
     simulated at its own position, so with its own gravity along the pillar (``+g sin
     alpha`` and ``-g sin alpha``), each run taking the other caliper as its twin for
     the disc's deceleration (the pads do not feel the disc's speed while it slides);
-    the shaft carries the vector sum of the two runs' forces on a common time grid.
+    the shaft carries the vector sum of the two runs' forces on a common time grid (the
+    union of their samples, each run interpolated linearly: near-cancelling pairs are
+    resolved to about 1 N of the 3.6 kN one caliper's pads carry).
     Returns ``peak``, the runs and the energy residuals.
     """
     z, ang = D1.arrangements()[p["arrangement"]]
     pos = [ang + k * 2 * math.pi / z for k in range(z)]
-    runs = [simulate(p, t_end=t_end, position=a) for a in pos]
+    runs = [_positioned(p, t_end, a) for a in pos]
     tt = np.unique(np.concatenate([r.t for r in runs]))
     tt = tt[tt <= min(r.t[-1] for r in runs)]
     Fx = np.zeros_like(tt)
@@ -549,6 +562,17 @@ def shaft_force(p: Params, t_end: float | None = 0.35) -> dict:
         Fy += math.cos(a) * F
     return dict(peak=float(np.hypot(Fx, Fy).max()), runs=runs,
                 energy_residual=max(abs(r.metrics["energy_residual"]) for r in runs))
+
+
+_POSITIONED: dict = {}
+
+
+def _positioned(p, t_end, position):
+    """:func:`simulate` at a caliper position, memoised per process."""
+    key = (tuple(sorted(p.values.items())), t_end, round(position, 12))
+    if key not in _POSITIONED:
+        _POSITIONED[key] = simulate(p, t_end=t_end, position=position)
+    return _POSITIONED[key]
 
 
 # --- ablation: from the lumped model to the paper's elements ---------------------------
@@ -639,9 +663,12 @@ def what_it_takes(claims=None, n_grid: int = 3) -> list:
             continue
         target = paper_value(cid) - 1.0
 
-        def fn(**kw):  # the peak comes within the rise of the force and the impact
+        def fn(**kw):  # the peak comes within the rise of the force and the impact;
+            # rtol 1e-5 (3x faster than 1e-6) moves K_d by < 1e-3 (an overshoot of 0.04 by
+            # ~1 %), within the crossing's bracket
             t_end = 0.15 + kw.get("rise_time", 0.0)
-            return run(name, t_end, **kw).metrics["Kd_torque"] - 1.0
+            r = simulate(case(name, **kw), t_end=t_end, rtol=1e-5)
+            return r.metrics["Kd_torque"] - 1.0
 
         base = fn()
         for inp in inputs:
