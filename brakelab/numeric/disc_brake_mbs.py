@@ -663,7 +663,7 @@ def what_it_takes(claims=None, n_grid: int = 3) -> list:
             continue
         target = paper_value(cid) - 1.0
 
-        def fn(**kw):  # the peak comes within the rise of the force and the impact;
+        def fn(name=name, **kw):  # the peak comes within the rise and the impact;
             # rtol 1e-5 (3x faster than 1e-6) moves K_d by < 1e-3 (an overshoot of 0.04 by
             # ~1 %), within the crossing's bracket
             t_end = 0.15 + kw.get("rise_time", 0.0)
@@ -714,8 +714,9 @@ def evidence() -> dict:
     ``claims``: Fig. 12 cases 2 and 4 (K_d of the braking torque), Table 5 (t_B from the
     first contact, F_N and F_B per pad), Fig. 14 (peak shaft force per arrangement);
     ``audit``: the largest energy residual of those runs (the convergence under tenfold
-    tighter tolerances is tested, tests/test_disc_mbs.py); ``ablation``: :func:`ablation`; ``what_it_takes``: :func:`what_it_takes`
-    (rows without the scans); ``first_contact``: Table 5's first contact per pad [s].
+    tighter tolerances is tested, tests/test_disc_mbs.py); ``ablation``: :func:`ablation`;
+    ``what_it_takes``: :func:`what_it_takes` (rows without the scans);
+    ``first_contact``: Table 5's first contact per pad [s].
     """
     r5 = run("table5")
     r4 = run("fig12_case4")

@@ -58,18 +58,18 @@ def derive(n_c: int = 6) -> KaneModel:
     w, Om, vP, Ps, va, vb = u
 
     N = me.ReferenceFrame("N")
-    O = me.Point("O")
-    O.set_vel(N, 0)
+    Ob = me.Point("O")
+    Ob.set_vel(N, 0)
 
     def guided(name, x):  # a point moving along N.x only
-        P = O.locatenew(name, x * N.x)
-        P.set_vel(N, P.pos_from(O).dt(N).subs(to_u))
+        P = Ob.locatenew(name, x * N.x)
+        P.set_vel(N, P.pos_from(Ob).dt(N).subs(to_u))
         return P
 
     # disc: one caliper's share of its inertia (z_cal calipers act on it alike)
     Dm = N.orientnew("Dm", "Axis", [phi, N.z])
     Dm.set_ang_vel(N, w * N.z)
-    disc = me.RigidBody("disc", O, Dm, 1, (me.inertia(Dm, 0, 0, L.J / L.z_cal), O))
+    disc = me.RigidBody("disc", Ob, Dm, 1, (me.inertia(Dm, 0, 0, L.J / L.z_cal), Ob))
     # moving pillar
     B = N.orientnew("B", "Axis", [-th, N.z])
     B.set_ang_vel(N, -Om * N.z)
@@ -95,12 +95,12 @@ def derive(n_c: int = 6) -> KaneModel:
     lever = me.RigidBody("levercam", Cp, C, 1, (me.inertia(C, 0, 0, L.I_c), Cp))
     # pads and armature, guided along the axis
     Pa, Pb = guided("Pa", xa), guided("Pb", xb)
-    s = top.pos_from(O).dot(N.x)
+    s = top.pos_from(Ob).dot(N.x)
     Aq = guided("Aq", s)
     bodies = [disc, pillar, lever, me.Particle("pad_a", Pa, L.m_pad),
               me.Particle("pad_b", Pb, L.m_pad), me.Particle("armature", Aq, L.m_a)]
 
-    def xof(P, frame_pt=O):
+    def xof(P, frame_pt=Ob):
         return P.pos_from(frame_pt).dot(N.x)
 
     loads = [(G, -L.m_P * L.g_r * N.y)]
