@@ -228,6 +228,12 @@ def linear_theory(p) -> dict:
 
 
 # --- the hybrid (stick-slip) integration -----------------------------------------------------
+#: segments between stick/slip switches a run may have before it is refused as chatter
+MAX_SEGMENTS = 200
+_CHATTER = (f"car model: more than {MAX_SEGMENTS} stick/slip switches; "
+            "the pumps chatter (check F_T, C_T and the masses)")
+
+
 class _Run:
     """One simulation: segments between pump stick/slip switches, until the car stops."""
 
@@ -296,16 +302,12 @@ class _Run:
         method = "Radau" if self.system == "compressible" else "RK45"
         atol = self.rtol * self.scale
         n_seg = 0
-        f = RhsBudget(MAX_RHS["car" if self.system == "standard" else "car-differential"],
-                      "car model", "the link is too stiff for the masses "
-                      f"(C_T = {p['C_T']:g} N/m, m2 = {p['m2']:g} kg, m3 = {p['m3']:g} kg) "
-                      "or the pressure too fast (beta, V); shorten --t-end", self.t_end
-                      ).wrap(self.f)
+        f_budget = self._budget()
+        f = f_budget.wrap(self.f)
         while t0 < self.t_end and stopped is None:
             n_seg += 1
-            if n_seg > 200:
-                raise SolverError("car model: more than 200 stick/slip switches; "
-                                  "the pumps chatter (check F_T, C_T and the masses)")
+            if n_seg > MAX_SEGMENTS:
+                raise SolverError(_CHATTER)
             events, kinds = self._events()
             kw = {"jac": self.jac} if method == "Radau" else {}
             sol = solve_ivp(f, (t0, self.t_end), y, method=method, rtol=self.rtol,
@@ -337,7 +339,57 @@ class _Run:
                         self._break_away(int(k[-1]), y)
         self.ts, self.ys, self.ev, self.stopped = ts, ys, ev, stopped
         self.segments = modes_log
+        self.info = {"method": method, "segments": n_seg, "nfev": f_budget.n}
         return self
+
+    def run_compiled(self):
+        """The same run by the compiled hybrid integrator (:mod:`brakelab.numeric.car_compiled`):
+        the same segments, events and switching, decided inside the compiled loop."""
+        from brakelab.numeric import car_compiled as K
+
+        p = self.p
+        y = np.zeros(self.n)
+        y[3:6] = p["v0"]
+        self.A0 = self.amplitude(self._steady_start(y))
+        budget = self._budget()
+        aux = [p["C_T"], p["F_CT"], p["m1"], p["m2"], p["k_B"], self.omega_s,
+               DECAY_FRACTION * self.A0]
+        with np.errstate(all="ignore"):
+            out = K.integrate(self.system, y, self.pv, aux, self.t_end, self.rtol,
+                              self.rtol * self.scale, self.extrema, self.decay, budget.limit,
+                              MAX_SEGMENTS)
+        status = out["status"]
+        if status == -2:
+            budget.spent(out["t_end"])
+        if status == -3:
+            raise SolverError(_CHATTER)
+        if status < 0 or not np.isfinite(out["y_end"]).all():
+            raise SolverError(f"car model: the ODE solver failed at t = {out['t_end']:.4g} s "
+                              f"({K.STATUS.get(status)})")
+        st, sh, sy, sq, sseg = out["steps"]
+        segt, segm = out["segments"]
+        self.segments = []
+        for s_i, ((ta, tb), modes) in enumerate(zip(segt, segm, strict=True)):
+            sel = sseg == s_i
+            self.segments.append((float(ta), float(tb), [float(x) for x in modes],
+                                  K.StepsDense(st[sel], sh[sel], sy[sel], sq[sel])))
+        ev = {"dF": [], "dw": [], "decay": [], "stick": []}
+        for kd, te, ye, c in zip(*out["events"], strict=True):
+            ev[K.KINDS[kd]].append((float(te), ye, float(c)))
+        ev["stick"] = [(float(t), int(j)) for t, j in out["stick"]]
+        self.ev, self.stopped = ev, out["stopped"]
+        self.ts = [np.array([0.0, out["t_end"]])]
+        self.ys = [np.stack([y, out["y_end"]], axis=1)]   # the ends (A_end is read there)
+        self.info = {"method": "compiled", "segments": len(self.segments),
+                     "nfev": out["nfev"]}
+        return self
+
+    def _budget(self):
+        p = self.p
+        return RhsBudget(MAX_RHS["car" if self.system == "standard" else "car-differential"],
+                         "car model", "the link is too stiff for the masses "
+                         f"(C_T = {p['C_T']:g} N/m, m2 = {p['m2']:g} kg, m3 = {p['m3']:g} kg) "
+                         "or the pressure too fast (beta, V); shorten --t-end", self.t_end)
 
     def _events(self):
         evs, kinds = [], []
@@ -423,7 +475,7 @@ def _split_extrema(r):
 # --- public API -----------------------------------------------------------------------------
 @results   # kept on disk by its inputs' hash: chapters, claims and frame sets share the runs
 def simulate(p, t_end=None, rtol=1e-8, system=None, extrema=True, decay=True,
-             samples=2000) -> SimResult:
+             samples=2000, method=None) -> SimResult:
     """Simulate paper A's brake with parameters ``p`` (mapping, SI).
 
     Parameters
@@ -438,6 +490,14 @@ def simulate(p, t_end=None, rtol=1e-8, system=None, extrema=True, decay=True,
         1e5 Pa, 100 J for the state groups).
     samples : int
         Number of evenly spaced output times (plus the event times).
+    method : str, optional
+        ``"compiled"`` (the default for the ``standard`` and ``steady`` systems where
+        numba is installed: the generated right-hand side and a hybrid Dormand-Prince
+        integrator with the stick/slip events compiled together,
+        :mod:`brakelab.numeric.car_compiled`) or ``"scipy"`` (``solve_ivp``, one call
+        per segment between switches: RK45, or Radau for ``compressible``, which is
+        stiff and always takes this path). Both give the same metrics
+        (``tests/test_car_compiled.py``).
 
     Returns
     -------
@@ -448,6 +508,7 @@ def simulate(p, t_end=None, rtol=1e-8, system=None, extrema=True, decay=True,
         ``speed_amplitude`` [m/s], ``decay_time`` [s], ``energy_residual`` [-].
     """
     system = system or _system(p)
+    method = _method(system, method)
     horizon = 120.0 if t_end is None else check_t_end(float(t_end), CAR_T_MAX)
     r = _Run(p, system, rtol, horizon, extrema, decay)
     if system == "standard":     # the stop Eq. (4) predicts without air drag, or t_end
@@ -455,9 +516,31 @@ def simulate(p, t_end=None, rtol=1e-8, system=None, extrema=True, decay=True,
     else:
         stop = CAR_DIFFERENTIAL_SPAN
     car_stiffness(p, min(horizon, stop), "car" if system == "standard" else "car-differential")
-    # keep the raw extrema events for classification
-    r.run()
+    if method == "compiled":
+        r.run_compiled()
+    else:
+        r.run()
     return _result(r, samples)
+
+
+METHODS = ("compiled", "scipy")
+
+
+def _method(system: str, method) -> str:
+    """The solver path: ``compiled`` where it applies (non-stiff system, numba, a cache
+    folder for the machine code), else ``scipy``."""
+    from brakelab.numeric import car_compiled, compiled
+
+    if method is None:
+        return ("compiled" if system in car_compiled.SYSTEMS and compiled.available()
+                else "scipy")
+    if method not in METHODS:
+        raise ParameterError("method", method, "", f"one of {', '.join(METHODS)}")
+    if method == "compiled" and system not in car_compiled.SYSTEMS:
+        raise ParameterError("method", method, "", "'scipy' for the compressible reading "
+                             "of Eq. (6) (stiff: Radau), or 'compiled' with reading = steady "
+                             "or the standard brake")
+    return method
 
 
 def _result(r, samples):
@@ -510,7 +593,7 @@ def _result(r, samples):
                "period": None, "force_amplitude": None, "speed_amplitude": None,
                "decay_time": None, "energy_residual": float(residual)}
     info = {"system": r.system, "stick_events": r.ev["stick"], "A0": r.A0,
-            "omega_s": r.omega_s}
+            "omega_s": r.omega_s, **r.info}
     # extrema of F_C12 and of v1 - v2, and the decay time
     if r.extrema:
         ex = _split_extrema(r)
