@@ -15,9 +15,11 @@ Systems:
 - ``compressible``: the same with the pressure as a state, ``beta V dP/dt``.
 
 Solvers: ``standard`` and ``steady`` are not stiff (the fastest time scale is the
-elastic period, ~0.2 s) and use RK45; ``compressible`` is stiff (the pressure settles
-in ``beta V/(C_DR + C_U)``, ~0.1 ms) and uses Radau with the Jacobian sympy derives.
-Absolute tolerances are ``rtol`` times 1 m, 1 m/s, 1e5 Pa and 100 J.
+elastic period, ~0.2 s) and use RK45, by default compiled with the generated right-hand
+side and the stick/slip events (:mod:`brakelab.numeric.car_compiled`; ``method="scipy"``:
+``solve_ivp``, one call per segment between switches); ``compressible`` is stiff (the
+pressure settles in ``beta V/(C_DR + C_U)``, ~0.1 ms) and uses scipy's Radau with the
+Jacobian sympy derives. Absolute tolerances are ``rtol`` times 1 m, 1 m/s, 1e5 Pa and 100 J.
 
 Definitions used for the results (all by solver events, never by scanning samples):
 
@@ -646,8 +648,14 @@ def reduced_mass(J_r, i, n_p, R_r):
 
 
 # --- the CLI models ------------------------------------------------------------------------------
+#: the CLI's solver path: one solve per process, and scipy's (~0.2 s for the standard
+#: brake) beats importing numba and loading the compiled kernel (~0.8 s more per process,
+#: measured); the two agree to round-off (tests/test_car_compiled.py)
+CLI_METHOD = "scipy"
+
+
 def _run_model(p, t_end):
-    return simulate(dict(p), t_end=t_end, rtol=1e-8)
+    return simulate(dict(p), t_end=t_end, rtol=1e-8, method=CLI_METHOD)
 
 
 def _run_differential(p, t_end):
@@ -662,7 +670,7 @@ def _run_differential(p, t_end):
         if p.sources.get(k) != "set by user":
             q[k] = m
     check(q)
-    return simulate(q, t_end=t_end, rtol=1e-8)
+    return simulate(q, t_end=t_end, rtol=1e-8, method=CLI_METHOD)
 
 
 #: the units of the metrics of :func:`simulate` (SI; "1": a pure number)

@@ -4,8 +4,9 @@
 pressure ``P_0`` [MPa], throttle coefficient ``C_DR``, link stiffness ``C_T``,
 masses ``m1``, ``m2`` (= ``m3``), ``m3`` separately, and the standard brake's ``F_T``.
 A slider move runs :func:`update` (both simulations, the steady reading of Eq. 6,
-``rtol = 1e-5``; the compressible reading gives the same curves to 0.1 %) and
-redraws :func:`brakelab.plots.car.compare`.
+``rtol = 1e-5``; the compressible reading gives the same curves to 0.1 %; the compiled
+solver path of :mod:`brakelab.numeric.car_compiled`, a few ms for both) and redraws
+:func:`brakelab.plots.car.compare`.
 """
 
 from __future__ import annotations
