@@ -7,10 +7,21 @@ one full simulation of each model at the GAZ-3110 parameters (until the car stop
 rtol 1e-8 as the CLI and the report use), one slider update of the widget (both
 brakes, the widget's settings; figure drawing timed separately), and the generated
 right-hand side against a hand-written numpy one (same inputs, same result).
+
+Peers, in the same run (``run.py`` prints each as a ratio to its group's brakelab
+entry): the braking of the standard brake to the stop (the hybrid run with its
+stick/slip switches, rtol 1e-8) by brakelab's compiled path, by its scipy path, and by
+a hand-written numpy Eq. (4) with the same events under ``solve_ivp``
+(``peers_car.hand_braking``, checked first against both); and the panel's solve (both
+brakes at the panel's settings) by the compiled and the scipy paths.
 """
+
+import sys
+from pathlib import Path
 
 import matplotlib
 import numpy as np
+import pytest
 
 matplotlib.use("Agg")
 
@@ -19,6 +30,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 from brakelab.numeric import car as C  # noqa: E402
 from brakelab.plots import car as plots  # noqa: E402
 from brakelab.widgets import car as W  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import peers_car as PC  # noqa: E402
 
 P_STD = dict(C.parameters(C.STANDARD_KEYS))
 P_DIF = dict(C.parameters(C.DIFFERENTIAL_KEYS))
@@ -80,3 +94,44 @@ def test_rhs_generated(benchmark):
 
 def test_rhs_hand_written(benchmark):
     benchmark(_hand_rhs, Y, P_STD)
+
+
+# --- peers: the braking to the stop, and the panel's solve ------------------------------------
+BRAKING = "peers: paper A braking to the stop (standard, rtol 1e-8)"
+PANEL = "peers: paper A panel solve (both brakes)"
+
+
+@pytest.fixture(scope="module")
+def braking_checked():
+    """The hand-written braking agrees with both brakelab paths (and the kernel is warm)."""
+    return PC.check_braking()
+
+
+@pytest.mark.parametrize("name", ["brakelab", "brakelab scipy path",
+                                  "hand-written numpy + solve_ivp"])
+def test_braking(benchmark, braking_checked, name):
+    benchmark.group = BRAKING
+    p = PC.params()
+    if name == "hand-written numpy + solve_ivp":
+        benchmark(PC.hand_braking, p)
+        return
+    method = "compiled" if name == "brakelab" else "scipy"
+    r = benchmark(C.simulate.uncached, p, rtol=PC.RTOL, method=method, extrema=False,
+                  decay=False)
+    assert r.info["method"] == ("compiled" if method == "compiled" else "RK45")
+
+
+def _panel_solve(method):
+    """What :func:`brakelab.widgets.car.update` solves, by one path."""
+    p = dict(C.parameters())
+    p["reading"] = "steady"
+    C.simulate.uncached({k: p[k] for k in C.STANDARD_KEYS}, rtol=1e-5, extrema=True,
+                        decay=False, samples=800, method=method)
+    C.simulate.uncached({k: p[k] for k in C.DIFFERENTIAL_KEYS}, rtol=1e-5, extrema=False,
+                        decay=True, samples=800, method=method)
+
+
+@pytest.mark.parametrize("name", ["brakelab", "brakelab scipy path"])
+def test_panel_solve(benchmark, braking_checked, name):
+    benchmark.group = PANEL
+    benchmark(_panel_solve, "compiled" if name == "brakelab" else "scipy")

@@ -100,6 +100,100 @@ def hand_rhs(p):
     return rhs
 
 
+def hand_braking(p, rtol=RTOL):
+    """The whole braking of the standard brake by hand: Eq. (4) with Coulomb pumps, typed
+    as numpy, solved by ``solve_ivp`` (RK45) segment by segment between the stick/slip
+    switches (a pump stops: it sticks while ``|C_T (X1 - Xj)| <= F_T + F_CT``, else it
+    slides back; a stuck pump breaks away when the link wins; the car stops at v1 = 0).
+    As in brakelab's Eq. (4), the brake force turns with the sliding direction ``d`` and
+    the car's resistance ``F_CT`` on a pump row always acts backwards.
+
+    Returns ``(braking_time [s], braking_distance [m], switches)``; the hand-written
+    peer of brakelab's hybrid run (what it does, not its extrema, decay or samples).
+    """
+    m = np.array([p["m1"], p["m2"], p["m3"]])
+    C_T, k_B, F_CT, F_T = p["C_T"], p["k_B"], p["F_CT"], p["F_T"]
+    d = [1.0, 1.0]         # sliding directions of pumps 2, 3
+    s = [0.0, 0.0]         # 1: stuck
+
+    def rhs(t, y):
+        X1, X2, X3, v1, v2, v3 = y[:6]
+        F12, F13 = C_T * (X1 - X2), C_T * (X1 - X3)
+        FB = k_B * v1 * v1
+        return np.array([v1, v2, v3, (-F12 - F13 - FB) / m[0],
+                         (1 - s[0]) * (F12 - d[0] * F_T - F_CT) / m[1],
+                         (1 - s[1]) * (F13 - d[1] * F_T - F_CT) / m[2],
+                         FB * v1 + F_CT * (d[0] * v2 + d[1] * v3),
+                         F_T * (d[0] * v2 + d[1] * v3)])
+
+    def events():
+        def stop(t, y):
+            return y[3]
+        stop.terminal, stop.direction = True, -1
+        out = [stop]
+        for k in (0, 1):
+            if s[k] == 0:
+                def slide(t, y, k=k):
+                    return y[4 + k]
+                slide.terminal, slide.direction = True, -d[k]
+                out.append(slide)
+            else:
+                def brk(t, y, k=k):
+                    return abs(C_T * (y[0] - y[1 + k])) - (F_T + F_CT)
+                brk.terminal, brk.direction = True, 1
+                out.append(brk)
+        return out
+
+    y = y0(p)
+    t0, switches = 0.0, 0
+    while True:
+        ev = events()
+        sol = solve_ivp(rhs, (t0, 120.0), y, method=METHOD, rtol=rtol, atol=atol(),
+                        events=ev)
+        t0, y = sol.t[-1], sol.y[:, -1].copy()
+        if sol.status != 1:
+            raise RuntimeError("the car did not stop")
+        if len(sol.t_events[0]):
+            return t0, y[0], switches
+        switches += 1
+        # every pump at its switch: the one whose event ended the segment, and the other
+        # if it is there too (equal pumps stop together; solve_ivp ends the segment at
+        # the first root and would miss the second one, a few ulp later)
+        for k in (0, 1):
+            link = C_T * (y[0] - y[1 + k])
+            if s[k] == 0 and (len(sol.t_events[1 + k]) or d[k] * y[4 + k] <= atol()[4]):
+                y[4 + k] = 0.0                  # the pump stopped
+                if abs(link) <= F_T + F_CT:
+                    s[k] = 1.0
+                else:
+                    d[k] = float(np.sign(link))
+            elif s[k] == 1 and (len(sol.t_events[1 + k]) or abs(link) > F_T + F_CT):
+                s[k], d[k] = 0.0, float(np.sign(link))     # it breaks away
+
+
+#: agreement asked of the hand-written braking with brakelab's (braking time and
+#: distance, relative): both solve Eq. (4) by RK45 at rtol 1e-8 with the same events,
+#: so they part by the solvers' tolerance (measured 1e-13); 1e-6 fails a wrong force,
+#: sign or switching rule (changes of 1e-3 and more)
+AGREE_BRAKING = 1e-6
+
+
+def check_braking() -> dict:
+    """brakelab's hybrid run (compiled and scipy paths) against :func:`hand_braking`."""
+    from brakelab.numeric import car as C
+
+    p = params()
+    tb, xb, _ = hand_braking(p)
+    out = {}
+    for method in ("compiled", "scipy"):
+        r = C.simulate.uncached(p, rtol=RTOL, method=method, extrema=False, decay=False)
+        dt = abs(r.metrics["braking_time"] - tb) / tb
+        dx = abs(r.metrics["braking_distance"] - xb) / xb
+        out[method] = max(dt, dx)
+        assert out[method] < AGREE_BRAKING, (method, dt, dx)
+    return out
+
+
 # --- PyDy ----------------------------------------------------------------------------------
 @functools.cache
 def pydy_system():

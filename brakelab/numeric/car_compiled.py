@@ -297,7 +297,7 @@ def run(y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
     g_new = np.empty(8)
     roots = np.empty(8)
     act = np.zeros(8, np.bool_)
-    K = np.empty((7, n))
+    K = np.zeros((7, n))   # zeros: stage() multiplies the rows not yet made by 0
     Q = np.empty((n, 4))
     t = 0.0
     y = y0.copy()
