@@ -528,6 +528,16 @@ def simulate(p, t_end=None, rtol=1e-8, system=None, extrema=True, decay=True,
 METHODS = ("compiled", "scipy")
 
 
+def warm_compiled() -> None:
+    """Load the compiled kernels of the systems the default path compiles (nothing if the
+    compiled path is off): a slider panel calls it when it is built."""
+    from brakelab.numeric import car_compiled, compiled
+
+    if compiled.available():
+        for system in car_compiled.SYSTEMS:
+            car_compiled.warm(system)
+
+
 def _method(system: str, method) -> str:
     """The solver path: ``compiled`` where it applies (non-stiff system, numba, a cache
     folder for the machine code), else ``scipy``."""

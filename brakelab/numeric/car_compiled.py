@@ -569,10 +569,10 @@ class StepsDense:
         tt = np.atleast_1d(np.asarray(tt, dtype=float))
         i = np.clip(np.searchsorted(self.t0, tt, side="right") - 1, 0, len(self.t0) - 1)
         h = self.h[i]
-        x = (tt - self.t0[i]) / h
-        p = np.stack([x, x * x, x ** 3, x ** 4], axis=1)            # times x 4
-        y = self.y0[i] + h[:, None] * np.einsum("knj,kj->kn", self.Q[i], p)
-        return y.T
+        x = ((tt - self.t0[i]) / h)[:, None]
+        Q = self.Q[i]                                                # times x n x 4
+        poly = (((Q[:, :, 3] * x + Q[:, :, 2]) * x + Q[:, :, 1]) * x + Q[:, :, 0]) * x
+        return (self.y0[i] + h[:, None] * poly).T
 
 
 def integrate(system, y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
@@ -589,3 +589,16 @@ def integrate(system, y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_
             "events": (ek, et, ey, ec), "stick": stick, "y_end": y_end, "t_end": float(t_end),
             "stopped": None if stopped < 0 else float(stopped), "status": int(status),
             "nfev": int(nfev)}
+
+
+def warm(system: str) -> None:
+    """Load the machine code of ``system``'s kernel now: numba loads it from its cache at
+    the first call (about 0.5 s in a fresh process, with numba's own start), which a
+    slider panel pays when it is built rather than at the first move (its first figure
+    may come from the results cache). One step of a unit problem; nothing is kept."""
+    g = scalar_functions(system)
+    n = len(g["states"])
+    y = np.zeros(n)
+    y[3:6] = 1.0
+    integrate(system, y, np.ones(len(g["params"])), np.ones(7), 1e-9, 1e-3, np.full(n, 1e-3),
+              False, False, 100, 2)

@@ -93,6 +93,7 @@ def explorer(base=None):
     from brakelab.widgets.panel import Panel, timing_note
 
     p = dict(base or C.parameters())
+    C.warm_compiled()     # the solver's machine code loaded now, not at the first move
     sliders = {}
     for k, (label, unit, fac, lo, hi, step) in SLIDERS.items():
         sliders[k] = W.FloatSlider(value=round(p[k] / fac, 6), min=lo, max=hi, step=step,
