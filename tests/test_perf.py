@@ -34,6 +34,23 @@ def test_car_peer_check_catches_a_wrong_equation(monkeypatch):
         peers_car.check(vs)
 
 
+def test_car_hand_written_braking_agrees_with_both_paths():
+    """The hand-written hybrid braking (benchmarks/peers_car.py) stops the car where
+    brakelab's compiled and scipy paths do, within peers_car.AGREE_BRAKING (see there)."""
+    out = peers_car.check_braking()
+    assert set(out) == {"compiled", "scipy"}
+    assert all(v < peers_car.AGREE_BRAKING for v in out.values())
+
+
+def test_car_braking_check_catches_a_wrong_force(monkeypatch):
+    real = peers_car.hand_braking
+    # a braking force 0.1 % too strong moves the stop by about 1e-3
+    monkeypatch.setattr(peers_car, "hand_braking",
+                        lambda p, rtol=peers_car.RTOL: real({**p, "F_T": p["F_T"] * 1.001}, rtol))
+    with pytest.raises(AssertionError):
+        peers_car.check_braking()
+
+
 def test_drum_hand_written_agrees_with_brakelab():
     d = peers_drum.check(peers_drum.drum_case("table3"))
     assert all(v < peers_drum.AGREE for k, v in d.items() if k != "nfev_hand")
