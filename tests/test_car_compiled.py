@@ -137,14 +137,17 @@ def test_kernel_source_is_generated_not_written():
 @pytest.mark.slow
 def test_a_warm_process_loads_the_machine_code():
     # compiled (or loaded) here; a new process with the same cache must load it from
-    # numba's cache, not compile it again
+    # numba's cache, not compile it again, and import the generated source, not sympy
     C.simulate.uncached(_p(C.STANDARD_KEYS), rtol=1e-5, method="compiled")
     code = ("import json; from brakelab.numeric import car as C, car_compiled as K;"
             "p = {k: v for k, v in C.parameters(C.STANDARD_KEYS).items()};"
             "C.simulate.uncached(p, rtol=1e-5, method='compiled');"
             "d = K.kernel('standard').run.stats;"
-            "print(json.dumps([sum(d.cache_hits.values()), sum(d.cache_misses.values())]))")
+            "import sys;"
+            "print(json.dumps([sum(d.cache_hits.values()), sum(d.cache_misses.values()),"
+            " 'sympy' in sys.modules]))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          env=dict(os.environ), timeout=600, check=True)
-    hits, misses = json.loads(out.stdout.strip().splitlines()[-1])
-    assert (hits, misses) == (1, 0)
+    hits, misses, sympy = json.loads(out.stdout.strip().splitlines()[-1])
+    assert (hits, misses) == (1, 0)     # machine code loaded, nothing compiled
+    assert not sympy                    # the generated source loaded, nothing derived
