@@ -4,15 +4,14 @@ Making a matplotlib figure and laying it out costs more than the simulations beh
 slider; :class:`KeptFigure` pays that once. The layout of the first draw is kept, the
 figure has its own Agg canvas at the panel's resolution (no re-layout, no second canvas
 per frame as ``savefig`` makes), and the frame is encoded as a PNG with fast
-compression (zlib level 1: a 2 x 2 panel in about 5 ms instead of about 100 ms for
-``savefig``'s default) for an ``ipywidgets.Image``. :attr:`KeptFigure.timings` holds the
-split of the last frame: ``redraw`` (new data into the artists), ``draw`` (Agg) and
-``encode`` (PNG), in seconds.
+compression (:func:`png_rgb`: rows Up-filtered in numpy, zlib level 1; a 2 x 2 panel in
+a few ms instead of about 100 ms for ``savefig``'s default) for an ``ipywidgets.Image``.
+:attr:`KeptFigure.timings` holds the split of the last frame: ``redraw`` (new data into
+the artists), ``draw`` (Agg) and ``encode`` (PNG), in seconds.
 """
 
 from __future__ import annotations
 
-import io
 import time
 from collections.abc import Callable
 
@@ -128,15 +127,12 @@ class KeptFigure:
             canvas.restore_region(region)
 
     def encode(self) -> bytes:
-        """The last drawn frame as PNG bytes (RGB, zlib level :data:`PNG_LEVEL`)."""
+        """The last drawn frame as PNG bytes (RGB, :func:`png_rgb`)."""
         import numpy as np
-        from PIL import Image
 
         t0 = time.perf_counter()
         rgba = np.asarray(self.fig.canvas.buffer_rgba())
-        buf = io.BytesIO()
-        Image.fromarray(rgba[..., :3]).save(buf, format="PNG", compress_level=PNG_LEVEL)
-        self.last = buf.getvalue()
+        self.last = png_rgb(rgba[..., :3])
         self.timings["encode"] = time.perf_counter() - t0
         return self.last
 
@@ -144,6 +140,40 @@ class KeptFigure:
         """Draw ``data`` (the first call makes the figure) and return the PNG bytes."""
         self.draw(*data)
         return self.encode()
+
+
+def png_rgb(rgb, level: int = PNG_LEVEL) -> bytes:
+    """PNG bytes of an RGB image (``h x w x 3``, uint8): every row with PNG's *Up*
+    filter (the byte difference to the row above, in numpy) and one zlib stream at
+    ``level``. A plot's rows repeat the row above in most bytes, so this compresses as
+    well as Pillow's encoder and costs about a third of its time (Pillow filters row by
+    row). Lossless: decoded, the pixels are ``rgb``.
+
+    >>> import io, numpy as np
+    >>> from PIL import Image
+    >>> rgb = np.random.default_rng(0).integers(0, 256, (5, 7, 3), dtype=np.uint8)
+    >>> bool((np.asarray(Image.open(io.BytesIO(png_rgb(rgb)))) == rgb).all())
+    True
+    """
+    import struct
+    import zlib
+
+    import numpy as np
+
+    h, w, _ = rgb.shape
+    rows = np.ascontiguousarray(rgb, dtype=np.uint8).reshape(h, 3 * w)
+    raw = np.empty((h, 3 * w + 1), np.uint8)
+    raw[:, 0] = 2                        # filter type 2, Up
+    raw[0, 1:] = rows[0]
+    np.subtract(rows[1:], rows[:-1], out=raw[1:, 1:])   # modulo 256, as PNG asks
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return (struct.pack(">I", len(data)) + kind + data
+                + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
+
+    return (b"\x89PNG\r\n\x1a\n"
+            + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
+            + chunk(b"IDAT", zlib.compress(raw.tobytes(), level)) + chunk(b"IEND", b""))
 
 
 #: the axes limits stay while the new data span at least this fraction of them (and lie
