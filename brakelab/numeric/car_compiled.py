@@ -210,14 +210,17 @@ def initial_step(y, f, m, pv, T, t, rtol, atol):
 
 
 @njit(cache=True)
-def stage(y, h, K, c0, c1, c2, c3, c4, c5):
-    """y + h (c0 K0 + ... + c5 K5): a Runge-Kutta stage's argument (loops, not array
-    expressions: each of those would be compiled apart)."""
+def stage(y, h, K, c, s):
+    """y + h (c[0] K[0] + ... + c[s-1] K[s-1]): a Runge-Kutta stage's argument, from the
+    stages of this attempt only (loops, not array expressions: each of those would be
+    compiled apart)."""
     n = y.shape[0]
     out = np.empty(n)
     for i in range(n):
-        out[i] = y[i] + h * (c0 * K[0, i] + c1 * K[1, i] + c2 * K[2, i] + c3 * K[3, i]
-                             + c4 * K[4, i] + c5 * K[5, i])
+        acc = 0.0
+        for r in range(s):
+            acc += c[r] * K[r, i]
+        out[i] = y[i] + h * acc
     return out
 
 
@@ -249,12 +252,15 @@ def grow3(a):
     return b
 
 
-A21 = 1 / 5
-A31, A32 = 3 / 40, 9 / 40
-A41, A42, A43 = 44 / 45, -56 / 15, 32 / 9
-A51, A52, A53, A54 = 19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729
-A61, A62, A63, A64, A65 = 9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656
-B1, B3, B4, B5, B6 = 35 / 384, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84
+# scipy RK45's tableau (Dormand-Prince 5(4)): row r of RK_A makes stage r from 0..r-1
+RK_A = np.array([
+    [0, 0, 0, 0, 0],
+    [1 / 5, 0, 0, 0, 0],
+    [3 / 40, 9 / 40, 0, 0, 0],
+    [44 / 45, -56 / 15, 32 / 9, 0, 0],
+    [19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729, 0],
+    [9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656]])
+RK_B = np.array([35 / 384, 0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84])
 E1, E3, E4, E5, E6, E7 = -71 / 57600, 71 / 16695, -71 / 1920, 17253 / 339200, -22 / 525, 1 / 40
 PD = np.array([
     [1, -8048581381 / 2820520608, 8663915743 / 2820520608, -12715105075 / 11282082432],
@@ -297,7 +303,7 @@ def run(y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
     g_new = np.empty(8)
     roots = np.empty(8)
     act = np.zeros(8, np.bool_)
-    K = np.zeros((7, n))   # zeros: stage() multiplies the rows not yet made by 0
+    K = np.zeros((7, n))
     Q = np.empty((n, 4))
     t = 0.0
     y = y0.copy()
@@ -355,12 +361,9 @@ def run(y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
                 h = t_new - t
                 h_abs = abs(h)
                 K[0] = f
-                K[1] = rhs(stage(y, h, K, A21, 0.0, 0.0, 0.0, 0.0, 0.0), m, pv)
-                K[2] = rhs(stage(y, h, K, A31, A32, 0.0, 0.0, 0.0, 0.0), m, pv)
-                K[3] = rhs(stage(y, h, K, A41, A42, A43, 0.0, 0.0, 0.0), m, pv)
-                K[4] = rhs(stage(y, h, K, A51, A52, A53, A54, 0.0, 0.0), m, pv)
-                K[5] = rhs(stage(y, h, K, A61, A62, A63, A64, A65, 0.0), m, pv)
-                y_new = stage(y, h, K, B1, 0.0, B3, B4, B5, B6)
+                for r in range(1, 6):
+                    K[r] = rhs(stage(y, h, K, RK_A[r], r), m, pv)
+                y_new = stage(y, h, K, RK_B, 6)
                 f_new = rhs(y_new, m, pv)
                 K[6] = f_new
                 nfev += 6
