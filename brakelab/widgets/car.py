@@ -4,8 +4,9 @@
 pressure ``P_0`` [MPa], throttle coefficient ``C_DR``, link stiffness ``C_T``,
 masses ``m1``, ``m2`` (= ``m3``), ``m3`` separately, and the standard brake's ``F_T``.
 A slider move runs :func:`update` (both simulations, the steady reading of Eq. 6,
-``rtol = 1e-5``; the compressible reading gives the same curves to 0.1 %) and
-redraws :func:`brakelab.plots.car.compare`.
+``rtol = 1e-5``; the compressible reading gives the same curves to 0.1 %; the compiled
+solver path of :mod:`brakelab.numeric.car_compiled`, a few ms for both) and redraws
+:func:`brakelab.plots.car.compare`.
 """
 
 from __future__ import annotations
@@ -92,6 +93,7 @@ def explorer(base=None):
     from brakelab.widgets.panel import Panel, timing_note
 
     p = dict(base or C.parameters())
+    C.warm_compiled()     # the solver's machine code loaded now, not at the first move
     sliders = {}
     for k, (label, unit, fac, lo, hi, step) in SLIDERS.items():
         sliders[k] = W.FloatSlider(value=round(p[k] / fac, 6), min=lo, max=hi, step=step,
