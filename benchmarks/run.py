@@ -64,6 +64,8 @@ MAX_RATIO_TARGETS = [
 ]
 #: where tests/browser/test_browser_lab.py writes what it measured (not tracked)
 BROWSER = HERE / "results" / "browser_sliders.json"
+#: the stages of a move in the browser, as that test names them (its STAGES)
+BROWSER_STAGES = ("to_kernel", "kernel", "from_kernel", "widget", "decode")
 
 
 def browser_figures(path: Path = BROWSER) -> dict:
@@ -76,7 +78,8 @@ def browser_figures(path: Path = BROWSER) -> dict:
     out = {}
     for name, r in raw.get("panels", {}).items():
         out[f"browser::{name}"] = {"median": r["latency"], "min": r["latency"], "rounds": 1,
-                                   "group": None, "split": r.get("split", {})}
+                                   "group": None, "split": r.get("split", {}),
+                                   "stages": r.get("stages", {})}
     return out
 
 
@@ -191,15 +194,20 @@ def panel_table(res: dict) -> list[str]:
     br = sorted(n for n in res if n.startswith("browser::"))
     if br:
         L += ["", "In JupyterLab in headless Chromium (tests/browser/test_browser_lab.py): "
-              "slider released -> new figure in the DOM, and the split the panel reported "
-              "for that move (transfer and paint = the rest):", "",
-              "| panel | in the DOM | solve | redraw | draw | encode | transfer + paint |",
-              "|---|---|---|---|---|---|---|"]
+              "slider moved -> new figure in the DOM (median of the moves), the split the "
+              "panel reported for that move, and the stages the page and the kernel's "
+              "messages show (medians each; to kernel: the pointer event to the kernel "
+              "starting on the value; kernel: until it sent the figure; from kernel: the "
+              "figure's way to the page; widget: into the `<img>`; decode: until it "
+              "loaded):", "",
+              "| panel | in the DOM | solve | redraw | draw | encode | to kernel | kernel "
+              "| from kernel | widget | decode |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
         for n in br:
             r = res[n]
-            sp = r.get("split", {})
-            rest = r["median"] - sum(sp.values()) if sp else None
-            cells = [sp.get(k) for k in ("solve", "redraw", "draw", "encode")] + [rest]
+            sp, st = r.get("split", {}), r.get("stages", {})
+            cells = [sp.get(k) for k in ("solve", "redraw", "draw", "encode")]
+            cells += [st.get(k) for k in BROWSER_STAGES]
             L.append(f"| {n.split('::', 1)[1]} | {fmt(r['median']).strip()} | "
                      + " | ".join("-" if v is None else fmt(v).strip() for v in cells) + " |")
     return L

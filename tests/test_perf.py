@@ -64,11 +64,16 @@ def test_browser_figures_read_back(tmp_path):
 
     f = tmp_path / "b.json"
     f.write_text(json.dumps({"panels": {"A.ipynb::widget0": {
-        "latency": 0.08, "split": {"solve": 0.02, "draw": 0.01}}}}))
+        "latency": 0.08, "split": {"solve": 0.02, "draw": 0.01},
+        "stages": {"to_kernel": 0.003, "kernel": 0.047, "from_kernel": 0.004,
+                   "widget": 0.002, "decode": 0.024}}}}))
     res = run.browser_figures(f)
     assert res["browser::A.ipynb::widget0"]["median"] == 0.08
-    rows = "\n".join(run.panel_table(res))
-    assert "50.000 ms" in rows        # transfer + paint = 80 - 20 - 10 ms
+    row = [r for r in run.panel_table(res) if r.startswith("| A.ipynb::widget0")][0]
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    # latency, solve, redraw (not reported: -), draw, encode (-), then the five stages
+    assert cells[1:] == ["80.000 ms", "20.000 ms", "-", "10.000 ms", "-", "3.000 ms",
+                         "47.000 ms", "4.000 ms", "2.000 ms", "24.000 ms"]
 
 
 def test_growth_exponent():

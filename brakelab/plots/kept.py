@@ -3,22 +3,67 @@
 Making a matplotlib figure and laying it out costs more than the simulations behind a
 slider; :class:`KeptFigure` pays that once. The layout of the first draw is kept, the
 figure has its own Agg canvas at the panel's resolution (no re-layout, no second canvas
-per frame as ``savefig`` makes), and the frame is encoded as a PNG with fast
-compression (zlib level 1: a 2 x 2 panel in about 5 ms instead of about 100 ms for
-``savefig``'s default) for an ``ipywidgets.Image``. :attr:`KeptFigure.timings` holds the
-split of the last frame: ``redraw`` (new data into the artists), ``draw`` (Agg) and
-``encode`` (PNG), in seconds.
+per frame as ``savefig`` makes). Each frame draws only what changed:
+
+- each axes' background (frame, ticks, labels, titles; everything but its curves,
+  filled areas, patches and legend) is drawn alone once, as a layer of pixels; the
+  kept background is the layers composed in drawing order. A frame whose axes keep
+  their limits, scales and texts draws only the curves over it (blitting) and puts
+  the legends' kept pixels over them;
+- an axes whose limits or texts changed has its layer drawn anew and the background
+  composed again where the old or the new layer lies (a 2 x 2 panel whose one axes
+  rescales costs about a quarter of a full draw); its axis labels and title stay
+  where the first draw put them, so matplotlib does not measure every tick label
+  again to place them (the layout is kept anyway);
+- the frame is encoded as a PNG by :func:`png_bytes` (no filter, zlib level 1: a
+  2 x 2 panel in under 10 ms, several times faster than ``savefig``).
+
+:attr:`KeptFigure.timings` holds the split of the last frame: ``redraw`` (new data
+into the artists), ``draw`` (Agg) and ``encode`` (PNG), in seconds;
+:attr:`KeptFigure.mode` says how it was drawn (``"blit"``, ``"axes"``, ``"full"``).
 """
 
 from __future__ import annotations
 
-import io
 import time
+import zlib
 from collections.abc import Callable
 
-#: zlib level of the panels' PNGs: 1 is 5-20x faster than the default 6 and the file
-#: about 1.3x larger, which the local kernel-to-browser link carries in well under 1 ms
+#: zlib level of the panels' PNGs: 1 is several times faster than the default 6 for
+#: about the same size on plots (large white areas), which the local kernel-to-browser
+#: link carries in well under 1 ms
 PNG_LEVEL = 1
+
+
+def png_bytes(rgb, level: int = PNG_LEVEL) -> bytes:
+    """PNG bytes of an ``(h, w, 3)`` uint8 RGB array: 8-bit truecolour, filter type 0
+    on every row, one zlib stream at ``level``.
+
+    Plots are mostly flat colour: without PNG's per-row filters (which Pillow tries
+    row by row) zlib alone compresses them as well, in about half the time.
+
+    >>> import io, numpy as np
+    >>> from PIL import Image
+    >>> a = np.random.default_rng(0).integers(0, 255, (5, 7, 3), dtype=np.uint8)
+    >>> bool((np.asarray(Image.open(io.BytesIO(png_bytes(a)))) == a).all())
+    True
+    """
+    import struct
+
+    import numpy as np
+
+    h, w, _ = rgb.shape
+    raw = np.zeros((h, 1 + 3 * w), np.uint8)   # each row: filter byte 0, then RGB
+    raw[:, 1:] = np.asarray(rgb).reshape(h, 3 * w)
+
+    def chunk(kind: bytes, body: bytes) -> bytes:
+        return (struct.pack(">I", len(body)) + kind + body
+                + struct.pack(">I", zlib.crc32(kind + body)))
+
+    return (b"\x89PNG\r\n\x1a\n"
+            + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
+            + chunk(b"IDAT", zlib.compress(raw.data, level))
+            + chunk(b"IEND", b""))
 
 
 class KeptFigure:
@@ -33,10 +78,10 @@ class KeptFigure:
     ...     return fig
     >>> k = KeptFigure(make, lambda fig, x, y: set_curves(fig.axes[0], x, [y]))
     >>> x = np.linspace(0, 1, 5)
-    >>> k.png(x, x).startswith(b"\\x89PNG") and k.png(x, 2 * x).startswith(b"\\x89PNG")
+    >>> k.png(x, x).startswith(b"\\x89PNG") and k.png(x, 0.9 * x).startswith(b"\\x89PNG")
     True
-    >>> sorted(k.timings)
-    ['draw', 'encode', 'redraw']
+    >>> sorted(k.timings), k.mode
+    (['draw', 'encode', 'redraw'], 'blit')
     """
 
     def __init__(self, make: Callable, redraw: Callable, dpi: int = 90):
@@ -44,15 +89,22 @@ class KeptFigure:
         self.fig = None
         self.last: bytes | None = None
         self.timings: dict[str, float] = {}
+        self.mode: str | None = None
+        self._bg = None
+
+    @property
+    def blitted(self) -> bool:
+        """True if the last frame drew only the curves over the kept background."""
+        return self.mode == "blit"
 
     def draw(self, *data) -> None:
         """Put ``data`` into the figure (the first call makes it) and render it with Agg.
 
-        If the redraw left every axes' limits and artists as they were at the last full
-        draw, only the curves are drawn onto the kept background of that draw
-        (blitting) and the legends' kept pixels put over them; otherwise the whole
-        figure is drawn and background and legends kept anew. Either way a legend covers
-        the curves under it (as an opaque box).
+        If the redraw left every axes' limits, artists and texts as they were at the
+        last draw, only the curves are drawn onto the kept background (blitting) and
+        the legends' kept pixels put over them; if it changed some axes but not all,
+        the layers of those are drawn anew; otherwise every layer. Either way a
+        legend covers the curves under it (as an opaque box).
         """
         t0 = time.perf_counter()
         if self.fig is None:
@@ -69,26 +121,40 @@ class KeptFigure:
         else:
             self.redraw(self.fig, *data)
         t1 = time.perf_counter()
-        if self._bg is not None and self._state() == self._bg_state:
-            self._draw_curves(restore=True)
-            blit = True
-        else:
+        state = self._state()
+        if self._bg is None or state[0] != self._bg_state[0]:
             self._full_draw()
-            blit = False
+        else:
+            dirty = [i for i, (a, b) in enumerate(zip(state[1], self._bg_state[1],
+                                                      strict=True)) if a != b]
+            if not dirty:
+                self._compose()
+                self.mode = "blit"
+            elif len(dirty) == len(self.fig.axes):
+                self._full_draw()
+            else:
+                self._axes_draw(dirty)
         self.timings = {"redraw": t1 - t0, "draw": time.perf_counter() - t1}
-        self.blitted = blit
 
+    # -- what the kept pixels depend on ---------------------------------------------
     def _state(self):
-        """What the background depends on: each axes' limits, its artists, its texts."""
+        """(the figure's own texts and layout, [per axes: limits, scales, artists,
+        texts]): what the kept background depends on."""
         from matplotlib.text import Text
+
+        fig = self.fig
 
         def texts(ax):
             out = [t.get_text() for t in ax.get_children() if isinstance(t, Text)]
             leg = ax.get_legend()
             return tuple(out + ([t.get_text() for t in leg.get_texts()] if leg else []))
 
-        return [(ax.get_xlim(), ax.get_ylim(), tuple(map(id, ax.get_children())), texts(ax))
-                for ax in self.fig.axes]
+        whole = (len(fig.axes), tuple(fig.bbox.bounds),
+                 tuple((id(t), t.get_text()) for t in fig.texts), tuple(map(id, fig.legends)))
+        axes = [(ax.get_xlim(), ax.get_ylim(), ax.get_xscale(), ax.get_yscale(),
+                 tuple(ax.get_position().bounds), tuple(map(id, ax.get_children())),
+                 texts(ax)) for ax in fig.axes]
+        return whole, axes
 
     def _dynamic(self, ax) -> list:
         """The artists of ``ax`` drawn every frame (in z-order): curves, filled areas,
@@ -96,47 +162,138 @@ class KeptFigure:
         arts = [*ax.lines, *ax.collections, *ax.patches]
         return sorted(arts, key=lambda a: a.get_zorder())
 
-    def _full_draw(self) -> None:
-        """Draw the background (all but the :meth:`_dynamic` artists and the legends),
-        keep it and each legend's pixels drawn on it, then put the curves on top."""
-        dyn = [a for ax in self.fig.axes for a in self._dynamic(ax) if a.get_visible()]
-        legends = [ax.get_legend() for ax in self.fig.axes if ax.get_legend()]
-        for a in dyn + legends:
-            a.set_visible(False)
-        canvas = self.fig.canvas
-        canvas.draw()
-        self._bg = canvas.copy_from_bbox(self.fig.bbox)
-        self._bg_state = self._state()
-        for a in dyn + legends:
-            a.set_visible(True)
-        renderer = canvas.get_renderer()
-        self._legends = []
-        for leg in legends:   # a legend's text is the slow part of a frame: drawn once
-            leg.axes.draw_artist(leg)
-            self._legends.append(canvas.copy_from_bbox(leg.get_window_extent(renderer)))
-        self._draw_curves(restore=True)
+    # -- pixels ------------------------------------------------------------------------
+    def _buffer(self):
+        """The canvas' RGBA pixels as a writable ``(h, w, 4)`` array (row 0 at the top)."""
+        import numpy as np
 
-    def _draw_curves(self, restore: bool) -> None:
+        return np.asarray(self.fig.canvas.buffer_rgba())
+
+    def _face(self):
+        """The figure's background colour as one RGBA pixel (uint8)."""
+        import numpy as np
+        from matplotlib.colors import to_rgba
+
+        return np.round(255 * np.asarray(to_rgba(self.fig.get_facecolor()))).astype(np.uint8)
+
+    def _box(self, bbox):
+        """Row and column slices of the pixels inside ``bbox`` (display units: pixels
+        from the bottom left), clipped to the figure."""
+        import math
+
+        h, w = self._buffer().shape[:2]
+        x0, x1 = max(0, math.floor(bbox.x0)), min(w, math.ceil(bbox.x1))
+        r0, r1 = max(0, h - math.ceil(bbox.y1)), min(h, h - math.floor(bbox.y0))
+        return slice(r0, max(r0, r1)), slice(x0, max(x0, x1))
+
+    def _hidden(self):
+        """Hide every axes' dynamic artists and legend; return them (to show again)."""
+        arts = [a for ax in self.fig.axes for a in self._dynamic(ax) if a.get_visible()]
+        arts += [ax.get_legend() for ax in self.fig.axes
+                 if ax.get_legend() is not None and ax.get_legend().get_visible()]
+        for a in arts:
+            a.set_visible(False)
+        return arts
+
+    def _layer(self, key, artists, face):
+        """Draw ``artists`` alone on a blank canvas; keep the drawing as the layer
+        ``key`` (the pixels it covers and their colours); return its old and new cover."""
+        import numpy as np
+
+        buf = self._buffer()
+        buf[...] = face
+        renderer = self.fig.canvas.get_renderer()
+        for a in artists:
+            a.draw(renderer)
+        mask = buf.view(np.uint32)[..., 0] != face.view(np.uint32)[0]
+        old = self._layers.get(key, (None,))[0]
+        self._layers[key] = (mask, buf.copy())
+        return old, mask
+
+    def _figure_artists(self) -> list:
+        """The figure's own artists (suptitle, texts, figure legends), in z-order."""
+        fig = self.fig
+        arts = [a for a in fig.get_children()
+                if a is not fig.patch and a not in fig.axes and a.get_visible()]
+        return sorted(arts, key=lambda a: a.get_zorder())
+
+    def _render(self, axes, full: bool) -> None:
+        """Draw the background of ``axes`` (all but their :meth:`_dynamic` artists and
+        legends), each as a layer of its own (and the figure's own artists as the top
+        one if ``full``); compose the kept background anew where the layers changed,
+        from every layer in drawing order; keep the legends' pixels; then put the
+        curves on top."""
+        import numpy as np
+
+        face = self._face()
+        shown = self._hidden()
+        if full:
+            self._layers, self._legends = {}, {}
+            self._bg = np.empty_like(self._buffer())
+        changed = None
+        for ax in axes:
+            old, new = self._layer(id(ax), [ax], face)
+            _freeze_layout(ax)
+            cover = new if old is None else (old | new)
+            changed = cover if changed is None else (changed | cover)
+        if full:
+            self._layer("figure", self._figure_artists(), face)
+            changed = np.ones(self._bg.shape[:2], bool)
+        for a in shown:
+            a.set_visible(True)
+        if changed is not None and changed.any():
+            rows, cols = np.nonzero(changed.any(axis=1))[0], np.nonzero(changed.any(axis=0))[0]
+            box = slice(rows[0], rows[-1] + 1), slice(cols[0], cols[-1] + 1)
+            bg = self._bg[box]
+            bg[...] = face
+            for key in [id(ax) for ax in self.fig.axes] + ["figure"]:
+                if key in self._layers:
+                    mask, px = self._layers[key]
+                    m = mask[box]
+                    bg[m] = px[box][m]
+        self._bg_state = self._state()
+        self._keep_legends(axes)
+        self._compose()
+
+    def _keep_legends(self, axes) -> None:
+        """Draw the legends of ``axes`` onto the kept background and keep their pixels
+        (a legend's text is the slow part of a frame: drawn only with its axes)."""
+        renderer = self.fig.canvas.get_renderer()
+        buf = self._buffer()
+        buf[...] = self._bg
+        for ax in axes:
+            leg = ax.get_legend()
+            self._legends.pop(id(ax), None)
+            if leg is None or not leg.get_visible():
+                continue
+            ax.draw_artist(leg)
+            box = self._box(leg.get_window_extent(renderer))
+            self._legends[id(ax)] = (box, buf[box].copy())
+
+    def _full_draw(self) -> None:
+        """Every axes drawn anew (see :meth:`_render`)."""
+        self._render(self.fig.axes, full=True)
+        self.mode = "full"
+
+    def _axes_draw(self, dirty) -> None:
+        """The axes in ``dirty`` (indices) drawn anew, the others' pixels as kept."""
+        self._render([self.fig.axes[i] for i in dirty], full=False)
+        self.mode = "axes"
+
+    def _compose(self) -> None:
         """The kept background, the dynamic artists, the kept legends over them."""
-        canvas = self.fig.canvas
-        if restore:
-            canvas.restore_region(self._bg)
+        buf = self._buffer()
+        buf[...] = self._bg
         for ax in self.fig.axes:
             for a in self._dynamic(ax):
                 ax.draw_artist(a)
-        for region in self._legends:
-            canvas.restore_region(region)
+        for box, px in self._legends.values():
+            buf[box] = px
 
     def encode(self) -> bytes:
-        """The last drawn frame as PNG bytes (RGB, zlib level :data:`PNG_LEVEL`)."""
-        import numpy as np
-        from PIL import Image
-
+        """The last drawn frame as PNG bytes (:func:`png_bytes`)."""
         t0 = time.perf_counter()
-        rgba = np.asarray(self.fig.canvas.buffer_rgba())
-        buf = io.BytesIO()
-        Image.fromarray(rgba[..., :3]).save(buf, format="PNG", compress_level=PNG_LEVEL)
-        self.last = buf.getvalue()
+        self.last = png_bytes(self._buffer()[..., :3])
         self.timings["encode"] = time.perf_counter() - t0
         return self.last
 
@@ -144,6 +301,20 @@ class KeptFigure:
         """Draw ``data`` (the first call makes the figure) and return the PNG bytes."""
         self.draw(*data)
         return self.encode()
+
+
+def _freeze_layout(ax) -> None:
+    """Fix where ``ax``'s axis labels and title sit (where the last draw put them):
+    matplotlib otherwise measures every tick label of the axes again at each draw to
+    place them, which costs more than drawing them (the layout is kept anyway)."""
+    for axis in (ax.xaxis, ax.yaxis):
+        lab = axis.label
+        if lab.get_text() and getattr(axis, "_autolabelpos", False):
+            x, y = ax.transAxes.inverted().transform(
+                lab.get_transform().transform(lab.get_position()))
+            axis.set_label_coords(x, y)
+    if getattr(ax, "_autotitlepos", None):
+        ax._autotitlepos = False       # the titles stay where the last draw put them
 
 
 #: the axes limits stay while the new data span at least this fraction of them (and lie
@@ -237,60 +408,6 @@ def thin(x, *ys, n: int = 600):
         keep[base + blocks.argmax(axis=1)] = True
         keep[base + blocks.argmin(axis=1)] = True
     return x[keep], [np.asarray(y)[keep] for y in ys]
-
-
-def _hold(ax, lims) -> None:
-    """Set ``ax``'s limits to ``lims`` ((x0, x1), (y0, y1)) as :func:`hold_limits` says."""
-    for old, new, setter in zip((ax.get_xlim(), ax.get_ylim()), lims,
-                                (ax.set_xlim, ax.set_ylim), strict=True):
-        held = hold_limits(old, new)
-        if tuple(held) != tuple(old):
-            setter(*held)
-
-
-def transplant(src, dst) -> bool:
-    """Give the figure ``dst`` the data of ``src``, a figure drawn by the same plot
-    function into axes of the same layout: the curves' data, the filled areas' paths,
-    the patches' geometry, the texts (titles, labels, legend entries) and the limits
-    (held as :func:`set_curves` holds them). Returns False (nothing changed) if the two
-    do not have the same artists in the same order; the caller then draws anew.
-
-    Re-plotting into a scratch figure that is never drawn costs little; drawing is what
-    costs. With the data moved over, :class:`KeptFigure` blits the curves while axes and
-    texts stay.
-    """
-    from matplotlib.collections import Collection
-    from matplotlib.lines import Line2D
-    from matplotlib.patches import Patch, Rectangle
-    from matplotlib.text import Text
-
-    pairs = []
-    if len(src.axes) != len(dst.axes):
-        return False
-    for a, b in zip(src.axes, dst.axes, strict=True):
-        ca, cb = a.get_children(), b.get_children()
-        if [type(x) for x in ca] != [type(x) for x in cb]:
-            return False
-        pairs.append((a, b, ca, cb))
-    for a, b, ca, cb in pairs:
-        for x, y in zip(ca, cb, strict=True):
-            if isinstance(x, Line2D):
-                y.set_data(*x.get_data())
-            elif isinstance(x, Collection):
-                y.set_paths(x.get_paths())
-            elif isinstance(x, Rectangle):
-                y.set_bounds(x.get_x(), x.get_y(), x.get_width(), x.get_height())
-            elif isinstance(x, Patch) and hasattr(x, "get_xy"):
-                y.set_xy(x.get_xy())
-            elif isinstance(x, Text) and x.get_text() != y.get_text():
-                y.set_text(x.get_text())
-        la, lb = a.get_legend(), b.get_legend()
-        if la is not None and lb is not None:
-            for x, y in zip(la.get_texts(), lb.get_texts(), strict=False):
-                if x.get_text() != y.get_text():
-                    y.set_text(x.get_text())
-        _hold(b, (a.get_xlim(), a.get_ylim()))
-    return True
 
 
 def grid_axes(fig, rows: int, cols: int):

@@ -25,56 +25,58 @@ def paper_defaults() -> dict:
                 J_drum=t1["TKT-300"]["inertia"], J_disc=t1["45K"]["inertia"])
 
 
+#: slider name -> (min, max, step, label) in the units a student reads (mm for radii)
+RANGES = {
+    "J": (0.3, 15.0, 0.005, "J [kg·m²]"),
+    "omega": (10, 160, 0.1, "ω [1/s]"),
+    "T_B": (100, 1000, 1, "T_B [N·m]"),
+    "T_R": (0, 800, 0.1, "T_R [N·m]"),
+    "mu": (0.25, 0.6, 0.01, "μ [-]"),
+    "R_o": (80, 200, 1, "R_o [mm]"),
+    "R_i": (40, 190, 1, "R_i [mm]"),
+}
+
+
 def sliders(d: dict) -> dict:
     """The sliders, in the units a student reads (mm for radii)."""
     f = dict(continuous_update=False, style={"description_width": "9em"},
              layout=w.Layout(width="28em"))
-    return {
-        "J": w.FloatSlider(d["J"], min=0.3, max=15.0, step=0.005,
-                           description="J [kg·m²]", **f),
-        "omega": w.FloatSlider(d["omega"], min=10, max=160, step=0.1,
-                               description="ω [1/s]", **f),
-        "T_B": w.FloatSlider(d["T_B"], min=100, max=1000, step=1,
-                             description="T_B [N·m]", **f),
-        "T_R": w.FloatSlider(d["T_R"], min=0, max=800, step=0.1,
-                             description="T_R [N·m]", **f),
-        "mu": w.FloatSlider(d["mu"], min=0.25, max=0.6, step=0.01,
-                            description="μ [-]", **f),
-        "R_o": w.FloatSlider(d["R_o"] * 1e3, min=80, max=200, step=1,
-                             description="R_o [mm]", **f),
-        "R_i": w.FloatSlider(d["R_i"] * 1e3, min=40, max=190, step=1,
-                             description="R_i [mm]", **f),
-    }
+    start = {**d, "R_o": d["R_o"] * 1e3, "R_i": d["R_i"] * 1e3}
+    return {k: w.FloatSlider(start[k], min=lo, max=hi, step=step, description=label, **f)
+            for k, (lo, hi, step, label) in RANGES.items()}
 
 
-def render(values: dict, fixed: dict, axs=None):
+def _si(values: dict) -> dict:
+    """Slider values (radii in mm) in SI."""
+    return {**values, "R_o": values["R_o"] * 1e-3, "R_i": values["R_i"] * 1e-3}
+
+
+def _ranges() -> dict:
+    """The sliders' ranges as :class:`brakelab.plots.closed_form.Overview` takes them [SI]."""
+    out = {k: RANGES[k][:2] for k in ("J", "omega", "T_B", "T_R")}
+    out["R"] = (RANGES["R_i"][0] * 1e-3, RANGES["R_o"][1] * 1e-3)
+    return out
+
+
+def render(values: dict, fixed: dict):
     """The overview figure for slider ``values`` (radii in mm) and ``fixed`` values."""
-    return plots.overview(values["J"], values["omega"], values["T_B"], values["T_R"],
-                          values["mu"], values["R_o"] * 1e-3, values["R_i"] * 1e-3,
-                          fixed["R_d"], fixed["J_drum"], fixed["J_disc"], fixed["k_f"],
-                          axs=axs)
+    v = _si(values)
+    return plots.overview(v["J"], v["omega"], v["T_B"], v["T_R"], v["mu"], v["R_o"],
+                          v["R_i"], fixed["R_d"], fixed["J_drum"], fixed["J_disc"],
+                          fixed["k_f"], ranges=_ranges())
 
 
 def overview_figure(fixed: dict):
-    """The explorer's kept figure: :func:`render` made once; a move re-plots into a
-    scratch copy that is never drawn and moves its data over
-    (:func:`brakelab.plots.kept.transplant`), so only the curves are drawn again."""
-    from brakelab.plots.kept import KeptFigure, grid_axes, transplant
+    """The explorer's kept figure: :class:`brakelab.plots.closed_form.Overview` made
+    once; a move puts the new numbers into its artists, so only the curves are drawn
+    again (and an axes whose limits move)."""
+    from brakelab.plots.kept import KeptFigure
 
-    scratch = {}
-
-    def redraw(fig, v):
-        if "fig" not in scratch:
-            import matplotlib.pyplot as plt
-
-            scratch["fig"] = render(v, fixed)
-            plt.close(scratch["fig"])
-        s = scratch["fig"]
-        render(v, fixed, axs=grid_axes(s, 2, 2))
-        if not transplant(s, fig):          # another set of artists: draw it in place
-            render(v, fixed, axs=grid_axes(fig, 2, 2))
-
-    return KeptFigure(lambda v: render(v, fixed), redraw, dpi=80)
+    ov = plots.Overview({k: fixed[k] for k in ("R_d", "J_drum", "J_disc", "k_f")},
+                        _ranges())
+    kept = KeptFigure(lambda v: ov.figure(_si(v)), lambda fig, v: ov.update(_si(v)), dpi=80)
+    kept.overview = ov
+    return kept
 
 
 def explorer(defaults: dict | None = None) -> w.Widget:

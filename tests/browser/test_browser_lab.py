@@ -3,13 +3,14 @@ error output; every widget rendered; moving a slider changes the figure.
 
 How fast a panel answers is measured, not asserted: for every panel with sliders the
 test drags the first slider ``MOVES`` times and takes, in the page's own clock, the
-time from the last pointer event before the panel's new figure loaded in the DOM (the
-first ``load`` of its ``<img>``) to that load: the release for a slider that sends its
-value when let go, the move for one that sends it while dragged (continuous update).
-It reads the split the panel printed for that move
-(solve, redraw, draw, encode; :func:`brakelab.widgets.panel.timing_note`). The figures
-go to ``benchmarks/results/browser_sliders.json``, which ``benchmarks/run.py`` shows
-against the target (issue 14: 100 ms).
+time from the pointer event that set the value the kernel drew (the release for a
+slider that sends its value when let go, the move for one that sends it while dragged)
+to the first ``load`` of the panel's new figure in the DOM; with the kernel's messages
+(their dates in the kernel's clock) it splits that time into stages (:data:`STAGES`,
+:func:`move_latency`). It reads the split the panel printed for that move (solve,
+redraw, draw, encode; :func:`brakelab.widgets.panel.timing_note`). The figures go to
+``benchmarks/results/browser_sliders.json``, which ``benchmarks/run.py`` shows against
+the target (issue 14: 100 ms).
 
 The notebooks are copies in a temporary workspace (see the ``lab`` fixture); the list is
 whatever ``notebooks/*.ipynb`` holds, so a new chapter is tested without touching this
@@ -19,6 +20,7 @@ file.
 from __future__ import annotations
 
 import json
+import os
 import re
 import statistics
 import time
@@ -34,13 +36,18 @@ RUN_ALL_TIMEOUT = 900
 #: slider moves measured per panel (each to a value not shown before), and how far [px]
 MOVES = 5
 STEP_PX = 18
+#: how long after a move's first new figure its last part and the panel's message are
+#: waited for [s] (a panel may send its figure in parts; the kernel is idle well before)
+SETTLE = 0.4
 #: where the measured latencies go (read by benchmarks/run.py; not tracked)
 RESULTS = ROOT / "benchmarks" / "results" / "browser_sliders.json"
 
-# in-page clock: the last pointerup, and each load of a new figure inside the widget
+# in-page clock: every pointer event, the kernel's messages (the widget's value sent; the
+# kernel busy with it, in the kernel's clock; the new figure's bytes, sent and received)
+# and, for each <img> inside the widget, its new ``src`` and its ``load``
 JS_WATCH = """
 const root = arguments[0];
-window.__bl = {inputs: [], loads: []};
+window.__bl = {inputs: [], sends: [], busy: [], images: [], srcs: [], loads: []};
 if (!window.__blUp) {
   window.__blUp = true;
   for (const ev of ['pointerdown', 'pointermove', 'pointerup']) {
@@ -48,14 +55,46 @@ if (!window.__blUp) {
                               true);
   }
 }
+const kernel = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+const page = iso => Date.parse(iso) - performance.timeOrigin;   // kernel clock -> page's
+if (kernel && !kernel.__blHooked) {
+  // anyMessage: a message sent, or received as soon as it is read off the socket
+  kernel.__blHooked = true;
+  kernel.anyMessage.connect((_, a) => {
+    const bl = window.__bl, now = performance.now(), m = a.msg, t = m.header.msg_type;
+    if (a.direction === 'send') {
+      if (t === 'comm_msg') bl.sends.push(now);
+    } else if (t === 'status' && m.content.execution_state === 'busy' && m.parent_header
+               && m.parent_header.msg_type === 'comm_msg') {
+      bl.busy.push(page(m.header.date));
+    } else if (t === 'comm_msg' && m.buffers && m.buffers.length) {
+      bl.images.push([page(m.header.date), now]);
+    }
+  });
+}
 root.querySelectorAll('img').forEach(img => {
   if (img.__blWatched) return;
   img.__blWatched = true;
   img.addEventListener('load', () => { window.__bl.loads.push(performance.now()); });
+  new MutationObserver(() => { window.__bl.srcs.push(performance.now()); })
+    .observe(img, {attributes: true, attributeFilter: ['src']});
 });
 return true;
 """
+#: the stages of one move, in order (they add up to the latency): the pointer event that
+#: set the value to the kernel starting on it, the kernel's work until it sent the
+#: figure, the figure's way to the page, the widget putting it into the ``<img>``, and
+#: the browser decoding and loading it
+STAGES = ("to_kernel", "kernel", "from_kernel", "widget", "decode")
+#: the kernel's clock (a message's date, ms) and the page's agree to about this [ms]
+CLOCK_SLACK = 2.0
 JS_READ = "return window.__bl;"
+# each figure of a panel: the pixels sent (natural size) and the pixels it is shown at
+JS_IMAGES = """
+return Array.from(arguments[0].querySelectorAll('img')).map(i => {
+  const r = i.getBoundingClientRect();
+  return [i.naturalWidth, i.naturalHeight, Math.round(r.width), Math.round(r.height)]; });
+"""
 # the measured moves solve: the kernel's results cache is switched off (an earlier run
 # with the same cache folder would have kept the same slider values' results)
 JS_NO_RESULTS_CACHE = """
@@ -154,13 +193,51 @@ def _errors(state) -> list[str]:
     return bad
 
 
-def _record(nb: str, i: int, latencies: list, splits: list) -> None:
+def _last(times, until):
+    before = [t for t in times if t <= until]
+    return max(before) if before else None
+
+
+def move_latency(w: dict):
+    """(latency [s], stages {name: s} or None) of one move from the page's records
+    (``JS_WATCH``): from the pointer event behind the value the kernel drew last to the
+    last load of a new figure (or of its last part) in the DOM. The stages
+    (:data:`STAGES`) follow that figure back: its ``src`` set, its bytes received and
+    sent (the kernel's date), the kernel going busy on the value, the value sent, the
+    pointer event before. Without every link the latency runs from the last pointer
+    event before the load.
+
+    >>> w = {"inputs": [0.0, 10.0], "sends": [11.0], "busy": [13.0],
+    ...      "images": [[40.0, 42.0]], "srcs": [44.0], "loads": [50.0]}
+    >>> lat, st = move_latency(w)
+    >>> round(lat, 4), {k: round(v, 4) for k, v in st.items()}
+    (0.04, {'to_kernel': 0.003, 'kernel': 0.027, 'from_kernel': 0.002, 'widget': 0.002, \
+'decode': 0.006})
+    """
+    load = w["loads"][-1]
+    src = _last(w["srcs"], load)
+    img = max((m for m in w["images"] if m[1] <= (src if src is not None else load)),
+              default=None, key=lambda m: m[1])
+    busy = _last(w["busy"], img[0] + CLOCK_SLACK) if img else None
+    send = _last(w["sends"], busy + CLOCK_SLACK) if busy is not None else None
+    start = _last(w["inputs"], send) if send is not None else None
+    if start is None or src is None:
+        return (load - _last(w["inputs"], load)) / 1000.0, None
+    stages = dict(zip(STAGES, (busy - start, img[0] - busy, img[1] - img[0], src - img[1],
+                               load - src), strict=True))
+    return (load - start) / 1000.0, {k: v / 1000.0 for k, v in stages.items()}
+
+
+def _record(nb: str, i: int, latencies: list, splits: list, stages: list,
+            images: list) -> None:
     """Merge one panel's figures into :data:`RESULTS` (median over the moves)."""
     data = json.loads(RESULTS.read_text()) if RESULTS.is_file() else {}
     split = {k: statistics.median(s[k] for s in splits if k in s)
              for k in ("solve", "redraw", "draw", "encode") if any(k in s for s in splits)}
+    staged = {k: statistics.median(s[k] for s in stages) for k in STAGES} if stages else {}
     data.setdefault("panels", {})[f"{nb}::widget{i}"] = {
         "latency": statistics.median(latencies), "latencies": latencies, "split": split,
+        "stages": staged, "images": images, "load_1min": os.getloadavg()[0],
         "measured": time.strftime("%Y-%m-%d %H:%M:%S")}
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
@@ -238,7 +315,7 @@ def test_notebook_runs_and_widgets_respond(lab_page, lab, nb, screenshots):
             "matplotlib.use(...) call in an imported module?)")
         before = d.execute_script(JS_SIGNATURE, v)
         assert before, f"{nb.name}: widget {i} has sliders but shows no figure: {text[:300]}"
-        latencies, splits = [], []
+        latencies, splits, stages = [], [], []
         for _ in range(MOVES):
             # a student drags the first slider's handle to the right and lets go
             d.execute_script(JS_WATCH, v)
@@ -254,20 +331,23 @@ def test_notebook_runs_and_widgets_respond(lab_page, lab, nb, screenshots):
                                 f"{s['status']}; errors: {_errors(s) or 'none'})",
                                 pytrace=False)
                 time.sleep(0.01)
+            _wait(lambda: d.execute_script(JS_READ)["loads"], 10, step=0.01,
+                  what="the new figure's load event")
+            time.sleep(SETTLE)
+            w = d.execute_script(JS_READ)
             before = d.execute_script(JS_SIGNATURE, v)
-            w = _wait(lambda: (lambda b: b if b["inputs"] and b["loads"] else None)(
-                d.execute_script(JS_READ)), 10, step=0.01, what="the new figure's load event")
-            first = w["loads"][0]
-            before_load = [t for t in w["inputs"] if t < first]
-            assert before_load, f"{nb.name}: widget {i}: a new figure without a slider move"
-            latencies.append((first - max(before_load)) / 1000.0)
-            time.sleep(0.3)   # the panel's message arrives after the figure
+            assert any(t < w["loads"][0] for t in w["inputs"]), \
+                f"{nb.name}: widget {i}: a new figure without a slider move"
+            latency, staged = move_latency(w)
+            latencies.append(latency)
+            if staged:
+                stages.append(staged)
             m = TIMING.search(v.text)
             if m:
                 splits.append({k: float(x) / 1000.0 for k, x in
                                re.findall(r"(solve|redraw|draw|encode) (\d+) ms", m.group(1))})
         moved += 1
-        _record(nb.name, i, latencies, splits)
+        _record(nb.name, i, latencies, splits, stages, d.execute_script(JS_IMAGES, v))
         print(f"{nb.name}: widget {i}: slider -> figure in the DOM, median "
               f"{1000 * statistics.median(latencies):.0f} ms over {len(latencies)} moves "
               f"({', '.join(f'{1000 * x:.0f}' for x in latencies)} ms)")
