@@ -132,19 +132,35 @@ def test_closed_form_axes_span_the_sliders():
     assert t1 >= r["J"][1] * r["omega"][1] / r["T_B"][0]
 
 
-def test_explorer_moves_and_keeps_a_static_picture():
+def test_explorer_sends_the_panels_a_move_changed():
     import base64
 
     box = WF.explorer()
-    img = box.children[0].children[1]
+    grid = box.children[0].children[1]
     *sliders, msg = box.children[0].children[0].children
-    first = img.value
-    sliders[0].value = sliders[0].value + 1.0              # J
-    assert bytes(img.value) != bytes(first) and bytes(img.value).startswith(b"\x89PNG")
-    data = box._repr_mimebundle_()
-    assert base64.b64decode(data["image/png"]) == bytes(img.value)   # no kernel: this
+    tiles = list(grid.children)
+    assert len(tiles) == 4
+    first = [bytes(t.value) for t in tiles]
+    sliders[0].value = sliders[0].value + 1.0              # J: Eqs. (3) and (12) move
+    now = [bytes(t.value) for t in tiles]
+    assert [a != b for a, b in zip(first, now, strict=True)] == [True, True, False, False]
+    # the tiles side by side are the frame a viewer without a kernel shows
+    whole = _pixels(base64.b64decode(box._repr_mimebundle_()["image/png"]))
+    rows = [np.concatenate([_pixels(now[2 * r]), _pixels(now[2 * r + 1])], axis=1)
+            for r in range(2)]
+    assert np.array_equal(np.concatenate(rows, axis=0), whole)
     sliders[-1].value = sliders[-2].value + 5               # R_i above R_o: one line, no figure
     assert "Not possible" in msg.value
+
+
+def test_tiles_cover_the_figure_once():
+    kept = KeptFigure(lambda: plt.subplots(2, 3, figsize=(6, 4))[0], lambda fig: None, dpi=50)
+    kept.draw()
+    h, w = kept.fig.canvas.get_width_height()[::-1]
+    seen = np.zeros((h, w), int)
+    for box in kept.tile_boxes(2, 3):
+        seen[box] += 1
+    assert (seen == 1).all()
 
 
 @pytest.mark.parametrize("which", ["drum", "disc"])

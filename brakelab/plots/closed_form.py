@@ -238,12 +238,12 @@ class Overview:
         ax = a["nratio"] = axs[1, 0]
         re = np.linspace(*rng["R"], 200)
         ratio = cf.normal_force_ratio(f["R_d"], re)
-        ax.plot(re * 1e3, ratio, color="tab:purple")
+        a["eq13"], = ax.plot(re * 1e3, ratio, color="tab:purple")
         a["p_laws"] = [ax.plot(*pt, mk, color="k", label=lab)[0]
                        for pt, (_, mk, lab) in zip(self.radius_points(v), self.LAWS,
                                                    strict=True)]
         a["pad"] = ax.axvspan(v["R_i"] * 1e3, v["R_o"] * 1e3, color="0.9", label="on the pad")
-        ax.axhline(1.0, color="0.6", lw=0.8)
+        a["eq13_one"] = ax.axhline(1.0, color="0.6", lw=0.8)
         ax.set(xlim=(rng["R"][0] * 1e3, rng["R"][1] * 1e3),
                ylim=(0.0, 1.05 * float(ratio.max())),
                xlabel="equivalent friction radius $R_e$ [mm]", ylabel="$N_2/N_1$ [-]",
@@ -259,6 +259,13 @@ class Overview:
                xlabel="friction coefficient $\\mu$ [-]", ylabel="normal force [kN]",
                title="Eqs. (4), (5): normal force for the braking torque $T_B$")
         ax.legend(fontsize=8, loc="upper right")
+        # what update() moves, and what lies over a moving patch: kept figures draw these
+        # every frame over a background of the rest
+        for k in ("up", "down", "nostop", "p_up", "p_down", "p_ratio", "pad", "eq13",
+                  "eq13_one", "n1", "n2", "mu"):
+            a[k].set_animated(True)
+        for line in a["p_laws"]:
+            line.set_animated(True)
         return fig
 
     def update(self, v) -> None:

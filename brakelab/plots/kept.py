@@ -87,7 +87,8 @@ class KeptFigure:
     def __init__(self, make: Callable, redraw: Callable, dpi: int = 90):
         self.make, self.redraw, self.dpi = make, redraw, dpi
         self.fig = None
-        self.last: bytes | None = None
+        self._png: bytes | None = None          # the last frame's PNG, once encoded
+        self._tiles: dict = {}                   # box -> its pixels as last encoded
         self.timings: dict[str, float] = {}
         self.mode: str | None = None
         self._bg = None
@@ -107,6 +108,7 @@ class KeptFigure:
         legend covers the curves under it (as an opaque box).
         """
         t0 = time.perf_counter()
+        self._png = None
         if self.fig is None:
             import matplotlib.pyplot as plt
             from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -157,10 +159,13 @@ class KeptFigure:
         return whole, axes
 
     def _dynamic(self, ax) -> list:
-        """The artists of ``ax`` drawn every frame (in z-order): curves, filled areas,
-        patches; everything else is background."""
+        """The artists of ``ax`` drawn every frame (in z-order): those marked animated
+        (matplotlib's mark for blitting; a plot that knows what moves says so, the
+        rest of its curves are background), else every curve, filled area and patch;
+        everything else is background."""
         arts = [*ax.lines, *ax.collections, *ax.patches]
-        return sorted(arts, key=lambda a: a.get_zorder())
+        moving = [a for a in arts if a.get_animated()]
+        return sorted(moving or arts, key=lambda a: a.get_zorder())
 
     # -- pixels ------------------------------------------------------------------------
     def _buffer(self):
@@ -290,12 +295,59 @@ class KeptFigure:
         for box, px in self._legends.values():
             buf[box] = px
 
+    @property
+    def last(self) -> bytes | None:
+        """The last drawn frame as PNG bytes (encoded when first asked; None before the
+        first draw)."""
+        if self._png is None and self.fig is not None and self._bg is not None:
+            self._png = png_bytes(self._buffer()[..., :3])
+        return self._png
+
     def encode(self) -> bytes:
         """The last drawn frame as PNG bytes (:func:`png_bytes`)."""
         t0 = time.perf_counter()
-        self.last = png_bytes(self._buffer()[..., :3])
+        self._png = png_bytes(self._buffer()[..., :3])
         self.timings["encode"] = time.perf_counter() - t0
-        return self.last
+        return self._png
+
+    def tile_boxes(self, rows: int, cols: int) -> list:
+        """The figure cut into ``rows x cols`` tiles (row and column slices of its pixels,
+        row by row) along the middle of the gaps between the axes of a ``rows x cols``
+        grid: each tile holds one axes, so a move that changes one axes changes one tile.
+        """
+        import numpy as np
+
+        axs = grid_axes(self.fig, rows, cols)
+        h, w = self._buffer().shape[:2]
+        pos = np.array([[ax.get_position().extents for ax in row] for row in axs])
+        xs = [0] + [round(w * (pos[:, j, 2].max() + pos[:, j + 1, 0].min()) / 2)
+                    for j in range(cols - 1)] + [w]
+        ys = [h] + [round(h * (pos[i, :, 1].min() + pos[i + 1, :, 3].max()) / 2)
+                    for i in range(rows - 1)] + [0]
+        return [(slice(h - ys[i], h - ys[i + 1]), slice(xs[j], xs[j + 1]))
+                for i in range(rows) for j in range(cols)]
+
+    def encode_tiles(self, boxes):
+        """Yield ``(k, png)`` for each tile ``k`` (:meth:`tile_boxes`) of the last drawn
+        frame whose pixels differ from those it had when last encoded, as PNG bytes:
+        one by one, so the caller sends each while the next is encoded.
+        ``timings["encode"]`` adds up their encoding."""
+        import numpy as np
+
+        self.timings["encode"] = 0.0
+        rgb = self._buffer()[..., :3]
+        for k, box in enumerate(boxes):
+            t0 = time.perf_counter()
+            key = (box[0].start, box[0].stop, box[1].start, box[1].stop)
+            px = rgb[box]
+            old = self._tiles.get(key)
+            if old is not None and np.array_equal(old, px):
+                self.timings["encode"] += time.perf_counter() - t0
+                continue
+            self._tiles[key] = px.copy()
+            png = png_bytes(px)
+            self.timings["encode"] += time.perf_counter() - t0
+            yield k, png
 
     def png(self, *data) -> bytes:
         """Draw ``data`` (the first call makes the figure) and return the PNG bytes."""

@@ -11,7 +11,7 @@ import ipywidgets as w
 
 from brakelab.errors import BrakelabError
 from brakelab.plots import closed_form as plots
-from brakelab.widgets.panel import Panel, timing_note
+from brakelab.widgets.panel import FigureView, Panel, timing_note
 
 
 def paper_defaults() -> dict:
@@ -83,9 +83,9 @@ def explorer(defaults: dict | None = None) -> w.Widget:
     """The closed-form explorer: sliders on the left, four panels on the right."""
     d = paper_defaults() if defaults is None else defaults
     s = sliders(d)
-    img = w.Image(format="png")
     msg = w.HTML()
     drawn = overview_figure(d)
+    view = FigureView(drawn, grid=(2, 2))     # a move sends only the panels it changed
 
     def update(_=None):
         vals = {k: v.value for k, v in s.items()}
@@ -93,7 +93,7 @@ def explorer(defaults: dict | None = None) -> w.Widget:
             if vals["R_i"] >= vals["R_o"]:
                 raise BrakelabError(f"R_i = {vals['R_i']:g} mm must be below R_o = "
                                     f"{vals['R_o']:g} mm")
-            img.value = drawn.png(vals)   # the relations are evaluated inside the redraw
+            view.show(vals)               # the relations are evaluated inside the redraw
         except BrakelabError as e:
             msg.value = f"<b>Not possible:</b> {e}"
             return
@@ -106,4 +106,4 @@ def explorer(defaults: dict | None = None) -> w.Widget:
     for sl in s.values():
         sl.observe(update, names="value")
     update()
-    return Panel([w.HBox([w.VBox([*s.values(), msg]), img])], drawn)
+    return Panel([w.HBox([w.VBox([*s.values(), msg]), view.widget])], drawn)

@@ -56,7 +56,9 @@ if (!window.__blUp) {
   }
 }
 const kernel = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
-const page = iso => Date.parse(iso) - performance.timeOrigin;   // kernel clock -> page's
+// the kernel's clock (a message's date) in the page's: by the wall clock now (the page's
+// time origin drifts from it over a long session)
+const page = iso => Date.parse(iso) - Date.now() + performance.now();
 if (kernel && !kernel.__blHooked) {
   // anyMessage: a message sent, or received as soon as it is read off the socket
   kernel.__blHooked = true;
@@ -237,7 +239,8 @@ def _record(nb: str, i: int, latencies: list, splits: list, stages: list,
     staged = {k: statistics.median(s[k] for s in stages) for k in STAGES} if stages else {}
     data.setdefault("panels", {})[f"{nb}::widget{i}"] = {
         "latency": statistics.median(latencies), "latencies": latencies, "split": split,
-        "stages": staged, "images": images, "load_1min": os.getloadavg()[0],
+        "stages": staged, "stages_each": stages, "images": images,
+        "load_1min": os.getloadavg()[0],
         "measured": time.strftime("%Y-%m-%d %H:%M:%S")}
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
