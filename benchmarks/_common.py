@@ -117,11 +117,17 @@ def drum_widget_update(**values):
 
 
 # --- the slider panels: one move split into solve, draw and encode ------------------------
+#: the panels that send their figure as tiles, one per axes (brakelab.widgets.panel.
+#: FigureView with grid=...): their encode is that of the tiles a move changed
+TILED = {"closed_form": (2, 2)}
+
+
 def panels() -> dict:
     """For each slider panel: ``(solve(k), kept_figure())`` where ``solve(k)`` is the
     solving half of one move for the k-th of two neighbouring slider positions (one
     slider step apart, as a student moves) and returns the arguments of the kept
-    figure's draw; the figure is the panel's own (brakelab.widgets.*)."""
+    figure's draw; the figure is the panel's own (brakelab.widgets.*); how it is sent
+    is in :data:`TILED`."""
     from brakelab.widgets import brakes as WB
     from brakelab.widgets import car as WC
     from brakelab.widgets import closed_form as WF
