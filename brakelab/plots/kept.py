@@ -53,8 +53,9 @@ def png_bytes(rgb, level: int = PNG_LEVEL) -> bytes:
     import numpy as np
 
     h, w, _ = rgb.shape
-    raw = np.zeros((h, 1 + 3 * w), np.uint8)   # each row: filter byte 0, then RGB
-    raw[:, 1:] = np.asarray(rgb).reshape(h, 3 * w)
+    raw = np.empty((h, 1 + 3 * w), np.uint8)   # each row: filter byte 0, then RGB
+    raw[:, 0] = 0
+    raw[:, 1:].reshape(h, w, 3)[...] = rgb      # one pass, whatever rgb's strides
 
     def chunk(kind: bytes, body: bytes) -> bytes:
         return (struct.pack(">I", len(body)) + kind + body
@@ -335,17 +336,17 @@ class KeptFigure:
         import numpy as np
 
         self.timings["encode"] = 0.0
-        rgb = self._buffer()[..., :3]
+        buf = self._buffer()
+        whole = buf.view(np.uint32)[..., 0]      # one word a pixel: a quick comparison
         for k, box in enumerate(boxes):
             t0 = time.perf_counter()
             key = (box[0].start, box[0].stop, box[1].start, box[1].stop)
-            px = rgb[box]
             old = self._tiles.get(key)
-            if old is not None and np.array_equal(old, px):
+            if old is not None and np.array_equal(old, whole[box]):
                 self.timings["encode"] += time.perf_counter() - t0
                 continue
-            self._tiles[key] = px.copy()
-            png = png_bytes(px)
+            self._tiles[key] = whole[box].copy()
+            png = png_bytes(buf[box][..., :3])
             self.timings["encode"] += time.perf_counter() - t0
             yield k, png
 
