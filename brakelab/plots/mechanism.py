@@ -99,21 +99,21 @@ def html_player(run, frames=40, t_max=None, exaggerate=40.0, interval_ms=120, dp
     script). Nothing is loaded from anywhere: no stylesheet, font or script link. Without
     script (an untrusted notebook) the first frame shows."""
     import base64
-    import io
     import json
     import uuid
 
     t_max = t_max or min(run.t[-1], 0.2)
     ts = np.linspace(0, t_max, frames)
     idx = np.searchsorted(run.t, ts).clip(0, len(run.t) - 1)
-    fig, ax = plt.subplots(figsize=(4.6, 5.4), layout="constrained")
+    from brakelab.plots.render import savefig_bytes
+
     uris = []
-    for i in idx:
+    for i in idx:   # a new figure a frame: each frame's picture depends on its sample alone
+        fig, ax = plt.subplots(figsize=(4.6, 5.4), layout="constrained")  # (kept on disk)
         draw(run, int(i), ax=ax, exaggerate=exaggerate)
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None})
-        uris.append("data:image/png;base64," + base64.b64encode(buf.getvalue()).decode())
-    plt.close(fig)
+        png = savefig_bytes(fig, "png", dpi=dpi, metadata={"Software": None})
+        plt.close(fig)
+        uris.append("data:image/png;base64," + base64.b64encode(png).decode())
     uid = "bl" + uuid.uuid5(uuid.NAMESPACE_OID, f"{t_max}-{frames}-{len(run.t)}").hex[:10]
     labels = [f"t = {t:.3f} s" for t in run.t[idx]]
     return f"""<div id="{uid}" style="display:inline-block;text-align:center">

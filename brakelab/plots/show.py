@@ -12,15 +12,14 @@ DPI = 90   # the stored notebooks carry every picture: enough to read, small on 
 
 def figure(tid: str, fig, caption: str) -> None:
     """Display ``fig`` and ``caption`` (Markdown) for the target ``tid`` (e.g. ``B.fig7``)."""
-    import io
-
     import matplotlib.pyplot as plt
     from IPython.display import Image, Markdown, display
 
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight", metadata={"Software": None})
+    from brakelab.plots.render import savefig_bytes
+
+    png = savefig_bytes(fig, "png", dpi=DPI, bbox_inches="tight", metadata={"Software": None})
     plt.close(fig)
-    display(Image(data=buf.getvalue(), format="png"))
+    display(Image(data=png, format="png"))
     display(Markdown(f"**{_title(tid)}** {caption}"))
 
 

@@ -19,7 +19,8 @@ import re
 import traceback
 from pathlib import Path
 
-from brakelab.jsonio import atomic_write_text, dumps
+from brakelab.jsonio import atomic_write_bytes, atomic_write_text, dumps
+from brakelab.report import claim_cache
 from brakelab.report.registry import BASES, STATUSES, Context, Result, registered, sentences
 from brakelab.report.targets import Target, scored, targets
 
@@ -104,9 +105,32 @@ def run_claims(out: Path, only: str | None = None, log=None, ids=None,
         raise KeyError(f"claims registered for IDs not in targets.toml: {unknown}")
     results: dict[str, Result] = {}
     done: set = set()
+    with _report_style():
+        _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done)
+    return [_row(t, results.get(tid)) for tid, t in tg.items() if wanted_id(tid, only, ids)]
 
+
+def wanted_id(tid, only, ids) -> bool:
+    return (not only or tid.startswith(only)) and (ids is None or tid in ids)
+
+
+def _report_style():
+    """matplotlib's settings as its configuration file gives them, whoever calls (a
+    notebook's inline backend changes the figure size, resolution and background), and
+    stable SVG ids: the report's figures are the same files from the CLI and a chapter."""
+    import matplotlib
+
+    rc = {k: v for k, v in matplotlib.rcParamsOrig.items()
+          if not k.startswith("backend") and k != "interactive"}
+    rc["svg.hashsalt"] = "brakelab"
+    return matplotlib.rc_context(rc=rc)
+
+
+def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done):
+    """Run (or load, :mod:`brakelab.report.claim_cache`) each wanted claim function
+    once, filling ``results``."""
     def wanted(tid):
-        return (not only or tid.startswith(only)) and (ids is None or tid in ids)
+        return wanted_id(tid, only, ids)
 
     todo = []
     for tid in tg:
@@ -117,15 +141,27 @@ def run_claims(out: Path, only: str | None = None, log=None, ids=None,
         if tid in done:
             continue
         func = reg[tid][1]
-        try:
-            res = func(ctx)
-            if not isinstance(res, dict):
-                res = {group[0]: res}
-        except Exception as e:  # a broken claim is a failed claim, with its reason
-            tb = traceback.format_exc(limit=3).strip().splitlines()[-1]
-            res = {i: Result(None, "fail", f"claim function raised: {tb}") for i in group}
-            if log:
-                log(f"{tid}: {type(e).__name__}: {e}")
+        kept_at = claim_cache.entry_path(func, ctx.formats)
+        kept = claim_cache.load(kept_at, func)
+        if kept is not None:       # the same code, data and libraries: the same result
+            res, files = kept
+            for rel, data in files.items():
+                (out / rel).parent.mkdir(parents=True, exist_ok=True)
+                atomic_write_bytes(out / rel, data)
+        else:
+            claim_cache.STATS["miss"] += 1
+            ctx.written.clear()
+            try:
+                res = func(ctx)
+                if not isinstance(res, dict):
+                    res = {group[0]: res}
+                claim_cache.store(kept_at, func, res,
+                                  {rel: (out / rel).read_bytes() for rel in ctx.written})
+            except Exception as e:  # a broken claim is a failed claim, with its reason
+                tb = traceback.format_exc(limit=3).strip().splitlines()[-1]
+                res = {i: Result(None, "fail", f"claim function raised: {tb}") for i in group}
+                if log:
+                    log(f"{tid}: {type(e).__name__}: {e}")
         for i in group:
             done.add(i)
             if i not in res:
@@ -133,7 +169,6 @@ def run_claims(out: Path, only: str | None = None, log=None, ids=None,
         results.update(res)
         if progress is not None:
             progress(n + 1, len(todo), tid)
-    return [_row(t, results.get(tid)) for tid, t in tg.items() if wanted(tid)]
 
 
 def _jsonable(x):

@@ -135,6 +135,8 @@ class Context:
 
     out: Path
     formats: tuple = ("png", "svg")
+    #: the files written so far, relative to ``out`` (kept with the claim's result)
+    written: list = field(default_factory=list)
 
     def figure(self, name: str, fig) -> list[str]:
         """Save a matplotlib figure as ``figures/NAME.{png,svg}``; return the paths."""
@@ -144,11 +146,14 @@ class Context:
         d.mkdir(parents=True, exist_ok=True)
         paths = []
         try:
-            for ext in self.formats:
-                buf = io.BytesIO()
-                fig.savefig(buf, format=ext, dpi=110, metadata=_metadata(ext))
-                atomic_write_bytes(d / f"{name}.{ext}", buf.getvalue())
+            from brakelab.plots.render import render
+
+            files = render(fig, [(ext, dict(dpi=110, metadata=_metadata(ext)))
+                                 for ext in self.formats])
+            for ext, data in zip(self.formats, files, strict=True):
+                atomic_write_bytes(d / f"{name}.{ext}", data)
                 paths.append(f"figures/{name}.{ext}")
+                self.written.append(f"figures/{name}.{ext}")
         finally:
             plt.close(fig)
         return paths
@@ -164,6 +169,7 @@ class Context:
         w.writerow(header)
         w.writerows(rows)
         atomic_write_text(d / f"{name}.csv", f.getvalue())
+        self.written.append(f"tables/{name}.csv")
         return f"tables/{name}.csv"
 
 
