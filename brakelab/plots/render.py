@@ -5,8 +5,9 @@ time on once the numbers are cached. :func:`savefig_bytes` returns what
 ``fig.savefig(buffer, format=..., **kw)`` writes, and keeps it under
 ``$BRAKELAB_CACHE/figures`` keyed by a hash of
 
-- the figure itself: its pickle (every artist, its data, text and properties; the
-  transforms' links to their parents, which pickle as memory addresses, left out),
+- the figure itself: its pickle (every artist, its data, text and properties; what
+  does not reach the picture left out: the transforms' links to their parents, which
+  pickle as memory addresses, and pyplot's number of the figure),
 - the ``savefig`` arguments,
 - matplotlib's version and ``rcParams`` (read at draw time),
 - the source of :mod:`brakelab.plots` (functions a figure refers to by name, such as
@@ -50,18 +51,24 @@ def _plots_hash() -> str:
     return h.hexdigest()
 
 
+#: state that does not reach the picture: a transform's links to its parents (a dict
+#: keyed by ``id()``, different in every process; the parents are pickled where they
+#: are used), pyplot's number of the figure and whether pyplot manages it
+_IGNORED = {"TransformNode": ("_parents",), "Figure": ("_number", "_restore_to_pylab")}
+
+
 class _Fingerprint(pickle.Pickler):
-    """A pickler for hashing only: a transform's ``_parents`` (a dict keyed by
-    ``id()`` of the parents, different in every process) is dropped; the parents are
-    pickled where they are used."""
+    """A pickler for hashing only: the state of :data:`_IGNORED` is left out."""
 
     def reducer_override(self, obj):
+        from matplotlib.figure import Figure
         from matplotlib.transforms import TransformNode
 
-        if isinstance(obj, TransformNode):
-            state = obj.__getstate__()
-            state = {k: v for k, v in state.items() if k != "_parents"}
-            return copyreg.__newobj__, (type(obj),), state
+        for cls, drop in ((TransformNode, _IGNORED["TransformNode"]),
+                          (Figure, _IGNORED["Figure"])):
+            if isinstance(obj, cls) and type(obj).__reduce_ex__ is object.__reduce_ex__:
+                state = {k: v for k, v in obj.__getstate__().items() if k not in drop}
+                return copyreg.__newobj__, (type(obj),), state
         return NotImplemented
 
 
@@ -82,7 +89,7 @@ def figure_key(fig, specs) -> str | None:
                    for fmt, kw in specs]).encode())
     h.update(matplotlib.__version__.encode())
     h.update(repr(sorted((k, repr(v)) for k, v in matplotlib.rcParams.items()
-                         if not k.startswith("backend"))).encode())
+                         if not k.startswith("backend") and k != "interactive")).encode())
     h.update(_plots_hash().encode())
     return h.hexdigest()[:32]
 

@@ -79,7 +79,7 @@ def _rc_hash() -> str:
     import matplotlib
 
     items = sorted((k, repr(v)) for k, v in matplotlib.rcParams.items()
-                   if not k.startswith("backend"))
+                   if not k.startswith("backend") and k != "interactive")
     return hashlib.sha256(repr(items).encode()).hexdigest()
 
 
