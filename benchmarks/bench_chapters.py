@@ -5,7 +5,10 @@ cold run filled: generated code, compiled solvers, heavy results).
     .venv/bin/python benchmarks/run.py -k bench_chapters      # ~5-10 min on 2 cores
 
 The notebooks are read from the repository and executed in a temporary folder; nothing
-is written back. The target (issue 14): Run All <= 10 s per chapter, warm.
+is written back. The target (issue 14): Run All <= 10 s per chapter, warm. Its peer in
+the same run, *floor*: Run All of a notebook of one cell that imports what the chapters
+import (a fresh kernel, numpy, scipy, sympy, matplotlib, pint, the claim modules) and
+does nothing else: what a warm chapter cannot go below.
 """
 
 import os
@@ -51,3 +54,17 @@ def test_run_all_cold_then_warm(benchmark, nb, cache, tmp_path):
     _run_all(nb, cache, tmp_path)
     benchmark.extra_info["cold_s"] = time.perf_counter() - t0
     benchmark.pedantic(_run_all, (nb, cache, tmp_path), rounds=1, iterations=1)
+
+
+_FLOOR_CELL = ("import brakelab.numeric.drum_brake, brakelab.numeric.disc_brake, "
+               "brakelab.numeric.car, brakelab.plots.drum_brake, brakelab.plots.show\n"
+               "from brakelab.report.registry import registered\nregistered()")
+
+
+def test_run_all_floor(benchmark, cache, tmp_path):
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(_FLOOR_CELL)]
+    path = tmp_path / "floor.ipynb"
+    nbformat.write(nb, path)
+    _run_all(path, cache, tmp_path)
+    benchmark.pedantic(_run_all, (path, cache, tmp_path), rounds=2, iterations=1)

@@ -3,10 +3,13 @@
     .venv/bin/python benchmarks/run.py -k bench_reproduce
 
 Each round is a fresh process (``python -m brakelab.cli reproduce``) writing to a
-temporary folder: *cold* with an empty cache folder (every derivation runs), *warm*
-with the cache folder the cold run filled (no derivation runs; the code generation,
-the simulations and the figures do). The exit status is not checked (1 means a
-claim fails, which is a result, not an error); a crash (status > 1) fails.
+temporary folder: *cold* with an empty cache folder (every derivation, simulation and
+figure runs), *warm* with the cache folder the cold run filled (every claim's result
+and files loaded: :mod:`brakelab.report.claim_cache`). Its peer in the same run,
+*floor*, is the process that only imports what the report imports (every claim module,
+so numpy, scipy, sympy, matplotlib, pint) and exits: what a warm run cannot go below.
+The exit status is not checked (1 means a claim fails, which is a result, not an
+error); a crash (status > 1) fails.
 """
 
 import os
@@ -46,3 +49,15 @@ def test_reproduce_warm(benchmark, tmp_path, filled_cache):
     def warm():
         _reproduce(tmp_path / f"out{next(n)}", filled_cache)
     benchmark.pedantic(warm, rounds=2, iterations=1)
+
+
+_FLOOR = ("from brakelab.report.registry import registered; registered(); "
+          "import brakelab.report.build")
+
+
+def test_reproduce_warm_floor(benchmark, filled_cache):
+    env = {**os.environ, "BRAKELAB_CACHE": str(filled_cache), "MPLBACKEND": "Agg"}
+
+    def floor():
+        subprocess.run([sys.executable, "-c", _FLOOR], env=env, check=True)
+    benchmark.pedantic(floor, rounds=3, iterations=1)

@@ -41,16 +41,22 @@ HERE = Path(__file__).resolve().parent
 BASELINE = HERE / "baseline.json"
 BOOK = HERE.parent / "book" / "performance"
 
-#: speed targets (issue 14): (figure or prefix*, limit [s], what); a figure meets its
-#: target when its median is at most the limit
+#: speed targets (issue 14): (figure or prefix*, limit [s], what, peer figure or None);
+#: a figure meets its target when its median is at most the limit; the peer, measured
+#: in the same run, is what the figure cannot go below (the import floor)
 TARGETS = [
-    ("browser::*", 0.100, "slider move -> updated plot in the DOM, JupyterLab in Chromium"),
-    ("bench_widgets::test_move[*", 0.100, "one slider move in-process (solve, draw, encode)"),
-    ("bench_widgets::test_solve[paper_A]", 0.020, "paper A panel: solve"),
-    ("bench_widgets::test_draw[paper_A]", 0.030, "paper A panel: draw"),
-    ("bench_chapters::*", 10.0, "Run All of a chapter, warm cache"),
-    ("bench_reproduce::test_reproduce_warm", 10.0, "brakelab reproduce, warm cache"),
-    ("bench_reproduce::test_reproduce_cold", 60.0, "brakelab reproduce, cold cache"),
+    ("browser::*", 0.100, "slider move -> updated plot in the DOM, JupyterLab in Chromium",
+     None),
+    ("bench_widgets::test_move[*", 0.100, "one slider move in-process (solve, draw, encode)",
+     None),
+    ("bench_widgets::test_solve[paper_A]", 0.020, "paper A panel: solve", None),
+    ("bench_widgets::test_draw[paper_A]", 0.030, "paper A panel: draw", None),
+    ("bench_chapters::test_run_all_cold_then_warm[*", 10.0, "Run All of a chapter, warm cache",
+     "bench_chapters::test_run_all_floor"),
+    ("bench_reproduce::test_reproduce_warm", 10.0, "brakelab reproduce, warm cache",
+     "bench_reproduce::test_reproduce_warm_floor"),
+    ("bench_reproduce::test_reproduce_cold", 60.0, "brakelab reproduce, cold cache",
+     "bench_reproduce::test_reproduce_warm"),
 ]
 #: ratio targets: (slow figure, fast figure, minimum slow/fast, what)
 RATIO_TARGETS = [
@@ -137,12 +143,14 @@ def _matches(name: str, pattern: str) -> bool:
 def target_lines(res: dict) -> list[str]:
     """One line per speed target whose figures were measured: met or missed."""
     out = []
-    for pattern, limit, what in TARGETS:
+    for pattern, limit, what, peer in TARGETS:
         for name in sorted(n for n in res if _matches(n, pattern)):
             v = res[name]["median"]
             which = name.split("::", 1)[1]
+            vs = (f"; peer {peer.split('::', 1)[1]} {fmt(res[peer]['median']).strip()}"
+                  if peer in res else "")
             out.append(f"  {'met   ' if v <= limit else 'MISSED'} {what} ({which}): "
-                       f"{fmt(v).strip()} (target {fmt(limit).strip()})")
+                       f"{fmt(v).strip()} (target {fmt(limit).strip()}{vs})")
     for slow, fast, ratio, what in RATIO_TARGETS:
         if slow in res and fast in res:
             r = res[slow]["median"] / res[fast]["median"]
@@ -157,10 +165,12 @@ def target_lines(res: dict) -> list[str]:
 def target_table(res: dict) -> list[str]:
     """Markdown rows: every target with its measured figure (and its peer's, for ratios)."""
     L = ["| target | figure | measured | limit | |", "|---|---|---|---|---|"]
-    for pattern, limit, what in TARGETS:
+    for pattern, limit, what, peer in TARGETS:
         for name in sorted(n for n in res if _matches(n, pattern)):
             v = res[name]["median"]
-            L.append(f"| {what} | `{name.split('::', 1)[1]}` | {fmt(v).strip()} | "
+            vs = (f" vs peer `{peer.split('::', 1)[1]}` {fmt(res[peer]['median']).strip()}"
+                  if peer in res else "")
+            L.append(f"| {what} | `{name.split('::', 1)[1]}`{vs} | {fmt(v).strip()} | "
                      f"{fmt(limit).strip()} | {'met' if v <= limit else '**missed**'} |")
     for slow, fast, ratio, what in RATIO_TARGETS:
         if slow in res and fast in res:
