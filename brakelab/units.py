@@ -34,8 +34,17 @@ class UnitError(BrakelabError, ValueError):
 
 @functools.cache
 def registry() -> pint.UnitRegistry:
-    """The shared :class:`pint.UnitRegistry` (created on first use)."""
-    ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
+    """The shared :class:`pint.UnitRegistry` (created on first use). pint keeps its
+    parsed unit definitions under ``$BRAKELAB_CACHE/pint`` (pint's own cache, keyed by
+    the definition files' content): a warm process loads them instead of parsing."""
+    from brakelab.cache import cache_dir
+
+    d = cache_dir()
+    kw = {"cache_folder": d / "pint"} if d is not None else {}
+    try:
+        ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True, **kw)
+    except OSError:      # a cache folder that cannot be written: parse the definitions
+        ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
     ureg.formatter.default_format = "~P"
     return ureg
 
