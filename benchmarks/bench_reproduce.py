@@ -19,8 +19,16 @@ import sys
 import pytest
 
 
-def _reproduce(out, cache):
+def _env(cache):
+    # the benchmarks' process switches the results cache off (conftest.py); a warm
+    # reproduce is the one a user runs, with it on
     env = {**os.environ, "BRAKELAB_CACHE": str(cache), "MPLBACKEND": "Agg"}
+    env.pop("BRAKELAB_RESULTS", None)
+    return env
+
+
+def _reproduce(out, cache):
+    env = _env(cache)
     p = subprocess.run([sys.executable, "-m", "brakelab.cli", "reproduce", "--out", str(out)],
                        env=env, capture_output=True, text=True)
     assert p.returncode in (0, 1), p.stderr[-2000:]
@@ -56,7 +64,7 @@ _FLOOR = ("from brakelab.report.registry import registered; registered(); "
 
 
 def test_reproduce_warm_floor(benchmark, filled_cache):
-    env = {**os.environ, "BRAKELAB_CACHE": str(filled_cache), "MPLBACKEND": "Agg"}
+    env = _env(filled_cache)
 
     def floor():
         subprocess.run([sys.executable, "-c", _FLOOR], env=env, check=True)

@@ -6,29 +6,29 @@ Speed targets (issue 14), each against its limit or its peer in the same run:
 | slider move -> updated plot in the DOM, JupyterLab in Chromium | `B_closed_form.ipynb::widget0` | 809.500 ms | 100.000 ms | **missed** |
 | slider move -> updated plot in the DOM, JupyterLab in Chromium | `B_multibody_disc.ipynb::widget0` | 106.200 ms | 100.000 ms | **missed** |
 | slider move -> updated plot in the DOM, JupyterLab in Chromium | `B_multibody_drum.ipynb::widget0` | 75.100 ms | 100.000 ms | met |
-| one slider move in-process (solve, draw, encode) | `test_move[closed_form]` | 53.847 ms | 100.000 ms | met |
-| one slider move in-process (solve, draw, encode) | `test_move[disc]` | 16.347 ms | 100.000 ms | met |
-| one slider move in-process (solve, draw, encode) | `test_move[drum]` | 11.442 ms | 100.000 ms | met |
-| one slider move in-process (solve, draw, encode) | `test_move[paper_A]` | 109.008 ms | 100.000 ms | **missed** |
-| paper A panel: solve | `test_solve[paper_A]` | 92.470 ms | 20.000 ms | **missed** |
-| paper A panel: draw | `test_draw[paper_A]` | 7.638 ms | 30.000 ms | met |
-| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[A_differential_brake]` | 6758.686 ms | 10.00 s | met |
-| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_closed_form]` | 6272.995 ms | 10.00 s | met |
-| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_disc]` | 6475.281 ms | 10.00 s | met |
-| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_drum]` | 12.54 s | 10.00 s | **missed** |
-| brakelab reproduce, warm cache | `test_reproduce_warm` | 16.66 s | 10.00 s | **missed** |
-| brakelab reproduce, cold cache | `test_reproduce_cold` | 45.60 s | 60.00 s | met |
-| TKT-300 braking >= 10x faster than the hand-written RK45 | `test_drum_solve_brakelab` 10.736 ms vs peer `test_drum_solve_hand_rk45` 306.975 ms | 28.6x | >= 10x | met |
-| brakelab simulate drum-brake --json <= 1.5x importing numpy + scipy + matplotlib | `test_startup_brakelab` 1068.397 ms vs peer `test_startup_imports` 940.328 ms | 1.14x | <= 1.5x | met |
+| one slider move in-process (solve, draw, encode) | `test_move[closed_form]` | 50.281 ms | 100.000 ms | met |
+| one slider move in-process (solve, draw, encode) | `test_move[disc]` | 16.638 ms | 100.000 ms | met |
+| one slider move in-process (solve, draw, encode) | `test_move[drum]` | 11.067 ms | 100.000 ms | met |
+| one slider move in-process (solve, draw, encode) | `test_move[paper_A]` | 110.423 ms | 100.000 ms | **missed** |
+| paper A panel: solve | `test_solve[paper_A]` | 85.811 ms | 20.000 ms | **missed** |
+| paper A panel: draw | `test_draw[paper_A]` | 7.407 ms | 30.000 ms | met |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[A_differential_brake]` vs peer `test_run_all_floor` 9110.852 ms | 18.16 s | 10.00 s | **missed** |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_closed_form]` vs peer `test_run_all_floor` 9110.852 ms | 23.18 s | 10.00 s | **missed** |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_disc]` vs peer `test_run_all_floor` 9110.852 ms | 15.20 s | 10.00 s | **missed** |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_drum]` vs peer `test_run_all_floor` 9110.852 ms | 17.12 s | 10.00 s | **missed** |
+| brakelab reproduce, warm cache | `test_reproduce_warm` vs peer `test_reproduce_warm_floor` 1647.082 ms | 78.52 s | 10.00 s | **missed** |
+| brakelab reproduce, cold cache | `test_reproduce_cold` vs peer `test_reproduce_warm` 78.52 s | 307.34 s | 60.00 s | **missed** |
+| TKT-300 braking >= 10x faster than the hand-written RK45 | `test_drum_solve_brakelab` 19.442 ms vs peer `test_drum_solve_hand_rk45` 580.457 ms | 29.9x | >= 10x | met |
+| brakelab simulate drum-brake --json <= 1.5x importing numpy + scipy + matplotlib | `test_startup_brakelab` 1282.476 ms vs peer `test_startup_imports` 906.406 ms | 1.41x | <= 1.5x | met |
 
 Slider panels, one move:
 
 | panel | solve | draw | encode | move (in-process) |
 |---|---|---|---|---|
-| closed_form | 0.39 us | 34.964 ms | 11.720 ms | 53.847 ms |
-| disc | 7.568 ms | 2.186 ms | 5.027 ms | 16.347 ms |
-| drum | 1.709 ms | 2.196 ms | 6.421 ms | 11.442 ms |
-| paper_A | 92.470 ms | 7.638 ms | 13.612 ms | 109.008 ms |
+| closed_form | 0.38 us | 38.227 ms | 11.882 ms | 50.281 ms |
+| disc | 7.908 ms | 2.402 ms | 5.168 ms | 16.638 ms |
+| drum | 1.851 ms | 2.275 ms | 6.119 ms | 11.067 ms |
+| paper_A | 85.811 ms | 7.407 ms | 13.374 ms | 110.423 ms |
 
 In JupyterLab in headless Chromium (tests/browser/test_browser_lab.py): slider released -> new figure in the DOM, and the split the panel reported for that move (transfer and paint = the rest):
 
@@ -53,10 +53,11 @@ Every benchmark (median):
 | `bench_car::test_simulate_standard` | 261.607 ms |
 | `bench_car::test_widget_figure` | 356.105 ms |
 | `bench_car::test_widget_update` | 165.555 ms |
-| `bench_chapters::test_run_all_cold_then_warm[A_differential_brake]` | 6758.686 ms |
-| `bench_chapters::test_run_all_cold_then_warm[B_closed_form]` | 6272.995 ms |
-| `bench_chapters::test_run_all_cold_then_warm[B_multibody_disc]` | 6475.281 ms |
-| `bench_chapters::test_run_all_cold_then_warm[B_multibody_drum]` | 12.54 s |
+| `bench_chapters::test_run_all_cold_then_warm[A_differential_brake]` | 18.16 s |
+| `bench_chapters::test_run_all_cold_then_warm[B_closed_form]` | 23.18 s |
+| `bench_chapters::test_run_all_cold_then_warm[B_multibody_disc]` | 15.20 s |
+| `bench_chapters::test_run_all_cold_then_warm[B_multibody_drum]` | 17.12 s |
+| `bench_chapters::test_run_all_floor` | 9110.852 ms |
 | `bench_closed_form::test_braking_time_scalar` | 28.48 us |
 | `bench_closed_form::test_braking_time_vector_1e5` | 278.20 us |
 | `bench_closed_form::test_derivations_cold` | 181.395 ms |
@@ -92,27 +93,28 @@ Every benchmark (median):
 | `bench_models::test_widget_drum_plot_only` | 264.089 ms |
 | `bench_models::test_widget_drum_reused_figure` | 106.202 ms |
 | `bench_models::test_widget_drum_solve_only` | 1.777 ms |
-| `bench_reproduce::test_reproduce_cold` | 45.60 s |
-| `bench_reproduce::test_reproduce_warm` | 16.66 s |
+| `bench_reproduce::test_reproduce_cold` | 307.34 s |
+| `bench_reproduce::test_reproduce_warm` | 78.52 s |
+| `bench_reproduce::test_reproduce_warm_floor` | 1647.082 ms |
 | `bench_studies::test_study_dask_local_cluster` | 99.414 ms |
 | `bench_studies::test_study_local_pool` | 42.739 ms |
 | `bench_studies::test_study_serial` | 34.858 ms |
-| `bench_widgets::test_draw[closed_form]` | 34.964 ms |
-| `bench_widgets::test_draw[disc]` | 2.186 ms |
-| `bench_widgets::test_draw[drum]` | 2.196 ms |
-| `bench_widgets::test_draw[paper_A]` | 7.638 ms |
-| `bench_widgets::test_encode[closed_form]` | 11.720 ms |
-| `bench_widgets::test_encode[disc]` | 5.027 ms |
-| `bench_widgets::test_encode[drum]` | 6.421 ms |
-| `bench_widgets::test_encode[paper_A]` | 13.612 ms |
-| `bench_widgets::test_move[closed_form]` | 53.847 ms |
-| `bench_widgets::test_move[disc]` | 16.347 ms |
-| `bench_widgets::test_move[drum]` | 11.442 ms |
-| `bench_widgets::test_move[paper_A]` | 109.008 ms |
-| `bench_widgets::test_solve[closed_form]` | 0.39 us |
-| `bench_widgets::test_solve[disc]` | 7.568 ms |
-| `bench_widgets::test_solve[drum]` | 1.709 ms |
-| `bench_widgets::test_solve[paper_A]` | 92.470 ms |
+| `bench_widgets::test_draw[closed_form]` | 38.227 ms |
+| `bench_widgets::test_draw[disc]` | 2.402 ms |
+| `bench_widgets::test_draw[drum]` | 2.275 ms |
+| `bench_widgets::test_draw[paper_A]` | 7.407 ms |
+| `bench_widgets::test_encode[closed_form]` | 11.882 ms |
+| `bench_widgets::test_encode[disc]` | 5.168 ms |
+| `bench_widgets::test_encode[drum]` | 6.119 ms |
+| `bench_widgets::test_encode[paper_A]` | 13.374 ms |
+| `bench_widgets::test_move[closed_form]` | 50.281 ms |
+| `bench_widgets::test_move[disc]` | 16.638 ms |
+| `bench_widgets::test_move[drum]` | 11.067 ms |
+| `bench_widgets::test_move[paper_A]` | 110.423 ms |
+| `bench_widgets::test_solve[closed_form]` | 0.38 us |
+| `bench_widgets::test_solve[disc]` | 7.908 ms |
+| `bench_widgets::test_solve[drum]` | 1.851 ms |
+| `bench_widgets::test_solve[paper_A]` | 85.811 ms |
 | `browser::A_differential_brake.ipynb::widget0` | 386.300 ms |
 | `browser::B_closed_form.ipynb::widget0` | 809.500 ms |
 | `browser::B_multibody_disc.ipynb::widget0` | 106.200 ms |
@@ -122,21 +124,21 @@ Peers (median, and the ratio to brakelab in the same group; > 1 is slower):
 
 | group | version | median | x brakelab |
 |---|---|---|---|
-| TKT-300 solve | `test_drum_solve_brakelab` | 10.736 ms | 1.00 |
-| TKT-300 solve | `test_drum_solve_brakelab_scipy` | 113.079 ms | 10.53 |
-| TKT-300 solve | `test_drum_solve_hand_rk45` | 306.975 ms | 28.59 |
-| paper A rhs | `test_car_rhs[hand-written numpy]` | 2.12 us | 0.81 |
-| paper A rhs | `test_car_rhs[brakelab]` | 2.63 us | 1.00 |
-| paper A rhs | `test_car_rhs[pydy cython]` | 8.11 us | 3.08 |
-| paper A rhs | `test_car_rhs[pydy lambdify]` | 13.17 us | 5.01 |
-| paper A solve | `test_car_solve_pydy_integrate[cython]` | 34.356 ms | 0.47 |
-| paper A solve | `test_car_solve[hand-written numpy]` | 62.816 ms | 0.86 |
-| paper A solve | `test_car_solve[brakelab]` | 73.055 ms | 1.00 |
-| paper A solve | `test_car_solve_pydy_integrate[lambdify]` | 94.392 ms | 1.29 |
-| paper A solve | `test_car_solve_brakelab_simulate` | 114.269 ms | 1.56 |
-| paper A solve | `test_car_solve[pydy cython]` | 166.631 ms | 2.28 |
-| paper A solve | `test_car_solve[pydy lambdify]` | 244.434 ms | 3.35 |
-| start-up | `test_startup_imports` | 940.328 ms | 0.88 |
-| start-up | `test_startup_brakelab` | 1068.397 ms | 1.00 |
+| TKT-300 solve | `test_drum_solve_brakelab` | 19.442 ms | 1.00 |
+| TKT-300 solve | `test_drum_solve_brakelab_scipy` | 190.676 ms | 9.81 |
+| TKT-300 solve | `test_drum_solve_hand_rk45` | 580.457 ms | 29.86 |
+| paper A rhs | `test_car_rhs[hand-written numpy]` | 2.09 us | 0.78 |
+| paper A rhs | `test_car_rhs[brakelab]` | 2.68 us | 1.00 |
+| paper A rhs | `test_car_rhs[pydy cython]` | 7.88 us | 2.94 |
+| paper A rhs | `test_car_rhs[pydy lambdify]` | 13.28 us | 4.95 |
+| paper A solve | `test_car_solve[hand-written numpy]` | 106.723 ms | 0.86 |
+| paper A solve | `test_car_solve[brakelab]` | 124.060 ms | 1.00 |
+| paper A solve | `test_car_solve_pydy_integrate[lambdify]` | 138.479 ms | 1.12 |
+| paper A solve | `test_car_solve_pydy_integrate[cython]` | 149.193 ms | 1.20 |
+| paper A solve | `test_car_solve[pydy cython]` | 314.588 ms | 2.54 |
+| paper A solve | `test_car_solve[pydy lambdify]` | 359.207 ms | 2.90 |
+| paper A solve | `test_car_solve_brakelab_simulate` | 396.261 ms | 3.19 |
+| start-up | `test_startup_imports` | 906.406 ms | 0.71 |
+| start-up | `test_startup_brakelab` | 1282.476 ms | 1.00 |
 
-Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 2.95 before and 3.10 after (the machine is shared: the ratios to a peer in the same run are what to compare).
+Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 5.59 before and 2.17 after (the machine is shared: the ratios to a peer in the same run are what to compare).
