@@ -16,8 +16,8 @@ Speed targets (issue 14), each against its limit or its peer in the same run:
 | Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_closed_form]` vs peer `test_run_all_floor` 9110.852 ms | 23.18 s | 10.00 s | **missed** |
 | Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_disc]` vs peer `test_run_all_floor` 9110.852 ms | 15.20 s | 10.00 s | **missed** |
 | Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_drum]` vs peer `test_run_all_floor` 9110.852 ms | 17.12 s | 10.00 s | **missed** |
-| brakelab reproduce, warm cache | `test_reproduce_warm` vs peer `test_reproduce_warm_floor` 1647.082 ms | 78.52 s | 10.00 s | **missed** |
-| brakelab reproduce, cold cache | `test_reproduce_cold` vs peer `test_reproduce_warm` 78.52 s | 307.34 s | 60.00 s | **missed** |
+| brakelab reproduce, warm cache | `test_reproduce_warm` vs peer `test_reproduce_warm_floor` 1541.350 ms | 1860.247 ms | 10.00 s | met |
+| brakelab reproduce, cold cache | `test_reproduce_cold` vs peer `test_reproduce_warm` 1860.247 ms | 155.13 s | 60.00 s | **missed** |
 | TKT-300 braking >= 10x faster than the hand-written RK45 | `test_drum_solve_brakelab` 19.442 ms vs peer `test_drum_solve_hand_rk45` 580.457 ms | 29.9x | >= 10x | met |
 | brakelab simulate drum-brake --json <= 1.5x importing numpy + scipy + matplotlib | `test_startup_brakelab` 1282.476 ms vs peer `test_startup_imports` 906.406 ms | 1.41x | <= 1.5x | met |
 
@@ -93,9 +93,9 @@ Every benchmark (median):
 | `bench_models::test_widget_drum_plot_only` | 264.089 ms |
 | `bench_models::test_widget_drum_reused_figure` | 106.202 ms |
 | `bench_models::test_widget_drum_solve_only` | 1.777 ms |
-| `bench_reproduce::test_reproduce_cold` | 307.34 s |
-| `bench_reproduce::test_reproduce_warm` | 78.52 s |
-| `bench_reproduce::test_reproduce_warm_floor` | 1647.082 ms |
+| `bench_reproduce::test_reproduce_cold` | 155.13 s |
+| `bench_reproduce::test_reproduce_warm` | 1860.247 ms |
+| `bench_reproduce::test_reproduce_warm_floor` | 1541.350 ms |
 | `bench_studies::test_study_dask_local_cluster` | 99.414 ms |
 | `bench_studies::test_study_local_pool` | 42.739 ms |
 | `bench_studies::test_study_serial` | 34.858 ms |
@@ -141,4 +141,4 @@ Peers (median, and the ratio to brakelab in the same group; > 1 is slower):
 | start-up | `test_startup_imports` | 906.406 ms | 0.71 |
 | start-up | `test_startup_brakelab` | 1282.476 ms | 1.00 |
 
-Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 5.59 before and 2.17 after (the machine is shared: the ratios to a peer in the same run are what to compare).
+Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 1.50 before and 1.11 after (the machine is shared: the ratios to a peer in the same run are what to compare).
