@@ -12,10 +12,10 @@ Speed targets (issue 14), each against its limit or its peer in the same run:
 | one slider move in-process (solve, draw, encode) | `test_move[paper_A]` | 110.423 ms | 100.000 ms | **missed** |
 | paper A panel: solve | `test_solve[paper_A]` | 85.811 ms | 20.000 ms | **missed** |
 | paper A panel: draw | `test_draw[paper_A]` | 7.407 ms | 30.000 ms | met |
-| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[A_differential_brake]` vs peer `test_run_all_floor` 9110.852 ms | 18.16 s | 10.00 s | **missed** |
-| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_closed_form]` vs peer `test_run_all_floor` 9110.852 ms | 23.18 s | 10.00 s | **missed** |
-| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_disc]` vs peer `test_run_all_floor` 9110.852 ms | 15.20 s | 10.00 s | **missed** |
-| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_drum]` vs peer `test_run_all_floor` 9110.852 ms | 17.12 s | 10.00 s | **missed** |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[A_differential_brake]` vs peer `test_run_all_floor` 2050.743 ms | 5294.764 ms | 10.00 s | met |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_closed_form]` vs peer `test_run_all_floor` 2050.743 ms | 6127.960 ms | 10.00 s | met |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_disc]` vs peer `test_run_all_floor` 2050.743 ms | 4024.795 ms | 10.00 s | met |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_drum]` vs peer `test_run_all_floor` 2050.743 ms | 5499.057 ms | 10.00 s | met |
 | brakelab reproduce, warm cache | `test_reproduce_warm` vs peer `test_reproduce_warm_floor` 1541.350 ms | 1860.247 ms | 10.00 s | met |
 | brakelab reproduce, cold cache | `test_reproduce_cold` vs peer `test_reproduce_warm` 1860.247 ms | 155.13 s | 60.00 s | **missed** |
 | TKT-300 braking >= 10x faster than the hand-written RK45 | `test_drum_solve_brakelab` 19.442 ms vs peer `test_drum_solve_hand_rk45` 580.457 ms | 29.9x | >= 10x | met |
@@ -53,11 +53,11 @@ Every benchmark (median):
 | `bench_car::test_simulate_standard` | 261.607 ms |
 | `bench_car::test_widget_figure` | 356.105 ms |
 | `bench_car::test_widget_update` | 165.555 ms |
-| `bench_chapters::test_run_all_cold_then_warm[A_differential_brake]` | 18.16 s |
-| `bench_chapters::test_run_all_cold_then_warm[B_closed_form]` | 23.18 s |
-| `bench_chapters::test_run_all_cold_then_warm[B_multibody_disc]` | 15.20 s |
-| `bench_chapters::test_run_all_cold_then_warm[B_multibody_drum]` | 17.12 s |
-| `bench_chapters::test_run_all_floor` | 9110.852 ms |
+| `bench_chapters::test_run_all_cold_then_warm[A_differential_brake]` | 5294.764 ms |
+| `bench_chapters::test_run_all_cold_then_warm[B_closed_form]` | 6127.960 ms |
+| `bench_chapters::test_run_all_cold_then_warm[B_multibody_disc]` | 4024.795 ms |
+| `bench_chapters::test_run_all_cold_then_warm[B_multibody_drum]` | 5499.057 ms |
+| `bench_chapters::test_run_all_floor` | 2050.743 ms |
 | `bench_closed_form::test_braking_time_scalar` | 28.48 us |
 | `bench_closed_form::test_braking_time_vector_1e5` | 278.20 us |
 | `bench_closed_form::test_derivations_cold` | 181.395 ms |
@@ -141,4 +141,4 @@ Peers (median, and the ratio to brakelab in the same group; > 1 is slower):
 | start-up | `test_startup_imports` | 906.406 ms | 0.71 |
 | start-up | `test_startup_brakelab` | 1282.476 ms | 1.00 |
 
-Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 1.50 before and 1.11 after (the machine is shared: the ratios to a peer in the same run are what to compare).
+Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 0.24 before and 0.89 after (the machine is shared: the ratios to a peer in the same run are what to compare).
