@@ -41,7 +41,15 @@ def execute(path: Path, timeout: int = 600) -> float:
 
 
 def main(argv) -> int:
+    if any(a in ("-h", "--help") for a in argv):
+        print(__doc__.strip())
+        return 0
     paths = [Path(a) for a in argv] or sorted((ROOT / "notebooks").glob("*.ipynb"))
+    for p in paths:
+        if p.suffix != ".ipynb" or not p.is_file():
+            print(f"execute_notebooks: error: {p}: not a notebook file (NAME.ipynb)",
+                  file=sys.stderr)
+            return 2
     for p in paths:
         print(f"{p.name}: {execute(p):.1f} s")
     return 0

@@ -894,9 +894,28 @@ def fig12(ctx):
                                            "t_contact_s", "t_B_s", "energy_residual"],
                          _disc_ablation_rows()[1])
 
+    def disc_wits(cid):
+        return [r for r in _dmbs()["what_it_takes"] if r["claim"] == cid]
+
+    def disc_note(cid):
+        def u(name):
+            return f" {MD.SPECS[name].unit}" if MD.SPECS[name].unit else ""
+        needs = " or ".join(f"{r['input']} = {_e(r['needed'])}{u(r['input'])} "
+                            f"(plausible {_e(r['plausible_range'][0])}-"
+                            f"{_e(r['plausible_range'][1])}{u(r['input'])})"
+                            for r in disc_wits(cid) if r["needed"] is not None)
+        return disc.format(_dmbs()["claims"][cid]) + (
+            f" The paper's overshoot would need {needs}." if needs else "")
+
+    def disc_diag(cid):
+        # bounded unless some unknown input reaches the paper's value within its
+        # plausible range (then the paper's missing datum is what decides it)
+        return ("underdetermined" if any(r["plausible"] for r in disc_wits(cid))
+                else "bounded")
+
     def disc_result(cid, value):
-        return Result(value, None, disc.format(_dmbs()["claims"][cid]), "predicted",
-                      diagnosis="model", figures=[disc_tab],
+        return Result(value, None, disc_note(cid), "predicted",
+                      diagnosis=disc_diag(cid), figures=[disc_tab],
                       readings=_disc_readings(value, cid), criterion=DISC_CRITERION,
                       detail=n + " " + _disc_ablation_detail() + _disc_wit_text(cid)
                       + f"Multibody energy residual max {_dmbs()['audit']['energy_residual']:.1e}.")
