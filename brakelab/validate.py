@@ -108,9 +108,8 @@ def _drum(p) -> None:
             "cannot hold")
 
 
-def _disc(p) -> None:
-    from brakelab.numeric import disc_brake as C
-
+def _disc_geometry(p) -> None:
+    """What any model of the SIME 45K needs: the pads on the disc, the disc part of J."""
     _radii(p)
     if "D_disc" in p and p["R_o"] > p["D_disc"] / 2:
         n = _given(p, ("R_o", "D_disc"))
@@ -121,6 +120,12 @@ def _disc(p) -> None:
         raise ParameterError("D_disc", f"{p['D_disc']:g}", "m",
                              f"must be >= 2 R_o = {2 * p['R_o']:g} m (the pads on the disc)")
     _at_most(p, "J_disc", "J", "kg*m**2", "the disc is part of the reduced inertia")
+
+
+def _disc(p) -> None:
+    from brakelab.numeric import disc_brake as C
+
+    _disc_geometry(p)
     w_stick = p["v_eps"] / C.R_e(p)
     if not p["omega"] > w_stick:
         raise ParameterError("omega", f"{p['omega']:g}", "rad/s",
@@ -163,4 +168,5 @@ def _car_differential(p) -> None:
 
 
 _CHECKS = {"closed-form": _closed_form, "drum-brake": _drum, "disc-brake": _disc,
+           "disc-brake-mbs": _disc_geometry, "drum-brake-mbs": _drum,
            "car-differential": _car_differential}

@@ -233,6 +233,19 @@ def test_impossible_inputs(capsys, args, pattern):
     rejected(capsys, args, pattern)
 
 
+@pytest.mark.parametrize("args, pattern", [
+    (["simulate", "disc-brake-mbs", "--set", "R_i=0.2", "--set", "R_o=0.1"],
+     r"R_i = 0.2 m .*< R_o = 0.1 m"),
+    (["simulate", "disc-brake-mbs", "--set", "R_o=0.3", "--set", "D_disc=0.4"],
+     r"R_o = 0.3 m .*<= D_disc/2"),
+    (["simulate", "drum-brake-mbs", "--set", "J_drum=5", "--set", "J=1"],
+     r"J_drum = 5 kg\*m\*\*2 .*<= J = 1"),
+])
+def test_multibody_models_check_the_physics(capsys, args, pattern):
+    # the multibody models take the same physical checks as the models they extend
+    rejected(capsys, args, pattern)
+
+
 def test_check_params_uses_the_physics(tmp_path, capsys):
     f = tmp_path / "p.toml"
     f.write_text('[parameters]\nR_o = "0.1 m"\nR_i = "0.2 m"\n')

@@ -116,11 +116,18 @@ const w = app.shell.currentWidget;
 return (w && w.content && w.content.model && w.sessionContext) ? w.context.path : null;
 """
 
+#: starts Run All once the kernel is ready and answers then; the test waits for the cells
+#: itself (RUN_ALL_TIMEOUT), not the driver's script timeout: a cold cache's first Run All
+#: (derivations, machine code) may take minutes
 JS_RUN_ALL = """
 const done = arguments[arguments.length - 1];
 const app = window.jupyterapp, w = app.shell.currentWidget;
-w.sessionContext.ready.then(() => app.commands.execute('notebook:run-all-cells'))
-  .then(() => done('ok'), e => done('error: ' + e));
+window.__runAll = 'running';
+w.sessionContext.ready.then(() => {
+  app.commands.execute('notebook:run-all-cells')
+    .then(() => { window.__runAll = 'ok'; }, e => { window.__runAll = 'error: ' + e; });
+  done('ok');
+}, e => done('error: ' + e));
 """
 
 JS_STATE = """
@@ -136,7 +143,7 @@ for (let i = 0; i < model.cells.length; i++) {
   cells.push({index: i, count: c.executionCount, outputs: outs,
               source: c.sharedModel.getSource().slice(0, 80)});
 }
-return {status: kernel ? kernel.status : 'none', cells: cells};
+return {status: kernel ? kernel.status : 'none', cells: cells, runAll: window.__runAll};
 """
 
 JS_WIDGET_VIEWS = """
@@ -278,7 +285,9 @@ def test_notebook_runs_and_widgets_respond(lab_page, lab, nb, screenshots):
 
     def finished():
         s = d.execute_script(JS_STATE)
-        return s if s["status"] == "idle" and all(c["count"] for c in s["cells"]) else None
+        assert not s["runAll"].startswith("error"), f"{nb.name}: run all cells: {s['runAll']}"
+        return (s if s["runAll"] == "ok" and s["status"] == "idle"
+                and all(c["count"] for c in s["cells"]) else None)
 
     state = _wait(finished, RUN_ALL_TIMEOUT, step=1.0, what=f"{nb.name} to run all cells")
     run_time = time.monotonic() - t0

@@ -253,7 +253,9 @@ def _disc_readings(value, cid, name="lumped model (disc-brake)"):
 def _disc_ablation_rows():
     a = _dmbs()["ablation"]
     cases = list(a[0]["Kd"])
-    return cases, [[r["step"], *(f"{r['Kd'][c] - 1:.5f}" for c in cases),
+    # 4 decimals: an overshoot below 1e-4 is at the integration's tolerance (it moves
+    # from run to run with the generated code's rounding)
+    return cases, [[r["step"], *(f"{r['Kd'][c] - 1:.4f}" for c in cases),
                     f"{r['t_contact']:.5f}", f"{r['t_B']:.5f}", f"{r['energy_residual']:.1e}"]
                    for r in a]
 
@@ -281,7 +283,7 @@ def _disc_wit_text(cid):
                        + ("plausible" if r["plausible"] else "implausible")
                        + f", range {_e(lo)}-{_e(hi)})")
     return ("With the paper's elements (brakelab.numeric.disc_brake_mbs.what_it_takes, "
-            f"model {_dmbs()['claims'][cid]:.5f}) the paper's overshoot needs: "
+            f"model {_dmbs()['claims'][cid]:.4f}) the paper's overshoot needs: "
             + "; ".join(out) + ". ")
 
 
