@@ -147,3 +147,53 @@ def test_two_opposed_calipers_nearly_cancel():
     f3 = M.shaft_force(M.case("table5", arrangement="3"), t_end=0.2)
     assert f2["peak"] < 1e-3 * f3["peak"]
     assert f3["peak"] > 2 * M.run("table5", 0.2).static["F_static"].mean()
+
+
+# --- the compiled path (brakelab.numeric.compiled) --------------------------------------
+#: agreement of the compiled run with scipy's Radau run, both at rtol 1e-6. K_d
+#: (absolute): the overshoot of these runs is tiny (K_d - 1 ~ 1e-4) and read off the
+#: output points; against a run at 1000x tighter tolerances (where both paths agree to
+#: 1e-7) the compiled run is within 5e-6 and Radau within 4e-6 (Fig. 12 case 4), so they
+#: differ by < 1e-5; 3e-5 leaves room for other inputs and is ~1e-4 of the effect any
+#: Fig. 12 claim scores. t_contact (relative): Radau's sparse output points put the
+#: first contact up to ~6e-4 late; 2e-3. The other metrics (stop, steady forces, shaft
+#: force) are integrals or instants of the smooth sliding phase: 1e-4 relative.
+AGREE_KD = 3e-5
+AGREE_TC = 2e-3
+AGREE = 1e-4
+_KEYS = ("braking_time", "t_stop", "T_B_steady", "F_N_steady", "F_B_steady",
+         "shaft_force_peak")
+
+
+@pytest.mark.parametrize("changes,t_end", [({}, None), ({"arrangement": "1"}, 0.1)])
+def test_compiled_matches_scipy(changes, t_end):
+    p = M.case("fig12_case4", **changes)
+    a = M.simulate(p, t_end=t_end, method="compiled")
+    b = M.simulate(p, t_end=t_end, method="Radau")
+    assert a.info["method"] == "compiled" and b.info["method"] == "Radau"
+    assert a.stopped == b.stopped == (t_end is None) and a.held == b.held
+    ma, mb = a.metrics, b.metrics
+    assert abs(ma["Kd_torque"] - mb["Kd_torque"]) < AGREE_KD
+    for pad in ("pad_a", "pad_b"):
+        assert abs(ma["Kd"][pad] - mb["Kd"][pad]) < AGREE_KD
+    assert abs(ma["t_contact"] / mb["t_contact"] - 1) < AGREE_TC
+    rel = {k: abs(ma[k] / mb[k] - 1) for k in _KEYS if mb.get(k)}
+    assert rel and max(rel.values()) < AGREE, rel
+    assert abs(ma["energy_residual"]) < 1e-6   # the audit holds on the compiled path too
+
+
+def test_compiled_default_where_available_and_off_switch(monkeypatch):
+    p = M.case("fig12_case4")
+    assert M.simulate(p, t_end=0.05, method=None).info["method"] == "compiled"
+    assert M.simulate(p, t_end=0.05).info["method"] == "Radau"   # the report's default
+    monkeypatch.setenv("BRAKELAB_COMPILED", "off")
+    assert M.simulate(p, t_end=0.05, method=None).info["method"] == "Radau"
+
+
+def test_compiled_path_keeps_the_run_time_budget(monkeypatch):
+    # 600 evaluations (100 Dormand-Prince steps of ~26 us) cannot cover the braking
+    from brakelab.errors import BudgetError
+
+    monkeypatch.setattr(M, "MAX_RHS_COMPILED", 600)
+    with pytest.raises(BudgetError, match="budget of 600 evaluations is spent"):
+        M.simulate(M.case("fig12_case4"), method="compiled")

@@ -50,6 +50,10 @@ DATA = D1.DATA
 
 #: right-hand-side evaluations one run may take (a 1.7 s braking takes ~2e4 with Radau)
 MAX_RHS = 400_000
+#: the same for the compiled path (explicit steps bounded by the stability of the pins'
+#: and pads' modes, up to ~9.5 kHz: ~26 us a step whatever the tolerance, 5.5e5
+#: evaluations for Table 5's 1.7 s at ~0.5 us each): 3e6 is ~5 times that, <= ~2 s
+MAX_RHS_COMPILED = 3_000_000
 
 #: the lumped model's parameters and the new elements' (SI units)
 SPECS: dict[str, ParamSpec] = spec_table(
@@ -283,14 +287,18 @@ class DiscMBSRun:
 
 
 def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
-             atol_scale: float = 1.0, method: str = "auto",
+             atol_scale: float = 1.0, method: str | None = "auto",
              position: float | None = None) -> DiscMBSRun:
     """Simulate one braking with parameters ``p`` (see :data:`SPECS`, :func:`case`).
 
     ``t_end`` [s]: default until the disc stops. ``rtol``, ``atol_scale``: tolerances
     (:func:`convergence` tightens both tenfold). ``method``: ``"LSODA"``, ``"Radau"`` or
-    ``"auto"`` (Radau: the pins' modes, 4-8 kHz, make the runs stiff; LSODA takes 2-20x
-    longer). ``position``: the
+    ``"auto"`` (Radau: the pins' modes, 4-10 kHz, make the runs stiff; LSODA takes 2-20x
+    longer); ``"compiled"``: the generated right-hand side and the Dormand-Prince pair
+    in machine code (:mod:`brakelab.numeric.compiled`; its step is bounded by the
+    stability of those modes, ~26 us, so Table 5 to the stop takes ~0.25 s against
+    Radau's ~1.3 s); ``None``: ``"compiled"`` where it is available (numba installed,
+    not ``BRAKELAB_COMPILED=off``), else ``"auto"``. ``position``: the
     simulated caliper's angle on the disc [rad from the horizontal] (default the
     arrangement's; it sets the gravity along its pillar).
     """
@@ -338,7 +346,12 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
     t_r = p["rise_time"]
     T = brake_span("disc", p["J"], p["omega"], p["T_set"], p["T_R"], t_r, t_end,
                    4 * t_guess + 2 * t_r + 0.2)
-    budget = RhsBudget(MAX_RHS, "disc-brake-mbs",
+    if method is None:
+        from brakelab.numeric import compiled
+
+        method = "compiled" if compiled.available() else "auto"
+    budget = RhsBudget(MAX_RHS_COMPILED if method == "compiled" else MAX_RHS,
+                       "disc-brake-mbs",
                        f"the contact or the pins are too stiff for this span (k = "
                        f"{p['k']:g} N/m**1.5, d_p = {p['d_p']:g} m); soften them or shorten "
                        "--t-end", T)
@@ -357,9 +370,55 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
 
     stop.terminal = True
     stop.direction = -1
+    if method == "compiled":
+        t, y, stopped, outs, info = _integrate_compiled(G, extra, y0, T, rtol, atol, w_stop,
+                                                        budget)
+    else:
+        t, y, stopped, outs, info = _integrate_scipy(budget.wrap(rhs), jac, y0, T, rtol,
+                                                     atol, stop, method, f_rhs, extra, nq)
+    T_B = outs[:, nq]
+    N = outs[:, nq + 2: nq + 4].T
+    F_f = outs[:, nq + 4: nq + 6].T
+    held = None
+    if stopped:  # static friction carries mu_s / mu of the sliding torque of the same forces
+        held = bool(p["mu_s"] / p["mu"] * abs(T_B[-1]) >= abs(p["T_R"]))
+    run = DiscMBSRun(t, y, N, F_f, T_B, p, st, _names(var), pos, stopped=stopped, held=held,
+                     info=info)
+    run.metrics = metrics(run, G, vals)
+    return run
+
+
+def _integrate_compiled(G, extra, y0, T, rtol, atol, w_stop, budget):
+    """The compiled path (:mod:`brakelab.numeric.compiled`, as the multibody drum's): the
+    generated right-hand side (output ``nq + 1`` the power of the non-potential forces)
+    and the Dormand-Prince pair in machine code, the stop (the disc speed falling through
+    ``w_stop``) located on the step's interpolant, the outputs (T_B, the pad forces)
+    evaluated there too. Returns ``t, y, stopped, outputs, info``."""
+    from brakelab.numeric import compiled
+
+    nq = G["nq"]
+    n_o = nq + 6
+    with np.errstate(all="ignore"):
+        t, y, status, nfev = compiled.integrate(G["rhs"], nq, extra, 0.0, y0, T, rtol, atol,
+                                                0.01, nq, w_stop, max_steps=budget.steps(),
+                                                power=nq + 1, n_out=n_o)
+    if status == -2:
+        budget.spent(float(t[-1]))
+    if status < 0 or not np.isfinite(y).all():
+        raise SolverError(f"disc-brake-mbs integration failed: {compiled.STATUS.get(status)}; "
+                          "check the parameters (contact stiffness, gap, forces)")
+    out_f = compiled.outputs_function(G["rhs"], nq, len(extra), nq + 1, n_o)
+    with np.errstate(all="ignore"):
+        outs = out_f(np.ascontiguousarray(t), np.ascontiguousarray(y), np.asarray(extra, float))
+    return t, y, status == 1, outs, dict(nfev=int(nfev), njev=0, steps=len(t),
+                                         method="compiled")
+
+
+def _integrate_scipy(rhs, jac, y0, T, rtol, atol, stop, method, f_rhs, extra, nq):
+    """scipy's ``solve_ivp`` with the stop event; the outputs evaluated point by point."""
     try:
         with np.errstate(over="raise", invalid="ignore"):
-            sol = solve_ivp(budget.wrap(rhs), (0.0, T), y0, method=method, jac=jac, rtol=rtol,
+            sol = solve_ivp(rhs, (0.0, T), y0, method=method, jac=jac, rtol=rtol,
                             atol=atol, events=stop, max_step=0.01)
     except (FloatingPointError, OverflowError, ValueError, ZeroDivisionError,
             np.linalg.LinAlgError):
@@ -368,22 +427,13 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
     if sol.status < 0:
         raise SolverError(f"disc-brake-mbs integration failed: {sol.message}")
     t, y = sol.t, sol.y
-    yo = y[:n2].copy()
+    yo = y[:2 * nq].copy()
     yo[nq] = np.where(yo[nq] == 0.0, 1e-150, yo[nq])
     with np.errstate(invalid="ignore"):
         outs = np.atleast_2d(np.array(
             [f_rhs(tt, *yy, *extra) for tt, yy in zip(t.tolist(), yo.T.tolist(), strict=True)]))
-    T_B = outs[:, nq]
-    N = outs[:, nq + 2: nq + 4].T
-    F_f = outs[:, nq + 4: nq + 6].T
-    stopped = bool(sol.t_events[0].size)
-    held = None
-    if stopped:  # static friction carries mu_s / mu of the sliding torque of the same forces
-        held = bool(p["mu_s"] / p["mu"] * abs(T_B[-1]) >= abs(p["T_R"]))
-    run = DiscMBSRun(t, y, N, F_f, T_B, p, st, _names(var), pos, stopped=stopped, held=held,
-                     info=dict(nfev=sol.nfev, njev=sol.njev, steps=len(sol.t), method=method))
-    run.metrics = metrics(run, G, vals)
-    return run
+    return t, y, bool(sol.t_events[0].size), outs, dict(
+        nfev=sol.nfev, njev=sol.njev, steps=len(sol.t), method=method)
 
 
 def metrics(run: DiscMBSRun, G=None, vals=None) -> dict:
