@@ -23,6 +23,7 @@ from _common import (
 
 from brakelab.numeric import car as C
 from brakelab.numeric import disc_brake as DB
+from brakelab.numeric import disc_brake_mbs as MD
 from brakelab.numeric import drum_brake as D
 from brakelab.numeric import drum_brake_mbs as M
 
@@ -36,6 +37,7 @@ def warm():
     drum_widget_update()
     M.simulate(M.case("table4"), t_end=0.05)
     drum_widget_update(model="multibody")
+    MD.simulate(MD.case("table5"), t_end=0.05, method="compiled")
 
 
 # --- one right-hand-side evaluation -----------------------------------------------------
@@ -133,6 +135,33 @@ def test_sim_disc_brake(benchmark):
 
 def test_sim_disc_brake_scipy(benchmark):
     r = benchmark(DB.simulate, DB.case("table5"), method="LSODA")
+    assert r.stopped
+
+
+def test_sim_disc_brake_mbs_compiled(benchmark):
+    """The multibody SIME 45K (disc-brake-mbs), Table 5 inputs to the stop at ~1.7 s, on
+    the compiled path: explicit steps of ~26 us bounded by the stability of the pins'
+    and pads' modes (~9.5 kHz), ~5.5e5 evaluations."""
+    r = benchmark(MD.simulate, MD.case("table5"), method="compiled")
+    assert r.info["method"] == "compiled" and r.stopped
+
+
+def test_sim_disc_brake_mbs_scipy(benchmark):
+    """The same run on scipy's Radau (the model's default, the report's path); its peer."""
+    r = benchmark.pedantic(MD.simulate, (MD.case("table5"),), {"method": "Radau"}, rounds=3,
+                           iterations=1)
+    assert r.stopped
+
+
+def test_sim_disc_brake_mbs_case4_compiled(benchmark):
+    """Fig. 12 case 4 to the stop at ~0.16 s, compiled (the braking time sets the cost)."""
+    r = benchmark(MD.simulate, MD.case("fig12_case4"), method="compiled")
+    assert r.info["method"] == "compiled" and r.stopped
+
+
+def test_sim_disc_brake_mbs_case4_scipy(benchmark):
+    r = benchmark.pedantic(MD.simulate, (MD.case("fig12_case4"),), {"method": "Radau"},
+                           rounds=3, iterations=1)
     assert r.stopped
 
 
