@@ -147,15 +147,21 @@ def _generated(var: tuple) -> dict:
     jf = numeric_function(jac, args, name + "_jac",
                           "Jacobian of the accelerations over (q, u), row-major.",
                           f"{nq * 2 * nq}", modules="math")
+    # every function of the module on math's scalar functions: the module kept on disk
+    # holds them together, and one on numpy's would give the loaded right-hand side
+    # numpy's cos (another compiled module than the freshly derived one's, and slower
+    # on Python floats)
     E, eargs = S.energy_function(*var)
-    ef = numeric_function(E, eargs, name + "_energy", "Kinetic + potential energy.", "[J]")
+    ef = numeric_function(E, eargs, name + "_energy", "Kinetic + potential energy.", "[J]",
+                          modules="math")
     res, sj, sargs, _ = S.static_equations(*var)
     sf = numeric_function(res, sargs, name + "_static", "Static residuals.", f"{nq - 1}",
                           modules="math")
     sjf = numeric_function(sj, sargs, name + "_static_jac", "Their Jacobian.", "",
                            modules="math")
     pin = numeric_function(SD.pin_stiffness(), [SD.d_p, SD.L_p, SD.E_st, SD.G_st, SD.kappa_s],
-                           "k_pin", "Translational stiffness of a steel pin.", "[N/m]")
+                           "k_pin", "Translational stiffness of a steel pin.", "[N/m]",
+                           modules="math")
     return dict(rhs=f, jac=jf, energy=ef, static=sf, static_jac=sjf, pin=pin, nq=nq)
 
 
