@@ -154,28 +154,39 @@ def test_two_opposed_calipers_nearly_cancel():
 #: (absolute): the overshoot of these runs is tiny (K_d - 1 ~ 1e-4) and read off the
 #: output points; against a run at 1000x tighter tolerances (where both paths agree to
 #: 1e-7) the compiled run is within 5e-6 and Radau within 4e-6 (Fig. 12 case 4), so they
-#: differ by < 1e-5; 3e-5 leaves room for other inputs and is ~1e-4 of the effect any
-#: Fig. 12 claim scores. t_contact (relative): Radau's sparse output points put the
-#: first contact up to ~6e-4 late; 2e-3. The other metrics (stop, steady forces, shaft
-#: force) are integrals or instants of the smooth sliding phase: 1e-4 relative.
+#: differ by < 1e-5; 3e-5 leaves room for other inputs and is < 1e-3 of the smallest
+#: effect a Fig. 12 claim scores (paper B's K_d - 1 = 0.05, case 2). t_contact
+#: (relative): Radau's sparse output points put the first contact up to ~6e-4 late; 2e-3. The other metrics (stop, steady forces)
+#: are integrals or instants of the smooth sliding phase: 1e-4 relative. The
+#: shaft force's peak: as K_d, relative.
 AGREE_KD = 3e-5
 AGREE_TC = 2e-3
 AGREE = 1e-4
-_KEYS = ("braking_time", "t_stop", "T_B_steady", "F_N_steady", "F_B_steady",
-         "shaft_force_peak")
+_KEYS = ("braking_time", "t_stop", "T_B_steady", "F_N_steady", "F_B_steady")
 
 
-@pytest.mark.parametrize("changes,t_end", [({}, None), ({"arrangement": "1"}, 0.1)])
-def test_compiled_matches_scipy(changes, t_end):
-    p = M.case("fig12_case4", **changes)
+#: the base variant (the lumped model's structure) has no pins: the compiled steps are
+#: long (~0.1 ms) and the peak read off their interpolated points is ~9e-5 high against
+#: a 1000x tighter run (Radau ~1e-5 low): 2e-4, still < 0.5 % of that effect
+AGREE_KD_BASE = 2e-4
+
+
+@pytest.mark.parametrize("name,changes,t_end,kd_tol", [
+    ("fig12_case4", {}, None, AGREE_KD),
+    ("fig12_case4", {"arrangement": "1"}, 0.1, AGREE_KD),
+    ("table5", M.BASE_VARIANT, None, AGREE_KD_BASE)])
+def test_compiled_matches_scipy(name, changes, t_end, kd_tol):
+    p = M.case(name, **changes)
     a = M.simulate(p, t_end=t_end, method="compiled")
     b = M.simulate(p, t_end=t_end, method="Radau")
     assert a.info["method"] == "compiled" and b.info["method"] == "Radau"
     assert a.stopped == b.stopped == (t_end is None) and a.held == b.held
     ma, mb = a.metrics, b.metrics
-    assert abs(ma["Kd_torque"] - mb["Kd_torque"]) < AGREE_KD
+    assert abs(ma["Kd_torque"] - mb["Kd_torque"]) < kd_tol
     for pad in ("pad_a", "pad_b"):
-        assert abs(ma["Kd"][pad] - mb["Kd"][pad]) < AGREE_KD
+        assert abs(ma["Kd"][pad] - mb["Kd"][pad]) < kd_tol
+    # the shaft force's peak comes with the torque's (relative: the same tolerance)
+    assert abs(ma["shaft_force_peak"] / mb["shaft_force_peak"] - 1) < kd_tol
     assert abs(ma["t_contact"] / mb["t_contact"] - 1) < AGREE_TC
     rel = {k: abs(ma[k] / mb[k] - 1) for k in _KEYS if mb.get(k)}
     assert rel and max(rel.values()) < AGREE, rel
