@@ -156,9 +156,9 @@ def test_two_opposed_calipers_nearly_cancel():
 #: 1e-7) the compiled run is within 5e-6 and Radau within 4e-6 (Fig. 12 case 4), so they
 #: differ by < 1e-5; 3e-5 leaves room for other inputs and is < 1e-3 of the smallest
 #: effect a Fig. 12 claim scores (paper B's K_d - 1 = 0.05, case 2). t_contact
-#: (relative): Radau's sparse output points put the first contact up to ~6e-4 late; 2e-3. The other metrics (stop, steady forces)
-#: are integrals or instants of the smooth sliding phase: 1e-4 relative. The
-#: shaft force's peak: as K_d, relative.
+#: (relative): Radau's sparse output points put the first contact up to ~6e-4 late;
+#: 2e-3. The other metrics (stop, steady forces) are integrals or instants of the
+#: smooth sliding phase: 1e-4 relative. The shaft force's peak: as K_d, relative.
 AGREE_KD = 3e-5
 AGREE_TC = 2e-3
 AGREE = 1e-4
