@@ -35,15 +35,10 @@ Radau. ``BRAKELAB_COMPILED=off``, ``BRAKELAB_CACHE=off`` or numba missing:
 from __future__ import annotations
 
 import functools
-import hashlib
-import importlib.util
-import os
-import sys
-from pathlib import Path
 
 import numpy as np
 
-from brakelab.codegen import FORMAT, function_source, generated, generated_dir, numeric_function
+from brakelab.codegen import FORMAT, function_source, generated, numeric_function
 
 #: the systems this path integrates (explicit method: not the stiff compressible reading)
 SYSTEMS = ("standard", "steady")
@@ -502,12 +497,6 @@ def run(y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
 '''
 
 
-def _numba_version() -> str:
-    from importlib.metadata import version
-
-    return version("numba")
-
-
 def module_source(system: str) -> str:
     """The source of the compiled module of ``system``: the generated scalar right-hand
     side and forces, then the hybrid integrator."""
@@ -532,33 +521,11 @@ def kernel(system: str):
     cache keeps the machine code across processes)."""
     if system not in SYSTEMS:
         raise ValueError(f"the compiled car path integrates {SYSTEMS}, not {system!r}")
-    src = module_source(system)
-    key = hashlib.sha256((src + _numba_version() + Path(__file__).read_text())
-                         .encode()).hexdigest()[:20]
-    stem = f"car_compiled_{system}_{key}"
-    d = generated_dir()
-    file = None if d is None else d / f"{stem}.py"
-    if file is None or not file.is_file():
-        try:
-            if file is None:
-                raise OSError("no cache folder")
-            d.mkdir(parents=True, exist_ok=True)
-            tmp = file.with_suffix(f".tmp{os.getpid()}")
-            tmp.write_text(src)
-            tmp.replace(file)
-        except OSError:   # no (writable) cache folder: a private one for this process
-            import tempfile
+    from brakelab.numeric.compiled import import_source, source_key
 
-            file = Path(tempfile.mkdtemp(prefix="brakelab-car-compiled-")) / f"{stem}.py"
-            file.write_text(src)
-    name = f"_brakelab_{stem}"
-    if name in sys.modules:
-        return sys.modules[name]
-    spec = importlib.util.spec_from_file_location(name, file)
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules[name] = mod     # numba's cache finds the module's globals by its name
-    spec.loader.exec_module(mod)
-    return mod
+    src = module_source(system)
+    stem = f"car_compiled_{system}_{source_key(src, __file__)}"
+    return import_source(src, stem, f"_brakelab_{stem}")
 
 
 class StepsDense:

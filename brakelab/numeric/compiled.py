@@ -288,10 +288,24 @@ def outputs_function(core, nq: int, n_extra: int, power: int, n_out: int):
 @functools.cache
 def _module(core, nq, n_extra, power, n_out):
     src = module_source(core, nq, n_extra, power, n_out)
-    key = hashlib.sha256((src + _numba_version() + Path(__file__).read_text())
-                         .encode()).hexdigest()[:20]
+    key = source_key(src, __file__)
+    return import_source(src, file_name(core, key)[:-3], f"_brakelab_compiled_{key}")
+
+
+def source_key(src: str, *files) -> str:
+    """The cache key of a compiled module's source: ``src``, numba's version and the text of
+    ``files`` (the modules whose templates made it)."""
+    text = src + _numba_version() + "".join(Path(f).read_text() for f in files)
+    return hashlib.sha256(text.encode()).hexdigest()[:20]
+
+
+def import_source(src: str, stem: str, name: str):
+    """Module ``name`` from ``src``, kept as ``STEM.py`` in the generated-code folder
+    (written atomically; in a private temporary folder when there is no writable one),
+    imported once per process under ``name``: numba's cache finds the module's globals by
+    its name."""
     d = generated_dir()
-    file = None if d is None else d / file_name(core, key)
+    file = None if d is None else d / f"{stem}.py"
     if file is None or not file.is_file():
         try:
             if file is None:
@@ -303,14 +317,13 @@ def _module(core, nq, n_extra, power, n_out):
         except OSError:   # no (writable) cache folder: a private one for this process
             import tempfile
 
-            file = Path(tempfile.mkdtemp(prefix="brakelab-compiled-")) / file_name(core, key)
+            file = Path(tempfile.mkdtemp(prefix="brakelab-compiled-")) / f"{stem}.py"
             file.write_text(src)
-    name = f"_brakelab_compiled_{key}"
     if name in sys.modules:
         return sys.modules[name]
     spec = importlib.util.spec_from_file_location(name, file)
     mod = importlib.util.module_from_spec(spec)
-    sys.modules[name] = mod     # numba's cache finds the module's globals by its name
+    sys.modules[name] = mod
     spec.loader.exec_module(mod)
     return mod
 
