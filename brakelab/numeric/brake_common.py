@@ -123,3 +123,31 @@ def engagement_metrics(t, N, T_B, F_f, F_static, stopped: bool, t_rise: float) -
         T_ss = float(np.trapezoid(Tw, tw) / (tw[-1] - tw[0])) if tw[-1] > tw[0] else float(Tw[-1])
     Kd = {f"lever{i + 1}": float(F_f[i].max() / F_static[i]) for i in range(len(F_static))}
     return dict(t_stop=t_stop, t_contact=t_c, braking_time=tb, T_B_steady=T_ss, Kd=Kd)
+
+
+def scipy_rhs_jac(f_rhs, f_jac, nq: int, extra):
+    """scipy's ``rhs(t, y)`` and ``jac(t, y)`` of a multibody brake's generated scalar
+    functions: the state is ``nq`` coordinates, ``nq`` speeds and the dissipated energy;
+    ``f_rhs`` returns the accelerations, the constraint output and the power (index
+    ``nq + 1``), ``f_jac`` the accelerations' Jacobian with respect to the ``2 nq`` states."""
+    n2 = 2 * nq
+
+    def rhs(t, y):
+        yl = y[:n2].tolist()  # Python floats: the generated scalar code runs 2x faster
+        if yl[nq] == 0.0:  # Coulomb's sign at rest: take the sliding one (the event is here)
+            yl[nq] = 1e-150
+        o = f_rhs(t, *yl, *extra)
+        return np.array(yl[nq:] + o[:nq] + [o[nq + 1]])
+
+    Jm = np.zeros((n2 + 1, n2 + 1))
+    for i in range(nq):
+        Jm[i, nq + i] = 1.0
+
+    def jac(t, y):
+        yl = y[:n2].tolist()
+        if yl[nq] == 0.0:
+            yl[nq] = 1e-150
+        Jm[nq:n2, :n2] = np.reshape(f_jac(t, *yl, *extra), (nq, n2))
+        return Jm.copy()
+
+    return rhs, jac

@@ -43,7 +43,7 @@ from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric import disc_brake as D1
-from brakelab.numeric.brake_common import engagement_metrics, spec_table
+from brakelab.numeric.brake_common import engagement_metrics, scipy_rhs_jac, spec_table
 from brakelab.numeric.budget import RhsBudget, brake_span
 from brakelab.params import Params, ParamSpec, load_table
 from brakelab.simulate import Model, SimResult
@@ -328,26 +328,8 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
     vals = _values(p, st["F_s0"], stick, g_r, z)
     extra = (*vals, *_contact(p))
     f_rhs, f_jac = G["rhs"], G["jac"]
-    n2 = 2 * nq
-
-    def rhs(t, y):
-        yl = y[:n2].tolist()
-        if yl[nq] == 0.0:
-            yl[nq] = 1e-150
-        o = f_rhs(t, *yl, *extra)
-        return np.array(yl[nq:] + o[:nq] + [o[nq + 1]])
-
-    n = n2 + 1
-    Jm = np.zeros((n, n))
-    for i in range(nq):
-        Jm[i, nq + i] = 1.0
-
-    def jac(t, y):
-        yl = y[:n2].tolist()
-        if yl[nq] == 0.0:
-            yl[nq] = 1e-150
-        Jm[nq:n2, :n2] = np.reshape(f_jac(t, *yl, *extra), (nq, n2))
-        return Jm.copy()
+    n = 2 * nq + 1  # coordinates, speeds, dissipated energy
+    rhs, jac = scipy_rhs_jac(f_rhs, f_jac, nq, extra)
 
     net = p["T_set"] + p["T_R"]
     t_guess = p["J"] * p["omega"] / net if net > 0 else 1.0

@@ -43,7 +43,7 @@ from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric import drum_brake as D2
-from brakelab.numeric.brake_common import engagement_metrics, spec_table
+from brakelab.numeric.brake_common import engagement_metrics, scipy_rhs_jac, spec_table
 from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
 from brakelab.params import Params, ParamSpec, load_table
 from brakelab.simulate import Model, SimResult
@@ -421,26 +421,7 @@ def simulate(
     extra = (*vals, *cp)
     f_rhs, f_jac = G["rhs"], G["jac"]
 
-    n2 = 2 * nq
-
-    def rhs(t, y):
-        yl = y[:n2].tolist()  # Python floats: the generated scalar code runs 2x faster
-        if yl[nq] == 0.0:  # Coulomb's sign at rest: take the sliding one (the event is here)
-            yl[nq] = 1e-150
-        o = f_rhs(t, *yl, *extra)
-        return np.array(yl[nq:] + o[:nq] + [o[nq + 1]])
-
-    n = 2 * nq + 1
-    Jm = np.zeros((n, n))
-    for i in range(nq):
-        Jm[i, nq + i] = 1.0
-
-    def jac(t, y):
-        yl = y[:n2].tolist()
-        if yl[nq] == 0.0:
-            yl[nq] = 1e-150
-        Jm[nq:n2, :n2] = np.reshape(f_jac(t, *yl, *extra), (nq, n2))
-        return Jm.copy()
+    rhs, jac = scipy_rhs_jac(f_rhs, f_jac, nq, extra)
 
     net = p["T_set"] + p["T_R"]
     t_guess = p["J"] * p["omega"] / net if net > 0 else 1.0
