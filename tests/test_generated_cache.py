@@ -82,8 +82,9 @@ def test_generated_module_round_trip(tmp_path):
     x, y = sp.symbols("x y")
     f = codegen.numeric_function(sp.Piecewise((x, x > 0), (sp.nan, True)) + sp.sqrt(y),
                                  [x, y], "probe_np")
+    h = codegen.numeric_function(sp.sin(x), [x], "probe_np_sin")
     g = codegen.numeric_function([sp.sin(x) * y, y**2], [x, y], "probe_math", modules="math")
-    out = {"f": f, "pair": (g, "label"), "n": 3}
+    out = {"f": f, "pair": (g, "label"), "n": 3, "h": h}
     path = tmp_path / "probe.py"
     codegen._store(path, out, "probe")
     back = codegen._load(path)
@@ -93,6 +94,13 @@ def test_generated_module_round_trip(tmp_path):
     np.testing.assert_array_equal(np.isnan(back["f"](xs, 4.0)), [True, False])
     assert back["f"](2.0, 4.0) == f(2.0, 4.0) == 4.0
     assert list(back["pair"][0](0.5, 3.0)) == list(g(0.5, 3.0))
+    # both use sin, one from math, one from numpy: each loaded function keeps its own, so
+    # its source and imports (what a compiled solver's key is made from) are the built one's
+    import math
+    assert back["pair"][0].__globals__["sin"] is math.sin
+    assert back["h"].__globals__["sin"] is np.sin
+    for built, loaded in ((f, back["f"]), (g, back["pair"][0]), (h, back["h"])):
+        assert codegen.function_source(loaded, "_c") == codegen.function_source(built, "_c")
 
 
 def test_results_cache_hits_and_keys(tmp_path, monkeypatch):
