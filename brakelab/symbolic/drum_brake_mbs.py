@@ -296,10 +296,18 @@ def derive(bushings: bool = True, n_c: int = 5, armature: bool = True) -> MBSMod
     )
     acc = sp.zeros(nq, 1)
     for grp in _blocks(M):
-        sub = M.extract(grp, grp)
-        sol = sub.LUsolve(rhs.extract(grp, [0]))
+        sub, r = M.extract(grp, grp), rhs.extract(grp, [0])
+        if len(grp) == 1:
+            acc[grp[0]] = r[0] / sub[0, 0]
+            continue
+        # a coupled block (the levers, through the armature or the shoes): M^-1 = adj M /
+        # det M, with only the inertia terms simplified (simplifying the solved forces,
+        # every contact point's in them, costs minutes and gains nothing numerically)
+        det = sp.trigsimp(sp.factor_terms(sub.det()))
+        adj = sub.adjugate().applyfunc(lambda e: sp.trigsimp(sp.factor_terms(e)))
+        sol = adj * r
         for k_, a in enumerate(grp):
-            acc[a] = sp.simplify(sol[k_]) if len(grp) > 1 else sol[k_]
+            acc[a] = sol[k_] / det
     energy = Tk + V
     rate = tuple(sp.expand(ddt(p)) for p in pen)
     return MBSModel(
