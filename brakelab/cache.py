@@ -98,9 +98,15 @@ def store_entry(path: Path, func, result) -> None:
 def derivation(func):
     """Cache ``func``'s result in memory and on disk (see module docstring)."""
     memo: dict = {}
+    sig = inspect.signature(func)
 
     @functools.wraps(func)
     def wrapper(*args, **kwargs):
+        # one key per call, however it is spelt: f(True, 5), f(True, n_c=5) and f(True)
+        # with n_c=5 its default are the same derivation
+        ba = sig.bind(*args, **kwargs)
+        ba.apply_defaults()
+        args, kwargs = ba.args, ba.kwargs
         key = (args, tuple(sorted(kwargs.items())))
         if key in memo:
             return memo[key]

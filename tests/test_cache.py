@@ -78,6 +78,11 @@ def _module(tmp_path, body_comment):
         def square(x):
             CALLS.append(x)
             return x * x
+
+        @derivation
+        def power(x, n=2):
+            CALLS.append((x, n))
+            return x ** n
     """))
     sys.modules.pop("cachedmod_probe", None)
     importlib.invalidate_caches()
@@ -99,6 +104,19 @@ def test_cache_key_follows_the_source(tmp_path, monkeypatch):
     assert m.square(3) == 9 and m.CALLS == [3]  # derived again
     assert p2.is_file()
     assert cache.cache_path(m.square.__wrapped__, 4) != p2     # and the arguments count
+
+
+def test_one_key_however_the_call_is_spelt(tmp_path, monkeypatch):
+    # power(3), power(3, 2) and power(3, n=2) are one derivation: derived once, one file
+    monkeypatch.setenv("BRAKELAB_CACHE", str(tmp_path / "c"))
+    monkeypatch.syspath_prepend(str(tmp_path))
+    m = _module(tmp_path, "spelling")
+    assert m.power(3) == m.power(3, 2) == m.power(3, n=2) == 9
+    assert m.CALLS == [(3, 2)]
+    assert len(list((tmp_path / "c").glob("cachedmod_probe.power.*.pkl"))) == 1
+    m = _module(tmp_path, "spelling")              # a new process state: the disk entry
+    assert m.power(x=3, n=2) == 9 and m.CALLS == []
+    assert m.power(3, 3) == 27 and m.CALLS == [(3, 3)]   # another argument, another key
 
 
 def test_cache_off_and_corrupt_entry(tmp_path, monkeypatch):

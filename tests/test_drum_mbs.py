@@ -36,7 +36,7 @@ def test_degrees_of_freedom_are_table2s_in_plane_ones():
 
 def test_contact_points_split_the_paper_force():
     """Uniform penetration: n_c points with k / n_c give the paper's k p**n (Eq. 17)."""
-    outs, _, args, nq = S.fused(True, 5, True)
+    outs, args, nq = S.fused_rhs(True, 5, True)
     N1 = outs[nq + 4]  # normal force of shoe 1
     pv = sp.Rational(1, 10000)
     sub = {a: 0 for a in args}
@@ -60,7 +60,7 @@ def test_generated_vs_evalf_full_model():
     p = M.case("fig10")
     var = M.variant(p)
     G = M._generated(var)
-    outs, _, args, nq = S.fused(*var)
+    outs, args, nq = S.fused_rhs(*var)
     st = M.static_state(p)
     vals = M._values(p, st["F_s0"], True)
     y = [0.3, *st["q_static"].tolist(), 50.0, 0.01, -0.02, 1e-3, 2e-3, -1e-3, 3e-3]

@@ -152,20 +152,52 @@ def bushing_stiffness(p) -> float:
     return float(_stiffness_functions()[0](p["d_p"], p["L_p"], p["E_st"], p["G_st"], p["kappa_s"]))
 
 
+class _Generated(dict):
+    """A variant's generated functions; ``jac`` is built (or loaded) on first use: the
+    compiled explicit path never asks for it, and deriving it is half a cold variant's
+    symbolic work."""
+
+    def __missing__(self, key):
+        if key != "jac":
+            raise KeyError(key)
+        self["jac"] = _generated_jac(*self["variant"])["jac"]
+        return self["jac"]
+
+
 def _generated(var: tuple, piston: bool = False) -> dict:
     """The generated functions of a variant ``(bushings, n_c, armature)`` (and the piston
-    law): ``rhs`` (accelerations, T_B, power, shoe friction and normal forces), ``jac``,
-    ``energy``, ``static``, ``static_jac``, ``nq``, ``params`` (the constants' names in
-    their order), ``q_names``."""
-    return _generated_variant(tuple(var), bool(piston))
+    law): ``rhs`` (accelerations, T_B, power, shoe friction and normal forces), ``jac``
+    (built on first use), ``energy``, ``static``, ``static_jac``, ``nq``, ``params`` (the
+    constants' names in their order), ``q_names``."""
+    key = (tuple(var), bool(piston))
+    return _Generated(_generated_variant(*key), variant=key)
+
+
+def _variant_name(var: tuple, piston: bool) -> str:
+    name = "drum_mbs_{}_{}_{}".format("b" if var[0] else "f", var[1], "a" if var[2] else "s")
+    return name + ("_piston" if piston else "")
+
+
+@generated
+def _generated_jac(var: tuple, piston: bool) -> dict:
+    S = _symbolic()
+    _, jac, args, nq = S.fused(*var, piston)
+    jf = numeric_function(
+        jac,
+        args,
+        _variant_name(var, piston) + "_jac",
+        "Jacobian of the accelerations over (q, u), row-major.",
+        f"{nq * 2 * nq}",
+        modules="math",
+    )
+    return dict(jac=jf)
 
 
 @generated
 def _generated_variant(var: tuple, piston: bool) -> dict:
     S = _symbolic()
-    outs, jac, args, nq = S.fused(*var, piston=piston) if piston else S.fused(*var)
-    name = "drum_mbs_{}_{}_{}".format("b" if var[0] else "f", var[1], "a" if var[2] else "s")
-    name += "_piston" if piston else ""
+    outs, args, nq = S.fused_rhs(*var, piston)
+    name = _variant_name(var, piston)
     f = numeric_function(
         outs,
         args,
@@ -175,14 +207,6 @@ def _generated_variant(var: tuple, piston: bool) -> dict:
         f"{nq} accelerations, T_B [N*m], P [W], F_f1, F_f2, N_1, N_2 [N]",
         modules="math",
     )
-    jf = numeric_function(
-        jac,
-        args,
-        name + "_jac",
-        "Jacobian of the accelerations over (q, u), row-major.",
-        f"{nq * 2 * nq}",
-        modules="math",
-    )
     E, eargs = S.energy_function(*var)
     ef = numeric_function(E, eargs, name + "_energy", "Kinetic + potential energy.", "[J]")
     res, sj, sargs, _ = S.static_equations(*var)
@@ -190,7 +214,7 @@ def _generated_variant(var: tuple, piston: bool) -> dict:
         res, sargs, name + "_static", "Static residuals.", f"{nq - 1}", modules="math"
     )
     sjf = numeric_function(sj, sargs, name + "_static_jac", "Their Jacobian.", "", modules="math")
-    return dict(rhs=f, jac=jf, energy=ef, static=sf, static_jac=sjf, nq=nq,
+    return dict(rhs=f, energy=ef, static=sf, static_jac=sjf, nq=nq,
                 params=tuple(s.name for s in S.PARAMS),
                 q_names=tuple(s.name for s in S.derive(*var).q))
 
@@ -340,10 +364,14 @@ def _initial_state(p, F_s0, G, vals, extra_args=()) -> np.ndarray:
         y = np.concatenate([[0.0], x, u])
         return np.asarray(G["rhs"](0.0, *y, *vals, *cp)[1:nq], float)
 
-    def fj(x):
-        y = np.concatenate([[0.0], x, u])
-        Jm = np.reshape(G["jac"](0.0, *y, *vals, *cp), (nq, 2 * nq))
-        return Jm[1:nq, 1:nq]
+    def fj(x):   # central differences: f is linear in the sags (exact to rounding)
+        h = 1e-6 * np.maximum(np.abs(x), 1e-6)
+        cols = []
+        for j in range(nq - 1):
+            e = np.zeros(nq - 1)
+            e[j] = h[j]
+            cols.append((f(x + e) - f(x - e)) / (2 * h[j]))
+        return np.column_stack(cols)
 
     x = np.zeros(nq - 1)
     with np.errstate(invalid="ignore"):
@@ -419,9 +447,6 @@ def simulate(
     pa = _piston_args(p, st)
     cp = (*_contact(p), *pa)
     extra = (*vals, *cp)
-    f_rhs, f_jac = G["rhs"], G["jac"]
-
-    rhs, jac = scipy_rhs_jac(f_rhs, f_jac, nq, extra)
 
     net = p["T_set"] + p["T_R"]
     t_guess = p["J"] * p["omega"] / net if net > 0 else 1.0
@@ -455,6 +480,8 @@ def simulate(
         t, y, stopped, outs, info = _integrate_compiled(G, extra, y0, T, rtol, atol, w_stop,
                                                         budget, n_out)
     else:
+        f_rhs = G["rhs"]
+        rhs, jac = scipy_rhs_jac(f_rhs, G["jac"], nq, extra)
         t, y, stopped, outs, info = _integrate_scipy(
             budget.wrap(rhs), jac, y0, T, rtol, atol, stop, method, n_out, f_rhs, extra, nq)
     T_B = outs[:, nq]

@@ -353,13 +353,25 @@ def piston_force(c):
 
 @derivation
 def fused(bushings: bool = True, n_c: int = 5, armature: bool = True, piston: bool = False):
-    """The right-hand side with Eq. (17) and the release substituted, and its Jacobian.
+    """:func:`fused_rhs` and the Jacobian of its accelerations over the state ``(q, u)``,
+    row-major: ``(exprs, jac, args, n_q)`` (the Jacobian is for scipy's implicit
+    methods; the compiled explicit path does without it)."""
+    outs, args, nq = fused_rhs(bushings, n_c, armature, piston)
+    y = args[1 : 1 + 2 * nq]
+    jac = [sp.diff(a, v) for a in outs[:nq] for v in y]
+    return outs, jac, args, nq
+
+
+@derivation
+def fused_rhs(bushings: bool = True, n_c: int = 5, armature: bool = True,
+              piston: bool = False):
+    """The right-hand side with Eq. (17) and the release substituted.
 
     Each contact point carries ``k / n_c`` and ``d_max / n_c`` with the paper's exponent
-    and ``p_max``. Returns ``(exprs, jac, args, n_q)``: the accelerations, then ``T_B``,
+    and ``p_max``. Returns ``(exprs, args, n_q)``: the accelerations, then ``T_B``,
     the power of :attr:`MBSModel.power`, the shoes' friction forces (2) and normal
-    forces (2); the Jacobian of the accelerations over the state ``(q, u)``, row-major;
-    the arguments ``(t, q, u, PARAMS, CONTACT)``, then ``(k_p, c_T)`` for the piston.
+    forces (2); the arguments ``(t, q, u, PARAMS, CONTACT)``, then ``(k_p, c_T)`` for the
+    piston.
 
     ``piston=True`` (STEP reading only): the balancing force is the thruster's
     :func:`piston_force` instead of the STEP.
@@ -385,9 +397,8 @@ def fused(bushings: bool = True, n_c: int = 5, armature: bool = True, piston: bo
     ]
     fric = [mu * f * _reg() for f in Fsh]
     outs = acc + [m.T_B.subs(sub), m.power.subs(sub)] + fric + Fsh
-    jac = [sp.diff(a, v) for a in acc for v in y]
     args = [t] + y + list(PARAMS) + list(CONTACT) + ([k_p, c_T] if piston else [])
-    return outs, jac, args, len(m.q)
+    return outs, args, len(m.q)
 
 
 @derivation
