@@ -12,10 +12,10 @@ Speed targets (issue 14), each against its limit or its peer in the same run:
 | one slider move in-process (solve, draw, encode) | `test_move[paper_A]` | 19.025 ms | 100.000 ms | met |
 | paper A panel: solve | `test_solve[paper_A]` | 3.436 ms | 20.000 ms | met |
 | paper A panel: draw | `test_draw[paper_A]` | 7.636 ms | 30.000 ms | met |
-| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[A_differential_brake]` vs peer `test_run_all_floor` 2157.754 ms | 6363.032 ms | 10.00 s | met |
-| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_closed_form]` vs peer `test_run_all_floor` 2157.754 ms | 6231.098 ms | 10.00 s | met |
-| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_disc]` vs peer `test_run_all_floor` 2157.754 ms | 5304.364 ms | 10.00 s | met |
-| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_drum]` vs peer `test_run_all_floor` 2157.754 ms | 14.19 s | 10.00 s | **missed** |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[A_differential_brake]` vs peer `test_run_all_floor` 2341.039 ms | 5857.242 ms | 10.00 s | met |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_closed_form]` vs peer `test_run_all_floor` 2341.039 ms | 6000.903 ms | 10.00 s | met |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_disc]` vs peer `test_run_all_floor` 2341.039 ms | 5177.035 ms | 10.00 s | met |
+| Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_drum]` vs peer `test_run_all_floor` 2341.039 ms | 5689.094 ms | 10.00 s | met |
 | brakelab reproduce, warm cache | `test_reproduce_warm` vs peer `test_reproduce_warm_floor` 1406.274 ms | 1612.375 ms | 10.00 s | met |
 | brakelab reproduce, cold cache | `test_reproduce_cold` vs peer `test_reproduce_warm` 1612.375 ms | 173.92 s | 60.00 s | **missed** |
 | TKT-300 braking >= 10x faster than the hand-written RK45 | `test_drum_solve_brakelab` 6.407 ms vs peer `test_drum_solve_hand_rk45` 194.418 ms | 30.3x | >= 10x | met |
@@ -54,11 +54,11 @@ Every benchmark (median):
 | `bench_car::test_simulate_standard` | 4.236 ms |
 | `bench_car::test_widget_figure` | 215.645 ms |
 | `bench_car::test_widget_update` | 3.118 ms |
-| `bench_chapters::test_run_all_cold_then_warm[A_differential_brake]` | 6363.032 ms |
-| `bench_chapters::test_run_all_cold_then_warm[B_closed_form]` | 6231.098 ms |
-| `bench_chapters::test_run_all_cold_then_warm[B_multibody_disc]` | 5304.364 ms |
-| `bench_chapters::test_run_all_cold_then_warm[B_multibody_drum]` | 14.19 s |
-| `bench_chapters::test_run_all_floor` | 2157.754 ms |
+| `bench_chapters::test_run_all_cold_then_warm[A_differential_brake]` | 5857.242 ms |
+| `bench_chapters::test_run_all_cold_then_warm[B_closed_form]` | 6000.903 ms |
+| `bench_chapters::test_run_all_cold_then_warm[B_multibody_disc]` | 5177.035 ms |
+| `bench_chapters::test_run_all_cold_then_warm[B_multibody_drum]` | 5689.094 ms |
+| `bench_chapters::test_run_all_floor` | 2341.039 ms |
 | `bench_closed_form::test_braking_time_scalar` | 20.83 us |
 | `bench_closed_form::test_braking_time_vector_1e5` | 225.12 us |
 | `bench_closed_form::test_derivations_cold` | 117.281 ms |
@@ -158,4 +158,4 @@ Peers (median, and the ratio to brakelab in the same group; > 1 is slower):
 | start-up | `test_startup_imports` | 789.210 ms | 0.94 |
 | start-up | `test_startup_brakelab` | 840.312 ms | 1.00 |
 
-Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 0.37 before and 1.00 after (the machine is shared: the ratios to a peer in the same run are what to compare).
+Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 1.12 before and 2.67 after (the machine is shared: the ratios to a peer in the same run are what to compare).
