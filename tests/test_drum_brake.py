@@ -27,6 +27,20 @@ def test_derivation_static_forces_without_friction_offset():
     assert sp.simplify(n2.subs(S.d_f, 0) - S.F_s0 * S.H / S.h_s) == 0
 
 
+def test_normal_forces_do_their_work_on_the_drum_too():
+    # the power of the normal forces through the generalized forces equals -N dp/dt of
+    # each contact; p depends on phi through run-out and ovality, so without its share in
+    # the drum's equation (-N dp/dphi) the balance would leave -N (dp/dphi) omega over
+    m = S.derive()
+    only_n = {S.mu: 0, S.F_b: 0, S.T_R: 0}
+    power = sum(Q.subs(only_n) * u for Q, u in zip(m.generalized_forces, S.U, strict=True))
+    power += sum(N * r for N, r in zip((S.N_1, S.N_2), m.penetration_rate, strict=True))
+    assert sp.simplify(sp.expand(power)) == 0
+    # and the drum's term is there: zero on a round, centred drum only
+    dphi = m.generalized_forces[0].subs(only_n)
+    assert dphi != 0 and sp.simplify(dphi.subs({S.e_r: 0, S.o_v: 0})) == 0
+
+
 def test_generated_vs_evalf():
     m = S.derive()
     G = D._generated()

@@ -246,7 +246,7 @@ def module_source(core, nq: int, n_extra: int, power: int | None = None,
     """The source of the compiled module: the fused function ``core`` and the integrator.
 
     Without ``power``: ``core`` returns the ``nq`` accelerations and T_B, the states are
-    ``2 nq + 2`` (positions, speeds, friction work, work of T_R). With ``power`` (the
+    ``2 nq + 2`` (positions, speeds, the work of T_B, work of T_R). With ``power`` (the
     index of the output that is the power of the non-potential forces, the multibody
     drum): ``2 nq + 1`` states (positions, speeds, that work), and ``outputs`` evaluates
     the ``n_out`` outputs of ``core`` at every output point."""

@@ -173,7 +173,7 @@ class DrumModel:
     penetration: tuple  # p_1, p_2 (q)
     penetration_rate: tuple  # dp_1/dt, dp_2/dt (q, u)
     friction: tuple  # friction force on each shoe F_f,i
-    T_B: sp.Expr  # braking torque on the drum
+    T_B: sp.Expr  # the shoes' torque on the drum (friction; normal forces if out of round)
     spring_force: sp.Expr  # force in the operating spring
     lagrangian: sp.Expr
     generalized_forces: tuple
@@ -197,7 +197,11 @@ def derive() -> DrumModel:
     L = Tk - V
     # virtual work of the non-conservative forces
     F_f = tuple(mu * N * reg(omega * R_d) for N in (N_1, N_2))
-    T_B = R_d * (F_f[0] + F_f[1])
+    # the shoes' torque on the drum: friction, and the normal forces where the surface
+    # under a shoe moves with phi (run-out, ovality: N does the work -N dp/dphi on the
+    # drum; nothing on a round, centred drum)
+    T_B = R_d * (F_f[0] + F_f[1]) + sum(
+        (N * sp.diff(surface_shift(i), phi) for i, N in enumerate((N_1, N_2))), sp.Integer(0))
     Qgen = [-(T_B + T_R), 0, 0]
     for i, (thi, N) in enumerate(zip(th, (N_1, N_2), strict=False)):
         Qgen[i + 1] += (
