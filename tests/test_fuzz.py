@@ -20,6 +20,7 @@ import math
 import os
 import time
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -235,13 +236,24 @@ def simulate(inputs):
     return code
 
 
+@pytest.fixture(scope="module")
+def generated():
+    """Every model's generated code (and compiled solver) built once, before the timed
+    calls: BOUND is a run's budget, not a cold cache's one-time derivation (the disc
+    multibody model's takes ~10 s, and 31 s were seen on a machine at load 6). A 1 ms
+    run of each model: exit 0, or 2 for "no contact yet", either way built."""
+    for m in sorted(MODELS):
+        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+            assert main(["simulate", m, "--t-end", "0.001", "--json"]) in (0, 2)
+
+
 @settings(max_examples=20, **FUZZ)   # mostly refused at once: ~5 s
 @given(inputs=sim_inputs(anything=True))
-def test_simulate_any_numbers(inputs):
+def test_simulate_any_numbers(generated, inputs):
     simulate(inputs)
 
 
 @settings(max_examples=20, **FUZZ)   # 0.1-2 s a run, a budget-spending one ~10 s: ~20 s
 @given(inputs=sim_inputs(anything=False))
-def test_simulate_in_range(inputs):
+def test_simulate_in_range(generated, inputs):
     simulate(inputs)
