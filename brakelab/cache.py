@@ -189,12 +189,17 @@ def _results_code_hash() -> str:
     return h.hexdigest()[:16]
 
 
+def results_enabled() -> bool:
+    """Is the results cache on? (off with ``BRAKELAB_CACHE=off`` or ``BRAKELAB_RESULTS=off``)"""
+    return cache_dir() is not None and os.environ.get("BRAKELAB_RESULTS") != "off"
+
+
 def results_path(func, *args, **kwargs) -> Path | None:
     """The file of ``func(*args, **kwargs)`` in the results cache (None: cache off, or an
     argument without a fingerprint)."""
-    d = cache_dir()
-    if d is None or os.environ.get("BRAKELAB_RESULTS") == "off":
+    if not results_enabled():
         return None
+    d = cache_dir()
     try:
         key = fingerprint((args, kwargs))
     except Unhashable:
@@ -212,20 +217,31 @@ def results(func):
     code (:func:`results_path`): a sweep or a simulation run once by a chapter, a claim
     or a frame set is loaded, not recomputed, by every later process. Each call returns
     a fresh copy (callers may change what they get). Exceptions are not kept.
+    ``func.cached(*args, **kwargs)`` says whether an entry exists, computing nothing (the
+    report asks it before its claims run, to compute missing heavy results in parallel).
     ``BRAKELAB_CACHE=off`` or ``BRAKELAB_RESULTS=off`` (results only; the benchmarks
     time the computation) computes every call.
     """
 
     sig = inspect.signature(func)
 
-    @functools.wraps(func)
-    def wrapper(*args, **kwargs):
+    def entry(*args, **kwargs) -> Path | None:
         try:   # one key however the arguments are passed (positional, keyword, default)
             bound = sig.bind(*args, **kwargs)
             bound.apply_defaults()
-            path = results_path(func, **bound.arguments)
+            return results_path(func, **bound.arguments)
         except TypeError:
-            path = None
+            return None
+
+    def cached(*args, **kwargs) -> bool:
+        """Is ``func(*args, **kwargs)`` in the results cache? (computes nothing; False
+        when the cache is off or the call cannot be keyed)"""
+        path = entry(*args, **kwargs)
+        return path is not None and path.is_file()
+
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        path = entry(*args, **kwargs)
         if path is not None and path.is_file():
             try:
                 with path.open("rb") as f:
@@ -248,4 +264,5 @@ def results(func):
         return out
 
     wrapper.uncached = func
+    wrapper.cached = cached
     return wrapper

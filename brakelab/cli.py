@@ -2,7 +2,7 @@
 
     brakelab [--debug] COMMAND ...
     brakelab reproduce [--out DIR] [--json] [--only PREFIX] [--check | --record]
-                       [--expected FILE]
+                       [--expected FILE] [--jobs N]
     brakelab closed-form [--case NAME] [--params FILE] [--set NAME=VALUE ...] [--json]
     brakelab simulate MODEL [--params FILE] [--set NAME=VALUE ...] [--t-end S]
                             [--csv FILE] [--json]
@@ -95,7 +95,7 @@ def cmd_reproduce(a) -> int:
     record = expected.read(a.expected) if a.check else None
     bar = ClaimProgress("reproduce")      # one step per claim, on stderr (see --progress)
     try:
-        doc = write_report(out, only=a.only, progress=bar,
+        doc = write_report(out, only=a.only, progress=bar, jobs=a.jobs,
                            log=lambda m: print(f"brakelab: claim error: {m}", file=sys.stderr))
     finally:
         bar.close()
@@ -220,6 +220,11 @@ def cmd_check_params(a) -> int:
     return 0
 
 
+def default_jobs() -> int:
+    """``reproduce --jobs``'s default: 2 where there are two cores (two heavy results)."""
+    return max(1, min(2, os.cpu_count() or 1))
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="brakelab", description="Reproduce and explore two friction-brake papers.",
                 epilog=EXIT_CODES)
@@ -238,6 +243,10 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--expected", default=None, metavar="FILE",
                    help="the record to check against or write (default: "
                    "data/expected_claims.toml)")
+    r.add_argument("--jobs", type=option_type("--jobs", int, 1), default=default_jobs(),
+                   metavar="N", help="processes for the heavy results a cold run computes "
+                   "(the multibody evidence), side by side before the claims run; 1: all "
+                   "in this process (default: %(default)s; there are two such results)")
     add_progress_flags(r)
     r.set_defaults(func=cmd_reproduce)
 
@@ -294,7 +303,7 @@ def build_parser() -> argparse.ArgumentParser:
 #: would take the negative value for an option and answer without it)
 VALUE_OPTIONS = ("--t-end", "--n", "--seed", "--port", "--set", "--out", "--csv", "--dir",
                  "--params", "--only", "--case", "--model", "--tolerances", "--scheduler",
-                 "--executor")
+                 "--executor", "--jobs")
 
 
 def _join_values(argv: list[str]) -> list[str]:

@@ -90,11 +90,13 @@ def _row(t: Target, r: Result | None) -> dict:
 
 
 def run_claims(out: Path, only: str | None = None, log=None, ids=None,
-               progress=None) -> list[dict]:
+               progress=None, jobs: int = 1) -> list[dict]:
     """Run the claim functions (IDs starting with ``only``, or in ``ids``); return rows.
 
     ``progress``, if given, is called once per claim function as
     ``progress(done, total, id)`` (``done`` counts the functions run so far).
+    ``jobs > 1``: first compute the missing heavy results those claims read in up to
+    ``jobs`` worker processes (:mod:`brakelab.report.prewarm`); the rows are the same.
     """
     out.mkdir(parents=True, exist_ok=True)
     ctx = Context(out)
@@ -106,6 +108,8 @@ def run_claims(out: Path, only: str | None = None, log=None, ids=None,
     results: dict[str, Result] = {}
     done: set = set()
     with _report_style():
+        if jobs > 1:
+            _prewarm(ctx, reg, tg, only, ids, jobs, progress)
         _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done)
     return [_row(t, results.get(tid)) for tid, t in tg.items() if wanted_id(tid, only, ids)]
 
@@ -124,6 +128,26 @@ def _report_style():
           if not k.startswith("backend") and k != "interactive"}
     rc["svg.hashsalt"] = "brakelab"
     return matplotlib.rc_context(rc=rc)
+
+
+def _prewarm(ctx, reg, tg, only, ids, jobs, progress):
+    """Compute the heavy results that the wanted claims without a kept result read and
+    the results cache lacks, side by side (:mod:`brakelab.report.prewarm`); a warm run
+    only looks at files."""
+    from brakelab.report import prewarm
+
+    readers = set()
+    for tid in tg:
+        if wanted_id(tid, only, ids) and tid in reg:
+            func = reg[tid][1]
+            if func.__module__ not in readers:
+                kept_at = claim_cache.entry_path(func, ctx.formats)
+                if kept_at is not None and not kept_at.is_file():
+                    readers.add(func.__module__)
+    names = prewarm.missing(readers) if readers else []
+    if len(names) > 1:
+        prewarm.compute(names, jobs, show=getattr(progress, "show", None)
+                        if progress is not None else False)
 
 
 def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done):
@@ -437,10 +461,12 @@ def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction repo
     atomic_write_text(path, "\n".join(lines) + "\n")
 
 
-def write_report(out: Path, only: str | None = None, log=None, progress=None) -> dict:
-    """Run all claims and write ``report.json``/``report.md`` into ``out``."""
+def write_report(out: Path, only: str | None = None, log=None, progress=None,
+                 jobs: int = 1) -> dict:
+    """Run all claims (``jobs``: :func:`run_claims`) and write ``report.json``/``report.md``
+    into ``out``."""
     out = Path(out)
-    rows = run_claims(out, only=only, log=log, progress=progress)
+    rows = run_claims(out, only=only, log=log, progress=progress, jobs=jobs)
     doc = {"claims": rows, "summary": summary(rows)}
     atomic_write_text(out / "report.json", dumps(doc) + "\n")
     write_tables(rows, out)

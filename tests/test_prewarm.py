@@ -1,0 +1,156 @@
+"""The report's prewarm (brakelab.report.prewarm): heavy results missing from the results
+cache are computed in worker processes and then loaded by the claims; a warm run starts
+no process; a failing worker leaves the claims to compute the result themselves.
+
+The heavy results here are cheap stand-ins declared for the test (``HEAVY`` patched):
+a worker process imports them from this module by name.
+"""
+
+import importlib
+import multiprocessing
+import os
+import shutil
+import sys
+
+import pytest
+
+from brakelab import cache
+from brakelab.cache import results
+from brakelab.report import build, prewarm, registry
+
+IDS = ("A.eq3", "A.eq4")   # two cheap claim IDs whose functions the tests replace
+
+
+@results
+def heavy_a():
+    """A stand-in heavy result: who computed it (``FAIL_IN_WORKER=a``: a worker raises)."""
+    if os.environ.get("FAIL_IN_WORKER") == "a" and multiprocessing.parent_process() is not None:
+        raise RuntimeError("heavy_a broke in its worker")
+    return {"pid": os.getpid(), "value": 1.5}
+
+
+@results
+def heavy_b():
+    """A stand-in heavy result (``FAIL_IN_WORKER=b-always``: raises wherever it runs)."""
+    if os.environ.get("FAIL_IN_WORKER") == "b-always":
+        raise RuntimeError("heavy_b is broken")
+    return {"pid": os.getpid(), "value": 2.5}
+
+
+def _claim_a(ctx):
+    a = heavy_a()
+    return registry.Result(a["value"], "pass", "reads heavy_a", extra={"pid": a["pid"]})
+
+
+def _claim_b(ctx):
+    b = heavy_b()
+    return registry.Result(b["value"], "pass", "reads heavy_b", extra={"pid": b["pid"]})
+
+
+@pytest.fixture
+def setup(monkeypatch, tmp_path):
+    """A private cache; the two claims of IDS read the stand-ins; HEAVY declares them."""
+    monkeypatch.setenv("BRAKELAB_CACHE", str(tmp_path / "cache"))
+    monkeypatch.delenv("BRAKELAB_RESULTS", raising=False)
+    monkeypatch.delenv("FAIL_IN_WORKER", raising=False)
+    registry.registered()                     # the real claims first, then replace two
+    for tid, f in zip(IDS, (_claim_a, _claim_b), strict=True):
+        monkeypatch.setitem(registry._CLAIMS, tid, ((tid,), f))
+    monkeypatch.setattr(prewarm, "HEAVY", ((f"{__name__}.heavy_a", __name__),
+                                           (f"{__name__}.heavy_b", __name__)))
+    prewarm.LAST.clear()
+    return tmp_path
+
+
+def _rows(out, jobs):
+    return {r["id"]: r for r in build.run_claims(out, ids=set(IDS), jobs=jobs)}
+
+
+def _no_pool(monkeypatch):
+    """Make creating a pool fail loudly and count the attempts."""
+    made = []
+
+    def refuse(*a, **k):
+        made.append(1)
+        raise AssertionError("a pool was created")
+
+    monkeypatch.setattr(prewarm, "ProcessPoolExecutor", refuse)
+    return made
+
+
+def test_missing_results_are_computed_by_workers_and_then_loaded(setup):
+    assert not heavy_a.cached() and not heavy_b.cached()
+    hits = dict(cache.RESULT_STATS)
+    rows = _rows(setup / "out", jobs=2)
+    assert prewarm.LAST == {f"{__name__}.heavy_a": "stored", f"{__name__}.heavy_b": "stored"}
+    assert heavy_a.cached() and heavy_b.cached()
+    for tid in IDS:            # computed in a worker, loaded by the claim here
+        assert rows[tid]["status"] == "pass"
+        assert rows[tid]["extra"]["pid"] != os.getpid()
+    assert cache.RESULT_STATS["hit"] - hits["hit"] == 2
+    assert cache.RESULT_STATS["miss"] == hits["miss"]
+    # the same rows as the sequential path, but for who computed them
+    shutil.rmtree(setup / "cache")
+    prewarm.LAST.clear()
+    seq = _rows(setup / "seq", jobs=1)
+    assert prewarm.LAST == {}
+    for tid in IDS:
+        assert seq[tid]["extra"].pop("pid") == os.getpid()
+        rows[tid]["extra"].pop("pid")
+        assert seq[tid] == rows[tid]
+
+
+def test_warm_runs_start_no_process(setup, monkeypatch):
+    made = _no_pool(monkeypatch)
+    heavy_a(), heavy_b()                       # both results kept
+    _rows(setup / "a", jobs=2)                 # claims run (not kept yet), results loaded
+    _rows(setup / "b", jobs=2)                 # claims kept too
+    assert made == []
+    shutil.rmtree(setup / "cache" / "results")   # results gone, but no claim reads them
+    _rows(setup / "c", jobs=2)
+    assert made == []
+    shutil.rmtree(setup / "cache")
+    _rows(setup / "d", jobs=1)                 # --jobs 1: as before, in this process
+    shutil.rmtree(setup / "cache")
+    monkeypatch.setenv("BRAKELAB_RESULTS", "off")   # nothing a worker could share
+    assert prewarm.missing({__name__}) == []
+    _rows(setup / "e", jobs=2)
+    assert made == [] and prewarm.LAST == {}
+
+
+def test_only_one_missing_is_computed_here(setup, monkeypatch):
+    made = _no_pool(monkeypatch)
+    heavy_a()
+    assert prewarm.missing({__name__}) == [f"{__name__}.heavy_b"]
+    rows = _rows(setup / "out", jobs=2)
+    assert made == [] and rows[IDS[1]]["extra"]["pid"] == os.getpid()
+
+
+def test_a_failing_worker_leaves_the_run_working(setup, monkeypatch):
+    monkeypatch.setenv("FAIL_IN_WORKER", "a")
+    rows = _rows(setup / "out", jobs=2)
+    assert prewarm.LAST[f"{__name__}.heavy_a"].startswith("RuntimeError: heavy_a broke")
+    assert prewarm.LAST[f"{__name__}.heavy_b"] == "stored"
+    a, b = rows[IDS[0]], rows[IDS[1]]
+    assert a["status"] == "pass" and a["extra"]["pid"] == os.getpid()   # computed here
+    assert b["status"] == "pass" and b["extra"]["pid"] != os.getpid()   # from the worker
+
+
+def test_no_pool_and_a_broken_result_fail_only_their_claim(setup, monkeypatch):
+    def refuse(*a, **k):
+        raise OSError("no processes here")
+
+    monkeypatch.setattr(prewarm, "ProcessPoolExecutor", refuse)
+    monkeypatch.setenv("FAIL_IN_WORKER", "b-always")
+    rows = _rows(setup / "out", jobs=2)
+    assert set(prewarm.LAST.values()) == {"OSError: no processes here"}
+    assert rows[IDS[0]]["status"] == "pass"
+    assert rows[IDS[1]]["status"] == "fail" and "heavy_b is broken" in rows[IDS[1]]["note"]
+
+
+def test_declared_heavy_results_are_cached_functions():
+    for name, reader in prewarm.HEAVY:
+        f = prewarm.resolve(name)
+        assert callable(f.cached) and f.uncached.__name__ == name.rsplit(".", 1)[1]
+        module = importlib.import_module(reader)     # the reader imports its module
+        assert sys.modules[f.__module__] in vars(module).values()
