@@ -57,3 +57,24 @@ def test_parameter_file_errors(tmp_path, capsys):
 def test_argparse_errors_exit_2():
     code, out, err = run("closed-form", "--case", "table9")
     assert code == 2 and "invalid choice" in err and err.count("\n") == 1
+
+
+def test_reproduce_jobs_reaches_the_report(tmp_path, monkeypatch):
+    import os
+
+    from brakelab import cli
+    from brakelab.report import build
+
+    seen = []
+
+    def fake_report(out, only=None, log=None, progress=None, jobs=1):
+        seen.append(jobs)
+        return {"claims": [], "summary": build.summary([])}
+
+    monkeypatch.setattr(build, "write_report", fake_report)
+    assert main(["reproduce", "--out", str(tmp_path), "--jobs", "3"]) == 0
+    assert main(["reproduce", "--out", str(tmp_path), "--jobs=1"]) == 0
+    assert main(["reproduce", "--out", str(tmp_path)]) == 0
+    assert seen == [3, 1, min(2, os.cpu_count() or 1)] and cli.default_jobs() == seen[-1]
+    assert "--jobs N" in cli.build_parser()._subparsers._group_actions[0].choices[
+        "reproduce"].format_help()
