@@ -1,6 +1,7 @@
 """The report's prewarm (brakelab.report.prewarm): heavy results missing from the results
-cache are computed in worker processes and then loaded by the claims; a warm run starts
-no process; a failing worker leaves the claims to compute the result themselves.
+cache are computed in worker processes (while the claims that read none of them run) and
+then loaded by the claims; a warm run starts no process; a failing worker leaves the
+claims to compute the result themselves.
 
 The heavy results here are cheap stand-ins declared for the test (``HEAVY`` patched):
 a worker process imports them from this module by name.
@@ -19,6 +20,7 @@ from brakelab.cache import results
 from brakelab.report import build, prewarm, registry
 
 IDS = ("A.eq3", "A.eq4")   # two cheap claim IDs whose functions the tests replace
+OTHER = "A.eq5"            # and one that reads no heavy result (another module)
 
 
 @results
@@ -47,6 +49,15 @@ def _claim_b(ctx):
     return registry.Result(b["value"], "pass", "reads heavy_b", extra={"pid": b["pid"]})
 
 
+def _claim_other(ctx):
+    # run while the workers compute: the batch not yet waited for
+    return registry.Result(0.0, "pass", "reads nothing heavy",
+                           extra={"waited": sorted(prewarm.LAST)})
+
+
+_claim_other.__module__ = "brakelab.report.claims.paper_A"
+
+
 @pytest.fixture
 def setup(monkeypatch, tmp_path):
     """A private cache; the two claims of IDS read the stand-ins; HEAVY declares them."""
@@ -56,6 +67,7 @@ def setup(monkeypatch, tmp_path):
     registry.registered()                     # the real claims first, then replace two
     for tid, f in zip(IDS, (_claim_a, _claim_b), strict=True):
         monkeypatch.setitem(registry._CLAIMS, tid, ((tid,), f))
+    monkeypatch.setitem(registry._CLAIMS, OTHER, ((OTHER,), _claim_other))
     monkeypatch.setattr(prewarm, "HEAVY", ((f"{__name__}.heavy_a", __name__),
                                            (f"{__name__}.heavy_b", __name__)))
     prewarm.LAST.clear()
@@ -63,7 +75,7 @@ def setup(monkeypatch, tmp_path):
 
 
 def _rows(out, jobs):
-    return {r["id"]: r for r in build.run_claims(out, ids=set(IDS), jobs=jobs)}
+    return {r["id"]: r for r in build.run_claims(out, ids={*IDS, OTHER}, jobs=jobs)}
 
 
 def _no_pool(monkeypatch):
@@ -89,6 +101,7 @@ def test_missing_results_are_computed_by_workers_and_then_loaded(setup):
         assert rows[tid]["extra"]["pid"] != os.getpid()
     assert cache.RESULT_STATS["hit"] - hits["hit"] == 2
     assert cache.RESULT_STATS["miss"] == hits["miss"]
+    assert rows[OTHER]["extra"]["waited"] == []   # it ran while the workers computed
     # the same rows as the sequential path, but for who computed them
     shutil.rmtree(setup / "cache")
     prewarm.LAST.clear()
@@ -97,7 +110,7 @@ def test_missing_results_are_computed_by_workers_and_then_loaded(setup):
     for tid in IDS:
         assert seq[tid]["extra"].pop("pid") == os.getpid()
         rows[tid]["extra"].pop("pid")
-        assert seq[tid] == rows[tid]
+    assert seq == rows
 
 
 def test_warm_runs_start_no_process(setup, monkeypatch):

@@ -95,8 +95,9 @@ def run_claims(out: Path, only: str | None = None, log=None, ids=None,
 
     ``progress``, if given, is called once per claim function as
     ``progress(done, total, id)`` (``done`` counts the functions run so far).
-    ``jobs > 1``: first compute the missing heavy results those claims read in up to
-    ``jobs`` worker processes (:mod:`brakelab.report.prewarm`); the rows are the same.
+    ``jobs > 1``: the missing heavy results those claims read are computed in up to
+    ``jobs`` worker processes while the other claims run (:mod:`brakelab.report.prewarm`);
+    the rows are the same.
     """
     out.mkdir(parents=True, exist_ok=True)
     ctx = Context(out)
@@ -108,9 +109,12 @@ def run_claims(out: Path, only: str | None = None, log=None, ids=None,
     results: dict[str, Result] = {}
     done: set = set()
     with _report_style():
-        if jobs > 1:
-            _prewarm(ctx, reg, tg, only, ids, jobs, progress)
-        _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done)
+        batch = _prewarm(ctx, reg, tg, only, ids, jobs, progress) if jobs > 1 else None
+        try:
+            _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done, batch)
+        finally:
+            if batch is not None:
+                batch.close()
     return [_row(t, results.get(tid)) for tid, t in tg.items() if wanted_id(tid, only, ids)]
 
 
@@ -131,9 +135,9 @@ def _report_style():
 
 
 def _prewarm(ctx, reg, tg, only, ids, jobs, progress):
-    """Compute the heavy results that the wanted claims without a kept result read and
-    the results cache lacks, side by side (:mod:`brakelab.report.prewarm`); a warm run
-    only looks at files."""
+    """Start computing the heavy results that the wanted claims without a kept result
+    read and the results cache lacks (:mod:`brakelab.report.prewarm`): the started
+    :class:`~brakelab.report.prewarm.Batch`, or None. A warm run only looks at files."""
     from brakelab.report import prewarm
 
     readers = set()
@@ -145,14 +149,16 @@ def _prewarm(ctx, reg, tg, only, ids, jobs, progress):
                 if kept_at is not None and not kept_at.is_file():
                     readers.add(func.__module__)
     names = prewarm.missing(readers) if readers else []
-    if len(names) > 1:
-        prewarm.compute(names, jobs, show=getattr(progress, "show", None)
-                        if progress is not None else False)
+    if len(names) < 2:
+        return None
+    return prewarm.start(names, readers, jobs, show=getattr(progress, "show", None)
+                         if progress is not None else False)
 
 
-def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done):
+def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done, batch=None):
     """Run (or load, :mod:`brakelab.report.claim_cache`) each wanted claim function
-    once, filling ``results``."""
+    once, filling ``results``; with a started ``batch`` of heavy results, the claims
+    that read none of them first, then (after waiting for it) those that do."""
     def wanted(tid):
         return wanted_id(tid, only, ids)
 
@@ -160,11 +166,20 @@ def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done):
     for tid in tg:
         if wanted(tid) and tid in reg and reg[tid][0] not in todo:
             todo.append(reg[tid][0])
+    readers = batch.readers if batch is not None else set()
+
+    def reads(g):
+        return reg[g[0]][1].__module__ in readers
+
+    todo = [g for g in todo if not reads(g)] + [g for g in todo if reads(g)]
     for n, group in enumerate(todo):
         tid = group[0]
         if tid in done:
             continue
         func = reg[tid][1]
+        if batch is not None and reads(group):
+            batch.wait()          # once: the heavy results are in the results cache now
+            batch = None
         kept_at = claim_cache.entry_path(func, ctx.formats)
         kept = claim_cache.load(kept_at, func)
         if kept is not None:       # the same code, data and libraries: the same result

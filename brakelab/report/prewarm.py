@@ -1,19 +1,21 @@
-"""The report's heavy results, computed side by side before its claims run.
+"""The report's heavy results, computed side by side while its other claims run.
 
 Most of a cold ``brakelab reproduce`` is spent in a few results that the claims only
 read and that do not depend on each other (:data:`HEAVY`). Each is kept in the results
 cache (:func:`brakelab.cache.results`). Before the claims run one after another,
 :func:`missing` lists those that a claim still to be run (no kept result,
 :mod:`brakelab.report.claim_cache`) will read and that the results cache lacks, and
-:func:`compute` runs them in worker processes (spawned, at most ``jobs``), each storing
-its entry; the claims then load them as they would any kept result.
+:func:`start` has them computed in worker processes (spawned, at most ``jobs``), each
+storing its entry. Meanwhile this process runs the claims that read none of them; it
+waits for the workers (:meth:`Batch.wait`) before the first claim that reads one, which
+then loads it as it would any kept result. The rows are the same as with ``jobs == 1``.
 
 Nothing starts when the results cache is off (``BRAKELAB_CACHE=off`` or
 ``BRAKELAB_RESULTS=off``: a worker's result could not reach the claims), with
-``jobs == 1``, or when fewer than two are missing (one worker while this process waits
-gains nothing: the claim computes it here, as before). A warm run only looks at files.
-A worker that fails costs only time: the claim computes the result itself and, if it
-fails again, is reported as failed as it always was.
+``jobs == 1``, or when fewer than two are missing (rare: an edit of the numeric code
+invalidates them all; the claim computes it here, as before). A warm run only looks at
+files. A worker that fails costs only time: the claim computes the result itself and,
+if it fails again, is reported as failed as it always was.
 """
 
 from __future__ import annotations
@@ -32,7 +34,7 @@ HEAVY = (
     ("brakelab.numeric.disc_brake_mbs.evidence", "brakelab.report.claims.paper_B_dynamic"),
 )
 
-#: what the last :func:`compute` of this process did: {qualified name: "stored" or the
+#: what the last :meth:`Batch.wait` of this process found: {qualified name: "stored" or the
 #: reason it was not} (the tests and benchmarks read it)
 LAST: dict[str, str] = {}
 
@@ -85,42 +87,71 @@ def _picklable_filters():
     return filters
 
 
-def compute(names: list[str], jobs: int, show: bool | None = None) -> dict[str, str]:
-    """Compute the results ``names`` in at most ``jobs`` spawned worker processes, each
-    storing into the results cache; ``{name: "stored" or why not}``. Never raises
-    (a name that failed is computed by the claim that reads it)."""
-    from brakelab import progress
+class Batch:
+    """Heavy results being computed in worker processes (see :func:`start`)."""
 
-    LAST.clear()
-    workers = min(jobs, len(names))
-    if workers < 2 or len(names) < 2:
-        return {}
-    import multiprocessing
+    def __init__(self, names: list[str], readers: set[str], jobs: int, show=None):
+        import multiprocessing
 
-    status = {n: "not run" for n in names}
-    with progress.bar(len(names), f"computing {len(names)} heavy results in {workers} "
-                      "processes", unit="result", show=show) as b:
-        pool = None
+        from brakelab import progress
+
+        #: the claim modules that must wait for this batch before they run
+        self.readers = {r for n, r in HEAVY if n in names and r in readers}
+        self.status = {n: "not run" for n in names}
+        workers = min(jobs, len(names))
+        self._bar = progress.bar(len(names), f"computing {len(names)} heavy results in "
+                                 f"{workers} processes", unit="result", show=show)
+        self._pool = None
+        self._futures = {}
         try:
-            pool = ProcessPoolExecutor(max_workers=workers,
-                                       mp_context=multiprocessing.get_context("spawn"),
-                                       initializer=_start_worker,
-                                       initargs=(_picklable_filters(),))
-            futures = {pool.submit(_compute_one, n): n for n in names}
-            for fut in as_completed(futures):
-                n = futures[fut]
-                try:
-                    status[n] = "stored" if fut.result() else "computed, not stored"
-                except Exception as e:  # noqa: BLE001 - the claim computes it instead
-                    status[n] = f"{type(e).__name__}: {e}"
-                b.set_postfix_str(n.rsplit(".", 2)[-2], refresh=False)
-                b.update()
+            self._pool = ProcessPoolExecutor(max_workers=workers,
+                                             mp_context=multiprocessing.get_context("spawn"),
+                                             initializer=_start_worker,
+                                             initargs=(_picklable_filters(),))
+            self._futures = {self._pool.submit(_compute_one, n): n for n in names}
         except Exception as e:  # noqa: BLE001 - no pool (spawn refused): run as before
-            for n, s in status.items():
-                if s == "not run":
-                    status[n] = f"{type(e).__name__}: {e}"
+            self._fail_rest(e)
+
+    def _fail_rest(self, e: BaseException) -> None:
+        for n, s in self.status.items():
+            if s == "not run":
+                self.status[n] = f"{type(e).__name__}: {e}"
+
+    def wait(self) -> dict[str, str]:
+        """Wait for every worker; ``{name: "stored" or why not}`` (also in :data:`LAST`).
+        Never raises: a result that failed is computed by the claim that reads it."""
+        try:
+            for fut in as_completed(self._futures):
+                n = self._futures[fut]
+                try:
+                    self.status[n] = "stored" if fut.result() else "computed, not stored"
+                except Exception as e:  # noqa: BLE001 - the claim computes it instead
+                    self.status[n] = f"{type(e).__name__}: {e}"
+                self._bar.set_postfix_str(n.rsplit(".", 2)[-2], refresh=False)
+                self._bar.update()
+        except Exception as e:  # noqa: BLE001 - a broken pool: the claims compute them
+            self._fail_rest(e)
         finally:
-            if pool is not None:
-                pool.shutdown(wait=True, cancel_futures=True)
-    LAST.update(status)
-    return status
+            self.close()
+        LAST.update(self.status)
+        return dict(self.status)
+
+    def close(self) -> None:
+        """Stop the workers (the unfinished ones' results are computed by the claims)."""
+        self._futures = {}
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
+        self._bar.close()
+
+
+def start(names: list[str], readers: set[str], jobs: int, show: bool | None = None):
+    """Start computing the results ``names`` (of :func:`missing`) in at most ``jobs``
+    spawned worker processes, each storing into the results cache; a :class:`Batch` to
+    ``wait()`` for before a claim module in its ``readers`` runs, or None when nothing
+    would be gained (``jobs == 1`` or fewer than two results)."""
+    LAST.clear()
+    if min(jobs, len(names)) < 2:
+        return None
+    return Batch(names, readers, jobs, show)
+
