@@ -5,7 +5,10 @@
 Each round is a fresh process (``python -m brakelab.cli reproduce``) writing to a
 temporary folder: *cold* with an empty cache folder (every derivation, simulation and
 figure runs), *warm* with the cache folder the cold run filled (every claim's result
-and files loaded: :mod:`brakelab.report.claim_cache`). Its peer in the same run,
+and files loaded: :mod:`brakelab.report.claim_cache`). Both run with ``reproduce``'s
+default ``--jobs`` (``min(2, cores)``: on the 2-core machine the cold run computes the
+drum and disc multibody evidence in two worker processes while the other claims run,
+:mod:`brakelab.report.prewarm`; the warm run starts no process). Its peer in the same run,
 *floor*, is the process that only imports what the report imports (every claim module,
 so numpy, scipy, sympy, matplotlib, pint) and exits: what a warm run cannot go below.
 The exit status is not checked (1 means a claim fails, which is a result, not an

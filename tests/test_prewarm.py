@@ -139,9 +139,15 @@ def test_only_one_missing_is_computed_here(setup, monkeypatch):
     assert made == [] and rows[IDS[1]]["extra"]["pid"] == os.getpid()
 
 
-def test_a_failing_worker_leaves_the_run_working(setup, monkeypatch):
+def test_a_failing_worker_leaves_the_run_working(setup, monkeypatch, capsys):
+    from brakelab.progress import ClaimProgress
+
     monkeypatch.setenv("FAIL_IN_WORKER", "a")
-    rows = _rows(setup / "out", jobs=2)
+    bar = ClaimProgress("reproduce", show=True)
+    rows = {r["id"]: r for r in build.run_claims(setup / "out", ids={*IDS, OTHER}, jobs=2,
+                                                 progress=bar)}
+    bar.close()
+    assert "computing 2 heavy results in 2 processes" in capsys.readouterr().err
     assert prewarm.LAST[f"{__name__}.heavy_a"].startswith("RuntimeError: heavy_a broke")
     assert prewarm.LAST[f"{__name__}.heavy_b"] == "stored"
     a, b = rows[IDS[0]], rows[IDS[1]]
