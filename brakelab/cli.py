@@ -245,7 +245,7 @@ def build_parser() -> argparse.ArgumentParser:
                    "data/expected_claims.toml)")
     r.add_argument("--jobs", type=option_type("--jobs", int, 1), default=default_jobs(),
                    metavar="N", help="processes for the heavy results a cold run computes "
-                   "(the multibody evidence), side by side before the claims run; 1: all "
+                   "(the multibody evidence), while the other claims run; 1: all "
                    "in this process (default: %(default)s; there are two such results)")
     add_progress_flags(r)
     r.set_defaults(func=cmd_reproduce)

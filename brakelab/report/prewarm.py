@@ -35,7 +35,7 @@ HEAVY = (
 )
 
 #: what the last :meth:`Batch.wait` of this process found: {qualified name: "stored" or the
-#: reason it was not} (the tests and benchmarks read it)
+#: reason it was not} (the tests read it)
 LAST: dict[str, str] = {}
 
 
