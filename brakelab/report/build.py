@@ -90,11 +90,14 @@ def _row(t: Target, r: Result | None) -> dict:
 
 
 def run_claims(out: Path, only: str | None = None, log=None, ids=None,
-               progress=None) -> list[dict]:
+               progress=None, jobs: int = 1) -> list[dict]:
     """Run the claim functions (IDs starting with ``only``, or in ``ids``); return rows.
 
     ``progress``, if given, is called once per claim function as
     ``progress(done, total, id)`` (``done`` counts the functions run so far).
+    ``jobs > 1``: the missing heavy results those claims read are computed in up to
+    ``jobs`` worker processes while the other claims run (:mod:`brakelab.report.prewarm`);
+    the rows are the same.
     """
     out.mkdir(parents=True, exist_ok=True)
     ctx = Context(out)
@@ -106,7 +109,12 @@ def run_claims(out: Path, only: str | None = None, log=None, ids=None,
     results: dict[str, Result] = {}
     done: set = set()
     with _report_style():
-        _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done)
+        batch = _prewarm(ctx, reg, tg, only, ids, jobs, progress) if jobs > 1 else None
+        try:
+            _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done, batch)
+        finally:
+            if batch is not None:
+                batch.close()
     return [_row(t, results.get(tid)) for tid, t in tg.items() if wanted_id(tid, only, ids)]
 
 
@@ -126,9 +134,31 @@ def _report_style():
     return matplotlib.rc_context(rc=rc)
 
 
-def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done):
+def _prewarm(ctx, reg, tg, only, ids, jobs, progress):
+    """Start computing the heavy results that the wanted claims without a kept result
+    read and the results cache lacks (:mod:`brakelab.report.prewarm`): the started
+    :class:`~brakelab.report.prewarm.Batch`, or None. A warm run only looks at files."""
+    from brakelab.report import prewarm
+
+    readers = set()
+    for tid in tg:
+        if wanted_id(tid, only, ids) and tid in reg:
+            func = reg[tid][1]
+            if func.__module__ not in readers:
+                kept_at = claim_cache.entry_path(func, ctx.formats)
+                if kept_at is not None and not kept_at.is_file():
+                    readers.add(func.__module__)
+    names = prewarm.missing(readers) if readers else []
+    if len(names) < 2:
+        return None
+    return prewarm.start(names, readers, jobs, show=getattr(progress, "show", None)
+                         if progress is not None else False)
+
+
+def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done, batch=None):
     """Run (or load, :mod:`brakelab.report.claim_cache`) each wanted claim function
-    once, filling ``results``."""
+    once, filling ``results``; with a started ``batch`` of heavy results, the claims
+    that read none of them first, then (after waiting for it) those that do."""
     def wanted(tid):
         return wanted_id(tid, only, ids)
 
@@ -136,11 +166,20 @@ def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done):
     for tid in tg:
         if wanted(tid) and tid in reg and reg[tid][0] not in todo:
             todo.append(reg[tid][0])
+    readers = batch.readers if batch is not None else set()
+
+    def reads(g):
+        return reg[g[0]][1].__module__ in readers
+
+    todo = [g for g in todo if not reads(g)] + [g for g in todo if reads(g)]
     for n, group in enumerate(todo):
         tid = group[0]
         if tid in done:
             continue
         func = reg[tid][1]
+        if batch is not None and reads(group):
+            batch.wait()          # once: the heavy results are in the results cache now
+            batch = None
         kept_at = claim_cache.entry_path(func, ctx.formats)
         kept = claim_cache.load(kept_at, func)
         if kept is not None:       # the same code, data and libraries: the same result
@@ -437,10 +476,12 @@ def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction repo
     atomic_write_text(path, "\n".join(lines) + "\n")
 
 
-def write_report(out: Path, only: str | None = None, log=None, progress=None) -> dict:
-    """Run all claims and write ``report.json``/``report.md`` into ``out``."""
+def write_report(out: Path, only: str | None = None, log=None, progress=None,
+                 jobs: int = 1) -> dict:
+    """Run all claims (``jobs``: :func:`run_claims`) and write ``report.json``/``report.md``
+    into ``out``."""
     out = Path(out)
-    rows = run_claims(out, only=only, log=log, progress=progress)
+    rows = run_claims(out, only=only, log=log, progress=progress, jobs=jobs)
     doc = {"claims": rows, "summary": summary(rows)}
     atomic_write_text(out / "report.json", dumps(doc) + "\n")
     write_tables(rows, out)

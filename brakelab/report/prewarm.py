@@ -1,0 +1,157 @@
+"""The report's heavy results, computed side by side while its other claims run.
+
+Most of a cold ``brakelab reproduce`` is spent in a few results that the claims only
+read and that do not depend on each other (:data:`HEAVY`). Each is kept in the results
+cache (:func:`brakelab.cache.results`). Before the claims run one after another,
+:func:`missing` lists those that a claim still to be run (no kept result,
+:mod:`brakelab.report.claim_cache`) will read and that the results cache lacks, and
+:func:`start` has them computed in worker processes (spawned, at most ``jobs``), each
+storing its entry. Meanwhile this process runs the claims that read none of them; it
+waits for the workers (:meth:`Batch.wait`) before the first claim that reads one, which
+then loads it as it would any kept result. The rows are the same as with ``jobs == 1``.
+
+Nothing starts when the results cache is off (``BRAKELAB_CACHE=off`` or
+``BRAKELAB_RESULTS=off``: a worker's result could not reach the claims), with
+``jobs == 1``, or when fewer than two are missing (rare: an edit of the numeric code
+invalidates them all; the claim computes it here, as before). A warm run only looks at
+files. A worker that fails costs only time: the claim computes the result itself and,
+if it fails again, is reported as failed as it always was.
+"""
+
+from __future__ import annotations
+
+import importlib
+import warnings
+from concurrent.futures import ProcessPoolExecutor, as_completed
+
+#: (heavy result, the claim module that reads it): independent results, each called
+#: without arguments and decorated with :func:`brakelab.cache.results`, that dominate a
+#: cold reproduce (2-core machine, fresh cache)
+HEAVY = (
+    # ~70 s: sympy derivation of 5 model variants, numba compile, ~100 simulations
+    ("brakelab.numeric.drum_brake_mbs.evidence", "brakelab.report.claims.paper_B_dynamic"),
+    # ~60 s: derivations and ~44 Radau runs
+    ("brakelab.numeric.disc_brake_mbs.evidence", "brakelab.report.claims.paper_B_dynamic"),
+)
+
+#: what the last :meth:`Batch.wait` of this process found: {qualified name: "stored" or the
+#: reason it was not} (the tests read it)
+LAST: dict[str, str] = {}
+
+
+def resolve(name: str):
+    """The function of the qualified name ``name`` (``package.module.function``)."""
+    module, _, attr = name.rpartition(".")
+    return getattr(importlib.import_module(module), attr)
+
+
+def missing(readers: set[str]) -> list[str]:
+    """The heavy results that a claim module in ``readers`` reads and that the results
+    cache lacks (none when it is off); computes nothing."""
+    from brakelab.cache import results_enabled
+
+    if not results_enabled():
+        return []
+    out = []
+    for name, reader in HEAVY:
+        if reader in readers and name not in out and not resolve(name).cached():
+            out.append(name)
+    return out
+
+
+def _start_worker(filters) -> None:
+    """Pool initializer: the caller's warning filters (the CLI hides numeric warnings),
+    no progress bar of the worker's own."""
+    from brakelab import progress
+
+    progress.configure(False)
+    if filters is not None:
+        warnings.filters[:] = filters
+
+
+def _compute_one(name: str) -> bool:
+    """In a worker: compute ``name``'s result (stored by its decorator); was it stored?"""
+    f = resolve(name)
+    f()
+    return f.cached()
+
+
+def _picklable_filters():
+    import pickle
+
+    filters = list(warnings.filters)
+    try:
+        pickle.dumps(filters)
+    except Exception:  # noqa: BLE001 - a filter of a class defined in __main__
+        return None
+    return filters
+
+
+class Batch:
+    """Heavy results being computed in worker processes (see :func:`start`)."""
+
+    def __init__(self, names: list[str], readers: set[str], jobs: int, show=None):
+        import multiprocessing
+
+        from brakelab import progress
+
+        #: the claim modules that must wait for this batch before they run
+        self.readers = {r for n, r in HEAVY if n in names and r in readers}
+        self.status = {n: "not run" for n in names}
+        workers = min(jobs, len(names))
+        self._bar = progress.bar(len(names), f"computing {len(names)} heavy results in "
+                                 f"{workers} processes", unit="result", show=show)
+        self._pool = None
+        self._futures = {}
+        try:
+            self._pool = ProcessPoolExecutor(max_workers=workers,
+                                             mp_context=multiprocessing.get_context("spawn"),
+                                             initializer=_start_worker,
+                                             initargs=(_picklable_filters(),))
+            self._futures = {self._pool.submit(_compute_one, n): n for n in names}
+        except Exception as e:  # noqa: BLE001 - no pool (spawn refused): run as before
+            self._fail_rest(e)
+
+    def _fail_rest(self, e: BaseException) -> None:
+        for n, s in self.status.items():
+            if s == "not run":
+                self.status[n] = f"{type(e).__name__}: {e}"
+
+    def wait(self) -> dict[str, str]:
+        """Wait for every worker; ``{name: "stored" or why not}`` (also in :data:`LAST`).
+        Never raises: a result that failed is computed by the claim that reads it."""
+        try:
+            for fut in as_completed(self._futures):
+                n = self._futures[fut]
+                try:
+                    self.status[n] = "stored" if fut.result() else "computed, not stored"
+                except Exception as e:  # noqa: BLE001 - the claim computes it instead
+                    self.status[n] = f"{type(e).__name__}: {e}"
+                self._bar.set_postfix_str(n.rsplit(".", 2)[-2], refresh=False)
+                self._bar.update()
+        except Exception as e:  # noqa: BLE001 - a broken pool: the claims compute them
+            self._fail_rest(e)
+        finally:
+            self.close()
+        LAST.update(self.status)
+        return dict(self.status)
+
+    def close(self) -> None:
+        """Stop the workers (the unfinished ones' results are computed by the claims)."""
+        self._futures = {}
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
+        self._bar.close()
+
+
+def start(names: list[str], readers: set[str], jobs: int, show: bool | None = None):
+    """Start computing the results ``names`` (of :func:`missing`) in at most ``jobs``
+    spawned worker processes, each storing into the results cache; a :class:`Batch` to
+    ``wait()`` for before a claim module in its ``readers`` runs, or None when nothing
+    would be gained (``jobs == 1`` or fewer than two results)."""
+    LAST.clear()
+    if min(jobs, len(names)) < 2:
+        return None
+    return Batch(names, readers, jobs, show)
+
