@@ -8,7 +8,8 @@ figure runs), *warm* with the cache folder the cold run filled (every claim's re
 and files loaded: :mod:`brakelab.report.claim_cache`). Both run with ``reproduce``'s
 default ``--jobs`` (``min(2, cores)``: on the 2-core machine the cold run computes the
 drum and disc multibody evidence in two worker processes while the other claims run,
-:mod:`brakelab.report.prewarm`; the warm run starts no process). Its peer in the same run,
+:mod:`brakelab.report.prewarm`; the warm run starts no process); *cold, one process* is
+the cold run with ``--jobs 1``. Its peer in the same run,
 *floor*, is the process that only imports what the report imports (every claim module,
 so numpy, scipy, sympy, matplotlib, pint) and exits: what a warm run cannot go below.
 The exit status is not checked (1 means a claim fails, which is a result, not an
@@ -30,10 +31,10 @@ def _env(cache):
     return env
 
 
-def _reproduce(out, cache):
+def _reproduce(out, cache, *extra):
     env = _env(cache)
-    p = subprocess.run([sys.executable, "-m", "brakelab.cli", "reproduce", "--out", str(out)],
-                       env=env, capture_output=True, text=True)
+    p = subprocess.run([sys.executable, "-m", "brakelab.cli", "reproduce", "--out", str(out),
+                        *extra], env=env, capture_output=True, text=True)
     assert p.returncode in (0, 1), p.stderr[-2000:]
     return p
 
@@ -51,6 +52,17 @@ def test_reproduce_cold(benchmark, tmp_path):
     def cold():
         k = next(n)
         _reproduce(tmp_path / f"out{k}", tmp_path / f"cache{k}")
+    benchmark.pedantic(cold, rounds=1, iterations=1)
+
+
+def test_reproduce_cold_one_process(benchmark, tmp_path):
+    """The cold run with ``--jobs 1``: every claim and heavy result in one process, one
+    after another (what the default's workers save)."""
+    n = iter(range(100))
+
+    def cold():
+        k = next(n)
+        _reproduce(tmp_path / f"out{k}", tmp_path / f"cache{k}", "--jobs", "1")
     benchmark.pedantic(cold, rounds=1, iterations=1)
 
 

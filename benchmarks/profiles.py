@@ -41,6 +41,9 @@ PHASES = [
      "  of it: MBS derivation + code generation (sympy)"),
     ("brakelab/numeric/drum_brake_mbs.py", "simulate",
      "  of it: MBS simulations (the first of each variant derives)"),
+    ("brakelab/numeric/disc_brake_mbs.py", "evidence", "the 45K (MBS): evidence"),
+    ("numba/core/dispatcher.py", "_compile_for_args",
+     "numba compile (first call of each kernel)"),
     ("sympy/simplify/simplify.py", "simplify", "sympy simplify"),
     ("scipy/integrate/_ivp/ivp.py", "solve_ivp", "scipy solve_ivp"),
     ("matplotlib/figure.py", "savefig", "matplotlib savefig"),
@@ -76,10 +79,13 @@ def _env(cache: Path) -> dict:
 
 
 def _reproduce(out: Path, cache: Path, prof: Path | None = None) -> float:
+    """One ``brakelab reproduce`` with ``--jobs 1``: every claim and heavy result in this
+    one profiled process (the default computes the heavy ones in workers cProfile would
+    not see)."""
     pre = [sys.executable] + (["-m", "cProfile", "-o", str(prof)] if prof else [])
     t0 = time.perf_counter()
     subprocess.run(pre + ["-m", "brakelab.cli", "reproduce", "--out", str(out),
-                          "--no-progress"], env=_env(cache), cwd=ROOT,
+                          "--no-progress", "--jobs", "1"], env=_env(cache), cwd=ROOT,
                    stdout=subprocess.DEVNULL, check=False)
     return time.perf_counter() - t0
 
@@ -149,7 +155,7 @@ def main(argv=None) -> int:
                                env=_env(cache), cwd=d, check=True,
                                stdout=subprocess.DEVNULL)
             cells = json.loads((d / "c").read_text())
-        title = {"reproduce-cold": "`brakelab reproduce`, empty cache",
+        title = {"reproduce-cold": "`brakelab reproduce --jobs 1`, empty cache",
                  "reproduce-warm": "`brakelab reproduce`, warm cache",
                  "chapter": f"Run All of `{Path(args.notebook).name}`, warm cache"}[
                      args.workload]

@@ -16,8 +16,8 @@ Speed targets (issue 14), each against its limit or its peer in the same run:
 | Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_closed_form]` vs peer `test_run_all_floor` 2341.039 ms | 6000.903 ms | 10.00 s | met |
 | Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_disc]` vs peer `test_run_all_floor` 2341.039 ms | 5177.035 ms | 10.00 s | met |
 | Run All of a chapter, warm cache | `test_run_all_cold_then_warm[B_multibody_drum]` vs peer `test_run_all_floor` 2341.039 ms | 5689.094 ms | 10.00 s | met |
-| brakelab reproduce, warm cache | `test_reproduce_warm` vs peer `test_reproduce_warm_floor` 1406.274 ms | 1612.375 ms | 10.00 s | met |
-| brakelab reproduce, cold cache | `test_reproduce_cold` vs peer `test_reproduce_warm` 1612.375 ms | 173.92 s | 60.00 s | **missed** |
+| brakelab reproduce, warm cache | `test_reproduce_warm` vs peer `test_reproduce_warm_floor` 1469.798 ms | 1591.506 ms | 10.00 s | met |
+| brakelab reproduce, cold cache | `test_reproduce_cold` vs peer `test_reproduce_warm` 1591.506 ms | 97.83 s | 60.00 s | **missed** |
 | TKT-300 braking >= 10x faster than the hand-written RK45 | `test_drum_solve_brakelab` 6.407 ms vs peer `test_drum_solve_hand_rk45` 194.418 ms | 30.3x | >= 10x | met |
 | multibody TKT-300 braking >= 10x faster than the PyDy-like Kane/RK45 peer | `test_mbs_solve_brakelab` 11.333 ms vs peer `test_mbs_solve_kane_rk45` 1461.518 ms | 129.0x | >= 10x | met |
 | brakelab simulate drum-brake --json <= 1.5x importing numpy + scipy + matplotlib | `test_startup_brakelab` 840.312 ms vs peer `test_startup_imports` 789.210 ms | 1.06x | <= 1.5x | met |
@@ -102,9 +102,10 @@ Every benchmark (median):
 | `bench_models::test_widget_drum_plot_only` | 150.397 ms |
 | `bench_models::test_widget_drum_reused_figure` | 106.202 ms |
 | `bench_models::test_widget_drum_solve_only` | 2.382 ms |
-| `bench_reproduce::test_reproduce_cold` | 173.92 s |
-| `bench_reproduce::test_reproduce_warm` | 1612.375 ms |
-| `bench_reproduce::test_reproduce_warm_floor` | 1406.274 ms |
+| `bench_reproduce::test_reproduce_cold` | 97.83 s |
+| `bench_reproduce::test_reproduce_cold_one_process` | 137.37 s |
+| `bench_reproduce::test_reproduce_warm` | 1591.506 ms |
+| `bench_reproduce::test_reproduce_warm_floor` | 1469.798 ms |
 | `bench_studies::test_study_dask_local_cluster` | 62.549 ms |
 | `bench_studies::test_study_local_pool` | 31.191 ms |
 | `bench_studies::test_study_serial` | 36.176 ms |
@@ -158,4 +159,4 @@ Peers (median, and the ratio to brakelab in the same group; > 1 is slower):
 | start-up | `test_startup_imports` | 789.210 ms | 0.94 |
 | start-up | `test_startup_brakelab` | 840.312 ms | 1.00 |
 
-Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 1.12 before and 2.67 after (the machine is shared: the ratios to a peer in the same run are what to compare).
+Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 0.91 before and 1.61 after (the machine is shared: the ratios to a peer in the same run are what to compare).
