@@ -28,7 +28,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 #: without arguments and decorated with :func:`brakelab.cache.results`, that dominate a
 #: cold reproduce (2-core machine, fresh cache)
 HEAVY = (
-    # ~70 s: sympy derivation of 5 model variants, numba compile, ~100 simulations
+    # ~60 s: sympy derivation of 5 model variants, numba compile, ~100 simulations
     ("brakelab.numeric.drum_brake_mbs.evidence", "brakelab.report.claims.paper_B_dynamic"),
     # ~60 s: derivations and ~44 Radau runs
     ("brakelab.numeric.disc_brake_mbs.evidence", "brakelab.report.claims.paper_B_dynamic"),
