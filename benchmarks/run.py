@@ -3,6 +3,7 @@
     .venv/bin/python benchmarks/run.py                 # run all, print, compare (~6 min)
     .venv/bin/python benchmarks/run.py --save-baseline # make this run the baseline
     .venv/bin/python benchmarks/run.py -k widget       # only benchmarks matching "widget"
+    .venv/bin/python benchmarks/run.py -k browser      # only the browser test's figures
     .venv/bin/python benchmarks/run.py --peers         # only the peers, with the ratio table
     .venv/bin/python benchmarks/run.py --quick         # without reproduce and chapters
 
@@ -102,6 +103,8 @@ def run(select: str | None, files=None) -> dict:
         if select:
             cmd += ["-k", select]
         p = subprocess.run(cmd, cwd=HERE.parent)
+        if p.returncode == 5 and not out.is_file():   # -k matched no benchmark (-k browser:
+            return {}                                  # the browser test's figures alone)
         if not out.is_file():
             sys.exit(p.returncode or 1)
         data = json.loads(out.read_text())

@@ -2,10 +2,10 @@ Speed targets (issue 14), each against its limit or its peer in the same run:
 
 | target | figure | measured | limit | |
 |---|---|---|---|---|
-| slider move -> updated plot in the DOM, JupyterLab in Chromium | `A_differential_brake.ipynb::widget0` | 90.500 ms | 100.000 ms | met |
-| slider move -> updated plot in the DOM, JupyterLab in Chromium | `B_closed_form.ipynb::widget0` | 66.700 ms | 100.000 ms | met |
-| slider move -> updated plot in the DOM, JupyterLab in Chromium | `B_multibody_disc.ipynb::widget0` | 59.400 ms | 100.000 ms | met |
-| slider move -> updated plot in the DOM, JupyterLab in Chromium | `B_multibody_drum.ipynb::widget0` | 42.200 ms | 100.000 ms | met |
+| slider move -> updated plot in the DOM, JupyterLab in Chromium | `A_differential_brake.ipynb::widget0` | 83.800 ms | 100.000 ms | met |
+| slider move -> updated plot in the DOM, JupyterLab in Chromium | `B_closed_form.ipynb::widget0` | 65.300 ms | 100.000 ms | met |
+| slider move -> updated plot in the DOM, JupyterLab in Chromium | `B_multibody_disc.ipynb::widget0` | 44.500 ms | 100.000 ms | met |
+| slider move -> updated plot in the DOM, JupyterLab in Chromium | `B_multibody_drum.ipynb::widget0` | 45.800 ms | 100.000 ms | met |
 | one slider move in-process (solve, draw, encode) | `test_move[closed_form]` | 4.572 ms | 100.000 ms | met |
 | one slider move in-process (solve, draw, encode) | `test_move[disc]` | 12.857 ms | 100.000 ms | met |
 | one slider move in-process (solve, draw, encode) | `test_move[drum]` | 7.996 ms | 100.000 ms | met |
@@ -35,10 +35,10 @@ In JupyterLab in headless Chromium (tests/browser/test_browser_lab.py): slider m
 
 | panel | in the DOM | solve | redraw | draw | encode | to kernel | kernel | from kernel | widget | decode |
 |---|---|---|---|---|---|---|---|---|---|---|
-| A_differential_brake.ipynb::widget0 | 90.500 ms | 8.000 ms | 4.000 ms | 12.000 ms | 14.000 ms | - | - | - | - | - |
-| B_closed_form.ipynb::widget0 | 66.700 ms | 0.00 us | 2.000 ms | 6.000 ms | 5.000 ms | - | - | - | - | - |
-| B_multibody_disc.ipynb::widget0 | 59.400 ms | 18.000 ms | 3.000 ms | 4.000 ms | 4.000 ms | - | - | - | - | - |
-| B_multibody_drum.ipynb::widget0 | 42.200 ms | 6.000 ms | 1.000 ms | 4.000 ms | 6.000 ms | - | - | - | - | - |
+| A_differential_brake.ipynb::widget0 | 83.800 ms | 8.000 ms | 4.000 ms | 11.000 ms | 11.000 ms | - | - | - | - | - |
+| B_closed_form.ipynb::widget0 | 65.300 ms | 0.00 us | 2.000 ms | 8.000 ms | 6.000 ms | - | - | - | - | - |
+| B_multibody_disc.ipynb::widget0 | 44.500 ms | 13.000 ms | 2.000 ms | 4.000 ms | 3.000 ms | - | - | - | - | - |
+| B_multibody_drum.ipynb::widget0 | 45.800 ms | 4.000 ms | 1.000 ms | 4.000 ms | 5.000 ms | - | - | - | - | - |
 
 Every benchmark (median):
 
@@ -125,10 +125,10 @@ Every benchmark (median):
 | `bench_widgets::test_solve[disc]` | 7.974 ms |
 | `bench_widgets::test_solve[drum]` | 1.833 ms |
 | `bench_widgets::test_solve[paper_A]` | 3.436 ms |
-| `browser::A_differential_brake.ipynb::widget0` | 90.500 ms |
-| `browser::B_closed_form.ipynb::widget0` | 66.700 ms |
-| `browser::B_multibody_disc.ipynb::widget0` | 59.400 ms |
-| `browser::B_multibody_drum.ipynb::widget0` | 42.200 ms |
+| `browser::A_differential_brake.ipynb::widget0` | 83.800 ms |
+| `browser::B_closed_form.ipynb::widget0` | 65.300 ms |
+| `browser::B_multibody_disc.ipynb::widget0` | 44.500 ms |
+| `browser::B_multibody_drum.ipynb::widget0` | 45.800 ms |
 
 Peers (median, and the ratio to brakelab in the same group; > 1 is slower):
 
@@ -159,4 +159,4 @@ Peers (median, and the ratio to brakelab in the same group; > 1 is slower):
 | start-up | `test_startup_imports` | 789.210 ms | 0.94 |
 | start-up | `test_startup_brakelab` | 840.312 ms | 1.00 |
 
-Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 0.91 before and 1.61 after (the machine is shared: the ratios to a peer in the same run are what to compare).
+Baseline taken with `benchmarks/run.py --save-baseline` on 2 CPUs (Python 3.11.7), load average 0.43 before and 0.52 after (the machine is shared: the ratios to a peer in the same run are what to compare).
