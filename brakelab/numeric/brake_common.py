@@ -151,3 +151,37 @@ def scipy_rhs_jac(f_rhs, f_jac, nq: int, extra):
         return Jm.copy()
 
     return rhs, jac
+
+
+def compiled_mbs_run(G, extra, y0, T, rtol, atol, w_stop, budget, model: str,
+                     n_out: int | None = None):
+    """The compiled path of a multibody brake (:mod:`brakelab.numeric.compiled`): the
+    generated right-hand side of ``G`` (output ``nq + 1`` the power of the non-potential
+    forces) and the Dormand-Prince pair in machine code, the stop (the rotor speed, state
+    ``nq``, falling through ``w_stop``) located on the step's interpolant, the ``nq + 6``
+    outputs (T_B, the shoes' or pads' forces) evaluated there too, after thinning to
+    ``n_out`` points. Returns ``t, y, stopped, outputs, info``; ``model`` names the model
+    in the error of a failed integration."""
+    from brakelab.errors import SolverError
+    from brakelab.numeric import compiled
+
+    nq = G["nq"]
+    n_o = nq + 6
+    with np.errstate(all="ignore"):
+        t, y, status, nfev = compiled.integrate(G["rhs"], nq, extra, 0.0, y0, T, rtol, atol,
+                                                0.01, nq, w_stop, max_steps=budget.steps(),
+                                                power=nq + 1, n_out=n_o)
+    if status == -2:
+        budget.spent(float(t[-1]))
+    if status < 0 or not np.isfinite(y).all():
+        raise SolverError(f"{model} integration failed: {compiled.STATUS.get(status)}; "
+                          "check the parameters (contact stiffness, gap, forces)")
+    steps = len(t)
+    if n_out is not None and len(t) > n_out:
+        keep = np.unique(np.linspace(0, len(t) - 1, n_out).astype(int))
+        t, y = t[keep], y[:, keep]
+    out_f = compiled.outputs_function(G["rhs"], nq, len(extra), nq + 1, n_o)
+    with np.errstate(all="ignore"):
+        outs = out_f(np.ascontiguousarray(t), np.ascontiguousarray(y), np.asarray(extra, float))
+    return t, y, status == 1, outs, dict(nfev=int(nfev), njev=0, steps=steps,
+                                         method="compiled")

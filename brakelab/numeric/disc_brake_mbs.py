@@ -43,7 +43,12 @@ from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric import disc_brake as D1
-from brakelab.numeric.brake_common import engagement_metrics, scipy_rhs_jac, spec_table
+from brakelab.numeric.brake_common import (
+    compiled_mbs_run,
+    engagement_metrics,
+    scipy_rhs_jac,
+    spec_table,
+)
 from brakelab.numeric.budget import RhsBudget, brake_span
 from brakelab.params import Params, ParamSpec, load_table
 from brakelab.simulate import Model, SimResult
@@ -361,8 +366,8 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
     stop.terminal = True
     stop.direction = -1
     if method == "compiled":
-        t, y, stopped, outs, info = _integrate_compiled(G, extra, y0, T, rtol, atol, w_stop,
-                                                        budget)
+        t, y, stopped, outs, info = compiled_mbs_run(G, extra, y0, T, rtol, atol, w_stop,
+                                                     budget, "disc-brake-mbs")
     else:
         t, y, stopped, outs, info = _integrate_scipy(budget.wrap(rhs), jac, y0, T, rtol,
                                                      atol, stop, method, f_rhs, extra, nq)
@@ -376,32 +381,6 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
                      info=info)
     run.metrics = metrics(run, G, vals)
     return run
-
-
-def _integrate_compiled(G, extra, y0, T, rtol, atol, w_stop, budget):
-    """The compiled path (:mod:`brakelab.numeric.compiled`, as the multibody drum's): the
-    generated right-hand side (output ``nq + 1`` the power of the non-potential forces)
-    and the Dormand-Prince pair in machine code, the stop (the disc speed falling through
-    ``w_stop``) located on the step's interpolant, the outputs (T_B, the pad forces)
-    evaluated there too. Returns ``t, y, stopped, outputs, info``."""
-    from brakelab.numeric import compiled
-
-    nq = G["nq"]
-    n_o = nq + 6
-    with np.errstate(all="ignore"):
-        t, y, status, nfev = compiled.integrate(G["rhs"], nq, extra, 0.0, y0, T, rtol, atol,
-                                                0.01, nq, w_stop, max_steps=budget.steps(),
-                                                power=nq + 1, n_out=n_o)
-    if status == -2:
-        budget.spent(float(t[-1]))
-    if status < 0 or not np.isfinite(y).all():
-        raise SolverError(f"disc-brake-mbs integration failed: {compiled.STATUS.get(status)}; "
-                          "check the parameters (contact stiffness, gap, forces)")
-    out_f = compiled.outputs_function(G["rhs"], nq, len(extra), nq + 1, n_o)
-    with np.errstate(all="ignore"):
-        outs = out_f(np.ascontiguousarray(t), np.ascontiguousarray(y), np.asarray(extra, float))
-    return t, y, status == 1, outs, dict(nfev=int(nfev), njev=0, steps=len(t),
-                                         method="compiled")
 
 
 def _integrate_scipy(rhs, jac, y0, T, rtol, atol, stop, method, f_rhs, extra, nq):

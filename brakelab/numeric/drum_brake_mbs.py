@@ -43,7 +43,12 @@ from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric import drum_brake as D2
-from brakelab.numeric.brake_common import engagement_metrics, scipy_rhs_jac, spec_table
+from brakelab.numeric.brake_common import (
+    compiled_mbs_run,
+    engagement_metrics,
+    scipy_rhs_jac,
+    spec_table,
+)
 from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
 from brakelab.params import Params, ParamSpec, load_table
 from brakelab.simulate import Model, SimResult
@@ -477,8 +482,8 @@ def simulate(
     stop.terminal = True
     stop.direction = -1
     if method == "compiled":
-        t, y, stopped, outs, info = _integrate_compiled(G, extra, y0, T, rtol, atol, w_stop,
-                                                        budget, n_out)
+        t, y, stopped, outs, info = compiled_mbs_run(G, extra, y0, T, rtol, atol, w_stop,
+                                                     budget, "drum-brake-mbs", n_out)
     else:
         f_rhs = G["rhs"]
         rhs, jac = scipy_rhs_jac(f_rhs, G["jac"], nq, extra)
@@ -508,35 +513,6 @@ def simulate(
     )
     run.metrics = metrics(run, G, vals)
     return run
-
-
-def _integrate_compiled(G, extra, y0, T, rtol, atol, w_stop, budget, n_out):
-    """The compiled path (:mod:`brakelab.numeric.compiled`): the generated right-hand
-    side and the Dormand-Prince pair in machine code, the stop (the drum speed falling
-    through ``w_stop``) located on the step's interpolant, the outputs (T_B, the shoe
-    forces) evaluated there too. Returns ``t, y, stopped, outputs, info``."""
-    from brakelab.numeric import compiled
-
-    nq = G["nq"]
-    n_o = nq + 6
-    with np.errstate(all="ignore"):
-        t, y, status, nfev = compiled.integrate(G["rhs"], nq, extra, 0.0, y0, T, rtol, atol,
-                                                0.01, nq, w_stop, max_steps=budget.steps(),
-                                                power=nq + 1, n_out=n_o)
-    if status == -2:
-        budget.spent(float(t[-1]))
-    if status < 0 or not np.isfinite(y).all():
-        raise SolverError(f"drum-brake-mbs integration failed: {compiled.STATUS.get(status)}; "
-                          "check the parameters (contact stiffness, gap, forces)")
-    steps = len(t)
-    if n_out is not None and len(t) > n_out:
-        keep = np.unique(np.linspace(0, len(t) - 1, n_out).astype(int))
-        t, y = t[keep], y[:, keep]
-    out_f = compiled.outputs_function(G["rhs"], nq, len(extra), nq + 1, n_o)
-    with np.errstate(all="ignore"):
-        outs = out_f(np.ascontiguousarray(t), np.ascontiguousarray(y), np.asarray(extra, float))
-    return t, y, status == 1, outs, dict(nfev=int(nfev), njev=0, steps=steps,
-                                         method="compiled")
 
 
 def _integrate_scipy(rhs, jac, y0, T, rtol, atol, stop, method, n_out, f_rhs, extra, nq):

@@ -149,8 +149,6 @@ def _prewarm(ctx, reg, tg, only, ids, jobs, progress):
                 if kept_at is not None and not kept_at.is_file():
                     readers.add(func.__module__)
     names = prewarm.missing(readers) if readers else []
-    if len(names) < 2:
-        return None
     return prewarm.start(names, readers, jobs, show=getattr(progress, "show", None)
                          if progress is not None else False)
 
