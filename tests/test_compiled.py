@@ -13,10 +13,15 @@ from brakelab.numeric import disc_brake as DB
 from brakelab.numeric import drum_brake as D
 
 #: agreement of the compiled run's metrics with scipy's LSODA run. Both solve at
-#: rtol 1e-6 by different methods; against a run at 1000x tighter tolerances each is
-#: within 2e-3 for these cases (K_d, t_B, torques are maxima and instants read off the
-#: output points), so they differ by at most twice that; 5e-3 is still below the
-#: effect of any parameter step of interest (a 0.05 mm gap step moves K_d by ~1 %).
+#: rtol 1e-6 by different methods. The peaks and first contacts are located on the
+#: solution's interpolant (brake_common.Interpolant), so what is left is each path's
+#: integration error: the peak K_d of Table 4 is the sixth bounce of the magnet lever on
+#: the contact (about 0.06 s after the release), whose amplitude each path carries to
+#: within 2e-3 of a run at 1e4x tighter tolerances (compiled +1.7e-3, LSODA -1.3e-3,
+#: Radau -0.2e-3: 1.7212 / 1.7160 / 1.7180 against 1.7182), so two paths differ by up
+#: to twice that; 5e-3 is still below the effect of any parameter step of interest (a
+#: 0.05 mm gap step moves K_d by ~1 %). Instants (the first contact, t_B) agree to
+#: 1e-5 (test_paths_agree_on_instants_and_tight_peaks).
 AGREE = 5e-3
 KEYS = ("braking_time", "Kd_max", "Kd_torque", "T_B_steady", "shaft_force_peak")
 
@@ -44,6 +49,27 @@ def test_drum_compiled_matches_scipy(name, t_end):
     assert rel and max(rel.values()) < AGREE, rel
     for lv in ("lever1", "lever2"):
         assert abs(a.metrics["Kd"][lv] / b.metrics["Kd"][lv] - 1) < AGREE
+
+
+def test_paths_agree_on_instants_and_tight_peaks():
+    """Table 4, lever 1 (issue: compiled 1.7205, LSODA 1.7178, Radau 1.7165 when read off
+    the output points). The first contact and t_B are instants located on the
+    interpolant (bisection) and by the stop event: the three paths give them within
+    1e-5 (before: t_contact 0.017226 / 0.017209 / 0.017215, 1e-3). The peak K_d depends
+    on how well each path carries the lever's bounces; with the tolerances tightened
+    (compiled rtol 1e-9, Radau 1e-10) the two methods agree to 1e-5, so the spread at
+    rtol 1e-6 is integration error, bounded by AGREE."""
+    p = D.case("table4")
+    runs = {m: D.simulate(p, method=m).metrics for m in ("compiled", "LSODA", "Radau")}
+    for k in ("t_contact", "braking_time", "t_stop"):
+        vals = [r[k] for r in runs.values()]
+        assert max(vals) / min(vals) - 1 < 1e-5, (k, vals)
+    kd = [r["Kd"]["lever1"] for r in runs.values()]
+    assert max(kd) / min(kd) - 1 < AGREE, kd
+    a = D.simulate(p, t_end=0.3, method="compiled", rtol=1e-9, atol_scale=1e-3).metrics
+    b = D.simulate(p, t_end=0.3, method="Radau", rtol=1e-10, atol_scale=1e-4).metrics
+    assert a["Kd"]["lever1"] == pytest.approx(b["Kd"]["lever1"], rel=1e-5)
+    assert a["t_contact"] == pytest.approx(b["t_contact"], rel=1e-7)
 
 
 @pytest.mark.parametrize("changes", [{}, {"arrangement": "1"}, {"gap": 1.0e-3, "T_R": 200.0}])

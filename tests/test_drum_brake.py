@@ -27,6 +27,27 @@ def test_derivation_static_forces_without_friction_offset():
     assert sp.simplify(n2.subs(S.d_f, 0) - S.F_s0 * S.H / S.h_s) == 0
 
 
+def test_static_state_is_the_dynamics_equilibrium():
+    """The preload is set for the levers the dynamics has: gravity on. At the static
+    angle, with the static normal forces and the balancing force gone, both levers'
+    accelerations vanish with g = 9.81 m/s**2 (the levers' weight moments included); the
+    static state without gravity (as before) leaves lever 1 an acceleration of the size
+    of its weight moment m_1 g h_1c theta_c / I_1, which this would catch."""
+    p = D.case("table4")
+    st = D.static_state(p)
+    G = D._generated()
+    vals = D._sym_values(p, st["F_s0"])
+    th = st["theta_c"]
+    acc = np.asarray(G["acc"](0.0, th, th, p["omega"], 0.0, 0.0, *st["N_static"], 0.0, *vals),
+                     float).ravel()
+    lev = D.lever_properties(p)
+    weight = lev["m_1"] * p["g"] * lev["h_1c"] * np.sin(th) / lev["I_1"]   # [rad/s**2]
+    assert weight > 1e-3
+    # 1e-6 of the weight moment: the fixed point on the contact angle converges to
+    # rounding (4 iterations); reg(v) = 1 - 4e-9 at omega R_d = 11 m/s, v_eps = 1 mm/s
+    assert abs(acc[1]) < 1e-6 * weight and abs(acc[2]) < 1e-6 * weight, acc
+
+
 def test_normal_forces_do_their_work_on_the_drum_too():
     # the power of the normal forces through the generalized forces equals -N dp/dt of
     # each contact; p depends on phi through run-out and ovality, so without its share in

@@ -78,18 +78,28 @@ def test_bushing_stiffness_is_the_pins():
     assert M.bushing_stiffness(p) == pytest.approx(1 / (bend + shear), rel=1e-12)
 
 
-def test_two_lever_variant_is_the_two_lever_model():
+@pytest.mark.parametrize("name,changes", [("table4", {}), ("fig9", {"gap": 1.25e-3})])
+def test_two_lever_variant_is_the_two_lever_model(name, changes):
     """The first ablation step (no bushings, one point, STEP, regularized stop) with the
-    two-lever model's lever data and no gravity is that model."""
+    two-lever model's lever data is that model, gravity on in both (statics and
+    dynamics), on the Table 4 and Fig. 9 cases: an independent rebuild of the two-lever
+    model (its own Lagrangian in symbolic.drum_brake_mbs, checked against Kane's method
+    in test_kane_and_lagrange_agree_through_the_impact; issue 19 quotes an Exudyn
+    rebuild at 0.1 % in K_d, 0.04 % in t_B). Both at rtol 1e-9 on the compiled path:
+    the two right-hand sides are the same equations written twice, so the metrics agree
+    to the integration error, 1e-5 (the preload to 1e-7, the contact instant to 1e-6)."""
     b = D2.brake_params()
-    for name in ("table4", "fig12_case3"):
-        a = M.simulate(M.case(name, m_L=b["m_L"], h_M=b["h_M"], g=0.0, **M.BASE_VARIANT)).metrics
-        o = D2.simulate(D2.case(name, g=0.0)).metrics
-        for k in ("braking_time", "T_B_steady", "Kd_max", "Kd_torque", "t_contact"):
-            # the two solve the same equations; the static preload differs by the old
-            # model's fixed-point iteration on the contact angle (< 0.1 %), and the first
-            # contact is sampled at the solver's steps
-            assert a[k] == pytest.approx(o[k], rel=5e-3), (name, k)
+    te = 0.35 if name == "fig9" else None
+    kw = dict(rtol=1e-9, atol_scale=1e-3, method="compiled", t_end=te)
+    ra = M.simulate(M.case(name, m_L=b["m_L"], h_M=b["h_M"], **changes, **M.BASE_VARIANT), **kw)
+    ro = D2.simulate(D2.case(name, **changes), **kw)
+    assert ra.static["F_s0"] == pytest.approx(ro.static["F_s0"], rel=1e-6)
+    a, o = ra.metrics, ro.metrics
+    for k in ("braking_time", "T_B_steady", "Kd_torque", "t_contact"):
+        if o[k] is not None:
+            assert a[k] == pytest.approx(o[k], rel=1e-5), (name, k)
+    for lv in ("lever1", "lever2"):
+        assert a["Kd"][lv] == pytest.approx(o["Kd"][lv], rel=1e-5), (name, lv)
 
 
 def test_energy_audit_whole_system(run_t3):

@@ -96,7 +96,96 @@ class CaseFile:
         return p.replace(**changes) if changes else p
 
 
-def engagement_metrics(t, N, T_B, F_f, F_static, stopped: bool, t_rise: float) -> dict:
+def hermite(th: float, h: float, y0, f0, y1, f1):
+    """The cubic Hermite interpolant of one interval at ``th`` in [0, 1]: ends ``y0``,
+    ``y1``, derivatives ``f0``, ``f1``, length ``h`` [s]."""
+    h00 = (1 + 2 * th) * (1 - th) ** 2
+    h10 = th * (1 - th) ** 2
+    h01 = th * th * (3 - 2 * th)
+    h11 = th * th * (th - 1)
+    return h00 * y0 + h10 * h * f0 + h01 * y1 + h11 * h * f1
+
+
+class Interpolant:
+    """The solution between output points: on each interval the cubic Hermite interpolant
+    of its ends and of the right-hand side there (the compiled path's own interpolant;
+    for a scipy path it is of the same order as the step's).
+
+    ``t`` [s] the output points, ``y`` the states (states x points), ``deriv(t, y)`` the
+    right-hand side of one state. The same on every solver path, so that peaks and first
+    contacts located on it do not depend on where a path happened to put its points.
+    """
+
+    def __init__(self, t, y, deriv):
+        self.t, self.y, self.deriv = t, y, deriv
+        self._f: dict[int, np.ndarray] = {}
+
+    def _rate(self, k: int) -> np.ndarray:
+        if k not in self._f:
+            self._f[k] = np.asarray(self.deriv(float(self.t[k]), self.y[:, k]), float)
+        return self._f[k]
+
+    def at(self, k: int, th: float) -> tuple[float, np.ndarray]:
+        """(time, state) at ``th`` in [0, 1] of the interval from point ``k`` to ``k + 1``."""
+        h = float(self.t[k + 1] - self.t[k])
+        return (float(self.t[k]) + th * h,
+                hermite(th, h, self.y[:, k], self._rate(k), self.y[:, k + 1], self._rate(k + 1)))
+
+    def maximum(self, fun, samples) -> float:
+        """The largest value of the scalar ``fun(t, y)`` on the interpolant, near the largest
+        of its ``samples`` (``fun`` at the output points): the best of a golden-section
+        search in each of the two intervals beside that point."""
+        from scipy.optimize import minimize_scalar
+
+        k = int(np.argmax(samples))
+        best = float(samples[k])
+        for j in (k - 1, k):
+            if j < 0 or j + 1 >= len(self.t) or self.t[j + 1] <= self.t[j]:
+                continue
+            r = minimize_scalar(lambda th, j=j: -fun(*self.at(j, th)), bounds=(0.0, 1.0),
+                                method="bounded", options=dict(xatol=1e-10))
+            best = max(best, -float(r.fun))
+        return best
+
+    def first_crossing(self, k: int, positive) -> float:
+        """The instant [s] in the interval before point ``k`` where the predicate
+        ``positive(t, y)`` turns true (bisection on the interpolant, 50 halvings)."""
+        if k <= 0:
+            return float(self.t[0])
+        a, b = 0.0, 1.0
+        for _ in range(50):
+            m = 0.5 * (a + b)
+            if positive(*self.at(k - 1, m)):
+                b = m
+            else:
+                a = m
+        return self.at(k - 1, b)[0]
+
+
+def located_metrics(interp: Interpolant, N, F_f, T_B, normal, friction, torque) -> dict:
+    """Peaks and first contacts located on the interpolant instead of the output points.
+
+    ``N``, ``F_f`` [N] (shoes x points) and ``T_B`` [N*m] the samples; ``normal(t, y)``,
+    ``friction(t, y)`` return the shoes' normal and friction forces of one state,
+    ``torque(t, y)`` the braking torque. Returns ``F_f_max`` (per shoe), ``T_B_max``,
+    ``t_contact`` (first contact of any shoe, None without one) and ``t_contact_shoe``.
+    """
+    n = N.shape[0]
+    F_max = [interp.maximum(lambda tt, yy, i=i: float(friction(tt, yy)[i]), F_f[i])
+             for i in range(n)]
+    T_max = interp.maximum(lambda tt, yy: float(torque(tt, yy)), T_B)
+    t_each = []
+    for i in range(n):
+        k = np.flatnonzero(N[i] > 0)
+        t_each.append(None if not k.size else interp.first_crossing(
+            int(k[0]), lambda tt, yy, i=i: normal(tt, yy)[i] > 0))
+    touching = [v for v in t_each if v is not None]
+    return dict(F_f_max=F_max, T_B_max=T_max, t_contact=min(touching) if touching else None,
+                t_contact_shoe=tuple(t_each))
+
+
+def engagement_metrics(t, N, T_B, F_f, F_static, stopped: bool, t_rise: float,
+                       located: dict | None = None) -> dict:
     """The braking metrics both drum models report (paper B's definitions).
 
     ``t`` [s] the samples from the release, ``N`` [N] the shoes' normal forces (shoes x
@@ -106,10 +195,15 @@ def engagement_metrics(t, N, T_B, F_f, F_static, stopped: bool, t_rise: float) -
     (first lining contact), ``braking_time`` (contact to stop), ``T_B_steady`` (mean
     torque over the second half of the interval from full spring force to the stop)
     and ``Kd`` per shoe (max friction / static friction), ``None`` where undefined.
+    ``located`` (:func:`located_metrics`): the first contact and the friction peaks
+    located on the solution's interpolant; without it they are read off the samples.
     """
     t_stop = float(t[-1]) if stopped else None
-    contact = np.flatnonzero((N > 0).any(axis=0))
-    t_c = float(t[contact[0]]) if contact.size else None
+    if located is not None:
+        t_c = located["t_contact"]
+    else:
+        contact = np.flatnonzero((N > 0).any(axis=0))
+        t_c = float(t[contact[0]]) if contact.size else None
     tb = t_stop - t_c if (t_stop is not None and t_c is not None) else None
     t_end_window = t_stop if t_stop is not None else float(t[-1])
     T_ss = 0.0
@@ -121,7 +215,9 @@ def engagement_metrics(t, N, T_B, F_f, F_static, stopped: bool, t_rise: float) -
             win = t >= t_c
         tw, Tw = t[win], T_B[win]     # time average (trapezoid) over the window
         T_ss = float(np.trapezoid(Tw, tw) / (tw[-1] - tw[0])) if tw[-1] > tw[0] else float(Tw[-1])
-    Kd = {f"lever{i + 1}": float(F_f[i].max() / F_static[i]) for i in range(len(F_static))}
+    F_max = located["F_f_max"] if located is not None else [F_f[i].max()
+                                                            for i in range(len(F_static))]
+    Kd = {f"lever{i + 1}": float(F_max[i] / F_static[i]) for i in range(len(F_static))}
     return dict(t_stop=t_stop, t_contact=t_c, braking_time=tb, T_B_steady=T_ss, Kd=Kd)
 
 

@@ -29,8 +29,10 @@ from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric.brake_common import (
     CaseFile,
+    Interpolant,
     contact_specs,
     engagement_metrics,
+    located_metrics,
     operating_specs,
     spec_table,
 )
@@ -471,6 +473,7 @@ def simulate(
     reg = w * p["R_d"] / np.sqrt((w * p["R_d"]) ** 2 + p["v_eps"] ** 2)
     F_f = p["mu"] * N * reg
     T_B = p["R_d"] * F_f.sum(axis=0)
+    located = _located(p, t, y, N, F_f, T_B, rhs, forces)
     run = DrumRun(
         t,
         y,
@@ -483,8 +486,26 @@ def simulate(
         stopped=stopped,
         info=info,
     )
-    run.metrics = metrics(run)
+    run.metrics = metrics(run, located)
     return run
+
+
+def _located(p, t, y, N, F_f, T_B, rhs, forces) -> dict:
+    """The friction peaks, the torque peak and the first contacts located on the
+    solution's interpolant (:class:`~brakelab.numeric.brake_common.Interpolant`), the
+    same on every solver path."""
+    mu, R, v_eps = p["mu"], p["R_d"], p["v_eps"]
+
+    def normal(tt, yy):
+        return forces(tt, yy)[0][0]
+
+    def friction(tt, yy):
+        v = yy[3] * R
+        return mu * normal(tt, yy) * v / np.sqrt(v * v + v_eps * v_eps)
+
+    interp = Interpolant(t, y, rhs)
+    return located_metrics(interp, N, F_f, T_B, normal, friction,
+                           lambda tt, yy: R * friction(tt, yy).sum())
 
 
 def _integrate_compiled(p, F_s0, y0, T, rtol, atol, w_stop, budget):
@@ -537,7 +558,7 @@ def _integrate_scipy(rhs, jac, y0, T, rtol, atol, w_stop, method):
         nfev=sol.nfev, njev=sol.njev, steps=len(sol.t), method=method)
 
 
-def metrics(run: DrumRun) -> dict:
+def metrics(run: DrumRun, located: dict | None = None) -> dict:
     """Braking time, steady torque, dynamic coefficients and the energy audit.
 
     - ``braking_time`` [s]: paper B's t_B, the interval during which the braking
@@ -550,13 +571,15 @@ def metrics(run: DrumRun) -> dict:
       interval from full spring force (rise time after first contact) to the stop;
     - ``Kd``: per shoe, max friction force / static friction force mu N_i,static
       (paper B: "ratio of the maximum dynamic friction force to the static friction
-      force"); ``Kd_max`` the larger; ``Kd_torque`` the same for T_B;
+      force"); ``Kd_max`` the larger; ``Kd_torque`` the same for T_B. The maxima and
+      the first contact are located on the solution's interpolant (``located``, from
+      :func:`simulate`), not read off the output points;
     - ``energy_residual`` [-]: (1/2 J w0**2 + W_R - W_f - 1/2 J w**2) / (1/2 J w0**2 + |W_R|).
     """
     p = run.params
     t, y = run.t, run.y
     e = engagement_metrics(t, run.N, run.T_B, run.F_f, run.static["F_static"], run.stopped,
-                           rise(p))
+                           rise(p), located)
     t_stop, t_c, tb, T_ss, Kd = (e[k] for k in ("t_stop", "t_contact", "braking_time",
                                                 "T_B_steady", "Kd"))
     E0 = 0.5 * p["J"] * p["omega"] ** 2
@@ -569,7 +592,8 @@ def metrics(run: DrumRun) -> dict:
         T_B_steady=T_ss,
         Kd=Kd,
         Kd_max=max(Kd.values()),
-        Kd_torque=float(run.T_B.max() / run.static["T_static"]),
+        Kd_torque=float((run.T_B.max() if located is None else located["T_B_max"])
+                        / run.static["T_static"]),
         shaft_force_peak=float(np.hypot(run.F_f[1] - run.F_f[0], run.N[0] - run.N[1]).max()),
         energy_residual=float(res),
         t_contact=t_c,
@@ -616,7 +640,9 @@ def sim_result(run: DrumRun) -> SimResult:
 
 def _run_cli(p: Params, t_end: float | None) -> SimResult:
     # one solve per process: scipy's path (~0.1 s) beats loading numba and the compiled
-    # code (~1 s); the two agree to 1e-3 (tests/test_compiled.py)
+    # code (~1 s). Instants (first contact, t_B) agree with the compiled path to 1e-5,
+    # K_d to 5e-3: peaks and contacts are located on the interpolant, what is left is
+    # each path's integration error at rtol 1e-6 (tests/test_compiled.py, AGREE)
     return sim_result(simulate(p, t_end=t_end, method="LSODA"))
 
 

@@ -44,8 +44,10 @@ from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric import drum_brake as D2
 from brakelab.numeric.brake_common import (
+    Interpolant,
     compiled_mbs_run,
     engagement_metrics,
+    located_metrics,
     scipy_rhs_jac,
     spec_table,
 )
@@ -498,6 +500,7 @@ def simulate(
     held = None
     if stopped:
         held = bool(p["mu_s"] * p["R_d"] * N[:, -1].sum() >= abs(p["T_R"]))
+    located = _located(p, t, y, N, F_f, T_B, G, extra, stick)
     run = MBSRun(
         t,
         y,
@@ -511,8 +514,37 @@ def simulate(
         held=held,
         info=info,
     )
-    run.metrics = metrics(run, G, vals)
+    run.metrics = metrics(run, G, vals, located)
     return run
+
+
+def _located(p, t, y, N, F_f, T_B, G, extra, stick: bool) -> dict:
+    """Friction and torque peaks and first contacts on the solution's interpolant
+    (:class:`~brakelab.numeric.brake_common.Interpolant`), the same on every path."""
+    nq = G["nq"]
+    f_rhs = G["rhs"]
+    rhs, _ = scipy_rhs_jac(f_rhs, None, nq, extra)
+    mu, R = p["mu"], p["R_d"]
+
+    def outs(tt, yy):
+        yl = yy[: 2 * nq].tolist()
+        if yl[nq] <= 0.0:
+            yl[nq] = 1e-150
+        with np.errstate(invalid="ignore"):
+            return f_rhs(tt, *yl, *extra)
+
+    def normal(tt, yy):
+        return np.asarray(outs(tt, yy)[nq + 4 : nq + 6], float)
+
+    def friction(tt, yy):
+        o = outs(tt, yy)
+        return mu * np.asarray(o[nq + 4 : nq + 6], float) if stick else np.asarray(
+            o[nq + 2 : nq + 4], float)
+
+    def torque(tt, yy):
+        return R * friction(tt, yy).sum() if stick else float(outs(tt, yy)[nq])
+
+    return located_metrics(Interpolant(t, y, rhs), N, F_f, T_B, normal, friction, torque)
 
 
 def _integrate_scipy(rhs, jac, y0, T, rtol, atol, stop, method, n_out, f_rhs, extra, nq):
@@ -552,7 +584,7 @@ def _integrate_scipy(rhs, jac, y0, T, rtol, atol, stop, method, n_out, f_rhs, ex
         nfev=sol.nfev, njev=sol.njev, steps=len(sol.t), method=method)
 
 
-def metrics(run: MBSRun, G=None, vals=None) -> dict:
+def metrics(run: MBSRun, G=None, vals=None, located: dict | None = None) -> dict:
     """Braking time, steady torque, dynamic coefficients and the energy audit.
 
     As :func:`brakelab.numeric.drum_brake.metrics`: ``braking_time`` from the first
@@ -567,7 +599,7 @@ def metrics(run: MBSRun, G=None, vals=None) -> dict:
     t, y = run.t, run.y
     nq = len(run.q_names)
     e = engagement_metrics(t, run.N, run.T_B, run.F_f, run.static["F_static"], run.stopped,
-                           D2.rise(p))
+                           D2.rise(p), located)
     t_stop, t_c, tb, T_ss, Kd = (e[k] for k in ("t_stop", "t_contact", "braking_time",
                                                 "T_B_steady", "Kd"))
     if G is None:
@@ -578,10 +610,13 @@ def metrics(run: MBSRun, G=None, vals=None) -> dict:
     W = float(y[-1, -1])
     scale = 0.5 * p["J"] * p["omega"] ** 2 + abs(p["T_R"] * y[0, -1])
     # first contact of each shoe
-    tc_each = []
-    for i in range(2):
-        k = np.flatnonzero(run.N[i] > 0)
-        tc_each.append(float(t[k[0]]) if k.size else None)
+    if located is not None:
+        tc_each = list(located["t_contact_shoe"])
+    else:
+        tc_each = []
+        for i in range(2):
+            k = np.flatnonzero(run.N[i] > 0)
+            tc_each.append(float(t[k[0]]) if k.size else None)
     return dict(
         braking_time=tb,
         t_stop=t_stop,
@@ -589,7 +624,8 @@ def metrics(run: MBSRun, G=None, vals=None) -> dict:
         T_B_steady=T_ss,
         Kd=Kd,
         Kd_max=max(Kd.values()),
-        Kd_torque=float(run.T_B.max() / run.static["T_static"]),
+        Kd_torque=float((run.T_B.max() if located is None else located["T_B_max"])
+                        / run.static["T_static"]),
         energy_residual=float((E1 - E0 - W) / scale),
         t_contact=t_c,
         t_contact_shoe=tuple(tc_each),

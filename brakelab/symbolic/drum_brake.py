@@ -26,11 +26,15 @@ from the round drum. Choices (documented in the notebook B_multibody_drum):
 4. Coulomb friction ``mu N_i``, regularised as ``mu N_i v / sqrt(v**2 + v_eps**2)``
    of the sliding speed ``v = omega R_d``; it brakes the drum (Eq. (4) with the
    actual normal forces) and loads the levers: the friction force acts tangentially
-   at the lining surface, on the vertical line ``x = -+R_d``, while the lever pivot
-   lies further out by ``d_f`` (lining + shoe + half the lever width); its moment
-   ``F_f d_f`` about each pivot closes one lever (energised shoe) and opens the
-   other (de-energised shoe). Which one depends on the sense of rotation ``s_w``
-   (``+1``: lever 1 energised), i.e. on lifting vs lowering.
+   at the lining surface; the shoe, held parallel (choice 1), passes it to its lever at
+   the shoe pin (the moment of the offset goes to the base through the parallel
+   primitive). ``d_f`` is the horizontal offset of the shoe pin from the lever pivot,
+   towards the drum, in the released position (:func:`pin_inward`, :func:`pin_up`):
+   the friction force's arm about the pivot, ``F_f (d_f cos theta + h_s sin theta)``,
+   which closes one lever (energised shoe) and opens the other (de-energised shoe).
+   Which one depends on the sense of rotation ``s_w`` (``+1``: lever 1 energised),
+   i.e. on lifting vs lowering. ``d_f = 0``: the pin on the vertical through the
+   pivot (straight levers); ``d_f > 0``: the pin that far inward of the pivot.
 5. The reaction torque ``T_R`` (Fig. 6, pos. 3) is signed as in paper B: positive
    while lifting (it decelerates the drum, Eq. (1) with +), negative while
    lowering.
@@ -231,10 +235,12 @@ def derive() -> DrumModel:
 
 @derivation
 def static_normal_forces(theta_c=0):
-    """Normal forces in equilibrium (levers at rest, drum sliding, no gravity moment).
+    """Normal forces in equilibrium (levers at rest, drum sliding, gravity on).
 
     Solves the lever equations of :func:`derive` for ``N_1, N_2`` with ``F_b = 0``
-    at lever angle ``theta_c`` (small: the contact angle). Returns (N_1, N_2).
+    at lever angle ``theta_c`` (small: the contact angle), the levers' weight moments
+    included as in the dynamics (so the run settles on the static state it was set up
+    for). Returns (N_1, N_2).
     """
     m = derive()
     eq = [m.acc[1], m.acc[2]]
@@ -244,7 +250,6 @@ def static_normal_forces(theta_c=0):
         Omega_1: 0,
         Omega_2: 0,
         F_b: 0,
-        g: 0,
         v_eps: 0,
     }  # sliding (omega > 0): the regularised sign is 1
     sol = sp.solve([e.subs(sub) for e in eq], [N_1, N_2], dict=True)[0]
