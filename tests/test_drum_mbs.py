@@ -162,7 +162,8 @@ def test_stored_identification_reproduces_its_targets():
     vals = {k: p[k] for k in M.IDENTIFIED}
     got = M.claim_values(**vals)
     c = [c for c, _, _ in M.CLAIMS]
-    # the record is rounded to 5 digits, the first contacts are sampled at the steps
+    # the record is rounded to 5 digits (peaks and first contacts located on the
+    # interpolant since issue 19: before, the first contacts were sampled at the steps)
     assert got[c[0]] == pytest.approx(rec["Kd1_overshoot"], rel=1e-3)
     assert got[c[1]] == pytest.approx(rec["Kd2_overshoot"], rel=1e-3)
     assert got[c[2]] == pytest.approx(rec["t_contact_table3"], rel=1e-3)
