@@ -10,10 +10,12 @@ analytic Jacobian; an event
 stops the run when the drum stops (omega = 0; then static friction holds it if
 the braking torque exceeds |T_R|).
 
-Every simulation carries an energy audit (kinetic energy 1/2 J omega0**2 plus the
-work of T_R against the work of the shoes on the drum, two extra quadrature states: the
-friction's, and on a drum out of round the normal forces' share) and can be
-re-run with tolerances tightened tenfold (:func:`convergence`).
+Every simulation carries an energy balance of the drum alone (kinetic energy
+1/2 J omega0**2 plus the work of T_R against the work of the shoes on the drum, two
+extra quadrature states: the friction's, and on a drum out of round the normal forces'
+share) and can be re-run with tolerances tightened tenfold (:func:`convergence`). The
+balance of every body, written apart from the equations of motion so that it catches a
+wrong force, is :mod:`brakelab.numeric.energy_audit`.
 """
 
 from __future__ import annotations

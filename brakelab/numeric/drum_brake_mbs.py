@@ -18,10 +18,13 @@ friction can carry the load, ``mu_s R_d sum N >= |T_R|`` (Karnopp's stick condit
 ``stop="regularized"`` is the two-lever model's reading: friction
 ``mu N v / sqrt(v**2 + v_eps**2)``, the run ends at ``v = v_eps``.
 
-Every run carries an energy audit over all bodies (kinetic and potential energy of
+Every run carries an energy balance over all bodies (kinetic and potential energy of
 drum, levers, shoes, armature, spring, bushings and push rod, against the integrated
 power of the contacts, the friction, ``T_R`` and the release force) and
-:func:`convergence` repeats it with tolerances tightened tenfold.
+:func:`convergence` repeats it with tolerances tightened tenfold. That power is built
+from the same expressions as the generalized forces, so the balance checks the
+integrator, not the forces; :mod:`brakelab.numeric.energy_audit` is the audit written
+apart from the equations of motion, which catches a wrong force.
 
 The variant of the model is chosen by four parameters: ``bushings`` ("on"/"off"),
 ``n_c`` (contact points per lining), ``release`` ("armature"/"step"), ``stop``
