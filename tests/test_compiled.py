@@ -15,10 +15,11 @@ from brakelab.numeric import drum_brake as D
 #: agreement of the compiled run's metrics with scipy's LSODA run. Both solve at
 #: rtol 1e-6 by different methods. The peaks and first contacts are located on the
 #: solution's interpolant (brake_common.Interpolant), so what is left is each path's
-#: integration error: the peak K_d of Table 4 is the sixth bounce of the magnet lever on
-#: the contact (about 0.06 s after the release), whose amplitude each path carries to
-#: within 2e-3 of a run at 1e4x tighter tolerances (compiled +1.7e-3, LSODA -1.3e-3,
-#: Radau -0.2e-3: 1.7212 / 1.7160 / 1.7180 against 1.7182), so two paths differ by up
+#: integration error: the peak K_d of Table 4 is a late bounce of the magnet lever on
+#: the contact (0.06-0.08 s after the release), whose amplitude each path carries to
+#: within 2e-3 of a run at 1e4x tighter tolerances (h_M 0.10 m: compiled +1.7e-3, LSODA
+#: -1.3e-3, Radau -0.2e-3, 1.7212 / 1.7160 / 1.7180 against 1.7182; the shared set, h_M
+#: 0.24 m: 2.6059 / 2.6031 / 2.6038 against 2.6039), so two paths differ by up
 #: to twice that; 5e-3 is still below the effect of any parameter step of interest (a
 #: 0.05 mm gap step moves K_d by ~1 %). Instants (the first contact, t_B) agree to
 #: 1e-5 (test_paths_agree_on_instants_and_tight_peaks).
