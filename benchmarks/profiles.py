@@ -36,12 +36,12 @@ TOP = 12
 #: functions that name a phase (inclusive time), each shown when present
 PHASES = [
     ("brakelab/report/build.py", "run_claims", "all claims"),
-    ("brakelab/numeric/drum_brake_mbs.py", "evidence", "paper's drum (MBS): evidence"),
+    ("brakelab/reproduction/drum_mbs_evidence.py", "evidence", "paper's drum (MBS): evidence"),
     ("brakelab/numeric/drum_brake_mbs.py", "_generated",
      "  of it: MBS derivation + code generation (sympy)"),
     ("brakelab/numeric/drum_brake_mbs.py", "simulate",
      "  of it: MBS simulations (the first of each variant derives)"),
-    ("brakelab/numeric/disc_brake_mbs.py", "evidence", "the 45K (MBS): evidence"),
+    ("brakelab/reproduction/disc_mbs_evidence.py", "evidence", "the 45K (MBS): evidence"),
     ("numba/core/dispatcher.py", "_compile_for_args",
      "numba compile (first call of each kernel)"),
     ("sympy/simplify/simplify.py", "simplify", "sympy simplify"),

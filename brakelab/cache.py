@@ -131,8 +131,8 @@ def derivation(func):
 #: the sources every numeric result may depend on (hashed into every key, with the data
 #: files and the versions of the numeric libraries): an edit anywhere there recomputes
 #: everything
-_RESULT_SOURCES = ("numeric", "symbolic", "codegen.py", "params.py", "simulate.py",
-                   "cache.py", "errors.py")
+_RESULT_SOURCES = ("numeric", "symbolic", "reproduction", "codegen.py", "params.py",
+                   "simulate.py", "targets.py", "cache.py", "errors.py")
 _RESULT_LIBS = ("numpy", "scipy", "sympy", "numba")
 
 

@@ -6,9 +6,9 @@ import math
 
 import pytest
 
-from brakelab.numeric import car_identify as ID
 from brakelab.report.build import evaluate
-from brakelab.report.targets import targets
+from brakelab.reproduction import car_identify as ID
+from brakelab.targets import targets
 
 
 @pytest.fixture(scope="module")

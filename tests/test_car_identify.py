@@ -3,7 +3,7 @@
 import pytest
 
 from brakelab.numeric import car as C
-from brakelab.numeric import car_identify as ID
+from brakelab.reproduction import car_identify as ID
 
 
 @pytest.mark.slow

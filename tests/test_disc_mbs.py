@@ -9,13 +9,14 @@ import sympy as sp
 from brakelab.errors import ParameterError
 from brakelab.numeric import disc_brake as D1
 from brakelab.numeric import disc_brake_mbs as M
+from brakelab.reproduction import disc_mbs_runs as DR
 from brakelab.symbolic import disc_brake_mbs as S
 from brakelab.symbolic import solver_functions as SF
 
 
 @pytest.fixture(scope="module")
 def run_c4():
-    return M.run("fig12_case4")
+    return DR.run("fig12_case4")
 
 
 def test_degrees_of_freedom():
@@ -102,8 +103,8 @@ def test_kane_and_lagrange_agree_through_the_impact():
 
 @pytest.mark.slow
 def test_more_contact_points_change_little():
-    a = M.run("fig12_case4", 0.2).metrics
-    b = M.run("fig12_case4", 0.2, n_c=12.0).metrics
+    a = DR.run("fig12_case4", 0.2).metrics
+    b = DR.run("fig12_case4", 0.2, n_c=12.0).metrics
     for k in ("Kd_torque", "t_contact", "F_N_steady"):
         assert b[k] == pytest.approx(a[k], rel=1e-3), k  # [mbs] n_c's source: < 0.1 %
 
@@ -146,7 +147,7 @@ def test_two_opposed_calipers_nearly_cancel():
     f2 = M.shaft_force(M.case("table5", arrangement="2"), t_end=0.2)
     f3 = M.shaft_force(M.case("table5", arrangement="3"), t_end=0.2)
     assert f2["peak"] < 1e-3 * f3["peak"]
-    assert f3["peak"] > 2 * M.run("table5", 0.2).static["F_static"].mean()
+    assert f3["peak"] > 2 * DR.run("table5", 0.2).static["F_static"].mean()
 
 
 # --- the compiled path (brakelab.numeric.compiled) --------------------------------------

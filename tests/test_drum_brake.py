@@ -7,6 +7,8 @@ import sympy as sp
 from brakelab.errors import NoStopError, ParameterError
 from brakelab.numeric import drum_brake as D
 from brakelab.numeric.closed_form import braking_time
+from brakelab.reproduction import drum_identify as DI
+from brakelab.reproduction import drum_surface as DS
 from brakelab.symbolic import drum_brake as S
 
 
@@ -228,7 +230,7 @@ def test_lowering_reverses_the_sense():
 @pytest.mark.slow
 @pytest.mark.parametrize("name,kind", [("fig10", "runout"), ("fig11", "ovality")])
 def test_surface_bound_holds_for_the_model(name, kind):
-    b = D.surface_bound(D.case(name), kind)
+    b = DS.surface_bound(D.case(name), kind)
     assert not b["lift_off"]
     assert b["gap_equivalent"] > D.case(name)["gap"]
     ph = "phi_e" if kind == "runout" else "phi_o"
@@ -240,14 +242,14 @@ def test_surface_bound_holds_for_the_model(name, kind):
 
 def test_surface_bound_bad_kind():
     with pytest.raises(ParameterError):
-        D.surface_bound(D.case("fig10"), "wobble")
+        DS.surface_bound(D.case("fig10"), "wobble")
 
 
 def test_alternative_contact_reading_and_resonance():
     alt = D.alternative()
     assert set(alt) == {"k", "m_L", "h_M"}
     assert alt["k"] < D.case("fig11")["k"]  # the SI reading is the softer contact
-    b = D.surface_bound(D.case("fig11", **alt), "ovality")
+    b = DS.surface_bound(D.case("fig11", **alt), "ovality")
     # the magnet lever's contact resonance sits near 2 omega: no steady bound
     assert b["lift_off"] and b["Kd_bound"] == float("inf")
     assert abs(b["resonance"] / b["frequency"] - 1) < 0.2
@@ -271,7 +273,7 @@ def test_joint_fit_finds_a_pair_that_generates_its_targets():
     """Targets made by the model at one lever pair are fitted exactly at that pair."""
     m = D.simulate(D.case("table4", m_L=3.0, h_M=0.1), t_end=0.35).metrics["Kd"]
     k9 = D.simulate(D.case("fig9", gap=1.0e-3, m_L=3.0, h_M=0.1), t_end=0.35).metrics["Kd_max"]
-    j = D.joint_fit_fig8_fig9(
+    j = DI.joint_fit_fig8_fig9(
         (m["lever1"], m["lever2"], k9), gap_fig9=1.0e-3, m_L=(1.0, 3.0), h_M=(0.1,)
     )
     assert j["best"][:2] == (3.0, 0.1) and j["best"][2] < 1e-12

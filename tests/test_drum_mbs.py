@@ -9,6 +9,10 @@ import sympy as sp
 from brakelab.errors import ParameterError
 from brakelab.numeric import drum_brake as D2
 from brakelab.numeric import drum_brake_mbs as M
+from brakelab.reproduction import drum_mbs_identify as MI
+from brakelab.reproduction import drum_mbs_runs as MR
+from brakelab.reproduction import fig15_piston as F15
+from brakelab.reproduction import table2_dof as T2
 from brakelab.symbolic import drum_brake_mbs as S
 from brakelab.symbolic import solver_functions as SF
 
@@ -149,9 +153,9 @@ def test_stored_identification_reproduces_its_targets():
 
     rec = load("tkt300.toml")["mbs_identification"]
     p = M.case("table4")
-    vals = {k: p[k] for k in M.IDENTIFIED}
-    got = M.claim_values(**vals)
-    c = [c for c, _, _ in M.CLAIMS]
+    vals = {k: p[k] for k in MI.IDENTIFIED}
+    got = MI.claim_values(**vals)
+    c = [c for c, _, _ in MI.CLAIMS]
     # the record is rounded to 5 digits, the first contacts are sampled at the steps
     assert got[c[0]] == pytest.approx(rec["Kd1_overshoot"], rel=1e-3)
     assert got[c[1]] == pytest.approx(rec["Kd2_overshoot"], rel=1e-3)
@@ -159,21 +163,21 @@ def test_stored_identification_reproduces_its_targets():
     assert got[c[3]] == pytest.approx(rec["t_contact_table4"], rel=1e-3)
     # the stored values are the optimum within the bounds: each one moved inward by
     # 10 % makes the declared claims' squared error larger
-    tg = M.identification_targets()
-    cost = float(np.sum(M._residuals(vals, tg) ** 2))
-    for k, (_lo, hi, _) in M.IDENTIFIED.items():
+    tg = MI.identification_targets()
+    cost = float(np.sum(MI._residuals(vals, tg) ** 2))
+    for k, (_lo, hi, _) in MI.IDENTIFIED.items():
         inward = vals[k] * (1.1 if vals[k] < hi else 0.9)
-        moved = float(np.sum(M._residuals({**vals, k: inward}, tg) ** 2))
+        moved = float(np.sum(MI._residuals({**vals, k: inward}, tg) ** 2))
         assert moved > cost, k
 
 
 def test_identification_targets_follow_from_e2():
     from brakelab.numeric import engagement as E
 
-    tg = M.identification_targets()
+    tg = MI.identification_targets()
     c = tg["Table 3 first contact by E2"][0]
     p = M.case("table3")
-    from brakelab.report.targets import paper_value
+    from brakelab.targets import paper_value
 
     ts = E.stop_time(
         p["J"],
@@ -219,9 +223,9 @@ def test_five_contact_points_are_enough():
 
 
 def test_fig15_piston_share_estimate():
-    r = M.fig15_piston_share()
+    r = F15.fig15_piston_share()
     q = M.case("fig15")
-    T_s = M.run("fig15").static["T_static"]
+    T_s = MR.run("fig15").static["T_static"]
     # Eq. (1) integrated: the load decelerates the drum from the release, the brake from
     # the contact with its full torque
     lhs = q["J"] * q["omega"]
@@ -235,7 +239,7 @@ def test_piston_law_thruster():
     with pytest.raises(ParameterError) as e:
         M.simulate(M.case("fig15", release="piston"))  # the magnet brake has no piston
     assert "release" in str(e.value)
-    r = M.run("fig15", actuator="thruster", release="piston")
+    r = MR.run("fig15", actuator="thruster", release="piston")
     assert r.stopped and r.held
     assert abs(r.metrics["energy_residual"]) < 1e-4  # the charter's 1 %, with margin
     p = r.params
@@ -252,9 +256,9 @@ def test_piston_law_thruster():
 
 @pytest.mark.slow
 def test_stored_sigma_reproduces_fig15():
-    from brakelab.report.targets import paper_value
+    from brakelab.targets import paper_value
 
-    f = M.fig15_piston()
+    f = F15.fig15_piston()
     # secant tolerance 1e-4 on sigma, value rounded to 3 digits in data: 0.5 % on the increase
     target = paper_value("B.fig15.braking_time_increase")
     assert f["increase_release"] == pytest.approx(target, rel=5e-3)
@@ -371,7 +375,7 @@ def test_table2_dof_map_from_the_joint_inventory():
     from brakelab.data import load
     from brakelab.symbolic.kinematics import gruebler_dof
 
-    d = M.dof_map()
+    d = T2.dof_map()
     raw = load("paper_B/closed_form_inputs.toml")["table2"]
     n = {k: int(v["value"]) for k, v in raw.items() if isinstance(v, dict)}
     # the inventory's count is Table 2's Gruebler count

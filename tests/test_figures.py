@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from brakelab.report.targets import targets
+from brakelab.targets import targets
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"

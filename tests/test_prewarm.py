@@ -171,5 +171,10 @@ def test_declared_heavy_results_are_cached_functions():
     for name, reader in prewarm.HEAVY:
         f = prewarm.resolve(name)
         assert callable(f.cached) and f.uncached.__name__ == name.rsplit(".", 1)[1]
-        module = importlib.import_module(reader)     # the reader imports its module
-        assert sys.modules[f.__module__] in vars(module).values()
+        module = importlib.import_module(reader)     # the reader imports its module,
+        # itself or through the report module of the helpers it shares with its siblings
+        seen = [module, *{sys.modules[v.__module__] for v in vars(module).values()
+                          if callable(v) and getattr(v, "__module__", None)
+                          and v.__module__.startswith("brakelab.report.")}]
+        mod = sys.modules[f.__module__]
+        assert any(v is mod for m in seen for v in vars(m).values()), reader

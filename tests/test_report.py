@@ -14,7 +14,7 @@ from brakelab.data import data_path
 from brakelab.report import expected
 from brakelab.report.build import _decide, console_lines, md_text, summary
 from brakelab.report.registry import BASES, DIAGNOSES, STATUSES, Result
-from brakelab.report.targets import Target, targets
+from brakelab.targets import Target, targets
 
 KEYS = {"id", "quantity", "unit", "paper", "reproduced", "rel_error", "tolerance", "status",
         "note", "source", "basis", "figures", "score", "scored", "diagnosis", "quotes",

@@ -155,7 +155,7 @@ def R_e(p) -> float:
     """Equivalent friction radius [m]: Eq. (7) (uniform wear), k_f not applied.
 
     Paper B's Table 5 normal force follows from R_e = (R_o + R_i)/2, without the stated
-    k_f (see the erratum of claim ``B.table5.F_N.computational``).
+    k_f (the report's erratum on Table 5's computational normal force).
     """
     return float(friction_radius(p["R_o"], p["R_i"], "wear"))
 

@@ -1,4 +1,4 @@
-"""The SIME 45K with paper B's multibody elements: simulation, audit, ablation.
+"""The SIME 45K with paper B's multibody elements: simulation, energy audit, the Kane cross-check.
 
 The equations come from :mod:`brakelab.symbolic.disc_brake_mbs` (Lagrange): the moving
 pillar on a steel pivot pin, the lever-cam as a body on a steel link pin driving the
@@ -24,8 +24,8 @@ The variant is chosen by five parameters: ``bushings`` ("on"/"off"), ``levercam`
 ("on"/"off": a body on its link pin, or rigid), ``n_c`` (contact points per pad),
 ``release`` ("armature"/"step") and ``stop`` ("stick"/"regularized");
 ``bushings=off, levercam=off, n_c=1, release=step, stop=regularized`` is the lumped
-model's structure (:func:`lumped_values` gives its inertia), and :func:`ablation` walks
-from the lumped model to the full one.
+model's structure (:func:`lumped_values` gives its inertia), and the ablation of
+:mod:`brakelab.reproduction.disc_mbs_ablation` walks from the lumped model to the full one.
 """
 
 from __future__ import annotations
@@ -38,7 +38,6 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import fsolve
 
-from brakelab.cache import results
 from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
@@ -592,173 +591,6 @@ def _positioned(p, t_end, position):
     if key not in _POSITIONED:
         _POSITIONED[key] = simulate(p, t_end=t_end, position=position)
     return _POSITIONED[key]
-
-
-# --- ablation: from the lumped model to the paper's elements ---------------------------
-#: the steps, each adding elements to the one before (None: [mbs]'s n_c)
-ABLATION_STEPS = (
-    ("lumped model", None),
-    ("+ pillars, bushings", dict(BASE_VARIANT, bushings="on")),
-    ("+ lever-cam", dict(BASE_VARIANT, bushings="on", levercam="on")),
-    ("+ distributed pads", dict(BASE_VARIANT, bushings="on", levercam="on", n_c=None)),
-    ("+ armature", dict(BASE_VARIANT, bushings="on", levercam="on", n_c=None,
-                        release="armature")),
-    ("+ stop", dict(bushings="on", levercam="on", n_c=None, release="armature",
-                    stop="stick")),
-)
-
-
-def ablation(kd_cases=("table5", "fig12_case4"), tb_case: str = "table5", **values):
-    """K_d - 1 of Fig. 12's cases 2 and 4, first contact and t_B as the elements are
-    added one at a time.
-
-    Row 0 is the lumped model's structure and inertia (the base variant with
-    :func:`lumped_values`: the lumped model itself, to the test's tolerance); every
-    later row uses ``data/sime45k.toml`` [brake] + [mbs] (with ``values`` on top), so a
-    change between rows 1-5 is the element's and row 0 -> 1 also moves the lumped
-    pillar's mass onto the bodies. ``K_d`` is the braking torque's (Fig. 12): case 2's
-    from the ``tb_case`` run to the stop (the same inputs), case 4's from its run to the
-    stop. Returns rows ``dict(step, Kd={case: K_d}, t_contact, t_B, energy_residual)``.
-    """
-    rows = []
-    n_c = case(tb_case)["n_c"]
-    for name, var in ABLATION_STEPS:
-        if var is None:
-            v = dict(BASE_VARIANT, **lumped_values(case(tb_case)))
-        else:
-            v = {k: (n_c if (k == "n_c" and x is None) else x) for k, x in var.items()}
-        runs = {c: run(c, **v, **values) for c in kd_cases}
-        r = runs[tb_case] if tb_case in runs else run(tb_case, **v, **values)
-        rows.append(dict(step=name, Kd={c: x.metrics["Kd_torque"] for c, x in runs.items()},
-                         t_contact=r.metrics["t_contact"], t_B=r.metrics["braking_time"],
-                         energy_residual=max(abs(x.metrics["energy_residual"])
-                                             for x in runs.values())))
-    return rows
-
-
-@functools.lru_cache(maxsize=64)
-def _run(name: str, t_end, kw: tuple) -> DiscMBSRun:
-    return simulate(case(name, **dict(kw)), t_end=t_end)
-
-
-def run(name: str, t_end=None, **kw) -> DiscMBSRun:
-    """:func:`simulate` of case ``name`` with ``kw`` on top, memoised per process (a change
-    equal to the case's own value is dropped from the key)."""
-    p = case(name)
-    kw = {k: v for k, v in kw.items() if k not in p.values or p[k] != v}
-    return _run(name, t_end, tuple(sorted(kw.items())))
-
-
-# --- what it takes ---------------------------------------------------------------------
-#: unknown inputs to try: name -> (lo, hi, plausible lo, hi, why)
-LEVERS = {
-    "m_a": (0.1, 30.0, 0.2, 2.0, "armature mass [kg] (drawing: 0.6 kg anchor plate)"),
-    "k": (1e7, 1e11, 1.1e8, 3.5e9, "contact stiffness [N/m**1.5]: paper B's 1.1e5 N/mm "
-          "read in SI (1.1e8) or in the solver's mm units (3.48e9, brakelab's)"),
-    "rise_time": (0.005, 0.4, 0.1, 0.4, "rise of the spring force [s]: paper B 'about "
-                  "0.1 s', its studies 0.1-0.4 s (sec. 4.2)"),
-}
-
-#: the disc claims still missed and the inputs tried for each
-MISSED = (
-    ("B.fig12.Kd_case2", "table5", ("m_a", "rise_time")),
-    ("B.fig12.Kd_case4", "fig12_case4", ("m_a", "rise_time")),
-)
-
-
-def what_it_takes(claims=None, n_grid: int = 3) -> list:
-    """For each missed claim of :data:`MISSED` and each input: the value that reaches the
-    paper's overshoot K_d - 1, and whether it is plausible (inside :data:`LEVERS`'
-    plausible range). The input is scanned on a log grid of ``n_grid`` points over its
-    range (each run over the rise and the impact); a crossing is refined by three
-    regula-falsi steps on the log (Illinois); ``bracket`` holds the crossing.
-    Returns rows ``dict(claim, paper, model, input, needed, plausible, range, note)``.
-    """
-    from brakelab.report.targets import paper_value
-
-    rows = []
-    for cid, name, inputs in MISSED:
-        if claims is not None and cid not in claims:
-            continue
-        target = paper_value(cid) - 1.0
-
-        def fn(name=name, **kw):  # the peak comes within the rise and the impact;
-            # rtol 1e-5 (3x faster than 1e-6) moves K_d by < 1e-3 (an overshoot of 0.04 by
-            # ~1 %), within the crossing's bracket
-            t_end = 0.15 + kw.get("rise_time", 0.0)
-            r = simulate(case(name, **kw), t_end=t_end, rtol=1e-5)
-            return r.metrics["Kd_torque"] - 1.0
-
-        base = fn()
-        for inp in inputs:
-            lo, hi, plo, phi_, why = LEVERS[inp]
-            xs = np.geomspace(lo, hi, n_grid)
-            ys = [fn(**{inp: float(x)}) for x in xs]
-            needed = bracket = None
-            for i in range(n_grid - 1):
-                a, b = ys[i] - target, ys[i + 1] - target
-                if a == 0 or a * b < 0:
-                    za, zb = np.log(xs[i]), np.log(xs[i + 1])
-                    side = 0
-                    for _ in range(3):  # regula falsi on ln(x), Illinois variant
-                        zc = za - a * (zb - za) / (b - a)
-                        c = fn(**{inp: float(np.exp(zc))}) - target
-                        if a * c <= 0:
-                            zb, b = zc, c
-                            if side == -1:
-                                a /= 2
-                            side = -1
-                        else:
-                            za, a = zc, c
-                            if side == 1:
-                                b /= 2
-                            side = 1
-                    needed = float(np.exp(za - a * (zb - za) / (b - a))) if b != a else None
-                    bracket = (float(np.exp(min(za, zb))), float(np.exp(max(za, zb))))
-                    break
-            rows.append(dict(claim=cid, paper=target + 1.0, model=base + 1.0, input=inp,
-                             needed=needed, bracket=bracket,
-                             plausible=None if needed is None else bool(plo <= needed <= phi_),
-                             range=(lo, hi), plausible_range=(plo, phi_),
-                             scan=list(zip(xs.tolist(), [float(y) + 1 for y in ys],
-                                           strict=True)), note=why))
-    return rows
-
-
-# --- the disc claims under this model --------------------------------------------------
-@results   # the report's heavy runs: kept on disk by the inputs' and the code's hash
-def evidence() -> dict:
-    """What the report quotes of this model, in plain numbers (picklable).
-
-    ``claims``: Fig. 12 cases 2 and 4 (K_d of the braking torque), Table 5 (t_B from the
-    first contact, F_N and F_B per pad), Fig. 14 (peak shaft force per arrangement);
-    ``audit``: the largest energy residual of those runs (the convergence under tenfold
-    tighter tolerances is tested, tests/test_disc_mbs.py); ``ablation``: :func:`ablation`;
-    ``what_it_takes``: :func:`what_it_takes` (rows without the scans);
-    ``first_contact``: Table 5's first contact per pad [s].
-    """
-    r5 = run("table5")
-    r4 = run("fig12_case4")
-    m5 = r5.metrics
-    arr = {a: shaft_force(case("table5", arrangement=a), t_end=0.2) for a in D1.arrangements()}
-    claims = {
-        "B.fig12.Kd_case2": m5["Kd_torque"],
-        "B.fig12.Kd_case4": r4.metrics["Kd_torque"],
-        "B.table5.t_B.model3d": m5["braking_time"],
-        "B.table5.F_N.model3d": m5["F_N_steady"],
-        "B.table5.F_B.model3d": m5["F_B_steady"],
-        "B.fig14.F_case1": arr["1"]["peak"],
-        "B.fig14.F_case2": arr["2"]["peak"],
-        "B.fig14.F_case2star": arr["2*"]["peak"],
-        "B.fig14.F_case3": arr["3"]["peak"],
-    }
-    res = [abs(m5["energy_residual"]), abs(r4.metrics["energy_residual"])]
-    res += [a["energy_residual"] for a in arr.values()]
-    wit = [{k: v for k, v in r.items() if k != "scan"} for r in what_it_takes()]
-    return dict(claims=claims, ablation=ablation(), what_it_takes=wit,
-                audit=dict(energy_residual=max(res)),
-                first_contact=m5["t_contact_pad"], t_contact=m5["t_contact"],
-                t_stop=m5["t_stop"], held=m5["held"])
 
 
 # --- CLI model ------------------------------------------------------------------------

@@ -29,9 +29,11 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 #: cold reproduce (2-core machine, fresh cache)
 HEAVY = (
     # ~60 s: sympy derivation of 5 model variants, numba compile, ~100 simulations
-    ("brakelab.numeric.drum_brake_mbs.evidence", "brakelab.report.claims.paper_B_dynamic"),
+    *(("brakelab.reproduction.drum_mbs_evidence.evidence", f"brakelab.report.claims.{m}")
+      for m in ("paper_B_drum", "paper_B_drum_times", "paper_B_fig12", "paper_B_fig15")),
     # ~60 s: derivations and ~44 Radau runs
-    ("brakelab.numeric.disc_brake_mbs.evidence", "brakelab.report.claims.paper_B_dynamic"),
+    *(("brakelab.reproduction.disc_mbs_evidence.evidence", f"brakelab.report.claims.{m}")
+      for m in ("paper_B_fig12", "paper_B_disc")),
 )
 
 #: what the last :meth:`Batch.wait` of this process found: {qualified name: "stored" or the

@@ -108,10 +108,10 @@ eq12 = sp.Eq(t_B2, t_B1 * (1 - (J_drum - J_disc) / J_1))          # Eq. (12)
 eq13 = sp.Eq(N_2, N_1 * R_d / R_e)                                # Eq. (13)
 eq19_printed = sp.Eq(T_R, Q * D * beta / (2 * u_M))               # Eq. (19)
 
+#: the printed relations by paper B's equation number (Eqs. (8) and (19) as printed)
 PRINTED = {
-    "B.eq1": eq1, "B.eq2": eq2, "B.eq3": eq3, "B.eq4": eq4, "B.eq5": eq5, "B.eq6": eq6,
-    "B.eq7": eq7, "B.eq8": eq8_printed, "B.eq9": eq9, "B.eq10": eq10, "B.eq11": eq11,
-    "B.eq12": eq12, "B.eq13": eq13, "B.eq19": eq19_printed,
+    1: eq1, 2: eq2, 3: eq3, 4: eq4, 5: eq5, 6: eq6, 7: eq7, 8: eq8_printed, 9: eq9,
+    10: eq10, 11: eq11, 12: eq12, 13: eq13, 19: eq19_printed,
 }
 
 

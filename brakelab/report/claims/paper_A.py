@@ -2,7 +2,7 @@
 
 One parameter set (``data/gaz3110.toml``) serves every claim. Which reported numbers
 were used to identify parameters (``basis="fitted"``) and which are predictions is
-declared in :mod:`brakelab.numeric.car_identify`.
+declared in :mod:`brakelab.reproduction.car_identify`.
 """
 
 from __future__ import annotations
@@ -13,11 +13,11 @@ import numpy as np
 import sympy as sp
 
 from brakelab.numeric import car as C
-from brakelab.numeric import car_identify as ID
 from brakelab.plots import car as plots
 from brakelab.report.registry import Result, claim
-from brakelab.report.targets import paper_value
+from brakelab.reproduction import car_identify as ID
 from brakelab.symbolic import car as S
+from brakelab.targets import paper_value
 
 
 @functools.cache

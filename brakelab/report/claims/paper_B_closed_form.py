@@ -18,9 +18,9 @@ from brakelab.numeric import closed_form as cf
 from brakelab.numeric.closed_form_case import input_set
 from brakelab.params import ParamSpec, load_table
 from brakelab.report.registry import Result, claim
-from brakelab.report.targets import paper_value
 from brakelab.symbolic import closed_form as S
 from brakelab.symbolic.kinematics import gruebler_dof
+from brakelab.targets import paper_value
 
 G0 = 9.80665  # standard gravity [m/s**2]; 1 kgf = G0 N exactly
 
@@ -130,14 +130,14 @@ def _table2(ctx):
 
 def _table2_map() -> str:
     """How Table 2's count maps onto the planar multibody model's coordinates."""
-    from brakelab.numeric.drum_brake_mbs import dof_map
+    from brakelab.reproduction.table2_dof import dof_map
 
     d = dof_map()
     inp = ", ".join(f"{b} {f} ({c})" for (b, f), c in zip(d["in_plane"], d["coordinates"],
                                                            strict=True))
     out = ", ".join(f"{b} {f}" for b, f in d["out_of_plane"])
     return (f"From the joint inventory (data/tkt300.toml [table2_joints]; "
-            "brakelab.numeric.drum_brake_mbs.dof_map): the joints leave "
+            "brakelab.reproduction.table2_dof.dof_map): the joints leave "
             f"{d['total']} freedoms, {len(d['in_plane'])} in the brake's plane, which are "
             f"the multibody model's coordinates: {inp}; and {len(d['out_of_plane'])} out of "
             f"it: {out} (each shoe's axial translation and its turn about the vertical, "

@@ -38,8 +38,8 @@ from scipy.optimize import least_squares
 
 from brakelab.codegen import numeric_function
 from brakelab.numeric import car as C
-from brakelab.report.targets import paper_value
 from brakelab.symbolic import car as S
+from brakelab.targets import paper_value
 
 #: the claims used for fitting, and what each fit adjusts
 FIT_STANDARD = ("A.text.std_period", "A.text.std_force_amplitude",

@@ -1,0 +1,252 @@
+"""Paper B, the SIME 45K: Table 5, Figs. 13-14, its insensitivity to run-out (3-D model).
+
+See :mod:`brakelab.report.paper_B_shared` for the models, parameter sets and bases
+these claims share.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from brakelab.numeric import disc_brake as DB
+from brakelab.report.paper_B_shared import (
+    DISC_CRITERION,
+    DISC_MBS_READING,
+    PHASES,
+    TB_CRITERION,
+    _audit,
+    _closed_tb,
+    _disc,
+    _disc_readings,
+    _dmbs,
+    _drum,
+    _tb_readings,
+)
+from brakelab.report.registry import Result, claim
+from brakelab.targets import paper_value
+
+
+# --- SIME 45K ----------------------------------------------------------------------
+def _table5_contact(r):
+    """The first contact Table 5's 3-D braking time asks for, by identity E2."""
+    from brakelab.numeric import engagement as E
+
+    p, m = r.params, r.metrics
+    paper_tb = paper_value("B.table5.t_B.model3d")
+    # the 3-D torque: the model's static torque scaled by the paper's pad friction force
+    T3d = (
+        r.static["T_static"]
+        * paper_value("B.table5.F_B.model3d")
+        / float(np.mean(r.static["F_static"]))
+    )
+    c = [
+        E.contact_for_braking_time(p["J"], p["omega"], T3d, p["T_R"], p["rise_time"], paper_tb + d)
+        for d in (5e-3, 0.0, -5e-3)
+    ]
+    ts = E.stop_time(p["J"], p["omega"], r.static["T_static"], p["T_R"], p["rise_time"])
+    return (
+        f"By the braking-impulse identity E2 (brakelab.numeric.engagement; the caliper stops "
+        f"{1e3 * abs(m['t_stop'] - ts):.1f} ms from it) the paper's {paper_tb} s with its 3-D "
+        f"torque {T3d:.1f} N m needs the pads to touch {c[1]:.3f} s after the release "
+        f"({c[0]:.3f}-{c[2]:.3f} s for +-0.005 s); the planar caliper's touch at "
+        f"{m['t_contact']:.3f} s, hence its longer t_B. "
+    )
+
+
+@claim("B.table5.t_B.model3d", "B.table5.F_N.model3d", "B.table5.F_B.model3d")
+def table5(ctx):
+    r = _disc("table5")
+    m = r.metrics
+    tb_cf = _closed_tb(r.params, m["T_B_steady"])
+    return {
+        "B.table5.t_B.model3d": Result(
+            m["braking_time"],
+            None,
+            f"Simulated braking time from the first pad contact, "
+            f"{100 * (m['braking_time'] / tb_cf - 1):+.2f} % against Eq. (3) with the "
+            "simulated torque.",
+            "predicted",
+            readings=_tb_readings(m) + [dict(
+                name=DISC_MBS_READING + ", from first contact",
+                value=_dmbs()["claims"]["B.table5.t_B.model3d"])],
+            criterion=TB_CRITERION + "; " + DISC_CRITERION,
+            detail=f"Eq. (3) with the simulated torque gives {tb_cf:.4f} s. "
+            f"With the paper's elements the pads touch at {_dmbs()['t_contact']:.4f} s. "
+            + _table5_contact(r) + _audit(r),
+        ),
+        "B.table5.F_N.model3d": Result(
+            m["F_N_steady"],
+            None,
+            "Simulated steady normal force on a pad, set by the preload solved from the "
+            "490.33 N m setting (Eq. (5), R_e = 0.135 m).",
+            "derived",
+            readings=_disc_readings(m["F_N_steady"], "B.table5.F_N.model3d"),
+            criterion=DISC_CRITERION,
+            detail="With the paper's elements the steel pins share the spring's force "
+            "unequally between the pads (statically indeterminate) and the distributed "
+            "contact's mean radius is the annulus' area mean: pad a's force is the reading.",
+        ),
+        "B.table5.F_B.model3d": Result(
+            m["F_B_steady"], None, "Simulated steady friction force on a pad, mu times the "
+            "normal force set by the torque setting.", "derived",
+            readings=_disc_readings(m["F_B_steady"], "B.table5.F_B.model3d"),
+            criterion=DISC_CRITERION,
+        ),
+    }
+
+
+@claim(
+    "B.fig13",
+    "B.fig14",
+    "B.fig14.F_case1",
+    "B.fig14.F_case3",
+    "B.fig14.F_case2",
+    "B.fig14.F_case2star",
+)
+def fig13_14(ctx):
+    from brakelab.plots import disc_brake as P
+
+    arr = DB.arrangements()
+    runs = {a: _disc("table5", arrangement=a) for a in arr}
+    f13 = ctx.figure("B_fig13", P.arrangements_sketch(arr))
+    f14 = ctx.figure("B_fig14", P.fig14(runs, P.paper_shaft_forces(paper_value), arr))
+    F = {a: r.metrics["shaft_force_peak"] for a, r in runs.items()}
+    gv = DB.gravity_asymmetry(DB.case("table5"))
+    ang = {a: v[1] for a, v in arr.items()}
+    obs = {a: gv["weight"] * np.sin(ang[a]) for a in ("2", "2*")}
+    one = (
+        "one caliper: its two pads' friction forces add on the shaft, 2 F_B "
+        "independent of the caliper's position. "
+    )
+    FB2 = 2 * runs["3"].metrics["F_B_steady"]
+    w1 = 2 * gv["weight"] * np.sin(ang["1"])
+    one1 = one + (
+        f"Observation (not used): the paper's {paper_value('B.fig14.F_case1'):g} N is within "
+        f"{100 * abs((FB2 - w1) / paper_value('B.fig14.F_case1') - 1):.1f} % "
+        f"of 2 F_B - 2 W sin(17 deg) = {FB2 - w1:.0f} N (W: the "
+        "41 kg brake's weight), as cases 2/2* match W sin(angle): the paper's shaft force "
+        "seems to carry a weight component of the calipers."
+    )
+    two = (
+        "Two identical calipers opposite each other: their friction forces form a pure "
+        "couple, the shaft force is zero. Tested: gravity on each caliper's moving parts in "
+        "its own orientation. The pads close along the horizontal disc axis, gravity has "
+        f"component {gv['axial_gravity']:g} along it and does no work on the closing, so "
+        "both calipers close at the same instant at any angle; its moment about the pillar "
+        f"pivot (pillar tilted by {1e3 * gv['theta_c']:.2f} mrad at contact) is "
+        f"{gv['M_gravity']:.3f} N m against the spring's {gv['M_spring']:.0f} N m "
+        f"(ratio {gv['ratio']:.1e}), a shaft force of {gv['shaft_force']:.2f} N at most. No "
+        "stated effect gives 100-200 N. Observation: the paper's values agree with the "
+        f"41 kg brake's weight component W sin(angle) = {obs['2']:.1f} N (17 deg) and "
+        f"{obs['2*']:.1f} N (30 deg), a static load the text does not mention, not a "
+        "braking dynamic. "
+    )
+    ok14 = F["2"] < 0.1 * F["1"] and F["2*"] < 0.1 * F["3"]
+    # readings of Fig. 13 (no free parameter): one caliper at 17 deg or at 0 deg; two
+    # calipers diametrically opposite or mirrored about the vertical (at a and pi - a)
+    r2 = {a: runs[a] for a in ("2", "2*")}
+    mirrored = {a: DB.shaft_force_layout(r2[a], (ang[a], np.pi - ang[a])) for a in r2}
+    one_readings = [
+        dict(name="one caliper at 17 deg", value=F["1"]),
+        dict(name="one caliper at 0 deg", value=F["3"]),
+    ]
+    crit_one = (
+        "the arrangement's number in the text (1: at the manufacturer's 17 deg; 3: the "
+        "remaining one, horizontal); the planar caliper's shaft force does not see the angle"
+    )
+    crit_two = (
+        "the text's purpose of case 2, 'for unloading of the shaft' with 'two or more friction "
+        "pairs': the layout whose pairs cancel, diametrically opposite"
+    )
+    # one caliper: the shaft carries both pads' friction forces, at least 2 F_B = T_set/R_e
+    FB_static = 2 * runs["3"].static["F_static"]
+    # derived: the peak is 2 F_B set by the torque setting (the caliper has no overshoot)
+    bound = (
+        f"One caliper loads the shaft with its two pads' friction forces, never less than "
+        f"2 F_B = T_set/R_e = {FB_static:.1f} N at any angle"
+    )
+
+    def one_claim(tid):
+        paper = paper_value(tid)
+        below = paper < FB_static * (1 - 1e-6)
+        short = bound + (
+            f"; the paper's {paper:g} N lies below that bound, and this model gives "
+            f"arrangements 1 and 3 the same {F['1']:.1f} N." if below else "."
+        )
+        return Result(
+            F["1"] if tid.endswith("case1") else F["3"],
+            "fail" if below else None,
+            short,
+            "derived",
+            diagnosis="bounded",
+            readings=[dict(rd, primary=(rd["name"].endswith("17 deg") == tid.endswith("1")))
+                      for rd in one_readings]
+            + [dict(name=DISC_MBS_READING, value=_dmbs()["claims"][tid])],
+            criterion=crit_one + "; " + DISC_CRITERION,
+            detail=(one1 if tid.endswith("case1") else one),
+        )
+
+    def two_claim(a, tid):
+        return Result(
+            F[a],
+            None,
+            f"Two identical calipers opposite each other form a pure couple: {F[a]:.2f} N, at "
+            f"most {gv['shaft_force']:.2f} N from gravity on the moving parts; mirrored about "
+            f"the vertical they would load the shaft with {mirrored[a]:.0f} N.",
+            "structural",
+            diagnosis="bounded",
+            readings=[
+                dict(name="two, diametrically opposite", value=F[a], primary=True),
+                dict(name="two, mirrored about the vertical", value=mirrored[a]),
+                dict(name=DISC_MBS_READING + ", two opposite (gravity along each pillar)",
+                     value=_dmbs()["claims"][tid]),
+            ],
+            criterion=crit_two + "; " + DISC_CRITERION,
+            detail=two,
+        )
+
+    return {
+        "B.fig13": Result(
+            "arrangements drawn as read from the text",
+            "pass",
+            "1: one caliper at 17 deg; 2: two opposed calipers at 17 deg; 2*: at "
+            "30 deg; 3: one caliper horizontal (data/sime45k.toml [arrangements]).",
+            "input",
+            f13,
+        ),
+        "B.fig14": Result(
+            {k: round(v, 1) for k, v in F.items()},
+            "pass" if ok14 else "fail",
+            "criterion: two calipers unload the shaft (peak < 10 % of one caliper's). "
+            "Structural: two identical opposed calipers cancel in any symmetric rigid model. "
+            + _audit(*runs.values()),
+            "structural",
+            f14,
+        ),
+        "B.fig14.F_case1": one_claim("B.fig14.F_case1"),
+        "B.fig14.F_case3": one_claim("B.fig14.F_case3"),
+        "B.fig14.F_case2": two_claim("2", "B.fig14.F_case2"),
+        "B.fig14.F_case2star": two_claim("2*", "B.fig14.F_case2star"),
+    }
+
+
+@claim("B.text.disc_runout_insensitive")
+def disc_runout(ctx):
+    d0 = _disc("table5")
+    d1 = max(
+        (_disc("table5", runout=0.25e-3, phi_e=float(a)) for a in PHASES),
+        key=lambda x: x.metrics["Kd_torque"],
+    )
+    r0 = _drum("fig12_case3")
+    r1 = max((_drum("fig10", phi_e=float(a)) for a in PHASES), key=lambda x: x.metrics["Kd_torque"])
+    dd = abs(d1.metrics["Kd_torque"] / d0.metrics["Kd_torque"] - 1)
+    dr = abs(r1.metrics["Kd_torque"] / r0.metrics["Kd_torque"] - 1)
+    ok = dd < 0.01 and dd < 0.2 * dr
+    return Result(
+        f"K_d change with 0.25 mm run-out: disc {100 * dd:.2f} %, drum {100 * dr:.1f} %",
+        "pass" if ok else "fail",
+        "criterion: the disc brake's K_d changes by < 1 % with 0.25 mm radial run-out "
+        "and by less than a fifth of the drum brake's change. Structural: radial run-out "
+        "moves the friction radius of a disc, not its pad forces.",
+        "structural",
+    )

@@ -1,0 +1,399 @@
+"""Paper B, the TKT-300's dynamic coefficients: Figs. 1, 7-11 and Table 4 (3-D model).
+
+See :mod:`brakelab.report.paper_B_shared` for the models, parameter sets and bases
+these claims share.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+
+from brakelab.numeric import drum_brake as DR
+from brakelab.report.paper_B_shared import (
+    FITTED,
+    MODEL_CRITERION,
+    PHASES,
+    TB_CRITERION,
+    TB_DEF,
+    _ablation_detail,
+    _ablation_rows,
+    _ablation_text,
+    _audit,
+    _closed_tb,
+    _convergence,
+    _drum,
+    _e,
+    _identification_detail,
+    _kd_readings,
+    _lost,
+    _mbs,
+    _mbs_reading,
+    _tb_readings,
+    _wit,
+    _wit_text,
+)
+from brakelab.report.registry import Result, claim
+from brakelab.reproduction import drum_identify as DI
+from brakelab.reproduction import drum_mbs_identify as MI
+from brakelab.reproduction import drum_mbs_runs as MR
+from brakelab.reproduction import drum_surface as DS
+from brakelab.targets import paper_value
+
+
+# --- TKT-300 --------------------------------------------------------------------
+@claim("B.fig1")
+def fig1(ctx):
+    from brakelab.plots import drum_brake as P
+
+    r = _drum("table4")
+    m = r.metrics
+    tb, T = m["braking_time"], m["T_B_steady"]
+    t95 = float(r.t[np.argmax(r.T_B >= 0.95 * T)])
+    off = np.flatnonzero((np.abs(r.T_B / T - 1) > 0.05) & (r.t < 0.98 * tb))  # not the stop
+    t_settle = float(r.t[off[-1]]) if off.size else 0.0
+    ok = t95 < 0.1 * tb and t_settle < 0.25 * tb
+    figs = ctx.figure("B_fig1", P.classic_vs_model(r, T))
+    return Result(
+        f"T_B at 95 % after {t95:.3f} s, within 5 % after {t_settle:.3f} s (t_B = {tb:.3f} s)",
+        "pass" if ok else "fail",
+        "criterion (Fig. 1: 'increases very rapidly at first and then settles to a "
+        "practically constant value'): 95 % of the steady torque within the first "
+        "10 % of the braking time and within 5 % of it after the first 25 % "
+        "(Table 4 inputs). Structural: the spring force's STEP rise over 0.1 s (an input) "
+        "is short against the braking time; the classic model passes it too.",
+        "structural",
+        figs,
+    )
+
+
+@claim(
+    "B.fig7",
+    "B.fig8",
+    "B.fig8.Kd_magnet_lever",
+    "B.fig8.Kd_other_lever",
+    "B.table4.t_B.model3d",
+    "B.table4.T_B.model3d",
+)
+def fig7_8(ctx):
+    from brakelab.plots import drum_brake as P
+
+    r = _drum("table4")
+    m = r.metrics
+    tb, T = m["braking_time"], m["T_B_steady"]
+    tb_cf = _closed_tb(r.params, T)
+    f7 = ctx.figure(
+        "B_fig7",
+        P.fig7(r, paper_value("B.table4.t_B.model3d"), paper_value("B.table4.T_B.model3d")),
+    )
+    f8 = ctx.figure("B_fig8", P.friction_forces(r, t_max=0.4))
+    ok7 = abs(tb / paper_value("B.table4.t_B.model3d") - 1) < 0.1
+    delay = tb - tb_cf
+    return {
+        "B.fig7": Result(
+            f"t_B = {tb:.3f} s, T_B = {T:.1f} N m",
+            "pass" if ok7 else "fail",
+            "criterion: curve rises over the gap and the force rise, then constant; "
+            "t_B within 10 % of the paper's. " + _audit(r),
+            "predicted",
+            f7,
+        ),
+        "B.fig8": Result(
+            f"K_d = {m['Kd']['lever1']:.2f} / {m['Kd']['lever2']:.2f}",
+            "pass" if m["Kd"]["lever1"] > m["Kd"]["lever2"] else "fail",
+            "criterion: the lever with the electromagnet has the larger dynamic "
+            "coefficient (shoes contact at different times: "
+            f"first contact at {m['t_contact']:.3f} s).",
+            "fitted",
+            f8,
+        ),
+        "B.fig8.Kd_magnet_lever": Result(
+            m["Kd"]["lever1"],
+            None,
+            "Max friction force / static friction force, lever 1, with the lever values "
+            "identified from Fig. 8.",
+            "fitted",
+            diagnosis="model",
+            readings=_kd_readings(m["Kd"]["lever1"], "B.fig8.Kd_magnet_lever"),
+            criterion=MODEL_CRITERION,
+            detail=FITTED + "." + _identification_detail(),
+        ),
+        "B.fig8.Kd_other_lever": Result(
+            m["Kd"]["lever2"],
+            None,
+            "Max friction force / static friction force, lever 2, with the lever values "
+            "identified from Fig. 8: no lever pair fits both overshoots. With the paper's "
+            "elements (bushings included) the identification ends at its physical bounds "
+            f"with the overshoot {_mbs()['identification']['values'][MI.CLAIMS[1][0]]:.3f} "
+            f"against the paper's {paper_value('B.fig8.Kd_other_lever') - 1:.2f}: no physical "
+            "lever meets it.",
+            "fitted",
+            diagnosis="bounded",
+            readings=_kd_readings(m["Kd"]["lever2"], "B.fig8.Kd_other_lever"),
+            criterion=MODEL_CRITERION,
+            detail=FITTED + " (the grid search minimises the larger relative deviation of "
+            "the two K_d; data/tkt300.toml: only m_L <= 2 kg fits both, an effective lever "
+            "mass, since without the shoe bushings only part of the lever takes part in "
+            "the impact)." + _identification_detail(),
+        ),
+        "B.table4.t_B.model3d": Result(
+            tb,
+            None,
+            f"Simulated braking time from the first contact, {100 * (tb / tb_cf - 1):.2f} % "
+            "longer than Eq. (3) with the simulated torque.",
+            "predicted",
+            readings=[*_tb_readings(m), _mbs_reading("B.table4.t_B.model3d")],
+            criterion=TB_CRITERION + "; " + MODEL_CRITERION,
+            detail=TB_DEF.format(m["t_contact"])
+            + f"Eq. (3) with the simulated steady torque gives {tb_cf:.4f} s, the "
+            f"simulation {100 * (tb / tb_cf - 1):.2f} % more (3 % rule: "
+            f"{'met' if abs(tb / tb_cf - 1) < 0.03 else 'NOT met'}): the delay {delay:.4f} s "
+            f"is the impulse lost while the spring force still rises after contact, "
+            f"int (1 - T_B/T_ss) dt = {_lost(r):.4f} s. "
+            + _audit(r)
+            + "; "
+            + _convergence("table4"),
+        ),
+        "B.table4.T_B.model3d": Result(
+            T,
+            None,
+            "mean simulated torque in the second half of full force; the "
+            "spring preload is set from the brake's torque setting "
+            "(490.33 N m, an input), the value is the simulated one.",
+            "input",
+        ),
+    }
+
+
+def _kd9_arm(sense):
+    """K_d at 1.25 mm (Fig. 9 inputs) with the friction arm d_f = 0.05 m, either sense."""
+    return _drum("fig9", t_end=0.35, gap=1.25e-3, d_f=0.05, lift_sense=sense).metrics["Kd_max"]
+
+
+@functools.cache
+def _joint_fit():
+    j = DI.joint_fit_fig8_fig9()
+    a, b, e = j["best"]
+    ms = sorted({r[0] for r in j["table"]})
+    hs = sorted({r[1] for r in j["table"]})
+    return (
+        f"over m_L {ms[0]:g}-{ms[-1]:g} kg x h_M {hs[0]:g}-{hs[-1]:g} m "
+        f"({len(j['table'])} pairs) the best pair (m_L {a:g} kg, h_M {b:g} m) still misses one "
+        f"of the three K_d by {100 * e:.1f} %: the model's K_d rises more steeply with the "
+        "gap whatever the levers."
+    )
+
+
+@claim("B.fig9", "B.fig9.Kd_at_1.25mm", "B.fig9.monotonic")
+def fig9(ctx):
+    from brakelab.plots import drum_brake as P
+
+    gaps = [0.3, 0.45, 0.6, 0.75, 0.9, 1.0, 1.15, 1.25, 1.3]
+    kd = [_drum("fig9", t_end=0.35, gap=g * 1e-3).metrics["Kd_max"] for g in gaps]
+    k = dict(zip(gaps, kd, strict=False))
+    paper_gaps = [0.6, 0.75, 1.0, 1.3]
+    mono = all(k[a] < k[b] for a, b in zip(paper_gaps, paper_gaps[1:], strict=False))
+    rapid = (k[1.3] - k[0.6]) / 0.7 > (k[0.6] - k[0.3]) / 0.3
+    figs = ctx.figure(
+        "B_fig9", P.fig9(gaps, kd, 1.25, paper_value("B.fig9.Kd_at_1.25mm"), paper_gaps)
+    )
+    ctx.table("B_fig9", ["gap_mm", "Kd"], [[g, f"{x:.4f}"] for g, x in zip(gaps, kd, strict=False)])
+    ab_gaps, ab_rows = _ablation_rows()
+    ab = ctx.table("drum_ablation", ["step", *(f"Kd_{1e3 * x:g}mm" for x in ab_gaps),
+                                     "t_contact_s", "t_B_s", "energy_residual"], ab_rows)
+    w = _wit("B.fig9.Kd_at_1.25mm", "k")
+    return {
+        "B.fig9": Result(
+            [round(x, 3) for x in kd],
+            "pass" if mono else "fail",
+            f"K_d of the magnet lever at gaps {gaps} mm (descent, T_R = -213.2 N m; "
+            "J, mu, torque not stated: those of the ref. [2] hoist). Criterion: "
+            "rises at the paper's gaps 0.6 < 0.75 < 1.0 < 1.3 mm.",
+            "predicted",
+            figs,
+        ),
+        "B.fig9.Kd_at_1.25mm": Result(
+            k[1.25],
+            None,
+            "K_d (magnet lever) at 1.25 mm, the middle of the paper's 1.2-1.3 mm; the "
+            "overshoot rises more steeply with the gap for any lever values, and the paper's "
+            "elements do not change that. With them the paper's value needs the contact "
+            f"stiffness k = {_e(w['needed'])} N/m^1.5 (the two readings of its printed unit: "
+            f"{_e(w['plausible_range'][0])} and {_e(w['plausible_range'][1])}).",
+            "predicted",
+            diagnosis="underdetermined" if w["plausible"] else "bounded",
+            figures=[ab],
+            readings=_kd_readings(k[1.25], "B.fig9.Kd_at_1.25mm"),
+            criterion=MODEL_CRITERION,
+            detail=_ablation_detail() + _ablation_text() + " "
+            + _wit_text("B.fig9.Kd_at_1.25mm") + "Two-lever model: the "
+            "model's K_d grows with the magnet lever's closing speed at contact, "
+            f"K_d(1.25)/K_d(0.75) = {k[1.25] / k[0.75]:.2f} against the paper's "
+            f"{paper_value('B.fig9.Kd_at_1.25mm') / paper_value('B.fig8.Kd_magnet_lever'):.2f} "
+            "(its Fig. 9 value over its Fig. 8 value at 0.75 mm). Tested and rejected as "
+            "the cause: the friction force's moment on the levers (arm d_f = 0.05 m, pivot "
+            "outside the lining, energising the magnet lever: "
+            f"{_kd9_arm(-1.0):.3f}"
+            ", de-energising: "
+            f"{_kd9_arm(1.0):.3f}"
+            "); the lever masses are fixed by Fig. 8, and no other pair fits Fig. 8 and "
+            "Fig. 9 together: " + _joint_fit() + " The paper's flatter rise stays "
+            "unexplained by any stated input.",
+        ),
+        "B.fig9.monotonic": Result(
+            f"slope above 0.6 mm {(k[1.3] - k[0.6]) / 0.7:.2f}/mm, below "
+            f"{(k[0.6] - k[0.3]) / 0.3:.2f}/mm",
+            "pass" if (mono and rapid) else "fail",
+            "criterion: K_d increases over the paper's gaps and its mean slope "
+            "from 0.6 to 1.3 mm exceeds that from 0.3 to 0.6 mm.",
+            "predicted",
+        ),
+    }
+
+
+@functools.cache
+def _surface_bound(name, kind, alt=False):
+    return DS.surface_bound(DR.case(name, **(DR.alternative() if alt else {})), kind)
+
+
+def _mbs_surface(cid):
+    v = _mbs()["claims"][cid]
+    return (
+        f"With the paper's elements (bushings, 5-point lining contact, armature; worst of "
+        f"{len(MR.PHASES)} phases) the multibody model gives {v:.3f}, also below the paper's "
+        f"{paper_value(cid)}: the elements do not lift the bound."
+    )
+
+
+@claim("B.fig10", "B.fig10.Kd_runout", "B.fig11", "B.fig11.Kd_oval")
+def fig10_11(ctx):
+    from brakelab.plots import drum_brake as P
+
+    r0 = _drum("fig12_case3")
+    # the paper gives no phase of the run-out / major axis at the release: take the
+    # worst of 12 phases (30 deg apart)
+    re_all = [_drum("fig10", phi_e=float(a)) for a in PHASES]
+    ro_all = [_drum("fig11", phi_o=float(a)) for a in PHASES]
+    re = max(re_all, key=lambda x: x.metrics["Kd_torque"])
+    ro = max(ro_all, key=lambda x: x.metrics["Kd_torque"])
+    f10 = ctx.figure("B_fig10", P.fig10(r0, re, paper_value("B.fig10.Kd_runout")))
+    f11 = ctx.figure("B_fig11", P.fig11(r0, ro, paper_value("B.fig11.Kd_oval")))
+    k0, ke, ko = (x.metrics["Kd_torque"] for x in (r0, re, ro))
+    rng_e = [x.metrics["Kd_torque"] for x in re_all]
+    rng_o = [x.metrics["Kd_torque"] for x in ro_all]
+    be, be2 = _surface_bound("fig10", "runout"), _surface_bound("fig10", "runout", True)
+    bo, bo2 = _surface_bound("fig11", "ovality"), _surface_bound("fig11", "ovality", True)
+    kd9 = paper_value("B.fig9.Kd_at_1.25mm")
+
+    def other(b2, paper):
+        if np.isfinite(b2["Kd_bound"]):
+            return (
+                f" The other reading of k (data/tkt300.toml [alternatives.contact_si], 1.1e8 "
+                f"N/m^1.5, its own lever values) gives the bound {b2['Kd_bound']:.3f}: the "
+                "bound holds under both readings. "
+            )
+        return (
+            " Under the other reading of k (data/tkt300.toml [alternatives.contact_si], "
+            f"1.1e8 N/m^1.5) the magnet lever's contact resonance "
+            f"{b2['resonance'] / (2 * np.pi):.1f} Hz lies near the excitation "
+            f"{b2['frequency'] / (2 * np.pi):.1f} Hz: the inertia term "
+            f"({b2['terms']['inertia']:.0f} N) reaches the static force and no steady bound "
+            "exists, so the bound rests on the printed reading of k. The model under that "
+            "reading, worst of the 12 phases, gives "
+            f"{b2['model_worst']:.3f}, also far below. "
+        )
+
+    alt = DR.alternative()
+    for b2, name, ph in ((be2, "fig10", "phi_e"), (bo2, "fig11", "phi_o")):
+        if "model_worst" not in b2:
+            b2["model_worst"] = max(
+                _drum(name, **alt, **{ph: float(a)}).metrics["Kd_torque"] for a in PHASES
+            )
+
+    def short(b, b2, paper, k_model):
+        both = np.isfinite(b2["Kd_bound"])
+        return (
+            f"Worst of 12 phases {k_model:.3f}; any shoe that stays in contact with the paper's "
+            f"inputs has K_d <= {b['Kd_bound']:.3f} "
+            "(brakelab.reproduction.drum_surface.surface_bound), "
+            f"below the paper's {paper}"
+            + (f", also under the SI reading of k (<= {b2['Kd_bound']:.3f})." if both else
+               f"; under the SI reading of k no steady bound exists and the model gives "
+               f"{b2['model_worst']:.3f}.")
+        )
+
+    def readings(k_model, b2, cid):
+        return [
+            dict(name="k as printed, N/mm^1.5 with p in mm", value=k_model, primary=True),
+            dict(name="k in SI, 1.1e8 N/m^1.5 (its own lever values)", value=b2["model_worst"]),
+            _mbs_reading(cid),
+        ]
+
+    def why(b, paper):
+        t = b["terms"]
+        return (
+            f"Upper bound from the paper's own inputs (brakelab.numeric.drum_brake."
+            f"surface_bound), k as in [brake]: the surface moves by "
+            f"{1e3 * b['amplitude']:.3f} mm at {b['frequency']:.1f} 1/s; a shoe that stays in "
+            f"contact gains at most: inertia of m_eff = {b['m_eff']:.0f} kg (the larger of the "
+            f"whole brake, Table 1, and the magnet lever reduced to its shoe, "
+            f"{b['m_reduced']:.0f} kg) x a W^2 x contact-resonance factor "
+            f"{b['amplification']:.3f} = "
+            f"{t['inertia']:.0f} N, contact damping d_max a W = {t['damping']:.0f} N, spring "
+            f"{t['spring']:.0f} N, drum unbalance {t['drum_unbalance']:.0f} N: "
+            f"{b['dN']:.0f} N on {b['N_static']:.0f} N static, K_d <= {b['Kd_steady']:.3f} "
+            f"(whole-arc contact would average the displacement by {b['arc_factor']:.2f}; "
+            "the centre line is the larger). The inertia force stays below the static "
+            f"normal force (lift-off: {b['lift_off']}), so there is no separation and no "
+            "re-impact. The first impact closes at most at "
+            f"v(gap + a) + a W = {b['v_star']:.4f} m/s, the speed a round drum reaches at a "
+            f"gap of {1e3 * b['gap_equivalent']:.2f} mm, where the model's K_d is "
+            f"{b['Kd_impact']:.3f} (magnet lever; friction moment {b['Kd_impact_torque']:.3f}) "
+            f"and the paper's own Fig. 9 stays below {kd9} (reached only at 1.2-1.3 mm). "
+            f"Bound: K_d <= {b['Kd_bound']:.3f} against the paper's {paper}."
+        )
+
+    k_crit = (
+        "the printed unit applied to the penetration in the solver's unit (mm), as ADAMS "
+        "reads force/length**e: data/tkt300.toml [brake]"
+    )
+
+    note = (
+        "K_d of the friction moment (the figure's quantity), max T_B / static T_B, the worst "
+        "of 12 phases of the drum at the release (range {:.3f}-{:.3f}). "
+    )
+
+    def bounded(cid, k_model, b, b2, rng):
+        """The Fig. 10 / Fig. 11 K_d claim: a fail by the bound of ``b``, the SI reading ``b2``."""
+        paper = paper_value(cid)
+        return Result(
+            k_model,
+            None,
+            short(b, b2, paper, k_model),
+            "predicted",
+            diagnosis="bounded",
+            readings=readings(k_model, b2, cid),
+            criterion=k_crit + "; " + MODEL_CRITERION,
+            detail=why(b, paper) + other(b2, paper) + "brakelab: "
+            + note.format(min(rng), max(rng)) + _mbs_surface(cid),
+        )
+
+    return {
+        "B.fig10": Result(
+            f"K_d {k0:.3f} -> {ke:.3f}",
+            "pass" if ke > k0 else "fail",
+            "criterion: run-out raises the peak friction moment. " + _audit(r0, re),
+            "predicted",
+            f10,
+        ),
+        "B.fig10.Kd_runout": bounded("B.fig10.Kd_runout", ke, be, be2, rng_e),
+        "B.fig11": Result(
+            f"K_d {k0:.3f} -> {ko:.3f}",
+            "pass" if ko > k0 else "fail",
+            "criterion: ovality raises the peak friction moment. " + _audit(ro),
+            "predicted",
+            f11,
+        ),
+        "B.fig11.Kd_oval": bounded("B.fig11.Kd_oval", ko, bo, bo2, rng_o),
+    }

@@ -1,0 +1,299 @@
+"""Paper B's dynamic claims, what they share: the runs of the planar models cached per
+report, the multibody models' evidence (:mod:`brakelab.reproduction`), the readings,
+criteria and sentences several claim modules of :mod:`brakelab.report.claims` use
+(``paper_B_drum``, ``paper_B_drum_times``, ``paper_B_fig12``, ``paper_B_fig15``,
+``paper_B_disc``). Outside ``claims/``, so that an edit here runs all of them again
+(:mod:`brakelab.report.claim_cache`).
+
+Paper B, dynamic (multibody) results: Eqs. (17)-(18), Figs. 1, 7-15, Tables 3-5 (3-D model).
+
+The brakes are brakelab's planar models (:mod:`brakelab.numeric.drum_brake`,
+:mod:`brakelab.numeric.disc_brake`) with ONE parameter set each (``data/tkt300.toml``,
+``data/sime45k.toml``). Two TKT-300 values were identified from the two K_d of
+Fig. 8 (``h_M``, ``m_L``): those claims are ``fitted``. A dynamic result the model's
+construction fixes is ``structural``, a steady force set by the torque setting is
+``derived``; the rest is ``predicted``. A value out of the model's reach is ``fail`` with
+its ``diagnosis``. Simulations shared by several claims are cached per run.
+
+The TKT-300 claims also show, as a non-primary reading, the value of the model with the
+paper's elements (:mod:`brakelab.numeric.drum_brake_mbs`: bushings, lining contact,
+armature, stop), whose heavy runs are kept on disk
+(``brakelab.reproduction.drum_mbs_evidence.evidence``); the
+SIME 45K claims likewise the value of :mod:`brakelab.numeric.disc_brake_mbs` (pillar,
+lever-cam and pads on steel pins, distributed pads, armature, stop;
+``brakelab.reproduction.disc_mbs_evidence.evidence``).
+"""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+
+from brakelab.numeric import disc_brake as DB
+from brakelab.numeric import drum_brake as DR
+from brakelab.numeric.closed_form import braking_time
+from brakelab.reproduction import disc_mbs_evidence as DE
+from brakelab.reproduction import drum_mbs_evidence as ME
+from brakelab.reproduction import drum_mbs_identify as MI
+
+FITTED = (
+    "identified: h_M, m_L of data/tkt300.toml come from this value and its sibling "
+    "(brakelab.reproduction.drum_identify.identify_fig8)"
+)
+
+
+def _drum(name, t_end=None, **kw):
+    return _drum_cached(name, t_end, tuple(sorted(kw.items())))
+
+
+@functools.cache
+def _drum_cached(name, t_end, kw):
+    return DR.simulate(DR.case(name, **dict(kw)), t_end=t_end)
+
+
+@functools.cache
+def _disc_cached(name, kw):
+    return DB.simulate(DB.case(name, **dict(kw)))
+
+
+def _disc(name, **kw):
+    return _disc_cached(name, tuple(sorted(kw.items())))
+
+
+def _closed_tb(p, T_B):
+    mode = "lifting" if p["T_R"] >= 0 else "lowering"
+    return braking_time(p["J"], p["omega"], T_B, abs(p["T_R"]), mode)
+
+
+def _lost(r):
+    """Delay of the stop against Eq. (3), from the first contact on [s] (impulse balance):
+    int_tc^t_stop (1 - T_B/T_ss) dt * T_ss / (T_ss + T_R)."""
+    m = r.metrics
+    sel = (r.t >= m["t_contact"]) & (r.t <= m["t_stop"])
+    return float(
+        np.trapezoid(1 - r.T_B[sel] / m["T_B_steady"], r.t[sel])
+        * m["T_B_steady"]
+        / (m["T_B_steady"] + r.params["T_R"])
+    )
+
+
+TB_DEF = (
+    "t_B is counted, for every case, from the first lining contact (onset of the braking "
+    "torque, Fig. 1) to the stop; the release comes {:.4f} s earlier. "
+)
+
+
+#: how the primary t_B reading is chosen (stated before any comparison with the paper)
+TB_CRITERION = (
+    "from the first contact: paper B's t_B is that of Eq. (3), the time the braking torque "
+    "acts (Fig. 1 starts it at the torque's onset)"
+)
+#: which of the two TKT-300 models is primary (stated before any comparison with the paper)
+MODEL_CRITERION = (
+    "primary: the model whose undeclared lever data are identified within physical bounds "
+    "from the declared identification claims (the two-lever model, from Fig. 8); the "
+    "multibody model's identification ends at its bounds"
+)
+MBS_READING = "with the paper's elements (drum-brake-mbs)"
+
+
+@functools.cache
+def _mbs():
+    """The multibody model's numbers (brakelab.reproduction.drum_mbs_evidence.evidence, on disk)."""
+    return ME.evidence()
+
+
+def _mbs_reading(cid):
+    return dict(name=MBS_READING, value=_mbs()["claims"][cid])
+
+
+def _kd_readings(value, cid):
+    """The two-lever model (primary) and the multibody model's value of a K_d claim."""
+    return [dict(name="two-lever model (drum-brake)", value=value, primary=True),
+            _mbs_reading(cid)]
+
+
+def _ablation_text():
+    """One sentence: the paper's elements added one at a time do not close the gaps."""
+    a = _mbs()["ablation"]
+    g = max(a[0]["Kd"])
+    return (
+        "The paper's elements (elastic shoe bushings, 5-point lining contact, armature, "
+        "Coulomb stop; brakelab.numeric.drum_brake_mbs) added one at a time move K_d at "
+        f"{1e3 * g:g} mm (Fig. 9 inputs) from {a[0]['Kd'][g]:.3f} to {a[-1]['Kd'][g]:.3f} and "
+        f"Table 3's t_B from {a[0]['t_B']:.4f} to {a[-1]['t_B']:.4f} s: they do not close "
+        "the gap, the lever data matter far more."
+    )
+
+
+def _ablation_rows():
+    a = _mbs()["ablation"]
+    gaps = sorted(a[0]["Kd"])
+    return gaps, [[r["step"], *(f"{r['Kd'][x]:.4f}" for x in gaps), f"{r['t_contact']:.5f}",
+                   f"{r['t_B']:.5f}", f"{r['energy_residual']:.1e}"] for r in a]
+
+
+def _ablation_detail():
+    gaps, rows = _ablation_rows()
+    head = "/".join(f"{1e3 * x:g}" for x in gaps)
+    return (
+        f"Ablation (K_d at {head} mm, Fig. 9 inputs; first contact and t_B, Table 3 inputs; "
+        "same parameters in every row): "
+        + "; ".join(f"{r[0]}: {'/'.join(r[1:1 + len(gaps)])}, {r[-3]} s, {r[-2]} s"
+                    for r in rows)
+        + ". "
+    )
+
+
+def _e(x):
+    """A number like 7.2e8 or 27 (two significant digits, no '+' or leading zeros)."""
+    if 1e-2 <= abs(x) < 1e3:
+        return f"{x:.2g}"
+    m, e = f"{x:.1e}".split("e")
+    return f"{m}e{int(e)}"
+
+
+def _wit(cid, inp):
+    return next(r for r in _mbs()["what_it_takes"] if r["claim"] == cid and r["input"] == inp)
+
+
+def _wit_text(cid):
+    """What each unknown input of the multibody model must be to reach the paper's value."""
+    out = []
+    for r in (x for x in _mbs()["what_it_takes"] if x["claim"] == cid):
+        lo, hi = r["plausible_range"]
+        if r["needed"] is None:
+            out.append(f"no {r['input']} in {r['range'][0]:g}-{r['range'][1]:g} reaches it")
+        else:
+            out.append(f"{r['input']} = {_e(r['needed'])} ("
+                       + ("plausible" if r["plausible"] else "implausible")
+                       + f", range {_e(lo)}-{_e(hi)})")
+    return ("With the paper's elements "
+            "(brakelab.reproduction.drum_mbs_what_it_takes.what_it_takes, "
+            f"model {_mbs()['claims'][cid]:.4g}) the paper's value needs: " + "; ".join(out)
+            + ". ")
+
+
+def _identifiability_text():
+    """Which parameter combinations the declared claims fix, and where they pull."""
+    i = _mbs()["identification"]
+    names = list(i["params"])
+    sv = i["singular_values"]
+    weak = i["directions"][-1]
+    comb = " ".join(f"{c:+.2f} ln {n}" for c, n in zip(weak, names, strict=True)
+                    if abs(c) > 0.05)
+    rows = dict(zip(i["targets"], i["jacobian"], strict=True))
+    contact = max(abs(x) for k, r in rows.items() if "contact" in k for x in r)
+    down = [n for n, g in i["gradient"].items() if g > 0]
+    return (
+        "Identifiability (d relative error / d ln value at the stored values, central "
+        f"differences of 3 %): singular values {', '.join(f'{x:.3g}' for x in sv)}, so "
+        f"the claims fix two combinations and barely the third ({comb}, condition number "
+        f"{sv[0] / sv[-1]:.0f}); the first-contact claims hardly depend on any of the three "
+        f"(|d error / d ln value| <= {contact:.2g}: they are set by the release and the gap, "
+        "not by the masses, hence diagnosis model for them); the squared error falls as "
+        f"{', '.join(down)} fall, so the optimum lies below the lower bounds: the overshoot "
+        "claims ask for levers, magnet and armature lighter or lower than the physical "
+        "bounds allow (not plausible, diagnosis bounded). "
+    )
+
+
+def _identification_detail():
+    i = _mbs()["identification"]
+    miss = "; ".join(f"{k}: {i['values'][k]:.4g} against {v[0]:.4g} "
+                     f"({100 * (i['values'][k] / v[0] - 1):+.0f} %)"
+                     for k, v in i["targets"].items())
+    at = ", ".join(f"{k} {v:g} in [{lo:g}, {hi:g}]" for k, (v, lo, hi) in i["params"].items())
+    return (
+        " The multibody model with the paper's elements identifies m_L, h_M, m_a together "
+        "from the declared claims (brakelab.reproduction.drum_mbs_identify.identify, least squares "
+        "within physical bounds: "
+        + "; ".join(f"{k} {why}" for k, (_lo, _hi, why) in MI.IDENTIFIED.items())
+        + f"); the fitted values sit at the lower bound of all three ({at}), where the "
+        f"model gives {miss}: no physical lever, magnet or armature of that model meets the "
+        "declared claims, so it is not the primary reading. " + _identifiability_text()
+        + _ablation_text()
+    )
+
+
+def _tb_readings(m) -> list[dict]:
+    """t_B counted from the first contact (primary) and from the release."""
+    return [
+        dict(name="from first contact", value=m["braking_time"], primary=True),
+        dict(name="from release", value=m["t_stop"]),
+    ]
+
+
+@functools.cache
+def _convergence(name):
+    c = DR.convergence(DR.case(name))
+    worst = 100 * c["max_rel_change"]
+    return f"tenfold tighter tolerances change the metrics by at most {worst:.2f} %"
+
+
+def _audit(*runs):
+    r = max(abs(x.metrics["energy_residual"]) for x in runs)
+    return f"energy residual max {r:.1e}"
+
+
+#: which SIME 45K model is primary (stated before any comparison with the paper)
+DISC_CRITERION = (
+    "primary: the lumped model (disc-brake), on which every SIME 45K claim is scored; the "
+    "multibody model with the paper's elements takes its added data from the drawing's "
+    "proportions (none identified) and is shown beside it"
+)
+DISC_MBS_READING = "with the paper's elements (disc-brake-mbs)"
+
+
+@functools.cache
+def _dmbs():
+    """The SIME 45K multibody model's numbers
+    (brakelab.reproduction.disc_mbs_evidence.evidence, on disk)."""
+    return DE.evidence()
+
+
+def _disc_readings(value, cid, name="lumped model (disc-brake)"):
+    return [dict(name=name, value=value, primary=True),
+            dict(name=DISC_MBS_READING, value=_dmbs()["claims"][cid])]
+
+
+def _disc_ablation_rows():
+    a = _dmbs()["ablation"]
+    cases = list(a[0]["Kd"])
+    # 4 decimals: an overshoot below 1e-4 is at the integration's tolerance (it moves
+    # from run to run with the generated code's rounding)
+    return cases, [[r["step"], *(f"{r['Kd'][c] - 1:.4f}" for c in cases),
+                    f"{r['t_contact']:.5f}", f"{r['t_B']:.5f}", f"{r['energy_residual']:.1e}"]
+                   for r in a]
+
+
+def _disc_ablation_detail():
+    _, rows = _disc_ablation_rows()
+    return (
+        "Ablation of the SIME 45K (brakelab.reproduction.disc_mbs_ablation.ablation; K_d - 1 of "
+        "Fig. 12 cases 2/4, first contact and t_B of Table 5): "
+        + "; ".join(f"{r[0]}: {r[1]}/{r[2]}, {r[3]} s, {r[4]} s" for r in rows)
+        + ". The pads still touch together and the force rises with the spring's 0.1 s "
+        "release: the paper's elements leave the overshoot near zero. "
+    )
+
+
+def _disc_wit_text(cid):
+    out = []
+    for r in (x for x in _dmbs()["what_it_takes"] if x["claim"] == cid):
+        lo, hi = r["plausible_range"]
+        if r["needed"] is None:
+            out.append(f"no {r['input']} in {r['range'][0]:g}-{r['range'][1]:g} reaches it")
+        else:
+            b0, b1 = r["bracket"]
+            out.append(f"{r['input']} = {_e(r['needed'])} (between {_e(b0)} and {_e(b1)}; "
+                       + ("plausible" if r["plausible"] else "implausible")
+                       + f", range {_e(lo)}-{_e(hi)})")
+    return ("With the paper's elements "
+            "(brakelab.reproduction.disc_mbs_what_it_takes.what_it_takes, "
+            f"model {_dmbs()['claims'][cid]:.4f}) the paper's overshoot needs: "
+            + "; ".join(out) + ". ")
+
+
+PHASES = np.linspace(0, 2 * np.pi, 12, endpoint=False)

@@ -1,0 +1,49 @@
+"""What paper B's SIME 45K claims read of the multibody model: its values keyed by
+claim ID and the report's heavy evidence (:func:`evidence`, kept on disk by
+:func:`brakelab.cache.results`; :data:`brakelab.report.prewarm.HEAVY` names it).
+"""
+
+from __future__ import annotations
+
+from brakelab.cache import results
+from brakelab.numeric import disc_brake as D1
+from brakelab.numeric.disc_brake_mbs import case, shaft_force
+from brakelab.reproduction.disc_mbs_ablation import ablation
+from brakelab.reproduction.disc_mbs_runs import run
+from brakelab.reproduction.disc_mbs_what_it_takes import what_it_takes
+
+
+# --- the disc claims under this model --------------------------------------------------
+@results   # the report's heavy runs: kept on disk by the inputs' and the code's hash
+def evidence() -> dict:
+    """What the report quotes of this model, in plain numbers (picklable).
+
+    ``claims``: Fig. 12 cases 2 and 4 (K_d of the braking torque), Table 5 (t_B from the
+    first contact, F_N and F_B per pad), Fig. 14 (peak shaft force per arrangement);
+    ``audit``: the largest energy residual of those runs (the convergence under tenfold
+    tighter tolerances is tested, tests/test_disc_mbs.py); ``ablation``: :func:`ablation`;
+    ``what_it_takes``: :func:`what_it_takes` (rows without the scans);
+    ``first_contact``: Table 5's first contact per pad [s].
+    """
+    r5 = run("table5")
+    r4 = run("fig12_case4")
+    m5 = r5.metrics
+    arr = {a: shaft_force(case("table5", arrangement=a), t_end=0.2) for a in D1.arrangements()}
+    claims = {
+        "B.fig12.Kd_case2": m5["Kd_torque"],
+        "B.fig12.Kd_case4": r4.metrics["Kd_torque"],
+        "B.table5.t_B.model3d": m5["braking_time"],
+        "B.table5.F_N.model3d": m5["F_N_steady"],
+        "B.table5.F_B.model3d": m5["F_B_steady"],
+        "B.fig14.F_case1": arr["1"]["peak"],
+        "B.fig14.F_case2": arr["2"]["peak"],
+        "B.fig14.F_case2star": arr["2*"]["peak"],
+        "B.fig14.F_case3": arr["3"]["peak"],
+    }
+    res = [abs(m5["energy_residual"]), abs(r4.metrics["energy_residual"])]
+    res += [a["energy_residual"] for a in arr.values()]
+    wit = [{k: v for k, v in r.items() if k != "scan"} for r in what_it_takes()]
+    return dict(claims=claims, ablation=ablation(), what_it_takes=wit,
+                audit=dict(energy_residual=max(res)),
+                first_contact=m5["t_contact_pad"], t_contact=m5["t_contact"],
+                t_stop=m5["t_stop"], held=m5["held"])
