@@ -20,15 +20,10 @@ import pickle
 import sys
 from pathlib import Path
 
+from brakelab.cachedir import cache_dir  # noqa: F401 - where the caches live, re-exported
+
 #: every function decorated with :func:`derivation` in this process (imported modules only)
 REGISTRY: list = []
-
-
-def cache_dir() -> Path | None:
-    env = os.environ.get("BRAKELAB_CACHE")
-    if env == "off":
-        return None
-    return Path(env) if env else Path.home() / ".cache" / "brakelab"
 
 
 def cache_path(func, *args, **kwargs) -> Path | None:

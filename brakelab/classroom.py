@@ -114,13 +114,15 @@ def lab_command(root, port: int | None = None, token: str | None = None,
 
 # --- parameter files ------------------------------------------------------------------------
 def _models() -> dict:
-    """Name -> (specs, defaults) of everything a parameter file can be for."""
+    """Name -> (specs, defaults, check by physics) of everything a parameter file can
+    be for."""
     from brakelab.numeric import closed_form_case
     from brakelab.simulate import models
 
-    out = {"closed-form": (closed_form_case.SPECS, lambda: closed_form_case.defaults())}
+    out = {"closed-form": (closed_form_case.SPECS, lambda: closed_form_case.defaults(),
+                           closed_form_case.check)}
     for name, m in models().items():
-        out[name] = (m.specs, m.defaults)
+        out[name] = (m.specs, m.defaults, m.check)
     return out
 
 
@@ -129,9 +131,10 @@ def validate_file(path, model: str | None = None):
 
     Without ``model``, the file is tried against every model; it must fit one. The file's
     values, put over the model's defaults, must pass the same physical checks as a run
-    (:func:`brakelab.validate.check`: R_i < R_o, J_drum <= J, whole counts, a brake
-    that can press its shoes, ...). A file without parameters is refused. Raises
-    :class:`~brakelab.errors.BrakelabError` with the CLI's one-line message otherwise.
+    (each model's own check, :attr:`brakelab.simulate.Model.check`: R_i < R_o, J_drum <=
+    J, whole counts, a brake that can press its shoes, ...). A file without parameters is
+    refused. Raises :class:`~brakelab.errors.BrakelabError` with the CLI's one-line
+    message otherwise.
     """
     from brakelab.params import Params, load_params, parameter_table, read_toml
 
@@ -146,9 +149,9 @@ def validate_file(path, model: str | None = None):
                             "under [parameters] (see 'brakelab models')")
 
     def one(name):
-        specs, defaults = ms[name]
+        specs, defaults, physics = ms[name]
         p = load_params(specs, Params(), path, [])
-        _physics(name, defaults, p)
+        _physics(name, defaults, physics, p)
         return name, p
 
     if model is not None:
@@ -163,11 +166,11 @@ def validate_file(path, model: str | None = None):
     raise first_error
 
 
-def _physics(model: str, defaults, p) -> None:
+def _physics(model: str, defaults, physics, p) -> None:
     """The checks of a run on the model's defaults changed by the file's values ``p``."""
     from brakelab.validate import check
 
-    check(model, defaults().replace(**p.values))
+    check(model, defaults().replace(**p.values), physics)
 
 
 def check_file(path, model: str | None = None, specs=None, echo: bool = True) -> bool:

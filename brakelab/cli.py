@@ -137,7 +137,7 @@ def cmd_closed_form(a) -> int:
     p = _load_params(specs, defaults, a.params, a.set)
     from brakelab.validate import check
 
-    check("closed-form", p)
+    check("closed-form", p, case.check)
     res = _checked_results(case.evaluate(p))
     if a.json:
         print(_dump({"model": "closed-form", "case": a.case, "parameters": dict(p),

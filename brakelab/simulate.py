@@ -18,7 +18,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from brakelab import validate
 from brakelab.errors import ResultError
+from brakelab.jsonio import atomic_write_text
+from brakelab.numeric.budget import BRAKE_T_MAX, CAR_T_MAX, MAX_OUTPUT_ROWS, check_t_end
 from brakelab.params import Params, ParamSpec
 
 #: modules that define simulation models (each has a list ``MODELS``)
@@ -48,9 +51,6 @@ class SimResult:
         """Write the columns to ``path`` atomically (:func:`brakelab.jsonio.atomic_write_text`);
         at most ``max_rows`` rows (default :data:`brakelab.numeric.budget.MAX_OUTPUT_ROWS`),
         evenly thinned with the first and the last kept."""
-        from brakelab.jsonio import atomic_write_text
-        from brakelab.numeric.budget import MAX_OUTPUT_ROWS
-
         names = list(self.columns)
         data = np.column_stack([np.asarray(self.columns[n], dtype=float) for n in names])
         limit = max_rows or MAX_OUTPUT_ROWS
@@ -136,6 +136,11 @@ class Model:
     case : str
         What the defaults are (``"table4"``: paper B's Table 4 inputs), named in the
         output.
+    check : callable, optional
+        The model's own check by physics, ``check(params)``: raises
+        :class:`~brakelab.errors.ParameterError` for a parameter set that passes each
+        value's range but not the model as a whole (built from the helpers of
+        :mod:`brakelab.validate`; None: the ranges are all).
     """
 
     name: str
@@ -145,15 +150,14 @@ class Model:
     run: Callable[[Params, float | None], SimResult]
     metric_units: Mapping[str, str] = field(default_factory=dict)
     case: str = ""
+    check: Callable[[Params], None] | None = None
 
     def checked_run(self, params: Params, t_end: float | None = None) -> SimResult:
-        """:attr:`run` after :func:`brakelab.validate.check`, its metrics checked by
-        :func:`check_metrics` (the CLI's path: every result shown is plausible)."""
-        from brakelab.numeric.budget import BRAKE_T_MAX, CAR_T_MAX, check_t_end
-        from brakelab.validate import check
-
+        """:attr:`run` after the model's own :attr:`check` (:func:`brakelab.validate.check`),
+        its metrics checked by :func:`check_metrics` (the CLI's path: every result shown
+        is plausible)."""
         check_t_end(t_end, CAR_T_MAX if self.name.startswith("car") else BRAKE_T_MAX)
-        check(self.name, params)
+        validate.check(self.name, params, self.check)
         res = self.run(params, t_end)
         check_metrics(self.name, res.metrics)
         return res

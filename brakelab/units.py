@@ -24,6 +24,7 @@ import re
 
 import pint
 
+from brakelab.cachedir import cache_dir
 from brakelab.errors import BrakelabError
 
 
@@ -37,8 +38,6 @@ def registry() -> pint.UnitRegistry:
     """The shared :class:`pint.UnitRegistry` (created on first use). pint keeps its
     parsed unit definitions under ``$BRAKELAB_CACHE/pint`` (pint's own cache, keyed by
     the definition files' content): a warm process loads them instead of parsing."""
-    from brakelab.cache import cache_dir
-
     d = cache_dir()
     kw = {"cache_folder": d / "pint"} if d is not None else {}
     try:

@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[1] / "brakelab"
 #: import its own and the floors before it (ARCHITECTURE.md, "Layers")
 FLOORS = (
     ("base", ("brakelab", "brakelab.errors", "brakelab.jsonio", "brakelab.progress",
-              "brakelab.output")),
+              "brakelab.output", "brakelab.cachedir")),
     ("data", ("brakelab.units", "brakelab.params", "brakelab.data", "brakelab.targets")),
     ("caches", ("brakelab.cache",)),
     ("symbolic", ("brakelab.symbolic",)),
@@ -36,16 +36,11 @@ FLOORS = (
              "brakelab.cli")),
 )
 
-#: imports the layering still allows, each with the reason (phase 2 of issue 20
-#: removes them): (importer, imported)
-KNOWN = {
-    # the cycle cache -> data -> params -> units -> cache: units keeps pint's parsed
-    # definitions in the cache folder (cache.cache_dir)
-    ("brakelab.units", "brakelab.cache"),
-    # the cycle models -> simulate -> validate -> models: the central validator knows
-    # every model by name
-    ("brakelab.simulate", "brakelab.validate"),
-}
+#: imports the layering still allows, each with the reason: (importer, imported). None
+#: left: the cycle cache -> data -> params -> units -> cache went with ``cachedir`` (units
+#: reads the cache folder there), the cycle models -> simulate -> validate -> models with
+#: each model's own check (``Model.check``; validate knows no model)
+KNOWN: set[tuple[str, str]] = set()
 
 
 def module_name(path: Path) -> str:

@@ -14,7 +14,8 @@ import functools
 import numpy as np
 
 from brakelab.data import load
-from brakelab.errors import ParameterError
+from brakelab.errors import ParameterError, SolverError
+from brakelab.numeric import compiled
 from brakelab.params import Params, ParamSpec, load_table
 
 #: inputs every case must state
@@ -162,9 +163,6 @@ def compiled_mbs_run(G, extra, y0, T, rtol, atol, w_stop, budget, model: str,
     outputs (T_B, the shoes' or pads' forces) evaluated there too, after thinning to
     ``n_out`` points. Returns ``t, y, stopped, outputs, info``; ``model`` names the model
     in the error of a failed integration."""
-    from brakelab.errors import SolverError
-    from brakelab.numeric import compiled
-
     nq = G["nq"]
     n_o = nq + 6
     with np.errstate(all="ignore"):

@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 
 from brakelab.errors import BudgetError, NoStopError
+from brakelab.params import ParamSpec
 
 #: the shortest simulated span [s] (a STEP rise takes >= 5 ms; 1e-300 s never returned)
 T_END_MIN = 1e-3
@@ -58,8 +59,6 @@ MAX_OUTPUT_ROWS = 200_000
 
 def check_t_end(t_end: float | None, t_max: float) -> float | None:
     """``t_end`` [s] if inside [T_END_MIN, t_max]; ParameterError otherwise."""
-    from brakelab.params import ParamSpec
-
     if t_end is None:
         return None
     spec = ParamSpec("--t-end", "s", T_END_MIN, t_max)

@@ -48,6 +48,7 @@ import math
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from brakelab import validate as V
 from brakelab.cache import results
 from brakelab.codegen import generated as _kept_source
 from brakelab.codegen import numeric_function
@@ -688,6 +689,28 @@ METRIC_UNITS = {"braking_time": "s", "braking_distance": "m", "period": "s",
                 "force_amplitude": "N", "speed_amplitude": "m/s", "decay_time": "s",
                 "energy_residual": "1"}
 
+def check_differential(p) -> None:
+    """The car-differential's own check (:attr:`brakelab.simulate.Model.check`): whole
+    n_p; the pump mass of Eq. (3) from J_r, i, n_p, R_r within m2's range (the message
+    names the input, not the derived m2), unless m2 and m3 are given."""
+    V.integer(p, "n_p")
+    m = reduced_mass(p["J_r"], p["i"], p["n_p"], p["R_r"])
+    src = getattr(p, "sources", {})
+    if all(src.get(k) == "set by user" for k in ("m2", "m3")):
+        return                               # masses given explicitly win over Eq. (3)
+    spec = SPECS["m2"]
+    try:
+        spec.check(m)
+    except ParameterError:
+        n = V.given(p, ("i", "J_r", "n_p", "R_r"))
+        u = {"J_r": "kg*m**2", "R_r": "m"}.get(n, "")
+        raise ParameterError(
+            n, f"{p[n]:g}", u,
+            f"with J_r = {p['J_r']:g} kg*m**2, i = {p['i']:g}, n_p = {p['n_p']:g}, "
+            f"R_r = {p['R_r']:g} m Eq. (3) gives the pump mass m2 = J_r i**2 n_p / "
+            f"R_r**2 = {m:.4g} kg, outside {spec.allowed()}") from None
+
+
 MODELS = [
     Model("car-standard",
           "paper A: 3-mass car brake, standard system (constant F_T per wheel), Eq. (4)",
@@ -698,5 +721,5 @@ MODELS = [
           "paper A: 3-mass car brake, differential system (one pressure, Eqs. 4-6)",
           {k: SPECS[k] for k in DIFFERENTIAL_KEYS},
           lambda: parameters(DIFFERENTIAL_KEYS), _run_differential,
-          metric_units=METRIC_UNITS, case="gaz3110"),
+          metric_units=METRIC_UNITS, case="gaz3110", check=check_differential),
 ]

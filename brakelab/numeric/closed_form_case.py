@@ -7,6 +7,7 @@ it. Used by ``brakelab closed-form``, the report and the notebook.
 
 from __future__ import annotations
 
+from brakelab import validate as V
 from brakelab.data import load
 from brakelab.errors import ParameterError
 from brakelab.numeric import closed_form as cf
@@ -28,6 +29,15 @@ SPECS: dict[str, ParamSpec] = {
     "J_1u": ParamSpec("J_1u", "kg*m**2", 0, 1e4, lo_open=True,
                       description="reduced inertia, hoist of ref. [2] (drum brake)"),
 }
+
+
+def check(p) -> None:
+    """``brakelab closed-form``'s check by physics: whole z, R_i < R_o, J_drum and J_disc
+    at most J (:mod:`brakelab.validate`)."""
+    V.integer(p, "z")
+    V.radii(p)
+    V.at_most(p, "J_drum", "J", "kg*m**2", "the drum is part of the reduced inertia")
+    V.at_most(p, "J_disc", "J", "kg*m**2", "the disc is part of the reduced inertia")
 
 
 def input_set(name: str) -> Params:

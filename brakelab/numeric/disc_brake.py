@@ -15,9 +15,11 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from brakelab import validate as V
 from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
-from brakelab.errors import NoStopError, SolverError
+from brakelab.errors import NoStopError, ParameterError, SolverError
+from brakelab.numeric import compiled
 from brakelab.numeric.brake_common import CaseFile, contact_specs, operating_specs, spec_table
 from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
 from brakelab.numeric.closed_form import friction_radius
@@ -273,12 +275,8 @@ def simulate(
     w_stop = p["v_eps"] / R_e(p)  # below the regularisation speed the pads stick
 
     if method is None:
-        from brakelab.numeric import compiled
-
         method = "compiled" if compiled.available() else "LSODA"
     if method == "compiled":
-        from brakelab.numeric import compiled
-
         with np.errstate(all="ignore"):
             t, y, status, nfev = compiled.integrate(f_rhs, 2, extra, TR, y0, T, rtol, atol,
                                                     0.01, 2, w_stop,
@@ -406,6 +404,45 @@ METRIC_UNITS = {"braking_time": "s", "T_B_steady": "N*m", "Kd": "1", "Kd_max": "
                 "shaft_force_peak": "N", "energy_residual": "1"}
 
 
+def check_geometry(p) -> None:
+    """What any model of the SIME 45K needs: the pads on the disc, the disc part of J."""
+    V.radii(p)
+    if "D_disc" in p and p["R_o"] > p["D_disc"] / 2:
+        n = V.given(p, ("R_o", "D_disc"))
+        if n == "R_o":
+            raise ParameterError("R_o", f"{p['R_o']:g}", "m",
+                                 f"must be <= D_disc/2 = {p['D_disc'] / 2:g} m (the pads on "
+                                 "the disc)")
+        raise ParameterError("D_disc", f"{p['D_disc']:g}", "m",
+                             f"must be >= 2 R_o = {2 * p['R_o']:g} m (the pads on the disc)")
+    V.at_most(p, "J_disc", "J", "kg*m**2", "the disc is part of the reduced inertia")
+
+
+def check_physics(p) -> None:
+    """The disc-brake's own check (:attr:`brakelab.simulate.Model.check`): the
+    geometry (:func:`check_geometry`), omega above the sticking speed, a pad contact that
+    holds the static force within the pad lever."""
+    check_geometry(p)
+    w_stick = p["v_eps"] / R_e(p)
+    if not p["omega"] > w_stick:
+        raise ParameterError("omega", f"{p['omega']:g}", "rad/s",
+                             f"must be > v_eps/R_e = {w_stick:g} rad/s (below it the pads "
+                             "stick at once)")
+    n_c, _ = arrangements()[p["arrangement"]]
+    N = p["T_set"] / (n_c * 2 * p["mu"] * R_e(p))       # Eq. (5), as static_state
+    pst = (N / p["k"]) ** (1 / p["n"])
+    s = (p["gap"] + pst) / p["h_p"]
+    if not s < 1:
+        if p["gap"] >= p["h_p"]:
+            raise ParameterError("gap", f"{p['gap']:g}", "m",
+                                 f"must be < h_p = {p['h_p']:g} m (the pad lever)")
+        raise ParameterError(
+            "k", f"{p['k']:g}", "N/m**1.5",
+            f"too soft: the static pad force {N:.4g} N would press the pad "
+            f"(N/k)**(1/n) = {pst:.3g} m deep, beyond the pad lever h_p = {p['h_p']:g} m "
+            "less the gap (a contact that cannot hold)")
+
+
 MODELS = [
     Model(
         "disc-brake",
@@ -416,6 +453,7 @@ MODELS = [
         _run_cli,
         metric_units=METRIC_UNITS,
         case="table5",
+        check=check_physics,
     )
 ]
 

@@ -41,6 +41,7 @@ from scipy.optimize import fsolve
 from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
+from brakelab.numeric import compiled
 from brakelab.numeric import disc_brake as D1
 from brakelab.numeric.brake_common import (
     compiled_mbs_run,
@@ -341,8 +342,6 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
     T = brake_span("disc", p["J"], p["omega"], p["T_set"], p["T_R"], t_r, t_end,
                    4 * t_guess + 2 * t_r + 0.2)
     if method is None:
-        from brakelab.numeric import compiled
-
         method = "compiled" if compiled.available() else "auto"
     budget = RhsBudget(MAX_RHS_COMPILED if method == "compiled" else MAX_RHS,
                        "disc-brake-mbs",
@@ -623,5 +622,6 @@ MODELS = [
         lambda p, t_end: sim_result(simulate(p, t_end=t_end)),
         metric_units=METRIC_UNITS,
         case="table5",
+        check=D1.check_geometry,
     )
 ]

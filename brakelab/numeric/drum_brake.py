@@ -18,15 +18,19 @@ re-run with tolerances tightened tenfold (:func:`convergence`).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from brakelab import validate as V
 from brakelab.cache import results
 from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
+from brakelab.numeric import compiled
+from brakelab.numeric import engagement as E
 from brakelab.numeric.brake_common import (
     CaseFile,
     contact_specs,
@@ -439,8 +443,6 @@ def simulate(
 
     w_stop = p["v_eps"] / p["R_d"]  # below the regularisation speed the linings stick
     if method is None:
-        from brakelab.numeric import compiled
-
         method = "compiled" if compiled.available() else "LSODA"
     if method == "compiled":
         t, y, stopped, info = _integrate_compiled(p, st["F_s0"], y0, T, rtol, atol, w_stop,
@@ -488,8 +490,6 @@ def simulate(
 
 def _integrate_compiled(p, F_s0, y0, T, rtol, atol, w_stop, budget):
     """The compiled path (:mod:`brakelab.numeric.compiled`): states x steps, stop flag."""
-    from brakelab.numeric import compiled
-
     extra = (*_sym_values(p, F_s0), p["k"], p["n"], p["d_max"], p["p_max"], rise(p))
     with np.errstate(all="ignore"):
         t, y, status, nfev = compiled.integrate(_fused()[0], 3, extra, p["T_R"], y0, T, rtol,
@@ -586,6 +586,33 @@ def convergence(p: Params, **kw) -> dict:
     return dict(default=a, tight=b, rel_change=rel, max_rel_change=max(rel.values()))
 
 
+def check_physics(p) -> None:
+    """The drum-brake's own check (:attr:`brakelab.simulate.Model.check`): J_drum <= J,
+    omega above the sticking speed, lift_sense +-1, a spring that presses both shoes
+    onto the drum; ParameterError naming the parameter the user gave."""
+    V.at_most(p, "J_drum", "J", "kg*m**2", "the drum is part of the reduced inertia")
+    w_stick = p["v_eps"] / p["R_d"]
+    if not p["omega"] > w_stick:
+        raise ParameterError("omega", f"{p['omega']:g}", "rad/s",
+                             f"must be > v_eps/R_d = {w_stick:g} rad/s (below it the "
+                             "linings stick at once)")
+    if abs(p["lift_sense"]) != 1:
+        raise ParameterError("lift_sense", p["lift_sense"], "", "+1 or -1")
+    st = static_state(p)
+    N = [float(x) for x in st["N_static"]]
+    ok = all(math.isfinite(x) for x in (st["F_s0"], st["eps"], *N))
+    if not ok or min(N) <= 0 or st["F_s0"] <= 0 or not 0 <= st["eps"] < 1:
+        n = V.given(p, ("d_f", "h_s", "H", "k_s", "T_set"))
+        u = {"T_set": "N*m", "k_s": "N/m"}.get(n, "m")
+        raise ParameterError(
+            n, f"{p[n]:g}", u,
+            f"with d_f = {p['d_f']:g} m, h_s = {p['h_s']:g} m, H = {p['H']:g} m, "
+            f"k_s = {p['k_s']:g} N/m the spring does not press both shoes onto the drum "
+            f"(static N_1 = {N[0]:.4g} N, N_2 = {N[1]:.4g} N, preload "
+            f"{st['F_s0']:.4g} N, relaxation {st['eps']:.3g} of it): a brake that "
+            "cannot hold")
+
+
 # --- CLI model ------------------------------------------------------------------------
 def sim_result(run: DrumRun) -> SimResult:
     """Columns t, phi, omega, T_B, N_1, F_1, N_2, F_2, F_shaft (SI) and the CLI metrics."""
@@ -633,6 +660,7 @@ MODELS = [
         _run_cli,
         metric_units=METRIC_UNITS,
         case="table4",
+        check=check_physics,
     )
 ]
 
@@ -649,8 +677,6 @@ def required_contact(p, T_s: float, t_B: float, half_unit: float = 0.0) -> dict:
     Returns ``{"release": (lo, mid, hi), "contact": (...)}`` for the reaction torque
     acting from the release or from the first contact only; ``eps``.
     """
-    from brakelab.numeric import engagement as E
-
     eps = static_state(p)["eps"]
     out = {"eps": eps}
     for reading in ("release", "contact"):

@@ -41,6 +41,7 @@ from scipy.optimize import fsolve
 from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
+from brakelab.numeric import compiled
 from brakelab.numeric import drum_brake as D2
 from brakelab.numeric.brake_common import (
     compiled_mbs_run,
@@ -457,8 +458,6 @@ def simulate(
     T = brake_span("drum", p["J"], p["omega"], p["T_set"], p["T_R"], D2.rise(p), t_end,
                    4 * t_guess + 2 * D2.rise(p) + 0.2)
     if method is None:
-        from brakelab.numeric import compiled
-
         method = "compiled" if compiled.available() else "auto"
     budget = RhsBudget(MAX_RHS["drum-brake-mbs-compiled" if method == "compiled"
                                else "drum-brake-mbs"], "drum-brake-mbs",
@@ -770,5 +769,6 @@ MODELS = [
         lambda p, t_end: sim_result(simulate(p, t_end=t_end)),
         metric_units=METRIC_UNITS,
         case="table4",
+        check=D2.check_physics,
     )
 ]

@@ -28,13 +28,13 @@ import os
 import pickle
 from pathlib import Path
 
+from brakelab.cachedir import cache_dir
+
 #: counts in this process: {"hit": n, "miss": n, "unkeyed": n}
 STATS = {"hit": 0, "miss": 0, "unkeyed": 0}
 
 
 def _dir() -> Path | None:
-    from brakelab.cache import cache_dir
-
     d = cache_dir()
     if d is None or os.environ.get("BRAKELAB_RESULTS") == "off":
         return None

@@ -30,6 +30,10 @@ import pickle
 import sys
 from pathlib import Path
 
+from brakelab.cachedir import cache_dir
+from brakelab.data import data_dir
+from brakelab.jsonio import atomic_write_bytes
+
 #: the envelope of an entry: (FORMAT, claim function's qualified name, result dict,
 #: {relative path: bytes} of the files it wrote); anything else is run again
 FORMAT = "brakelab-claim-1"
@@ -39,8 +43,6 @@ STATS = {"hit": 0, "miss": 0}
 
 
 def _enabled_dir() -> Path | None:
-    from brakelab.cache import cache_dir
-
     d = cache_dir()
     if d is None or os.environ.get("BRAKELAB_RESULTS") == "off":
         return None
@@ -51,8 +53,6 @@ def _enabled_dir() -> Path | None:
 def _shared_hash() -> str:
     """Hash of everything every claim depends on besides its own module."""
     from importlib.metadata import PackageNotFoundError, version
-
-    from brakelab.data import data_dir
 
     root = Path(__file__).resolve().parents[1]        # brakelab/
     claims = root / "report" / "claims"
@@ -129,8 +129,6 @@ def store(path: Path | None, func, results: dict, files: dict) -> None:
     that cannot be written only costs time."""
     if path is None:
         return
-    from brakelab.jsonio import atomic_write_bytes
-
     try:
         data = pickle.dumps((FORMAT, f"{func.__module__}.{func.__qualname__}", results, files),
                             protocol=pickle.HIGHEST_PROTOCOL)

@@ -24,6 +24,9 @@ import importlib
 import warnings
 from concurrent.futures import ProcessPoolExecutor, as_completed
 
+from brakelab import progress
+from brakelab.cache import results_enabled
+
 #: (heavy result, the claim module that reads it): independent results, each called
 #: without arguments and decorated with :func:`brakelab.cache.results`, that dominate a
 #: cold reproduce (2-core machine, fresh cache)
@@ -50,8 +53,6 @@ def resolve(name: str):
 def missing(readers: set[str]) -> list[str]:
     """The heavy results that a claim module in ``readers`` reads and that the results
     cache lacks (none when it is off); computes nothing."""
-    from brakelab.cache import results_enabled
-
     if not results_enabled():
         return []
     out = []
@@ -64,8 +65,6 @@ def missing(readers: set[str]) -> list[str]:
 def _start_worker(filters) -> None:
     """Pool initializer: the caller's warning filters (the CLI hides numeric warnings),
     no progress bar of the worker's own."""
-    from brakelab import progress
-
     progress.configure(False)
     if filters is not None:
         warnings.filters[:] = filters
@@ -94,8 +93,6 @@ class Batch:
 
     def __init__(self, names: list[str], readers: set[str], jobs: int, show=None):
         import multiprocessing
-
-        from brakelab import progress
 
         #: the claim modules that must wait for this batch before they run
         self.readers = {r for n, r in HEAVY if n in names and r in readers}

@@ -5,9 +5,13 @@ with the identifiability of that fit (:mod:`brakelab.numeric.drum_brake_mbs`).
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
+from scipy.optimize import least_squares
 
 from brakelab.numeric import drum_brake as D2
+from brakelab.numeric import engagement as E
 from brakelab.numeric.drum_brake_mbs import (
     case,
     simulate,
@@ -58,7 +62,6 @@ def identification_targets() -> dict:
     the load torque acting from the release), with this model's spring relaxation; each
     with the band of its last printed digit. Returns ``{claim: (target, lo, hi)}``.
     """
-    from brakelab.numeric import engagement as E
     out = {
         CLAIMS[0][0]: (paper_value("B.fig8.Kd_magnet_lever") - 1,) * 3,
         CLAIMS[1][0]: (paper_value("B.fig8.Kd_other_lever") - 1,) * 3,
@@ -111,8 +114,6 @@ def identify(x0=None, max_nfev: int = 40, fixed: dict | None = None) -> dict:
     ``at_bound``, ``nfev``. ``fixed``: other parameters held at given values (e.g. the
     contact stiffness of the other reading, ``{"k": 1.1e8}``).
     """
-    from scipy.optimize import least_squares
-
     names = list(IDENTIFIED)
     lo = np.array([IDENTIFIED[k][0] for k in names])
     hi = np.array([IDENTIFIED[k][1] for k in names])
@@ -125,8 +126,6 @@ def identify(x0=None, max_nfev: int = 40, fixed: dict | None = None) -> dict:
 
     scan = []
     if x0 is None:  # start from the best of the box's corners and centre (a local method)
-        import itertools
-
         starts = [np.array(c) for c in itertools.product(*zip(lo, hi, strict=True))]
         starts.append(np.sqrt(lo * hi))
         for x in starts:

@@ -5,6 +5,8 @@ the paper's braking-time increase asks of it (``sigma_T``), and the identificati
 
 from __future__ import annotations
 
+from scipy.optimize import brentq
+
 from brakelab.numeric.drum_brake_mbs import case
 from brakelab.reproduction.drum_mbs_runs import run
 from brakelab.targets import paper_value
@@ -68,8 +70,6 @@ def identify_sigma_T(increase: float | None = None) -> dict:
     """The piston's share ``sigma_T`` that gives Fig. 15's braking-time increase, read from
     the release (the only reading the law can meet, :func:`fig15_piston_share`), by the
     secant method on the dynamic simulations, started from that estimate."""
-    from scipy.optimize import brentq
-
     if increase is None:
         increase = paper_value("B.fig15.braking_time_increase")
     s0 = fig15_piston_share(increase)["sigma"]

@@ -9,6 +9,8 @@ from __future__ import annotations
 import numpy as np
 
 from brakelab.numeric import disc_brake as DB
+from brakelab.numeric import engagement as E
+from brakelab.plots import disc_brake as P
 from brakelab.report.paper_B_shared import (
     DISC_CRITERION,
     DISC_MBS_READING,
@@ -29,8 +31,6 @@ from brakelab.targets import paper_value
 # --- SIME 45K ----------------------------------------------------------------------
 def _table5_contact(r):
     """The first contact Table 5's 3-D braking time asks for, by identity E2."""
-    from brakelab.numeric import engagement as E
-
     p, m = r.params, r.metrics
     paper_tb = paper_value("B.table5.t_B.model3d")
     # the 3-D torque: the model's static torque scaled by the paper's pad friction force
@@ -104,8 +104,6 @@ def table5(ctx):
     "B.fig14.F_case2star",
 )
 def fig13_14(ctx):
-    from brakelab.plots import disc_brake as P
-
     arr = DB.arrangements()
     runs = {a: _disc("table5", arrangement=a) for a in arr}
     f13 = ctx.figure("B_fig13", P.arrangements_sketch(arr))

@@ -11,6 +11,7 @@ import functools
 import numpy as np
 
 from brakelab.numeric import drum_brake as DR
+from brakelab.plots import drum_brake as P
 from brakelab.report.paper_B_shared import (
     FITTED,
     MODEL_CRITERION,
@@ -45,8 +46,6 @@ from brakelab.targets import paper_value
 # --- TKT-300 --------------------------------------------------------------------
 @claim("B.fig1")
 def fig1(ctx):
-    from brakelab.plots import drum_brake as P
-
     r = _drum("table4")
     m = r.metrics
     tb, T = m["braking_time"], m["T_B_steady"]
@@ -77,8 +76,6 @@ def fig1(ctx):
     "B.table4.T_B.model3d",
 )
 def fig7_8(ctx):
-    from brakelab.plots import drum_brake as P
-
     r = _drum("table4")
     m = r.metrics
     tb, T = m["braking_time"], m["T_B_steady"]
@@ -187,8 +184,6 @@ def _joint_fit():
 
 @claim("B.fig9", "B.fig9.Kd_at_1.25mm", "B.fig9.monotonic")
 def fig9(ctx):
-    from brakelab.plots import drum_brake as P
-
     gaps = [0.3, 0.45, 0.6, 0.75, 0.9, 1.0, 1.15, 1.25, 1.3]
     kd = [_drum("fig9", t_end=0.35, gap=g * 1e-3).metrics["Kd_max"] for g in gaps]
     k = dict(zip(gaps, kd, strict=False))
@@ -268,8 +263,6 @@ def _mbs_surface(cid):
 
 @claim("B.fig10", "B.fig10.Kd_runout", "B.fig11", "B.fig11.Kd_oval")
 def fig10_11(ctx):
-    from brakelab.plots import drum_brake as P
-
     r0 = _drum("fig12_case3")
     # the paper gives no phase of the run-out / major axis at the release: take the
     # worst of 12 phases (30 deg apart)

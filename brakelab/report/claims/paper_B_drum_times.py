@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from brakelab.numeric import drum_brake as DR
+from brakelab.numeric import engagement as E
 from brakelab.report.paper_B_shared import (
     MODEL_CRITERION,
     TB_CRITERION,
@@ -29,8 +30,6 @@ from brakelab.targets import paper_value
 
 def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
     """Table 3's 3-D braking time against Table 4's, by the braking-impulse identity."""
-    from brakelab.numeric import engagement as E
-
     m, p = r.metrics, r.params
     T, tb = m["T_B_steady"], m["braking_time"]
     p4 = DR.case("table4")
@@ -129,8 +128,6 @@ def table3(ctx):
     need = (p["J"] * p["omega"] - p["T_R"] * paper_tb) / paper_tb
     sel = (r.t >= m["t_contact"]) & (r.t <= m["t_stop"])
     mean_sim = float(np.trapezoid(r.T_B[sel], r.t[sel]) / tb)
-    from brakelab.numeric import engagement as E
-
     c3 = E.contact_for_braking_time(p["J"], p["omega"], paper_T, p["T_R"], DR.rise(p), paper_tb,
                                     "release", eps=r.static["eps"])
     return {

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from brakelab.numeric import disc_brake_mbs as MD
+from brakelab.plots import drum_brake as P
 from brakelab.report.paper_B_shared import (
     DISC_CRITERION,
     MODEL_CRITERION,
@@ -33,8 +34,6 @@ from brakelab.targets import paper_value
 
 @claim("B.fig12", "B.fig12.Kd_case1", "B.fig12.Kd_case2", "B.fig12.Kd_case3", "B.fig12.Kd_case4")
 def fig12(ctx):
-    from brakelab.plots import drum_brake as P
-
     c1, c3 = _drum("fig12_case1"), _drum("fig12_case3")
     c2, c4 = _disc("table5"), _disc("fig12_case4")
     figs = ctx.figure(

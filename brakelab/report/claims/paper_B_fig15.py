@@ -10,6 +10,8 @@ import numpy as np
 
 from brakelab.numeric import drum_brake as DR
 from brakelab.numeric import drum_brake_mbs as MB
+from brakelab.numeric import engagement as E
+from brakelab.plots import drum_brake as P
 from brakelab.report.paper_B_shared import (
     TB_CRITERION,
     _audit,
@@ -23,8 +25,6 @@ from brakelab.targets import paper_value
 
 def _fig15_release(a, b):
     """What identity E2 says of the Fig. 15 increase counted from the release."""
-    from brakelab.numeric import engagement as E
-
     p = a.params
     args = (p["J"], p["omega"], p["T_set"], p["T_R"], DR.rise(a.params), DR.rise(b.params))
     tc = (a.metrics["t_contact"], b.metrics["t_contact"])
@@ -68,8 +68,6 @@ def _piston_text():
 
 def _eps_needed(a, b):
     """The spring relaxation at which identity E2 gives the paper's Fig. 15 increase."""
-    from brakelab.numeric import engagement as E
-
     p = a.params
     args = (p["J"], p["omega"], p["T_set"], p["T_R"], DR.rise(a.params), DR.rise(b.params))
     tc = (a.metrics["t_contact"], b.metrics["t_contact"])
@@ -79,8 +77,6 @@ def _eps_needed(a, b):
 
 @claim("B.fig15", "B.fig15.braking_time_increase", "B.fig15.lower_dynamics")
 def fig15(ctx):
-    from brakelab.plots import drum_brake as P
-
     a = _drum("fig15", actuator="magnet")
     b = _drum("fig15", actuator="thruster")
     ta, tb = a.metrics["braking_time"], b.metrics["braking_time"]
