@@ -4,9 +4,8 @@ unknown input that reaches the paper's overshoot, and whether it is plausible.
 
 from __future__ import annotations
 
-import numpy as np
-
 from brakelab.numeric.disc_brake_mbs import case, simulate
+from brakelab.reproduction.what_it_takes import crossing
 from brakelab.targets import paper_value
 
 # --- what it takes ---------------------------------------------------------------------
@@ -31,7 +30,8 @@ def what_it_takes(claims=None, n_grid: int = 3) -> list:
     paper's overshoot K_d - 1, and whether it is plausible (inside :data:`LEVERS`'
     plausible range). The input is scanned on a log grid of ``n_grid`` points over its
     range (each run over the rise and the impact); a crossing is refined by three
-    regula-falsi steps on the log (Illinois); ``bracket`` holds the crossing.
+    regula-falsi steps on the log in Illinois' variant
+    (:func:`brakelab.reproduction.what_it_takes.crossing`); ``bracket`` holds it.
     Returns rows ``dict(claim, paper, model, input, needed, plausible, range, note)``.
     """
     rows = []
@@ -50,30 +50,9 @@ def what_it_takes(claims=None, n_grid: int = 3) -> list:
         base = fn()
         for inp in inputs:
             lo, hi, plo, phi_, why = LEVERS[inp]
-            xs = np.geomspace(lo, hi, n_grid)
-            ys = [fn(**{inp: float(x)}) for x in xs]
-            needed = bracket = None
-            for i in range(n_grid - 1):
-                a, b = ys[i] - target, ys[i + 1] - target
-                if a == 0 or a * b < 0:
-                    za, zb = np.log(xs[i]), np.log(xs[i + 1])
-                    side = 0
-                    for _ in range(3):  # regula falsi on ln(x), Illinois variant
-                        zc = za - a * (zb - za) / (b - a)
-                        c = fn(**{inp: float(np.exp(zc))}) - target
-                        if a * c <= 0:
-                            zb, b = zc, c
-                            if side == -1:
-                                a /= 2
-                            side = -1
-                        else:
-                            za, a = zc, c
-                            if side == 1:
-                                b /= 2
-                            side = 1
-                    needed = float(np.exp(za - a * (zb - za) / (b - a))) if b != a else None
-                    bracket = (float(np.exp(min(za, zb))), float(np.exp(max(za, zb))))
-                    break
+            r = crossing(lambda x, inp=inp, fn=fn: fn(**{inp: x}), target, lo, hi, n_grid, steps=3,
+                         illinois=True)
+            xs, ys, needed, bracket = r["xs"], r["ys"], r["needed"], r["bracket"]
             rows.append(dict(claim=cid, paper=target + 1.0, model=base + 1.0, input=inp,
                              needed=needed, bracket=bracket,
                              plausible=None if needed is None else bool(plo <= needed <= phi_),

@@ -4,9 +4,8 @@ unknown input that reaches the paper's value, and whether it is plausible.
 
 from __future__ import annotations
 
-import numpy as np
-
 from brakelab.reproduction.drum_mbs_runs import fig9_curve, fig15_increase, run, surface_kd
+from brakelab.reproduction.what_it_takes import crossing
 from brakelab.targets import paper_value
 
 # --- what it takes -------------------------------------------------------------------
@@ -59,8 +58,9 @@ def what_it_takes(claims=None, n_grid: int = 5, scored_on_overshoot: bool = True
     paper's, and whether it is plausible (inside :data:`LEVERS`' plausible range).
 
     The input is scanned on a log grid of ``n_grid`` points over its range; where the
-    claim crosses the paper's value between two points the crossing is refined by the
-    secant on the log (two more runs). K_d claims are scored on the overshoot K_d - 1.
+    claim crosses the paper's value between two points the crossing is refined by two
+    regula-falsi steps on the log (:func:`brakelab.reproduction.what_it_takes.crossing`).
+    K_d claims are scored on the overshoot K_d - 1.
     Returns rows ``dict(claim, paper, model, input, needed, plausible, range, note)``;
     ``needed`` is None if no value in the range reaches the paper's. ``inputs``: only
     those of :data:`LEVERS` (default: every input :data:`MISSED` names for the claim).
@@ -75,24 +75,10 @@ def what_it_takes(claims=None, n_grid: int = 5, scored_on_overshoot: bool = True
         base = fn()
         for name in tried:
             lo, hi, plo, phi_, why = LEVERS[name]
-            xs = np.geomspace(lo, hi, n_grid)
-            ys = [fn(**{name: float(x)}) for x in xs]
-            needed = None
-            for i in range(n_grid - 1):
-                a, b = ys[i] - target, ys[i + 1] - target
-                if a == 0 or a * b < 0:
-                    za, zb = np.log(xs[i]), np.log(xs[i + 1])
-                    for _ in range(2):  # secant refinement on ln(x)
-                        zc = za - a * (zb - za) / (b - a) if b != a else za
-                        c = fn(**{name: float(np.exp(zc))}) - target
-                        if a * c <= 0:
-                            zb, b = zc, c
-                        else:
-                            za, a = zc, c
-                    needed = (
-                        float(np.exp(za - a * (zb - za) / (b - a))) if b != a else float(np.exp(za))
-                    )
-                    break
+            # two plain regula-falsi steps on ln(x) (the report's values were found so)
+            r = crossing(lambda x, name=name, fn=fn: fn(**{name: x}), target, lo, hi, n_grid,
+                         steps=2)
+            xs, ys, needed = r["xs"], r["ys"], r["needed"]
             plausible = None if needed is None else bool(plo <= needed <= phi_)
             rows.append(
                 dict(
