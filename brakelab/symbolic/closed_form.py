@@ -30,18 +30,20 @@ from dataclasses import dataclass
 import sympy as sp
 
 from brakelab.cache import derivation
+from brakelab.symbolic.brake_symbols import (  # the brakes' shared symbols
+    J,
+    mu,
+    omega,
+    t,
+)
 from brakelab.symbolic.notation import symbol
 
 # --- symbols (names as in paper B's nomenclature) ---------------------------------
 T_B = symbol("T_B", "N*m", "braking torque", positive=True)
 T_R = symbol("T_R", "N*m", "total reaction (load) torque, magnitude", nonnegative=True)
 T_i = symbol("T_i", "N*m", "total inertia torque of the rotating and reciprocating bodies")
-J = symbol("J", "kg*m**2", "reduced mass moment of inertia (motor shaft)", positive=True)
-omega = symbol("omega", "rad/s", "nominal angular velocity of the brake drum/disc",
-               positive=True)
 epsilon = symbol("epsilon", "rad/s**2", "angular deceleration during braking")
 t_B = symbol("t_B", "s", "braking time", positive=True)
-t = symbol("t", "s", "time", nonnegative=True)
 s = symbol("s", "1", "sign of the reaction torque: +1 load lifting, -1 load descent")
 
 mu_1 = symbol("mu_1", "1", "friction coefficient, drum brake", positive=True)
@@ -62,7 +64,6 @@ theta = symbol("theta", "rad", "pad angle theta_2 - theta_1", positive=True)
 r = symbol("r", "m", "radius on the pad", positive=True)
 p = symbol("p", "Pa", "contact pressure on the pad", positive=True)
 c_w = symbol("c_w", "N/m", "uniform-wear constant, p r = c_w", positive=True)
-mu = symbol("mu", "1", "coefficient of friction", positive=True)
 
 t_B1 = symbol("t_B1", "s", "braking time, drum brake", positive=True)
 t_B2 = symbol("t_B2", "s", "braking time, disc brake", positive=True)

@@ -25,14 +25,24 @@ from dataclasses import dataclass
 import sympy as sp
 
 from brakelab.cache import derivation
+from brakelab.symbolic.brake_symbols import (  # the brakes' shared symbols
+    T_R,
+    F_b,
+    F_s0,
+    J,
+    e_r,
+    k_s,
+    lam,
+    mu,
+    omega,
+    phi,
+    phi_e,
+    v_eps,
+)
 from brakelab.symbolic.notation import symbol
 
-t = symbol("t", "s", "time", nonnegative=True)
-phi = symbol("phi", "rad", "drum angle")
 theta = symbol("theta", "rad", "closing rotation of the moving pillar")
-omega = symbol("omega", "rad/s", "nominal angular velocity of the brake drum/disc", positive=True)
 Omega = symbol("Omega", "rad/s", "angular velocity of the moving pillar")
-J = symbol("J", "kg*m**2", "reduced mass moment of inertia (motor shaft)", positive=True)
 I_p = symbol(
     "I_p",
     "kg*m**2",
@@ -41,23 +51,8 @@ I_p = symbol(
 )
 h_p = symbol("h_p", "m", "height of the pad line above the pillar pivot", positive=True)
 H_p = symbol("H_p", "m", "height of the spring attachment above the pillar pivot", positive=True)
-k_s = symbol("k_s", "N/m", "stiffness of the spring element", positive=True)
-F_s0 = symbol("F_s0", "N", "spring force in the released position", positive=True)
-F_b = symbol("F_b", "N", "balancing force on each lever top (Fig. 6, pos. 2)")
-lam = symbol(
-    "lam",
-    "m",
-    "gap lambda between the friction lining and the drum",
-    latex=r"\lambda",
-    positive=True,
-)
 R_e = symbol("R_e", "m", "average equivalent friction radius", positive=True)
-mu = symbol("mu", "1", "coefficient of friction", positive=True)
-T_R = symbol("T_R", "N*m", "reaction torque, signed: + lifting, - lowering")
-e_r = symbol("e_r", "m", "radial run-out (offset of the drum axis)", nonnegative=True)
 w_l = symbol("w_l", "m", "lateral run-out of the disc face at the pads", nonnegative=True)
-phi_e = symbol("phi_e", "rad", "angle of the run-out offset at t = 0")
-v_eps = symbol("v_eps", "m/s", "regularisation speed of Coulomb friction", positive=True)
 N_a = symbol("N_a", "N", "normal force on pad a", positive=True)
 N_b = symbol("N_b", "N", "normal force on pad b", positive=True)
 n_c = symbol("n_c", "1", "number of calipers (pairs of pads) on the disc", positive=True)

@@ -45,17 +45,28 @@ from dataclasses import dataclass
 import sympy as sp
 
 from brakelab.cache import derivation
+from brakelab.symbolic.brake_symbols import (  # the brakes' shared symbols
+    T_R,
+    F_b,
+    F_s0,
+    J,
+    e_r,
+    k_s,
+    lam,
+    mu,
+    omega,
+    phi,
+    phi_e,
+    t,
+    v_eps,
+)
 from brakelab.symbolic.notation import symbol
 
-t = symbol("t", "s", "time", nonnegative=True)
-phi = symbol("phi", "rad", "drum angle")
 theta_1 = symbol("theta_1", "rad", "closing rotation of lever 1 (electromagnet lever)")
 theta_2 = symbol("theta_2", "rad", "closing rotation of lever 2")
-omega = symbol("omega", "rad/s", "nominal angular velocity of the brake drum/disc", positive=True)
 Omega_1 = symbol("Omega_1", "rad/s", "angular velocity of lever 1")
 Omega_2 = symbol("Omega_2", "rad/s", "angular velocity of lever 2")
 
-J = symbol("J", "kg*m**2", "reduced mass moment of inertia (motor shaft)", positive=True)
 I_1 = symbol(
     "I_1",
     "kg*m**2",
@@ -73,24 +84,9 @@ g = symbol("g", "m/s**2", "standard gravity", positive=True)
 h_s = symbol("h_s", "m", "height of the shoe pin (drum axis) above the lever pivots", positive=True)
 H = symbol("H", "m", "height of the spring (rod) attachment above the lever pivots", positive=True)
 d_f = symbol("d_f", "m", "horizontal offset of the shoe pin towards the drum from the lever pivot")
-k_s = symbol("k_s", "N/m", "stiffness of the spring element", positive=True)
-F_s0 = symbol("F_s0", "N", "spring force in the released position", positive=True)
-F_b = symbol("F_b", "N", "balancing force on each lever top (Fig. 6, pos. 2)")
-lam = symbol(
-    "lam",
-    "m",
-    "gap lambda between the friction lining and the drum",
-    latex=r"\lambda",
-    positive=True,
-)
 R_d = symbol("R_d", "m", "drum radius", positive=True)
-mu = symbol("mu", "1", "coefficient of friction", positive=True)
-T_R = symbol("T_R", "N*m", "reaction torque, signed: + lifting, - lowering")
-e_r = symbol("e_r", "m", "radial run-out (offset of the drum axis)", nonnegative=True)
 o_v = symbol("o_v", "m", "ovality (semi-major minus semi-minor axis)", nonnegative=True)
-phi_e = symbol("phi_e", "rad", "angle of the run-out offset at t = 0")
 phi_o = symbol("phi_o", "rad", "angle of the major axis at t = 0")
-v_eps = symbol("v_eps", "m/s", "regularisation speed of Coulomb friction", positive=True)
 s_w = symbol(
     "s_w",
     "1",

@@ -54,17 +54,19 @@ import sympy as sp
 
 from brakelab.cache import derivation
 from brakelab.symbolic import solver_functions as SF
+from brakelab.symbolic.brake_symbols import (  # the brakes' shared symbols
+    T_R,
+    J,
+    omega,
+    t,
+)
 from brakelab.symbolic.notation import symbol
 
-t = symbol("t", "s", "time", nonnegative=True)
 tau = symbol("tau", "s", "integration variable (time)", latex=r"\tau", nonnegative=True)
 t_r = symbol(
     "t_r", "s", "rise time of the spring force (STEP of the balancing force)", positive=True
 )
-J = symbol("J", "kg*m**2", "reduced mass moment of inertia (motor shaft)", positive=True)
-omega = symbol("omega", "rad/s", "nominal angular velocity of the brake drum/disc", positive=True)
 T_s = symbol("T_s", "N*m", "steady braking torque (spring force fully developed)", positive=True)
-T_R = symbol("T_R", "N*m", "reaction torque, signed: + lifting, - lowering")
 t_s = symbol("t_s", "s", "stop instant, counted from the release", positive=True)
 t_c = symbol("t_c", "s", "first lining contact, counted from the release", nonnegative=True)
 t_R0 = symbol("t_R0", "s", "instant from which the reaction torque acts", nonnegative=True)
@@ -83,13 +85,6 @@ kappa = symbol(
     "share of the pre-contact time the relaxed spring acts (1/5 for t**4)",
     latex=r"\kappa",
     nonnegative=True,
-)
-lam = symbol(
-    "lam",
-    "m",
-    "gap lambda between the friction lining and the drum",
-    latex=r"\lambda",
-    positive=True,
 )
 
 
