@@ -26,6 +26,7 @@ import sympy as sp
 
 from brakelab.cache import derivation
 from brakelab.symbolic.brake_symbols import (  # the brakes' shared symbols
+    t,  # noqa: F401 - read through this module by its users
     T_R,
     F_b,
     F_s0,

@@ -57,6 +57,7 @@ from brakelab.symbolic import solver_functions as SF
 from brakelab.symbolic.brake_symbols import (  # the brakes' shared symbols
     T_R,
     J,
+    lam,  # noqa: F401 - read through this module by its users
     omega,
     t,
 )
