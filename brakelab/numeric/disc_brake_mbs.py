@@ -306,12 +306,12 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
 
     ``t_end`` [s]: default until the disc stops. ``rtol``, ``atol_scale``: tolerances
     (:func:`convergence` tightens both tenfold). ``method``: ``"LSODA"``, ``"Radau"`` or
-    ``"auto"`` (Radau: the pins' modes, 4-10 kHz, make the runs stiff; LSODA takes 2-20x
-    longer); ``"compiled"``: the generated right-hand side and the Dormand-Prince pair
-    in machine code (:mod:`brakelab.numeric.compiled`; its step is bounded by the
-    stability of those modes, ~26 us, so Table 5 to the stop takes ~0.25 s against
-    Radau's ~1.3 s); ``None``: ``"compiled"`` where it is available (numba installed,
-    not ``BRAKELAB_COMPILED=off``), else ``"auto"``. ``position``: the
+    ``"auto"`` (Radau: the pins' modes, 4-10 kHz, make the runs stiff; LSODA needs many
+    more steps); ``"compiled"``: the generated right-hand side and the Dormand-Prince
+    pair in machine code (:mod:`brakelab.numeric.compiled`; its explicit step is
+    bounded by the stability of those modes, ~26 us of simulated time); ``None``:
+    ``"compiled"`` where it is available (numba installed, not
+    ``BRAKELAB_COMPILED=off``), else ``"auto"``. ``position``: the
     simulated caliper's angle on the disc [rad from the horizontal] (default the
     arrangement's; it sets the gravity along its pillar).
     """

@@ -4,11 +4,13 @@ The equations of motion are derived in :mod:`brakelab.symbolic.drum_brake`
 (Lagrange, minimal coordinates phi, theta_1, theta_2) and lambdified here with
 :func:`brakelab.codegen.numeric_function`, together with their Jacobian; the
 contact forces are paper B's Eq. (17) (IMPACT) from
-:mod:`brakelab.symbolic.solver_functions`. The stiff system is integrated with
-scipy's LSODA (stiff BDF when the contact is active; Radau on request) and the
-analytic Jacobian; an event
-stops the run when the drum stops (omega = 0; then static friction holds it if
-the braking torque exceeds |T_R|).
+:mod:`brakelab.symbolic.solver_functions`. :func:`simulate` integrates them by default
+on the compiled path where numba is installed (:mod:`brakelab.numeric.compiled`: the
+fused right-hand side and a Dormand-Prince 5(4) integrator compiled together), else
+with scipy's LSODA and the analytic Jacobian (``method="LSODA"`` or ``"Radau"`` on
+request; the tests check that the paths agree). The run ends when the drum stops
+(omega below the regularisation speed; then static friction holds it if the braking
+torque exceeds |T_R|).
 
 Every simulation carries an energy audit (kinetic energy 1/2 J omega0**2 plus the
 work of T_R against the work of the shoes on the drum, two extra quadrature states: the

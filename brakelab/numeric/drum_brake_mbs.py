@@ -420,14 +420,13 @@ def simulate(
     ``t_end`` [s]: default until the drum stops (at most 4 x the closed-form braking time
     plus twice the rise time). ``rtol``, ``atol_scale``: tolerances (:func:`convergence`
     tightens both tenfold). ``method``: ``None`` (default): ``"compiled"`` where numba is
-    installed (:mod:`brakelab.numeric.compiled`; Table 3 to the stop ~25 ms, Table 4 to
-    the stop ~0.2 s, its metrics within 1e-3 of a run at 1000x tighter tolerances),
-    else ``"auto"``; scipy's ``"LSODA"``, ``"Radau"`` or ``"auto"``: LSODA
-    for runs shorter than 0.5 s, Radau for longer ones. LSODA stays in its non-stiff
-    mode with the shoes' bushing modes (about 1.5 kHz) and takes ~20 000 steps per
-    second of braking; Radau takes ~2 000 but each costs more (Table 4, 1.7 s: LSODA
-    3.0 s, Radau 1.35 s; Table 3, 0.19 s: LSODA 0.35 s, Radau 0.88 s). The two agree on
-    the metrics within 0.2 % (tests).
+    installed (:mod:`brakelab.numeric.compiled`; its metrics within 1e-3 of a run at
+    1000x tighter tolerances), else ``"auto"``; scipy's ``"LSODA"``, ``"Radau"`` or
+    ``"auto"``: LSODA for runs shorter than 0.5 s of braking, Radau for longer ones.
+    LSODA stays in its non-stiff mode with the shoes' bushing modes (about 1.5 kHz) and
+    takes about ten times Radau's steps per second of braking, each cheaper; which is
+    faster depends on the span (benchmarks/bench_models.py measures both). The two
+    agree on the metrics within 0.2 % (tests).
     """
     for name in ("J", "omega", "mu", "T_R", "gap", "runout", "ovality", "T_set", "n_c", "m_a"):
         SPECS[name].check(p[name])

@@ -31,10 +31,10 @@ from brakelab.cache import results_enabled
 #: without arguments and decorated with :func:`brakelab.cache.results`, that dominate a
 #: cold reproduce (2-core machine, fresh cache)
 HEAVY = (
-    # ~60 s: sympy derivation of 5 model variants, numba compile, ~100 simulations
+    # sympy derivation of 5 model variants, numba compile, ~100 simulations
     *(("brakelab.reproduction.drum_mbs_evidence.evidence", f"brakelab.report.claims.{m}")
       for m in ("paper_B_drum", "paper_B_drum_times", "paper_B_fig12", "paper_B_fig15")),
-    # ~60 s: derivations and ~44 Radau runs
+    # derivations and ~44 Radau runs
     *(("brakelab.reproduction.disc_mbs_evidence.evidence", f"brakelab.report.claims.{m}")
       for m in ("paper_B_fig12", "paper_B_disc")),
 )

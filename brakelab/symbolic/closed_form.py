@@ -1,7 +1,26 @@
-"""Paper B, section 2: the closed-form relations of braking, derived with sympy.
+r"""Paper B, section 2: the closed-form relations of braking, derived with sympy.
 
 Paper B: "3-D computer research and comparative analysis of dynamic aspects of
-drum brakes and caliper disc brakes" (crane hoisting mechanisms).
+drum brakes and caliper disc brakes" (crane hoisting mechanisms; SolidWorks Motion
+with the ADAMS solver). The copy the project works from gives no authors, journal or
+DOI.
+
+The key relations, as paper B numbers them (``s = +1`` lifting, ``-1`` lowering):
+
+.. math::
+
+   T_B + s T_R = T_i \quad (1), \qquad T_i = \frac{J \omega}{t_B} \quad (2), \qquad
+   t_B = \frac{J \omega}{T_B + s T_R} \quad (3)
+
+.. math::
+
+   T_{B1} = \mu_1 N_1 D_d \quad (4), \qquad T_{B2} = z \mu_2 N_2 R_e \quad (5), \qquad
+   R_e = R_{ave} k_f \quad (6), \qquad R_{ave} = \frac{R_o + R_i}{2} \quad (7)
+
+.. math::
+
+   t_{B2} = t_{B1} \left(1 - \frac{J_{drum} - J_{disc}}{J_1}\right) \quad (12), \qquad
+   N_2 = N_1 \frac{R_d}{R_e} \quad (13)
 
 What is *derived* here rather than typed in:
 

@@ -1,4 +1,4 @@
-"""Paper B, secs. 3.3, 4.2: a planar multibody model of the SIME 45K caliper disc brake.
+r"""Paper B, secs. 3.3, 4.2: a planar multibody model of the SIME 45K caliper disc brake.
 
 Minimal coordinates (Lagrange's equations):
 
@@ -16,6 +16,14 @@ disc face (pad a sees ``+w_l cos(phi)``, pad b ``-w_l cos(phi)``); radial run-ou
 ``e_r`` moves the friction radius, ``R_e + e_r cos(phi + phi_e)``: it changes the
 braking torque's lever arm, not the pad forces. Pad friction is tangential to the
 disc, perpendicular to the pillar's plane of motion: it exerts no moment on it.
+
+The disc's equation is Eq. (1) with the braking torque of Eq. (5) from the actual pad
+forces (``n_c`` calipers, two pads each):
+
+.. math::
+
+   J \ddot\varphi = -n_c R \mu (N_a + N_b) \frac{v}{\sqrt{v^2 + v_\varepsilon^2}} - T_R,
+   \qquad R = R_e + e_r \cos(\varphi + \varphi_e), \qquad v = \dot\varphi R
 """
 
 from __future__ import annotations
@@ -26,7 +34,6 @@ import sympy as sp
 
 from brakelab.cache import derivation
 from brakelab.symbolic.brake_symbols import (  # the brakes' shared symbols
-    t,  # noqa: F401 - read through this module by its users
     T_R,
     F_b,
     F_s0,
@@ -38,6 +45,7 @@ from brakelab.symbolic.brake_symbols import (  # the brakes' shared symbols
     omega,
     phi,
     phi_e,
+    t,  # noqa: F401 - read through this module by its users
     v_eps,
 )
 from brakelab.symbolic.notation import symbol

@@ -1,4 +1,4 @@
-"""Paper B, sec. 3: a planar multibody model of the TKT-300 / TKTG-300M drum brake.
+r"""Paper B, sec. 3: a planar multibody model of the TKT-300 / TKTG-300M drum brake.
 
 Minimal coordinates (Lagrange's equations of the second kind):
 
@@ -36,6 +36,17 @@ from the round drum. Choices (documented in the notebook B_multibody_drum):
    lowering.
 6. Gravity acts on the levers (centres of mass at heights ``h_ic`` above the
    pivots, on the lever lines).
+
+The equations of motion are Lagrange's of the second kind in ``q = (phi, theta_1,
+theta_2)``, the contact forces ``N_i`` of Eq. (17) and the friction of Eq. (4) as
+generalized forces ``Q``; on a round drum the drum's row is Eq. (1) with the braking
+torque of Eq. (4) from the actual normal forces:
+
+.. math::
+
+   \frac{d}{dt} \frac{\partial L}{\partial \dot q} - \frac{\partial L}{\partial q} = Q,
+   \qquad J \ddot\varphi = -\mu R_d \sum_i N_i \frac{v}{\sqrt{v^2 + v_\varepsilon^2}}
+   - T_R, \qquad v = \dot\varphi R_d
 """
 
 from __future__ import annotations

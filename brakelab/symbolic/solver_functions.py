@@ -1,4 +1,4 @@
-"""The ADAMS / SolidWorks Motion solver functions paper B uses, as sympy expressions.
+r"""The ADAMS / SolidWorks Motion solver functions paper B uses, as sympy expressions.
 
 Paper B builds its balancing forces with ``STEP`` (Eq. (14)) and its shoe/pad
 contact with the impact function (Eq. (17)), whose damping ramp is a ``STEP``
@@ -17,6 +17,14 @@ contact with the impact function (Eq. (17)), whose damping ramp is a ``STEP``
     ``p_max = d``, ``d_max = cmax``), clipped at zero so a contact never pulls.
 ``BISTOP(x, xdot, x1, x2, k, e, cmax, d)``
     two-sided: an IMPACT below ``x1`` and a mirrored one above ``x2``.
+
+Paper B's contact force, Eq. (17), with the damping ramp of Eq. (18):
+
+.. math::
+
+   F_n = k p^n + \mathrm{STEP}(p, 0, 0, p_{max}, d_{max}) \frac{dp}{dt}, \qquad
+   \mathrm{STEP}(x, x_0, h_0, x_1, h_1) = h_0 + (h_1 - h_0) z^2 (3 - 2 z), \quad
+   z = \frac{x - x_0}{x_1 - x_0}
 
 Eq. (18) as printed, :data:`step_eq18_printed`, has ``(x2 - x1)`` where the
 height difference ``(y2 - y1)`` belongs; :func:`eq18_misprint` shows the two
