@@ -20,15 +20,10 @@ import pickle
 import sys
 from pathlib import Path
 
+from brakelab.cachedir import cache_dir  # noqa: F401 - where the caches live, re-exported
+
 #: every function decorated with :func:`derivation` in this process (imported modules only)
 REGISTRY: list = []
-
-
-def cache_dir() -> Path | None:
-    env = os.environ.get("BRAKELAB_CACHE")
-    if env == "off":
-        return None
-    return Path(env) if env else Path.home() / ".cache" / "brakelab"
 
 
 def cache_path(func, *args, **kwargs) -> Path | None:
@@ -131,8 +126,8 @@ def derivation(func):
 #: the sources every numeric result may depend on (hashed into every key, with the data
 #: files and the versions of the numeric libraries): an edit anywhere there recomputes
 #: everything
-_RESULT_SOURCES = ("numeric", "symbolic", "codegen.py", "params.py", "simulate.py",
-                   "cache.py", "errors.py")
+_RESULT_SOURCES = ("numeric", "symbolic", "reproduction", "codegen.py", "params.py",
+                   "simulate.py", "targets.py", "cache.py", "errors.py")
 _RESULT_LIBS = ("numpy", "scipy", "sympy", "numba")
 
 

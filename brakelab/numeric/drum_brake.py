@@ -4,11 +4,13 @@ The equations of motion are derived in :mod:`brakelab.symbolic.drum_brake`
 (Lagrange, minimal coordinates phi, theta_1, theta_2) and lambdified here with
 :func:`brakelab.codegen.numeric_function`, together with their Jacobian; the
 contact forces are paper B's Eq. (17) (IMPACT) from
-:mod:`brakelab.symbolic.solver_functions`. The stiff system is integrated with
-scipy's LSODA (stiff BDF when the contact is active; Radau on request) and the
-analytic Jacobian; an event
-stops the run when the drum stops (omega = 0; then static friction holds it if
-the braking torque exceeds |T_R|).
+:mod:`brakelab.symbolic.solver_functions`. :func:`simulate` integrates them by default
+on the compiled path where numba is installed (:mod:`brakelab.numeric.compiled`: the
+fused right-hand side and a Dormand-Prince 5(4) integrator compiled together), else
+with scipy's LSODA and the analytic Jacobian (``method="LSODA"`` or ``"Radau"`` on
+request; the tests check that the paths agree). The run ends when the drum stops
+(omega below the regularisation speed; then static friction holds it if the braking
+torque exceeds |T_R|).
 
 Every simulation carries an energy balance of the drum alone (kinetic energy
 1/2 J omega0**2 plus the work of T_R against the work of the shoes on the drum, two
@@ -20,15 +22,19 @@ wrong force, is :mod:`brakelab.numeric.energy_audit`.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from brakelab import validate as V
 from brakelab.cache import results
 from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
+from brakelab.numeric import compiled
+from brakelab.numeric import engagement as E
 from brakelab.numeric.brake_common import (
     CaseFile,
     Interpolant,
@@ -40,7 +46,6 @@ from brakelab.numeric.brake_common import (
 )
 from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
 from brakelab.params import Params, ParamSpec, load_table
-from brakelab.progress import track
 from brakelab.simulate import Model, SimResult
 
 DATA = "tkt300.toml"
@@ -444,8 +449,6 @@ def simulate(
 
     w_stop = p["v_eps"] / p["R_d"]  # below the regularisation speed the linings stick
     if method is None:
-        from brakelab.numeric import compiled
-
         method = "compiled" if compiled.available() else "LSODA"
     if method == "compiled":
         t, y, stopped, info = _integrate_compiled(p, st["F_s0"], y0, T, rtol, atol, w_stop,
@@ -512,8 +515,6 @@ def _located(p, t, y, N, F_f, T_B, rhs, forces) -> dict:
 
 def _integrate_compiled(p, F_s0, y0, T, rtol, atol, w_stop, budget):
     """The compiled path (:mod:`brakelab.numeric.compiled`): states x steps, stop flag."""
-    from brakelab.numeric import compiled
-
     extra = (*_sym_values(p, F_s0), p["k"], p["n"], p["d_max"], p["p_max"], rise(p))
     with np.errstate(all="ignore"):
         t, y, status, nfev = compiled.integrate(_fused()[0], 3, extra, p["T_R"], y0, T, rtol,
@@ -613,6 +614,33 @@ def convergence(p: Params, **kw) -> dict:
     return dict(default=a, tight=b, rel_change=rel, max_rel_change=max(rel.values()))
 
 
+def check_physics(p) -> None:
+    """The drum-brake's own check (:attr:`brakelab.simulate.Model.check`): J_drum <= J,
+    omega above the sticking speed, lift_sense +-1, a spring that presses both shoes
+    onto the drum; ParameterError naming the parameter the user gave."""
+    V.at_most(p, "J_drum", "J", "kg*m**2", "the drum is part of the reduced inertia")
+    w_stick = p["v_eps"] / p["R_d"]
+    if not p["omega"] > w_stick:
+        raise ParameterError("omega", f"{p['omega']:g}", "rad/s",
+                             f"must be > v_eps/R_d = {w_stick:g} rad/s (below it the "
+                             "linings stick at once)")
+    if abs(p["lift_sense"]) != 1:
+        raise ParameterError("lift_sense", p["lift_sense"], "", "+1 or -1")
+    st = static_state(p)
+    N = [float(x) for x in st["N_static"]]
+    ok = all(math.isfinite(x) for x in (st["F_s0"], st["eps"], *N))
+    if not ok or min(N) <= 0 or st["F_s0"] <= 0 or not 0 <= st["eps"] < 1:
+        n = V.given(p, ("d_f", "h_s", "H", "k_s", "T_set"))
+        u = {"T_set": "N*m", "k_s": "N/m"}.get(n, "m")
+        raise ParameterError(
+            n, f"{p[n]:g}", u,
+            f"with d_f = {p['d_f']:g} m, h_s = {p['h_s']:g} m, H = {p['H']:g} m, "
+            f"k_s = {p['k_s']:g} N/m the spring does not press both shoes onto the drum "
+            f"(static N_1 = {N[0]:.4g} N, N_2 = {N[1]:.4g} N, preload "
+            f"{st['F_s0']:.4g} N, relaxation {st['eps']:.3g} of it): a brake that "
+            "cannot hold")
+
+
 # --- CLI model ------------------------------------------------------------------------
 def sim_result(run: DrumRun) -> SimResult:
     """Columns t, phi, omega, T_B, N_1, F_1, N_2, F_2, F_shaft (SI) and the CLI metrics."""
@@ -662,187 +690,9 @@ MODELS = [
         _run_cli,
         metric_units=METRIC_UNITS,
         case="table4",
+        check=check_physics,
     )
 ]
-
-
-# --- identification -------------------------------------------------------------------
-@results   # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
-def identify_fig8(targets=None, m_L=None, h_M=None, fit="both", **changes):
-    """Grid search of the two values no source gives, from Fig. 8's dynamic coefficients.
-
-    Parameters
-    ----------
-    targets : (float, float), optional
-        K_d of the lever with the electromagnet and of the other lever; default: paper
-        B's values read from ``data/targets.toml`` (B.fig8.Kd_magnet_lever,
-        B.fig8.Kd_other_lever).
-    m_L, h_M : sequences, optional
-        Grid of the lever mass [kg] and of the magnet's centre-of-mass height [m].
-
-    fit : str
-        ``"both"`` (the parameter set: the larger relative deviation of the two K_d) or
-        ``"magnet"`` (the magnet lever's K_d only; used for ``[alternatives.contact_si]``).
-    **changes
-        Parameter overrides of the base case (e.g. ``k`` of the alternative reading).
-
-    Returns
-    -------
-    dict
-        ``best`` (m_L, h_M, Kd_1, Kd_2, error) and ``table`` (every grid point); the
-        error as ``fit`` says. Inputs: Table 4 / Fig. 8
-        (``case("table4")``), run for 0.35 s (the peaks come in the first 0.2 s).
-    """
-    if targets is None:
-        from brakelab.report.targets import paper_value
-
-        targets = (paper_value("B.fig8.Kd_magnet_lever"), paper_value("B.fig8.Kd_other_lever"))
-    m_L = np.arange(1.0, 8.01, 0.5) if m_L is None else m_L
-    h_M = np.arange(0.05, 0.501, 0.025) if h_M is None else h_M
-    rows = []
-    grid = [(a, b) for a in m_L for b in h_M]
-    for a, b in track(grid, "Fig. 8 fit over m_L x h_M", unit="run"):
-        q = case("table4", **changes, m_L=float(a), h_M=float(b))
-        kd = simulate(q, t_end=0.35).metrics["Kd"]
-        e1, e2 = abs(kd["lever1"] / targets[0] - 1), abs(kd["lever2"] / targets[1] - 1)
-        err = max(e1, e2) if fit == "both" else e1
-        rows.append((float(a), float(b), kd["lever1"], kd["lever2"], err))
-    best = min(rows, key=lambda r: r[4])
-    return dict(best=best, table=rows)
-
-
-@results   # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
-def joint_fit_fig8_fig9(
-    targets=None, gap_fig9=1.25e-3, m_L=(1.0, 2.0, 3.0, 5.0), h_M=(0.05, 0.10, 0.20)
-):
-    """Could any lever pair fit Fig. 8's two K_d and Fig. 9's together?
-
-    For each grid point (m_L [kg], h_M [m]) the largest relative deviation of the three:
-    K_d of both levers at the Table 4 inputs (Fig. 8) and K_d_max at ``gap_fig9`` [m]
-    with the Fig. 9 inputs. ``targets``: (Fig. 8 magnet lever, Fig. 8 other lever,
-    Fig. 9), default the paper's values from ``data/targets.toml``.
-    Returns ``best`` (m_L, h_M, error) and ``table`` (m_L, h_M, Kd_1, Kd_2, Kd_9, error).
-    """
-    if targets is None:
-        from brakelab.report.targets import paper_value
-
-        targets = (
-            paper_value("B.fig8.Kd_magnet_lever"),
-            paper_value("B.fig8.Kd_other_lever"),
-            paper_value("B.fig9.Kd_at_1.25mm"),
-        )
-    rows = []
-    grid = [(a, b) for a in m_L for b in h_M]
-    for a, b in track(grid, "Fig. 8 + Fig. 9 fit over m_L x h_M", unit="pair"):
-        kd = simulate(case("table4", m_L=float(a), h_M=float(b)), t_end=0.35).metrics["Kd"]
-        k9 = simulate(
-            case("fig9", gap=gap_fig9, m_L=float(a), h_M=float(b)), t_end=0.35
-        ).metrics["Kd_max"]
-        got = (kd["lever1"], kd["lever2"], k9)
-        err = max(abs(g / t - 1) for g, t in zip(got, targets, strict=True))
-        rows.append((float(a), float(b), *got, err))
-    best = min(rows, key=lambda r: r[-1])
-    return dict(best=(best[0], best[1], best[-1]), table=rows)
-
-
-# --- run-out / ovality: an upper bound on K_d --------------------------------------
-@results   # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
-def closing_speed(p, gaps) -> np.ndarray:
-    """Speed [m/s] of the magnet lever's shoe at its first contact, round drum, per gap [m]."""
-    out = []
-    for g in gaps:
-        r = simulate(p.replace(gap=float(g), runout=0.0, ovality=0.0), t_end=0.08)
-        i = np.flatnonzero(r.N[0] > 0)
-        if not i.size:
-            raise SolverError(f"no contact of lever 1 within 0.08 s at gap {g:g} m")
-        out.append(float(r.y[4, i[0]] * p["h_s"]))
-    return np.asarray(out)
-
-
-@results   # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
-def surface_bound(p, kind: str) -> dict:
-    """Upper bound on the dynamic coefficient caused by radial run-out or ovality.
-
-    A shoe that stays in contact with a drum whose surface moves radially by
-    ``a cos(n omega t)`` (run-out: ``a = e_r``, ``n = 1``; ovality: ``a = o_v / 2``
-    about the mean radius, ``n = 2``) has its normal force changed by at most
-
-    - inertia of everything that follows the surface, ``m_eff a (n omega)**2``, with
-      ``m_eff`` the larger of the whole brake (``m_total``, paper B Table 1) and the
-      heavier lever's inertia reduced to its shoe, ``I / h_s**2`` (a lever ratio can make
-      that exceed the physical mass), amplified by
-      ``1 / (1 - m_eff (n omega)**2 / k_c)`` near the contact resonance (``k_c`` the
-      contact stiffness dF/dp of Eq. (17) at the static load);
-    - the contact damping at full value, ``d_max a n omega`` (Eq. (17));
-    - the operating spring, ``k_s (H / h_s)**2 2 a`` (both shoes pushed out);
-    - the drum's own unbalance on the displaced axis, ``m_drum e_r omega**2``
-      (carried by the drum hinge; added in full to stay on the safe side).
-
-    The contact along the whole wrap arc averages the surface displacement (factor
-    ``sin(n beta/2)/(n beta/2)`` < 1); the bound uses the centre line (factor 1).
-    If the inertia force stays below the static normal force the shoe never lifts
-    off, so there is no re-impact. The first impact meets the surface at most ``a``
-    further away and approaching at ``a n omega``; its closing speed is at most
-    ``v(lambda + a) + a n omega`` (``v`` from :func:`closing_speed`), which a round
-    drum reaches at the gap ``gap_equivalent``; K_d of that round-drum impact
-    (``Kd_impact``, magnet lever, the larger of the two) bounds the first peak.
-    """
-    if kind not in ("runout", "ovality"):
-        raise ParameterError("kind", kind, "", "one of runout, ovality")
-    n = 1 if kind == "runout" else 2
-    a = p["runout"] if kind == "runout" else p["ovality"] / 2
-    W = n * p["omega"]
-    st = static_state(p)
-    N = float(np.mean(st["N_static"]))
-    k_c = p["n"] * p["k"] * (N / p["k"]) ** ((p["n"] - 1) / p["n"])
-    lev = lever_properties(p)
-    m_red = max(lev["I_1"], lev["I_2"]) / p["h_s"] ** 2  # lever inertia reduced to the shoe
-    m_eff = max(p["m_total"], m_red)
-    ratio = m_eff * W**2 / k_c
-    amp = 1 / (1 - ratio) if ratio < 1 else float("inf")
-    terms = dict(
-        inertia=m_eff * a * W**2 * amp,
-        damping=p["d_max"] * a * W,
-        spring=p["k_s"] * (p["H"] / p["h_s"]) ** 2 * 2 * a,
-        drum_unbalance=p["m_drum"] * p["runout"] * p["omega"] ** 2,
-    )
-    dN = sum(terms.values())
-    common = dict(
-        kind=kind,
-        amplitude=a,
-        frequency=W,
-        N_static=N,
-        k_c=k_c,
-        m_eff=m_eff,
-        m_reduced=m_red,
-        resonance=float(np.sqrt(k_c / m_eff)),
-        amplification=amp,
-        terms=terms,
-        dN=dN,
-    )
-    if not np.isfinite(dN) or terms["inertia"] >= N:
-        # at or near the contact resonance: no steady bound, the shoe may lift off
-        return dict(common, Kd_steady=float("inf"), lift_off=True, Kd_bound=float("inf"))
-    gaps = np.linspace(0.5, 5.0, 19) * p["gap"]
-    v = closing_speed(p, gaps)
-    v_star = float(np.interp(p["gap"] + a, gaps, v)) + a * W
-    if v_star > v[-1]:
-        raise SolverError(f"closing speed {v_star:g} m/s beyond the gap grid")
-    g_star = float(np.interp(v_star, v, gaps))
-    r = simulate(p.replace(gap=g_star, runout=0.0, ovality=0.0), t_end=0.35)
-    kd_imp = r.metrics["Kd_max"]
-    arc = n * p["wrap"] / 2
-    return dict(
-        common,
-        Kd_steady=1 + dN / N,
-        lift_off=m_eff * a * W**2 * amp >= N,
-        arc_factor=float(np.sin(arc) / arc),
-        v_star=v_star,
-        gap_equivalent=g_star,
-        Kd_impact=kd_imp,
-        Kd_impact_torque=r.metrics["Kd_torque"],
-        Kd_bound=max(kd_imp, 1 + dN / N),
-    )
 
 
 # --- the braking impulse: what a braking time says about the first contact ----------
@@ -857,8 +707,6 @@ def required_contact(p, T_s: float, t_B: float, half_unit: float = 0.0) -> dict:
     Returns ``{"release": (lo, mid, hi), "contact": (...)}`` for the reaction torque
     acting from the release or from the first contact only; ``eps``.
     """
-    from brakelab.numeric import engagement as E
-
     eps = static_state(p)["eps"]
     out = {"eps": eps}
     for reading in ("release", "contact"):

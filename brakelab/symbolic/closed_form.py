@@ -1,7 +1,26 @@
-"""Paper B, section 2: the closed-form relations of braking, derived with sympy.
+r"""Paper B, section 2: the closed-form relations of braking, derived with sympy.
 
 Paper B: "3-D computer research and comparative analysis of dynamic aspects of
-drum brakes and caliper disc brakes" (crane hoisting mechanisms).
+drum brakes and caliper disc brakes" (crane hoisting mechanisms; SolidWorks Motion
+with the ADAMS solver). The copy the project works from gives no authors, journal or
+DOI.
+
+The key relations, as paper B numbers them (``s = +1`` lifting, ``-1`` lowering):
+
+.. math::
+
+   T_B + s T_R = T_i \quad (1), \qquad T_i = \frac{J \omega}{t_B} \quad (2), \qquad
+   t_B = \frac{J \omega}{T_B + s T_R} \quad (3)
+
+.. math::
+
+   T_{B1} = \mu_1 N_1 D_d \quad (4), \qquad T_{B2} = z \mu_2 N_2 R_e \quad (5), \qquad
+   R_e = R_{ave} k_f \quad (6), \qquad R_{ave} = \frac{R_o + R_i}{2} \quad (7)
+
+.. math::
+
+   t_{B2} = t_{B1} \left(1 - \frac{J_{drum} - J_{disc}}{J_1}\right) \quad (12), \qquad
+   N_2 = N_1 \frac{R_d}{R_e} \quad (13)
 
 What is *derived* here rather than typed in:
 
@@ -30,18 +49,20 @@ from dataclasses import dataclass
 import sympy as sp
 
 from brakelab.cache import derivation
+from brakelab.symbolic.brake_symbols import (  # the brakes' shared symbols
+    J,
+    mu,
+    omega,
+    t,
+)
 from brakelab.symbolic.notation import symbol
 
 # --- symbols (names as in paper B's nomenclature) ---------------------------------
 T_B = symbol("T_B", "N*m", "braking torque", positive=True)
 T_R = symbol("T_R", "N*m", "total reaction (load) torque, magnitude", nonnegative=True)
 T_i = symbol("T_i", "N*m", "total inertia torque of the rotating and reciprocating bodies")
-J = symbol("J", "kg*m**2", "reduced mass moment of inertia (motor shaft)", positive=True)
-omega = symbol("omega", "rad/s", "nominal angular velocity of the brake drum/disc",
-               positive=True)
 epsilon = symbol("epsilon", "rad/s**2", "angular deceleration during braking")
 t_B = symbol("t_B", "s", "braking time", positive=True)
-t = symbol("t", "s", "time", nonnegative=True)
 s = symbol("s", "1", "sign of the reaction torque: +1 load lifting, -1 load descent")
 
 mu_1 = symbol("mu_1", "1", "friction coefficient, drum brake", positive=True)
@@ -62,7 +83,6 @@ theta = symbol("theta", "rad", "pad angle theta_2 - theta_1", positive=True)
 r = symbol("r", "m", "radius on the pad", positive=True)
 p = symbol("p", "Pa", "contact pressure on the pad", positive=True)
 c_w = symbol("c_w", "N/m", "uniform-wear constant, p r = c_w", positive=True)
-mu = symbol("mu", "1", "coefficient of friction", positive=True)
 
 t_B1 = symbol("t_B1", "s", "braking time, drum brake", positive=True)
 t_B2 = symbol("t_B2", "s", "braking time, disc brake", positive=True)
@@ -108,10 +128,10 @@ eq12 = sp.Eq(t_B2, t_B1 * (1 - (J_drum - J_disc) / J_1))          # Eq. (12)
 eq13 = sp.Eq(N_2, N_1 * R_d / R_e)                                # Eq. (13)
 eq19_printed = sp.Eq(T_R, Q * D * beta / (2 * u_M))               # Eq. (19)
 
+#: the printed relations by paper B's equation number (Eqs. (8) and (19) as printed)
 PRINTED = {
-    "B.eq1": eq1, "B.eq2": eq2, "B.eq3": eq3, "B.eq4": eq4, "B.eq5": eq5, "B.eq6": eq6,
-    "B.eq7": eq7, "B.eq8": eq8_printed, "B.eq9": eq9, "B.eq10": eq10, "B.eq11": eq11,
-    "B.eq12": eq12, "B.eq13": eq13, "B.eq19": eq19_printed,
+    1: eq1, 2: eq2, 3: eq3, 4: eq4, 5: eq5, 6: eq6, 7: eq7, 8: eq8_printed, 9: eq9,
+    10: eq10, 11: eq11, 12: eq12, 13: eq13, 19: eq19_printed,
 }
 
 
