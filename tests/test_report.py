@@ -302,3 +302,127 @@ def test_record_file_is_committed_and_readable():
     assert set(rec) <= set(target_ids())
     assert all(v["status"] in STATUSES for v in rec.values())
     assert Path(expected.record_path()).name == "expected_claims.toml"
+
+
+# --- the judge: one criterion for the readings, a null model, stated overrides -----------
+def _choices(model, k="1.1e5 N/mm^1.5 (printed, p in mm)", t0="first contact"):
+    return {"model": model, "contact_stiffness": k, "t_B_start": t0}
+
+
+def test_the_primary_reading_is_the_criterions_not_the_claims():
+    from brakelab.report import judge
+
+    rd = [dict(name="mbs", value=1.3, choices=_choices("with the paper's elements")),
+          dict(name="two-lever", value=1.2, choices=_choices("two-lever")),
+          dict(name="two-lever, SI k", value=1.9,
+               choices=_choices("two-lever", "1.1e8 N/m^1.5 (SI)"))]
+    r = Result(None, None, "why", "predicted", readings=rd)
+    assert r.reproduced == 1.2 and [x["primary"] for x in r.readings] == [False, True, False]
+    assert r.criterion == judge.reading_criterion()
+    with pytest.raises(ValueError, match="criterion's to say"):
+        Result(None, None, "why", "predicted", readings=[dict(rd[0], primary=True), *rd[1:]])
+    with pytest.raises(ValueError, match="primary reading's value"):
+        Result(1.3, None, "why", "predicted", readings=rd)
+    with pytest.raises(ValueError, match="not their own"):
+        Result(None, None, "why", "predicted", readings=rd, criterion="the closest")
+    with pytest.raises(ValueError, match="unknown"):
+        Result(None, None, "why", "predicted",
+               readings=[dict(rd[1], choices=_choices("two-lever", "1 N/m"))])
+    with pytest.raises(ValueError, match="exactly one"):   # no reading takes every primary
+        Result(None, None, "why", "predicted", readings=[rd[0], rd[2]])
+
+
+def _kd_target(**kw):
+    return Target("K", "K_d", 1.5, "", "number", 0.1, "src", "overshoot", **kw)
+
+
+def test_a_passing_prediction_names_a_null_model_that_fails():
+    from brakelab.report.build import _row
+
+    t = _kd_target()
+    bare = _row(t, Result(1.51, None, "why", "predicted"))
+    assert bare["status"] == "fail" and bare["diagnosis"] == "contract"
+    assert "null model" in bare["note"]
+    # a closing without impact: no overshoot, fails by the same tolerance
+    ok = _row(t, Result(1.51, None, "why", "predicted", null={"name": "no impact",
+                                                             "value": 1.0}))
+    assert ok["status"] == "pass" and ok["null"]["passes"] is False
+    # a null model that passes too: the claim could not have failed
+    both = _row(t, Result(1.51, None, "why", "predicted",
+                          null={"name": "Eq. (3)", "value": 1.49, "passes": False}))
+    assert both["null"]["passes"] is True          # judged by the report, not the claim
+    assert both["status"] == "fail" and "passes too" in both["note"]
+    # not a prediction, or a failed one: no null model asked for
+    assert _row(t, Result(1.51, None, "why", "derived"))["status"] == "pass"
+    assert _row(t, Result(1.9, None, "why", "predicted"))["diagnosis"] is None
+
+
+def test_a_status_against_the_tolerance_needs_a_stated_rule():
+    from brakelab.report import judge
+    from brakelab.report.build import _row
+
+    r = Result(1.51, "fail", "below the bound", "derived", diagnosis="bounded")
+    row = _row(_kd_target(), r)
+    assert row["diagnosis"] == "contract" and "[judge.overrides]" in row["note"]
+    row = _row(_kd_target(override="below_bound"), r)
+    assert row["status"] == "fail" and row["diagnosis"] == "bounded"
+    assert row["rule"] == judge.rules()["overrides"]["below_bound"]
+    # a status that agrees with the tolerance needs no rule
+    assert _row(_kd_target(), Result(1.9, "fail", "w", "derived",
+                                     diagnosis="bounded"))["diagnosis"] == "bounded"
+
+
+def _r(tid, status, basis="predicted", same=None, value=None):
+    return {"id": tid, "status": status, "basis": basis, "same_evidence": same,
+            "reproduced": value}
+
+
+def test_same_evidence_is_counted_once_and_drawings_apart():
+    from brakelab.report import verdict
+
+    rows = [_r("B.table4.t_B.model3d", "pass"), _r("B.fig7", "pass", same="B.table4.t_B.model3d"),
+            _r("B.fig9", "pass"), _r("B.fig9.monotonic", "fail", same="B.fig9"),
+            _r("B.fig9.Kd_at_1.25mm", "fail"), _r("B.fig3", "pass", "input")]
+    h = verdict.headline(rows)
+    # Table 4's t_B with Fig. 7 is one quantitative evidence; Fig. 9 and its monotonic
+    # claim one qualitative one that fails with its weaker member
+    assert h["quantitative"] == {"pass": 1, "total": 2}
+    assert h["qualitative"] == {"pass": 0, "total": 1}
+    assert h["drawings"] == {"pass": 1, "total": 1}
+    s = summary(rows)
+    assert s["total"] == 5 and s["drawings"]["total"] == 1
+
+
+def test_verdict_rule_per_part():
+    from brakelab.report import verdict
+
+    drum = [_r("B.fig8.Kd_other_lever", "fail", "fitted"), _r("B.fig9.Kd_at_1.25mm", "fail"),
+            _r("B.fig10.Kd_runout", "fail")]
+    disc = [_r("B.table5.t_B.model3d", "pass"), _r("B.fig14.F_case1", "fail")]
+    cf = [_r("B.text.t_Bu1", "pass", "derived"), _r("B.eq8", "erratum", "derived")]
+    v = {x["part"]: x for x in verdict.verdicts(drum + disc + cf)}
+    assert v["paper B drum multibody"]["verdict"] == "not reproduced"
+    assert v["paper B drum multibody"]["quantitative"] == {"pass": 0, "total": 2}  # no fitted
+    assert v["paper B disc multibody"]["verdict"] == "partially reproduced"
+    assert v["paper B closed form"]["verdict"] == "reproduced"
+    assert v["paper B closed form"]["erratum"] == 1
+    for tid in targets():
+        if targets()[tid].kind != "drawing":
+            assert verdict.part_of(tid) is not None, tid   # every claim has its part
+
+
+def test_conclusions_table():
+    from brakelab.report import verdict
+
+    rows = [_r("B.fig10", "pass"), _r("B.fig10.Kd_runout", "fail", value=1.4),
+            _r("B.fig11", "pass"), _r("B.fig11.Kd_oval", "fail", value=1.5),
+            _r("B.fig14", "pass", "structural"), _r("B.fig14.F_case2", "fail", "structural"),
+            _r("B.fig14.F_case2star", "fail", "structural"),
+            _r("B.fig15.lower_dynamics", "fail")]
+    c = {x["conclusion"]: x["verdict"] for x in verdict.conclusions(rows)}
+    assert c["radial run-out raises K_d"] == "direction only"
+    assert c["ovality raises K_d more than run-out"] == "direction only"
+    assert c["two calipers at 17 deg are the best arrangement (they unload the shaft)"] \
+        == "by construction"
+    assert c["the hydraulic thruster lowers the dynamics"] == "not reproduced"
+    assert "a larger gap raises K_d" not in c       # its claims are not in the rows

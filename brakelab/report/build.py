@@ -20,51 +20,25 @@ import traceback
 from pathlib import Path
 
 from brakelab.jsonio import atomic_write_bytes, atomic_write_text, dumps
-from brakelab.report import claim_cache
+from brakelab.report import claim_cache, judge, verdict
 from brakelab.report.registry import BASES, STATUSES, Context, Result, registered, sentences
 from brakelab.report.targets import Target, scored, targets
 
 
-def _decide(t: Target, r: Result) -> tuple[str, float | None]:
-    """Status and relative error of result ``r`` against target ``t``.
-
-    A number's relative error is that of its scored quantity (:func:`scored`: the
-    overshoot ``K_d - 1`` of a dynamic coefficient, else the value).
-    """
-    rel = r.rel_error
-    if t.kind == "number" and isinstance(r.reproduced, int | float) and rel is None:
-        rel = _rel(t, r.reproduced)
-    if r.status is not None:
-        return r.status, rel
-    if t.kind == "number":
-        if rel is None or not math.isfinite(rel):
-            return "fail", rel
-        return ("pass" if abs(rel) <= t.tolerance else "fail"), rel
-    if t.kind == "range":
-        lo, hi = t.paper
-        x = float(r.reproduced)
-        return ("pass" if lo <= x <= hi else "fail"), None
-    # curves, symbolic, qualitative, drawings: the claim function must decide
-    return "fail", rel
-
-
-def _rel(t: Target, x) -> float | None:
-    """Relative error of ``x`` against the paper's value, on the scored quantity."""
-    if t.kind != "number" or not isinstance(x, int | float) or isinstance(x, bool):
-        return None
-    ref = scored(t.score, t.paper)
-    if ref == 0:
-        return None
-    return (scored(t.score, x) - ref) / ref
+#: the judge's decision and relative error (:mod:`brakelab.report.judge`), kept by name here
+_decide = judge.decide
+_rel = judge.rel
 
 
 def _readings(t: Target, r: Result) -> list[dict]:
     out = []
     for rd in r.readings:
         v = _jsonable(rd["value"])
-        out.append(dict(name=rd["name"], value=v,
-                        rel_error=rd.get("rel_error", _rel(t, v)),
-                        primary=bool(rd.get("primary", False))))
+        x = dict(name=rd["name"], value=v, rel_error=rd.get("rel_error", _rel(t, v)),
+                 primary=bool(rd.get("primary", False)))
+        if "choices" in rd:
+            x["choices"] = dict(rd["choices"])
+        out.append(x)
     return out
 
 
@@ -74,7 +48,8 @@ def _row(t: Target, r: Result | None) -> dict:
                rel_error=None, tolerance=t.tolerance, status="todo",
                note="not implemented yet", source=t.source, basis=None, figures=[],
                score=t.score if t.kind == "number" else None, scored=None, diagnosis=None,
-               quotes=[], readings=[], criterion="", detail="", latex="", extra={})
+               quotes=[], readings=[], criterion="", detail="", latex="", extra={},
+               null=None, same_evidence=t.same_evidence, rule=None)
     if r is None:
         return row
     status, rel = _decide(t, r)
@@ -86,7 +61,9 @@ def _row(t: Target, r: Result | None) -> dict:
                extra={k: _jsonable(v) for k, v in r.extra.items()})
     if t.kind == "number" and isinstance(rep, int | float):
         row["scored"] = {"paper": scored(t.score, t.paper), "brakelab": scored(t.score, rep)}
-    return row
+    null = judge.null_row(t, r.null)
+    row["null"] = None if null is None else dict(null, value=_jsonable(null["value"]))
+    return judge.check(t, row, r.status)
 
 
 def run_claims(out: Path, only: str | None = None, log=None, ids=None,
@@ -244,26 +221,33 @@ def print_rows(rows, digits: int = 6) -> None:
 
 
 def summary(rows: list[dict]) -> dict:
-    """Counts by status, by basis, and by basis x status; the predictions headline.
+    """Counts by status, by basis, and by basis x status; the headline; the verdicts.
 
     ``{"pass": n, ..., "total": n, "by_basis": {basis: {status: n, "total": n}},
-    "predictions": {"pass": n, "total": m}, "headline": "predictions: n of m pass"}``
-    (a claim without a basis counts under ``"none"``).
+    "drawings": {"pass": n, "total": m}, "predictions": {"quantitative": {"pass", "total"},
+    "qualitative": {...}}, "headline": "quantitative predictions: n of m pass ...",
+    "verdicts": [...], "conclusions": [...]}`` (:mod:`brakelab.report.verdict`). The
+    counts are the reproduction's: the drawings (brakelab's drawings against its own data)
+    are counted apart; a claim without a basis counts under ``"none"``.
     """
     out: dict = {s: 0 for s in STATUSES}
     by: dict = {}
     for b in BASES:
         by[b or "none"] = {s: 0 for s in STATUSES} | {"total": 0}
-    for r in rows:
+    repro = [r for r in rows if not verdict.is_drawing(r)]
+    for r in repro:
         out[r["status"]] += 1
         cell = by[r["basis"] or "none"]
         cell[r["status"]] += 1
         cell["total"] += 1
-    out["total"] = len(rows)
+    out["total"] = len(repro)
     out["by_basis"] = {b: c for b, c in by.items() if c["total"] or b != "none"}
-    pr = by["predicted"]
-    out["predictions"] = {"pass": pr["pass"], "total": pr["total"]}
-    out["headline"] = f"predictions: {pr['pass']} of {pr['total']} pass"
+    h = verdict.headline(rows)
+    out["drawings"] = h["drawings"]
+    out["predictions"] = {"quantitative": h["quantitative"], "qualitative": h["qualitative"]}
+    out["headline"] = h["text"]
+    out["verdicts"] = verdict.verdicts(rows)
+    out["conclusions"] = verdict.conclusions(rows)
     return out
 
 
@@ -375,6 +359,27 @@ RULES = [
 ]
 
 
+def judge_rules() -> list[str]:
+    """The judge's rules of ``data/targets.toml`` as the method section states them."""
+    r = judge.rules()
+    out = [
+        "**One criterion for every reading**: where a claim computes several readings "
+        "(``choices``: the model, the contact stiffness's unit, where t_B starts), the "
+        "primary one is " + md_text(judge.reading_criterion()) + ".",
+        "**A prediction could have failed**: a `predicted` claim that passes names its null "
+        "model, the simplest model without the effect it is about, judged by the same "
+        "tolerance; it must fail. Otherwise the report fails the claim (diagnosis "
+        "`contract`).",
+        "**Same evidence counted once**: a claim whose evidence repeats another's names it "
+        "(`same_evidence`) and is counted with it in the headline and the verdicts.",
+        "**Overrides**: a claim's own status differs from its tolerance's verdict only by a "
+        "rule named in its target: " + "; ".join(
+            f"`{k}`: {md_text(v)}" for k, v in r["overrides"].items()) + ".",
+        "**Verdicts**: " + md_text(r["verdict"]["rule"]) + ".",
+    ]
+    return out
+
+
 def _summary_table(s: dict) -> list[str]:
     cols = [c for c in STATUSES if c != "todo" or s["todo"]]
     lines = ["| basis | " + " | ".join(cols) + " | all |",
@@ -412,12 +417,24 @@ def _detail(row, fig_no: list) -> list[str]:
         for q in row["quotes"]:
             out += [f"> {md_text(q)}", ""]
     if row["readings"]:
+        keys = list(row["readings"][0].get("choices", {}))
         out += [f"Readings (primary by the stated criterion: {md_text(row['criterion'])}):", "",
-                "| reading | brakelab | error |", "|---|---:|---:|"]
+                "| reading | " + "".join(f"{md_text(k)} | " for k in keys)
+                + "brakelab | error |", "|---|" + "---|" * len(keys) + "---:|---:|"]
         for rd in row["readings"]:
             name = md_text(rd["name"]) + (" (primary)" if rd["primary"] else "")
-            out.append(f"| {name} | {md_text(_fmt(rd['value']))} | {_pct(rd['rel_error'])} |")
+            ch = "".join(f"{md_text(rd.get('choices', {}).get(k, ''))} | " for k in keys)
+            out.append(f"| {name} | {ch}{md_text(_fmt(rd['value']))} | "
+                       f"{_pct(rd['rel_error'])} |")
         out.append("")
+    if row.get("null"):
+        n = row["null"]
+        res = {True: "passes", False: "fails", None: "not judged"}[n["passes"]]
+        err = f", {_pct(n['rel_error'])}" if n.get("rel_error") is not None else ""
+        out += [f"Null model (without the effect): {md_text(n['name'])}: "
+                f"{md_text(_fmt(n['value']))}{err}, {res}.", ""]
+    if row.get("rule"):
+        out += [f"Status by the rule of data/targets.toml: {md_text(row['rule'])}.", ""]
     if row["extra"]:
         items = "; ".join(f"{k} = " + (" / ".join(_fmt(x) for x in v) if isinstance(v, list)
                                        else _fmt(v)) for k, v in row["extra"].items())
@@ -445,11 +462,16 @@ def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction repo
     folded)."""
     s = summary(rows)
     lines = [f"# {title}", "",
+             "**Verdict:** " + "; ".join(f"{v['part']} {v['verdict']}" for v in s["verdicts"])
+             + ".", "",
              f"**{s['headline']}** (numbers the dynamics could have got wrong). "
              f"{s['total']} claims: {s['pass']} pass, {s['fail']} fail, "
-             f"{s['erratum']} erratum, {s['todo']} todo.", ""]
+             f"{s['erratum']} erratum, {s['todo']} todo; drawings apart (brakelab's "
+             f"drawings against its own data): {s['drawings']['pass']} of "
+             f"{s['drawings']['total']} pass.", ""]
+    lines += verdict.lines(s, md_text)
     lines += _summary_table(s) + ["", "## How the claims are scored", ""]
-    lines += [f"- {r}" for r in RULES] + [""]
+    lines += [f"- {r}" for r in RULES + judge_rules()] + [""]
     fig_no = [0]
     details = []
     for paper, name in (("A", "Paper A — differential braking device"),
@@ -538,8 +560,10 @@ def console_lines(doc: dict, where: Path, max_lines: int = 30, width: int = 120)
     line (at most ``width`` characters) per claim that does not pass (ID, status,
     diagnosis, paper vs brakelab), and where the report is; at most ``max_lines`` lines."""
     s = doc["summary"]
-    head = [f"brakelab reproduce: {s['total']} claims: {s['pass']} pass, {s['fail']} fail, "
-            f"{s['erratum']} erratum, {s['todo']} todo; {s['headline']}",
+    head = [f"brakelab reproduce: {s['headline']}", *verdict.console(s),
+            f"{s['total']} claims: {s['pass']} pass, {s['fail']} fail, "
+            f"{s['erratum']} erratum, {s['todo']} todo; drawings apart: "
+            f"{s['drawings']['pass']} of {s['drawings']['total']}",
             "by basis: " + "; ".join(
                 f"{b} {c['total']} ({c['pass']} pass)" for b, c in s["by_basis"].items()
                 if c["total"])]

@@ -36,7 +36,10 @@ BASES = ("input", "structural", "fitted", "derived", "predicted", None)
 #: gives the bound), ``underdetermined`` (it needs data the paper does not give: which, and
 #: what value of it would reach the paper's number), ``model`` (brakelab lacks a feature the
 #: paper states: named in the note)
-DIAGNOSES = ("bounded", "underdetermined", "model")
+#: ``contract`` is the report's own: the claim broke a rule of the judge
+#: (:mod:`brakelab.report.judge`: a passing prediction without a failing null model, a
+#: status against its tolerance without a stated rule), named in the note
+DIAGNOSES = ("bounded", "underdetermined", "model", "contract")
 
 
 #: a note longer than this, with no ``detail``, keeps its first two sentences; the rest
@@ -89,8 +92,20 @@ class Result:
         Where the text allows several readings with no free parameter:
         ``{"name", "value"}`` each (the report adds ``rel_error``); the primary one,
         chosen by ``criterion`` before any comparison with the paper, is ``reproduced``.
+        A reading may name its open choices, ``{"name", "value", "choices": {"model":
+        ..., "contact_stiffness": ..., "t_B_start": ...}}`` (the vocabulary of
+        ``[judge.readings.values]`` in ``data/targets.toml``): then every reading names
+        them, the primary one is the reading whose every choice is primary by the one
+        criterion of ``[judge.readings]`` (:func:`brakelab.report.judge.primary_reading`;
+        the claim does not pick it), ``criterion`` is that criterion and ``reproduced``
+        (if not given) the primary value.
     criterion : str
         How the primary reading was chosen (it may not look at the paper's value).
+    null : dict or None
+        The null model of a ``predicted`` claim: ``{"name", "value"}`` (and ``"passes"``
+        where the report cannot judge the value by the target's tolerance), the simplest
+        model without the effect the claim is about. A prediction that passes must name
+        one that fails (:func:`brakelab.report.judge.check`).
     detail : str
         The derivation, the checks and the observations behind the note (shown below
         the table).
@@ -113,6 +128,7 @@ class Result:
     detail: str = ""
     latex: str = ""
     extra: dict = field(default_factory=dict)
+    null: dict | None = None
 
     def __post_init__(self):
         if self.status not in (*STATUSES, None):
@@ -123,10 +139,35 @@ class Result:
             raise ValueError(f"unknown diagnosis {self.diagnosis!r}")
         if self.status == "erratum" and len(self.quotes) != 2:
             raise ValueError("an erratum quotes the paper's two contradicting statements")
+        if self.null is not None and not ({"name", "value"} <= set(self.null)):
+            raise ValueError("a null model names itself and its value: {'name', 'value'}")
+        if any("choices" in rd for rd in self.readings):
+            self._primary_by_choices()
         if self.readings and not self.criterion:
             raise ValueError("readings side by side need the criterion of the primary one")
         if len(self.note) > NOTE_MAX and not self.detail:
             self.note, self.detail = sentences(self.note, 2)
+
+    def _primary_by_choices(self):
+        from brakelab.report import judge
+
+        i = judge.primary_reading(self.readings)
+        for j, rd in enumerate(self.readings):
+            if "primary" in rd and bool(rd["primary"]) != (i == j):
+                raise ValueError(f"reading {rd['name']!r}: primary is the criterion's to "
+                                 "say, not the claim's")
+        self.readings = [dict(rd, primary=(i == j)) for j, rd in enumerate(self.readings)]
+        value = self.readings[i]["value"]
+        if self.reproduced is None:
+            self.reproduced = value
+        elif self.reproduced != value:
+            raise ValueError(f"reproduced {self.reproduced!r} is not the primary reading's "
+                             f"value {value!r}")
+        crit = judge.reading_criterion()
+        if self.criterion and self.criterion != crit:
+            raise ValueError("readings with choices take the one criterion of "
+                             "[judge.readings], not their own")
+        self.criterion = crit
 
 
 @dataclass

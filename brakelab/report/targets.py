@@ -38,6 +38,11 @@ class Target:
     tolerance: float | None
     source: str
     score: str = "value"
+    #: the rule of ``[judge.overrides]`` by which the claim's own status may differ from
+    #: its tolerance's verdict (None: the tolerance decides)
+    override: str | None = None
+    #: the ID of the claim whose evidence this one repeats (counted once, with it)
+    same_evidence: str | None = None
 
 
 @functools.cache
@@ -58,9 +63,14 @@ def targets() -> dict[str, Target]:
                 raise DataFileError(f"targets.toml entry {tid}: unknown score {score!r}; "
                                     f"allowed: {', '.join(SCORES)}")
             out[tid] = Target(tid, t["quantity"], t.get("paper", kind), t.get("unit", ""),
-                              kind, t.get("tolerance"), t["source"], score)
+                              kind, t.get("tolerance"), t["source"], score,
+                              t.get("override"), t.get("same_evidence"))
         except KeyError as e:
             raise DataFileError(f"targets.toml entry {i}: missing key {e}") from None
+    for tid, t in out.items():
+        if t.same_evidence is not None and t.same_evidence not in out:
+            raise DataFileError(f"targets.toml entry {tid}: same_evidence "
+                                f"{t.same_evidence!r} is no target ID")
     return out
 
 
