@@ -454,7 +454,8 @@ def _detail(row, fig_no: list) -> list[str]:
     return out
 
 
-def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction report") -> None:
+def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction report",
+                   tensions: list | None = None) -> None:
     """``report.md``: the headline and the counts by basis x status first, the scoring
     rules, one narrow table per paper (status and basis, ID, paper → brakelab with the
     error, the diagnosis and the note's first sentence) and below it each claim in detail
@@ -470,6 +471,11 @@ def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction repo
              f"drawings against its own data): {s['drawings']['pass']} of "
              f"{s['drawings']['total']} pass.", ""]
     lines += verdict.lines(s, md_text)
+    if tensions:
+        from brakelab.report import tensions as T
+
+        lines += ["Tensions inside paper B (two printed statements that cannot both "
+                  "hold; data/paper_B/tensions.toml):", ""] + T.lines(tensions, md_text)
     lines += _summary_table(s) + ["", "## How the claims are scored", ""]
     lines += [f"- {r}" for r in RULES + judge_rules()] + [""]
     fig_no = [0]
@@ -503,9 +509,13 @@ def write_report(out: Path, only: str | None = None, log=None, progress=None,
     out = Path(out)
     rows = run_claims(out, only=only, log=log, progress=progress, jobs=jobs)
     doc = {"claims": rows, "summary": summary(rows)}
+    if only is None:   # the paper's own tensions, checked (a whole report only)
+        from brakelab.report import tensions
+
+        doc["summary"]["tensions"] = tensions.tensions()
     atomic_write_text(out / "report.json", dumps(doc) + "\n")
     write_tables(rows, out)
-    write_markdown(rows, out / "report.md")
+    write_markdown(rows, out / "report.md", tensions=doc["summary"].get("tensions"))
     return doc
 
 
