@@ -426,3 +426,42 @@ def test_conclusions_table():
         == "by construction"
     assert c["the hydraulic thruster lowers the dynamics"] == "not reproduced"
     assert "a larger gap raises K_d" not in c       # its claims are not in the rows
+
+
+def test_prose_templates_name_their_fields(tmp_path, monkeypatch):
+    from brakelab.report import prose
+
+    (tmp_path / "prose").mkdir()
+    (tmp_path / "prose" / "x.md").write_text(
+        "## a.note\nK_d {kd:.3f} against\nthe paper's {paper}.\n\nSecond paragraph.\n"
+        "## b\nnone\n", encoding="utf-8")
+    monkeypatch.setattr(prose, "data_path", lambda name: tmp_path / name)
+    prose.templates.cache_clear()
+    try:
+        assert prose.fill("x", "a.note", kd=1.23456, paper=1.67) == \
+            "K_d 1.235 against the paper's 1.67.\n\nSecond paragraph."
+        assert prose.fill("x", "b") == "none"
+        with pytest.raises(ValueError, match="missing"):
+            prose.fill("x", "a.note", kd=1.0)
+        with pytest.raises(ValueError, match="unused"):
+            prose.fill("x", "a.note", kd=1.0, paper=1.0, extra=2)
+        with pytest.raises(KeyError, match="no template"):
+            prose.fill("x", "c")
+    finally:
+        prose.templates.cache_clear()
+
+
+def test_every_tension_quotes_two_statements_and_checks_them():
+    from brakelab.report import tensions
+
+    items = tensions.tensions()
+    assert {t["id"] for t in items} >= {"fig14_case3_vs_fig12_case2",
+                                        "table3_vs_table4_first_contact",
+                                        "eq14_vs_eq18_step_arguments"}
+    for t in items:
+        assert len(t["quotes"]) == 2 and t["quotes"][0] != t["quotes"][1], t["id"]
+        assert t["kind"] in ("erratum", "tension") and t["check"], t["id"]
+        assert set(t["claims"]) <= set(targets()), t["id"]
+    c = {t["id"]: t["check"] for t in items}
+    # 3634 N over 2 x 1820.96 N: no overshoot, against Fig. 12 case 2's 1.05
+    assert "K_d of 0.9978" in c["fig14_case3_vs_fig12_case2"]

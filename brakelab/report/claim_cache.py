@@ -9,7 +9,8 @@ an entry is therefore the hash of
 - the claim function's name and the source of its own module,
 - the source of every other brakelab module outside ``brakelab/report/claims`` (the
   numeric, symbolic, plots and report layers it calls),
-- every data file (``data/*.toml``: the papers' values, parameter sets, cases),
+- every data file (``data/*.toml``: the papers' values, parameter sets, cases; and the
+  claims' prose templates ``data/prose/*.md``),
 - the versions of Python and of the numeric and plotting libraries, matplotlib's
   ``rcParams`` and the solver path (``BRAKELAB_COMPILED``),
 - the formats and resolution the figures are written in.
@@ -62,7 +63,8 @@ def _shared_hash() -> str:
             continue
         h.update(str(f.relative_to(root)).encode())
         h.update(f.read_bytes())
-    for f in sorted(data_dir().rglob("*.toml")):
+    # the data files and the claims' prose templates (data/prose/*.md)
+    for f in sorted([*data_dir().rglob("*.toml"), *data_dir().rglob("*.md")]):
         h.update(str(f.relative_to(data_dir())).encode())
         h.update(f.read_bytes())
     for lib in _LIBS:
