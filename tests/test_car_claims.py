@@ -32,8 +32,11 @@ def test_every_paper_A_claim_as_recorded(rows):
 def test_basis_declared(rows):
     for tid in ID.FIT_STANDARD + ID.FIT_DIFFERENTIAL:
         assert rows[tid]["basis"] == "fitted"
-    for tid in ID.PREDICTED:
-        assert rows[tid]["basis"] == "predicted"
+    # the decay time's 5 % band was chosen with the paper's value in view: not a
+    # prediction's criterion; Figs. 4a and 5b restate it and the fitted stop
+    for tid in (*ID.PREDICTED, "A.fig4a", "A.fig5b"):
+        assert rows[tid]["basis"] == "fitted", tid
+    assert rows["A.fig4a"]["same_evidence"] == "A.text.diff_decay_time"
     # true by the model's construction: no damping with a constant F_T; one pressure P
     for tid in ("A.text.std_undamped", "A.text.diff_equal_forces", "A.fig6a", "A.fig6b"):
         assert rows[tid]["basis"] == "structural"

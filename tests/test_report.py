@@ -18,7 +18,7 @@ from brakelab.report.targets import Target, targets
 
 KEYS = {"id", "quantity", "unit", "paper", "reproduced", "rel_error", "tolerance", "status",
         "note", "source", "basis", "figures", "score", "scored", "diagnosis", "quotes",
-        "readings", "criterion", "detail", "latex", "extra"}
+        "readings", "criterion", "detail", "latex", "extra", "null", "same_evidence", "rule"}
 
 
 def target_ids():
@@ -80,12 +80,43 @@ def test_summary_by_basis_and_status(reproduction):
     _, doc, _, _ = reproduction
     s = doc["summary"]
     assert s == summary(doc["claims"])
-    assert sum(c["total"] for c in s["by_basis"].values()) == s["total"] == len(doc["claims"])
+    drawings = [c for c in doc["claims"] if targets()[c["id"]].kind == "drawing"]
+    assert s["drawings"]["total"] == len(drawings) > 0        # counted apart
+    assert sum(c["total"] for c in s["by_basis"].values()) == s["total"] \
+        == len(doc["claims"]) - len(drawings)
     for st in STATUSES:
         assert sum(c[st] for c in s["by_basis"].values()) == s[st]
-    pred = [c for c in doc["claims"] if c["basis"] == "predicted"]
-    n = sum(c["status"] == "pass" for c in pred)
-    assert s["headline"] == f"predictions: {n} of {len(pred)} pass"
+    # the headline: quantitative predictions, each evidence once
+    tg = targets()
+    pred = [c for c in doc["claims"] if c["basis"] == "predicted"
+            and tg[c["id"]].kind in ("number", "range", "table")]
+    groups = {c["same_evidence"] or c["id"] for c in pred}
+    q = s["predictions"]["quantitative"]
+    assert q["total"] == len(groups) and q["pass"] <= q["total"]
+    assert s["headline"].startswith(f"quantitative predictions: {q['pass']} of {q['total']}")
+    # the verdicts: one per part, by the rule, consistent with their counts
+    parts = [v["part"] for v in s["verdicts"]]
+    assert parts[:4] == ["paper A", "paper B closed form", "paper B drum multibody",
+                         "paper B disc multibody"]
+    for v in s["verdicts"]:
+        cell = v["quantitative"] if v["quantitative"]["total"] else v["qualitative"]
+        want = ("reproduced" if cell["total"] and cell["pass"] == cell["total"] else
+                "not reproduced" if cell["pass"] == 0 else "partially reproduced")
+        assert v["verdict"] == want, v
+    assert {c["conclusion"] for c in s["conclusions"]} >= {
+        "the disc brake is less dynamic than the drum brake", "a larger gap raises K_d",
+        "the hydraulic thruster lengthens t_B"}
+    assert len(s["tensions"]) >= 3
+
+
+@pytest.mark.slow
+def test_every_passing_prediction_names_a_failing_null_model(reproduction):
+    _, doc, _, _ = reproduction
+    pred = [c for c in doc["claims"] if c["basis"] == "predicted" and c["status"] == "pass"]
+    for c in pred:
+        assert c["null"] is not None and c["null"]["passes"] is False, c["id"]
+    # the report's own check broke no claim
+    assert not [c["id"] for c in doc["claims"] if c["diagnosis"] == "contract"]
 
 
 @pytest.mark.slow
@@ -133,8 +164,25 @@ def test_readings_side_by_side(reproduction):
         assert prim[0]["rel_error"] == pytest.approx(c["rel_error"]), tid
     # t_B from the release is later than from the first contact
     for tid in ("B.table3.t_B.model3d", "B.table4.t_B.model3d", "B.table5.t_B.model3d"):
-        r = {x["name"]: x["value"] for x in rows[tid]["readings"]}
-        assert r["from release"] > r["from first contact"], tid
+        r = {(x["choices"]["model"], x["choices"]["t_B_start"]): x["value"]
+             for x in rows[tid]["readings"]}
+        model = rows[tid]["readings"][0]["choices"]["model"]
+        assert r[model, "release"] > r[model, "first contact"], tid
+    # the reading matrix: every paper-B K_d claim names its choices, the drum's both
+    # readings of the contact stiffness and both models, the primary by the one criterion
+    from brakelab.report import judge
+
+    for tid, c in rows.items():
+        if not tid.startswith("B.") or targets()[tid].score != "overshoot":
+            continue
+        assert all("choices" in x for x in c["readings"]), tid
+        assert c["criterion"] == judge.reading_criterion(), tid
+        models = {x["choices"]["model"] for x in c["readings"]}
+        assert len(models) == 2, tid
+    for tid in ("B.fig9.Kd_at_1.25mm", "B.fig10.Kd_runout", "B.fig11.Kd_oval",
+                "B.fig12.Kd_case1", "B.fig12.Kd_case3"):
+        ks = {x["choices"]["contact_stiffness"] for x in rows[tid]["readings"]}
+        assert len(ks) == 2, tid
 
 
 @pytest.mark.slow
@@ -166,8 +214,10 @@ def test_report_page_scans(reproduction):
     _, doc, out, _ = reproduction
     text = (out / "report.md").read_text(encoding="utf-8")
     lines = text.splitlines()
-    assert doc["summary"]["headline"] in lines[2]
-    assert lines[4].startswith("| basis |")
+    assert lines[2].startswith("**Verdict:** paper A ")       # the verdicts lead
+    assert doc["summary"]["headline"] in lines[4]
+    assert lines[6].startswith("| part | verdict |")
+    assert any(x.startswith("| basis |") for x in lines[:40])
     for line in lines:
         if line.startswith("|"):
             assert line.count(" | ") <= 6, line[:80]   # at most 7 columns
@@ -285,7 +335,8 @@ def test_no_closed_form_claim_is_an_automatic_erratum():
         if r["status"] == "erratum":
             assert len(r["quotes"]) == 2, r["id"]
         else:
-            assert r["id"] == "B.table1" and r["diagnosis"] == "underdetermined"
+            # Table 1's pad pressure is Table 4's 3-D torque over mu D_d and the area
+            assert r["id"] == "B.table1" and r["status"] == "pass"
 
 
 def test_reproduced_values_are_not_the_papers_numbers():

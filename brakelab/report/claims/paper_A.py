@@ -167,7 +167,9 @@ def figs_differential(ctx):
         f"up to {w0:.3g} m/s in the first 0.5 s); after the decay time t = {td:.3g} s it stays "
         f"within 1 % of v0 of it ({wl:.3g} m/s; the curves coincide at the figure's scale) "
         f"and falls smoothly with v1 to the stop at "
-        f"{ts:.4g} s (v1 = 0 event). Criterion: these three conditions.", "predicted",
+        f"{ts:.4g} s (v1 = 0 event). Criterion: these three conditions; they restate the "
+        "fitted stop and the decay time's band (the evidence of A.text.diff_decay_time).",
+        "fitted",
         ctx.figure("A_fig4a", plots.speed(r, "Fig. 4a: differential brake, drum speed")))
     A = C.amplitude_history(r, p)
     A0 = r.info["A0"]
@@ -205,7 +207,9 @@ def figs_differential(ctx):
         "figure", "pass" if ok else "fail",
         f"the drum's acceleration oscillates about the car's (|a2 - a1| up to {first:.3g} m/s^2 "
         f"in the first 0.5 s) and after the decay time stays within 5 % of that "
-        f"({rel[late].max():.3g} m/s^2): a smooth deceleration to the stop.", "predicted",
+        f"({rel[late].max():.3g} m/s^2): a smooth deceleration to the stop (after the "
+        "decay time, whose band was chosen with the paper's value in view: fitted).",
+        "fitted",
         ctx.figure("A_fig5b", plots.acceleration(r, "Fig. 5b: differential brake, drum "
                                                    "acceleration")))
     return out
@@ -302,9 +306,10 @@ def differential_numbers(ctx):
     implied = [float(np.log(1 / f) / t_paper) for f in (0.1, 0.05, 0.02)]
     res["A.text.diff_decay_time"] = Result(
         m["decay_time"], None,
-        "Predicted (no parameter fitted to it): the elastic-mode amplitude falls to 5 % of "
-        f"the initial force step at {m['decay_time']:.3g} s, at a decay rate of {rate:.3g} 1/s "
-        "that depends on no band.", "predicted",
+        "The elastic-mode amplitude falls to 5 % of the initial force step at "
+        f"{m['decay_time']:.3g} s, at a decay rate of {rate:.3g} 1/s that depends on no band. "
+        "Not a prediction: the 5 % band was chosen with the paper's value in view (a "
+        "criterion fitted to it); the decay rate is reported beside it.", "fitted",
         readings=[dict(name="band 10 %", value=alt[0.1]),
                   dict(name=f"band {100 * C.DECAY_FRACTION:g} %", value=m["decay_time"],
                        primary=True),

@@ -68,9 +68,11 @@ def table1_checks() -> list[tuple[str, float, float, str]]:
     rows.append(("TKT-300 contact area = R_d * wrap angle * width [m^2]", a_shoe,
                  d["contact_area"], "one shoe"))
     n_p = d["pad_pressure"] * d["contact_area"]
-    n_eq4 = cf.drum_normal_force(d["braking_torque"], t4["mu"], d["diameter"])
-    rows.append((f"TKT-300 pad pressure * area vs N_1 = T_B/(mu D_d), mu = {t4['mu']:g} [N]", n_p,
-                 n_eq4, "Eq. (4); mu of the stand test [1]"))
+    T3d = paper_value("B.table4.T_B.model3d")
+    n_eq4 = cf.drum_normal_force(T3d, t4["mu"], d["diameter"])
+    rows.append((f"TKT-300 pad pressure * area vs N_1 = T_B/(mu D_d), Table 4's 3-D torque "
+                 f"{T3d:g} N m, mu = {t4['mu']:g} [N]", n_p, n_eq4,
+                 "Eq. (4); the torque and mu of Table 4's 3-D model"))
     # 45K: one pad is an annular sector of angle theta between R_i and R_o
     a_pad = k["wrap_angle"] / 2 * (t5["R_o"] ** 2 - t5["R_i"] ** 2)
     rows.append(("45K contact area = theta/2 * (R_o^2 - R_i^2) [m^2]", a_pad,
@@ -95,21 +97,24 @@ def _table1(ctx):
     t1 = table1()["TKT-300"]
     mu_implied = t1["braking_torque"] / (rows[1][1] * t1["diameter"])
     mu_stand = input_set("table4")["mu"]
+    T3d = paper_value("B.table4.T_B.model3d")
+    with_setting = cf.drum_normal_force(t1["braking_torque"], mu_stand, t1["diameter"])
     note = (f"Checks derived from Table 1 (tables/B_table1_checks.csv): TKT-300 shoe area "
             f"R_d*wrap*width {errs[0]:+.3%}; 45K pad area (sector R_i..R_o, pad angle) "
             f"{errs[2]:+.3%}; 45K pad pressure*area vs Eq. (5) force on one pad "
             f"{errs[3]:+.3%}. TKT-300 pad pressure*area = {rows[1][1]:.1f} N vs "
-            f"T_B/(mu D_d) = {rows[1][2]:.1f} N with mu = {mu_stand:g} of the stand test: "
-            f"{errs[1]:+.2%}, beyond the {tol:.1%} tolerance; Table 1 states no mu, and "
-            f"its rows 1, 5, 7, 8 agree only for mu = {mu_implied:.4f}.")
+            f"T_B/(mu D_d) = {rows[1][2]:.1f} N with Table 4's 3-D torque {T3d:g} N m and "
+            f"its mu = {mu_stand:g}: {errs[1]:+.3%}. Nothing is missing: the pressure is "
+            f"the 3-D model's (with Table 1's own {t1['braking_torque']:g} N m it would be "
+            f"{_rel(rows[1][1], with_setting):+.2%} off, or need mu = {mu_implied:.4f}).")
     others_ok = all(abs(e) <= tol for i, e in enumerate(errs) if i != 1)
     ok = others_ok and abs(errs[1]) <= tol
     return Result([round(r[1], 9) for r in rows], "pass" if ok else "fail",
-                  f"Three of Table 1's four derived checks agree within {tol:.1%}; the TKT-300 "
-                  f"pad pressure x area is {errs[1]:+.2%} from T_B/(mu D_d) with the stand "
-                  f"test's mu = {mu_stand:g}, and Table 1 states no mu (mu = {mu_implied:.4f} "
-                  "makes it agree).", basis="derived", figures=[path],
-                  diagnosis=None if ok else ("underdetermined" if others_ok else None),
+                  f"Table 1's four derived checks agree within {tol:.1%} (largest "
+                  f"{max(abs(e) for e in errs):.3%}); the TKT-300 pad pressure is that of "
+                  f"Table 4's 3-D torque {T3d:g} N m with mu = {mu_stand:g}.",
+                  basis="derived", figures=[path],
+                  diagnosis=None if ok else "model",
                   detail=note)
 
 

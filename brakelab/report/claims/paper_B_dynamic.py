@@ -90,6 +90,9 @@ MODEL_CRITERION = (
     "multibody model's identification ends at its bounds"
 )
 MBS_READING = "with the paper's elements (drum-brake-mbs)"
+#: the two readings of the printed contact stiffness (data/targets.toml [judge.readings])
+PRINTED_K = "1.1e5 N/mm^1.5 (printed, p in mm)"
+SI_K = "1.1e8 N/m^1.5 (SI)"
 
 
 @functools.cache
@@ -102,10 +105,18 @@ def _mbs_reading(cid):
     return dict(name=MBS_READING, value=_mbs()["claims"][cid])
 
 
-def _kd_readings(value, cid):
-    """The two-lever model (primary) and the multibody model's value of a K_d claim."""
-    return [dict(name="two-lever model (drum-brake)", value=value, primary=True),
-            _mbs_reading(cid)]
+def _kd_readings(value, cid, si=None):
+    """A TKT-300 K_d claim's readings: the two-lever model with the printed k, with the SI
+    reading of k (``si``, its own lever values, data/tkt300.toml [alternatives]) where
+    computed, and the model with the paper's elements (printed k)."""
+    out = [dict(name="two-lever model (drum-brake)", value=value,
+                choices=_choice("two-lever"))]
+    if si is not None:
+        out.append(dict(name="two-lever model, k in SI (its own lever values)", value=si,
+                        choices=_choice("two-lever", k=SI_K)))
+    out.append(dict(name=MBS_READING, value=_mbs()["claims"][cid],
+                    choices=_choice("with the paper's elements")))
+    return out
 
 
 def _ablation_text():
@@ -218,6 +229,26 @@ def _tb_readings(m) -> list[dict]:
     ]
 
 
+def _choice(model, start=None, k=PRINTED_K):
+    out = {"model": model, "contact_stiffness": k}
+    if start is not None:
+        out["t_B_start"] = start
+    return out
+
+
+def _tb_matrix(m, cid):
+    """A TKT-300 braking time's readings: two-lever from the first contact and from the
+    release, the model with the paper's elements from the first contact (its evidence)."""
+    return [
+        dict(name="two-lever, from first contact", value=m["braking_time"],
+             choices=_choice("two-lever", "first contact")),
+        dict(name="two-lever, from release", value=m["t_stop"],
+             choices=_choice("two-lever", "release")),
+        dict(name=MBS_READING + ", from first contact", value=_mbs()["claims"][cid],
+             choices=_choice("with the paper's elements", "first contact")),
+    ]
+
+
 @functools.cache
 def _convergence(name):
     c = DR.convergence(DR.case(name))
@@ -246,8 +277,9 @@ def _dmbs():
 
 
 def _disc_readings(value, cid, name="lumped model (disc-brake)"):
-    return [dict(name=name, value=value, primary=True),
-            dict(name=DISC_MBS_READING, value=_dmbs()["claims"][cid])]
+    return [dict(name=name, value=value, choices={"model": "lumped"}),
+            dict(name=DISC_MBS_READING, value=_dmbs()["claims"][cid],
+                 choices={"model": "rebuilt SIME 45K"})]
 
 
 def _disc_ablation_rows():
@@ -374,8 +406,9 @@ def fig7_8(ctx):
             f"t_B = {tb:.3f} s, T_B = {T:.1f} N m",
             "pass" if ok7 else "fail",
             "criterion: curve rises over the gap and the force rise, then constant; "
-            "t_B within 10 % of the paper's. " + _audit(r),
-            "predicted",
+            "t_B within 10 % of the paper's (the evidence of B.table4.t_B.model3d, derived "
+            "as it is). " + _audit(r),
+            "derived",
             f7,
         ),
         "B.fig8": Result(
@@ -395,7 +428,6 @@ def fig7_8(ctx):
             "fitted",
             diagnosis="model",
             readings=_kd_readings(m["Kd"]["lever1"], "B.fig8.Kd_magnet_lever"),
-            criterion=MODEL_CRITERION,
             detail=FITTED + "." + _identification_detail(),
         ),
         "B.fig8.Kd_other_lever": Result(
@@ -410,20 +442,23 @@ def fig7_8(ctx):
             "fitted",
             diagnosis="bounded",
             readings=_kd_readings(m["Kd"]["lever2"], "B.fig8.Kd_other_lever"),
-            criterion=MODEL_CRITERION,
             detail=FITTED + " (the grid search minimises the larger relative deviation of "
             "the two K_d; data/tkt300.toml: only m_L <= 2 kg fits both, an effective lever "
             "mass, since without the shoe bushings only part of the lever takes part in "
             "the impact)." + _identification_detail(),
         ),
         "B.table4.t_B.model3d": Result(
-            tb,
+            None,
             None,
             f"Simulated braking time from the first contact, {100 * (tb / tb_cf - 1):.2f} % "
-            "longer than Eq. (3) with the simulated torque.",
-            "predicted",
-            readings=[*_tb_readings(m), _mbs_reading("B.table4.t_B.model3d")],
-            criterion=TB_CRITERION + "; " + MODEL_CRITERION,
+            f"longer than Eq. (3) with the simulated torque ({tb_cf:.4f} s). Not a "
+            "prediction: Eq. (3) with the same torque, a brake without engagement dynamics, "
+            "passes too, and identity E2 fixes the rest within 3 %; the braking time follows "
+            "from the torque setting (derived).",
+            "derived",
+            readings=_tb_matrix(m, "B.table4.t_B.model3d"),
+            null={"name": "Eq. (3) with the simulated torque (no engagement dynamics)",
+                  "value": tb_cf},
             detail=TB_DEF.format(m["t_contact"])
             + f"Eq. (3) with the simulated steady torque gives {tb_cf:.4f} s, the "
             f"simulation {100 * (tb / tb_cf - 1):.2f} % more (3 % rule: "
@@ -555,13 +590,14 @@ def table3(ctx):
         "B.table3.t_B.model3d": Result(
             tb,
             None,
-            f"Simulated braking time from the first contact at {m['t_contact']:.3f} s; by the "
-            f"braking-impulse identity E2 the paper's {paper_tb} s needs the first contact at "
-            f"{c3:.3f} s after the release, an instant the paper does not give.",
+            f"Simulated braking time from the first contact at {m['t_contact']:.3f} s "
+            f"({m['t_stop']:.4f} s from the release); the datum the paper does not give is "
+            "where its t_B starts: counted from the first contact, identity E2 asks for that "
+            f"contact {c3:.3f} s after the release, earlier than Table 4's at the same gap "
+            "(a tension of the paper, checked in the report).",
             "predicted",
             diagnosis="underdetermined",
-            readings=[*_tb_readings(m), _mbs_reading("B.table3.t_B.model3d")],
-            criterion=TB_CRITERION + "; " + MODEL_CRITERION,
+            readings=_tb_matrix(m, "B.table3.t_B.model3d"),
             detail=_table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need) + ". "
             + _wit_text("B.table3.t_B.model3d") + _ablation_text(),
         ),
@@ -619,6 +655,16 @@ def fig9(ctx):
     ab = ctx.table("drum_ablation", ["step", *(f"Kd_{1e3 * x:g}mm" for x in ab_gaps),
                                      "t_contact_s", "t_B_s", "energy_residual"], ab_rows)
     w = _wit("B.fig9.Kd_at_1.25mm", "k")
+    si = _drum("fig9", t_end=0.35, gap=1.25e-3, **DR.alternative()).metrics["Kd_max"]
+    three_k = (
+        f"The paper prints k; only its unit is ambiguous. With its SI reading the two-lever "
+        f"model gives {si:.3f}; with the paper's elements this value needs k = "
+        f"{_e(w['needed'])} N/m^1.5, Fig. 12 case 1 "
+        f"{_e(_wit('B.fig12.Kd_case1', 'k')['needed'])} and case 3 "
+        f"{_e(_wit('B.fig12.Kd_case3', 'k')['needed'])}: three claims of one brake need "
+        "three different k, so no reading of the printed k reaches them together (a "
+        "finding: bounded, not underdetermined). "
+    )
     return {
         "B.fig9": Result(
             [round(x, 3) for x in kd],
@@ -628,6 +674,7 @@ def fig9(ctx):
             "rises at the paper's gaps 0.6 < 0.75 < 1.0 < 1.3 mm.",
             "predicted",
             figs,
+            null={"name": "a closing without impact (K_d = 1 at every gap: no rise)", "value": 1.0, "passes": False},
         ),
         "B.fig9.Kd_at_1.25mm": Result(
             k[1.25],
@@ -638,11 +685,10 @@ def fig9(ctx):
             f"stiffness k = {_e(w['needed'])} N/m^1.5 (the two readings of its printed unit: "
             f"{_e(w['plausible_range'][0])} and {_e(w['plausible_range'][1])}).",
             "predicted",
-            diagnosis="underdetermined" if w["plausible"] else "bounded",
+            diagnosis="bounded",
             figures=[ab],
-            readings=_kd_readings(k[1.25], "B.fig9.Kd_at_1.25mm"),
-            criterion=MODEL_CRITERION,
-            detail=_ablation_detail() + _ablation_text() + " "
+            readings=_kd_readings(k[1.25], "B.fig9.Kd_at_1.25mm", si=si),
+            detail=three_k + _ablation_detail() + _ablation_text() + " "
             + _wit_text("B.fig9.Kd_at_1.25mm") + "Two-lever model: the "
             "model's K_d grows with the magnet lever's closing speed at contact, "
             f"K_d(1.25)/K_d(0.75) = {k[1.25] / k[0.75]:.2f} against the paper's "
@@ -662,8 +708,9 @@ def fig9(ctx):
             f"{(k[0.6] - k[0.3]) / 0.3:.2f}/mm",
             "pass" if (mono and rapid) else "fail",
             "criterion: K_d increases over the paper's gaps and its mean slope "
-            "from 0.6 to 1.3 mm exceeds that from 0.3 to 0.6 mm.",
+            "from 0.6 to 1.3 mm exceeds that from 0.3 to 0.6 mm (the evidence of B.fig9).",
             "predicted",
+            null={"name": "a closing without impact (K_d = 1 at every gap: no rise)", "value": 1.0, "passes": False},
         ),
     }
 
@@ -742,11 +789,7 @@ def fig10_11(ctx):
         )
 
     def readings(k_model, b2, cid):
-        return [
-            dict(name="k as printed, N/mm^1.5 with p in mm", value=k_model, primary=True),
-            dict(name="k in SI, 1.1e8 N/m^1.5 (its own lever values)", value=b2["model_worst"]),
-            _mbs_reading(cid),
-        ]
+        return _kd_readings(k_model, cid, si=b2["model_worst"])
 
     def why(b, paper):
         t = b["terms"]
@@ -792,7 +835,6 @@ def fig10_11(ctx):
             "predicted",
             diagnosis="bounded",
             readings=readings(k_model, b2, cid),
-            criterion=k_crit + "; " + MODEL_CRITERION,
             detail=why(b, paper) + other(b2, paper) + "brakelab: "
             + note.format(min(rng), max(rng)) + _mbs_surface(cid),
         )
@@ -804,6 +846,8 @@ def fig10_11(ctx):
             "criterion: run-out raises the peak friction moment. " + _audit(r0, re),
             "predicted",
             f10,
+            null={"name": "a drum whose run-out the shoes do not feel (K_d of the round "
+                  "drum)", "value": round(k0, 4), "passes": False},
         ),
         "B.fig10.Kd_runout": bounded("B.fig10.Kd_runout", ke, be, be2, rng_e),
         "B.fig11": Result(
@@ -812,6 +856,8 @@ def fig10_11(ctx):
             "criterion: ovality raises the peak friction moment. " + _audit(ro),
             "predicted",
             f11,
+            null={"name": "a drum whose ovality the shoes do not feel (K_d of the round "
+                  "drum)", "value": round(k0, 4), "passes": False},
         ),
         "B.fig11.Kd_oval": bounded("B.fig11.Kd_oval", ko, bo, bo2, rng_o),
     }
@@ -872,12 +918,19 @@ def fig12(ctx):
         )
 
     def drum_diag(cid):
-        return "underdetermined" if _wit(cid, "k")["plausible"] else "bounded"
+        # the paper prints k (only its unit is ambiguous) and Fig. 9 and the two cases
+        # need three different k: a finding, not a missing datum
+        return "bounded"
+
+    si_kd = {cid: _drum(case, **DR.alternative()).metrics["Kd_torque"]
+             for cid, case in (("B.fig12.Kd_case1", "fig12_case1"),
+                               ("B.fig12.Kd_case3", "fig12_case3"))}
 
     k1, k3 = (_wit(f"B.fig12.Kd_case{c}", "k")["needed"] for c in (1, 3))
     one_k = (
         f"The two cases need different contact stiffnesses (case 1 {_e(k1)}, case 3 "
-        f"{_e(k3)} N/m^1.5): with the paper's elements no single k gives both. "
+        f"{_e(k3)} N/m^1.5), and Fig. 9 a third: with the paper's elements no single k "
+        "gives them (the paper prints k; only its unit is ambiguous: a finding). "
     )
 
     def drum_detail(cid):
@@ -885,7 +938,7 @@ def fig12(ctx):
 
     def drum_result(cid, value):
         return Result(value, None, drum(cid), "predicted", diagnosis=drum_diag(cid),
-                      readings=_kd_readings(value, cid), criterion=MODEL_CRITERION,
+                      readings=_kd_readings(value, cid, si=si_kd[cid]),
                       detail=drum_detail(cid))
     disc = (
         "K_d of the braking torque, max T_B / static T_B; the pads touch together and the "
@@ -918,7 +971,7 @@ def fig12(ctx):
     def disc_result(cid, value):
         return Result(value, None, disc_note(cid), "predicted",
                       diagnosis=disc_diag(cid), figures=[disc_tab],
-                      readings=_disc_readings(value, cid), criterion=DISC_CRITERION,
+                      readings=_disc_readings(value, cid),
                       detail=n + " " + _disc_ablation_detail() + _disc_wit_text(cid)
                       + f"Multibody energy residual max {_dmbs()['audit']['energy_residual']:.1e}.")
     return {
@@ -929,6 +982,8 @@ def fig12(ctx):
             "input sets (cases 2 < 1, 4 < 3). " + _audit(c1, c2, c3, c4),
             "predicted",
             figs,
+            null={"name": "closings without impact (K_d = 1 in both brakes: not below)",
+                  "value": [1.0, 1.0, 1.0, 1.0], "passes": False},
         ),
         "B.fig12.Kd_case1": drum_result("B.fig12.Kd_case1", k[0]),
         "B.fig12.Kd_case2": disc_result("B.fig12.Kd_case2", k[1]),
@@ -993,6 +1048,13 @@ def _eps_needed(a, b):
     return float("nan") if need is None else need
 
 
+def _step_share(t, t2):
+    """The share of a STEP from 0 at t = 0 to 1 at ``t2`` reached at ``t`` (Eq. (18),
+    with the corrected middle branch)."""
+    z = min(max(t / t2, 0.0), 1.0)
+    return z * z * (3 - 2 * z)
+
+
 @claim("B.fig15", "B.fig15.braking_time_increase", "B.fig15.lower_dynamics")
 def fig15(ctx):
     from brakelab.plots import drum_brake as P
@@ -1050,8 +1112,12 @@ def fig15(ctx):
         "B.fig15.lower_dynamics": Result(
             f"peak shoe friction {fb:.0f} N vs {fa:.0f} N",
             "pass" if fb < fa else "fail",
-            "criterion: peak friction force on a shoe lower with the thruster.",
-            "predicted",
+            "criterion: peak friction force on a shoe lower with the thruster. By "
+            "construction: the thruster's force is a STEP over 0.37 s and the drum stops "
+            f"{b.metrics['t_stop']:.3f} s after the release, when it has reached "
+            f"{_step_share(b.metrics['t_stop'], 0.37):.2f} of its full value, so its "
+            "peak is lower whatever the dynamics (structural).",
+            "structural",
         ),
     }
 
@@ -1090,16 +1156,25 @@ def table5(ctx):
     tb_cf = _closed_tb(r.params, m["T_B_steady"])
     return {
         "B.table5.t_B.model3d": Result(
-            m["braking_time"],
+            None,
             None,
             f"Simulated braking time from the first pad contact, "
             f"{100 * (m['braking_time'] / tb_cf - 1):+.2f} % against Eq. (3) with the "
-            "simulated torque.",
-            "predicted",
-            readings=_tb_readings(m) + [dict(
-                name=DISC_MBS_READING + ", from first contact",
-                value=_dmbs()["claims"]["B.table5.t_B.model3d"])],
-            criterion=TB_CRITERION + "; " + DISC_CRITERION,
+            f"simulated torque ({tb_cf:.4f} s). Not a prediction: Eq. (3) with the same "
+            "torque, a brake without engagement dynamics, passes too; the braking time "
+            "follows from the torque setting (derived).",
+            "derived",
+            readings=[
+                dict(name="lumped, from first contact", value=m["braking_time"],
+                     choices={"model": "lumped", "t_B_start": "first contact"}),
+                dict(name="lumped, from release", value=m["t_stop"],
+                     choices={"model": "lumped", "t_B_start": "release"}),
+                dict(name=DISC_MBS_READING + ", from first contact",
+                     value=_dmbs()["claims"]["B.table5.t_B.model3d"],
+                     choices={"model": "rebuilt SIME 45K", "t_B_start": "first contact"}),
+            ],
+            null={"name": "Eq. (3) with the simulated torque (no engagement dynamics)",
+                  "value": tb_cf},
             detail=f"Eq. (3) with the simulated torque gives {tb_cf:.4f} s. "
             f"With the paper's elements the pads touch at {_dmbs()['t_contact']:.4f} s. "
             + _table5_contact(r) + _audit(r),
@@ -1111,7 +1186,6 @@ def table5(ctx):
             "490.33 N m setting (Eq. (5), R_e = 0.135 m).",
             "derived",
             readings=_disc_readings(m["F_N_steady"], "B.table5.F_N.model3d"),
-            criterion=DISC_CRITERION,
             detail="With the paper's elements the steel pins share the spring's force "
             "unequally between the pads (statically indeterminate) and the distributed "
             "contact's mean radius is the annulus' area mean: pad a's force is the reading.",
@@ -1120,7 +1194,6 @@ def table5(ctx):
             m["F_B_steady"], None, "Simulated steady friction force on a pad, mu times the "
             "normal force set by the torque setting.", "derived",
             readings=_disc_readings(m["F_B_steady"], "B.table5.F_B.model3d"),
-            criterion=DISC_CRITERION,
         ),
     }
 
@@ -1213,7 +1286,11 @@ def fig13_14(ctx):
                       for rd in one_readings]
             + [dict(name=DISC_MBS_READING, value=_dmbs()["claims"][tid])],
             criterion=crit_one + "; " + DISC_CRITERION,
-            detail=(one1 if tid.endswith("case1") else one),
+            detail=(one1 if tid.endswith("case1") else one + (
+                "Tension (the report's tensions, fig14_case3_vs_fig12_case2): the paper's "
+                f"{paper:g} N is {paper / (2 * paper_value('B.table5.F_B.model3d')):.4f} "
+                "of 2 F_B of its Table 5, no overshoot, where Fig. 12 case 2 with the same "
+                f"inputs prints K_d {paper_value('B.fig12.Kd_case2'):g}.")),
         )
 
     def two_claim(a, tid):
