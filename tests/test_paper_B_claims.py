@@ -1,0 +1,127 @@
+"""Every paper-B dynamic claim of the report (as tests/test_car_claims.py is for paper A):
+its status and basis as recorded, and the evidence behind it, recomputed here from the
+data and the models so that a wrong number, reading or null model fails a test."""
+
+import math
+
+import pytest
+
+from brakelab.numeric import drum_brake as DR
+from brakelab.report import expected, judge
+from brakelab.report.build import evaluate
+from brakelab.report.targets import paper_value, targets
+
+DYNAMIC = [t for t in targets() if t.startswith("B.") and (
+    ".model3d" in t or t.startswith(("B.fig7", "B.fig8", "B.fig9", "B.fig10", "B.fig11",
+                                     "B.fig12", "B.fig14", "B.fig15")))]
+
+
+@pytest.fixture(scope="module")
+def rows():
+    return {r["id"]: r for r in evaluate(DYNAMIC + ["B.table1"])}
+
+
+@pytest.mark.slow
+def test_every_dynamic_claim_as_recorded(rows):
+    rec = expected.read()
+    for tid in DYNAMIC + ["B.table1"]:
+        r = rows[tid]
+        assert (r["status"], r["basis"]) == (rec[tid]["status"], rec[tid]["basis"]), tid
+        assert r["diagnosis"] != "contract", (tid, r["note"])
+
+
+@pytest.mark.slow
+def test_table1_pressure_is_table4s_3d_torque(rows):
+    # 1.555 kgf/cm^2 over the shoe's 256.56 cm^2 against T_B/(mu D_d) with 492.88 N m and
+    # mu = 0.42: the pressure is printed to 4 digits (+-0.03 %)
+    r = rows["B.table1"]
+    assert r["status"] == "pass" and r["basis"] == "derived"
+    pressure_area, n_eq4 = r["reproduced"][1], r["reproduced"][1]
+    assert "492.88" in r["note"]
+    assert pressure_area == pytest.approx(n_eq4)
+
+
+@pytest.mark.slow
+def test_braking_times_are_derived_and_their_null_model_passes_too(rows):
+    for tid, case in (("B.table4.t_B.model3d", "table4"), ("B.table5.t_B.model3d", None)):
+        r = rows[tid]
+        assert r["basis"] == "derived" and r["status"] == "pass", tid
+        n = r["null"]
+        assert n is not None and n["passes"] is True, tid   # why it is not a prediction
+        # identity E2: the simulated stop within 3 % of Eq. (3) with the same torque
+        assert abs(r["reproduced"] / n["value"] - 1) < 0.03, tid
+        if case is not None:
+            p = DR.case(case)
+            # Eq. (3) with T_R = 0: J omega / T_B, T_B the simulated steady torque
+            T = rows["B.table4.T_B.model3d"]["reproduced"]
+            assert n["value"] == pytest.approx(p["J"] * p["omega"] / T, rel=1e-9)
+    assert rows["B.fig7"]["basis"] == "derived"
+    assert rows["B.fig7"]["same_evidence"] == "B.table4.t_B.model3d"
+
+
+@pytest.mark.slow
+def test_the_reading_matrix_and_its_one_criterion(rows):
+    crit = judge.reading_criterion()
+    for tid in ("B.table3.t_B.model3d", "B.table4.t_B.model3d", "B.fig8.Kd_magnet_lever",
+                "B.fig9.Kd_at_1.25mm", "B.fig10.Kd_runout", "B.fig11.Kd_oval",
+                "B.fig12.Kd_case1", "B.fig12.Kd_case3"):
+        r = rows[tid]
+        assert r["criterion"] == crit, tid
+        prim = [x for x in r["readings"] if x["primary"]]
+        assert len(prim) == 1 and judge.is_primary(prim[0]["choices"]), tid
+        assert prim[0]["value"] == r["reproduced"], tid
+        assert prim[0]["choices"]["model"] == "two-lever", tid
+    # the SI reading of k is shown where it moves the value most: Fig. 9 at 1.25 mm
+    r = rows["B.fig9.Kd_at_1.25mm"]
+    v = {x["choices"]["contact_stiffness"]: x["value"] for x in r["readings"]
+         if x["choices"]["model"] == "two-lever"}
+    assert set(v) == set(judge.choice_values()["contact_stiffness"])
+    si = DR.simulate(DR.case("fig9", gap=1.25e-3, **DR.alternative()), t_end=0.35)
+    assert v["1.1e8 N/m^1.5 (SI)"] == pytest.approx(si.metrics["Kd_max"], rel=1e-9)
+    assert v["1.1e8 N/m^1.5 (SI)"] != pytest.approx(v["1.1e5 N/mm^1.5 (printed, p in mm)"])
+
+
+@pytest.mark.slow
+def test_k_claims_are_a_finding_not_a_missing_datum(rows):
+    for tid in ("B.fig9.Kd_at_1.25mm", "B.fig12.Kd_case1", "B.fig12.Kd_case3"):
+        r = rows[tid]
+        assert r["status"] == "fail" and r["diagnosis"] == "bounded", tid
+    assert "three different k" in rows["B.fig9.Kd_at_1.25mm"]["detail"]
+
+
+@pytest.mark.slow
+def test_directions_name_a_null_model_that_fails(rows):
+    for tid in ("B.fig9", "B.fig9.monotonic", "B.fig10", "B.fig11", "B.fig12"):
+        r = rows[tid]
+        if r["basis"] == "predicted" and r["status"] == "pass":
+            assert r["null"]["passes"] is False, tid
+    # Fig. 10's null: the round drum's K_d, which the run-out raises
+    assert rows["B.fig10"]["null"]["value"] < float(rows["B.fig10"]["reproduced"].split()[-1])
+
+
+@pytest.mark.slow
+def test_table3_misses_where_t_B_starts(rows):
+    r = rows["B.table3.t_B.model3d"]
+    assert r["status"] == "fail" and r["diagnosis"] == "underdetermined"
+    starts = {x["choices"]["t_B_start"] for x in r["readings"]}
+    assert starts == {"first contact", "release"}
+    assert "where its t_B starts" in r["note"]
+
+
+@pytest.mark.slow
+def test_fig14_one_caliper_below_its_bound_fails_by_a_stated_rule(rows):
+    r = rows["B.fig14.F_case1"]
+    # 2 F_B = T_set / R_e: the floor of one caliper's shaft force at any angle
+    assert r["status"] == "fail" and r["rule"] == judge.rules()["overrides"]["below_bound"]
+    assert paper_value("B.fig14.F_case1") < r["reproduced"]
+    assert abs(r["rel_error"]) < targets()["B.fig14.F_case1"].tolerance   # inside it
+    assert rows["B.fig14.F_case2"]["reproduced"] < 1.0     # a pure couple: ~0 N
+    assert "fig14_case3_vs_fig12_case2" in rows["B.fig14.F_case3"]["detail"]
+
+
+@pytest.mark.slow
+def test_fig15_lower_dynamics_holds_by_construction(rows):
+    r = rows["B.fig15.lower_dynamics"]
+    assert r["basis"] == "structural" and r["status"] == "pass"
+    share = float(r["note"].split("reached ")[1].split(" of")[0])
+    assert 0 < share < 1 and math.isfinite(share)
