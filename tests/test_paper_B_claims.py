@@ -36,9 +36,18 @@ def test_table1_pressure_is_table4s_3d_torque(rows):
     # mu = 0.42: the pressure is printed to 4 digits (+-0.03 %)
     r = rows["B.table1"]
     assert r["status"] == "pass" and r["basis"] == "derived"
-    pressure_area, n_eq4 = r["reproduced"][1], r["reproduced"][1]
-    assert "492.88" in r["note"]
-    assert pressure_area == pytest.approx(n_eq4)
+    from brakelab.numeric import closed_form as cf
+    from brakelab.numeric.closed_form_case import input_set
+    from brakelab.report.claims.paper_B_closed_form import table1
+
+    d = table1()["TKT-300"]
+    n_eq4 = cf.drum_normal_force(paper_value("B.table4.T_B.model3d"), input_set("table4")["mu"],
+                                 d["diameter"])
+    assert r["reproduced"][1] == pytest.approx(d["pad_pressure"] * d["contact_area"])
+    assert r["reproduced"][1] == pytest.approx(n_eq4, rel=3e-4)
+    # with Table 1's own torque setting it would not agree within the printed digits
+    n_set = cf.drum_normal_force(d["braking_torque"], input_set("table4")["mu"], d["diameter"])
+    assert abs(r["reproduced"][1] / n_set - 1) > 3e-3
 
 
 @pytest.mark.slow
