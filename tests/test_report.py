@@ -282,7 +282,10 @@ def test_reproduce_prints_a_short_summary(tmp_path):
     n = len(doc["claims"])     # B.eq1, B.eq10-B.eq19 and B.eq12/13.derivation
     assert n >= 10 and lines == console_lines(doc, tmp_path / "r")
     s = doc["summary"]
-    assert lines[0].startswith(f"brakelab reproduce: {n} claims: {s['pass']} pass")
+    # the headline and the verdicts lead, then the counts
+    assert lines[0] == f"brakelab reproduce: {s['headline']}"
+    assert lines[1].startswith(f"  {s['verdicts'][0]['part']}: {s['verdicts'][0]['verdict']}")
+    assert any(x.startswith(f"{n} claims: {s['pass']} pass") for x in lines[:8])
     assert "report.md" in lines[-1] and len(lines) <= 30
 
 
