@@ -14,7 +14,6 @@ people: the counts first, one narrow table per paper, the details below it.
 from __future__ import annotations
 
 import io
-import math
 import re
 import traceback
 from pathlib import Path

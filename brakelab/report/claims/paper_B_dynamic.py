@@ -815,11 +815,6 @@ def fig10_11(ctx):
             f"Bound: K_d <= {b['Kd_bound']:.3f} against the paper's {paper}."
         )
 
-    k_crit = (
-        "the printed unit applied to the penetration in the solver's unit (mm), as ADAMS "
-        "reads force/length**e: data/tkt300.toml [brake]"
-    )
-
     note = (
         "K_d of the friction moment (the figure's quantity), max T_B / static T_B, the worst "
         "of 12 phases of the drum at the release (range {:.3f}-{:.3f}). "
