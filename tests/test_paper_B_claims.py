@@ -134,3 +134,28 @@ def test_fig15_lower_dynamics_holds_by_construction(rows):
     assert r["basis"] == "structural" and r["status"] == "pass"
     share = float(r["note"].split("reached ")[1].split(" of")[0])
     assert 0 < share < 1 and math.isfinite(share)
+
+
+def test_table5_numbers_are_data_and_its_prose_a_template():
+    """The numbers function without a simulation: a run with known metrics gives Eq. (3)'s
+    time J omega / T_B (T_R = 0), the delay, R_e = (R_o + R_i)/2; the template fills."""
+    from types import SimpleNamespace
+
+    from brakelab.report import prose
+    from brakelab.report.claims import paper_B_dynamic as PB
+
+    r = SimpleNamespace(
+        metrics={"braking_time": 1.7, "t_stop": 1.75, "T_B_steady": 490.0,
+                 "F_N_steady": 4300.0, "F_B_steady": 1806.0},
+        params={"J": 10.0, "omega": 70.0, "T_R": 0.0, "T_set": 490.33, "R_o": 0.155,
+                "R_i": 0.115})
+    mbs = {"claims": {"B.table5.t_B.model3d": 1.8, "B.table5.F_N.model3d": 4400.0,
+                      "B.table5.F_B.model3d": 1848.0}, "t_contact": 0.1}
+    n = PB.table5_numbers(r, mbs)
+    assert n["t_B_eq3"] == pytest.approx(10.0 * 70.0 / 490.0)
+    assert n["delay_pct"] == pytest.approx(100 * (1.7 / (700 / 490) - 1))
+    assert n["R_e"] == pytest.approx(0.135)
+    assert n["t_B_mbs"] == 1.8 and n["T_set"] == 490.33
+    note = prose.fill("paper_B_disc", "B.table5.F_N.model3d.note", T_set=n["T_set"],
+                      R_e=n["R_e"])
+    assert "490.33 N m" in note and "R_e = 0.135 m" in note

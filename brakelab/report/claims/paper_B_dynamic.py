@@ -1144,51 +1144,62 @@ def _table5_contact(r):
     )
 
 
+def table5_numbers(r, mbs) -> dict:
+    """Table 5 (3-D)'s numbers, as data: from the lumped run ``r`` (``_disc("table5")``)
+    and the multibody evidence ``mbs`` (``disc_brake_mbs.evidence()``). Times [s], forces
+    [N], the torque setting [N*m], R_e [m]."""
+    m = r.metrics
+    t_eq3 = _closed_tb(r.params, m["T_B_steady"])
+    return {
+        "t_B": m["braking_time"], "t_stop": m["t_stop"], "t_B_eq3": t_eq3,
+        "delay_pct": 100 * (m["braking_time"] / t_eq3 - 1),
+        "t_B_mbs": mbs["claims"]["B.table5.t_B.model3d"], "t_contact_mbs": mbs["t_contact"],
+        "F_N": m["F_N_steady"], "F_B": m["F_B_steady"],
+        "F_N_mbs": mbs["claims"]["B.table5.F_N.model3d"],
+        "F_B_mbs": mbs["claims"]["B.table5.F_B.model3d"],
+        "T_set": r.params["T_set"], "R_e": DB.R_e(r.params),
+    }
+
+
 @claim("B.table5.t_B.model3d", "B.table5.F_N.model3d", "B.table5.F_B.model3d")
 def table5(ctx):
+    from brakelab.report.prose import fill
+
     r = _disc("table5")
-    m = r.metrics
-    tb_cf = _closed_tb(r.params, m["T_B_steady"])
+    n = table5_numbers(r, _dmbs())
+
+    def text(key, **more):
+        return fill("paper_B_disc", key, **more)
+
+    eq3 = {"name": "Eq. (3) with the simulated torque (no engagement dynamics)",
+           "value": n["t_B_eq3"]}
     return {
         "B.table5.t_B.model3d": Result(
-            None,
-            None,
-            f"Simulated braking time from the first pad contact, "
-            f"{100 * (m['braking_time'] / tb_cf - 1):+.2f} % against Eq. (3) with the "
-            f"simulated torque ({tb_cf:.4f} s). Not a prediction: Eq. (3) with the same "
-            "torque, a brake without engagement dynamics, passes too; the braking time "
-            "follows from the torque setting (derived).",
+            None, None,
+            text("B.table5.t_B.model3d.note", delay_pct=n["delay_pct"], t_B_eq3=n["t_B_eq3"]),
             "derived",
             readings=[
-                dict(name="lumped, from first contact", value=m["braking_time"],
+                dict(name="lumped, from first contact", value=n["t_B"],
                      choices={"model": "lumped", "t_B_start": "first contact"}),
-                dict(name="lumped, from release", value=m["t_stop"],
+                dict(name="lumped, from release", value=n["t_stop"],
                      choices={"model": "lumped", "t_B_start": "release"}),
-                dict(name=DISC_MBS_READING + ", from first contact",
-                     value=_dmbs()["claims"]["B.table5.t_B.model3d"],
+                dict(name=DISC_MBS_READING + ", from first contact", value=n["t_B_mbs"],
                      choices={"model": "rebuilt SIME 45K", "t_B_start": "first contact"}),
             ],
-            null={"name": "Eq. (3) with the simulated torque (no engagement dynamics)",
-                  "value": tb_cf},
-            detail=f"Eq. (3) with the simulated torque gives {tb_cf:.4f} s. "
-            f"With the paper's elements the pads touch at {_dmbs()['t_contact']:.4f} s. "
-            + _table5_contact(r) + _audit(r),
+            null=eq3,
+            detail=text("B.table5.t_B.model3d.detail", t_B_eq3=n["t_B_eq3"],
+                        t_contact_mbs=n["t_contact_mbs"], contact=_table5_contact(r),
+                        audit=_audit(r)),
         ),
         "B.table5.F_N.model3d": Result(
-            m["F_N_steady"],
-            None,
-            "Simulated steady normal force on a pad, set by the preload solved from the "
-            "490.33 N m setting (Eq. (5), R_e = 0.135 m).",
-            "derived",
-            readings=_disc_readings(m["F_N_steady"], "B.table5.F_N.model3d"),
-            detail="With the paper's elements the steel pins share the spring's force "
-            "unequally between the pads (statically indeterminate) and the distributed "
-            "contact's mean radius is the annulus' area mean: pad a's force is the reading.",
+            n["F_N"], None,
+            text("B.table5.F_N.model3d.note", T_set=n["T_set"], R_e=n["R_e"]), "derived",
+            readings=_disc_readings(n["F_N"], "B.table5.F_N.model3d"),
+            detail=text("B.table5.F_N.model3d.detail"),
         ),
         "B.table5.F_B.model3d": Result(
-            m["F_B_steady"], None, "Simulated steady friction force on a pad, mu times the "
-            "normal force set by the torque setting.", "derived",
-            readings=_disc_readings(m["F_B_steady"], "B.table5.F_B.model3d"),
+            n["F_B"], None, text("B.table5.F_B.model3d.note"), "derived",
+            readings=_disc_readings(n["F_B"], "B.table5.F_B.model3d"),
         ),
     }
 
