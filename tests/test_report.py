@@ -519,3 +519,20 @@ def test_every_tension_quotes_two_statements_and_checks_them():
     c = {t["id"]: t["check"] for t in items}
     # 3634 N over 2 x 1820.96 N: no overshoot, against Fig. 12 case 2's 1.05
     assert "K_d of 0.9978" in c["fig14_case3_vs_fig12_case2"]
+
+
+def test_the_reading_matrix_lists_every_reading_with_its_choices():
+    from brakelab.report import verdict
+
+    rows = [{"id": "K", "paper": 2.0, "readings": [
+        {"name": "a", "value": 1.2, "rel_error": -0.8, "primary": True,
+         "choices": _choices("two-lever")},
+        {"name": "b", "value": 1.9, "rel_error": -0.1, "primary": False,
+         "choices": _choices("two-lever", "1.1e8 N/m^1.5 (SI)")}]},
+        {"id": "L", "paper": 1.0, "readings": [{"name": "x", "value": 1.0}]}]
+    m = verdict.matrix(rows)
+    assert [(x["id"], x["value"], x["primary"]) for x in m] == [("K", 1.2, True),
+                                                                  ("K", 1.9, False)]
+    lines = verdict.matrix_lines(rows)
+    assert lines[0].startswith("| claim | model | contact_stiffness | t_B_start |")
+    assert "| K (primary) | two-lever |" in lines[2] and "-10.0 %" in lines[3]

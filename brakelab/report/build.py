@@ -477,6 +477,12 @@ def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction repo
                   "hold; data/paper_B/tensions.toml):", ""] + T.lines(tensions, md_text)
     lines += _summary_table(s) + ["", "## How the claims are scored", ""]
     lines += [f"- {r}" for r in RULES + judge_rules()] + [""]
+    grid = verdict.matrix_lines(rows, md_text)
+    if grid:
+        lines += ["## The reading matrix", "",
+                  "Every reading of the claims whose text leaves a choice open (the model, "
+                  "the contact stiffness's unit, where t_B starts), the primary one by the "
+                  "one criterion above; errors on the scored quantity.", ""] + grid
     fig_no = [0]
     details = []
     for paper, name in (("A", "Paper A — differential braking device"),

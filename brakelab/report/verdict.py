@@ -199,3 +199,35 @@ def console(summary: dict) -> list[str]:
     return [f"  {v['part']}: {v['verdict']} (quantitative {v['quantitative']['pass']} of "
             f"{v['quantitative']['total']}, qualitative {v['qualitative']['pass']} of "
             f"{v['qualitative']['total']})" for v in summary["verdicts"]]
+
+
+def matrix(rows: list[dict]) -> list[dict]:
+    """The reading matrix: every reading of every claim whose readings name their choices,
+    ``{"id", "paper", "choices", "value", "rel_error", "primary"}``."""
+    out = []
+    for r in rows:
+        for rd in r.get("readings", []):
+            if "choices" in rd:
+                out.append({"id": r["id"], "paper": r["paper"], "choices": rd["choices"],
+                            "value": rd["value"], "rel_error": rd["rel_error"],
+                            "primary": rd["primary"]})
+    return out
+
+
+def matrix_lines(rows: list[dict], esc=str) -> list[str]:
+    """The reading matrix as one Markdown table (claim, choices, value, error)."""
+    m = matrix(rows)
+    if not m:
+        return []
+    keys = list(dict.fromkeys(k for x in m for k in x["choices"]))
+    out = ["| claim | " + " | ".join(esc(k) for k in keys) + " | brakelab | error |",
+           "|---|" + "---|" * len(keys) + "---:|---:|"]
+    for x in m:
+        v = x["value"]
+        v = f"{v:.4g}" if isinstance(v, int | float) else esc(str(v))
+        e = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"
+        star = " (primary)" if x["primary"] else ""
+        out.append(f"| {esc(x['id'])}{star} | "
+                   + " | ".join(esc(x["choices"].get(k, "")) for k in keys)
+                   + f" | {v} | {e} |")
+    return out + [""]
