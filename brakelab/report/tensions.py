@@ -71,5 +71,6 @@ def lines(items: list[dict], esc=str) -> list[str]:
     out = []
     for t in items:
         out += [f"- **{t['kind']}** ({esc(', '.join(t['claims']))}): {esc(t['check'])}", ""]
-        out += [f"  > {esc(q)}" for q in t["quotes"]] + [""]
+        for q in t["quotes"]:       # each statement its own quote
+            out += [f"  > {esc(q)}", ""]
     return out
