@@ -6,9 +6,15 @@ reproduced, rel_error, tolerance, status, note, source, basis, figures, score, s
 diagnosis, quotes, readings, criterion, detail, latex, extra`` (see
 :class:`~brakelab.report.registry.Result`). ``rel_error`` is that of the scored quantity
 (``score``: the overshoot K_d - 1 of a dynamic coefficient, else the value); ``scored``
-gives both scored quantities. The summary counts claims by status, by basis x status
-and carries the headline ``predictions: N of M pass``. ``report.md`` is the same for
-people: the counts first, one narrow table per paper, the details below it.
+gives both scored quantities; ``null`` the null model judged (:mod:`brakelab.report.judge`),
+``same_evidence`` the claim whose evidence a claim repeats, ``rule`` the stated rule of a
+status that overrides the tolerance. The summary counts claims by status and by basis x
+status (drawings apart), and carries the headline ``quantitative predictions: N of M
+pass``, the verdicts per part and paper B's conclusions (:mod:`brakelab.report.verdict`)
+and, for a whole report, the paper's tensions (:mod:`brakelab.report.tensions`).
+``report.md`` is the same for people: the verdicts first, then the headline, the
+conclusions and tensions, the counts, the rules, the reading matrix, one narrow table per
+paper, the details below it.
 """
 
 from __future__ import annotations
@@ -345,7 +351,9 @@ RULES = [
     "**Basis**: `input` (a value the computation starts from), `structural` (true by the "
     "model's construction), `fitted` (a parameter was identified from it), `derived` (a "
     "closed-form consequence of the stated data), `predicted` (a number the dynamics could "
-    "have got wrong). The headline counts the predictions.",
+    "have got wrong). The headline counts the quantitative predictions that could have "
+    "failed, each evidence once; the drawings (brakelab's drawings against its own data) "
+    "are counted apart.",
     "**Status**: `pass` within the tolerance or by the claim's stated criterion; `fail` "
     "with a diagnosis — `bounded` (no model of the stated class reaches it with the stated "
     "inputs; the bound is given), `underdetermined` (it needs data the paper does not give; "
