@@ -79,7 +79,8 @@ def test_every_fail_has_a_diagnosis_and_says_why(reproduction):
 def test_summary_by_basis_and_status(reproduction):
     _, doc, _, _ = reproduction
     s = doc["summary"]
-    assert s == summary(doc["claims"])
+    # the summary is a function of the rows; the paper's tensions come with a whole report
+    assert {k: v for k, v in s.items() if k != "tensions"} == summary(doc["claims"])
     drawings = [c for c in doc["claims"] if targets()[c["id"]].kind == "drawing"]
     assert s["drawings"]["total"] == len(drawings) > 0        # counted apart
     assert sum(c["total"] for c in s["by_basis"].values()) == s["total"] \
