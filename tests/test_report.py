@@ -218,7 +218,8 @@ def test_report_page_scans(reproduction):
     assert lines[2].startswith("**Verdict:** paper A ")       # the verdicts lead
     assert doc["summary"]["headline"] in lines[4]
     assert lines[6].startswith("| part | verdict |")
-    assert any(x.startswith("| basis |") for x in lines[:40])
+    basis = next(i for i, x in enumerate(lines) if x.startswith("| basis |"))
+    assert basis < lines.index("## How the claims are scored")   # the counts before the rules
     for line in lines:
         if line.startswith("|"):
             assert line.count(" | ") <= 6, line[:80]   # at most 7 columns
