@@ -29,7 +29,6 @@ from brakelab.report import claim_cache, judge, verdict
 from brakelab.report.registry import BASES, STATUSES, Context, Result, registered, sentences
 from brakelab.report.targets import Target, scored, targets
 
-
 #: the judge's decision and relative error (:mod:`brakelab.report.judge`), kept by name here
 _decide = judge.decide
 _rel = judge.rel

@@ -12,6 +12,7 @@ from __future__ import annotations
 import functools
 import re
 import string
+
 from brakelab.data import data_path
 
 _HEAD = re.compile(r"^## (\S+)\s*$", re.M)

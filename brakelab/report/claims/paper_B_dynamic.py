@@ -674,7 +674,8 @@ def fig9(ctx):
             "rises at the paper's gaps 0.6 < 0.75 < 1.0 < 1.3 mm.",
             "predicted",
             figs,
-            null={"name": "a closing without impact (K_d = 1 at every gap: no rise)", "value": 1.0, "passes": False},
+            null={"name": "a closing without impact (K_d = 1 at every gap: no rise)",
+                  "value": 1.0, "passes": False},
         ),
         "B.fig9.Kd_at_1.25mm": Result(
             k[1.25],
@@ -710,7 +711,8 @@ def fig9(ctx):
             "criterion: K_d increases over the paper's gaps and its mean slope "
             "from 0.6 to 1.3 mm exceeds that from 0.3 to 0.6 mm (the evidence of B.fig9).",
             "predicted",
-            null={"name": "a closing without impact (K_d = 1 at every gap: no rise)", "value": 1.0, "passes": False},
+            null={"name": "a closing without impact (K_d = 1 at every gap: no rise)",
+                  "value": 1.0, "passes": False},
         ),
     }
 
