@@ -142,7 +142,7 @@ def test_table5_numbers_are_data_and_its_prose_a_template():
     from types import SimpleNamespace
 
     from brakelab.report import prose
-    from brakelab.report.claims import paper_B_dynamic as PB
+    from brakelab.report.claims import paper_B_disc as PB
 
     r = SimpleNamespace(
         metrics={"braking_time": 1.7, "t_stop": 1.75, "T_B_steady": 490.0,
