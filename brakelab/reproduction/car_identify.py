@@ -23,9 +23,11 @@ Which parameter groups can the reported numbers determine at all?
   with ``P_0``, ``q``, ``eta`` and the radii from the data, they fix ``i`` and
   ``C_DR`` (only the products ``eta q i R_T/(R_r R_K)`` and ``P_0`` times it are
   seen: ``q``, ``eta``, ``R_T``, ``R_r``, ``R_K``, ``i`` are not separable).
-- The decay time of the differential brake's oscillation is then *predicted*: it
-  follows from ``c / m2`` and is insensitive to the fluid volume ``V`` (the
-  pressure settles in ``beta V/(C_DR + C_U)``, well below a millisecond).
+- The decay time of the differential brake's oscillation is then computed, not used in
+  the fit: it follows from ``c / m2`` and is insensitive to the fluid volume ``V`` (the
+  pressure settles in ``beta V/(C_DR + C_U)``, well below a millisecond). The report
+  counts it as ``fitted`` all the same: its 5 % band was chosen with the paper's value in
+  view (a criterion fitted to it); the decay rate beside it depends on no band.
 """
 
 from __future__ import annotations
@@ -47,7 +49,8 @@ FIT_STANDARD = ("A.text.std_period", "A.text.std_force_amplitude",
 FREE_STANDARD = ("C_T", "m2", "F_T")
 FIT_DIFFERENTIAL = ("A.text.braking_time", "A.text.braking_distance")
 FREE_DIFFERENTIAL = ("i", "C_DR")
-#: reported numbers that are predictions (not used for fitting)
+#: reported numbers not used for fitting (the decay time: its band was chosen with the
+#: paper's value in view, so the report's basis for it is ``fitted``)
 PREDICTED = ("A.text.diff_decay_time",)
 
 _METRIC = {"A.text.std_period": "period", "A.text.std_force_amplitude": "force_amplitude",
