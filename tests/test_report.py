@@ -18,7 +18,7 @@ from brakelab.targets import Target, targets
 
 KEYS = {"id", "quantity", "unit", "paper", "reproduced", "rel_error", "tolerance", "status",
         "note", "source", "basis", "figures", "score", "scored", "diagnosis", "quotes",
-        "readings", "criterion", "detail", "latex", "extra"}
+        "readings", "criterion", "detail", "latex", "extra", "null", "same_evidence", "rule"}
 
 
 def target_ids():
@@ -79,13 +79,45 @@ def test_every_fail_has_a_diagnosis_and_says_why(reproduction):
 def test_summary_by_basis_and_status(reproduction):
     _, doc, _, _ = reproduction
     s = doc["summary"]
-    assert s == summary(doc["claims"])
-    assert sum(c["total"] for c in s["by_basis"].values()) == s["total"] == len(doc["claims"])
+    # the summary is a function of the rows; the paper's tensions come with a whole report
+    assert {k: v for k, v in s.items() if k != "tensions"} == summary(doc["claims"])
+    drawings = [c for c in doc["claims"] if targets()[c["id"]].kind == "drawing"]
+    assert s["drawings"]["total"] == len(drawings) > 0        # counted apart
+    assert sum(c["total"] for c in s["by_basis"].values()) == s["total"] \
+        == len(doc["claims"]) - len(drawings)
     for st in STATUSES:
         assert sum(c[st] for c in s["by_basis"].values()) == s[st]
-    pred = [c for c in doc["claims"] if c["basis"] == "predicted"]
-    n = sum(c["status"] == "pass" for c in pred)
-    assert s["headline"] == f"predictions: {n} of {len(pred)} pass"
+    # the headline: quantitative predictions, each evidence once
+    tg = targets()
+    pred = [c for c in doc["claims"] if c["basis"] == "predicted"
+            and tg[c["id"]].kind in ("number", "range", "table")]
+    groups = {c["same_evidence"] or c["id"] for c in pred}
+    q = s["predictions"]["quantitative"]
+    assert q["total"] == len(groups) and q["pass"] <= q["total"]
+    assert s["headline"].startswith(f"quantitative predictions: {q['pass']} of {q['total']}")
+    # the verdicts: one per part, by the rule, consistent with their counts
+    parts = [v["part"] for v in s["verdicts"]]
+    assert parts[:4] == ["paper A", "paper B closed form", "paper B drum multibody",
+                         "paper B disc multibody"]
+    for v in s["verdicts"]:
+        cell = v["quantitative"] if v["quantitative"]["total"] else v["qualitative"]
+        want = ("reproduced" if cell["total"] and cell["pass"] == cell["total"] else
+                "not reproduced" if cell["pass"] == 0 else "partially reproduced")
+        assert v["verdict"] == want, v
+    assert {c["conclusion"] for c in s["conclusions"]} >= {
+        "the disc brake is less dynamic than the drum brake", "a larger gap raises K_d",
+        "the hydraulic thruster lengthens t_B"}
+    assert len(s["tensions"]) >= 3
+
+
+@pytest.mark.slow
+def test_every_passing_prediction_names_a_failing_null_model(reproduction):
+    _, doc, _, _ = reproduction
+    pred = [c for c in doc["claims"] if c["basis"] == "predicted" and c["status"] == "pass"]
+    for c in pred:
+        assert c["null"] is not None and c["null"]["passes"] is False, c["id"]
+    # the report's own check broke no claim
+    assert not [c["id"] for c in doc["claims"] if c["diagnosis"] == "contract"]
 
 
 @pytest.mark.slow
@@ -133,8 +165,25 @@ def test_readings_side_by_side(reproduction):
         assert prim[0]["rel_error"] == pytest.approx(c["rel_error"]), tid
     # t_B from the release is later than from the first contact
     for tid in ("B.table3.t_B.model3d", "B.table4.t_B.model3d", "B.table5.t_B.model3d"):
-        r = {x["name"]: x["value"] for x in rows[tid]["readings"]}
-        assert r["from release"] > r["from first contact"], tid
+        r = {(x["choices"]["model"], x["choices"]["t_B_start"]): x["value"]
+             for x in rows[tid]["readings"]}
+        model = rows[tid]["readings"][0]["choices"]["model"]
+        assert r[model, "release"] > r[model, "first contact"], tid
+    # the reading matrix: every paper-B K_d claim names its choices, the drum's both
+    # readings of the contact stiffness and both models, the primary by the one criterion
+    from brakelab.report import judge
+
+    for tid, c in rows.items():
+        if not tid.startswith("B.") or targets()[tid].score != "overshoot":
+            continue
+        assert all("choices" in x for x in c["readings"]), tid
+        assert c["criterion"] == judge.reading_criterion(), tid
+        models = {x["choices"]["model"] for x in c["readings"]}
+        assert len(models) == 2, tid
+    for tid in ("B.fig9.Kd_at_1.25mm", "B.fig10.Kd_runout", "B.fig11.Kd_oval",
+                "B.fig12.Kd_case1", "B.fig12.Kd_case3"):
+        ks = {x["choices"]["contact_stiffness"] for x in rows[tid]["readings"]}
+        assert len(ks) == 2, tid
 
 
 @pytest.mark.slow
@@ -166,8 +215,11 @@ def test_report_page_scans(reproduction):
     _, doc, out, _ = reproduction
     text = (out / "report.md").read_text(encoding="utf-8")
     lines = text.splitlines()
-    assert doc["summary"]["headline"] in lines[2]
-    assert lines[4].startswith("| basis |")
+    assert lines[2].startswith("**Verdict:** paper A ")       # the verdicts lead
+    assert doc["summary"]["headline"] in lines[4]
+    assert lines[6].startswith("| part | verdict |")
+    basis = next(i for i, x in enumerate(lines) if x.startswith("| basis |"))
+    assert basis < lines.index("## How the claims are scored")   # the counts before the rules
     for line in lines:
         if line.startswith("|"):
             assert line.count(" | ") <= 6, line[:80]   # at most 7 columns
@@ -232,7 +284,10 @@ def test_reproduce_prints_a_short_summary(tmp_path):
     n = len(doc["claims"])     # B.eq1, B.eq10-B.eq19 and B.eq12/13.derivation
     assert n >= 10 and lines == console_lines(doc, tmp_path / "r")
     s = doc["summary"]
-    assert lines[0].startswith(f"brakelab reproduce: {n} claims: {s['pass']} pass")
+    # the headline and the verdicts lead, then the counts
+    assert lines[0] == f"brakelab reproduce: {s['headline']}"
+    assert lines[1].startswith(f"  {s['verdicts'][0]['part']}: {s['verdicts'][0]['verdict']}")
+    assert any(x.startswith(f"{n} claims: {s['pass']} pass") for x in lines[:8])
     assert "report.md" in lines[-1] and len(lines) <= 30
 
 
@@ -285,7 +340,8 @@ def test_no_closed_form_claim_is_an_automatic_erratum():
         if r["status"] == "erratum":
             assert len(r["quotes"]) == 2, r["id"]
         else:
-            assert r["id"] == "B.table1" and r["diagnosis"] == "underdetermined"
+            # Table 1's pad pressure is Table 4's 3-D torque over mu D_d and the area
+            assert r["id"] == "B.table1" and r["status"] == "pass"
 
 
 def test_reproduced_values_are_not_the_papers_numbers():
@@ -302,3 +358,183 @@ def test_record_file_is_committed_and_readable():
     assert set(rec) <= set(target_ids())
     assert all(v["status"] in STATUSES for v in rec.values())
     assert Path(expected.record_path()).name == "expected_claims.toml"
+
+
+# --- the judge: one criterion for the readings, a null model, stated overrides -----------
+def _choices(model, k="1.1e5 N/mm^1.5 (printed, p in mm)", t0="first contact"):
+    return {"model": model, "contact_stiffness": k, "t_B_start": t0}
+
+
+def test_the_primary_reading_is_the_criterions_not_the_claims():
+    from brakelab.report import judge
+
+    rd = [dict(name="mbs", value=1.3, choices=_choices("with the paper's elements")),
+          dict(name="two-lever", value=1.2, choices=_choices("two-lever")),
+          dict(name="two-lever, SI k", value=1.9,
+               choices=_choices("two-lever", "1.1e8 N/m^1.5 (SI)"))]
+    r = Result(None, None, "why", "predicted", readings=rd)
+    assert r.reproduced == 1.2 and [x["primary"] for x in r.readings] == [False, True, False]
+    assert r.criterion == judge.reading_criterion()
+    with pytest.raises(ValueError, match="criterion's to say"):
+        Result(None, None, "why", "predicted", readings=[dict(rd[0], primary=True), *rd[1:]])
+    with pytest.raises(ValueError, match="primary reading's value"):
+        Result(1.3, None, "why", "predicted", readings=rd)
+    with pytest.raises(ValueError, match="not their own"):
+        Result(None, None, "why", "predicted", readings=rd, criterion="the closest")
+    with pytest.raises(ValueError, match="unknown"):
+        Result(None, None, "why", "predicted",
+               readings=[dict(rd[1], choices=_choices("two-lever", "1 N/m"))])
+    with pytest.raises(ValueError, match="exactly one"):   # no reading takes every primary
+        Result(None, None, "why", "predicted", readings=[rd[0], rd[2]])
+
+
+def _kd_target(**kw):
+    return Target("K", "K_d", 1.5, "", "number", 0.1, "src", "overshoot", **kw)
+
+
+def test_a_passing_prediction_names_a_null_model_that_fails():
+    from brakelab.report.build import _row
+
+    t = _kd_target()
+    bare = _row(t, Result(1.51, None, "why", "predicted"))
+    assert bare["status"] == "fail" and bare["diagnosis"] == "contract"
+    assert "null model" in bare["note"]
+    # a closing without impact: no overshoot, fails by the same tolerance
+    ok = _row(t, Result(1.51, None, "why", "predicted", null={"name": "no impact",
+                                                             "value": 1.0}))
+    assert ok["status"] == "pass" and ok["null"]["passes"] is False
+    # a null model that passes too: the claim could not have failed
+    both = _row(t, Result(1.51, None, "why", "predicted",
+                          null={"name": "Eq. (3)", "value": 1.49, "passes": False}))
+    assert both["null"]["passes"] is True          # judged by the report, not the claim
+    assert both["status"] == "fail" and "passes too" in both["note"]
+    # not a prediction, or a failed one: no null model asked for
+    assert _row(t, Result(1.51, None, "why", "derived"))["status"] == "pass"
+    assert _row(t, Result(1.9, None, "why", "predicted"))["diagnosis"] is None
+
+
+def test_a_status_against_the_tolerance_needs_a_stated_rule():
+    from brakelab.report import judge
+    from brakelab.report.build import _row
+
+    r = Result(1.51, "fail", "below the bound", "derived", diagnosis="bounded")
+    row = _row(_kd_target(), r)
+    assert row["diagnosis"] == "contract" and "[judge.overrides]" in row["note"]
+    row = _row(_kd_target(override="below_bound"), r)
+    assert row["status"] == "fail" and row["diagnosis"] == "bounded"
+    assert row["rule"] == judge.rules()["overrides"]["below_bound"]
+    # a status that agrees with the tolerance needs no rule
+    assert _row(_kd_target(), Result(1.9, "fail", "w", "derived",
+                                     diagnosis="bounded"))["diagnosis"] == "bounded"
+
+
+def _r(tid, status, basis="predicted", same=None, value=None):
+    return {"id": tid, "status": status, "basis": basis, "same_evidence": same,
+            "reproduced": value}
+
+
+def test_same_evidence_is_counted_once_and_drawings_apart():
+    from brakelab.report import verdict
+
+    rows = [_r("B.table4.t_B.model3d", "pass"), _r("B.fig7", "pass", same="B.table4.t_B.model3d"),
+            _r("B.fig9", "pass"), _r("B.fig9.monotonic", "fail", same="B.fig9"),
+            _r("B.fig9.Kd_at_1.25mm", "fail"), _r("B.fig3", "pass", "input")]
+    h = verdict.headline(rows)
+    # Table 4's t_B with Fig. 7 is one quantitative evidence; Fig. 9 and its monotonic
+    # claim one qualitative one that fails with its weaker member
+    assert h["quantitative"] == {"pass": 1, "total": 2}
+    assert h["qualitative"] == {"pass": 0, "total": 1}
+    assert h["drawings"] == {"pass": 1, "total": 1}
+    s = summary(rows)
+    assert s["total"] == 5 and s["drawings"]["total"] == 1
+
+
+def test_verdict_rule_per_part():
+    from brakelab.report import verdict
+
+    drum = [_r("B.fig8.Kd_other_lever", "fail", "fitted"), _r("B.fig9.Kd_at_1.25mm", "fail"),
+            _r("B.fig10.Kd_runout", "fail")]
+    disc = [_r("B.table5.t_B.model3d", "pass"), _r("B.fig14.F_case1", "fail")]
+    cf = [_r("B.text.t_Bu1", "pass", "derived"), _r("B.eq8", "erratum", "derived")]
+    v = {x["part"]: x for x in verdict.verdicts(drum + disc + cf)}
+    assert v["paper B drum multibody"]["verdict"] == "not reproduced"
+    assert v["paper B drum multibody"]["quantitative"] == {"pass": 0, "total": 2}  # no fitted
+    assert v["paper B disc multibody"]["verdict"] == "partially reproduced"
+    assert v["paper B closed form"]["verdict"] == "reproduced"
+    assert v["paper B closed form"]["erratum"] == 1
+    for tid in targets():
+        if targets()[tid].kind != "drawing":
+            assert verdict.part_of(tid) is not None, tid   # every claim has its part
+
+
+def test_conclusions_table():
+    from brakelab.report import verdict
+
+    rows = [_r("B.fig10", "pass"), _r("B.fig10.Kd_runout", "fail", value=1.4),
+            _r("B.fig11", "pass"), _r("B.fig11.Kd_oval", "fail", value=1.5),
+            _r("B.fig14", "pass", "structural"), _r("B.fig14.F_case2", "fail", "structural"),
+            _r("B.fig14.F_case2star", "fail", "structural"),
+            _r("B.fig15.lower_dynamics", "fail")]
+    c = {x["conclusion"]: x["verdict"] for x in verdict.conclusions(rows)}
+    assert c["radial run-out raises K_d"] == "direction only"
+    assert c["ovality raises K_d more than run-out"] == "direction only"
+    assert c["two calipers at 17 deg are the best arrangement (they unload the shaft)"] \
+        == "by construction"
+    assert c["the hydraulic thruster lowers the dynamics"] == "not reproduced"
+    assert "a larger gap raises K_d" not in c       # its claims are not in the rows
+
+
+def test_prose_templates_name_their_fields(tmp_path, monkeypatch):
+    from brakelab.report import prose
+
+    (tmp_path / "prose").mkdir()
+    (tmp_path / "prose" / "x.md").write_text(
+        "## a.note\nK_d {kd:.3f} against\nthe paper's {paper}.\n\nSecond paragraph.\n"
+        "## b\nnone\n", encoding="utf-8")
+    monkeypatch.setattr(prose, "data_path", lambda name: tmp_path / name)
+    prose.templates.cache_clear()
+    try:
+        assert prose.fill("x", "a.note", kd=1.23456, paper=1.67) == \
+            "K_d 1.235 against the paper's 1.67.\n\nSecond paragraph."
+        assert prose.fill("x", "b") == "none"
+        with pytest.raises(ValueError, match="missing"):
+            prose.fill("x", "a.note", kd=1.0)
+        with pytest.raises(ValueError, match="unused"):
+            prose.fill("x", "a.note", kd=1.0, paper=1.0, extra=2)
+        with pytest.raises(KeyError, match="no template"):
+            prose.fill("x", "c")
+    finally:
+        prose.templates.cache_clear()
+
+
+def test_every_tension_quotes_two_statements_and_checks_them():
+    from brakelab.report import tensions
+
+    items = tensions.tensions()
+    assert {t["id"] for t in items} >= {"fig14_case3_vs_fig12_case2",
+                                        "table3_vs_table4_first_contact",
+                                        "eq14_vs_eq18_step_arguments"}
+    for t in items:
+        assert len(t["quotes"]) == 2 and t["quotes"][0] != t["quotes"][1], t["id"]
+        assert t["kind"] in ("erratum", "tension") and t["check"], t["id"]
+        assert set(t["claims"]) <= set(targets()), t["id"]
+    c = {t["id"]: t["check"] for t in items}
+    # 3634 N over 2 x 1820.96 N: no overshoot, against Fig. 12 case 2's 1.05
+    assert "K_d of 0.9978" in c["fig14_case3_vs_fig12_case2"]
+
+
+def test_the_reading_matrix_lists_every_reading_with_its_choices():
+    from brakelab.report import verdict
+
+    rows = [{"id": "K", "paper": 2.0, "readings": [
+        {"name": "a", "value": 1.2, "rel_error": -0.8, "primary": True,
+         "choices": _choices("two-lever")},
+        {"name": "b", "value": 1.9, "rel_error": -0.1, "primary": False,
+         "choices": _choices("two-lever", "1.1e8 N/m^1.5 (SI)")}]},
+        {"id": "L", "paper": 1.0, "readings": [{"name": "x", "value": 1.0}]}]
+    m = verdict.matrix(rows)
+    assert [(x["id"], x["value"], x["primary"]) for x in m] == [("K", 1.2, True),
+                                                                  ("K", 1.9, False)]
+    lines = verdict.matrix_lines(rows)
+    assert lines[0].startswith("| claim | model | contact_stiffness | t_B_start |")
+    assert "| K (primary) | two-lever |" in lines[2] and "-10.0 %" in lines[3]

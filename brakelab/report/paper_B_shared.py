@@ -96,6 +96,9 @@ MODEL_CRITERION = (
     "multibody model's identification ends at its bounds"
 )
 MBS_READING = "with the paper's elements (drum-brake-mbs)"
+#: the two readings of the printed contact stiffness (data/targets.toml [judge.readings])
+PRINTED_K = "1.1e5 N/mm^1.5 (printed, p in mm)"
+SI_K = "1.1e8 N/m^1.5 (SI)"
 
 
 @functools.cache
@@ -108,10 +111,18 @@ def _mbs_reading(cid):
     return dict(name=MBS_READING, value=_mbs()["claims"][cid])
 
 
-def _kd_readings(value, cid):
-    """The two-lever model (primary) and the multibody model's value of a K_d claim."""
-    return [dict(name="two-lever model (drum-brake)", value=value, primary=True),
-            _mbs_reading(cid)]
+def _kd_readings(value, cid, si=None):
+    """A TKT-300 K_d claim's readings: the two-lever model with the printed k, with the SI
+    reading of k (``si``, its own lever values, data/tkt300.toml [alternatives]) where
+    computed, and the model with the paper's elements (printed k)."""
+    out = [dict(name="two-lever model (drum-brake)", value=value,
+                choices=_choice("two-lever"))]
+    if si is not None:
+        out.append(dict(name="two-lever model, k in SI (its own lever values)", value=si,
+                        choices=_choice("two-lever", k=SI_K)))
+    out.append(dict(name=MBS_READING, value=_mbs()["claims"][cid],
+                    choices=_choice("with the paper's elements")))
+    return out
 
 
 def _ablation_text():
@@ -225,6 +236,26 @@ def _tb_readings(m) -> list[dict]:
     ]
 
 
+def _choice(model, start=None, k=PRINTED_K):
+    out = {"model": model, "contact_stiffness": k}
+    if start is not None:
+        out["t_B_start"] = start
+    return out
+
+
+def _tb_matrix(m, cid):
+    """A TKT-300 braking time's readings: two-lever from the first contact and from the
+    release, the model with the paper's elements from the first contact (its evidence)."""
+    return [
+        dict(name="two-lever, from first contact", value=m["braking_time"],
+             choices=_choice("two-lever", "first contact")),
+        dict(name="two-lever, from release", value=m["t_stop"],
+             choices=_choice("two-lever", "release")),
+        dict(name=MBS_READING + ", from first contact", value=_mbs()["claims"][cid],
+             choices=_choice("with the paper's elements", "first contact")),
+    ]
+
+
 @functools.cache
 def _convergence(name):
     c = DR.convergence(DR.case(name))
@@ -254,8 +285,9 @@ def _dmbs():
 
 
 def _disc_readings(value, cid, name="lumped model (disc-brake)"):
-    return [dict(name=name, value=value, primary=True),
-            dict(name=DISC_MBS_READING, value=_dmbs()["claims"][cid])]
+    return [dict(name=name, value=value, choices={"model": "lumped"}),
+            dict(name=DISC_MBS_READING, value=_dmbs()["claims"][cid],
+                 choices={"model": "rebuilt SIME 45K"})]
 
 
 def _disc_ablation_rows():

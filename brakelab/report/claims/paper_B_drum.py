@@ -14,9 +14,7 @@ from brakelab.numeric import drum_brake as DR
 from brakelab.plots import drum_brake as P
 from brakelab.report.paper_B_shared import (
     FITTED,
-    MODEL_CRITERION,
     PHASES,
-    TB_CRITERION,
     TB_DEF,
     _ablation_detail,
     _ablation_rows,
@@ -30,8 +28,7 @@ from brakelab.report.paper_B_shared import (
     _kd_readings,
     _lost,
     _mbs,
-    _mbs_reading,
-    _tb_readings,
+    _tb_matrix,
     _wit,
     _wit_text,
 )
@@ -92,8 +89,9 @@ def fig7_8(ctx):
             f"t_B = {tb:.3f} s, T_B = {T:.1f} N m",
             "pass" if ok7 else "fail",
             "criterion: curve rises over the gap and the force rise, then constant; "
-            "t_B within 10 % of the paper's. " + _audit(r),
-            "predicted",
+            "t_B within 10 % of the paper's (the evidence of B.table4.t_B.model3d, derived "
+            "as it is). " + _audit(r),
+            "derived",
             f7,
         ),
         "B.fig8": Result(
@@ -113,7 +111,6 @@ def fig7_8(ctx):
             "fitted",
             diagnosis="model",
             readings=_kd_readings(m["Kd"]["lever1"], "B.fig8.Kd_magnet_lever"),
-            criterion=MODEL_CRITERION,
             detail=FITTED + "." + _identification_detail(),
         ),
         "B.fig8.Kd_other_lever": Result(
@@ -128,20 +125,23 @@ def fig7_8(ctx):
             "fitted",
             diagnosis="bounded",
             readings=_kd_readings(m["Kd"]["lever2"], "B.fig8.Kd_other_lever"),
-            criterion=MODEL_CRITERION,
             detail=FITTED + " (the grid search minimises the larger relative deviation of "
             "the two K_d; data/tkt300.toml: only m_L <= 2 kg fits both, an effective lever "
             "mass, since without the shoe bushings only part of the lever takes part in "
             "the impact)." + _identification_detail(),
         ),
         "B.table4.t_B.model3d": Result(
-            tb,
+            None,
             None,
             f"Simulated braking time from the first contact, {100 * (tb / tb_cf - 1):.2f} % "
-            "longer than Eq. (3) with the simulated torque.",
-            "predicted",
-            readings=[*_tb_readings(m), _mbs_reading("B.table4.t_B.model3d")],
-            criterion=TB_CRITERION + "; " + MODEL_CRITERION,
+            f"longer than Eq. (3) with the simulated torque ({tb_cf:.4f} s). Not a "
+            "prediction: Eq. (3) with the same torque, a brake without engagement dynamics, "
+            "passes too, and identity E2 fixes the rest within 3 %; the braking time follows "
+            "from the torque setting (derived).",
+            "derived",
+            readings=_tb_matrix(m, "B.table4.t_B.model3d"),
+            null={"name": "Eq. (3) with the simulated torque (no engagement dynamics)",
+                  "value": tb_cf},
             detail=TB_DEF.format(m["t_contact"])
             + f"Eq. (3) with the simulated steady torque gives {tb_cf:.4f} s, the "
             f"simulation {100 * (tb / tb_cf - 1):.2f} % more (3 % rule: "
@@ -198,6 +198,16 @@ def fig9(ctx):
     ab = ctx.table("drum_ablation", ["step", *(f"Kd_{1e3 * x:g}mm" for x in ab_gaps),
                                      "t_contact_s", "t_B_s", "energy_residual"], ab_rows)
     w = _wit("B.fig9.Kd_at_1.25mm", "k")
+    si = _drum("fig9", t_end=0.35, gap=1.25e-3, **DR.alternative()).metrics["Kd_max"]
+    three_k = (
+        f"The paper prints k; only its unit is ambiguous. With its SI reading the two-lever "
+        f"model gives {si:.3f}; with the paper's elements this value needs k = "
+        f"{_e(w['needed'])} N/m^1.5, Fig. 12 case 1 "
+        f"{_e(_wit('B.fig12.Kd_case1', 'k')['needed'])} and case 3 "
+        f"{_e(_wit('B.fig12.Kd_case3', 'k')['needed'])}: three claims of one brake need "
+        "three different k, so no reading of the printed k reaches them together (a "
+        "finding: bounded, not underdetermined). "
+    )
     return {
         "B.fig9": Result(
             [round(x, 3) for x in kd],
@@ -207,6 +217,8 @@ def fig9(ctx):
             "rises at the paper's gaps 0.6 < 0.75 < 1.0 < 1.3 mm.",
             "predicted",
             figs,
+            null={"name": "a closing without impact (K_d = 1 at every gap: no rise)",
+                  "value": 1.0, "passes": False},
         ),
         "B.fig9.Kd_at_1.25mm": Result(
             k[1.25],
@@ -217,11 +229,10 @@ def fig9(ctx):
             f"stiffness k = {_e(w['needed'])} N/m^1.5 (the two readings of its printed unit: "
             f"{_e(w['plausible_range'][0])} and {_e(w['plausible_range'][1])}).",
             "predicted",
-            diagnosis="underdetermined" if w["plausible"] else "bounded",
+            diagnosis="bounded",
             figures=[ab],
-            readings=_kd_readings(k[1.25], "B.fig9.Kd_at_1.25mm"),
-            criterion=MODEL_CRITERION,
-            detail=_ablation_detail() + _ablation_text() + " "
+            readings=_kd_readings(k[1.25], "B.fig9.Kd_at_1.25mm", si=si),
+            detail=three_k + _ablation_detail() + _ablation_text() + " "
             + _wit_text("B.fig9.Kd_at_1.25mm") + "Two-lever model: the "
             "model's K_d grows with the magnet lever's closing speed at contact, "
             f"K_d(1.25)/K_d(0.75) = {k[1.25] / k[0.75]:.2f} against the paper's "
@@ -241,8 +252,10 @@ def fig9(ctx):
             f"{(k[0.6] - k[0.3]) / 0.3:.2f}/mm",
             "pass" if (mono and rapid) else "fail",
             "criterion: K_d increases over the paper's gaps and its mean slope "
-            "from 0.6 to 1.3 mm exceeds that from 0.3 to 0.6 mm.",
+            "from 0.6 to 1.3 mm exceeds that from 0.3 to 0.6 mm (the evidence of B.fig9).",
             "predicted",
+            null={"name": "a closing without impact (K_d = 1 at every gap: no rise)",
+                  "value": 1.0, "passes": False},
         ),
     }
 
@@ -317,11 +330,7 @@ def fig10_11(ctx):
         )
 
     def readings(k_model, b2, cid):
-        return [
-            dict(name="k as printed, N/mm^1.5 with p in mm", value=k_model, primary=True),
-            dict(name="k in SI, 1.1e8 N/m^1.5 (its own lever values)", value=b2["model_worst"]),
-            _mbs_reading(cid),
-        ]
+        return _kd_readings(k_model, cid, si=b2["model_worst"])
 
     def why(b, paper):
         t = b["terms"]
@@ -347,11 +356,6 @@ def fig10_11(ctx):
             f"Bound: K_d <= {b['Kd_bound']:.3f} against the paper's {paper}."
         )
 
-    k_crit = (
-        "the printed unit applied to the penetration in the solver's unit (mm), as ADAMS "
-        "reads force/length**e: data/tkt300.toml [brake]"
-    )
-
     note = (
         "K_d of the friction moment (the figure's quantity), max T_B / static T_B, the worst "
         "of 12 phases of the drum at the release (range {:.3f}-{:.3f}). "
@@ -367,7 +371,6 @@ def fig10_11(ctx):
             "predicted",
             diagnosis="bounded",
             readings=readings(k_model, b2, cid),
-            criterion=k_crit + "; " + MODEL_CRITERION,
             detail=why(b, paper) + other(b2, paper) + "brakelab: "
             + note.format(min(rng), max(rng)) + _mbs_surface(cid),
         )
@@ -379,6 +382,8 @@ def fig10_11(ctx):
             "criterion: run-out raises the peak friction moment. " + _audit(r0, re),
             "predicted",
             f10,
+            null={"name": "a drum whose run-out the shoes do not feel (K_d of the round "
+                  "drum)", "value": round(k0, 4), "passes": False},
         ),
         "B.fig10.Kd_runout": bounded("B.fig10.Kd_runout", ke, be, be2, rng_e),
         "B.fig11": Result(
@@ -387,6 +392,8 @@ def fig10_11(ctx):
             "criterion: ovality raises the peak friction moment. " + _audit(ro),
             "predicted",
             f11,
+            null={"name": "a drum whose ovality the shoes do not feel (K_d of the round "
+                  "drum)", "value": round(k0, 4), "passes": False},
         ),
         "B.fig11.Kd_oval": bounded("B.fig11.Kd_oval", ko, bo, bo2, rng_o),
     }

@@ -11,8 +11,6 @@ import numpy as np
 from brakelab.numeric import drum_brake as DR
 from brakelab.numeric import engagement as E
 from brakelab.report.paper_B_shared import (
-    MODEL_CRITERION,
-    TB_CRITERION,
     TB_DEF,
     _ablation_text,
     _audit,
@@ -20,8 +18,7 @@ from brakelab.report.paper_B_shared import (
     _convergence,
     _drum,
     _lost,
-    _mbs_reading,
-    _tb_readings,
+    _tb_matrix,
     _wit_text,
 )
 from brakelab.report.registry import Result, claim
@@ -134,13 +131,14 @@ def table3(ctx):
         "B.table3.t_B.model3d": Result(
             tb,
             None,
-            f"Simulated braking time from the first contact at {m['t_contact']:.3f} s; by the "
-            f"braking-impulse identity E2 the paper's {paper_tb} s needs the first contact at "
-            f"{c3:.3f} s after the release, an instant the paper does not give.",
+            f"Simulated braking time from the first contact at {m['t_contact']:.3f} s "
+            f"({m['t_stop']:.4f} s from the release); the datum the paper does not give is "
+            "where its t_B starts: counted from the first contact, identity E2 asks for that "
+            f"contact {c3:.3f} s after the release, earlier than Table 4's at the same gap "
+            "(a tension of the paper, checked in the report).",
             "predicted",
             diagnosis="underdetermined",
-            readings=[*_tb_readings(m), _mbs_reading("B.table3.t_B.model3d")],
-            criterion=TB_CRITERION + "; " + MODEL_CRITERION,
+            readings=_tb_matrix(m, "B.table3.t_B.model3d"),
             detail=_table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need) + ". "
             + _wit_text("B.table3.t_B.model3d") + _ablation_text(),
         ),

@@ -9,10 +9,9 @@ from __future__ import annotations
 import numpy as np
 
 from brakelab.numeric import disc_brake_mbs as MD
+from brakelab.numeric import drum_brake as DR
 from brakelab.plots import drum_brake as P
 from brakelab.report.paper_B_shared import (
-    DISC_CRITERION,
-    MODEL_CRITERION,
     _ablation_text,
     _audit,
     _disc,
@@ -85,12 +84,19 @@ def fig12(ctx):
         )
 
     def drum_diag(cid):
-        return "underdetermined" if _wit(cid, "k")["plausible"] else "bounded"
+        # the paper prints k (only its unit is ambiguous) and Fig. 9 and the two cases
+        # need three different k: a finding, not a missing datum
+        return "bounded"
+
+    si_kd = {cid: _drum(case, **DR.alternative()).metrics["Kd_torque"]
+             for cid, case in (("B.fig12.Kd_case1", "fig12_case1"),
+                               ("B.fig12.Kd_case3", "fig12_case3"))}
 
     k1, k3 = (_wit(f"B.fig12.Kd_case{c}", "k")["needed"] for c in (1, 3))
     one_k = (
         f"The two cases need different contact stiffnesses (case 1 {_e(k1)}, case 3 "
-        f"{_e(k3)} N/m^1.5): with the paper's elements no single k gives both. "
+        f"{_e(k3)} N/m^1.5), and Fig. 9 a third: with the paper's elements no single k "
+        "gives them (the paper prints k; only its unit is ambiguous: a finding). "
     )
 
     def drum_detail(cid):
@@ -98,7 +104,7 @@ def fig12(ctx):
 
     def drum_result(cid, value):
         return Result(value, None, drum(cid), "predicted", diagnosis=drum_diag(cid),
-                      readings=_kd_readings(value, cid), criterion=MODEL_CRITERION,
+                      readings=_kd_readings(value, cid, si=si_kd[cid]),
                       detail=drum_detail(cid))
     disc = (
         "K_d of the braking torque, max T_B / static T_B; the pads touch together and the "
@@ -131,7 +137,7 @@ def fig12(ctx):
     def disc_result(cid, value):
         return Result(value, None, disc_note(cid), "predicted",
                       diagnosis=disc_diag(cid), figures=[disc_tab],
-                      readings=_disc_readings(value, cid), criterion=DISC_CRITERION,
+                      readings=_disc_readings(value, cid),
                       detail=n + " " + _disc_ablation_detail() + _disc_wit_text(cid)
                       + f"Multibody energy residual max {_dmbs()['audit']['energy_residual']:.1e}.")
     return {
@@ -142,6 +148,8 @@ def fig12(ctx):
             "input sets (cases 2 < 1, 4 < 3). " + _audit(c1, c2, c3, c4),
             "predicted",
             figs,
+            null={"name": "closings without impact (K_d = 1 in both brakes: not below)",
+                  "value": [1.0, 1.0, 1.0, 1.0], "passes": False},
         ),
         "B.fig12.Kd_case1": drum_result("B.fig12.Kd_case1", k[0]),
         "B.fig12.Kd_case2": disc_result("B.fig12.Kd_case2", k[1]),

@@ -75,6 +75,13 @@ def _eps_needed(a, b):
     return float("nan") if need is None else need
 
 
+def _step_share(t, t2):
+    """The share of a STEP from 0 at t = 0 to 1 at ``t2`` reached at ``t`` (Eq. (18),
+    with the corrected middle branch)."""
+    z = min(max(t / t2, 0.0), 1.0)
+    return z * z * (3 - 2 * z)
+
+
 @claim("B.fig15", "B.fig15.braking_time_increase", "B.fig15.lower_dynamics")
 def fig15(ctx):
     a = _drum("fig15", actuator="magnet")
@@ -130,7 +137,11 @@ def fig15(ctx):
         "B.fig15.lower_dynamics": Result(
             f"peak shoe friction {fb:.0f} N vs {fa:.0f} N",
             "pass" if fb < fa else "fail",
-            "criterion: peak friction force on a shoe lower with the thruster.",
-            "predicted",
+            "criterion: peak friction force on a shoe lower with the thruster. By "
+            "construction: the thruster's force is a STEP over 0.37 s and the drum stops "
+            f"{b.metrics['t_stop']:.3f} s after the release, when it has reached "
+            f"{_step_share(b.metrics['t_stop'], 0.37):.2f} of its full value, so its "
+            "peak is lower whatever the dynamics (structural).",
+            "structural",
         ),
     }
