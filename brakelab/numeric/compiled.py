@@ -99,7 +99,65 @@ def outputs(ts, ys, P):
     return out
 '''
 
-_INTEGRATOR = '''
+#: scipy RK45's Dormand-Prince 5(4) pair, written once: the argument of each stage
+#: k2..k6 from the earlier ones, the 5th-order solution and the difference of the 5th-
+#: and the embedded 4th-order solutions (over h). :func:`stage_loop` writes each as a
+#: loop over the state's components, the arithmetic of each component that of the
+#: array expression (so the compiled integrator gives what it gave when written with
+#: numpy arrays, bit for bit)
+DOPRI = {
+    "k2": ("t + h / 5", "k1 / 5"),
+    "k3": ("t + 3 * h / 10", "3 * k1 / 40 + 9 * k2 / 40"),
+    "k4": ("t + 4 * h / 5", "44 * k1 / 45 - 56 * k2 / 15 + 32 * k3 / 9"),
+    "k5": ("t + 8 * h / 9",
+           "19372 * k1 / 6561 - 25360 * k2 / 2187 + 64448 * k3 / 6561 - 212 * k4 / 729"),
+    "k6": ("t + h",
+           "9017 * k1 / 3168 - 355 * k2 / 33 + 46732 * k3 / 5247 + 49 * k4 / 176 "
+           "- 5103 * k5 / 18656"),
+    "yn": ("t + h", "35 * k1 / 384 + 500 * k3 / 1113 + 125 * k4 / 192 - 2187 * k5 / 6784 "
+           "+ 11 * k6 / 84"),
+    "e": (None, "71 * k1 / 57600 - 71 * k3 / 16695 + 71 * k4 / 1920 - 17253 * k5 / 339200 "
+          "+ 22 * k6 / 525 - k7 / 40"),
+}
+
+
+def stage_loop(target: str, combo: str, base: str | None, indent: str = "        ") -> str:
+    """The loop that writes ``target[i] = base[i] + h * (combo)`` (``base`` None:
+    ``h * (combo)``) component by component, every ``kN`` in ``combo`` read at ``i``:
+    numba compiles a loop over scalars in a fraction of the time it takes to type and
+    lower the same array expression (each array expression, each slice assignment is a
+    function of its own for numba to compile).
+
+    >>> print(stage_loop("z", "k1 / 5", "y", indent=""))
+    z = np.empty(n)
+    for i in range(n):
+        z[i] = y[i] + h * (k1[i] / 5)
+    """
+    import re
+
+    term = re.sub(r"\bk(\d)\b", r"k\1[i]", combo)
+    rhs = f"h * ({term})" if base is None else f"{base}[i] + h * ({term})"
+    return (f"{indent}{target} = np.empty(n)\n{indent}for i in range(n):\n"
+            f"{indent}    {target}[i] = {rhs}")
+
+
+def _dopri_step() -> str:
+    """The body of one Dormand-Prince attempt in :data:`_INTEGRATOR` (stages k2..k7, the
+    new state ``yn`` and the error ``e``), from :data:`DOPRI`."""
+    lines = []
+    for k in ("k2", "k3", "k4", "k5", "k6"):
+        at, combo = DOPRI[k]
+        lines.append(stage_loop("z", combo, "y"))
+        lines.append(f"        {k} = rhs({at}, z, P, TR)")
+    lines.append(stage_loop("yn", DOPRI["yn"][1], "y"))
+    lines.append("        k7 = rhs(t + h, yn, P, TR)")
+    lines.append("        nfev += 6")
+    lines.append("        # difference of the 5th- and the embedded 4th-order solutions")
+    lines.append(stage_loop("e", DOPRI["e"][1], None))
+    return "\n".join(lines)
+
+
+_INTEGRATOR = """
 
 
 @njit(cache=True)
@@ -112,12 +170,47 @@ def _norm(e, y, y1, rtol, atol):
 
 
 @njit(cache=True)
-def _hermite(th, h, y0, f0, y1, f1):
+def _hermite_at(th, h, y0, f0, y1, f1, i):
     h00 = (1 + 2 * th) * (1 - th) ** 2
     h10 = th * (1 - th) ** 2
     h01 = th * th * (3 - 2 * th)
     h11 = th * th * (th - 1)
-    return h00 * y0 + h10 * h * f0 + h01 * y1 + h11 * h * f1
+    return h00 * y0[i] + h10 * h * f0[i] + h01 * y1[i] + h11 * h * f1[i]
+
+
+@njit(cache=True)
+def _hermite(th, h, y0, f0, y1, f1):
+    n = y0.shape[0]
+    out = np.empty(n)
+    for i in range(n):
+        out[i] = _hermite_at(th, h, y0, f0, y1, f1, i)
+    return out
+
+
+@njit(cache=True)
+def _grow(ts, ys, k, cap):
+    ts2 = np.empty(cap)
+    ys2 = np.empty((ys.shape[0], cap))
+    for j in range(k):
+        ts2[j] = ts[j]
+        for i in range(ys.shape[0]):
+            ys2[i, j] = ys[i, j]
+    return ts2, ys2
+
+
+@njit(cache=True)
+def _keep(ts, ys, k, t, y):
+    ts[k] = t
+    for i in range(y.shape[0]):
+        ys[i, k] = y[i]
+
+
+@njit(cache=True)
+def _mean_sq(a, sc):
+    s = 0.0
+    for i in range(a.shape[0]):
+        s += (a[i] / sc[i]) ** 2
+    return s / a.shape[0]
 
 
 @njit(cache=True)
@@ -125,24 +218,30 @@ def integrate(t0, T, y0, P, TR, rtol, atol, max_step, ev_i, ev_level, max_steps,
     n = y0.shape[0]
     cap = 4096
     ts = np.empty(cap)
-    ys = np.empty((cap, n))
+    ys = np.empty((n, cap))
     t = t0
     y = y0.copy()
     f = rhs(t, y, P, TR)
     nfev = 1
-    ts[0] = t
-    ys[0] = y
+    _keep(ts, ys, 0, t, y)
     k = 1
     # first step: scipy's select_initial_step (Hairer, Norsett, Wanner II.4) for order 5
-    sc = atol + np.abs(y) * rtol
-    d0 = np.sqrt(np.mean((y / sc) ** 2))
-    d1 = np.sqrt(np.mean((f / sc) ** 2))
+    sc = np.empty(n)
+    for i in range(n):
+        sc[i] = atol[i] + abs(y[i]) * rtol
+    d0 = np.sqrt(_mean_sq(y, sc))
+    d1 = np.sqrt(_mean_sq(f, sc))
     h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
     h0 = min(h0, T - t0)
-    y1 = y + h0 * f
+    y1 = np.empty(n)
+    for i in range(n):
+        y1[i] = y[i] + h0 * f[i]
     f1 = rhs(t + h0, y1, P, TR)
     nfev += 1
-    d2 = np.sqrt(np.mean(((f1 - f) / sc) ** 2)) / h0
+    df = np.empty(n)
+    for i in range(n):
+        df[i] = f1[i] - f[i]
+    d2 = np.sqrt(_mean_sq(df, sc)) / h0
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = max(1e-6, h0 * 1e-3)
     else:
@@ -161,20 +260,7 @@ def integrate(t0, T, y0, P, TR, rtol, atol, max_step, ev_i, ev_level, max_steps,
             status = -1
             break
         k1 = f
-        k2 = rhs(t + h / 5, y + h * (k1 / 5), P, TR)
-        k3 = rhs(t + 3 * h / 10, y + h * (3 * k1 / 40 + 9 * k2 / 40), P, TR)
-        k4 = rhs(t + 4 * h / 5, y + h * (44 * k1 / 45 - 56 * k2 / 15 + 32 * k3 / 9), P, TR)
-        k5 = rhs(t + 8 * h / 9, y + h * (19372 * k1 / 6561 - 25360 * k2 / 2187
-                                         + 64448 * k3 / 6561 - 212 * k4 / 729), P, TR)
-        k6 = rhs(t + h, y + h * (9017 * k1 / 3168 - 355 * k2 / 33 + 46732 * k3 / 5247
-                                 + 49 * k4 / 176 - 5103 * k5 / 18656), P, TR)
-        yn = y + h * (35 * k1 / 384 + 500 * k3 / 1113 + 125 * k4 / 192
-                      - 2187 * k5 / 6784 + 11 * k6 / 84)
-        k7 = rhs(t + h, yn, P, TR)
-        nfev += 6
-        # difference of the 5th- and the embedded 4th-order solutions
-        e = h * (71 * k1 / 57600 - 71 * k3 / 16695 + 71 * k4 / 1920 - 17253 * k5 / 339200
-                 + 22 * k6 / 525 - k7 / 40)
+{step}
         err = _norm(e, y, yn, rtol, atol)
         if err < 1.0:
             fac = 10.0 if err == 0 else min(10.0, max(0.2, 0.9 * err ** -0.2))
@@ -188,22 +274,17 @@ def integrate(t0, T, y0, P, TR, rtol, atol, max_step, ev_i, ev_level, max_steps,
                 a = 0.0
                 for _ in range(60):
                     m = 0.5 * (a + b)
-                    if _hermite(m, h, y, k1, yn, k7)[ev_i] - ev_level > 0:
+                    if _hermite_at(m, h, y, k1, yn, k7, ev_i) - ev_level > 0:
                         a = m
                     else:
                         b = m
                 status = 1
             if k + dense + 1 > cap:
                 cap = 2 * cap + dense + 1
-                ts2 = np.empty(cap)
-                ys2 = np.empty((cap, n))
-                ts2[:k] = ts[:k]
-                ys2[:k] = ys[:k]
-                ts, ys = ts2, ys2
+                ts, ys = _grow(ts, ys, k, cap)
             for j in range(1, dense + 1):   # points inside the step, on the interpolant
                 th = b * j / (dense + 1)
-                ts[k] = t + th * h
-                ys[k] = _hermite(th, h, y, k1, yn, k7)
+                _keep(ts, ys, k, t + th * h, _hermite(th, h, y, k1, yn, k7))
                 k += 1
             if status == 1:
                 y = _hermite(b, h, y, k1, yn, k7)
@@ -211,8 +292,7 @@ def integrate(t0, T, y0, P, TR, rtol, atol, max_step, ev_i, ev_level, max_steps,
                 y = yn
                 f = k7
             t = t + b * h
-            ts[k] = t
-            ys[k] = y
+            _keep(ts, ys, k, t, y)
             k += 1
             if status == 1:
                 break
@@ -220,8 +300,8 @@ def integrate(t0, T, y0, P, TR, rtol, atol, max_step, ev_i, ev_level, max_steps,
         else:
             h *= max(0.2, 0.9 * err ** -0.2)
             rejected = True
-    return ts[:k], ys[:k].T.copy(), status, nfev
-'''
+    return ts[:k].copy(), ys[:, :k].copy(), status, nfev
+""".replace("{step}", _dopri_step())
 
 
 def available() -> bool:
