@@ -222,29 +222,52 @@ def stage(y, h, K, c, s):
 @njit(cache=True)
 def grow1(a):
     b = np.empty(2 * a.shape[0])
-    b[:a.shape[0]] = a
+    for i in range(a.shape[0]):
+        b[i] = a[i]
     return b
 
 
 @njit(cache=True)
 def grow1i(a):
     b = np.empty(2 * a.shape[0], np.int64)
-    b[:a.shape[0]] = a
+    for i in range(a.shape[0]):
+        b[i] = a[i]
     return b
 
 
 @njit(cache=True)
 def grow2(a):
     b = np.empty((2 * a.shape[0], a.shape[1]))
-    b[:a.shape[0]] = a
+    for i in range(a.shape[0]):
+        for j in range(a.shape[1]):
+            b[i, j] = a[i, j]
     return b
 
 
 @njit(cache=True)
 def grow3(a):
     b = np.empty((2 * a.shape[0], a.shape[1], a.shape[2]))
-    b[:a.shape[0]] = a
+    for i in range(a.shape[0]):
+        for j in range(a.shape[1]):
+            for r in range(a.shape[2]):
+                b[i, j, r] = a[i, j, r]
     return b
+
+
+@njit(cache=True)
+def put(A, k, v):
+    """A[k] = v for a row v of A (a loop: numba compiles a slice assignment as a
+    function of its own, several seconds each)."""
+    for i in range(v.shape[0]):
+        A[k, i] = v[i]
+
+
+@njit(cache=True)
+def put2(A, k, M):
+    """A[k] = M for a matrix M of the 3-D A."""
+    for i in range(M.shape[0]):
+        for j in range(M.shape[1]):
+            A[k, i, j] = M[i, j]
 
 
 # scipy RK45's tableau (Dormand-Prince 5(4)): row r of RK_A makes stage r from 0..r-1
@@ -335,7 +358,7 @@ def run(y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
         for e in range(nk):
             g_old[e] = event(kinds[e], y, m, pv, aux)
         segt[nseg, 0] = t
-        segm[nseg] = m
+        put(segm, nseg, m)
         f = rhs(y, m, pv)
         h_abs = initial_step(y, f, m, pv, T, t, rtol, atol)
         nfev += 2
@@ -355,12 +378,12 @@ def run(y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
                     t_new = T
                 h = t_new - t
                 h_abs = abs(h)
-                K[0] = f
+                put(K, 0, f)
                 for r in range(1, 6):
-                    K[r] = rhs(stage(y, h, K, RK_A[r], r), m, pv)
+                    put(K, r, rhs(stage(y, h, K, RK_A[r], r), m, pv))
                 y_new = stage(y, h, K, RK_B, 6)
                 f_new = rhs(y_new, m, pv)
-                K[6] = f_new
+                put(K, 6, f_new)
                 nfev += 6
                 s = 0.0
                 for i in range(n):
@@ -398,8 +421,8 @@ def run(y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
                 sseg = grow1i(sseg)
             st[ns] = t
             sh[ns] = h
-            sy[ns] = y
-            sq[ns] = Q
+            put(sy, ns, y)
+            put2(sq, ns, Q)
             sseg[ns] = nseg
             ns += 1
             if nfev > max_nfev:
@@ -440,7 +463,7 @@ def run(y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
                     ye = dense((roots[e] - t) / h, h, y, Q)
                     ek[ne] = kinds[e]
                     et[ne] = roots[e]
-                    ey[ne] = ye
+                    put(ey, ne, ye)
                     ec[ne] = curvature(kinds[e], ye, m, pv)
                     ne += 1
             if t_term == np.inf:
