@@ -260,6 +260,18 @@ def release_force():
     return F_s0 * (1 - SF.step(t, 0, 0, t_r, 1))
 
 
+def closure(m, n_c: int, armature: bool) -> dict:
+    """What :func:`fused` puts into the model ``m`` of :func:`derive`: each contact
+    point's force (Eq. (17), ``k / n_c`` and ``d_max / n_c``) and the release force."""
+    cf = SF.contact_force()
+    sub = {}
+    for Fij, p, r in zip(m.F_c, m.pen, m.pen_rate, strict=True):
+        sub[Fij] = cf.subs({SF.p: p, SF.pdot: r, SF.k: SF.k / n_c, SF.d_max: SF.d_max / n_c},
+                           simultaneous=True)
+    sub[F_M if armature else F_b] = release_force()
+    return sub
+
+
 @derivation
 def fused(bushings: bool = True, n_c: int = 6, levercam: bool = True, armature: bool = True):
     """The right-hand side with Eq. (17) and the release substituted, and its Jacobian.
@@ -270,18 +282,15 @@ def fused(bushings: bool = True, n_c: int = 6, levercam: bool = True, armature: 
     row-major; the arguments ``(t, q, u, PARAMS, CONTACT)``.
     """
     m = derive(bushings, n_c, levercam, armature)
-    cf = SF.contact_force()
-    sub = {}
-    for Fij, p, r in zip(m.F_c, m.pen, m.pen_rate, strict=True):
-        sub[Fij] = cf.subs({SF.p: p, SF.pdot: r, SF.k: SF.k / n_c, SF.d_max: SF.d_max / n_c},
-                           simultaneous=True)
-    sub[F_M if armature else F_b] = release_force()
-    acc = [a.subs(sub) for a in m.acc]
+    sub = closure(m, n_c, armature)
+    # xreplace: a structural replacement of the symbols, the same expressions as subs
+    # (tests compare the two) at a thousandth of its time on the large accelerations
+    acc = [a.xreplace(sub) for a in m.acc]
     y = list(m.q) + list(m.u)
     N = [sum((sub[F] for F, s in zip(m.F_c, m.pad_of, strict=True) if s == i), sp.Integer(0))
          for i in range(2)]
     fric = [mu * f * _reg() for f in N]
-    outs = acc + [m.T_B.subs(sub), m.power.subs(sub)] + N + fric
+    outs = acc + [m.T_B.xreplace(sub), m.power.xreplace(sub)] + N + fric
     jac = [sp.diff(a, v) for a in acc for v in y]
     args = [t] + y + list(PARAMS) + list(CONTACT)
     return outs, jac, args, len(m.q)
@@ -312,7 +321,7 @@ def static_equations(bushings: bool = True, n_c: int = 6, levercam: bool = True,
     res = []
     for a in range(1, len(m.q)):
         e = m.generalized_forces[a] + sp.diff(m.lagrangian, m.q[a])
-        res.append(e.subs(zero_u).subs(sub).subs(omega, 1))
+        res.append(e.xreplace(zero_u).xreplace(sub).xreplace({omega: 1}))
     qs = list(m.q[1:])
     jac = [sp.diff(r, v) for r in res for v in qs]
     return res, jac, qs + [phi] + list(PARAMS) + [SF.k, SF.n], len(m.q)

@@ -362,6 +362,23 @@ def fused(bushings: bool = True, n_c: int = 5, armature: bool = True, piston: bo
     return outs, jac, args, nq
 
 
+def closure(m, n_c: int, armature: bool, piston: bool = False) -> dict:
+    """What :func:`fused_rhs` puts into the model ``m`` of :func:`derive`: each contact
+    point's force (Eq. (17), ``k / n_c`` and ``d_max / n_c``) and the release force
+    (the armature's pull or the balancing force; the piston's with ``piston``)."""
+    cf = SF.contact_force()
+    sub = {}
+    for Fij, p, r in zip(m.F_c, m.pen, m.pen_rate, strict=True):
+        sub[Fij] = cf.subs(
+            {SF.p: p, SF.pdot: r, SF.k: SF.k / n_c, SF.d_max: SF.d_max / n_c}, simultaneous=True
+        )
+    rel = release_force()
+    if piston:
+        rel = piston_force(H * (sp.sin(theta_1) + sp.sin(theta_2)))
+    sub[F_M if armature else F_b] = rel
+    return sub
+
+
 @derivation
 def fused_rhs(bushings: bool = True, n_c: int = 5, armature: bool = True,
               piston: bool = False):
@@ -379,24 +396,17 @@ def fused_rhs(bushings: bool = True, n_c: int = 5, armature: bool = True,
     if piston and armature:
         raise ValueError("the piston replaces the balancing force of the STEP reading")
     m = derive(bushings, n_c, armature)
-    cf = SF.contact_force()
-    sub = {}
-    for Fij, p, r in zip(m.F_c, m.pen, m.pen_rate, strict=True):
-        sub[Fij] = cf.subs(
-            {SF.p: p, SF.pdot: r, SF.k: SF.k / n_c, SF.d_max: SF.d_max / n_c}, simultaneous=True
-        )
-    rel = release_force()
-    if piston:
-        rel = piston_force(H * (sp.sin(theta_1) + sp.sin(theta_2)))
-    sub[F_M if armature else F_b] = rel
-    acc = [a.subs(sub) for a in m.acc]
+    sub = closure(m, n_c, armature, piston)
+    # xreplace: a structural replacement of the symbols, the same expressions as subs
+    # (tests compare the two) at a thousandth of its time on the large accelerations
+    acc = [a.xreplace(sub) for a in m.acc]
     y = list(m.q) + list(m.u)
     Fsh = [
         sum((sub[F] for F, s in zip(m.F_c, m.shoe_of, strict=True) if s == i), sp.Integer(0))
         for i in range(2)
     ]
     fric = [mu * f * _reg() for f in Fsh]
-    outs = acc + [m.T_B.subs(sub), m.power.subs(sub)] + fric + Fsh
+    outs = acc + [m.T_B.xreplace(sub), m.power.xreplace(sub)] + fric + Fsh
     args = [t] + y + list(PARAMS) + list(CONTACT) + ([k_p, c_T] if piston else [])
     return outs, args, len(m.q)
 
@@ -426,8 +436,8 @@ def static_equations(bushings: bool = True, n_c: int = 5, armature: bool = True)
     res = []
     for a in range(1, len(m.q)):
         e = m.generalized_forces[a] + sp.diff(L, m.q[a])
-        e = e.subs(zero_u).subs(sub)
-        e = e.subs(omega, 1)  # reg(omega R_d) = 1 at v_eps = 0, omega > 0
+        e = e.xreplace(zero_u).xreplace(sub)
+        e = e.xreplace({omega: 1})  # reg(omega R_d) = 1 at v_eps = 0, omega > 0
         res.append(e)
     qs = list(m.q[1:])
     jac = [sp.diff(r, v) for r in res for v in qs]
