@@ -1,6 +1,7 @@
 """Run All of every chapter (``notebooks/*.ipynb``) in a fresh kernel, as JupyterLab's
-"Run All" does, headless (nbclient): cold (empty cache folder) and warm (the cache the
-cold run filled: generated code, compiled solvers, heavy results).
+"Run All" does, headless (nbclient): cold (each chapter on an empty cache folder of its
+own) and warm (the cache that chapter's cold run filled: generated code, compiled
+solvers, heavy results).
 
     .venv/bin/python benchmarks/run.py -k bench_chapters      # ~5-10 min on 2 cores
 
@@ -43,17 +44,35 @@ def cache(tmp_path_factory):
     return tmp_path_factory.mktemp("cache")
 
 
+#: {notebook stem: the cache folder its cold Run All filled} (test_run_all_cold)
+_COLD: dict = {}
+
+
+@pytest.mark.parametrize("nb", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_run_all_cold(benchmark, nb, tmp_path_factory, tmp_path):
+    """The first Run All of the chapter on an empty cache of its own (a new user opening
+    this chapter first); its peer is the warm Run All below (issue 23: within 2x)."""
+    benchmark.group = "chapters: Run All (cold)"
+    d = tmp_path_factory.mktemp(f"cold_{nb.stem}")
+    _COLD[nb.stem] = d
+    benchmark.pedantic(_run_all, (nb, d, tmp_path), rounds=1, iterations=1)
+
+
 @pytest.mark.parametrize("nb", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
 def test_run_all_cold_then_warm(benchmark, nb, cache, tmp_path):
-    """The benchmark's figure is the warm Run All; the cold one fills the cache (its time
-    is in ``extra_info``)."""
+    """The benchmark's figure is the warm Run All, in the cache that chapter's cold Run
+    All filled (``test_run_all_cold``; run alone, a cold Run All here first, its time in
+    ``extra_info``)."""
     import time
 
     benchmark.group = "chapters: Run All (warm)"
-    t0 = time.perf_counter()
-    _run_all(nb, cache, tmp_path)
-    benchmark.extra_info["cold_s"] = time.perf_counter() - t0
-    benchmark.pedantic(_run_all, (nb, cache, tmp_path), rounds=1, iterations=1)
+    d = _COLD.get(nb.stem)
+    if d is None:
+        d = cache
+        t0 = time.perf_counter()
+        _run_all(nb, d, tmp_path)
+        benchmark.extra_info["cold_s"] = time.perf_counter() - t0
+    benchmark.pedantic(_run_all, (nb, d, tmp_path), rounds=1, iterations=1)
 
 
 _FLOOR_CELL = ("import brakelab.numeric.drum_brake, brakelab.numeric.disc_brake, "

@@ -68,6 +68,14 @@ RATIO_TARGETS = [
 ]
 #: ratio limits: (figure, peer figure, maximum figure/peer, what)
 MAX_RATIO_TARGETS = [
+    *[(f"bench_chapters::test_run_all_cold[{n}]",
+       f"bench_chapters::test_run_all_cold_then_warm[{n}]", 2.0,
+       f"first Run All of {n}, empty cache <= 2x its warm Run All")
+      for n in ("A_differential_brake", "B_closed_form", "B_multibody_drum",
+                "B_multibody_disc")],
+    *[(f"bench_cold::test_variant_cold[{n}]", f"bench_cold::test_variant_warm[{n}]", 3.0,
+       f"first run of a multibody variant ({n}), empty cache <= 3x the same command warm")
+      for n in ("drum_n_c_4", "drum_bushings_off", "disc_levercam_off")],
     ("bench_startup::test_startup_brakelab", "bench_startup::test_startup_imports", 1.5,
      "brakelab simulate drum-brake --json <= 1.5x importing numpy + scipy + matplotlib"),
 ]
