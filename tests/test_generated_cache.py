@@ -30,7 +30,9 @@ _PROBE = textwrap.dedent("""
 
 
 def _probe(cache_dir):
-    env = {**os.environ, "BRAKELAB_CACHE": str(cache_dir)}
+    # the cache alone: not the shipped code (brakelab.codegen.SHIPPED), which would
+    # serve the cold process
+    env = {**os.environ, "BRAKELAB_CACHE": str(cache_dir), "BRAKELAB_SHIPPED": "off"}
     p = subprocess.run([sys.executable, "-c", _PROBE], capture_output=True, text=True,
                        env=env, timeout=600)
     assert p.returncode == 0, p.stderr[-3000:]
