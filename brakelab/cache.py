@@ -2,8 +2,9 @@
 
 A derivation (a function returning sympy objects) decorated with
 :func:`derivation` runs once; its result is pickled under the cache folder, keyed
-by a hash of the source of the function's module, the sympy version and the
-arguments. A warm run re-derives nothing; editing the module invalidates the entry.
+by a hash of the sources the function's module reads (:mod:`brakelab.fingerprint`: the
+module and every brakelab module it imports, transitively), the sympy version and the
+arguments. A warm run re-derives nothing; editing any of those modules invalidates the entry.
 
 The folder is ``$BRAKELAB_CACHE`` if set, else ``~/.cache/brakelab``. Set
 ``BRAKELAB_CACHE=off`` to disable the disk cache (results are still memoised in
@@ -17,7 +18,6 @@ import hashlib
 import inspect
 import os
 import pickle
-import sys
 from pathlib import Path
 
 #: every function decorated with :func:`derivation` in this process (imported modules only)
@@ -42,18 +42,9 @@ def cache_path(func, *args, **kwargs) -> Path | None:
 
 
 def _source_hash(func) -> str:
-    import sympy  # here, not at import: a warm process loads generated code without sympy
+    from brakelab import fingerprint
 
-    mod = sys.modules[func.__module__]
-    try:
-        src = inspect.getsource(mod)
-    except (OSError, TypeError):
-        src = func.__qualname__
-    h = hashlib.sha256()
-    h.update(src.encode())
-    h.update(sympy.__version__.encode())
-    h.update(sys.version.split()[0].encode())
-    return h.hexdigest()[:16]
+    return fingerprint.key(func.__module__, libs=("sympy",))[:16]
 
 
 #: the envelope every entry is stored in: (FORMAT, the function's qualified name, the
@@ -128,11 +119,8 @@ def derivation(func):
 
 
 # --- heavy numeric results ---------------------------------------------------------------
-#: the sources every numeric result may depend on (hashed into every key, with the data
-#: files and the versions of the numeric libraries): an edit anywhere there recomputes
-#: everything
-_RESULT_SOURCES = ("numeric", "symbolic", "codegen.py", "params.py", "simulate.py",
-                   "cache.py", "errors.py")
+#: the libraries every numeric result may depend on (their versions are in every key, with
+#: the sources the result's module reads and the data files: :func:`_results_code_hash`)
 _RESULT_LIBS = ("numpy", "scipy", "sympy", "numba")
 
 
@@ -170,29 +158,16 @@ def fingerprint(obj) -> str:
 
 
 @functools.cache
-def _results_code_hash() -> str:
-    from importlib.metadata import PackageNotFoundError, version
-
-    root = Path(__file__).resolve().parent
-    h = hashlib.sha256()
-    for name in _RESULT_SOURCES:
-        path = root / name
-        for f in sorted(path.rglob("*.py")) if path.is_dir() else [path]:
-            h.update(str(f.relative_to(root)).encode())
-            h.update(f.read_bytes())
+def _results_code_hash(module: str) -> str:
+    """The code part of the key of a result computed in ``module``: the sources it reads
+    (the module and every brakelab module it imports, transitively: an edit to any of them
+    recomputes, an edit elsewhere keeps the entries), the data files, the numeric
+    libraries' versions and the solver path (``BRAKELAB_COMPILED``)."""
+    from brakelab import fingerprint
     from brakelab.data import data_dir  # defaults read inside (the papers' values, cases)
 
-    for f in sorted(data_dir().rglob("*.toml")):
-        h.update(f.name.encode())
-        h.update(f.read_bytes())
-    for lib in _RESULT_LIBS:
-        try:
-            h.update(f"{lib}={version(lib)}".encode())
-        except PackageNotFoundError:
-            h.update(f"{lib}=-".encode())
-    h.update(sys.version.split()[0].encode())
-    h.update(os.environ.get("BRAKELAB_COMPILED", "").encode())  # which solver path
-    return h.hexdigest()[:16]
+    return fingerprint.key(module, data=(data_dir(),), libs=_RESULT_LIBS,
+                           env=("BRAKELAB_COMPILED",))[:16]
 
 
 def results_enabled() -> bool:
@@ -210,7 +185,7 @@ def results_path(func, *args, **kwargs) -> Path | None:
         key = fingerprint((args, kwargs))
     except Unhashable:
         return None
-    k = hashlib.sha256(f"{_results_code_hash()}|{key}".encode()).hexdigest()[:24]
+    k = hashlib.sha256(f"{_results_code_hash(func.__module__)}|{key}".encode()).hexdigest()[:24]
     return d / "results" / f"{func.__module__}.{func.__qualname__}" / f"{k}.pkl"
 
 
@@ -219,8 +194,8 @@ RESULT_STATS = {"hit": 0, "miss": 0}
 
 
 def results(func):
-    """Keep ``func``'s results on disk, keyed by the hash of its inputs and of the numeric
-    code (:func:`results_path`): a sweep or a simulation run once by a chapter, a claim
+    """Keep ``func``'s results on disk, keyed by the hash of its inputs and of the code its
+    module reads (:func:`results_path`): a sweep or a simulation run once by a chapter, a claim
     or a frame set is loaded, not recomputed, by every later process. Each call returns
     a fresh copy (callers may change what they get). Exceptions are not kept.
     ``func.cached(*args, **kwargs)`` says whether an entry exists, computing nothing (the

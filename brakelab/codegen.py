@@ -7,9 +7,9 @@ notation registry (:mod:`brakelab.symbolic.notation`). Formulas are written once
 in the symbolic layer; numeric code calls what this module generates.
 
 :func:`generated` keeps what a builder of such functions returns on disk as an
-importable Python module, keyed by the derivation's hash (the sources of
-``brakelab/symbolic/``, of this module and of the builder's module, the sympy and
-Python versions, the builder's arguments). A warm process imports that module: it
+importable Python module, keyed by the derivation's hash (the sources the builder's
+module reads, :mod:`brakelab.fingerprint`, and this module's; the sympy and Python
+versions; the builder's arguments). A warm process imports that module: it
 derives nothing, lambdifies nothing and does not import sympy. The folder is
 ``<cache>/generated`` (:func:`brakelab.cache.cache_dir`; ``BRAKELAB_CACHE=off``:
 built in every process).
@@ -18,11 +18,9 @@ built in every process).
 from __future__ import annotations
 
 import functools
-import hashlib
 import importlib.util
 import inspect
 import os
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -105,37 +103,20 @@ def as_array(*xs):
 
 
 # --- generated code kept on disk as importable source -----------------------------------
-#: the folder whose sources every derivation may use (hashed into every key)
-_SYMBOLIC = Path(__file__).resolve().parent / "symbolic"
 #: how the generated modules mark themselves (and what this loader understands)
 FORMAT = "brakelab-generated-2"
 
 
-def _version(dist: str) -> str:
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        return version(dist)
-    except PackageNotFoundError:  # pragma: no cover - sympy is a dependency
-        return "?"
-
-
 def derivation_hash(builder, args=()) -> str:
     """The key of ``builder(*args)``'s generated code: a hash of every source it can
-    depend on (``brakelab/symbolic/*.py``, this module, the builder's module file), the
-    sympy and Python versions and the arguments."""
-    h = hashlib.sha256(FORMAT.encode())
-    files = sorted(_SYMBOLIC.glob("*.py")) + [Path(__file__).resolve()]
-    mod = sys.modules.get(builder.__module__)
-    if mod is not None and getattr(mod, "__file__", None):
-        files.append(Path(mod.__file__))
-    for f in files:
-        h.update(f.name.encode())
-        h.update(f.read_bytes())
-    h.update(_version("sympy").encode())
-    h.update(sys.version.split()[0].encode())
-    h.update(f"{builder.__module__}.{builder.__qualname__}{args!r}".encode())
-    return h.hexdigest()[:20]
+    depend on (the builder's module and every brakelab module it imports, transitively,
+    the symbolic derivations among them; this module), the sympy and Python versions and
+    the arguments."""
+    from brakelab import fingerprint
+
+    return fingerprint.key(builder.__module__, modules=(__name__,), libs=("sympy",),
+                           extra=(FORMAT, f"{builder.__module__}.{builder.__qualname__}{args!r}"),
+                           )[:20]
 
 
 def generated_dir() -> Path | None:

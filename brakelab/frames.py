@@ -110,15 +110,13 @@ def frame_file(idx) -> str:
 
 
 def _source_hash() -> str:
-    h = hashlib.sha256()
-    pkg = Path(__file__).resolve().parent
-    for p in sorted(pkg.rglob("*.py")):
-        h.update(p.relative_to(pkg).as_posix().encode())
-        h.update(p.read_bytes())
-    for p in sorted((pkg.parent / "data").rglob("*.toml")) if (pkg.parent / "data").is_dir() \
-            else []:
-        h.update(p.read_bytes())
-    return h.hexdigest()[:16]
+    """brakelab's whole source and its data files (a frame set's figure may call anything):
+    :func:`brakelab.fingerprint.key`."""
+    from brakelab import fingerprint
+    from brakelab.data import data_dir
+
+    return fingerprint.key(modules=tuple(fingerprint.package().files),
+                           data=(data_dir(),))[:16]
 
 
 def _cache_root() -> Path | None:

@@ -59,7 +59,7 @@ def test_a_changed_data_file_runs_the_claim_again(counted, tmp_path, monkeypatch
     f = sorted(copy.rglob("*.toml"))[0]
     f.write_text(f.read_text() + "\n# changed\n")
     monkeypatch.setattr(data, "data_dir", lambda: copy)
-    monkeypatch.setattr(claim_cache, "_shared_hash", claim_cache._shared_hash.__wrapped__)
+    monkeypatch.setattr(claim_cache, "_code_key", claim_cache._code_key.__wrapped__)
     _run(tmp_path / "b")
     assert counted == [1, 1]
 
@@ -73,7 +73,7 @@ def test_changed_settings_or_source_change_the_key(counted, monkeypatch):
         with matplotlib.rc_context({"lines.linewidth": 3.0}):
             assert claim_cache.entry_path(func) != k0        # drawn otherwise: run again
         assert claim_cache.entry_path(func, ("png",)) != k0   # other formats
-        monkeypatch.setattr(claim_cache, "_module_hash", lambda m: "edited")
+        monkeypatch.setattr(claim_cache, "_code_key", lambda m: "edited")
         assert claim_cache.entry_path(func) != k0            # its module's source changed
 
 

@@ -57,23 +57,6 @@ def test_warm_process_imports_generated_source_without_sympy(tmp_path):
     assert "RESULT" in files[0].read_text()
 
 
-def test_derivation_hash_follows_the_symbolic_sources(tmp_path, monkeypatch):
-    from brakelab.numeric import drum_brake as D
-
-    builder = D._fused.__wrapped__
-    h0 = codegen.derivation_hash(builder)
-    sym = tmp_path / "symbolic"
-    sym.mkdir()
-    for f in codegen._SYMBOLIC.glob("*.py"):
-        (sym / f.name).write_bytes(f.read_bytes())
-    monkeypatch.setattr(codegen, "_SYMBOLIC", sym)
-    assert codegen.derivation_hash(builder) == h0            # same sources, same key
-    with (sym / "drum_brake.py").open("a") as fh:
-        fh.write("\n# an edit\n")
-    assert codegen.derivation_hash(builder) != h0            # edited: a new key
-    assert codegen.derivation_hash(builder, ("x",)) != codegen.derivation_hash(builder)
-
-
 def test_generated_module_round_trip(tmp_path):
     # every kind of value a builder returns: functions (numpy and math), nested dicts,
     # tuples, plain values; nan in the generated source

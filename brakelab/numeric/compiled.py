@@ -235,12 +235,6 @@ def available() -> bool:
     return importlib.util.find_spec("numba") is not None
 
 
-def _numba_version() -> str:
-    from importlib.metadata import version
-
-    return version("numba")
-
-
 def module_source(core, nq: int, n_extra: int, power: int | None = None,
                   n_out: int | None = None) -> str:
     """The source of the compiled module: the fused function ``core`` and the integrator.
@@ -293,9 +287,12 @@ def _module(core, nq, n_extra, power, n_out):
 
 
 def source_key(src: str, *files) -> str:
-    """The cache key of a compiled module's source: ``src``, numba's version and the text of
-    ``files`` (the modules whose templates made it)."""
-    text = src + _numba_version() + "".join(Path(f).read_text() for f in files)
+    """The cache key of a compiled module's source: ``src``, numba's and Python's versions
+    (:func:`brakelab.fingerprint.libraries`) and the text of ``files`` (the modules whose
+    templates made it)."""
+    from brakelab.fingerprint import libraries
+
+    text = src + libraries(("numba",)) + "".join(Path(f).read_text() for f in files)
     return hashlib.sha256(text.encode()).hexdigest()[:20]
 
 

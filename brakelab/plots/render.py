@@ -43,12 +43,10 @@ def _dir() -> Path | None:
 
 @functools.cache
 def _plots_hash() -> str:
-    root = Path(__file__).resolve().parent
-    h = hashlib.sha256()
-    for f in sorted(root.rglob("*.py")):
-        h.update(f.name.encode())
-        h.update(f.read_bytes())
-    return h.hexdigest()
+    from brakelab import fingerprint
+
+    p = fingerprint.package()
+    return p.code_hash(m for m in p.files if m == __package__ or m.startswith(__package__ + "."))
 
 
 #: state that does not reach the picture: a transform's links to its parents (a dict

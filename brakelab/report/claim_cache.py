@@ -4,19 +4,23 @@
 A claim function's :class:`~brakelab.report.registry.Result` and the files it wrote
 (figures, tables) are a function of brakelab's code, its data files and the libraries
 it runs on, nothing else (claims take no arguments but the output folder). The key of
-an entry is therefore the hash of
+an entry is therefore the hash (:func:`brakelab.fingerprint.key`) of
 
-- the claim function's name and the source of its own module,
-- the source of every other brakelab module outside ``brakelab/report/claims`` (the
-  numeric, symbolic, plots and report layers it calls),
-- every data file (``data/*.toml``: the papers' values, parameter sets, cases),
+- the claim function's name,
+- the sources its module reads: the module and every brakelab module it imports,
+  transitively (the numeric, symbolic, plots and report layers it calls), with those of
+  the runner (:mod:`brakelab.report.build`); the other claim modules are left out (the
+  registry imports them all to list them; a claim reads none of them, which
+  ``tests/test_claim_cache.py`` checks),
+- every data file (``data/``: the papers' values, parameter sets, cases),
 - the versions of Python and of the numeric and plotting libraries, matplotlib's
   ``rcParams`` and the solver path (``BRAKELAB_COMPILED``),
 - the formats and resolution the figures are written in.
 
 An edit in ``claims/paper_A.py`` runs paper A's claims again and loads the others; an
-edit in ``numeric/`` or ``data/`` runs every claim (their heavy results, sweeps and
-simulations, are still kept by their own inputs' hash: :func:`brakelab.cache.results`).
+edit in ``numeric/`` or ``data/`` runs every claim that reads it (their heavy results,
+sweeps and simulations, are still kept by their own inputs' hash:
+:func:`brakelab.cache.results`); an edit to a module no claim reads (a widget) runs none.
 A claim that raised is not kept. ``BRAKELAB_CACHE=off`` or ``BRAKELAB_RESULTS=off``
 runs every claim. Entries live in ``$BRAKELAB_CACHE/claims``.
 """
@@ -27,7 +31,6 @@ import functools
 import hashlib
 import os
 import pickle
-import sys
 from pathlib import Path
 
 #: the envelope of an entry: (FORMAT, claim function's qualified name, result dict,
@@ -47,32 +50,22 @@ def _enabled_dir() -> Path | None:
     return d / "claims"
 
 
-@functools.cache
-def _shared_hash() -> str:
-    """Hash of everything every claim depends on besides its own module."""
-    from importlib.metadata import PackageNotFoundError, version
+#: the package of the claim modules
+CLAIMS = "brakelab.report.claims"
 
+
+@functools.cache
+def _code_key(module: str) -> str:
+    """The hash of everything the claims of ``module`` depend on besides matplotlib's
+    settings and the formats (see the module docstring)."""
+    from brakelab import fingerprint
     from brakelab.data import data_dir
 
-    root = Path(__file__).resolve().parents[1]        # brakelab/
-    claims = root / "report" / "claims"
-    h = hashlib.sha256(FORMAT.encode())
-    for f in sorted(root.rglob("*.py")):
-        if claims in f.parents:
-            continue
-        h.update(str(f.relative_to(root)).encode())
-        h.update(f.read_bytes())
-    for f in sorted(data_dir().rglob("*.toml")):
-        h.update(str(f.relative_to(data_dir())).encode())
-        h.update(f.read_bytes())
-    for lib in _LIBS:
-        try:
-            h.update(f"{lib}={version(lib)}".encode())
-        except PackageNotFoundError:
-            h.update(f"{lib}=-".encode())
-    h.update(sys.version.encode())
-    h.update(os.environ.get("BRAKELAB_COMPILED", "").encode())
-    return h.hexdigest()
+    others = [m for m in fingerprint.package().files
+              if m.startswith(CLAIMS + ".") and m != module]
+    return fingerprint.key(module, modules=("brakelab.report.build",), leave_out=others,
+                           data=(data_dir(),), libs=_LIBS, env=("BRAKELAB_COMPILED",),
+                           extra=(FORMAT,))
 
 
 def _rc_hash() -> str:
@@ -83,26 +76,13 @@ def _rc_hash() -> str:
     return hashlib.sha256(repr(items).encode()).hexdigest()
 
 
-@functools.cache
-def _module_hash(module: str) -> str:
-    mod = sys.modules.get(module)
-    path = getattr(mod, "__file__", None)
-    if path is None:
-        raise LookupError(module)
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
-
-
 def entry_path(func, formats=("png", "svg")) -> Path | None:
     """The file of ``func``'s kept result, or None (cache off, source not found)."""
     d = _enabled_dir()
     if d is None:
         return None
-    try:
-        own = _module_hash(func.__module__)
-    except LookupError:
-        return None
     name = f"{func.__module__}.{func.__qualname__}"
-    key = hashlib.sha256("|".join((name, own, _shared_hash(), _rc_hash(),
+    key = hashlib.sha256("|".join((name, _code_key(func.__module__), _rc_hash(),
                                    repr(tuple(formats)))).encode()).hexdigest()[:24]
     return d / name / f"{key}.pkl"
 
