@@ -134,6 +134,7 @@ class Package:
         self.digests = {m: hashlib.sha256(t).hexdigest() for m, t in self.texts.items()}
         self._imports = self._read_imports()
         self._sources: dict = {}
+        self._direct: dict[str, list[str]] = {}
         #: modules that import by a name the rules cannot read (taken to read everything)
         self.unresolved = sorted(m for m, (_, u) in self._imports.items() if u)
 
@@ -164,6 +165,14 @@ class Package:
             except OSError:
                 pass                         # a cache that cannot be written costs time only
         return out
+
+    def _targets(self, module: str) -> list[str]:
+        """The modules ``module`` imports directly (every one when it is unresolved)."""
+        if module not in self._direct:
+            names, unresolved = self._imports[module]
+            self._direct[module] = list(self.files) if unresolved else sorted(
+                {r for n in names for r in self._resolve(n)})
+        return self._direct[module]
 
     def _resolve(self, name: str) -> list[str]:
         """The modules ``name`` stands for: itself or its longest prefix that is a module
@@ -196,11 +205,7 @@ class Package:
         seen = {m for m in self._resolve(module) if m not in leave_out} | {module}
         todo = list(seen)                 # the module, and the packages importing it runs
         while todo:
-            m = todo.pop()
-            names, unresolved = self._imports[m]
-            targets = list(self.files) if unresolved else [
-                r for n in names for r in self._resolve(n)]
-            for r in targets:
+            for r in self._targets(todo.pop()):
                 if r not in seen and r not in leave_out:
                     seen.add(r)
                     todo.append(r)
@@ -245,19 +250,20 @@ def data_hash(*folders: Path) -> str:
 
 
 @functools.cache
-def libraries(names: tuple[str, ...]) -> str:
-    """``name=version`` of each distribution (``-`` when it is not installed) and Python's
-    version, as one line."""
+def _version(lib: str) -> str:
     from importlib.metadata import PackageNotFoundError, version
 
-    out = []
-    for lib in names:
-        try:
-            out.append(f"{lib}={version(lib)}")
-        except PackageNotFoundError:
-            out.append(f"{lib}=-")
-    out.append(f"python={sys.version.split()[0]}")
-    return ",".join(out)
+    try:
+        return version(lib)
+    except PackageNotFoundError:
+        return "-"
+
+
+def libraries(names: tuple[str, ...]) -> str:
+    """``name=version`` of each distribution (``-`` when it is not installed) and Python's
+    version, as one line (each version read once per process)."""
+    return ",".join([f"{lib}={_version(lib)}" for lib in names] +
+                    [f"python={sys.version.split()[0]}"])
 
 
 def key(module: str | None = None, *, modules=(), leave_out=(), data=(), libs=(), env=(),
