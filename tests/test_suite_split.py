@@ -1,0 +1,30 @@
+"""The two runs of the suite (tests/conftest.py): plain ``pytest`` collects no notebook and
+no browser test, and runs no test that needs the whole reproduction or the book;
+``pytest --full`` collects them all."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+#: where the full-run-only tests are: the notebooks, the browser tests, the book's tests
+PLACES = ["notebooks", "tests/browser", "tests/test_book.py"]
+
+
+def _collected(*opts) -> list[str]:
+    p = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q", *opts,
+                        *PLACES], capture_output=True, text=True, cwd=ROOT, timeout=600)
+    assert p.returncode in (0, 5), p.stdout[-2000:] + p.stderr[-2000:]   # 5: none selected
+    return [x for x in p.stdout.splitlines() if "::" in x]
+
+
+def test_plain_run_collects_no_notebook_browser_or_book_build_test():
+    # the book's own unit test (frames) stays; the tests that read the built book go
+    assert _collected() == ["tests/test_book.py::test_frame_set_writes_frames_manifest_and_html"]
+
+
+def test_full_run_collects_them():
+    items = _collected("--full")
+    assert any(x.startswith("notebooks/") and ".ipynb::Cell" in x for x in items)
+    assert any(x.startswith("tests/browser/") for x in items)
+    assert any(x.startswith("tests/test_book.py::") for x in items)
