@@ -47,6 +47,8 @@ def _counted_reproduction(out, cache_dir, only=""):
     return json.loads(p.stdout.strip().splitlines()[-1])
 
 
+@pytest.mark.full   # derives paper A's model in a fresh cache (minutes on 2 cores), for its
+#                    partner below, which reads the whole reproduction (full run only too)
 def test_counting_sees_a_cold_derivation(tmp_path):
     # with an empty cache paper A's claims derive its model: the counting works, so the
     # zero of the warm test below means something

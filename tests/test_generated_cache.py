@@ -37,6 +37,8 @@ def _probe(cache_dir):
     return json.loads(p.stdout.strip().splitlines()[-1])
 
 
+@pytest.mark.full   # derives and lambdifies the drum brake in a fresh cache, in a new
+#                    process (over a minute on 2 cores)
 def test_warm_process_imports_generated_source_without_sympy(tmp_path):
     cold = _probe(tmp_path)
     assert cold["sympy"]                       # built: derived and lambdified
