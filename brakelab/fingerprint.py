@@ -50,7 +50,7 @@ ROOT = Path(__file__).resolve().parent
 _NAME = re.compile(r"brakelab(?:\.[A-Za-z_]\w*)*")
 _IMPORTERS = {"import_module", "__import__"}
 #: bump when the rules of :func:`_edges` change (the kept imports are parsed again)
-_RULES = "fingerprint-imports-1"
+_RULES = "fingerprint-imports-2"
 
 
 def _cache_file() -> Path | None:
@@ -111,7 +111,9 @@ def _edges(text: bytes, module: str, is_package: bool) -> tuple[tuple[str, ...],
             if prefix is not None:
                 written.add(prefix + ".*")
     names = {n for n in static | written if n == "brakelab" or n.startswith("brakelab.")}
-    return tuple(sorted(names)), dynamic and not written
+    # resolved when the module writes down a module's name (the bare package's name, the
+    # command's name too, does not count)
+    return tuple(sorted(names)), dynamic and not (written - {"brakelab"})
 
 
 class Package:

@@ -171,7 +171,12 @@ def _probe_package(tmp_path) -> Path:
                     importlib.import_module(f"{sub.__name__}.{m.name}")
         """,
         "relative.py": "def f():\n    from .sub import one\n    from . import b\n",
-        "blind.py": "import importlib\ndef load(x):\n    return importlib.import_module(x)\n",
+        "blind.py": """
+            import importlib
+            PROG = "brakelab"                   # the command's name: not a module's
+            def load(x):
+                return importlib.import_module(x)
+        """,
         "b.py": "", "c.py": "", "lone.py": "import os\n",
         "sub/__init__.py": "", "sub/one.py": "from brakelab import lone\n", "sub/two.py": "",
     }
