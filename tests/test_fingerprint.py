@@ -97,6 +97,7 @@ def test_results_path_follows_the_sources(copy, monkeypatch, tmp_path):
     # the results cache end to end: its path for the same call moves when units.py changes
     root, data = copy
     monkeypatch.setenv("BRAKELAB_CACHE", str(tmp_path / "c"))
+    monkeypatch.delenv("BRAKELAB_RESULTS", raising=False)    # the results cache on
     from brakelab.numeric import drum_brake_mbs
 
     func = drum_brake_mbs.evidence.uncached
@@ -108,7 +109,7 @@ def test_results_path_follows_the_sources(copy, monkeypatch, tmp_path):
         return cache.results_path(func)
 
     p0 = path()
-    assert path() == p0
+    assert p0 is not None and path() == p0
     _edit(root / "units.py")
     assert path() != p0
     cache._results_code_hash.cache_clear()
