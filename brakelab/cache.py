@@ -249,26 +249,94 @@ def results(func):
     def wrapper(*args, **kwargs):
         path = entry(*args, **kwargs)
         if path is not None and path.is_file():
-            try:
-                with path.open("rb") as f:
-                    out = pickle.load(f)
+            hit = load_result(path, func)
+            if hit is not None:
                 RESULT_STATS["hit"] += 1
-                return out
-            except Exception:  # noqa: BLE001 - a corrupt or stale entry: compute again
-                pass
+                return hit[0]
         RESULT_STATS["miss"] += 1
         out = func(*args, **kwargs)
         if path is not None:
-            try:
-                path.parent.mkdir(parents=True, exist_ok=True)
-                tmp = path.with_suffix(f".tmp{os.getpid()}")
-                with tmp.open("wb") as f:
-                    pickle.dump(out, f, protocol=pickle.HIGHEST_PROTOCOL)
-                tmp.replace(path)
-            except (OSError, pickle.PicklingError, TypeError, AttributeError):
-                pass
+            store_result(path, func, out)
         return out
 
     wrapper.uncached = func
     wrapper.cached = cached
     return wrapper
+
+
+#: the envelope of a results entry: (RESULT_FORMAT, the function's qualified name, the
+#: key the entry was stored under (its file's stem), the result); an entry that does not
+#: unpack to it, or was stored under another key or function, is computed again
+RESULT_FORMAT = "brakelab-result-1"
+
+
+def load_result(path: Path, func):
+    """``(result,)`` kept at ``path`` for ``func``, or ``None``: a missing, truncated,
+    garbage or foreign entry (another format, function or key) is a miss."""
+    try:
+        with path.open("rb") as f:
+            env = pickle.load(f)
+    except Exception:  # noqa: BLE001 - any unreadable entry is computed again
+        return None
+    if not (isinstance(env, tuple) and len(env) == 4 and env[0] == RESULT_FORMAT
+            and env[1] == f"{func.__module__}.{func.__qualname__}" and env[2] == path.stem):
+        return None
+    return (env[3],)
+
+
+def store_result(path: Path, func, out) -> None:
+    """Keep ``out`` at ``path`` in its envelope, atomically (:func:`brakelab.jsonio.
+    atomic_write_bytes`: a temporary file in the folder, removed if the write fails, e.g.
+    on a full disk); a cache that cannot be written only costs time."""
+    from brakelab.errors import OutputPathError
+    from brakelab.jsonio import atomic_write_bytes
+
+    try:
+        data = pickle.dumps((RESULT_FORMAT, f"{func.__module__}.{func.__qualname__}",
+                             path.stem, out), protocol=pickle.HIGHEST_PROTOCOL)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write_bytes(path, data)
+    except (OSError, OutputPathError, pickle.PicklingError, TypeError, AttributeError,
+            RecursionError):
+        pass
+
+
+# --- the libraries' caches ----------------------------------------------------------------
+_NUMBA_HEALED = False
+
+
+def heal_numba_cache() -> None:
+    """Make numba's on-disk cache (``cache=True``) read an index or data file that cannot
+    be loaded (truncated, garbage: numba raises ``UnpicklingError`` and the call fails)
+    as a miss: the function is compiled again and its entry rewritten. numba writes its
+    files atomically itself (a temporary file, ``os.replace``, removed on failure).
+    Called by the modules that compile with numba, before their first call."""
+    global _NUMBA_HEALED
+    if _NUMBA_HEALED:
+        return
+    try:
+        from numba.core import caching
+    except ImportError:   # pragma: no cover - numba is a dependency
+        return
+    cls = caching.IndexDataCacheFile
+    load_index, load_data = cls._load_index, cls._load_data
+
+    def _load_index(self):
+        try:
+            out = load_index(self)
+        except FileNotFoundError:
+            return {}
+        except Exception:  # noqa: BLE001 - an index that cannot be read: empty
+            return {}
+        return out if isinstance(out, dict) else {}
+
+    def _load_data(self, name):
+        try:
+            return load_data(self, name)
+        except OSError:
+            raise
+        except Exception as e:  # noqa: BLE001 - numba's load() reads OSError as a miss
+            raise OSError(f"numba cache entry {name} cannot be loaded: {e}") from None
+
+    cls._load_index, cls._load_data = _load_index, _load_data
+    _NUMBA_HEALED = True

@@ -184,6 +184,11 @@ def check_file(path, model: str | None = None, specs=None, echo: bool = True) ->
     """
     from brakelab.params import Params, load_params
 
+    bad = _bad_arguments(path, model, specs)
+    if bad is not None:
+        if echo:
+            print(f"error: {bad}")
+        return False
     name = Path(path).name
     try:
         if specs is not None:
@@ -200,3 +205,23 @@ def check_file(path, model: str | None = None, specs=None, echo: bool = True) ->
         print(f"{name}: ok for {model}: {len(p)} parameter(s) "
               f"({', '.join(sorted(p)) or 'none'})")
     return True
+
+
+def _bad_arguments(path, model, specs) -> str | None:
+    """What is wrong with the arguments of :func:`check_file` (one line), or None."""
+    import os
+    from collections.abc import Mapping
+
+    def shown(x):
+        r = repr(x)
+        return f"{type(x).__name__} {r if len(r) <= 40 else r[:40] + '...'}"
+
+    if not isinstance(path, str | os.PathLike):
+        return ("check_file expects the path of a parameter file as text or a "
+                f"pathlib.Path, e.g. check_file('my_hoist.toml'); got {shown(path)}")
+    if model is not None and not isinstance(model, str):
+        return ("model must be the name of a model as text (closed-form or one of "
+                f"'brakelab models'), or None; got {shown(model)}")
+    if specs is not None and not isinstance(specs, Mapping):
+        return f"specs must be a mapping name -> ParamSpec, or None; got {shown(specs)}"
+    return None

@@ -138,6 +138,7 @@ def cmd_closed_form(a) -> int:
     from brakelab.validate import check
 
     check("closed-form", p)
+    case.refuse_unread(p, output.changed(p, defaults))
     res = _checked_results(case.evaluate(p))
     if a.json:
         print(_dump({"model": "closed-form", "case": a.case, "parameters": dict(p),
@@ -174,9 +175,11 @@ def cmd_simulate(a) -> int:
         print(_dump({"model": m.name, "case": m.case, "parameters": dict(p),
                      "metrics": res.metrics,
                      "units": output.units(m.specs, m.metric_units, res.metrics, names=p),
+                     "undefined": res.info.get("undefined", {}),
                      "changed": output.changed(p, defaults)}))
     else:
-        print(output.simulation_text(m, p, res.metrics, defaults, a.t_end))
+        print(output.simulation_text(m, p, res.metrics, defaults, a.t_end,
+                                     res.info.get("undefined")))
         if a.csv:
             print(f"wrote {a.csv}")
     return 0
@@ -327,6 +330,8 @@ def _check_arguments(a) -> None:
         check_output_file(a.csv, "--csv")
     elif cmd == "reproduce":
         check_output_dir(a.out, "--out")
+        if a.record and a.expected is not None:
+            check_output_file(a.expected, "--expected")
         if getattr(a, "only", None) is not None:
             from brakelab.report.targets import targets
 

@@ -151,8 +151,45 @@ def _clean_unit(unit: str) -> str:
     return u.replace("²", "**2").replace("³", "**3").replace("^", "**")
 
 
+def _real(x) -> float:
+    """``x`` as a float if it is one real number of any type numpy or the standard library
+    has (int, float, ``Fraction``, ``Decimal``, a numpy scalar or 0-d array); AnswerError
+    in plain words otherwise (a bool, a complex number, an array of several, text)."""
+    import decimal
+    import numbers
+
+    if hasattr(x, "ndim") and hasattr(x, "item") and getattr(x, "ndim", None) == 0:
+        x = x.item()                          # a numpy scalar or 0-d array
+    elif hasattr(x, "shape") and hasattr(x, "size"):
+        raise AnswerError(f"an array of shape {tuple(x.shape)} is not one number")
+    if isinstance(x, bool):
+        raise AnswerError(f"{x} is a truth value, not a number")
+    if not isinstance(x, numbers.Real | decimal.Decimal):
+        kind = "a complex number" if isinstance(x, numbers.Complex) else \
+            f"{type(x).__name__} {_short_repr(x)}"
+        raise AnswerError(f"{kind} is not a real number")
+    try:
+        v = float(x)
+    except (OverflowError, ValueError, TypeError, decimal.InvalidOperation):
+        raise AnswerError(f"{_short_repr(x)} is too large a number") from None
+    if math.isinf(v) and str(x).strip().lower().lstrip("+-") not in ("inf", "infinity"):
+        raise AnswerError(f"{_short_repr(x)} is too large a number")
+    return v
+
+
+def _short_repr(x, limit: int = 40) -> str:
+    try:
+        r = repr(x)
+    except Exception:  # noqa: BLE001 - an object whose repr fails
+        r = f"<{type(x).__name__}>"
+    return r if len(r) <= limit else r[:limit] + "..."
+
+
 def _read(answer, unit: str | None) -> tuple[float, str | None]:
     """``(number, unit written or None)`` of an answer; AnswerError if it is not one."""
+    if unit is not None and not isinstance(unit, str):
+        raise AnswerError(f"unit={_short_repr(unit)} is not a unit: give it as text, e.g. "
+                          "unit='kN*m'")
     if isinstance(answer, str):
         from brakelab.params import parse_quantity_string
 
@@ -162,10 +199,8 @@ def _read(answer, unit: str | None) -> tuple[float, str | None]:
                               "e.g. '0.25 kN*m')")
         return float(value), _clean_unit(given) if given else (unit and _clean_unit(unit))
     if hasattr(answer, "to") and hasattr(answer, "magnitude"):   # a pint quantity
-        return float(answer.magnitude), _clean_unit(f"{answer.units:~C}")
-    if isinstance(answer, bool) or not isinstance(answer, int | float):
-        raise AnswerError(f"{answer!r} is not a number")
-    return float(answer), (_clean_unit(unit) if unit else None)
+        return _real(answer.magnitude), _clean_unit(f"{answer.units:~C}")
+    return _real(answer), (_clean_unit(unit) if unit else None)
 
 
 def _convert(value: float, given: str | None, target: str) -> float:
@@ -180,6 +215,12 @@ def _convert(value: float, given: str | None, target: str) -> float:
     except Exception:  # noqa: BLE001 - any unit pint cannot read
         raise AnswerError(f"'{given}' is not a unit brakelab knows (write e.g. N*m, kN*m, "
                           "kgf*m, s, min, mm, m/s, km/h)") from None
+    from brakelab.units import UnitError, check_kind
+
+    try:
+        check_kind(given, tgt)
+    except UnitError as e:
+        raise AnswerError(str(e)) from None
     try:
         return float(quantity(value, given).to(tgt).magnitude)
     except Exception:  # noqa: BLE001 - a dimension that does not fit the question
@@ -259,6 +300,10 @@ def factor_slip(a: float, want: float, rel: float) -> str | None:
 def check(exercise_id: str, answer, unit: str | None = None) -> Verdict:
     """Is ``answer`` right for exercise ``exercise_id``? (see the module docstring)"""
     _builtin()
+    if not isinstance(exercise_id, str):
+        return Verdict(False, f"the exercise ID must be text such as "
+                              f"{next(iter(sorted(REGISTRY)), 'B.closed.lowering-1s')!r}; got "
+                              f"{type(exercise_id).__name__} {_short_repr(exercise_id)}")
     if exercise_id not in REGISTRY:
         return Verdict(False, f"no exercise {exercise_id!r}; known: "
                               f"{', '.join(sorted(REGISTRY))}")
@@ -282,11 +327,12 @@ def check(exercise_id: str, answer, unit: str | None = None) -> Verdict:
         number_only = _number_of(answer)
         if number_only is not None and _close(number_only, float(ex.expected()), ex.rel_tol):
             # the number is right in the question's unit; only the unit written is wrong
-            msg += f"; the number would be right in {_unit_words(ex.unit)}"
+            msg += ("; the number alone would be right" if is_pure(ex.unit) else
+                    f"; the number would be right in {_unit_words(ex.unit)}")
         return Verdict(False, f"{msg}; {ex.how()}")
     want = float(ex.expected())
     if not math.isfinite(a):
-        return Verdict(False, f"not right: {a} is not a finite number")
+        return Verdict(False, f"not right: {_echo(value)} is not a finite number; {ex.how()}")
     if _close(a, want, ex.rel_tol):
         return Verdict(True, f"right (within {100 * ex.rel_tol:g} %)")
     hints = []

@@ -128,6 +128,22 @@ def _cache_root() -> Path | None:
     return None if d is None else d / "frames"
 
 
+def _kept_frames(cached: Path, size: int) -> dict | None:
+    """The manifest of the kept frame set ``cached`` if it is whole (a manifest that
+    parses, ``size`` frame files that are not empty), else None: the set is drawn again
+    and the broken copy removed."""
+    try:
+        manifest = json.loads((cached / "manifest.json").read_text())
+        frames = [f for f in cached.iterdir() if f.name != "manifest.json"]
+        if (isinstance(manifest, dict) and len(frames) == size
+                and all(f.stat().st_size > 0 for f in frames)):
+            return manifest
+    except (OSError, ValueError):
+        pass
+    shutil.rmtree(cached, ignore_errors=True)
+    return None
+
+
 def write_frames(fs: FrameSet, out: Path, log=lambda m: None) -> dict:
     """Draw every frame of ``fs`` into ``out/<name>/`` with its ``manifest.json``."""
     import matplotlib.pyplot as plt
@@ -144,11 +160,12 @@ def write_frames(fs: FrameSet, out: Path, log=lambda m: None) -> dict:
                                     sort_keys=True, default=str).encode()).hexdigest()[:16]
     root = _cache_root()
     cached = root / f"{fs.name}-{key}" if root else None
-    if cached is not None and (cached / "manifest.json").is_file():
+    hit = _kept_frames(cached, fs.size) if cached is not None else None
+    if hit is not None:
         if target.exists():
             shutil.rmtree(target)
         shutil.copytree(cached, target)
-        return json.loads((target / "manifest.json").read_text())
+        return hit
     tmp = target.with_name(target.name + ".partial")
     if tmp.exists():
         shutil.rmtree(tmp)
@@ -167,14 +184,14 @@ def write_frames(fs: FrameSet, out: Path, log=lambda m: None) -> dict:
         shutil.rmtree(target)
     tmp.rename(target)
     if cached is not None:
+        part = cached.with_name(f"{cached.name}.partial{os.getpid()}")
         try:
-            part = cached.with_name(f"{cached.name}.partial{os.getpid()}")
             shutil.copytree(target, part)        # complete before it gets its name
             if cached.exists():
                 shutil.rmtree(cached)
             part.rename(cached)
-        except OSError:  # a read-only cache only costs time
-            pass
+        except OSError:  # a read-only or full cache only costs time; no partial copy left
+            shutil.rmtree(part, ignore_errors=True)
     log(f"frames: {fs.name}: {fs.size} frame(s)")
     return manifest
 

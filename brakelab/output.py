@@ -87,9 +87,10 @@ def units(specs: Mapping, metric_units: Mapping | None = None, metrics: Mapping 
     unit raises ``KeyError`` (a model must declare them all).
     """
     out: dict = {}
+    values = names if isinstance(names, Mapping) else {}
     for k in (names if names is not None else specs):
         s = specs[k]
-        out[k] = None if s.choices else ("1" if s.dimensionless else s.unit)
+        out[k] = None if s.choices else ("1" if s.dimensionless else s.unit_for(values))
     for k in (metrics or {}):
         out[k] = (metric_units or {})[k]
     return out
@@ -135,7 +136,7 @@ def inputs_block(params: Mapping, specs: Mapping, changed_keys: Iterable[str] = 
     cells = []
     for k in order:
         s = specs.get(k)
-        text = input_text(params[k], s.unit if s is not None else "")
+        text = input_text(params[k], s.unit_for(params) if s is not None else "")
         cells.append(f"{k}{'*' if k in marks else ''} = {text}")
     if not cells:
         return []
@@ -154,20 +155,27 @@ def _inputs_heading(marked: list[str]) -> str:
 
 
 # --- brakelab simulate --------------------------------------------------------------------
-def metric_rows(metrics: Mapping, metric_units: Mapping) -> list[tuple[str, str]]:
-    """``(label, value with unit)`` of each metric; a dict metric (``Kd``) one row per key."""
+def metric_rows(metrics: Mapping, metric_units: Mapping,
+                undefined: Mapping | None = None) -> list[tuple[str, str]]:
+    """``(label, value with unit)`` of each metric; a dict metric (``Kd``) one row per key;
+    a metric the run does not define (``undefined``: {metric: reason}) as ``n/a (reason)``."""
     rows = []
+    why = undefined or {}
+
+    def text(k, x, u):
+        return f"{MISSING} ({why[k]})" if x is None and k in why else quantity(x, u)
+
     for k, v in metrics.items():
         u = metric_units.get(k)
         if isinstance(v, Mapping):
-            rows += [(f"{k} {sub}", quantity(x, u)) for sub, x in v.items()]
+            rows += [(f"{k} {sub}", text(k, x, u)) for sub, x in v.items()]
         else:
-            rows.append((k, quantity(v, u)))
+            rows.append((k, text(k, v, u)))
     return rows
 
 
 def simulation_text(model, params: Mapping, metrics: Mapping, defaults: Mapping,
-                    t_end: float | None = None) -> str:
+                    t_end: float | None = None, undefined: Mapping | None = None) -> str:
     """What ``brakelab simulate MODEL`` prints: the model and case, the inputs, the results."""
     marked = changed(params, defaults)
     head = f"{model.name}: {model.summary}"
@@ -177,7 +185,7 @@ def simulation_text(model, params: Mapping, metrics: Mapping, defaults: Mapping,
     lines = [head, case, _inputs_heading(marked)]
     lines += inputs_block(params, model.specs, marked)
     lines.append("results:")
-    lines += aligned(metric_rows(metrics, model.metric_units))
+    lines += aligned(metric_rows(metrics, model.metric_units, undefined))
     return "\n".join(lines)
 
 
@@ -255,7 +263,7 @@ def model_text(model, defaults: Mapping | None = None) -> str:
     shown = {}
     for s in model.specs.values():
         v = None if defaults is None else defaults.get(s.name)
-        shown[s.name] = "-" if v is None else input_text(v, s.unit)
+        shown[s.name] = "-" if v is None else input_text(v, s.unit_for(defaults or {}))
     w = max((len(v) for v in shown.values()), default=0)
     rows = []
     for s in model.specs.values():

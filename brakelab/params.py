@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 import tomllib
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from brakelab.errors import DataFileError, ParameterError
@@ -45,6 +45,10 @@ class ParamSpec:
     choices : tuple, optional
         For a discrete parameter (e.g. ``mode``), the allowed values; then the
         value is kept as given (a string) and ``unit``/range are not used.
+    unit_follows : tuple, optional
+        ``(other, template)``: the unit depends on the value of parameter ``other``
+        (the contact stiffness k of F = k p**n is in ``N/m**n``: ``("n", "N/m**{}")``);
+        ``unit`` is the one at ``other``'s usual value. See :meth:`unit_for`.
     """
 
     name: str
@@ -56,6 +60,15 @@ class ParamSpec:
     description: str = ""
     latex: str = ""
     choices: tuple = ()
+    unit_follows: tuple = ()
+
+    def unit_for(self, values: Mapping) -> str:
+        """The unit at the parameter values ``values`` (``N/m**1`` for k with n = 1)."""
+        if self.unit_follows and self.unit_follows[0] in values:
+            x = values[self.unit_follows[0]]
+            if isinstance(x, int | float) and math.isfinite(x):
+                return self.unit_follows[1].format(f"{x:g}")
+        return self.unit
 
     @property
     def floor(self) -> float:
@@ -314,6 +327,7 @@ def read_toml(path: str | Path, what: str = "parameter file") -> dict:
         raise DataFileError(f"{what}: an empty path is not allowed")
     try:
         if not p.exists():
+            _refuse_link(p, what)
             raise DataFileError(f"{what} {p} does not exist")
         if not p.is_file():
             raise DataFileError(f"{what} {p} is not a regular file")
@@ -321,6 +335,8 @@ def read_toml(path: str | Path, what: str = "parameter file") -> dict:
             data = f.read(MAX_FILE_BYTES + 1)
     except OSError as e:
         raise DataFileError(f"{what} {p} cannot be read: {e.strerror or e}") from None
+    except ValueError as e:            # a path with a NUL character
+        raise DataFileError(f"{what} {str(path)[:80]!r} is not a usable path ({e})") from None
     if len(data) > MAX_FILE_BYTES:
         raise DataFileError(f"{what} {p} is larger than {MAX_FILE_BYTES // 1000} kB; "
                             "a parameter file is a few lines of TOML")
@@ -342,6 +358,23 @@ def read_toml(path: str | Path, what: str = "parameter file") -> dict:
         raise DataFileError(f"{what} {p}: arrays or tables nested too deeply "
                             f"(at most {MAX_DEPTH} levels)")
     return raw
+
+
+def _refuse_link(p: Path, what: str) -> None:
+    """A path that does not resolve because of a symbolic link: a loop, or a link whose
+    target is missing, named as such (DataFileError); else nothing."""
+    import errno
+    import os
+
+    try:
+        os.stat(p)
+    except OSError as e:
+        if e.errno == errno.ELOOP:
+            raise DataFileError(f"{what} {p} is a loop of symbolic links (it points back "
+                                "to itself); give the file itself") from None
+    if p.is_symlink():
+        raise DataFileError(f"{what} {p} is a symbolic link to {os.readlink(p)}, which "
+                            "does not exist")
 
 
 def _depth(x, level: int = 0) -> int:
@@ -377,16 +410,31 @@ def load_params(specs: Mapping[str, ParamSpec], defaults: Params, params_file=No
     """``defaults`` changed by a parameter file (``--params``) and ``--set`` assignments,
     each value unit- and range-checked (the CLI's and the notebooks' one loader)."""
     p = defaults
+    follows = {k for k, s in specs.items() if s.unit_follows}
+    later: list = []          # (name, how) of a value whose unit follows another's value
     if params_file is not None:
         raw = read_toml(params_file)
         table = parameter_table(raw, params_file)
         if not set(table) - {"description", "source", "note"}:
             raise DataFileError(f"{params_file}: no parameters found; write them as NAME = "
                                 "value lines under [parameters] (see 'brakelab models')")
-        loaded = load_table(table, specs, str(params_file))
+        now = {k: v for k, v in table.items() if k not in follows}
+        later += [(k, ("file", v)) for k, v in table.items() if k in follows]
+        loaded = load_table(now, specs, str(params_file))
         p = p.replace(**loaded.values)
     for s in sets or []:
+        if s.partition("=")[0].strip() in follows:
+            later.append((s.partition("=")[0].strip(), ("set", s)))
+            continue
         k, v = parse_assignment(s, specs)
+        p = p.replace(**{k: v})
+    for k, (how, item) in later:       # in N/m**n at the n just read (k of F = k p**n)
+        spec = specs[k]
+        own = {k: replace(spec, unit=spec.unit_for(p))}
+        if how == "file":
+            v = load_table({k: item}, own, str(params_file)).values[k]
+        else:
+            v = parse_assignment(item, own)[1]
         p = p.replace(**{k: v})
     return p
 

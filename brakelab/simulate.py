@@ -152,11 +152,92 @@ class Model:
         from brakelab.numeric.budget import BRAKE_T_MAX, CAR_T_MAX, check_t_end
         from brakelab.validate import check
 
-        check_t_end(t_end, CAR_T_MAX if self.name.startswith("car") else BRAKE_T_MAX)
+        cap = CAR_T_MAX if self.name.startswith("car") else BRAKE_T_MAX
+        check_t_end(t_end, cap)
         check(self.name, params)
         res = self.run(params, t_end)
         check_metrics(self.name, res.metrics)
+        refuse_no_stop(self.name, res, t_end, cap)
+        mark_undefined(res, params, t_end)
         return res
+
+
+#: the metrics of an engagement that need the spring force fully risen, and those that
+#: need the stop (see :func:`mark_undefined`)
+ENGAGED = ("Kd", "Kd_max", "Kd_torque")
+STEADY = ("T_B_steady",)
+STOPPED = ("braking_time", "t_stop", "braking_distance")
+
+
+def _stopped(metrics: Mapping) -> bool:
+    return any(metrics.get(k) is not None for k in ("braking_time", "t_stop"))
+
+
+def refuse_no_stop(model: str, res: SimResult, t_end: float | None, cap: float) -> None:
+    """The car and the brakes alike: a run asked to go on until the stop (no
+    ``--t-end``) that does not stop is refused (:class:`~brakelab.errors.NoStopError`,
+    exit 2: its braking time does not exist); with ``--t-end`` the run is shown up to
+    that time and the stop's metrics are n/a with the reason (:func:`mark_undefined`)."""
+    from brakelab.errors import NoStopError
+
+    if t_end is not None or "braking_time" not in res.metrics or _stopped(res.metrics):
+        return
+    what = "car" if model.startswith("car") else "brake"
+    t = res.columns.get("t")
+    last = float(t[-1]) if t is not None and len(t) else cap
+    raise NoStopError(f"{model}: the {what} does not stop within {last:.4g} s (the span of "
+                      "a run without --t-end): there is no braking time; raise the braking "
+                      f"force or torque, or give --t-end (at most {cap:g} s) to see the run")
+
+
+def mark_undefined(res: SimResult, params: Mapping, t_end: float | None) -> SimResult:
+    """Set to ``None`` every metric the run does not define, with the reason in
+    ``res.info["undefined"]`` ({metric: reason}; printed as ``n/a (reason)``):
+
+    - ``braking_time``, ``t_stop``, ``braking_distance``: the run ended at ``--t-end``
+      before the stop;
+    - ``Kd``, ``Kd_max``, ``Kd_torque`` (peak over static friction) and ``T_B_steady``:
+      the run ended before the spring force was full (first contact + ``rise_time``;
+      at the contact for ``release=step``), so neither the peak nor a steady torque was
+      reached; ``T_B_steady`` also when the brake stopped before that instant.
+    """
+    m = res.metrics
+    why: dict = res.info.setdefault("undefined", {})
+    t = np.asarray(res.columns.get("t", ()), dtype=float)
+    if t.size == 0:
+        return res
+    t_last = float(t[-1])
+    stopped = _stopped(m)
+    if not stopped and t_end is not None:
+        for k in STOPPED:
+            if k in m and m[k] is None:
+                what = "car" if "braking_distance" in m else "brake"
+                why[k] = f"the {what} had not stopped at --t-end = {t_end:g} s"
+    if not any(k in m for k in ENGAGED + STEADY) or "rise_time" not in params:
+        return res
+    normal = [np.asarray(v, dtype=float) for k, v in res.columns.items()
+              if k.startswith("N_") and np.ndim(v) == 1 and len(v) == t.size]
+    on = np.flatnonzero(np.any([n > 0 for n in normal], axis=0)) if normal else []
+    if len(on) == 0:
+        return res                 # no contact: check_metrics has refused the run
+    rise = 0.0 if params.get("release") == "step" else float(params["rise_time"])
+    t_full = float(t[on[0]]) + rise
+    if t_last >= t_full:
+        return res
+    if stopped:
+        reason = (f"the brake stopped at {t_last:.4g} s, before the spring force was full "
+                  f"(first contact + rise_time = {t_full:.4g} s): no steady torque")
+        keys = STEADY
+    else:
+        reason = (f"the run ended at {t_last:.4g} s, before the spring force was full "
+                  f"(first contact + rise_time = {t_full:.4g} s); give --t-end > "
+                  f"{t_full:.4g} s")
+        keys = ENGAGED + STEADY
+    for k in keys:
+        if k in m:
+            m[k] = {kk: None for kk in m[k]} if isinstance(m[k], dict) else None
+            why[k] = reason
+    return res
 
 
 def models() -> dict[str, Model]:

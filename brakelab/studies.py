@@ -534,18 +534,127 @@ def add_parser(sub) -> None:
     s.set_defaults(func=cmd_study)
 
 
+#: the longest a ``--scheduler`` address may take to answer [s]: the probe of the
+#: scheduler's handshake, then the client's own connect (together about 15 s at most)
+PROBE_SECONDS = 6.0
+CONNECT_SECONDS = 6.0
+#: a Dask handshake is a few hundred bytes; more is not a scheduler
+HANDSHAKE_MAX_BYTES = 1 << 16
+
+
 def _connect(address: str):
+    """A ``distributed.Client`` of the scheduler at ``address``, or ParameterError (one
+    line) within about :data:`PROBE_SECONDS` + :data:`CONNECT_SECONDS`: a TCP address
+    is probed first (:func:`probe_scheduler`: a server that is not a Dask scheduler, one
+    that never answers, one that closes at once are refused without the client, which
+    would wait for an answer without a bound or read a web page's first bytes as a frame
+    length)."""
+    def refuse(why: str):
+        return ParameterError("--scheduler", address, "", "a reachable Dask scheduler "
+                              f"address such as tcp://127.0.0.1:8786 ({why})")
+
     try:
         from distributed import Client
     except ImportError:
         raise ParameterError("--scheduler", address, "", "needs dask[distributed] "
                              "(pip install 'brakelab[cluster]')") from None
+    why = probe_scheduler(address)
+    if why is not None:
+        raise refuse(why)
     try:
-        return Client(address, timeout="10s")
-    except (OSError, TimeoutError, ValueError, TypeError) as e:
+        return Client(address, timeout=f"{CONNECT_SECONDS:g}s")
+    except Exception as e:  # noqa: BLE001 - whatever the address answers: one line
         msg = " ".join(str(e).split())[:160] or type(e).__name__
-        raise ParameterError("--scheduler", address, "", "a reachable Dask scheduler "
-                             f"address such as tcp://127.0.0.1:8786 ({msg})") from None
+        raise refuse(msg) from None
+
+
+def _host_port(address: str):
+    """``(host, port)`` of a TCP scheduler address (``tcp://host:port``, ``host:port``,
+    ``[::1]:port``), or None for another scheme (tls://, ws://, inproc://...)."""
+    scheme, sep, rest = address.strip().partition("://")
+    if not sep:
+        scheme, rest = "tcp", address.strip()
+    if scheme != "tcp":
+        return None
+    rest = rest.rstrip("/")
+    if rest.startswith("["):
+        host, _, port = rest[1:].partition("]")
+        port = port.lstrip(":")
+    else:
+        host, _, port = rest.rpartition(":")
+    if not host or not port.isdigit() or not 0 < int(port) < 65536:
+        return ("", 0)
+    return host, int(port)
+
+
+class _Closed(Exception):
+    """The server closed the connection before its handshake was read."""
+
+
+def probe_scheduler(address: str, seconds: float = PROBE_SECONDS) -> str | None:
+    """Why ``address`` is not a Dask scheduler, or None if it answers like one.
+
+    A Dask server writes its handshake as soon as a connection is accepted: an 8-byte
+    length, then that many bytes that unpack to a mapping with ``pickle-protocol``.
+    Everything here is bounded by ``seconds`` in all (connect and every read); nothing
+    is sent. Addresses of other schemes are left to the client (None)."""
+    import socket
+    import struct
+    import time
+
+    hp = _host_port(address)
+    if hp is None:
+        return None
+    host, port = hp
+    if not host:
+        return "expected HOST:PORT with a port 1..65535"
+    deadline = time.monotonic() + seconds
+
+    def left() -> float:
+        r = deadline - time.monotonic()
+        if r <= 0:
+            raise TimeoutError
+        return r
+
+    def read(sock, n: int) -> bytes:
+        buf = b""
+        while len(buf) < n:
+            sock.settimeout(left())
+            chunk = sock.recv(n - len(buf))
+            if not chunk:
+                raise _Closed
+            buf += chunk
+        return buf
+
+    try:
+        with socket.create_connection((host, port), timeout=left()) as sock:
+            (size,) = struct.unpack("<Q", read(sock, 8))
+            if not 0 < size <= HANDSHAKE_MAX_BYTES:
+                return (f"the server at {host}:{port} answered, but not with a Dask "
+                        "handshake: not a Dask scheduler")
+            body = read(sock, size)
+    except TimeoutError:
+        return (f"no answer from {host}:{port} within {seconds:g} s: a Dask scheduler "
+                "greets at once")
+    except ConnectionRefusedError:
+        return f"nothing listens at {host}:{port} (connection refused)"
+    except (_Closed, ConnectionError):
+        return (f"the server at {host}:{port} closed the connection without a Dask "
+                "handshake: not a Dask scheduler")
+    except (OSError, UnicodeError, ValueError) as e:
+        return " ".join(str(e).split())[:160] or type(e).__name__
+    try:
+        from distributed.protocol.core import loads
+        from distributed.protocol.utils import unpack_frames
+
+        frames, rest = unpack_frames(body, partial=True)
+        info = loads(frames) if not rest else None
+    except Exception:  # noqa: BLE001 - bytes that are not Dask frames
+        info = None
+    if not (isinstance(info, dict) and "pickle-protocol" in info):
+        return (f"the server at {host}:{port} answered, but not with a Dask handshake: "
+                "not a Dask scheduler")
+    return None
 
 
 def cmd_study(a) -> int:

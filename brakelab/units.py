@@ -36,17 +36,91 @@ class UnitError(BrakelabError, ValueError):
 def registry() -> pint.UnitRegistry:
     """The shared :class:`pint.UnitRegistry` (created on first use). pint keeps its
     parsed unit definitions under ``$BRAKELAB_CACHE/pint`` (pint's own cache, keyed by
-    the definition files' content): a warm process loads them instead of parsing."""
+    the definition files' content): a warm process loads them instead of parsing.
+
+    That cache heals (:func:`_healing`): its entries are written atomically (a temporary
+    file, ``os.replace``, removed if the write fails: a full disk) in an envelope that
+    names the key they were stored under, and an entry that cannot be loaded (truncated,
+    garbage, pint's own unwrapped format, another key) is parsed again and rewritten. A
+    registry that still cannot convert ``mm`` to ``m`` is built again without the cache."""
     from brakelab.cache import cache_dir
 
     d = cache_dir()
-    kw = {"cache_folder": d / "pint"} if d is not None else {}
-    try:
-        ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True, **kw)
-    except OSError:      # a cache folder that cannot be written: parse the definitions
-        ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
+    if d is not None:
+        try:
+            ureg = _Registry(autoconvert_offset_to_baseunit=True,
+                             healing_cache=d / "pint")
+            if _works(ureg):
+                return _formatted(ureg)
+        except Exception:  # noqa: BLE001 - a cache folder that cannot be used: parse
+            pass
+    return _formatted(pint.UnitRegistry(autoconvert_offset_to_baseunit=True))
+
+
+def _formatted(ureg):
     ureg.formatter.default_format = "~P"
     return ureg
+
+
+def _works(ureg) -> bool:
+    try:
+        return math.isclose(ureg.Quantity(1.0, "mm").to("m").magnitude, 1e-3)
+    except Exception:  # noqa: BLE001 - a registry built from a bad cache entry
+        return False
+
+
+#: the envelope of a pint cache entry written by brakelab
+PINT_FORMAT = "brakelab-pint-1"
+
+
+class _Registry(pint.UnitRegistry):
+    """pint's registry with its disk cache made to heal (see :func:`registry`); the
+    cache object is replaced before pint reads the definitions (its ``_after_init``)."""
+
+    def __init__(self, *args, healing_cache=None, **kwargs):
+        super().__init__(*args, **kwargs)
+        if healing_cache is not None:
+            dc = _healing(pint.delegates.build_disk_cache_class(self.non_int_type))(
+                healing_cache)
+            self._diskcache = dc
+            self._def_parser._diskcache = dc
+
+
+def _healing(base):
+    """A subclass of pint's disk-cache class ``base`` whose entries heal."""
+    import pickle
+
+    class Healing(base):
+        def rawload(self, header, cache_path=None):
+            cache_path = cache_path or self.cache_path_for(header)
+            try:
+                if not header.is_valid(cache_path):
+                    return None
+                with cache_path.open("rb") as f:
+                    env = pickle.load(f)
+            except Exception:  # noqa: BLE001 - unreadable: parse again
+                return None
+            if (isinstance(env, tuple) and len(env) == 3 and env[0] == PINT_FORMAT
+                    and env[1] == cache_path.stem and env[2]):
+                return env[2]
+            return None
+
+        def rawsave(self, header, converted_object, cache_path=None):
+            from brakelab.errors import OutputPathError
+            from brakelab.jsonio import atomic_write_bytes
+
+            cache_path = cache_path or self.cache_path_for(header)
+            try:
+                atomic_write_bytes(cache_path, pickle.dumps(
+                    (PINT_FORMAT, cache_path.stem, converted_object),
+                    protocol=pickle.HIGHEST_PROTOCOL))
+            except (OSError, OutputPathError, pickle.PicklingError, TypeError,
+                    AttributeError, RecursionError):
+                pass          # a cache that cannot be written only costs time
+            return cache_path
+
+    Healing._store_header = False     # pint's .json headers: nothing reads them
+    return Healing
 
 
 def quantity(value, unit: str):
@@ -107,6 +181,64 @@ def _hertz(q) -> int:
     return int(round(sum(e for n, e in q.units._units.items() if n.endswith("hertz"))))
 
 
+#: units of another kind that share a dimension with a mechanical quantity (pint counts
+#: a count, a bit and a logarithmic ratio as pure numbers): ``omega = 10 Bq`` would be
+#: 10 rad/s, ``mu = 0.3 count`` 0.3
+_OTHER_KIND = {"count": "counts (radioactivity: Bq, Ci)", "bit": "information (bit, baud)"}
+_LOG = ("decibel", "bel", "neper", "octave", "decade")
+
+
+def _same_kind(q, t, shown: str, target: str) -> None:
+    """UnitError for a unit of another kind than ``target`` that pint would convert."""
+    given = set(q.to_root_units().units._units)
+    wanted = set(t.to_root_units().units._units)
+    for root, what in _OTHER_KIND.items():
+        if root in given and root not in wanted:
+            raise UnitError(f"unit '{shown}' measures {what}, not a mechanical quantity "
+                            f"(expected {target})")
+    for name in q.units._units:
+        bases = {b for _, b, _ in registry().parse_unit_name(name)}
+        if bases & set(_LOG):
+            raise UnitError(f"unit '{shown}' is a logarithmic ratio, not a factor "
+                            f"(expected {target})")
+        if bases & {"gray", "sievert", "rem"}:
+            raise UnitError(f"unit '{shown}' is a radiation dose, not a mechanical "
+                            f"quantity (expected {target})")
+
+
+def check_kind(unit: str, target: str) -> None:
+    """UnitError if ``unit`` is of another kind than ``target`` though pint would convert
+    it (``Bq`` for ``1/s``, ``count`` or ``dB`` for a pure number, ``Gy`` for ``m²/s²``)."""
+    _same_kind(_parse(unit), _parse(target), unit.strip(), target)
+
+
+def _unnamed_angle(value, q, t, shown: str, target: str) -> None:
+    """An angular quantity given in a unit that names no angle must be ``target``
+    without its radian (``1/s`` for rad/s, as paper B writes omega); another factor
+    is ambiguous: in DIN and GOST drawings ``min⁻¹`` (``1/min``) is revolutions per
+    minute, which pint would read as radians per minute."""
+    try:
+        f = registry().Quantity(1.0, q.units).to(t.units).magnitude
+    except pint.errors.DimensionalityError:
+        return                     # refused below with the dimension
+    if math.isclose(f, 1.0, rel_tol=1e-12):
+        return
+    if q.dimensionality == registry().Quantity(1.0, "1/s").dimensionality:
+        rpm = to_unit(value, "rpm", target) if isinstance(value, int | float) else None
+        per = shown.split("/", 1)[-1].strip() if "/" in shown else shown
+        eg = f" = {rpm:.4g} {target}" if rpm is not None and math.isfinite(rpm) else ""
+        if not math.isclose(f, 1 / 60, rel_tol=1e-12):
+            raise UnitError(f"unit '{shown}' names no angle: revolutions or radians per "
+                            f"{per}? write '{value:g} rad/{per}' or '{value:g} turn/{per}' "
+                            f"(expected {target})")
+        raise UnitError(f"unit '{shown}' names no angle: in DIN and GOST drawings "
+                        "min⁻¹ means revolutions per minute, a plain reading radians per "
+                        f"minute; write '{value:g} rpm' for revolutions per minute{eg}, or "
+                        f"'{value:g} rad/{per}' (expected {target})")
+    raise UnitError(f"unit '{shown}' names no angle and is not 1 in {target}: write the "
+                    f"angle's unit (rad, deg, turn) (expected {target})")
+
+
 def to_unit(value: float, unit: str | None, target: str) -> float:
     """``value`` given in ``unit`` as a plain float in ``target`` (SI), or UnitError.
 
@@ -123,6 +255,7 @@ def to_unit(value: float, unit: str | None, target: str) -> float:
     """
     q = _parse(unit or "")
     t = _parse(target)
+    _same_kind(q, t, (unit or "").strip(), target)
     a_t = _angles(t)
     factor = 1.0
     a_g = _angles(q)
@@ -137,6 +270,8 @@ def to_unit(value: float, unit: str | None, target: str) -> float:
                 else "mixes angle units")
         has = "this quantity has none" if a_t == 0 else f"this quantity has rad**{a_t}"
         raise UnitError(f"unit '{shown}' {what}; {has} (expected {target})")
+    if a_t != 0 and not named:
+        _unnamed_angle(value, q, t, unit.strip(), target)
     try:
         out = (registry().Quantity(float(value), q.units) * factor).to(t.units).magnitude
     except pint.errors.DimensionalityError:

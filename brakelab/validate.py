@@ -140,7 +140,7 @@ def _disc(p) -> None:
             raise ParameterError("gap", f"{p['gap']:g}", "m",
                                  f"must be < h_p = {p['h_p']:g} m (the pad lever)")
         raise ParameterError(
-            "k", f"{p['k']:g}", "N/m**1.5",
+            "k", f"{p['k']:g}", f"N/m**{p['n']:g}",
             f"too soft: the static pad force {N:.4g} N would press the pad "
             f"(N/k)**(1/n) = {pst:.3g} m deep, beyond the pad lever h_p = {p['h_p']:g} m "
             "less the gap (a contact that cannot hold)")

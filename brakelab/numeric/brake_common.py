@@ -41,7 +41,8 @@ def contact_specs() -> list[ParamSpec]:
     """Spring, contact (Eq. 17), gravity and friction-regularisation parameters (sec. 3.3)."""
     return [
         ParamSpec("k_s", "N/m", 0, 1e8, description="spring stiffness"),
-        ParamSpec("k", "N/m**1.5", 1, 1e13, description="contact stiffness, Eq. (17)"),
+        ParamSpec("k", "N/m**1.5", 1, 1e13, description="contact stiffness, Eq. (17), in "
+                  "N/m**n", unit_follows=("n", "N/m**{}")),
         ParamSpec("n", "1", 1, 3, description="contact exponent, Eq. (17)"),
         ParamSpec("d_max", "N*s/m", 0, 1e6, description="maximum contact damping, Eq. (17)"),
         ParamSpec("p_max", "m", 1e-7, 0.01, description="penetration of full damping, Eq. (17)"),

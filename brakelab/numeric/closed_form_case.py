@@ -7,6 +7,8 @@ it. Used by ``brakelab closed-form``, the report and the notebook.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 from brakelab.data import load
 from brakelab.errors import ParameterError
 from brakelab.numeric import closed_form as cf
@@ -78,3 +80,47 @@ def evaluate(p) -> dict:
         if "R_d" in p:
             out["N_2/N_1 (Eq. 13) [-]"] = cf.normal_force_ratio(p["R_d"], r_e)
     return out
+
+
+class _Reads(Mapping):
+    """``p`` as a read-only mapping that notes every key read (``in`` is not a read)."""
+
+    def __init__(self, p, seen: set):
+        self._p, self._seen = p, seen
+
+    def __getitem__(self, k):
+        v = self._p[k]
+        self._seen.add(k)
+        return v
+
+    def __contains__(self, k):
+        return k in self._p
+
+    def __iter__(self):
+        return iter(self._p)
+
+    def __len__(self):
+        return len(self._p)
+
+
+def inputs_read(p) -> set:
+    """The names of the inputs of ``p`` that :func:`evaluate` reads: an input outside it
+    (the load capacity Q, the hoisting speed v, eta_M, J_1 of an input set) changes no
+    result, and ``brakelab closed-form`` refuses a change of it (:func:`refuse_unread`)."""
+    seen: set = set()
+    evaluate(_Reads(p, seen))
+    return seen
+
+
+def refuse_unread(p, changed) -> None:
+    """ParameterError (one line) for the first of ``changed`` that no relation reads."""
+    read = inputs_read(p)
+    for k in changed:
+        if k not in read and k in SPECS:
+            spec = SPECS[k]
+            uses = ", ".join(x for x in SPECS if x in read)
+            raise ParameterError(
+                k, p[k], spec.unit, f"not an input of the closed-form relations: {k} "
+                f"({spec.description}) is recorded with the case but no relation of Eqs. "
+                f"(3)-(7), (13) reads it, so changing it would change no result; they read "
+                f"{uses} (a heavier load acts through T_R and J)")

@@ -303,29 +303,61 @@ def import_source(src: str, stem: str, name: str):
     """Module ``name`` from ``src``, kept as ``STEM.py`` in the generated-code folder
     (written atomically; in a private temporary folder when there is no writable one),
     imported once per process under ``name``: numba's cache finds the module's globals by
-    its name."""
-    d = generated_dir()
-    file = None if d is None else d / f"{stem}.py"
-    if file is None or not file.is_file():
-        try:
-            if file is None:
-                raise OSError("no cache folder")
-            d.mkdir(parents=True, exist_ok=True)
-            tmp = file.with_suffix(f".tmp{os.getpid()}")
-            tmp.write_text(src)
-            tmp.replace(file)
-        except OSError:   # no (writable) cache folder: a private one for this process
-            import tempfile
+    its name. A kept file whose text is not ``src`` (truncated, edited) is written again,
+    and numba's own cache reads an entry it cannot load as a miss
+    (:func:`brakelab.cache.heal_numba_cache`)."""
+    from brakelab.cache import heal_numba_cache
 
-            file = Path(tempfile.mkdtemp(prefix="brakelab-compiled-")) / f"{stem}.py"
-            file.write_text(src)
+    heal_numba_cache()
     if name in sys.modules:
         return sys.modules[name]
+    file = _kept_source(src, stem)
     spec = importlib.util.spec_from_file_location(name, file)
     mod = importlib.util.module_from_spec(spec)
     sys.modules[name] = mod
-    spec.loader.exec_module(mod)
+    try:
+        spec.loader.exec_module(mod)
+    except Exception:
+        del sys.modules[name]
+        raise
     return mod
+
+
+def _kept_source(src: str, stem: str) -> Path:
+    """The file holding ``src``: the kept one if its text is ``src``, else written anew
+    (atomically, the temporary file removed on failure); a private temporary folder
+    when the cache is off or cannot be written."""
+    from brakelab.errors import OutputPathError
+    from brakelab.jsonio import atomic_write_text
+
+    d = generated_dir()
+    file = None if d is None else d / f"{stem}.py"
+    if file is not None:
+        try:
+            if file.is_file() and file.read_text() == src:
+                return file
+        except (OSError, UnicodeDecodeError):
+            pass
+        try:
+            d.mkdir(parents=True, exist_ok=True)
+            _drop_bytecode(file)
+            atomic_write_text(file, src)
+            return file
+        except (OSError, OutputPathError):
+            pass
+    import tempfile
+
+    file = Path(tempfile.mkdtemp(prefix="brakelab-compiled-")) / f"{stem}.py"
+    file.write_text(src)
+    return file
+
+
+def _drop_bytecode(file: Path) -> None:
+    """Remove Python's compiled copy of ``file`` (a stale or torn ``.pyc``)."""
+    try:
+        Path(importlib.util.cache_from_source(str(file))).unlink(missing_ok=True)
+    except (OSError, ValueError, NotImplementedError):
+        pass
 
 
 #: output points inside each step, on the cubic Hermite interpolant of its ends: the

@@ -348,7 +348,7 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
     budget = RhsBudget(MAX_RHS_COMPILED if method == "compiled" else MAX_RHS,
                        "disc-brake-mbs",
                        f"the contact or the pins are too stiff for this span (k = "
-                       f"{p['k']:g} N/m**1.5, d_p = {p['d_p']:g} m); soften them or shorten "
+                       f"{p['k']:g} N/m**{p['n']:g}, d_p = {p['d_p']:g} m); soften them or shorten "
                        "--t-end", T)
     if method == "auto":  # the pins' modes make every run stiff (LSODA 2-20x slower)
         method = "Radau"

@@ -431,7 +431,7 @@ def simulate(
     T = brake_span("drum", p["J"], p["omega"], p["T_set"], p["T_R"], rise(p), t_end,
                    4 * t_guess + 2 * rise(p) + 0.2)
     budget = RhsBudget(MAX_RHS["drum-brake"], "drum-brake",
-                       f"the contact is too stiff for this span (k = {p['k']:g} N/m**1.5, "
+                       f"the contact is too stiff for this span (k = {p['k']:g} N/m**{p['n']:g}, "
                        f"n = {p['n']:g}, k_s = {p['k_s']:g} N/m, d_max = {p['d_max']:g} "
                        "N*s/m); soften it or shorten --t-end", T)
     y0 = np.array([0.0, 0.0, 0.0, p["omega"], 0.0, 0.0, 0.0, 0.0])

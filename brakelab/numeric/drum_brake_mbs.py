@@ -464,8 +464,8 @@ def simulate(
     budget = RhsBudget(MAX_RHS["drum-brake-mbs-compiled" if method == "compiled"
                                else "drum-brake-mbs"], "drum-brake-mbs",
                        f"the contact or the bushings are too stiff for this span (k = "
-                       f"{p['k']:g} N/m**1.5, k_s = {p['k_s']:g} N/m); soften them or shorten "
-                       "--t-end", T)
+                       f"{p['k']:g} N/m**{p['n']:g}, k_s = {p['k_s']:g} N/m); soften them or "
+                       "shorten --t-end", T)
     if method == "auto":
         expected = t_end if t_end is not None else t_guess + D2.rise(p)
         method = "LSODA" if expected < 0.5 else "Radau"

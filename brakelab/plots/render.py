@@ -94,6 +94,15 @@ def figure_key(fig, specs) -> str | None:
     return h.hexdigest()[:32]
 
 
+#: how a whole file of a format ends (a truncated kept figure is drawn again)
+_ENDS = {"png": b"IEND\xaeB`\x82", "svg": b"</svg>\n", "pdf": b"%%EOF\n"}
+
+
+def _whole(data: bytes, fmt: str) -> bool:
+    end = _ENDS.get(fmt)
+    return bool(data) and (end is None or data.rstrip(b"\r\n").endswith(end.rstrip(b"\n")))
+
+
 def render(fig, specs) -> list[bytes]:
     """What ``fig.savefig(buf, format=fmt, **kw)`` writes for each ``(fmt, kw)`` of
     ``specs``, in turn, from the cache if this figure was rendered so before (see the
@@ -105,8 +114,9 @@ def render(fig, specs) -> list[bytes]:
     if paths is not None and all(p.is_file() for p in paths):
         try:
             out = [p.read_bytes() for p in paths]
-            STATS["hit"] += 1
-            return out
+            if all(_whole(data, fmt) for data, (fmt, _) in zip(out, specs, strict=True)):
+                STATS["hit"] += 1
+                return out
         except OSError:
             pass
     out = []

@@ -479,12 +479,40 @@ def write_report(out: Path, only: str | None = None, log=None, progress=None,
     """Run all claims (``jobs``: :func:`run_claims`) and write ``report.json``/``report.md``
     into ``out``."""
     out = Path(out)
-    rows = run_claims(out, only=only, log=log, progress=progress, jobs=jobs)
-    doc = {"claims": rows, "summary": summary(rows)}
-    atomic_write_text(out / "report.json", dumps(doc) + "\n")
-    write_tables(rows, out)
-    write_markdown(rows, out / "report.md")
+    mark_incomplete(out, "is being written by 'brakelab reproduce'")
+    try:
+        rows = run_claims(out, only=only, log=log, progress=progress, jobs=jobs)
+        doc = {"claims": rows, "summary": summary(rows)}
+        atomic_write_text(out / "report.json", dumps(doc) + "\n")
+        write_tables(rows, out)
+        write_markdown(rows, out / "report.md")
+    except BaseException as e:   # an error, Ctrl+C: the note says the run did not finish
+        why = "interrupted" if isinstance(e, KeyboardInterrupt) else (
+            f"stopped by an error ({type(e).__name__}: {' '.join(str(e).split())[:300]})")
+        try:
+            mark_incomplete(out, f"was left half-written: the run was {why}")
+        except Exception:  # noqa: BLE001 - the note is best effort; the error goes on
+            pass
+        raise
+    (out / INCOMPLETE).unlink(missing_ok=True)
     return doc
+
+
+#: the note a report folder holds while it is written, and keeps when the run was
+#: interrupted (a kill, Ctrl+C, a full disk, an error): its files are then not one report
+INCOMPLETE = "INCOMPLETE.txt"
+
+
+def mark_incomplete(out: Path, state: str) -> None:
+    """Write (atomically) the note :data:`INCOMPLETE` into the report folder ``out``."""
+    import datetime
+
+    when = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
+    atomic_write_text(out / INCOMPLETE, (
+        f"This report folder {state} ({when}).\n"
+        "While this file is here, the files beside it are not one report: some may come "
+        "from an earlier run, some may be missing. Run 'brakelab reproduce' again; it "
+        "removes this note when the report is whole.\n"))
 
 
 def write_tables(rows: list[dict], out: Path) -> None:

@@ -30,9 +30,10 @@ import pickle
 import sys
 from pathlib import Path
 
-#: the envelope of an entry: (FORMAT, claim function's qualified name, result dict,
-#: {relative path: bytes} of the files it wrote); anything else is run again
-FORMAT = "brakelab-claim-1"
+#: the envelope of an entry: (FORMAT, claim function's qualified name ``#`` the key it was
+#: stored under (the file's stem), result dict, {relative path: bytes} of the files it
+#: wrote); anything else (another format, function or key) is run again
+FORMAT = "brakelab-claim-2"
 _LIBS = ("numpy", "scipy", "sympy", "numba", "matplotlib", "pint")
 #: counts in this process (the tests and benchmarks read them)
 STATS = {"hit": 0, "miss": 0}
@@ -117,7 +118,7 @@ def load(path: Path | None, func):
     except Exception:  # noqa: BLE001 - an unreadable entry: run the claim again
         return None
     if not (isinstance(env, tuple) and len(env) == 4 and env[0] == FORMAT
-            and env[1] == f"{func.__module__}.{func.__qualname__}"
+            and env[1] == f"{func.__module__}.{func.__qualname__}#{path.stem}"
             and isinstance(env[2], dict) and isinstance(env[3], dict)):
         return None
     STATS["hit"] += 1
@@ -132,7 +133,8 @@ def store(path: Path | None, func, results: dict, files: dict) -> None:
     from brakelab.jsonio import atomic_write_bytes
 
     try:
-        data = pickle.dumps((FORMAT, f"{func.__module__}.{func.__qualname__}", results, files),
+        data = pickle.dumps((FORMAT, f"{func.__module__}.{func.__qualname__}#{path.stem}",
+                             results, files),
                             protocol=pickle.HIGHEST_PROTOCOL)
         path.parent.mkdir(parents=True, exist_ok=True)
         atomic_write_bytes(path, data)

@@ -8,7 +8,6 @@ compares a run with it; ``brakelab reproduce --record`` rewrites it, on purpose 
 
 from __future__ import annotations
 
-import tomllib
 from pathlib import Path
 
 from brakelab.data import data_path
@@ -32,22 +31,35 @@ def record_path() -> Path:
 
 
 def read(path: Path | None = None) -> dict[str, dict]:
-    """``{id: {"status": ..., "basis": ...}}`` from the record (DataFileError if unreadable)."""
-    path = Path(path) if path is not None else record_path()
-    try:
-        with open(path, "rb") as f:
-            raw = tomllib.load(f)
-    except FileNotFoundError:
-        raise DataFileError(f"--expected = {path}: no such file; write it with "
-                            "'brakelab reproduce --record'") from None
-    except tomllib.TOMLDecodeError as e:
-        raise DataFileError(f"--expected = {path}: not valid TOML ({e})") from None
-    claims = raw.get("claims", {})
+    """``{id: {"status": ..., "basis": ...}}`` from the record, read by the one checked
+    loader (:func:`brakelab.params.read_toml`: UTF-8, size, special files, depth); any
+    problem is a DataFileError of one line naming ``--expected``, the path and what is
+    allowed."""
+    from brakelab.params import read_toml
+
+    shown = Path(path) if path is not None else record_path()
+    raw = read_toml(shown, what="--expected record")
+    claims = raw.get("claims")
+    if not isinstance(claims, dict):
+        got = "missing" if claims is None else _kind(claims, article=True)
+        raise DataFileError(f"--expected = {shown}: 'claims' must be a table [claims] of "
+                            f'"ID" = {{ status = "...", basis = "..." }} lines; it is {got} '
+                            "(write the record with 'brakelab reproduce --record')")
+    out = {}
     for tid, v in claims.items():
-        if not isinstance(v, dict) or "status" not in v:
-            raise DataFileError(f"{path}: claim {tid} must be a table with status and basis")
-    return {tid: {"status": v["status"], "basis": v.get("basis", "")} for tid, v in
-            claims.items()}
+        if not (isinstance(v, dict) and isinstance(v.get("status"), str)
+                and isinstance(v.get("basis", ""), str)):
+            raise DataFileError(f"--expected = {shown}: claim {tid!r} must be a table "
+                                '{ status = "...", basis = "..." } of text; it is '
+                                f"{_kind(v, article=True)} {str(v)[:60]}")
+        out[tid] = {"status": v["status"], "basis": v.get("basis", "")}
+    return out
+
+
+def _kind(x, article: bool = False) -> str:
+    k = {dict: "table", list: "array", str: "string", bool: "boolean", int: "integer",
+         float: "number"}.get(type(x), type(x).__name__)
+    return (("an " if k[0] in "aeiou" else "a ") + k) if article else k
 
 
 def write(rows: list[dict], path: Path | None = None) -> Path:
