@@ -37,7 +37,9 @@ from brakelab.errors import DataFileError, ParameterError
 #: progress bar) moves about once a second
 CHUNK_MAX = 8
 #: the sample count of ``brakelab study``: at least 3 (a rank correlation needs 3), at
-#: most 100,000 (~1 h on two cores at ~0.07 s a sample)
+#: most 100,000 (~1 h on two cores at ~0.07 s a sample); a count within these bounds is
+#: still refused when its estimated time exceeds STUDY_MAX_SECONDS (on a slow or loaded
+#: machine 100,000 may be)
 N_MIN, N_MAX = 3, 100_000
 #: ``brakelab study`` warns (one line on stderr) when its estimate exceeds this [s], and
 #: refuses when it exceeds STUDY_MAX_SECONDS (estimate: the nominal sample's time x n /
@@ -516,7 +518,10 @@ def add_parser(sub) -> None:
     s.add_argument("name", choices=sorted(STUDIES), help="; ".join(
         f"{k}: {v}" for k, v in STUDIES.items()))
     s.add_argument("--n", type=option_type("--n", int, N_MIN, N_MAX), default=200,
-                   help=f"number of samples, {N_MIN}..{N_MAX} (default 200)")
+                   help=f"number of samples, {N_MIN}..{N_MAX} (default 200), and at most "
+                   f"~{STUDY_MAX_SECONDS / 3600:g} h of work: the study times the nominal "
+                   "sample first and refuses an estimate (its time x n / workers) beyond "
+                   "that, so the largest n allowed depends on the machine and its load")
     s.add_argument("--seed", type=option_type("--seed", int, 0, 2**63 - 1), default=1,
                    help="random seed >= 0 (default 1)")
     s.add_argument("--executor", choices=("serial", "local"), default="local",
