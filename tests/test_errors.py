@@ -369,8 +369,12 @@ def test_metrics_none_means_does_not_apply():
 
 def test_tiny_omega_disc_is_finite(capsys):
     assert main(["simulate", "disc-brake", "--set", "omega=0.01", "--json"]) == 0
-    m = json.loads(capsys.readouterr().out)["metrics"]
-    assert math.isfinite(m["energy_residual"]) and m["T_B_steady"] >= 0 and m["Kd_max"] > 0
+    doc = json.loads(capsys.readouterr().out)
+    m = doc["metrics"]
+    assert math.isfinite(m["energy_residual"]) and m["Kd_max"] > 0
+    # the disc stops before the spring force is full: no steady torque, and it says why
+    assert m["T_B_steady"] is None and "before the spring force was full" in \
+        doc["undefined"]["T_B_steady"]
 
 
 def test_drum_stopping_before_contact(capsys):
