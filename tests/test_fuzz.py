@@ -226,9 +226,17 @@ def simulate(inputs):
         args += ["--t-end", repr(t_end)]
     code, out, _ = answer(args)
     if code == 0:
-        m = json.loads(out)["metrics"]
+        doc = json.loads(out)
+        m = doc["metrics"]
         finite_numbers(m)
-        kd = [v for k, v in m.items() if k.startswith("Kd") and not isinstance(v, dict)]
+        # a metric the run does not define is None with its reason, never a number
+        for k, why in doc["undefined"].items():
+            assert isinstance(why, str) and why
+            assert m[k] is None or all(v is None for v in m[k].values())
+        if t_end is None:       # until the stop: a run that does not stop is refused
+            assert m["braking_time"] is not None
+        kd = [v for k, v in m.items() if k.startswith("Kd") and not isinstance(v, dict)
+              and v is not None]
         assert all(x > 0 for x in kd)
         for k in ("braking_time", "braking_distance", "T_B_steady", "period"):
             assert m.get(k) is None or m[k] >= 0
@@ -257,3 +265,137 @@ def test_simulate_any_numbers(generated, inputs):
 @given(inputs=sim_inputs(anything=False))
 def test_simulate_in_range(generated, inputs):
     simulate(inputs)
+
+
+# --- issue 22: the multibody models, --expected, the Python API, units of other kinds ----
+MBS = [(m, k) for m, k in SIM if m.endswith("-mbs")]
+
+
+@settings(max_examples=6, **FUZZ)    # 0.1-3 s a run (the disc's Radau): ~15 s; --t-end
+@given(pick=st.sampled_from(MBS), data=st.data(),     # <= 0.15 s: a 0.25 s Radau run took
+       t_end=st.floats(min_value=0.005, max_value=0.15))   # 35 s once at load 15
+
+def test_simulate_multibody_in_range(generated, pick, data, t_end):
+    model, name = pick
+    value = data.draw(_in_range(MODELS[model].specs[name]))
+    simulate((model, name, value, t_end))
+
+
+RECORD_KEYS = st.sampled_from(["claims", "status", "basis", "B.eq1", "x"])
+
+
+@settings(max_examples=120, **FUZZ)   # ~1 ms each
+@given(doc=st.dictionaries(RECORD_KEYS, VALUES, max_size=4))
+def test_expected_record_of_any_structure(tmp_path, doc):
+    from brakelab.errors import DataFileError
+    from brakelab.report import expected
+
+    f = tmp_path / "record.toml"
+    f.write_text("".join(f"{json.dumps(k)} = {_toml(v)}\n" for k, v in doc.items()),
+                 encoding="utf-8")
+    try:
+        rec = expected.read(f)
+    except DataFileError as e:
+        assert "\n" not in str(e) and "--expected" in str(e)
+        return
+    for tid, v in rec.items():
+        assert isinstance(tid, str) and set(v) == {"status", "basis"}
+        assert all(isinstance(x, str) for x in v.values())
+
+
+@settings(max_examples=40, **FUZZ)    # ~1 ms each
+@given(data=st.one_of(st.binary(max_size=200),
+                      st.sampled_from([b"[claims]\n" + b"\xfe" * 3, b"claims = 1\n",
+                                       b"[[claims]]\nx = 1\n"])))
+def test_expected_record_bytes(tmp_path, data):
+    from brakelab.errors import DataFileError
+    from brakelab.report import expected
+
+    f = tmp_path / "record.toml"
+    f.write_bytes(data)
+    try:
+        expected.read(f)
+    except DataFileError as e:
+        assert "\n" not in str(e)
+
+
+def _arrays():
+    import numpy as np
+
+    return st.one_of(st.floats(allow_nan=True, allow_infinity=True).map(np.array),
+                     st.floats(width=32).map(np.float32),
+                     st.lists(st.floats(), min_size=0, max_size=3).map(np.array),
+                     st.integers(-10**6, 10**6).map(np.int64))
+
+
+ANSWERS = st.one_of(NUMBERS, st.decimals(), st.fractions(), TEXT, st.complex_numbers(),
+                    st.booleans(), st.lists(st.integers(), max_size=2), _arrays(),
+                    st.sampled_from(["1e999", "0.25 kN*m", "3 Bq", "5 min", "-", "nan m"]))
+UNITS = st.one_of(st.none(), TEXT, st.integers(), st.floats(), st.sampled_from(
+    ["N*m", "kgf*m", "s", "min", "Bq", "dB", "count", "1/min", "m**400", "rpm"]))
+
+
+@settings(max_examples=200, **FUZZ)   # ~1 ms each (the expected values are memoised)
+@given(answer_=ANSWERS, unit=UNITS, eid=st.sampled_from(
+    ["B.closed.friction-radius", "B.closed.lowering-1s", "nope", 5, None]))
+def test_check_any_answer(answer_, unit, eid):
+    from brakelab.exercises import Verdict, check
+
+    v = check(eid, answer_, unit=unit)
+    assert isinstance(v, Verdict) and isinstance(str(v), str)
+    if answer_ is not None and isinstance(eid, str) and eid != "nope":
+        assert "\n" not in str(v), str(v)
+
+
+@settings(max_examples=40, **FUZZ)
+@given(kind=st.sampled_from(["float", "np0d", "np32", "decimal", "fraction", "string"]),
+       eid=st.sampled_from(["B.closed.friction-radius", "B.closed.lowering-1s"]))
+def test_check_right_answer_of_any_type(kind, eid):
+    from decimal import Decimal
+    from fractions import Fraction
+
+    import numpy as np
+
+    from brakelab.exercises import REGISTRY, check
+
+    check(eid, None)
+    ex = REGISTRY[eid]
+    w = float(ex.expected())
+    a = {"float": w, "np0d": np.array(w), "np32": np.float32(w), "decimal": Decimal(repr(w)),
+         "fraction": Fraction(w), "string": f"{w!r} {ex.unit}"}[kind]
+    assert check(eid, a), (kind, a, check(eid, a))
+
+
+@settings(max_examples=60, **FUZZ)
+@given(path=st.one_of(st.none(), st.integers(), st.floats(), st.binary(max_size=8),
+                      st.lists(TEXT, max_size=2), TEXT),
+       model=st.one_of(st.none(), st.integers(), st.sampled_from(["closed-form", "x"])))
+def test_check_file_of_any_argument(path, model):
+    from brakelab.classroom import check_file
+
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        ok = check_file(path, model=model)
+    assert ok in (True, False) and out.getvalue().count("\n") == 1, out.getvalue()
+
+
+PREFIXES = st.sampled_from(["", "k", "M", "m", "u", "G"])
+OTHER_KINDS = st.sampled_from(["Bq", "Ci", "count", "dB", "Np", "Gy", "Sv", "rem", "baud",
+                               "bit"])
+
+
+@settings(max_examples=80, **FUZZ)    # ~10 ms each
+@given(prefix=PREFIXES, kind=OTHER_KINDS, name=st.sampled_from(["omega", "mu", "T_R", "J"]),
+       value=st.floats(min_value=1e-3, max_value=1e3), per=st.booleans())
+def test_units_of_another_kind(prefix, kind, name, value, per):
+    unit = f"{prefix}{kind}" + ("/s" if per else "")
+    code, _, err = answer(["closed-form", "--set", f"{name}={value!r} {unit}"])
+    assert code == 2, (name, unit)
+
+
+@settings(max_examples=40, **FUZZ)
+@given(value=st.floats(min_value=1, max_value=3000),
+       per=st.sampled_from(["min", "h", "ms", "d", "minute"]))
+def test_angular_speed_per_other_time_is_refused(value, per):
+    code, _, err = answer(["closed-form", "--set", f"omega={value!r} 1/{per}"])
+    assert code == 2 and "names no angle" in err, err
