@@ -19,9 +19,10 @@ Exit status (:mod:`brakelab.errors`):
   record ``data/expected_claims.toml`` (``reproduce`` itself exits 0 once the report is
   written, whatever the claims' statuses);
 - 2: bad input: one line on stderr naming the parameter or path, the value, the unit
-  and what is allowed (also a run the inputs make impossible: a brake that does not
-  stop within the time budget, a contact too stiff for the solver's budget, a result
-  that is not physical);
+  and what is allowed (also a run the inputs make impossible: the car or a brake that
+  does not stop in a run without ``--t-end``, a contact too stiff for the solver's
+  budget, a result that is not physical; with ``--t-end`` a run that has not stopped
+  is shown, its braking time ``n/a`` with the reason);
 - 3: an internal error (a bug): one line saying so and how to report it; the
   traceback only with ``--debug``.
 
