@@ -162,6 +162,18 @@ def test_generated_code_on_a_full_disk_leaves_no_temporary_file(tmp_path, monkey
     assert not file.exists() and not _leftovers(tmp_path)
 
 
+def test_a_generated_module_under_another_key_is_built_again(tmp_path):
+    # found by the issue-22 fuzz run: a generated module copied over another builder's
+    # file was loaded as that builder's ("outputs expected 3 arguments, got 12", exit 3)
+    from brakelab import codegen
+
+    a, b = tmp_path / "gen_a.py", tmp_path / "gen_b.py"
+    codegen._store(a, (1.0, "x"), "a probe")
+    assert codegen._load(a) == (1.0, "x")
+    b.write_bytes(a.read_bytes())
+    assert codegen._load(b) is None
+
+
 def test_a_torn_compiled_module_is_written_again(tmp_path, monkeypatch):
     from brakelab.numeric import compiled
 
