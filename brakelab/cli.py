@@ -19,9 +19,10 @@ Exit status (:mod:`brakelab.errors`):
   record ``data/expected_claims.toml`` (``reproduce`` itself exits 0 once the report is
   written, whatever the claims' statuses);
 - 2: bad input: one line on stderr naming the parameter or path, the value, the unit
-  and what is allowed (also a run the inputs make impossible: a brake that does not
-  stop within the time budget, a contact too stiff for the solver's budget, a result
-  that is not physical);
+  and what is allowed (also a run the inputs make impossible: the car or a brake that
+  does not stop in a run without ``--t-end``, a contact too stiff for the solver's
+  budget, a result that is not physical; with ``--t-end`` a run that has not stopped
+  is shown, its braking time ``n/a`` with the reason);
 - 3: an internal error (a bug): one line saying so and how to report it; the
   traceback only with ``--debug``.
 
@@ -138,6 +139,7 @@ def cmd_closed_form(a) -> int:
     from brakelab.validate import check
 
     check("closed-form", p, case.check)
+    case.refuse_unread(p, output.changed(p, defaults))
     res = _checked_results(case.evaluate(p))
     if a.json:
         print(_dump({"model": "closed-form", "case": a.case, "parameters": dict(p),
@@ -174,9 +176,11 @@ def cmd_simulate(a) -> int:
         print(_dump({"model": m.name, "case": m.case, "parameters": dict(p),
                      "metrics": res.metrics,
                      "units": output.units(m.specs, m.metric_units, res.metrics, names=p),
+                     "undefined": res.info.get("undefined", {}),
                      "changed": output.changed(p, defaults)}))
     else:
-        print(output.simulation_text(m, p, res.metrics, defaults, a.t_end))
+        print(output.simulation_text(m, p, res.metrics, defaults, a.t_end,
+                                     res.info.get("undefined")))
         if a.csv:
             print(f"wrote {a.csv}")
     return 0
@@ -327,6 +331,8 @@ def _check_arguments(a) -> None:
         check_output_file(a.csv, "--csv")
     elif cmd == "reproduce":
         check_output_dir(a.out, "--out")
+        if a.record and a.expected is not None:
+            check_output_file(a.expected, "--expected")
         if getattr(a, "only", None) is not None:
             from brakelab.report.targets import targets
 

@@ -265,7 +265,7 @@ def simulate(
     T = brake_span("disc", p["J"], p["omega"], p["T_set"], p["T_R"], t_r, t_end,
                    4 * p["J"] * p["omega"] / max(net, 1.0) + 2 * t_r + 0.2)
     budget = RhsBudget(MAX_RHS["disc-brake"], "disc-brake",
-                       f"the contact is too stiff for this span (k = {p['k']:g} N/m**1.5, "
+                       f"the contact is too stiff for this span (k = {p['k']:g} N/m**{p['n']:g}, "
                        f"n = {p['n']:g}, k_s = {p['k_s']:g} N/m, d_max = {p['d_max']:g} "
                        "N*s/m); soften it or shorten --t-end", T)
     y0 = np.array([0.0, 0.0, p["omega"], 0.0, 0.0, 0.0])
@@ -437,7 +437,7 @@ def check_physics(p) -> None:
             raise ParameterError("gap", f"{p['gap']:g}", "m",
                                  f"must be < h_p = {p['h_p']:g} m (the pad lever)")
         raise ParameterError(
-            "k", f"{p['k']:g}", "N/m**1.5",
+            "k", f"{p['k']:g}", f"N/m**{p['n']:g}",
             f"too soft: the static pad force {N:.4g} N would press the pad "
             f"(N/k)**(1/n) = {pst:.3g} m deep, beyond the pad lever h_p = {p['h_p']:g} m "
             "less the gap (a contact that cannot hold)")
