@@ -38,6 +38,9 @@ nb_ipywidgets_js = {}          # no widget manager from a CDN
 # their figure as image/png beside the view, and the static page shows that instead
 nb_mime_priority_overrides = [("html", "application/vnd.jupyter.widget-view+json", None)]
 nb_output_stderr = "remove"
+# a figure's caption is a Markdown output (brakelab.plots.show.figure) with $...$ math:
+# rendered as MyST (with the extensions below), not CommonMark, so its formulas are typeset
+nb_render_markdown_format = "myst"
 nb_merge_streams = True
 myst_enable_extensions = ["dollarmath", "amsmath"]
 myst_heading_anchors = 3
@@ -46,8 +49,8 @@ suppress_warnings = ["mystnb.unknown_mime_type"]
 html_theme = "sphinx_book_theme"
 html_title = "brakelab"
 html_static_path = ["_static", "_generated/static"]   # + the precomputed frames
-html_js_files = ["frames.js"]
-html_css_files = ["frames.css"]
+html_js_files = ["frames.js", "file_search.js"]
+html_css_files = ["frames.css", "book.css"]
 html_theme_options = {
     "use_download_button": False,
     "use_fullscreen_button": False,

@@ -25,17 +25,22 @@ from brakelab.errors import BrakelabError, DataFileError
 
 #: the repository (an editable install) holding notebooks/ and data/
 SOURCE = Path(__file__).resolve().parents[1]
+#: the chapters inside an installed wheel (``pyproject.toml``: notebooks/ force-included
+#: as ``brakelab/_notebooks``), so ``pip install .`` carries them as a clone does
+PACKAGED = Path(__file__).resolve().parent / "_notebooks"
 DEFAULT_WORKSPACE = "brakelab-workspace"
 BACKUP = ".brakelab-backup"
 
 
 def notebooks_dir() -> Path:
-    """Where the pristine chapters are (``notebooks/`` of the editable install)."""
-    d = SOURCE / "notebooks"
-    if not d.is_dir():
-        raise DataFileError(f"the chapters are not found at {d}: install brakelab from its "
-                            "repository with 'pip install -e .'")
-    return d
+    """Where the pristine chapters are: packaged with an installed wheel
+    (:data:`PACKAGED`), else ``notebooks/`` of the repository (an editable install)."""
+    for d in (PACKAGED, SOURCE / "notebooks"):
+        if d.is_dir() and any(d.glob("*.ipynb")):
+            return d
+    raise DataFileError(f"the chapters are not found at {PACKAGED} nor at "
+                        f"{SOURCE / 'notebooks'}: reinstall brakelab (pip install brakelab "
+                        "from its repository or wheel)")
 
 
 def _pristine(notebooks: Path | None) -> list[tuple[Path, str]]:
@@ -59,7 +64,10 @@ def prepare_workspace(dest, notebooks=None, reset: bool = False,
     for src, rel in _pristine(notebooks):
         target = dest / rel
         if target.exists():
-            if not reset or filecmp.cmp(src, target, shallow=False):
+            same = filecmp.cmp(src, target, shallow=False)
+            if not reset or same:
+                if same:
+                    trust(target)   # a pristine copy made before copies were signed
                 done["kept"].append(rel)
                 continue
             backup = dest / BACKUP / stamp / rel
@@ -71,12 +79,38 @@ def prepare_workspace(dest, notebooks=None, reset: bool = False,
             done["copied"].append(rel)
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(src, target)
+        trust(target)
     for k in ("copied", "restored"):
         if done[k]:
             log(f"{k} {len(done[k])}: {', '.join(done[k])}")
     if done["backup"]:
         log(f"the changed files were moved to {done['backup']}")
     return done
+
+
+def trust(path) -> None:
+    """Mark a pristine chapter trusted, as ``jupyter trust PATH`` does.
+
+    JupyterLab renders the HTML and JavaScript outputs of a notebook only if its
+    signature is in the user's Jupyter trust database (``nbformat.sign``); otherwise a
+    stored animation (the drum chapter's mechanism) stays inert until the cell is re-run.
+    The chapters' outputs are brakelab's own, so the copies made into a workspace are
+    signed; a student's edited files are left as they are (JupyterLab signs what a
+    student runs and saves).
+    """
+    import nbformat
+    from nbformat.sign import NotebookNotary
+
+    nb = nbformat.read(str(path), as_version=4)
+    NotebookNotary().sign(nb)
+
+
+def is_trusted(path) -> bool:
+    """Whether JupyterLab would open ``path`` trusted (its signature is known)."""
+    import nbformat
+    from nbformat.sign import NotebookNotary
+
+    return bool(NotebookNotary().check_signature(nbformat.read(str(path), as_version=4)))
 
 
 #: JupyterLab's application settings for ``brakelab lab`` (shipped with the package):

@@ -194,12 +194,14 @@ def cmd_models(a) -> int:
 def cmd_lab(a) -> int:
     import subprocess
 
-    from brakelab.classroom import lab_command, prepare_workspace
+    from brakelab.classroom import lab_command, notebooks_dir, prepare_workspace
 
     ws = Path(a.dir)
     cmd = lab_command(ws, port=a.port, open_browser=not a.no_browser)
     if a.dry_run:
-        print(f"would prepare the workspace {ws.resolve()}"
+        src = notebooks_dir()
+        print(f"would prepare the workspace {ws.resolve()} with the "
+              f"{len(list(src.glob('*.ipynb')))} chapters of {src}"
               f"{' (reset to the pristine notebooks)' if a.reset else ''}")
         print("would run: " + " ".join(cmd))
         return 0

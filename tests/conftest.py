@@ -27,6 +27,9 @@ def _close_figures():
 def pytest_configure(config):
     # tests never write into the user's cache; a session-local one keeps them fast
     os.environ.setdefault("BRAKELAB_CACHE", str(config.rootpath / ".cache" / "test-derivations"))
+    # nor into the user's Jupyter data: the trust database brakelab lab signs into
+    # (brakelab.classroom.trust), the notary's secret, runtime files
+    os.environ.setdefault("JUPYTER_DATA_DIR", str(config.rootpath / ".cache" / "jupyter-data"))
 
 
 @pytest.fixture(scope="session")

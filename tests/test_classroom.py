@@ -29,6 +29,33 @@ def test_workspace_copies_keeps_and_resets(tmp_path):
         assert (ROOT / "notebooks" / p.name).read_bytes() == p.read_bytes()
 
 
+def test_workspace_copies_are_trusted_and_a_students_file_is_not_signed(tmp_path,
+                                                                         monkeypatch):
+    """JupyterLab runs a notebook's stored HTML/JavaScript (the drum chapter's animation)
+    only if the notebook is trusted: the workspace's pristine copies are signed into the
+    Jupyter trust database; a student's changed file is not."""
+    import nbformat
+    from nbformat.sign import NotebookNotary
+
+    monkeypatch.setenv("JUPYTER_DATA_DIR", str(tmp_path / "jupyter"))
+    ws = tmp_path / "ws"
+    student = ws / NOTEBOOKS[0].name
+    student.parent.mkdir()
+    nb = nbformat.read(str(NOTEBOOKS[0]), as_version=4)
+    nb.cells[0].source += "\n\nMy notes."
+    nbformat.write(nb, str(student))
+    done = classroom.prepare_workspace(ws)
+    assert done["kept"] == [student.name]
+    for p in NOTEBOOKS[1:]:
+        assert classroom.is_trusted(ws / p.name), p.name
+    assert not classroom.is_trusted(student)
+    # the check is the one JupyterLab makes: its own notary, its own database
+    assert NotebookNotary().check_signature(nbformat.read(str(ws / NOTEBOOKS[1].name), 4))
+    assert (tmp_path / "jupyter" / "nbsignatures.db").is_file()
+    classroom.prepare_workspace(ws, reset=True)     # the pristine copy back, trusted
+    assert classroom.is_trusted(student)
+
+
 def test_lab_dry_run_changes_nothing(tmp_path, capsys):
     ws = tmp_path / "class"
     assert main(["lab", "--dir", str(ws), "--port", "8899", "--no-browser", "--dry-run"]) == 0
@@ -36,6 +63,7 @@ def test_lab_dry_run_changes_nothing(tmp_path, capsys):
     assert "would run:" in out and "-m jupyterlab" in out
     assert "--ServerApp.ip=127.0.0.1" in out and "--ServerApp.port=8899" in out
     assert "--no-browser" in out and str(ws.resolve()) in out
+    assert f"the {len(NOTEBOOKS)} chapters of {ROOT / 'notebooks'}" in out
     assert not ws.exists()
     main(["lab", "--dir", str(ws), "--reset", "--dry-run"])
     assert "reset" in capsys.readouterr().out

@@ -31,11 +31,11 @@ Cells by wall time (executed in order in one process, profiled):
 
 | cell | first line | wall |
 |---|---|---|
-| 5 | `# NBVAL_IGNORE_OUTPUT` | 2.01 s |
-| 51 | `# NBVAL_IGNORE_OUTPUT` | 1.07 s |
+| 5 | `from brakelab.numeric import drum_brake as D` | 2.01 s |
+| 51 | `from IPython.display import HTML` | 1.07 s |
 | 11 | `r4 = D.simulate(p)` | 0.72 s |
-| 61 | `# NBVAL_IGNORE_OUTPUT` | 0.58 s |
+| 61 | `from brakelab.widgets.brakes import drum_widget` | 0.58 s |
 | 1 | `from brakelab.symbolic import drum_brake as S` | 0.51 s |
-| 37 | `# NBVAL_IGNORE_OUTPUT` | 0.49 s |
-| 13 | `# NBVAL_IGNORE_OUTPUT` | 0.45 s |
-| 15 | `# NBVAL_IGNORE_OUTPUT` | 0.28 s |
+| 37 | `from brakelab.numeric import disc_brake as DB` | 0.49 s |
+| 13 | `from brakelab.plots import drum_brake as P` | 0.45 s |
+| 15 | `from brakelab.plots import drum_brake as P` | 0.28 s |

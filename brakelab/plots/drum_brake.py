@@ -27,12 +27,42 @@ def braking_torque(runs, labels, title="Braking torque", t_max=None, ax=None):
     return fig or ax.figure
 
 
+#: the inputs that make a run Fig. 8's (the stand experiment, ``case("table4")``)
+FIG8_INPUTS = ("J", "omega", "T_R", "gap", "mu", "T_set")
+
+
+def fig8_paper(run) -> tuple[float, float] | None:
+    """Paper B's K_d of Fig. 8 (lever with the electromagnet, the other lever) when ``run``
+    has Fig. 8's inputs (:data:`FIG8_INPUTS` of ``case("table4")``), else None: the
+    paper's values belong to those inputs only (a slider panel moved away draws none)."""
+    from brakelab.numeric.drum_brake import case
+    from brakelab.report.targets import paper_value
+
+    ref, p = case("table4"), run.params
+    if any(k not in p or not np.isclose(float(p[k]), float(ref[k]), rtol=1e-9, atol=1e-12)
+           for k in FIG8_INPUTS):
+        return None
+    return paper_value("B.fig8.Kd_magnet_lever"), paper_value("B.fig8.Kd_other_lever")
+
+
 def friction_forces(run, title="Friction forces and braking torque (Fig. 8)", t_max=None):
-    """Fig. 8: friction force at each lever [N] and the braking torque [N m]."""
+    """Fig. 8: friction force at each lever [N] and the braking torque [N m].
+
+    At Fig. 8's inputs (:func:`fig8_paper`) the paper's dynamic coefficients are drawn
+    too: each lever's peak friction force the paper implies, K_d times the static
+    friction force mu N_static of that lever (dashed, in the lever's colour)."""
     fig, ax = plt.subplots(figsize=(7, 3.6), layout="constrained")
-    ax.plot(run.t, run.F_f[0], lw=1.0, label="1 - friction force, lever with the electromagnet [N]")
+    l1, = ax.plot(run.t, run.F_f[0], lw=1.0,
+                  label="1 - friction force, lever with the electromagnet [N]")
     ax.plot(run.t, run.T_B, lw=1.0, label="2 - braking torque [N m]")
-    ax.plot(run.t, run.F_f[1], lw=1.0, label="3 - friction force, other lever [N]")
+    l3, = ax.plot(run.t, run.F_f[1], lw=1.0, label="3 - friction force, other lever [N]")
+    paper = fig8_paper(run)
+    if paper is not None:
+        F_static = np.asarray(run.static["F_static"], dtype=float)
+        for kd, F, line, which in ((paper[0], F_static[0], l1, "1"),
+                                   (paper[1], F_static[1], l3, "3")):
+            ax.axhline(kd * F, color=line.get_color(), lw=1.0, ls="--",
+                       label=f"paper, {which}: peak $K_d$ = {kd:g} × static friction force")
     if t_max:
         ax.set_xlim(0, t_max)
     _ax(ax, title, "[N], [N m]")

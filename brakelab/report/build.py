@@ -23,6 +23,7 @@ from brakelab.jsonio import atomic_write_bytes, atomic_write_text, dumps
 from brakelab.report import claim_cache
 from brakelab.report.registry import BASES, STATUSES, Context, Result, registered, sentences
 from brakelab.report.targets import Target, scored, targets
+from brakelab.report.text import flavour, md_text, table_note, units
 
 
 def _decide(t: Target, r: Result) -> tuple[str, float | None]:
@@ -281,15 +282,6 @@ def _fmt(x, digits: int = 4):
     return str(x)
 
 
-_MD_SPECIAL = str.maketrans({c: "\\" + c for c in "\\`*_{}[]<>()#+!|$~"})
-
-
-def md_text(s) -> str:
-    """Plain text for Markdown: every character Markdown could read as markup escaped, so
-    ``J*omega`` stays ``J*omega`` (never emphasis) and ``|`` never splits a table cell."""
-    return str(s).replace("\n", " ").translate(_MD_SPECIAL)
-
-
 def first_sentence(note: str) -> str:
     """The note's first sentence (up to the first '.', '!' or '?' before a capital)."""
     return sentences(note, 1)[0]
@@ -312,10 +304,6 @@ def _scored_cell(row, which: str) -> str:
 TABLE_NOTE = 120
 
 
-def _clip(text: str, n: int) -> str:
-    return text if len(text) <= n else text[: n - 1].rstrip() + "…"
-
-
 def _pct(rel) -> str:
     if rel is None:
         return ""
@@ -323,14 +311,10 @@ def _pct(rel) -> str:
     return "0.0 %" if abs(x) < 0.05 else f"{x:+.1f} %"
 
 
-_BREAK = re.compile(r"(\.(?=[^\s\d])|[/,=*](?=\S)|\\_(?=\S))")
-
-
 def _breakable(text: str) -> str:
-    """Markdown text that may wrap after its dots, slashes, commas, '=', '*' and
-    underscores (``<wbr>``: an allowed break, never copied), so that no long token (a
-    claim ID, a module path, a formula) widens a table beyond the page."""
-    return _BREAK.sub(r"\1<wbr>", md_text(text))
+    """A table cell's text (:func:`~brakelab.report.text.md_text`); the book's stylesheet
+    lets a long word (a claim ID, a module path) wrap anywhere, so no markup is added."""
+    return md_text(text)
 
 
 def _breakable_id(tid: str) -> str:
@@ -386,31 +370,32 @@ def _summary_table(s: dict) -> list[str]:
     return lines
 
 
-def _detail(row, fig_no: list) -> list[str]:
+def _detail(row) -> list[str]:
     tid = row["id"]
     out = [f"### {tid}", "",
-           f"{_status_cell(row)} · {row['basis'] or 'no basis'} · {md_text(row['quantity'])} "
-           f"· source: {md_text(row['source'])}", ""]
+           f"{_status_cell(row)} · {row['basis'] or 'no basis'} · "
+           f"{md_text(row['quantity'], cell=False)} · source: {md_text(row['source'], cell=False)}",
+           ""]
     if row["scored"] is not None:
         sc = row["scored"]
         rel = ("" if row["rel_error"] is None
                else f", relative error {100 * row['rel_error']:+.2f} %")
         what = {"overshoot": "overshoot K_d − 1", "value": "value", "increase": "increase",
                 "residual": "residual"}[row["score"]]
-        unit = f" {md_text(row['unit'])}" if row["unit"] else ""
+        unit = f" {md_text(units(row['unit']), cell=False)}" if row["unit"] else ""
         out += [f"Paper {_fmt(row['paper'], 6)}{unit}, brakelab {_fmt(row['reproduced'], 6)}"
                 f"{unit}; scored on the {what}: {_fmt(sc['paper'], 4)} against "
                 f"{_fmt(sc['brakelab'], 4)}{rel} (tolerance "
                 f"{_fmt(100 * (row['tolerance'] or 0), 3)} %).", ""]
     elif row["reproduced"] is not None and not row["latex"]:
-        out += [f"brakelab: {md_text(_fmt(row['reproduced'], 6))}", ""]
-    out += [md_text(row["note"]), ""]
+        out += [f"brakelab: {md_text(_fmt(row['reproduced'], 6), cell=False)}", ""]
+    out += [md_text(row["note"], cell=False), ""]
     if row["latex"]:
         out += ["$$", row["latex"], "$$", ""]
     if row["quotes"]:
         out += ["The paper's two statements:", ""]
         for q in row["quotes"]:
-            out += [f"> {md_text(q)}", ""]
+            out += [f"> {md_text(q, cell=False)}", ""]
     if row["readings"]:
         out += [f"Readings (primary by the stated criterion: {md_text(row['criterion'])}):", "",
                 "| reading | brakelab | error |", "|---|---:|---:|"]
@@ -421,28 +406,36 @@ def _detail(row, fig_no: list) -> list[str]:
     if row["extra"]:
         items = "; ".join(f"{k} = " + (" / ".join(_fmt(x) for x in v) if isinstance(v, list)
                                        else _fmt(v)) for k, v in row["extra"].items())
-        out += ["Also reported: " + md_text(items) + ".", ""]
+        out += ["Also reported: " + md_text(items, cell=False) + ".", ""]
+    pngs = [f for f in row["figures"] if f.endswith(".png")]
     for f in row["figures"]:
         if f.endswith(".png"):
-            fig_no[0] += 1
-            cap = (f"Figure {fig_no[0]} ({tid}): {row['quantity']}. "
-                   f"{first_sentence(row['note'])}")
-            out += [f"![{md_text(tid)}]({f})", "", f"*{md_text(cap)}*", ""]
+            # named by its claim (a figure number would change whenever a claim is added)
+            which = f" ({chr(ord('a') + pngs.index(f))})" if len(pngs) > 1 else ""
+            cap = f"{tid}{which}: {row['quantity']}. {first_sentence(row['note'])}"
+            out += [f"![{tid}]({f})", "", f"*{md_text(cap, cell=False)}*", ""]
         elif f.endswith(".csv"):
             out += [f"Table: [{md_text(f)}]({f})", ""]
     if row["detail"]:
         # folded: the derivation behind the note (raw HTML, closed before the next heading)
         out += ["<details>", "<summary>Derivation and checks</summary>", "",
-                md_text(row["detail"]), "", "</details>", ""]
+                md_text(row["detail"], cell=False), "", "</details>", ""]
     return out
 
 
-def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction report") -> None:
+def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction report",
+                   style: str = "text") -> None:
     """``report.md``: the headline and the counts by basis x status first, the scoring
     rules, one narrow table per paper (status and basis, ID, paper → brakelab with the
     error, the diagnosis and the note's first sentence) and below it each claim in detail
-    (note, formula as math, quotes, readings, figures with captions, the derivation
-    folded)."""
+    (note, formula as math, quotes, readings, figures with captions named by their claim,
+    the derivation folded). ``style``: ``"text"`` (readable in an editor) or ``"book"``
+    (the book's page: a note's matrices typeset; :mod:`brakelab.report.text`)."""
+    with flavour(style):
+        _write_markdown(rows, path, title)
+
+
+def _write_markdown(rows: list[dict], path: Path, title: str) -> None:
     s = summary(rows)
     lines = [f"# {title}", "",
              f"**{s['headline']}** (numbers the dynamics could have got wrong). "
@@ -450,7 +443,6 @@ def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction repo
              f"{s['erratum']} erratum, {s['todo']} todo.", ""]
     lines += _summary_table(s) + ["", "## How the claims are scored", ""]
     lines += [f"- {r}" for r in RULES] + [""]
-    fig_no = [0]
     details = []
     for paper, name in (("A", "Paper A — differential braking device"),
                         ("B", "Paper B — crane drum and disc brakes")):
@@ -465,11 +457,11 @@ def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction repo
             lines.append("| " + " | ".join((
                 f"**{r['status']}**, {r['basis'] or '-'}", _breakable_id(r["id"]),
                 _values_cell(r),
-                _breakable(diag + _clip(first_sentence(r["note"]), TABLE_NOTE)))) + " |")
+                table_note(diag + first_sentence(r["note"]), TABLE_NOTE))) + " |")
         lines.append("")
         details += [f"## Details, paper {paper}", ""]
         for r in part:
-            details += _detail(r, fig_no)
+            details += _detail(r)
     lines += details
     atomic_write_text(path, "\n".join(lines) + "\n")
 
