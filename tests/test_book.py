@@ -81,3 +81,102 @@ def test_interactive_page_has_every_frame_set(book):
         assert f'data-name="{name}"' in page, name
         assert (book / "_static" / "frames" / name / "manifest.json").is_file(), name
         assert len(list((book / "_static" / "frames" / name).glob("*.png"))) == fs.size
+
+
+def _text(page: Path) -> str:
+    """A page's rendered text: no scripts or styles, typeset math (MathJax's spans) out."""
+    import html
+
+    t = page.read_text(encoding="utf-8")
+    t = re.sub(r"<(script|style)\b[^>]*>.*?</\1>", "", t, flags=re.S | re.I)
+    t = re.sub(r'<(span|div) class="math[^"]*">.*?</\1>', "", t, flags=re.S)
+    return html.unescape(re.sub(r"<[^>]+>", " ", t))
+
+
+@pytest.mark.slow
+def test_no_untypeset_math_nor_test_marker_on_any_page(book):
+    """Every $...$ on a page is typeset (a caption rendered as CommonMark would show
+    '$K_d$'), and no nbval marker (# NBVAL_IGNORE_OUTPUT) is left on any page."""
+    pages = sorted(book.rglob("*.html"))
+    assert len(pages) > 8
+    for page in pages:
+        text = _text(page)
+        raw = re.findall(r"\$[^$\n]{1,120}\$", text)
+        assert not raw, f"{page.relative_to(book)}: untypeset math {raw[:3]}"
+        assert "NBVAL" not in text, f"{page.relative_to(book)}: a test marker is shown"
+
+
+@pytest.mark.slow
+def test_figures_show_picture_and_caption_once_without_their_code(book):
+    for nb in (ROOT / "notebooks").glob("*.ipynb"):
+        page = (book / "_generated" / "chapters" / f"{nb.stem}.html").read_text(encoding="utf-8")
+        cells = re.findall(r'<div class="cell tag_figure:([^ "]+)[^"]*">(.*?)\n</div>\n</div>',
+                           page, flags=re.S)
+        tagged = [t for c in __import__("json").loads(nb.read_text())["cells"]
+                  for t in c.get("metadata", {}).get("tags", []) if t.startswith("figure:")]
+        assert len(cells) == len(tagged), nb.stem
+        for tid, body in cells:
+            assert "cell_input" not in body, f"{nb.stem}: {tid} shows its code"
+            assert body.count("<img") == 1, f"{nb.stem}: {tid}"
+            paper, rest = tid.split(".", 1)
+            title = f"Fig. {rest.removeprefix('fig')} (paper {paper}).</strong>"
+            assert page.count(title) == 1, f"{nb.stem}: {tid}'s caption is not there once"
+
+
+@pytest.mark.slow
+def test_report_page_typesets_its_formulas_and_writes_units_plainly(book):
+    page = book / "_generated" / "reproduction" / "report.html"
+    text = " ".join(_text(page).split())
+    assert "Matrix([" not in text and "kg*m**2" not in text and "<wbr>" not in text
+    assert "kg·m²" in text
+    assert page.read_text(encoding="utf-8").count('class="math notranslate nohighlight"') > 20
+
+
+@pytest.mark.slow
+def test_developer_pages_apart_and_a_bibliography(book):
+    index = (book / "index.html").read_text(encoding="utf-8")
+    caps = re.findall(r'<p aria-level="2" class="caption" role="heading">'
+                      r'<span class="caption-text">([^<]+)</span>', index)
+    assert caps and caps[-1].startswith("Appendix"), caps
+    tail = index[index.index(caps[-1]):]
+    assert "performance.html" in tail and "performance.html" not in index[:index.index(caps[-1])]
+    bib = " ".join(_text(book / "bibliography.html").split())
+    assert "Procedia Engineering 206 (2017) 1570–1576" in bib
+    assert "10.1016/j.proeng.2017.10.679" in bib and "ISO 1219" in bib
+    search = (book / "_static" / "file_search.js").read_text(encoding="utf-8")
+    assert "SHOW_SEARCH_SUMMARY = false" in search and "127.0.0.1" in search
+
+
+def _png(w, h) -> str:
+    import base64
+    import struct
+
+    head = b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + b"IHDR" + struct.pack(">II", w, h)
+    return base64.b64encode(head + b"\0" * 40).decode()
+
+
+def _cell(outputs, tags=(), source="x"):
+    return {"cell_type": "code", "source": source, "metadata": {"tags": list(tags)},
+            "outputs": outputs, "execution_count": 1}
+
+
+def test_book_notebook_hides_figure_code_markers_and_a_panels_twin():
+    from brakelab.book import WIDGET_VIEW, book_notebook
+
+    panel = {"output_type": "execute_result", "data": {
+        WIDGET_VIEW: {"model_id": "m"}, "image/png": _png(800, 480), "text/plain": "panel"}}
+    static = {"output_type": "display_data", "data": {"image/png": _png(1011, 611)}}
+    other = {"output_type": "display_data", "data": {"image/png": _png(500, 500)}}
+    nb = {"cells": [
+        _cell([static], tags=["figure:A.fig6a"], source="# NBVAL_IGNORE_OUTPUT\nfigure(...)"),
+        _cell([static], source="# NBVAL_IGNORE_OUTPUT\nplots.compare(std, dif);"),
+        {"cell_type": "markdown", "source": "With a kernel, move the sliders.", "metadata": {}},
+        _cell([panel], source="explorer()"),
+        _cell([other], source="plots.other();"),
+        _cell([dict(panel)], source="drum_widget()")]}
+    done = book_notebook(nb)
+    c = nb["cells"]
+    assert done == {"markers": 2, "figures": 1, "panels": 1, "links": 0}
+    assert "remove-input" in c[0]["metadata"]["tags"] and "NBVAL" not in c[1]["source"]
+    assert c[3]["outputs"] == []                   # its twin (same shape) is beside it
+    assert c[5]["outputs"] and c[1]["outputs"]     # no twin: a square figure is another one

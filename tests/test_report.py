@@ -181,7 +181,25 @@ def test_report_page_scans(reproduction):
     assert "J*omega/t_B" in plain                              # B.eq2's note, no emphasis
     n_png = sum(f.endswith(".png") for c in doc["claims"] for f in c["figures"])
     assert html.count("<img") == n_png
-    assert len(re.findall(r"<p><em>Figure \d+ ", html)) == n_png   # every figure captioned
+    # every figure captioned, by the claim it belongs to (not a running number)
+    ids = {c["id"] for c in doc["claims"]}
+    caps = re.findall(r"<p><em>([AB]\.[^\s:()]+)(?: \([a-z]\))?: ", html)
+    assert len(caps) == n_png and set(caps) <= ids
+    assert not re.search(r"<p><em>Figure \d+", html)
+
+
+@pytest.mark.slow
+def test_report_md_reads_as_plain_text(reproduction):
+    """report.md in an editor: no <wbr>, no Markdown escapes outside the formulas, units
+    as units (kg·m², not kg*m**2), no sympy Matrix(...) dump."""
+    _, doc, out, _ = reproduction
+    text = (out / "report.md").read_text(encoding="utf-8")
+    prose = re.sub(r"^\$\$\n.*?\n\$\$$", "", text, flags=re.S | re.M)   # display math out
+    assert "<wbr>" not in text
+    escapes = re.findall(r"\\[()\[\]*_#+!$~{}<>`\\]", prose)
+    assert not escapes, escapes[:10]
+    assert "kg*m**2" not in prose and "kg*m^2" not in prose and "Matrix([" not in prose
+    assert "kg·m²" in prose           # the notes' J = ... kg*m**2, written as a unit
 
 
 # --- the record check and the exit status ----------------------------------------------
@@ -273,8 +291,26 @@ def test_result_rules():
 
 
 def test_markdown_text_is_never_emphasis():
-    assert md_text("J*omega/(T_B + T_R*s)") == r"J\*omega/\(T\_B \+ T\_R\*s\)"
-    assert md_text("a | b") == r"a \| b"
+    from markdown_it import MarkdownIt
+
+    assert md_text("J*omega/(T_B + T_R*s)") == "`J*omega/(T_B + T_R*s)`"   # one code span
+    assert md_text("a | b") == r"a \| b" and md_text("a | b", cell=False) == "a | b"
+    html = MarkdownIt("commonmark").render(md_text("i*q and 2*C_T, then m*s*x", cell=False))
+    assert "<em>" not in html and "i*q" in html and "2*C_T" in html
+    assert md_text("J = 1.245 kg*m**2, T = 5 N*m, a = 2 m/s**2") == \
+        "J = 1.245 kg·m², T = 5 N·m, a = 2 m/s²"
+
+
+def test_a_notes_matrix_reads_as_rows_and_is_typeset_in_the_book():
+    from brakelab.report.text import flavour, table_note
+
+    note = "its Hessian is M = Matrix([[m1,  0], [ 0, m2]]); v'Mv/2 gives T"
+    assert md_text(note) == "its Hessian is M = `[[m1, 0], [0, m2]]`; v'Mv/2 gives T"
+    with flavour("book"):
+        assert r"$\left[\begin{matrix}m_{1} & 0\\0 & m_{2}\end{matrix}\right]$" in md_text(note)
+    assert table_note(note, 120) == "its Hessian is M = [matrix below]; v'Mv/2 gives T"
+    cut = table_note("word " * 40, 30)
+    assert cut.endswith("word…") and len(cut) <= 30     # cut at a word, never inside one
 
 
 def test_no_closed_form_claim_is_an_automatic_erratum():

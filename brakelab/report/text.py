@@ -124,8 +124,26 @@ def _word(w: str) -> str:
     return lead + _code(core) + trail
 
 
+def _balance(w: str) -> int:
+    return w.count("(") + w.count("[") - w.count(")") - w.count("]")
+
+
 def _plain(s: str) -> str:
-    return " ".join(_word(w) for w in s.split(" "))
+    """Words as Markdown; a risky word that opens a bracket takes the words up to its
+    closing one into the same code span (``J*omega/(T_B + T_R*s)`` is one span)."""
+    words, out, i = s.split(" "), [], 0
+    while i < len(words):
+        j, chunk = i, words[i]
+        if _RISKY.search(chunk) and _balance(chunk) > 0:
+            k, depth = i, _balance(chunk)
+            while depth > 0 and k + 1 < len(words) and k - i < 12:
+                k += 1
+                depth += _balance(words[k])
+            if depth <= 0:
+                j, chunk = k, " ".join(words[i:k + 1])
+        out.append(_word(chunk))
+        i = j + 1
+    return " ".join(out)
 
 
 def md_text(s, cell: bool = True) -> str:

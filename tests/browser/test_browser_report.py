@@ -1,9 +1,11 @@
 """The reproduction report as the book shows it, in a real headless Chromium: a page a
 reader scans. The counts by basis x status come first, no table is wider than the page,
 no formula went through Markdown emphasis, every formula is typeset math, every figure
-has its caption."""
+has its caption, named by its claim."""
 
 from __future__ import annotations
+
+import re
 
 import pytest
 
@@ -14,7 +16,7 @@ const tables = Array.from(main.querySelectorAll('table')).map((t, i) => ({
   head: Array.from(t.querySelectorAll('thead th')).map(h => h.textContent.trim())}));
 // emphasis that holds formula characters: a '*' or '_' pair read as Markdown emphasis
 const ems = Array.from(main.querySelectorAll('em, strong')).map(e => e.textContent)
-  .filter(t => !/^Figure \\d+ /.test(t) && /[=\\/()^]|\\w\\s*[+]\\s*\\w/.test(t));
+  .filter(t => !/^[AB]\\.[^\\s:()]+( \\([a-z]\\))?: /.test(t) && /[=\\/()^]|\\w\\s*[+]\\s*\\w/.test(t));
 const first = main.querySelector('table');
 const firstTop = first ? first.getBoundingClientRect().top + window.scrollY : 1e9;
 const imgs = Array.from(main.querySelectorAll('img')).map(i => {
@@ -51,5 +53,6 @@ def test_report_page_scans(chromium, book, screenshots):
     assert not f["ems"], f"formulas read as emphasis: {f['ems'][:3]}"
     assert f["math"] > 0 and f["mjx"] >= f["math"]   # sympy's LaTeX, typeset
     assert f["merror"] == 0                           # and valid TeX
-    assert f["captions"] and all(c.startswith("Figure ") for c in f["captions"]), \
-        f["captions"][:3]
+    # each caption named by its claim ("B.fig10: ..."), not by a running number
+    assert f["captions"] and all(re.match(r"[AB]\.[^\s:()]+( \([a-z]\))?: ", c)
+                                 for c in f["captions"]), f["captions"][:3]
