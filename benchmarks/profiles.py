@@ -65,8 +65,9 @@ for i, c in enumerate(nb.cells):
     pr.enable()
     exec(compile(src, f"<cell {i}>", "exec"), ns)
     pr.disable()
-    first = [l for l in c.source.splitlines() if l.strip() and not l.lstrip().startswith("# NBVAL_")]
-    times.append((time.perf_counter() - t0, i, first[0][:60] if first else ""))   # not a test marker
+    first = [l for l in c.source.splitlines()            # the first line, not a test marker
+             if l.strip() and not l.lstrip().startswith("# NBVAL_")]
+    times.append((time.perf_counter() - t0, i, first[0][:60] if first else ""))
 pr.dump_stats(sys.argv[2])
 json.dump(times, open(sys.argv[3], "w"))
 """

@@ -57,8 +57,8 @@ def _unit(m: re.Match) -> str:
 
 
 def units(s: str) -> str:
-    """``kg*m**2`` (or ``kg*m^2``) -> ``kg·m²``, ``N*m`` -> ``N·m``, ``m/s**2`` -> ``m/s²`` where a unit
-    stands as a word; expressions (``J*omega``, ``2*C_T``) are left as they are."""
+    """``kg*m**2`` (or ``kg*m^2``) -> ``kg·m²``, ``N*m`` -> ``N·m``, ``m/s**2`` -> ``m/s²``
+    where a unit stands as a word; expressions (``J*omega``, ``2*C_T``) are left as they are."""
     return _UNIT.sub(_unit, s)
 
 

@@ -16,7 +16,8 @@ const tables = Array.from(main.querySelectorAll('table')).map((t, i) => ({
   head: Array.from(t.querySelectorAll('thead th')).map(h => h.textContent.trim())}));
 // emphasis that holds formula characters: a '*' or '_' pair read as Markdown emphasis
 const ems = Array.from(main.querySelectorAll('em, strong')).map(e => e.textContent)
-  .filter(t => !/^[AB]\\.[^\\s:()]+( \\([a-z]\\))?: /.test(t) && /[=\\/()^]|\\w\\s*[+]\\s*\\w/.test(t));
+  .filter(t => !/^[AB]\\.[^\\s:()]+( \\([a-z]\\))?: /.test(t))     // a caption, named by its claim
+  .filter(t => /[=\\/()^]|\\w\\s*[+]\\s*\\w/.test(t));
 const first = main.querySelector('table');
 const firstTop = first ? first.getBoundingClientRect().top + window.scrollY : 1e9;
 const imgs = Array.from(main.querySelectorAll('img')).map(i => {
