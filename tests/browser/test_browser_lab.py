@@ -109,6 +109,17 @@ f.done.then(() => done('ok'), e => done('error: ' + e));
 TIMING = re.compile(r"\((solve [^)]*ms)\)")
 
 # page-side helpers; ``window.jupyterapp`` is exposed by the ``lab`` fixture
+#: (trusted code cells, code cells) of the open notebook, as JupyterLab holds them
+JS_TRUSTED = """
+const m = window.jupyterapp.shell.currentWidget.content.model;
+let code = 0, trusted = 0;
+for (let i = 0; i < m.cells.length; i++) {
+  const c = m.cells.get(i);
+  if (c.type === 'code') { code++; if (c.trusted) trusted++; }
+}
+return [trusted, code];
+"""
+
 JS_NOTEBOOK = """
 const app = window.jupyterapp;
 if (!app) return null;
@@ -279,6 +290,10 @@ def test_notebook_runs_and_widgets_respond(lab_page, lab, nb, screenshots):
     d.get(lab.url(f"lab/tree/{nb.name}", ) + "&reset")
     _wait(lambda: d.execute_script(JS_NOTEBOOK) == nb.name, 120,
           what=f"{nb.name} to open in JupyterLab")
+    # brakelab lab signed the workspace's copy: its stored HTML and scripts (the drum
+    # chapter's animation) run before any cell is re-run
+    trusted, code = d.execute_script(JS_TRUSTED)
+    assert code and trusted == code, f"{nb.name}: {trusted} of {code} code cells trusted"
     t0 = time.monotonic()
     r = d.execute_async_script(JS_RUN_ALL)
     assert r == "ok", f"{nb.name}: run all cells failed: {r}"
