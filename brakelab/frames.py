@@ -314,9 +314,12 @@ _B_MUS = [0.33, 0.38, 0.44, 0.5]               # paper B sec. 4.2: 0.33-0.5
 
 @functools.cache
 def _b_drum_run(gap_mm, mu, model="two-lever"):
-    from brakelab.widgets.brakes import drum_update
+    """The drum panel's scenario (:func:`brakelab.numeric.panels.drum_run`, the one the
+    widget runs) at one frame's gap [mm] and mu."""
+    from brakelab.numeric.panels import drum_run
+    from brakelab.units import to_unit
 
-    return drum_update(gap_mm=gap_mm, mu=mu, model=model)
+    return drum_run(model, gap=to_unit(gap_mm, "mm", "m"), mu=mu)
 
 
 def _b_drum_torque(gap_mm, mu, model="two-lever"):
@@ -354,9 +357,11 @@ _D_GAPS = [0.3, 0.6, 0.9, 1.3]                # mm, paper B sec. 4.2: 0.3-1.3 mm
 
 @functools.cache
 def _b_disc_run(runout_mm, gap_mm):
-    from brakelab.widgets.brakes import disc_update
+    """The disc panel's scenario (:func:`brakelab.numeric.panels.disc_run`) at one frame."""
+    from brakelab.numeric.panels import disc_run
+    from brakelab.units import to_unit
 
-    return disc_update(gap_mm=gap_mm, runout_mm=runout_mm)
+    return disc_run(gap=to_unit(gap_mm, "mm", "m"), runout=to_unit(runout_mm, "mm", "m"))
 
 
 def _b_disc_runout(runout_mm, gap_mm):
@@ -414,16 +419,16 @@ def _register_builtin() -> None:
                     "(constant-force) brake against the differential brake; move the speed "
                     "at which braking starts (36 km/h is the paper's). The axes fit each "
                     "speed: read the numbers on the axes, not the heights, across frames."))
-    if has("brakelab.widgets.brakes") and has("brakelab.numeric.drum_brake"):
+    if has("brakelab.numeric.panels") and has("brakelab.numeric.drum_brake"):
         register(FrameSet(
             "B-drum-gap-mu", "Drum-brake torque and K_d, over the gap and μ",
             _b_drum_torque, [Slider("gap_mm", "gap [mm]", _B_GAPS, start=0),
                              Slider("mu", "μ [-]", _B_MUS, start=0)],
             chapter="B_multibody_drum",
-            caption="TKT-300, two-lever model (electromagnet, load descent): the braking "
+            caption="TKT-300, two-lever model (electromagnet, Fig. 12 case 3: lifting): the braking "
                     "torque over time and the dynamic coefficient K_d against the shoe gap; "
                     "move the gap and the friction coefficient (paper B, sec. 4.2 ranges)."))
-    if has("brakelab.widgets.brakes") and has("brakelab.numeric.drum_brake_mbs"):
+    if has("brakelab.numeric.panels") and has("brakelab.numeric.drum_brake_mbs"):
         register(FrameSet(
             "B-drum-mbs-gap-mu", "Multibody drum-brake torque and K_d, over the gap and μ",
             _b_drum_mbs_torque, [Slider("gap_mm", "gap [mm]", _B_GAPS, start=0),
@@ -432,7 +437,7 @@ def _register_builtin() -> None:
             caption="TKT-300 with paper B's elements (shoe bushings, lining contact at 5 "
                     "points, armature, Coulomb stop), the same inputs and figure as the "
                     "two-lever frames: move the gap and the friction coefficient."))
-    if has("brakelab.widgets.brakes") and has("brakelab.numeric.disc_brake"):
+    if has("brakelab.numeric.panels") and has("brakelab.numeric.disc_brake"):
         register(FrameSet(
             "B-disc-runout-gap", "Disc-brake torque and K_d, over the run-out and the gap",
             _b_disc_runout, [Slider("runout_mm", "run-out [mm]", _D_RUNOUTS, start=0),

@@ -14,17 +14,20 @@ def force_curves(run):
 
 
 def forces(run, title="SIME 45K: pad friction forces, torque, shaft force"):
-    """The disc brake against time: :func:`force_curves` in one panel."""
-    fig, ax = plt.subplots(figsize=(7, 3.6), layout="constrained")
-    for y, lab in zip(force_curves(run), ("friction force, pad a [N]", "friction force, pad b [N]",
-                                          "braking torque [N m]", "force on the shaft [N]"),
+    """The disc brake against time: :func:`force_curves` in one panel, the legend beside
+    the axes (never on the curves)."""
+    fig, ax = plt.subplots(figsize=(8.2, 3.8), layout="constrained")
+    for y, lab in zip(force_curves(run), ("friction force, pad a [N]",
+                                          "friction force, pad b [N]",
+                                          "braking torque [N·m]", "force on the shaft [N]"),
                       strict=True):
         ax.plot(run.t, y, lw=1.0, label=lab)
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("[N], [N m]")
+    ax.set_xlabel("time t from the release [s]")
+    ax.set_ylabel("force [N], torque [N·m]")
     ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="upper right")
+    ax.set_ylim(bottom=0)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     return fig
 
 

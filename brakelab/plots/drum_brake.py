@@ -22,21 +22,43 @@ def braking_torque(runs, labels, title="Braking torque", t_max=None, ax=None):
         ax.plot(r.t, r.T_B, lw=1.0, label=lab)
     if t_max:
         ax.set_xlim(0, t_max)
-    _ax(ax, title, "T_B [N m]")
+    _ax(ax, title, "torque $T_B$ [N·m]")
     ax.legend(fontsize=8)
     return fig or ax.figure
 
 
 def friction_forces(run, title="Friction forces and braking torque (Fig. 8)", t_max=None):
-    """Fig. 8: friction force at each lever [N] and the braking torque [N m]."""
+    """Fig. 8: friction force at each lever [N] and the braking torque [N·m]."""
     fig, ax = plt.subplots(figsize=(7, 3.6), layout="constrained")
-    ax.plot(run.t, run.F_f[0], lw=1.0, label="1 - friction force, lever with the electromagnet [N]")
-    ax.plot(run.t, run.T_B, lw=1.0, label="2 - braking torque [N m]")
-    ax.plot(run.t, run.F_f[1], lw=1.0, label="3 - friction force, other lever [N]")
+    ax.plot(run.t, run.F_f[0], lw=1.0, label="1: friction force, lever with the magnet [N]")
+    ax.plot(run.t, run.T_B, lw=1.0, label="2: braking torque [N·m]")
+    ax.plot(run.t, run.F_f[1], lw=1.0, label="3: friction force, other lever [N]")
     if t_max:
         ax.set_xlim(0, t_max)
-    _ax(ax, title, "[N], [N m]")
-    ax.legend(fontsize=8)
+    _ax(ax, title, "force [N], torque [N·m]")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    return fig
+
+
+def panel_figure(run, title="TKT-300: friction forces and braking torque"):
+    """The drum panel: each shoe's friction force [N] over its static value (the dotted
+    line: K_d is the peak over it) above, the braking torque [N·m] below; legends
+    beside the axes, never on the curves."""
+    fig, (a, b) = plt.subplots(2, 1, figsize=(8.2, 4.8), sharex=True, layout="constrained")
+    a.plot(run.t, run.F_f[0], lw=1.0, color="tab:blue", label="shoe 1 (lever with\nthe magnet)")
+    a.plot(run.t, run.F_f[1], lw=1.0, color="tab:orange", label="shoe 2 (other lever)")
+    a.axhline(run.static["F_static"][0], color="0.4", ls=":", lw=1.0,
+              label="static friction force\n(K_d = peak / this)")
+    a.set_ylabel("friction force F [N]")
+    a.set_title(title, fontsize=10)
+    b.plot(run.t, run.T_B, lw=1.0, color="tab:green", label="braking torque")
+    b.axhline(run.static["T_static"], color="0.4", ls=":", lw=1.0, label="static torque")
+    b.set_ylabel("torque $T_B$ [N·m]")
+    b.set_xlabel("time t from the release [s]")
+    for ax in (a, b):
+        ax.grid(alpha=0.3)
+        ax.set_ylim(bottom=0)
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     return fig
 
 
@@ -62,7 +84,7 @@ def classic_vs_model(run, T_B_const, title="Fig. 1: classic assumption vs 3-D mo
         [0, 0, tb], [0, T_B_const, T_B_const], "k--", lw=1, label="classic: T_B constant from t = 0"
     )
     ax.plot(run.t, run.T_B, lw=1, label="model: gap, force rise, impact")
-    _ax(ax, title, "T_B [N m]")
+    _ax(ax, title, "torque $T_B$ [N·m]")
     ax.legend(fontsize=8)
     return fig
 

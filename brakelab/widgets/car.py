@@ -90,7 +90,7 @@ def explorer(base=None):
     import ipywidgets as W
 
     from brakelab.errors import BrakelabError
-    from brakelab.widgets.panel import Panel, timing_note
+    from brakelab.widgets.panel import Panel, hidden_timing
 
     p = dict(base or C.parameters())
     C.warm_compiled()     # the solver's machine code loaded now, not at the first move
@@ -99,9 +99,9 @@ def explorer(base=None):
         sliders[k] = W.FloatSlider(value=round(p[k] / fac, 6), min=lo, max=hi, step=step,
                                    description=f"{label} [{unit}]", continuous_update=False,
                                    style={"description_width": "150px"},
-                                   layout=W.Layout(width="480px"), readout_format=".3g")
+                                   layout=W.Layout(width="420px"), readout_format=".4g")
     couple = W.Checkbox(value=True, description="m3 = m2 (equal wheels)")
-    img = W.Image(format="png")
+    img = W.Image(format="png", layout=W.Layout(max_width="100%", height="auto"))
     info = W.HTML()
     drawn = compare_figure()
 
@@ -117,11 +117,13 @@ def explorer(base=None):
             return
         solve = time.perf_counter() - t0
         img.value = drawn.png(std, dif)
-        info.value = "<pre>" + summary(std, dif) + "\n" + timing_note(solve, drawn) + "</pre>"
+        info.value = ("<pre style='white-space: pre-wrap'>" + summary(std, dif) + "</pre>"
+                      + hidden_timing(solve, drawn))
 
     for s in sliders.values():
         s.observe(redraw, names="value")
     couple.observe(redraw, names="value")
     redraw()
-    return Panel([W.HBox([W.VBox(list(sliders.values())[:4]),
-                          W.VBox([*list(sliders.values())[4:], couple])]), info, img], drawn)
+    return Panel([W.Box([W.VBox(list(sliders.values())[:4]),
+                         W.VBox([*list(sliders.values())[4:], couple])],
+                        layout=W.Layout(flex_flow="row wrap", width="100%")), info, img], drawn)

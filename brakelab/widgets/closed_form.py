@@ -11,7 +11,7 @@ import ipywidgets as w
 
 from brakelab.errors import BrakelabError
 from brakelab.plots import closed_form as plots
-from brakelab.widgets.panel import FigureView, Panel, timing_note
+from brakelab.widgets.panel import FigureView, Panel, hidden_timing
 
 
 def paper_defaults() -> dict:
@@ -97,13 +97,14 @@ def explorer(defaults: dict | None = None) -> w.Widget:
         except BrakelabError as e:
             msg.value = f"<b>Not possible:</b> {e}"
             return
-        note = f"<small>{timing_note(0.0, drawn)}</small>"
+        note = hidden_timing(0.0, drawn)      # for the browser benchmark, not shown
         if vals["T_R"] >= vals["T_B"]:
             note = ("<b>Lowering:</b> T_R ≥ T_B, the brake cannot hold the load "
-                    "(no stop).<br>" + note)
+                    "(no stop)." + note)
         msg.value = note
 
     for sl in s.values():
         sl.observe(update, names="value")
     update()
-    return Panel([w.HBox([w.VBox([*s.values(), msg]), view.widget])], drawn)
+    return Panel([w.Box([w.VBox([*s.values(), msg]), view.widget],
+                        layout=w.Layout(flex_flow="row wrap", width="100%"))], drawn)

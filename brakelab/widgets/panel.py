@@ -8,8 +8,10 @@ adds the figure it shows as ``image/png`` to its display data, so every viewer t
 cannot run the widget shows the panel's last figure instead, and a sentence as text.
 
 :func:`timing_note` formats the split of one slider move (solve, redraw, draw,
-encode, in ms); the panels print it under the figure and the browser benchmark reads
-it there (``tests/browser/test_browser_lab.py``). :class:`FigureView` shows a kept
+encode, in ms); :func:`hidden_timing` wraps it in an element a reader does not see
+(class :data:`TIMING_CLASS`, ``hidden``): the panels put it in their message, where the
+browser benchmark reads it (``tests/browser/test_browser_lab.py``); the student reads
+the braking numbers only. :class:`FigureView` shows a kept
 figure as one image or as tiles of which a move sends only those that changed.
 """
 
@@ -93,3 +95,12 @@ def timing_note(solve: float, kept) -> str:
     parts = [f"solve {1000 * solve:.0f} ms"]
     parts += [f"{k} {1000 * t[k]:.0f} ms" for k in ("redraw", "draw", "encode") if k in t]
     return "(" + ", ".join(parts) + ")"
+
+
+#: the HTML class of the hidden element that holds a move's timings
+TIMING_CLASS = "brakelab-timing"
+
+
+def hidden_timing(solve: float, kept) -> str:
+    """:func:`timing_note` in a hidden element (for the benchmark, not the reader)."""
+    return f'<span class="{TIMING_CLASS}" hidden>{timing_note(solve, kept)}</span>'

@@ -354,7 +354,7 @@ def test_notebook_runs_and_widgets_respond(lab_page, lab, nb, screenshots):
             latencies.append(latency)
             if staged:
                 stages.append(staged)
-            m = TIMING.search(v.text)
+            m = TIMING.search(d.execute_script("return arguments[0].textContent", v))
             if m:
                 splits.append({k: float(x) / 1000.0 for k, x in
                                re.findall(r"(solve|redraw|draw|encode) (\d+) ms", m.group(1))})
