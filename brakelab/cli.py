@@ -220,6 +220,28 @@ def cmd_check_params(a) -> int:
     return 0
 
 
+def cmd_answers(a) -> int:
+    """The instructor's answer key: each exercise's expected answer, computed now."""
+    from brakelab.exercises import REGISTRY, answer_key, for_chapter
+
+    if a.chapter and not for_chapter(a.chapter):
+        from brakelab.errors import ParameterError
+
+        chapters = sorted({e.chapter for e in REGISTRY.values()})
+        raise ParameterError("--chapter", a.chapter, "", "one of " + ", ".join(chapters))
+    rows = answer_key(a.chapter)
+    if a.json:
+        from brakelab.jsonio import dumps
+
+        print(dumps(rows))
+        return 0
+    for r in rows:
+        unit = "" if r["unit"] in ("", "1") else f" {r['unit']}"
+        print(f"{r['id']} ({r['chapter']}): {r['answer']:.4g}{unit} "
+              f"(within {100 * r['rel_tol']:g} %)\n    {r['question']}")
+    return 0
+
+
 def default_jobs() -> int:
     """``reproduce --jobs``'s default: 2 where there are two cores (two heavy results)."""
     return max(1, min(2, os.cpu_count() or 1))
@@ -296,6 +318,13 @@ def build_parser() -> argparse.ArgumentParser:
     cp.add_argument("--model", default=None, help="closed-form or a simulation model (see "
                     "'brakelab models'); default: the one the file fits")
     cp.set_defaults(func=cmd_check_params)
+
+    an = sub.add_parser("answers", help="the instructor's answer key of the chapters' "
+                        "exercises (computed now; the student's book does not show it)")
+    an.add_argument("--chapter", default=None, help="one chapter (the notebook's name, e.g. "
+                    "B_multibody_drum); default: all")
+    an.add_argument("--json", action="store_true", help="print the key as JSON")
+    an.set_defaults(func=cmd_answers)
     return p
 
 

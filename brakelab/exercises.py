@@ -138,6 +138,14 @@ def _unit_words(unit: str) -> str:
     return unit_text(unit) or "a pure number"
 
 
+def _right_as(unit: str) -> str:
+    """``"the number would be right in N·m"``, or, for a pure number, ``"... right
+    without a unit (the answer is a pure number)"``: a hint's words for the unit asked."""
+    if is_pure(unit):
+        return "the number would be right without a unit (the answer is a pure number)"
+    return f"the number would be right in {_unit_words(unit)}"
+
+
 def _kind(unit: str) -> str:
     from brakelab.units import parse_unit
 
@@ -282,7 +290,7 @@ def check(exercise_id: str, answer, unit: str | None = None) -> Verdict:
         number_only = _number_of(answer)
         if number_only is not None and _close(number_only, float(ex.expected()), ex.rel_tol):
             # the number is right in the question's unit; only the unit written is wrong
-            msg += f"; the number would be right in {_unit_words(ex.unit)}"
+            msg += f"; {_right_as(ex.unit)}"
         return Verdict(False, f"{msg}; {ex.how()}")
     want = float(ex.expected())
     if not math.isfinite(a):
@@ -405,27 +413,122 @@ def _a_params(v0_kmh, keys):
     return p
 
 
-def _a_standard_time_50():
+def _a_standard(v0_kmh, **changes):
     from brakelab.numeric import car as C
 
-    return C.simulate(_a_params(50, C.STANDARD_KEYS), rtol=1e-6, decay=False,
-                      samples=200).metrics["braking_time"]
+    p = {**_a_params(v0_kmh, C.STANDARD_KEYS), **changes}
+    return C.simulate(p, rtol=1e-6, decay=False, samples=200).metrics
 
 
-def _a_differential_distance_36():
+def _a_differential(v0_kmh):
     from brakelab.numeric import car as C
 
-    p = _a_params(36, C.DIFFERENTIAL_KEYS)
+    p = _a_params(v0_kmh, C.DIFFERENTIAL_KEYS)
     p["reading"] = "steady"
-    return C.simulate(p, rtol=1e-6, extrema=False, decay=False,
-                      samples=200).metrics["braking_distance"]
+    return C.simulate(p, rtol=1e-6, extrema=False, decay=False, samples=200).metrics
+
+
+def _a_standard_speed_10s():
+    """The initial speed [km/h] from which the standard brake stops in 10 s."""
+    from scipy.optimize import brentq
+
+    return brentq(lambda v: _a_standard(v)["braking_time"] - 10.0, 20.0, 150.0, xtol=0.01)
+
+
+def _a_standard_speed_mistake(a, want):
+    from brakelab.numeric import car as C
+
+    p = C.parameters(C.STANDARD_KEYS)
+    force = 2 * p["F_T"] + 2 * p["F_CT"]         # two braked wheels (the model's halves)
+    if _near(a, 3.6 * 10.0 * force / p["m1"], 0.05) or _near(a, 10.0 * force / p["m1"], 0.05):
+        return ("a uniform deceleration from the braking forces alone is close but not the "
+                "model: the air resistance and the elastic link change it; simulate")
+    return None
+
+
+def _a_standard_force_same_distance():
+    """F_T [N] of the standard brake that stops from 36 km/h in the differential's distance."""
+    from scipy.optimize import brentq
+
+    target = _a_differential(36)["braking_distance"]
+    return brentq(lambda f: _a_standard(36, F_T=f)["braking_distance"] - target, 100.0, 3000.0,
+                  xtol=0.05)
+
+
+def _a_standard_force_mistake(a, want):
+    from brakelab.numeric import car as C
+
+    if _near(a, C.parameters(C.STANDARD_KEYS)["F_T"], 0.02):
+        return "that is the standard brake's own F_T; it stops in a shorter distance"
+    return "a weaker brake stops in a longer distance: compare the two distances first"
+
+
+def _a_differential_time_72():
+    return _a_differential(72)["braking_time"]
+
+
+def _a_differential_time_mistake(a, want):
+    t36 = _a_differential(36)["braking_time"]
+    if _near(a, 2 * t36, 0.03):
+        return ("the time does not double: the differential brake's force grows with the "
+                "speed (the pumps' pressure), so a faster car is braked harder")
+    if _near(a, t36, 0.03):
+        return "that is the time from the paper's 36 km/h; the question starts twice as fast"
+    return None
+
+
+def _b_drum_metrics(case, **changes):
+    from brakelab.numeric import drum_brake as DR
+
+    return DR.simulate(DR.case(case, **changes)).metrics
 
 
 def _b_drum_kd(gap_mm):
     """K_d (larger shoe) of the TKT-300 in the load-descent case of Fig. 9 at ``gap_mm``."""
+    return _b_drum_metrics("fig9", gap=gap_mm * 1e-3)["Kd_max"]
+
+
+def _b_drum_gap_kd(limit=1.5):
+    """The gap [mm] at which K_d (Fig. 9's case) reaches ``limit``: the largest that keeps
+    it below."""
+    from scipy.optimize import brentq
+
+    return brentq(lambda g: _b_drum_kd(g) - limit, 0.3, 1.3, xtol=1e-3)
+
+
+def _b_drum_gap_mistake(a, want):
+    if not 0.3 <= a <= 1.3:
+        return "paper B's gaps lie between 0.3 and 1.3 mm; answer in mm"
+    kd = _b_drum_kd(a)
+    side = "above" if kd > 1.5 else "below"
+    return f"at {a:g} mm the model's K_d is {kd:.2f}, {side} 1.5"
+
+
+def _b_drum_tb_j25():
+    return _b_drum_metrics("table3", J=2.5)["braking_time"]
+
+
+def _b_drum_tb_mistake(a, want):
     from brakelab.numeric import drum_brake as DR
 
-    return DR.metrics(DR.simulate(DR.case("fig9", gap=gap_mm * 1e-3)))["Kd_max"]
+    p = DR.case("table3", J=2.5)
+    by_eq3 = [p["J"] * p["omega"] / (t + p["T_R"]) for t in (p["T_set"],)]
+    if any(_near(a, x, 0.03) for x in by_eq3):
+        return ("that is Eq. (3) with the set torque: a good estimate, but the torque "
+                "builds up over the spring's rise and overshoots; simulate the model")
+    if _near(a, p["J"] * p["omega"] / p["T_set"], 0.03):
+        return "lifting, the load torque T_R helps the brake: T_B + T_R in Eq. (3)"
+    return None
+
+
+def _b_drum_contact_1mm():
+    return _b_drum_metrics("table4", gap=1.0e-3)["t_contact"]
+
+
+def _b_contact_mistake(a, want):
+    if a > 0.1:
+        return "the shoes close in a few hundredths of a second: answer in s (0.01 s = 10 ms)"
+    return None
 
 
 def _b_drum_kd_mistake(a, want):
@@ -434,10 +537,14 @@ def _b_drum_kd_mistake(a, want):
     return None
 
 
-def _b_disc_shaft_force():
+def _b_disc_metrics(**changes):
     from brakelab.numeric import disc_brake as DB
 
-    return DB.metrics(DB.simulate(DB.case("table5", arrangement="3")))["shaft_force_peak"]
+    return DB.metrics(DB.simulate(DB.case("table5", **changes)))
+
+
+def _b_disc_shaft_force_600():
+    return _b_disc_metrics(arrangement="3", T_set=600.0)["shaft_force_peak"]
 
 
 def _b_disc_shaft_force_mistake(a, want):
@@ -445,13 +552,33 @@ def _b_disc_shaft_force_mistake(a, want):
     from brakelab.numeric.closed_form_case import input_set
 
     p = input_set("table5")
-    n = cf.disc_normal_force(p["T_B"], p["mu"], cf.friction_radius(p["R_o"], p["R_i"]), p["z"])
+    n = cf.disc_normal_force(600.0, p["mu"], cf.friction_radius(p["R_o"], p["R_i"]), p["z"])
     if _near(a, p["mu"] * n, 0.05):
         return "that is the friction force of one pad; the caliper has two pads on the disc"
     if _near(a, n, 0.05) or _near(a, 2 * n, 0.05):
         return "the pads' normal forces are axial and cancel in the caliper; the shaft feels " \
                "the friction forces"
+    if _near(a, _b_disc_metrics(arrangement="3")["shaft_force_peak"], 0.03):
+        return "that is the force at Table 5's torque; the torque asked for is 600 N·m"
     return None
+
+
+def _b_disc_tb_j5():
+    return _b_disc_metrics(J=5.0)["braking_time"]
+
+
+def _b_disc_tb_mistake(a, want):
+    from brakelab.numeric import disc_brake as DB
+
+    p = DB.case("table5", J=5.0)
+    if _near(a, p["J"] * p["omega"] / p["T_set"], 0.03):
+        return ("that is Eq. (3) with the set torque: a good estimate, but the torque "
+                "builds up over the spring's rise; simulate the model")
+    return None
+
+
+def _b_disc_contact_1mm():
+    return _b_disc_metrics(gap=1.0e-3)["t_contact"]
 
 
 def _builtin() -> None:
@@ -482,23 +609,69 @@ def _builtin() -> None:
             "s", _b_closed_eq19_lowering_time, rel_tol=0.01, mistake=_b_closed_eq19_mistake)
     if has("brakelab.numeric.car"):
         exercise(
-            "A.standard-time-50", "A_differential_brake",
-            "With the GAZ-3110 set, how long does the standard brake take to stop the car "
-            "from v0 = 50 km/h?", "s", _a_standard_time_50, rel_tol=0.02)
+            "A.standard-speed-10s", "A_differential_brake",
+            "Design: from which initial speed v0 does the standard brake of the GAZ-3110 "
+            "set stop the car in 10 s? (Estimate by hand from the forces first, then find "
+            "it with the model.)", "km/h", _a_standard_speed_10s, rel_tol=0.02,
+            mistake=_a_standard_speed_mistake)
         exercise(
-            "A.differential-distance-36", "A_differential_brake",
-            "With the GAZ-3110 set, what is the braking distance of the differential brake "
-            "from 36 km/h (the paper's speed)?", "m", _a_differential_distance_36,
-            rel_tol=0.02)
-    if has("brakelab.widgets.brakes") and has("brakelab.numeric.drum_brake"):
+            "A.standard-force-same-distance", "A_differential_brake",
+            "Design: which braking force F_T of the standard brake would stop the car from "
+            "36 km/h in the same distance as the differential brake does?", "N",
+            _a_standard_force_same_distance, rel_tol=0.02, mistake=_a_standard_force_mistake)
         exercise(
-            "B.drum.kd-1mm", "B_multibody_drum",
-            "With the TKT-300 model in the load-descent case of Fig. 9, what is the "
-            "dynamic coefficient K_d (larger of the two shoes) at a shoe gap of 1.0 mm?",
-            "1", lambda: _b_drum_kd(1.0), rel_tol=0.03, mistake=_b_drum_kd_mistake)
+            "A.differential-time-72", "A_differential_brake",
+            "Predict, then run: from 72 km/h (twice the paper's speed), how long does the "
+            "differential brake take to stop the car? Does the time double?", "s",
+            _a_differential_time_72, rel_tol=0.02, mistake=_a_differential_time_mistake)
+    if has("brakelab.numeric.drum_brake"):
+        exercise(
+            "B.drum.gap-for-kd-1.5", "B_multibody_drum",
+            "Design: in the load-descent case of Fig. 9 (two-lever model), which shoe gap "
+            "keeps the dynamic coefficient K_d (larger of the two shoes) just at 1.5? Any "
+            "smaller gap keeps it below.", "mm", _b_drum_gap_kd, rel_tol=0.02,
+            mistake=_b_drum_gap_mistake)
+        exercise(
+            "B.drum.tB-J2.5", "B_multibody_drum",
+            "Estimate t_B from the mean torques by Eq. (3), then simulate: the hoist of "
+            "Table 3 (lifting) with a reduced inertia J = 2.5 kg·m². What braking time, from "
+            "the first contact to the stop, does the two-lever model give?", "s",
+            _b_drum_tb_j25, rel_tol=0.01, mistake=_b_drum_tb_mistake)
+        exercise(
+            "B.drum.contact-1mm", "B_multibody_drum",
+            "The gap's closing time: in the case of Table 4 but with a gap of 1.0 mm, how long "
+            "after the release do the shoes first touch the drum (two-lever model)?", "s",
+            _b_drum_contact_1mm, rel_tol=0.02, mistake=_b_contact_mistake)
     if has("brakelab.numeric.disc_brake"):
         exercise(
-            "B.disc.shaft-force-3", "B_multibody_disc",
-            "With the SIME 45K model and the inputs of Table 5, one caliper horizontal "
-            "(arrangement 3 of Fig. 13): what is the peak force on the shaft?",
-            "N", _b_disc_shaft_force, rel_tol=0.03, mistake=_b_disc_shaft_force_mistake)
+            "B.disc.shaft-force-600", "B_multibody_disc",
+            "Design: the SIME 45K with the inputs of Table 5 and one caliper on the "
+            "horizontal (arrangement 3 of Fig. 13), but set to a braking torque of 600 N·m: "
+            "what peak force must the shaft's bearing take?", "N", _b_disc_shaft_force_600,
+            rel_tol=0.02, mistake=_b_disc_shaft_force_mistake)
+        exercise(
+            "B.disc.tB-J5", "B_multibody_disc",
+            "Estimate t_B by Eq. (3) first, then simulate: the SIME 45K of Table 5 on a "
+            "hoist of reduced inertia J = 5 kg·m². What braking time, from the first "
+            "contact to the stop, does the model give?", "s", _b_disc_tb_j5, rel_tol=0.01,
+            mistake=_b_disc_tb_mistake)
+        exercise(
+            "B.disc.contact-1mm", "B_multibody_disc",
+            "The gap's closing time: with the inputs of Table 5 but a pad gap of 1.0 mm, how "
+            "long after the release do the pads first touch the disc?", "s",
+            _b_disc_contact_1mm, rel_tol=0.02, mistake=_b_contact_mistake)
+
+
+def answer_key(chapter: str | None = None) -> list[dict]:
+    """The instructor's key: every exercise (of ``chapter``) with its expected answer,
+    computed now by brakelab: ``[{id, chapter, question, unit, answer, rel_tol}]``.
+
+    The student's book never shows it (``brakelab answers`` prints it)."""
+    _builtin()
+    out = []
+    for ex in REGISTRY.values():
+        if chapter and ex.chapter != chapter:
+            continue
+        out.append(dict(id=ex.id, chapter=ex.chapter, question=ex.question, unit=ex.unit,
+                        answer=ex.expected(), rel_tol=ex.rel_tol))
+    return out

@@ -52,7 +52,7 @@ def test_units_and_hints():
 # --- unit slips: each hint, and no library wording --------------------------------------------
 TORQUE = "B.closed.lowering-1s"         # answered in N*m
 TIME = "B.closed.eq19-lowering-time"    # answered in s
-FORCE = "B.disc.shaft-force-3"          # answered in N
+FORCE = "B.disc.shaft-force-600"        # answered in N
 
 
 @pytest.fixture(scope="module")
