@@ -1,0 +1,114 @@
+"""A chapter's closing section, "How far the paper holds up", in the report's own words.
+
+The chapters do not write their verdicts: :func:`holds_up` runs the chapter's claims
+through the report (:func:`brakelab.report.build.run_claims`, cached like the report's)
+and renders their rows as Markdown — status, basis, the numbers and what they are scored
+on (a dynamic coefficient on its overshoot K_d − 1), the diagnosis of a fail, the paper's
+two statements of an erratum, and the claim's note, word for word as in ``report.md``.
+One source for both: change a claim's text and the chapter says the same at its next run.
+
+:data:`CHAPTER_CLAIMS` says which claims a chapter closes with (by ID).
+"""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+from brakelab.report.build import md_text, run_claims
+from brakelab.report.targets import targets
+
+#: the drum chapter: its equations, tables 3-4 (3-D model), Figs. 1, 7-12 (the drum's
+#: cases) and 15; the disc chapter: Table 5 (3-D model), Fig. 12 cases 2 and 4, Figs. 13,
+#: 14 and the run-out text
+CHAPTER_CLAIMS = {
+    "B_multibody_drum": lambda tid: (
+        tid in ("B.eq17", "B.eq18", "B.fig1", "B.fig7", "B.fig10", "B.fig11", "B.fig15")
+        or tid.startswith(("B.table3.", "B.table4.")) and "model3d" in tid
+        or tid.startswith(("B.fig8", "B.fig9", "B.fig10.", "B.fig11.", "B.fig15."))
+        or tid in ("B.fig12", "B.fig12.Kd_case1", "B.fig12.Kd_case3")),
+    "B_multibody_disc": lambda tid: (
+        tid.startswith("B.table5.") and "model3d" in tid
+        or tid in ("B.fig12.Kd_case2", "B.fig12.Kd_case4", "B.text.disc_runout_insensitive")
+        or tid.startswith(("B.fig13", "B.fig14"))),
+}
+
+#: the sections, in the order a reader meets them: status -> heading
+SECTIONS = (("pass", "What holds up"),
+            ("erratum", "Where the paper contradicts itself (errata)"),
+            ("fail", "What the model does not reach, and why"))
+
+_SCORED = {"overshoot": "its overshoot K_d − 1", "value": "its value",
+           "increase": "the increase", "residual": "the residual"}
+
+
+def chapter_ids(chapter: str) -> list[str]:
+    """The IDs of ``chapter``'s claims (:data:`CHAPTER_CLAIMS`), in the report's order."""
+    pick = CHAPTER_CLAIMS[chapter]
+    return [tid for tid in targets() if pick(tid)]
+
+
+def rows_for(chapter: str) -> list[dict]:
+    """The report's rows of ``chapter``'s claims (computed, or read from the claim cache)."""
+    with tempfile.TemporaryDirectory() as d:
+        return run_claims(Path(d), ids=set(chapter_ids(chapter)))
+
+
+def _num(x, digits: int = 4) -> str:
+    return f"{x:.{digits}g}" if isinstance(x, int | float) else md_text(x)
+
+
+def _numbers(r: dict) -> str:
+    """The line with the paper's and brakelab's numbers and what they are scored on."""
+    if r["scored"] is None:
+        return ""
+    unit = f" {md_text(r['unit'])}" if r["unit"] else ""
+    line = f"Paper {_num(r['paper'])}{unit}, brakelab {_num(r['reproduced'])}{unit}"
+    if r["score"] != "value":
+        sc = r["scored"]
+        line += (f"; scored on {_SCORED[r['score']]}: {_num(sc['paper'], 3)} against "
+                 f"{_num(sc['brakelab'], 3)}")
+    if r["rel_error"] is not None:
+        line += f", {100 * r['rel_error']:+.1f} %"
+        if r["tolerance"]:
+            line += f" (tolerance {100 * r['tolerance']:g} %)"
+    return line + "."
+
+
+def _entry(r: dict) -> list[str]:
+    diag = f", diagnosis *{r['diagnosis']}*" if r.get("diagnosis") else ""
+    head = (f"- **{md_text(r['id'])}** — {md_text(r['quantity'])} "
+            f"({r['basis'] or 'no basis'}{diag}).")
+    nums = _numbers(r)
+    out = [head + (f" {nums}" if nums else "") + f" {md_text(r['note'])}"]
+    for q in r["quotes"]:
+        out.append(f"  > {md_text(q)}")
+    return out
+
+
+def holds_up(chapter: str, rows: list[dict] | None = None) -> str:
+    """The closing section's body (Markdown) for ``chapter``: its claims by status."""
+    rows = rows_for(chapter) if rows is None else rows
+    lines = [f"{len(rows)} claims of paper B are this chapter's; what the report says of "
+             "each (the same text as the reproduction report's, drawn from it at this run). "
+             "A dynamic coefficient is scored on its overshoot K_d − 1: a model without "
+             "the impact (K_d = 1) cannot pass by being close to 1.", ""]
+    for status, title in SECTIONS:
+        group = [r for r in rows if r["status"] == status]
+        if not group:
+            continue
+        lines += [f"**{title}** ({len(group)})", ""]
+        for r in group:
+            lines += _entry(r)
+        lines.append("")
+    rest = [r for r in rows if r["status"] not in dict(SECTIONS)]
+    if rest:
+        lines += ["**Not decided**", ""] + [x for r in rest for x in _entry(r)] + [""]
+    return "\n".join(lines)
+
+
+def show(chapter: str, rows: list[dict] | None = None):
+    """:func:`holds_up` as a notebook's Markdown output."""
+    from IPython.display import Markdown
+
+    return Markdown(holds_up(chapter, rows))
