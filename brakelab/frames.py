@@ -425,8 +425,9 @@ def _register_builtin() -> None:
             _b_drum_torque, [Slider("gap_mm", "gap [mm]", _B_GAPS, start=0),
                              Slider("mu", "μ [-]", _B_MUS, start=0)],
             chapter="B_multibody_drum",
-            caption="TKT-300, two-lever model (electromagnet, Fig. 12 case 3: lifting): the braking "
-                    "torque over time and the dynamic coefficient K_d against the shoe gap; "
+            caption="TKT-300, two-lever model (electromagnet, Fig. 12 case 3: lifting): the "
+                    "braking torque over time and the dynamic coefficient K_d against the shoe "
+                    "gap; "
                     "move the gap and the friction coefficient (paper B, sec. 4.2 ranges)."))
     if has("brakelab.numeric.panels") and has("brakelab.numeric.drum_brake_mbs"):
         register(FrameSet(

@@ -96,7 +96,8 @@ def _image(W):
 
 
 def _kd_text(m) -> str:
-    shoes = ", ".join(f"{k.replace('lever', 'shoe ').replace('_', ' ')} {v:.3f}" for k, v in m["Kd"].items())
+    shoes = ", ".join(f"{k.replace('lever', 'shoe ').replace('_', ' ')} {v:.3f}"
+                      for k, v in m["Kd"].items())
     return f"K<sub>d</sub>: {shoes}; of the torque {m['Kd_torque']:.3f}"
 
 
