@@ -44,7 +44,9 @@ def panel_figure(run, title="TKT-300: friction forces and braking torque"):
     """The drum panel: each shoe's friction force [N] over its static value (the dotted
     line: K_d is the peak over it) above, the braking torque [N·m] below; legends
     beside the axes, never on the curves."""
-    fig, (a, b) = plt.subplots(2, 1, figsize=(8.2, 4.8), sharex=True, layout="constrained")
+    # not sharex: a panel moves each axes' limits itself, and shared axes would make every
+    # move redo the other's autoscaling
+    fig, (a, b) = plt.subplots(2, 1, figsize=(7.4, 4.3), layout="constrained")
     a.plot(run.t, run.F_f[0], lw=1.0, color="tab:blue", label="shoe 1 (lever with\nthe magnet)")
     a.plot(run.t, run.F_f[1], lw=1.0, color="tab:orange", label="shoe 2 (other lever)")
     a.axhline(run.static["F_static"][0], color="0.4", ls=":", lw=1.0,
@@ -55,6 +57,7 @@ def panel_figure(run, title="TKT-300: friction forces and braking torque"):
     b.axhline(run.static["T_static"], color="0.4", ls=":", lw=1.0, label="static torque")
     b.set_ylabel("torque $T_B$ [N·m]")
     b.set_xlabel("time t from the release [s]")
+    a.tick_params(labelbottom=False)
     for ax in (a, b):
         ax.grid(alpha=0.3)
         ax.set_ylim(bottom=0)

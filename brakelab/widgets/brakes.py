@@ -59,21 +59,20 @@ def drum_figure(title="TKT-300: friction forces and braking torque"):
     """The drum panel's kept figure (:func:`brakelab.plots.drum_brake.panel_figure`): the
     axes follow the run, so the peak the panel reports is on the chart."""
     from brakelab.plots import drum_brake as P
-    from brakelab.plots.kept import KeptFigure, set_curves, thin
+    from brakelab.plots.kept import KeptFigure, hold_limits, set_curves, thin
 
     def redraw(fig, r):
         t, (f1, f2, tb) = thin(r.t, r.F_f[0], r.F_f[1], r.T_B)
         a, b = fig.axes
-        for ax in (a, b):
-            ax.set_autoscaley_on(True)   # the figure's ylim(bottom=0) turned it off
-        # the limits follow the run (the peak the panel reports is on the chart) but
-        # are kept while the curves fill a third of them: most moves redraw the curves only
+        tops = {a: max(f1.max(), f2.max(), r.static["F_static"][0]),
+                b: max(tb.max(), r.static["T_static"])}
+        olds = {ax: ax.get_ylim() for ax in (a, b)}
         set_curves(a, t, (f1, f2), keep=HOLD)
         a.lines[2].set_ydata([r.static["F_static"][0]] * 2)
         set_curves(b, t, (tb,), keep=HOLD)
         b.lines[1].set_ydata([r.static["T_static"]] * 2)
-        for ax in (a, b):
-            ax.set_ylim(bottom=0)
+        for ax, top in tops.items():   # from 0 to the peak the panel reports, held
+            ax.set_ylim(0, hold_limits((0, olds[ax][1]), (0, 1.05 * top), HOLD)[1])
 
     return KeptFigure(lambda r: P.panel_figure(r, title=title), redraw)
 
@@ -155,13 +154,15 @@ def disc_update(gap_mm=None, mu=None, runout_mm=None, J=None, T_R=None, arrangem
 def disc_figure():
     """The disc panel's kept figure: pad friction forces, braking torque, shaft force."""
     from brakelab.plots import disc_brake as P
-    from brakelab.plots.kept import KeptFigure, set_curves, thin
+    from brakelab.plots.kept import KeptFigure, hold_limits, set_curves, thin
 
     def redraw(fig, r):
         t, ys = thin(r.t, *P.force_curves(r))
-        fig.axes[0].set_autoscaley_on(True)   # the figure's ylim(bottom=0) turned it off
-        set_curves(fig.axes[0], t, ys, keep=HOLD)
-        fig.axes[0].set_ylim(bottom=0)
+        ax = fig.axes[0]
+        old = ax.get_ylim()
+        set_curves(ax, t, ys, keep=HOLD)
+        top = max(y.max() for y in ys)     # from 0 to the peak, held
+        ax.set_ylim(0, hold_limits((0, old[1]), (0, 1.05 * top), HOLD)[1])
 
     return KeptFigure(P.forces, redraw)
 
