@@ -9,7 +9,6 @@ reproduction report (``brakelab.report.build.write_report``), the notation page
 
 from __future__ import annotations
 
-import shutil
 import sys
 from pathlib import Path
 

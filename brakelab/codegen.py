@@ -22,7 +22,6 @@ import importlib.machinery
 import importlib.util
 import inspect
 import os
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -351,9 +350,9 @@ def _load(file: Path):
     return rebuild(result)
 
 
-def built_from(file: Path) -> tuple:
-    """``(builder, args)`` of a generated file (its first line names the call: see
-    :func:`_store`); ``builder`` the undecorated function."""
+def header(file: Path) -> tuple[str, str, tuple]:
+    """``(module, name, args)`` of the call a generated file was built by (its first line
+    names it: see :func:`_store`); ``tools/ship_generated.py`` imports the builder."""
     import ast
     import re
 
@@ -363,8 +362,7 @@ def built_from(file: Path) -> tuple:
     if m is None:
         raise ValueError(f"{file}: not a generated module")
     module, _, name = m.group(1).rpartition(".")
-    wrapper = getattr(importlib.import_module(module), name)
-    return getattr(wrapper, "__wrapped__", wrapper), ast.literal_eval(m.group(2))
+    return module, name, ast.literal_eval(m.group(2))
 
 
 def source_text(out, what: str) -> str | None:

@@ -15,7 +15,7 @@ import pytest
 from brakelab import cache, codegen, fingerprint
 from brakelab.data import data_dir
 
-EVIDENCE = "brakelab.numeric.drum_brake_mbs"     # the module of the report's heavy result
+EVIDENCE = "brakelab.reproduction.drum_mbs_evidence"     # the module of the report's heavy result
 
 
 @pytest.fixture
@@ -98,9 +98,9 @@ def test_results_path_follows_the_sources(copy, monkeypatch, tmp_path):
     root, data = copy
     monkeypatch.setenv("BRAKELAB_CACHE", str(tmp_path / "c"))
     monkeypatch.delenv("BRAKELAB_RESULTS", raising=False)    # the results cache on
-    from brakelab.numeric import drum_brake_mbs
+    from brakelab.reproduction import drum_mbs_evidence
 
-    func = drum_brake_mbs.evidence.uncached
+    func = drum_mbs_evidence.evidence.uncached
 
     def path():
         cache._results_code_hash.cache_clear()
@@ -128,7 +128,7 @@ def test_generated_code_and_claim_keys_follow_the_sources(copy, monkeypatch):
     _edit(root / "widgets" / "car.py")                      # read by neither
     assert codegen.derivation_hash(builder) == h0
     assert claim_cache._code_key.__wrapped__("brakelab.report.claims.paper_A") == c0
-    _edit(root / "report" / "claims" / "paper_B_dynamic.py")   # another claim module
+    _edit(root / "report" / "claims" / "paper_B_drum.py")   # another claim module
     assert claim_cache._code_key.__wrapped__("brakelab.report.claims.paper_A") == c0
     _edit(root / "symbolic" / "drum_brake.py")               # the derivation it lambdifies
     assert codegen.derivation_hash(builder) != h0

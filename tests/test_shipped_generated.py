@@ -2,14 +2,26 @@
 derivations give today: every file's key is current (an edit of a source its key covers
 makes it a miss, so it must be shipped again: tools/ship_generated.py) and re-deriving
 its builder here gives the same values, names and functions (equal at random arguments
-to rounding: the printed text depends on whether the derivation came from its pickle). Without these, a fresh install could load code
-that the sources no longer derive."""
+to rounding: the printed text depends on whether the derivation came from its pickle).
+Without these, a fresh install could load code that the sources no longer derive."""
+
+import importlib.util
+from pathlib import Path
 
 import pytest
 
 from brakelab import codegen
 
 FILES = sorted(codegen.SHIPPED.glob("*.gen"))
+TOOL = Path(__file__).resolve().parents[1] / "tools" / "ship_generated.py"
+
+
+def built_from(file):
+    """tools/ship_generated.py's ``built_from`` (the builder of a shipped file)."""
+    spec = importlib.util.spec_from_file_location("ship_generated", TOOL)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod.built_from(file)
 
 
 def test_the_shipped_models_are_shipped():
@@ -59,7 +71,7 @@ def _same(shipped, built, rng, where="RESULT"):
 def test_shipped_file_is_current_and_rederives(file):
     import numpy as np
 
-    builder, args = codegen.built_from(file)
+    builder, args = built_from(file)
     assert codegen.shipped_path(builder, args) == file, "stale: run tools/ship_generated.py"
     _same(codegen._load(file), builder(*args), np.random.default_rng(0))
 

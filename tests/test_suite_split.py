@@ -19,8 +19,11 @@ def _collected(*opts) -> list[str]:
 
 
 def test_plain_run_collects_no_notebook_browser_or_book_build_test():
-    # the book's own unit test (frames) stays; the tests that read the built book go
-    assert _collected() == ["tests/test_book.py::test_frame_set_writes_frames_manifest_and_html"]
+    # the book's own unit tests (frames, the build-time notebook changes) stay; the tests
+    # that read the built book go
+    assert _collected() == [
+        "tests/test_book.py::test_frame_set_writes_frames_manifest_and_html",
+        "tests/test_book.py::test_book_notebook_hides_figure_code_markers_and_a_panels_twin"]
 
 
 def test_full_run_collects_them():

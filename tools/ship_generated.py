@@ -5,16 +5,27 @@
 
 Every call of brakelab's builders whose generated module the cache holds (what a cold
 reproduction, and anything else run in that cache, built) is shipped: its module copied
-under its shipped key (built again first where the sources changed since) (without the sympy and Python versions); shipped files that
-are no longer current are removed. ``tests/test_shipped_generated.py`` re-derives each
+under its shipped key (without the sympy and Python versions; built again first where the
+sources changed since); shipped files that are no longer current are removed. ``tests/test_shipped_generated.py`` re-derives each
 shipped file and compares.
 """
 
 from __future__ import annotations
 
+import importlib
 import sys
+from pathlib import Path
 
 from brakelab import codegen
+
+
+def built_from(file: Path) -> tuple:
+    """``(builder, args)`` of a generated file (:func:`brakelab.codegen.header`), the
+    builder undecorated. Here, not in the package: importing a module by the name a file
+    holds would make brakelab's cache keys read the whole package (brakelab.fingerprint)."""
+    module, name, args = codegen.header(file)
+    wrapper = getattr(importlib.import_module(module), name)
+    return getattr(wrapper, "__wrapped__", wrapper), args
 
 
 def main() -> int:
@@ -25,7 +36,7 @@ def main() -> int:
     codegen.SHIPPED.mkdir(exist_ok=True)
     keep, done = set(), set()
     for f in sorted(src.glob("brakelab_*.py")):
-        builder, args = codegen.built_from(f)
+        builder, args = built_from(f)
         wrapper = getattr(sys.modules[builder.__module__], builder.__name__)
         if wrapper.path(*args) != f:   # built by older sources: derived again, here
             wrapper(*args)

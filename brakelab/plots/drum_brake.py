@@ -36,7 +36,7 @@ def fig8_paper(run) -> tuple[float, float] | None:
     has Fig. 8's inputs (:data:`FIG8_INPUTS` of ``case("table4")``), else None: the
     paper's values belong to those inputs only (a slider panel moved away draws none)."""
     from brakelab.numeric.drum_brake import case
-    from brakelab.report.targets import paper_value
+    from brakelab.targets import paper_value
 
     ref, p = case("table4"), run.params
     if any(k not in p or not np.isclose(float(p[k]), float(ref[k]), rtol=1e-9, atol=1e-12)
