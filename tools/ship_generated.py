@@ -6,8 +6,8 @@
 Every call of brakelab's builders whose generated module the cache holds (what a cold
 reproduction, and anything else run in that cache, built) is shipped: its module copied
 under its shipped key (without the sympy and Python versions; built again first where the
-sources changed since); shipped files that are no longer current are removed. ``tests/test_shipped_generated.py`` re-derives each
-shipped file and compares.
+sources changed since); shipped files that are no longer current are removed.
+``tests/test_shipped_generated.py`` re-derives each shipped file and compares.
 """
 
 from __future__ import annotations
