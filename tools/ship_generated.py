@@ -47,7 +47,10 @@ def main() -> int:
         dest = codegen.shipped_path(builder, args)
         if dest.name in keep:
             continue
-        dest.write_text(f.read_text())
+        # the file names the key it is stored under (codegen._load refuses another): the
+        # shipped key here, the cache's key again when codegen copies it into a cache
+        text = f.read_text().replace(f"KEY = {f.stem!r}", f"KEY = {dest.stem!r}", 1)
+        dest.write_text(text)
         keep.add(dest.name)
         print(f"shipped {dest.name}")
     for f in codegen.SHIPPED.glob("*.gen"):

@@ -28,7 +28,6 @@ from brakelab.cache import results
 from brakelab.codegen import numeric_function
 from brakelab.errors import NoStopError, ParameterError
 from brakelab.numeric.solver_functions import step
-from brakelab.symbolic import engagement as S
 
 #: what is generated: name -> (expression field of Engagement, summary, unit of the result)
 _OF_T = {
@@ -41,6 +40,10 @@ _OF_T = {
 
 @functools.cache
 def _generated() -> dict:
+    # the derivation imported here, not at the top: importing this module (every drum
+    # model does) must not import sympy in a warm process (ARCHITECTURE, codegen)
+    from brakelab.symbolic import engagement as S
+
     e = S.derive()
     out = {
         name: numeric_function(getattr(e, field), (S.t, S.t_r), name, summary, unit)

@@ -35,7 +35,7 @@ import pickle
 from pathlib import Path
 
 from brakelab.cachedir import cache_dir
-from brakelab.data import data_dir
+from brakelab import data as data_files
 from brakelab.jsonio import atomic_write_bytes
 
 #: the envelope of an entry: (FORMAT, claim function's qualified name ``#`` the key it was
@@ -67,7 +67,7 @@ def _code_key(module: str) -> str:
     others = [m for m in fingerprint.package().files
               if m.startswith(CLAIMS + ".") and m != module]
     return fingerprint.key(module, modules=("brakelab.report.build",), leave_out=others,
-                           data=(data_dir(),), libs=_LIBS, env=("BRAKELAB_COMPILED",),
+                           data=(data_files.data_dir(),), libs=_LIBS, env=("BRAKELAB_COMPILED",),
                            extra=(FORMAT,))
 
 

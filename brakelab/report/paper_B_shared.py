@@ -38,8 +38,10 @@ from brakelab.reproduction import drum_mbs_evidence as ME
 from brakelab.reproduction import drum_mbs_identify as MI
 
 FITTED = (
-    "identified: h_M, m_L of data/tkt300.toml come from this value and its sibling "
-    "(brakelab.reproduction.drum_identify.identify_fig8)"
+    "identified: h_M, m_L of data/tkt300.toml ([brake], one set for both drum models) "
+    "come from this value and its sibling, their overshoots K_d - 1 fitted inside the "
+    "plausibility criterion's bounds (data/plausibility.toml) by the multibody "
+    "identification (brakelab.reproduction.drum_mbs_identify.identify)"
 )
 
 

@@ -106,10 +106,14 @@ def fig7_8(ctx):
         "B.fig8.Kd_magnet_lever": Result(
             m["Kd"]["lever1"],
             None,
-            "Max friction force / static friction force, lever 1, with the lever values "
-            "identified from Fig. 8.",
+            "Max friction force / static friction force, lever 1. The lever data "
+            f"(m_L = {r.params['m_L']:g} kg, h_M = {r.params['h_M']:g} m) are identified "
+            "from Fig. 8's overshoots inside the plausibility criterion's bounds "
+            "(data/plausibility.toml) and end at its lower bounds, where the overshoot is "
+            f"{m['Kd']['lever1'] - 1:.2f} against the paper's "
+            f"{paper_value('B.fig8.Kd_magnet_lever') - 1:.2f}: no plausible lever meets it.",
             "fitted",
-            diagnosis="model",
+            diagnosis="bounded",
             readings=_kd_readings(m["Kd"]["lever1"], "B.fig8.Kd_magnet_lever"),
             detail=FITTED + "." + _identification_detail(),
         ),
@@ -125,10 +129,9 @@ def fig7_8(ctx):
             "fitted",
             diagnosis="bounded",
             readings=_kd_readings(m["Kd"]["lever2"], "B.fig8.Kd_other_lever"),
-            detail=FITTED + " (the grid search minimises the larger relative deviation of "
-            "the two K_d; data/tkt300.toml: only m_L <= 2 kg fits both, an effective lever "
-            "mass, since without the shoe bushings only part of the lever takes part in "
-            "the impact)." + _identification_detail(),
+            detail=FITTED + " (the two-lever fit of both K_d, h_M = 0.10 m below the shoe "
+            "pin, is kept as the named reading [alternatives.fig8_effective] of "
+            "data/tkt300.toml; it fails the plausibility criterion)." + _identification_detail(),
         ),
         "B.table4.t_B.model3d": Result(
             None,
