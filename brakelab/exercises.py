@@ -538,12 +538,14 @@ def _b_drum_gap_kd(limit=1.5):
     it below."""
     from scipy.optimize import brentq
 
-    return brentq(lambda g: _b_drum_kd(g) - limit, 0.3, 1.3, xtol=1e-3)
+    # bracketed below paper B's smallest gap (0.3 mm) too: with the traced lever data K_d
+    # is already above 1.5 there
+    return brentq(lambda g: _b_drum_kd(g) - limit, 0.05, 1.3, xtol=1e-3)
 
 
 def _b_drum_gap_mistake(a, want):
-    if not 0.3 <= a <= 1.3:
-        return "paper B's gaps lie between 0.3 and 1.3 mm; answer in mm"
+    if not 0.05 <= a <= 1.3:
+        return "answer in mm: a gap between 0.05 and 1.3 mm (paper B's run from 0.3 to 1.3)"
     kd = _b_drum_kd(a)
     side = "above" if kd > 1.5 else "below"
     return f"at {a:g} mm the model's K_d is {kd:.2f}, {side} 1.5"

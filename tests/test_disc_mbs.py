@@ -41,6 +41,9 @@ def test_contact_points_split_the_paper_force_and_area():
     assert np.mean(r) == pytest.approx(2 / 3 * (Ro**3 - Ri**3) / (Ro**2 - Ri**2), rel=1e-12)
 
 
+# full run only: it re-derives the whole multibody model in sympy and evaluates it
+# symbolically (evalf), minutes of CPU; the generated code it checks is what every other test runs
+@pytest.mark.full
 def test_generated_vs_evalf():
     p = M.case("fig12_case4", lateral=1e-4, runout=1e-4, arrangement="1")
     var = M.variant(p)
@@ -91,6 +94,9 @@ def test_convergence_tenfold_tolerances():
     assert c["max_rel_change"] < 0.01  # the charter's 1 %
 
 
+# full run only: a second symbolic formulation (KanesMethod) derived and integrated
+# through the impact, tens of seconds; the quick loop keeps the Lagrange model's own tests
+@pytest.mark.full
 @pytest.mark.slow
 def test_kane_and_lagrange_agree_through_the_impact():
     p = M.case("fig12_case4", lateral=0.1e-3, runout=0.1e-3, arrangement="1")
@@ -101,6 +107,8 @@ def test_kane_and_lagrange_agree_through_the_impact():
     assert r["max_rel"] < 1e-6  # the 1e-6 on the states
 
 
+# full run only: the model re-derived and run at more contact points (tens of seconds)
+@pytest.mark.full
 @pytest.mark.slow
 def test_more_contact_points_change_little():
     a = DR.run("fig12_case4", 0.2).metrics

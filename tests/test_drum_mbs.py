@@ -60,6 +60,9 @@ def test_contact_points_split_the_paper_force():
     assert float(N1.subs(sub)) == pytest.approx(1e9 * 1e-4**1.5, rel=1e-12)
 
 
+# full run only: it re-derives the whole multibody model in sympy and evaluates it
+# symbolically (evalf), minutes of CPU; the generated code it checks is what every other test runs
+@pytest.mark.full
 def test_generated_vs_evalf_full_model():
     p = M.case("fig10")
     var = M.variant(p)
@@ -136,6 +139,9 @@ def test_convergence_tenfold_tolerances():
     assert c["max_rel_change"] < 0.01  # the charter's 1 %
 
 
+# full run only: a second symbolic formulation (KanesMethod) derived and integrated
+# through the impact, tens of seconds; the quick loop keeps the Lagrange model's own tests
+@pytest.mark.full
 @pytest.mark.slow
 def test_kane_and_lagrange_agree_through_the_impact():
     p = M.case("fig12_case3", runout=0.25e-3)
@@ -225,6 +231,8 @@ def test_lsoda_and_radau_agree():
         assert b[k] == pytest.approx(a[k], rel=0.01), k  # the charter's 1 %
 
 
+# full run only: the model re-derived and run at more contact points (tens of seconds)
+@pytest.mark.full
 @pytest.mark.slow
 def test_five_contact_points_are_enough():
     a = M.simulate(M.case("fig12_case3")).metrics
