@@ -105,7 +105,8 @@ def test_summary_by_basis_and_status(reproduction):
                 "not reproduced" if cell["pass"] == 0 else "partially reproduced")
         assert v["verdict"] == want, v
     assert {c["conclusion"] for c in s["conclusions"]} >= {
-        "the disc brake is less dynamic than the drum brake", "a larger gap raises K_d",
+        "the disc brake is less dynamic than the drum brake",
+        "a larger gap raises K_d, rapidly above 0.6 mm",
         "the hydraulic thruster lengthens t_B"}
     assert len(s["tensions"]) >= 3
 
@@ -517,7 +518,8 @@ def test_conclusions_table():
     assert c["two calipers at 17 deg are the best arrangement (they unload the shaft)"] \
         == "by construction"
     assert c["the hydraulic thruster lowers the dynamics"] == "not reproduced"
-    assert "a larger gap raises K_d" not in c       # its claims are not in the rows
+    # its claims are not in the rows
+    assert "a larger gap raises K_d, rapidly above 0.6 mm" not in c
 
 
 def test_prose_templates_name_their_fields(tmp_path, monkeypatch):

@@ -34,8 +34,8 @@ import os
 import pickle
 from pathlib import Path
 
-from brakelab.cachedir import cache_dir
 from brakelab import data as data_files
+from brakelab.cachedir import cache_dir
 from brakelab.jsonio import atomic_write_bytes
 
 #: the envelope of an entry: (FORMAT, claim function's qualified name ``#`` the key it was
