@@ -110,7 +110,7 @@ def test_no_untypeset_math_nor_test_marker_on_any_page(book):
 def test_figures_show_picture_and_caption_once_without_their_code(book):
     for nb in (ROOT / "notebooks").glob("*.ipynb"):
         page = (book / "_generated" / "chapters" / f"{nb.stem}.html").read_text(encoding="utf-8")
-        cells = re.findall(r'<div class="cell tag_figure:([^ "]+)[^"]*">(.*?)\n</div>\n</div>',
+        cells = re.findall(r'<div class="cell tag_figure:([^ "]+)[^"]*"[^>]*>(.*?)\n</div>\n</div>',
                            page, flags=re.S)
         tagged = [t for c in __import__("json").loads(nb.read_text())["cells"]
                   for t in c.get("metadata", {}).get("tags", []) if t.startswith("figure:")]

@@ -17,6 +17,7 @@ const tables = Array.from(main.querySelectorAll('table')).map((t, i) => ({
 // emphasis that holds formula characters: a '*' or '_' pair read as Markdown emphasis
 const ems = Array.from(main.querySelectorAll('em, strong')).map(e => e.textContent)
   .filter(t => !/^[AB]\\.[^\\s:()]+( \\([a-z]\\))?: /.test(t))     // a caption, named by its claim
+  .filter(t => !/^quantitative predictions: /.test(t))           // the headline, bold on purpose
   .filter(t => /[=\\/()^]|\\w\\s*[+]\\s*\\w/.test(t));
 const first = main.querySelector('table');
 const firstTop = first ? first.getBoundingClientRect().top + window.scrollY : 1e9;
@@ -44,8 +45,8 @@ def test_report_page_scans(chromium, book, screenshots):
     d.execute_async_script(JS_MATHJAX_DONE)
     f = d.execute_script(JS_REPORT_FACTS)
     d.save_screenshot(str(screenshots / "book-report.png"))
-    # the summary by basis x status is the first table, in the first screen
-    assert f["firstHead"][:2] == ["basis", "pass"], f["firstHead"]
+    # the verdicts, part by part, are the first table, in the first screen
+    assert f["firstHead"][:2] == ["part", "verdict"], f["firstHead"]
     assert f["firstTop"] < f["view"], f["firstTop"]
     wide = [t for t in f["tables"] if t["width"] > t["room"] + 1]
     assert not wide, f"tables wider than the page: {wide[:3]}"
