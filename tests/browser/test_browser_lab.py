@@ -343,11 +343,14 @@ def test_notebook_runs_and_widgets_respond(lab_page, lab, nb, screenshots):
         before = d.execute_script(JS_SIGNATURE, v)
         assert before, f"{nb.name}: widget {i} has sliders but shows no figure: {text[:300]}"
         latencies, splits, stages = [], [], []
-        for _ in range(MOVES):
-            # a student drags the first slider's handle to the right and lets go
+        for k in range(MOVES):
+            # a student drags the first slider's handle and lets go: to the right, then
+            # back to the left, so a slider that starts near its end still moves (the
+            # sliders start at the paper's values, some at the top of their range)
             d.execute_script(JS_WATCH, v)
             handle = v.find_elements("css selector", ".widget-slider .noUi-handle")[0]
-            ActionChains(d).click_and_hold(handle).move_by_offset(STEP_PX, 0).release().perform()
+            dx = STEP_PX if k % 2 == 0 else -STEP_PX
+            ActionChains(d).click_and_hold(handle).move_by_offset(dx, 0).release().perform()
             t_release = time.monotonic()
             while d.execute_script(JS_SIGNATURE, v) == before:
                 if time.monotonic() - t_release > REDRAW_TIMEOUT:
