@@ -201,8 +201,14 @@ def test_printed_summary_fits_a_terminal(reproduction):
     assert all(len(x) <= 200 for x in lines)
     body = lines[lines.index("not pass:") + 1:-1]
     assert all(len(x) <= 120 for x in body)
-    shown = {x.split()[0] for x in body}
-    assert shown == {c["id"] for c in doc["claims"] if c["status"] != "pass"}
+    rest = [x for x in body if x.lstrip().startswith("... and ")]
+    shown = {x.split()[0] for x in body if x not in rest}
+    not_pass = {c["id"] for c in doc["claims"] if c["status"] != "pass"}
+    # every claim that does not pass is named, or counted in the one closing "... and N
+    # more" line when the list would not fit (the verdicts take the first lines)
+    assert shown <= not_pass and len(rest) <= 1
+    more = int(rest[0].split()[2]) if rest else 0
+    assert len(shown) + more == len(not_pass), (sorted(shown), more)
     assert str(out / "report.md") in lines[-1]
 
 

@@ -255,8 +255,14 @@ def fig9(ctx):
             f"{(k[0.6] - k[0.3]) / 0.3:.2f}/mm",
             "pass" if (mono and rapid) else "fail",
             "criterion: K_d increases over the paper's gaps and its mean slope "
-            "from 0.6 to 1.3 mm exceeds that from 0.3 to 0.6 mm (the evidence of B.fig9).",
+            "from 0.6 to 1.3 mm exceeds that from 0.3 to 0.6 mm (the evidence of B.fig9)."
+            + ("" if (mono and rapid) else
+               " With the traced lever data the primary two-lever model rises about "
+               "linearly in the gap, not rapidly above 0.6 mm; it lacks the paper's shoe "
+               "bushings and contact over the wrap, and the multibody model that has them "
+               "is run at 1.25 mm only (B.fig9.Kd_at_1.25mm), not over the gaps."),
             "predicted",
+            diagnosis=None if (mono and rapid) else "model",
             null={"name": "a closing without impact (K_d = 1 at every gap: no rise)",
                   "value": 1.0, "passes": False},
         ),
