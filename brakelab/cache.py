@@ -47,16 +47,25 @@ def _source_hash(func) -> str:
 FORMAT = "brakelab-derivation-1"
 
 
-def load_entry(path: Path, func):
-    """The cached result of ``func`` at ``path``, or ``None`` if the entry is missing,
-    truncated, garbage, stale or holds the wrong object (then it is derived again)."""
+def _envelope(path: Path, fmt: str, func) -> tuple | None:
+    """The 4-tuple envelope kept at ``path`` if it is one of format ``fmt`` stored for
+    ``func``, else ``None`` (missing, truncated, garbage, another format or function)."""
     try:
         with path.open("rb") as f:
             env = pickle.load(f)
-    except Exception:  # noqa: BLE001 - any unreadable entry is derived again
+    except Exception:  # noqa: BLE001 - any unreadable entry is computed again
         return None
-    if not (isinstance(env, tuple) and len(env) == 4 and env[0] == FORMAT
+    if not (isinstance(env, tuple) and len(env) == 4 and env[0] == fmt
             and env[1] == f"{func.__module__}.{func.__qualname__}"):
+        return None
+    return env
+
+
+def load_entry(path: Path, func):
+    """The cached result of ``func`` at ``path``, or ``None`` if the entry is missing,
+    truncated, garbage, stale or holds the wrong object (then it is derived again)."""
+    env = _envelope(path, FORMAT, func)
+    if env is None:
         return None
     kind, result = env[2], env[3]
     if f"{type(result).__module__}.{type(result).__qualname__}" != kind:
@@ -243,13 +252,8 @@ RESULT_FORMAT = "brakelab-result-1"
 def load_result(path: Path, func):
     """``(result,)`` kept at ``path`` for ``func``, or ``None``: a missing, truncated,
     garbage or foreign entry (another format, function or key) is a miss."""
-    try:
-        with path.open("rb") as f:
-            env = pickle.load(f)
-    except Exception:  # noqa: BLE001 - any unreadable entry is computed again
-        return None
-    if not (isinstance(env, tuple) and len(env) == 4 and env[0] == RESULT_FORMAT
-            and env[1] == f"{func.__module__}.{func.__qualname__}" and env[2] == path.stem):
+    env = _envelope(path, RESULT_FORMAT, func)
+    if env is None or env[2] != path.stem:
         return None
     return (env[3],)
 

@@ -8,7 +8,8 @@ over the value it settles to; brakelab's models report three variants
 two shoes ``K_d = max_i K_d,i``, and of the braking torque ``K_d,T = max_t T_B(t) /
 T_B^st``. A brake without the effect has ``K_d = 1``, so a claim on K_d is scored on
 its overshoot :data:`overshoot` ``K_d - 1`` (brakelab.report.targets, score
-``overshoot``): 1.06 against 1.107 is +78 % on the overshoot, only +4.4 % on K_d.
+``overshoot``): a K_d of 1.02 against 1.04 is +100 % on the overshoot, only +2.0 % on
+K_d (the report's rows give paper B's own cases).
 """
 
 from __future__ import annotations
