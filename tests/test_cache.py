@@ -39,8 +39,10 @@ _COUNTING_RUN = textwrap.dedent("""
 """)
 
 
-def _counted_reproduction(out, cache_dir, only=""):
+def _counted_reproduction(out, cache_dir, only="", shipped=True):
     env = {"BRAKELAB_CACHE": str(cache_dir), "MPLBACKEND": "Agg", "PATH": "/usr/bin:/bin"}
+    if not shipped:
+        env["BRAKELAB_SHIPPED"] = "off"      # ignore brakelab/generated: derive as before
     p = subprocess.run([sys.executable, "-c", _COUNTING_RUN, str(out), only],
                        capture_output=True, text=True, env=env, timeout=900)
     assert p.returncode == 0, p.stderr[-3000:]
@@ -50,12 +52,22 @@ def _counted_reproduction(out, cache_dir, only=""):
 @pytest.mark.full   # derives paper A's model in a fresh cache (minutes on 2 cores), for its
 #                    partner below, which reads the whole reproduction (full run only too)
 def test_counting_sees_a_cold_derivation(tmp_path):
-    # with an empty cache paper A's claims derive its model: the counting works, so the
-    # zero of the warm test below means something
-    cold = _counted_reproduction(tmp_path / "cold", tmp_path / "cache", only="A.text")
+    # with an empty cache and the shipped code ignored, paper A's claims derive its model:
+    # the counting works, so the zeros below (shipped code, warm cache) mean something
+    cold = _counted_reproduction(tmp_path / "cold", tmp_path / "cache", only="A.text",
+                                 shipped=False)
     assert cold["brakelab.symbolic.car.state_model"] >= 1, cold
     assert cold["brakelab.symbolic.car.lagrange_equations"] == 1, cold   # memoised after
     assert any((tmp_path / "cache").glob("brakelab.symbolic.car.state_model.*.pkl"))
+
+
+@pytest.mark.full   # the same cold run with the shipped generated code (issue 23)
+def test_shipped_code_spares_a_fresh_install_the_derivation(tmp_path):
+    # a fresh install has an empty cache but the committed code in brakelab/generated:
+    # paper A's claims then run no derivation body at all
+    cold = _counted_reproduction(tmp_path / "cold", tmp_path / "cache", only="A.text")
+    assert "brakelab.symbolic.car.state_model" in cold, cold
+    assert {k: v for k, v in cold.items() if v} == {}, "a fresh install re-derived"
 
 
 @pytest.mark.slow
