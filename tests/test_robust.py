@@ -440,6 +440,19 @@ def test_the_car_and_the_brakes_treat_does_not_stop_alike():
         assert "had not stopped at --t-end" in doc["undefined"]["braking_time"]
 
 
+def test_every_metric_a_car_run_leaves_undefined_says_why():
+    # the standard brake never damps its elastic mode to 5 % before the stop: decay_time
+    # is n/a with that reason, not a bare n/a; every other None metric has a reason too
+    code, out, err, _ = run(["simulate", "car-standard", "--json"])
+    doc = json.loads(out)
+    assert code == 0, err
+    m, why = doc["metrics"], doc["undefined"]
+    assert m["decay_time"] is None and "stays above 5 %" in why["decay_time"]
+    assert {k for k, v in m.items() if v is None} == set(why)
+    code, out, _, _ = run(["simulate", "car-standard"])
+    assert "decay_time        n/a (the elastic-mode amplitude" in out
+
+
 @pytest.mark.parametrize("setting", ["Q=30 t", "v=0.5", "eta_M=0.7", "J_1=5", "J_1u=3"])
 def test_closed_form_refuses_an_input_no_relation_reads(setting):
     name = setting.split("=")[0]

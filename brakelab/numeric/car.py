@@ -626,9 +626,30 @@ def _result(r, samples):
         info["extrema"] = ex
     if r.decay and r.ev["decay"]:
         metrics["decay_time"] = float(r.ev["decay"][0][0])
+    _say_undefined(metrics, info, r)
     A_end = r.amplitude(r.ys[-1][:, -1]) if r.stopped is None else None
     info["A_end"] = A_end
     return SimResult(cols, metrics, info)
+
+
+def _say_undefined(metrics: dict, info: dict, r: _Run) -> None:
+    """The reason for each oscillation metric the run leaves undefined, in
+    ``info["undefined"]`` (printed as ``n/a (reason)``, ``undefined`` in ``--json``)."""
+    why = info.setdefault("undefined", {})
+    end = "the stop" if r.stopped is not None else "the end of the run"
+    reasons = {
+        "period": (f"fewer than two maxima of the link force F_C12 before {end}"
+                   if r.extrema else "the link force's extrema were not tracked"),
+        "force_amplitude": (f"no minimum of F_C12 after its first maximum before {end}"
+                            if r.extrema else "the link force's extrema were not tracked"),
+        "speed_amplitude": (f"no minimum of v1 - v2 after its first maximum before {end}"
+                            if r.extrema else "the relative speed's extrema were not tracked"),
+        "decay_time": (f"the elastic-mode amplitude stays above 5 % of its start until {end}"
+                       if r.decay else "the decay was not tracked"),
+    }
+    for k, reason in reasons.items():
+        if metrics.get(k) is None:
+            why.setdefault(k, reason)
 
 
 def amplitude_history(res: SimResult, p) -> np.ndarray:
