@@ -76,3 +76,67 @@ def test_drum_panel_axes_hold_the_peak_they_report():
     assert r.F_f.max() <= force.get_ylim()[1]
     assert r.T_B.max() <= torque.get_ylim()[1]
     assert r.metrics["Kd_max"] > 2       # the case is the one the issue saw off the chart
+
+
+# --- every slider's label is whole -------------------------------------------------------
+#: the widgets' font size in JupyterLab [px] (--jp-widgets-font-size); a label's width in
+#: em is of that size
+FONT_PX = 13
+#: FreeType's advance widths and the browser's text shaping differ by a per cent or two;
+#: 5 % more than measured must still fit
+SLACK = 1.05
+
+
+def _text_px(text: str) -> float:
+    """The width [px] of ``text`` at :data:`FONT_PX` in DejaVu Sans (matplotlib's own copy:
+    the sans-serif the tests' headless Chromium falls back to, and one of the widest)."""
+    from pathlib import Path
+
+    import matplotlib
+    from matplotlib.ft2font import FT2Font
+
+    font = FT2Font(str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans.ttf"))
+    font.set_size(FONT_PX, 72)          # 72 dpi: the size is in pixels
+    font.set_text(text, 0.0)
+    return font.get_width_height()[0] / 64
+
+
+def _css_px(width: str) -> float:
+    """``"17.5em"`` or ``"150px"`` in px."""
+    if width.endswith("em"):
+        return float(width[:-2]) * FONT_PX
+    assert width.endswith("px"), width
+    return float(width[:-2])
+
+
+def _panel_sliders(name):
+    import ipywidgets as W
+
+    from brakelab.numeric import car
+    from brakelab.widgets import brakes, closed_form
+    from brakelab.widgets import car as WC
+
+    if name in ("drum", "disc"):
+        model = P.TWO_LEVER if name == "drum" else P.DISC
+        return [brakes._slider(s, W) for s in P.sliders(model).values()]
+    if name == "car":
+        return list(WC.make_sliders(car.parameters()).values())
+    return list(closed_form.sliders(closed_form.paper_defaults()).values())
+
+
+def test_the_label_rule_catches_the_cut_label():
+    """The disc panel's load-torque label at the old 15 em was cut ("load torque T_R (+
+    lifting) [N·m]" is 16 em): the rule below would have failed on it."""
+    assert SLACK * _text_px(P.sliders(P.DISC)["T_R"].description) > _css_px("15em")
+
+
+@pytest.mark.parametrize("name", ["drum", "disc", "car", "closed_form"])
+def test_every_slider_label_is_whole(name):
+    """Each slider's label (its description, with the unit) fits the width the panel gives
+    it, so none is cut with an ellipsis (the browser test measures the same in the page)."""
+    sliders = _panel_sliders(name)
+    assert sliders
+    for s in sliders:
+        need, have = SLACK * _text_px(s.description), _css_px(s.style.description_width)
+        assert need <= have, (f"{name}: label {s.description!r} needs {need:.0f} px, "
+                              f"has {have:.0f} px ({s.style.description_width})")

@@ -133,57 +133,122 @@ class Interpolant:
         return (float(self.t[k]) + th * h,
                 hermite(th, h, self.y[:, k], self._rate(k), self.y[:, k + 1], self._rate(k + 1)))
 
-    def maximum(self, fun, samples) -> float:
-        """The largest value of the scalar ``fun(t, y)`` on the interpolant, near the largest
-        of its ``samples`` (``fun`` at the output points): the best of a golden-section
-        search in each of the two intervals beside that point."""
-        from scipy.optimize import minimize_scalar
+    def states(self, k, th) -> tuple[np.ndarray, np.ndarray]:
+        """(times, states x points) at ``th[m]`` in [0, 1] of the intervals ``k[m]`` (each
+        from point ``k`` to ``k + 1``): :meth:`at` for many points at once."""
+        k = np.asarray(k, int)
+        th = np.asarray(th, float)
+        ends, i = np.unique(np.concatenate([k, k + 1]), return_inverse=True)
+        f = np.stack([self._rate(int(j)) for j in ends], axis=1)
+        h = self.t[k + 1] - self.t[k]
+        return (self.t[k] + th * h,
+                hermite(th, h, self.y[:, k], f[:, i[:len(k)]], self.y[:, k + 1],
+                        f[:, i[len(k):]]))
 
+
+#: each pass of :func:`located_metrics` samples a search's bracket at this many sections
+SECTIONS = 64
+#: a peak is located to this width of its output interval (as a fraction of it)
+PEAK_XATOL = 1e-10
+#: a first contact is bracketed by this many halvings of its output interval
+CROSSING_HALVINGS = 50
+
+
+class _Peak:
+    """The search for the largest value of one output (row ``row`` of the fields) on the
+    interpolant over the output intervals beside the largest sample ``k``: in the
+    coordinate ``s = j + th`` (interval ``j``, ``th`` in [0, 1]) over [lo, hi], each pass
+    samples the bracket at :data:`SECTIONS` + 1 points and keeps the two sections beside
+    the best one, until a section is narrower than :data:`PEAK_XATOL`."""
+
+    def __init__(self, row: int, samples, t):
         k = int(np.argmax(samples))
-        best = float(samples[k])
-        for j in (k - 1, k):
-            if j < 0 or j + 1 >= len(self.t) or self.t[j + 1] <= self.t[j]:
-                continue
-            r = minimize_scalar(lambda th, j=j: -fun(*self.at(j, th)), bounds=(0.0, 1.0),
-                                method="bounded", options=dict(xatol=1e-10))
-            best = max(best, -float(r.fun))
-        return best
+        self.row, self.best = row, float(samples[k])
+        ok = [j for j in (k - 1, k) if 0 <= j and j + 1 < len(t) and t[j + 1] > t[j]]
+        self.lo, self.hi = (min(ok), max(ok) + 1) if ok else (k, k)
+        self.done = not ok
 
-    def first_crossing(self, k: int, positive) -> float:
-        """The instant [s] in the interval before point ``k`` where the predicate
-        ``positive(t, y)`` turns true (bisection on the interpolant, 50 halvings)."""
-        if k <= 0:
-            return float(self.t[0])
-        a, b = 0.0, 1.0
-        for _ in range(50):
-            m = 0.5 * (a + b)
-            if positive(*self.at(k - 1, m)):
-                b = m
-            else:
-                a = m
-        return self.at(k - 1, b)[0]
+    def points(self):
+        self.s = np.linspace(self.lo, self.hi, SECTIONS + 1)
+        return _split(self.s, self.hi)
+
+    def take(self, values) -> None:
+        i = int(np.argmax(values))
+        self.best = max(self.best, float(values[i]))
+        w = (self.hi - self.lo) / SECTIONS
+        self.lo, self.hi = max(self.lo, self.s[i] - w), min(self.hi, self.s[i] + w)
+        self.done = w < PEAK_XATOL
 
 
-def located_metrics(interp: Interpolant, N, F_f, T_B, normal, friction, torque) -> dict:
+class _Crossing:
+    """The search for the first instant in the output interval ``k - 1`` where row
+    ``row`` of the fields turns positive: a bracket [a, b] of ``th`` narrowed by
+    :data:`SECTIONS` sections a pass (the points of plain bisection's grid: for a
+    predicate that turns true once, the same ``b`` as :data:`CROSSING_HALVINGS`
+    halvings), ``t`` at ``b`` at the end."""
+
+    def __init__(self, row: int, k: int):
+        self.row, self.k, self.a, self.b = row, k - 1, 0.0, 1.0
+        self.left = CROSSING_HALVINGS
+        self.done = k <= 0
+
+    def points(self):
+        n = 2 ** min(self.left, int(np.log2(SECTIONS)))
+        self.n = n
+        th = self.a + (self.b - self.a) * np.arange(1, n) / n
+        return np.full(n - 1, self.k), th
+
+    def take(self, values) -> None:
+        n, w = self.n, (self.b - self.a) / self.n
+        pos = np.flatnonzero(values > 0)
+        i = int(pos[0]) + 1 if pos.size else n          # the first section end that is positive
+        self.a, self.b = self.a + (i - 1) * w, (self.b if i == n else self.a + i * w)
+        self.left -= int(np.log2(n))
+        self.done = self.left <= 0
+
+
+def _split(s, hi):
+    """Interval indices and ``th`` of the coordinates ``s = j + th`` (the last interval
+    holds its right end)."""
+    j = np.minimum(np.floor(s), np.ceil(hi) - 1).astype(int)
+    return j, s - j
+
+
+def located_metrics(interp: Interpolant, N, F_f, T_B, fields) -> dict:
     """Peaks and first contacts located on the interpolant instead of the output points.
 
-    ``N``, ``F_f`` [N] (shoes x points) and ``T_B`` [N*m] the samples; ``normal(t, y)``,
-    ``friction(t, y)`` return the shoes' normal and friction forces of one state,
-    ``torque(t, y)`` the braking torque. Returns ``F_f_max`` (per shoe), ``T_B_max``,
-    ``t_contact`` (first contact of any shoe, None without one) and ``t_contact_shoe``.
+    ``N``, ``F_f`` [N] (shoes x points) and ``T_B`` [N*m] the samples; ``fields(t, y)``
+    the shoes' normal and friction forces and the braking torque at many points of the
+    solution (``t[m]`` [s], ``y`` states x m): ``(N (shoes x m), F_f (shoes x m), T_B
+    (m,))``. Every search runs at once, one call of ``fields`` a pass (about ten in all):
+    each friction and the torque peak near its largest sample, in the two intervals beside
+    it, to :data:`PEAK_XATOL` of an interval; each shoe's first contact in the interval
+    before its first positive sample, as :data:`CROSSING_HALVINGS` bisections would.
+    Returns ``F_f_max`` (per shoe), ``T_B_max``, ``t_contact`` (first contact of any shoe,
+    None without one) and ``t_contact_shoe``.
     """
     n = N.shape[0]
-    F_max = [interp.maximum(lambda tt, yy, i=i: float(friction(tt, yy)[i]), F_f[i])
-             for i in range(n)]
-    T_max = interp.maximum(lambda tt, yy: float(torque(tt, yy)), T_B)
-    t_each = []
-    for i in range(n):
-        k = np.flatnonzero(N[i] > 0)
-        t_each.append(None if not k.size else interp.first_crossing(
-            int(k[0]), lambda tt, yy, i=i: normal(tt, yy)[i] > 0))
+    peaks = [_Peak(n + i, F_f[i], interp.t) for i in range(n)] + [_Peak(2 * n, T_B, interp.t)]
+    firsts = [np.flatnonzero(N[i] > 0) for i in range(n)]
+    crossings = {i: _Crossing(i, int(k[0])) for i, k in enumerate(firsts) if k.size}
+    searches = peaks + list(crossings.values())
+    while True:
+        live = [s for s in searches if not s.done]
+        if not live:
+            break
+        parts = [s.points() for s in live]
+        rows = np.vstack(fields(*interp.states(np.concatenate([p[0] for p in parts]),
+                                               np.concatenate([p[1] for p in parts]))))
+        at = 0
+        for s, (j, _) in zip(live, parts, strict=True):
+            s.take(rows[s.row, at:at + len(j)])
+            at += len(j)
+    t_each = [None] * n
+    for i, c in crossings.items():
+        t_each[i] = float(interp.t[0]) if c.k < 0 else interp.at(c.k, c.b)[0]
     touching = [v for v in t_each if v is not None]
-    return dict(F_f_max=F_max, T_B_max=T_max, t_contact=min(touching) if touching else None,
-                t_contact_shoe=tuple(t_each))
+    return dict(F_f_max=[p.best for p in peaks[:n]], T_B_max=peaks[n].best,
+                t_contact=min(touching) if touching else None, t_contact_shoe=tuple(t_each))
 
 
 def engagement_metrics(t, N, T_B, F_f, F_static, stopped: bool, t_rise: float,

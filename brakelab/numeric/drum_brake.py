@@ -434,7 +434,7 @@ def simulate(
             "(T_set must exceed |T_R|; or give --t-end)"
         )
     st = static_state(p)
-    rhs, jac, forces = _rhs_factory(p, st["F_s0"])
+    rhs, jac, _ = _rhs_factory(p, st["F_s0"])
     net = p["T_set"] + p["T_R"]
     t_guess = p["J"] * p["omega"] / net if net > 0 else 1.0
     T = brake_span("drum", p["J"], p["omega"], p["T_set"], p["T_R"], rise(p), t_end,
@@ -459,26 +459,9 @@ def simulate(
     if n_out is not None and len(t) > n_out:
         keep = np.unique(np.linspace(0, len(t) - 1, n_out).astype(int))
         t, y = t[keep], y[:, keep]
-    G = _generated()
     vals = _sym_values(p, st["F_s0"])
-    z = np.zeros_like(t)
-    a = (*y[:6], z, z, z, *vals)
-    pen = np.asarray(G["pen"](*a), float).reshape(2, -1)
-    prt = np.asarray(G["rate"](*a), float).reshape(2, -1)
-    with np.errstate(invalid="ignore"):
-        N = np.vstack(
-            [
-                np.asarray(
-                    G["contact"](pen[i], prt[i], p["k"], p["n"], p["d_max"], p["p_max"])[0], float
-                ).ravel()
-                for i in range(2)
-            ]
-        )
-    w = y[3]
-    reg = w * p["R_d"] / np.sqrt((w * p["R_d"]) ** 2 + p["v_eps"] ** 2)
-    F_f = p["mu"] * N * reg
-    T_B = p["R_d"] * F_f.sum(axis=0)
-    located = _located(p, t, y, N, F_f, T_B, rhs, forces)
+    pen, N, F_f, T_B = _outputs(p, vals, y)
+    located = _located(p, t, y, N, F_f, T_B, rhs, vals)
     run = DrumRun(
         t,
         y,
@@ -495,22 +478,29 @@ def simulate(
     return run
 
 
-def _located(p, t, y, N, F_f, T_B, rhs, forces) -> dict:
+def _outputs(p, vals, y):
+    """The penetrations [m], normal and friction forces [N] of both shoes (2 x points) and
+    the braking torque [N*m] at the states ``y`` (states x points)."""
+    G = _generated()
+    z = np.zeros_like(y[0])
+    a = (*y[:6], z, z, z, *vals)
+    pen = np.asarray(G["pen"](*a), float).reshape(2, -1)
+    prt = np.asarray(G["rate"](*a), float).reshape(2, -1)
+    with np.errstate(invalid="ignore"):   # both shoes in one call of Eq. (17)
+        N = np.asarray(G["contact"](pen.ravel(), prt.ravel(), p["k"], p["n"], p["d_max"],
+                                    p["p_max"])[0], float).reshape(2, -1)
+    w = y[3]
+    reg = w * p["R_d"] / np.sqrt((w * p["R_d"]) ** 2 + p["v_eps"] ** 2)
+    F_f = p["mu"] * N * reg
+    return pen, N, F_f, p["R_d"] * F_f.sum(axis=0)
+
+
+def _located(p, t, y, N, F_f, T_B, rhs, vals) -> dict:
     """The friction peaks, the torque peak and the first contacts located on the
     solution's interpolant (:class:`~brakelab.numeric.brake_common.Interpolant`), the
-    same on every solver path."""
-    mu, R, v_eps = p["mu"], p["R_d"], p["v_eps"]
-
-    def normal(tt, yy):
-        return forces(tt, yy)[0][0]
-
-    def friction(tt, yy):
-        v = yy[3] * R
-        return mu * normal(tt, yy) * v / np.sqrt(v * v + v_eps * v_eps)
-
-    interp = Interpolant(t, y, rhs)
-    return located_metrics(interp, N, F_f, T_B, normal, friction,
-                           lambda tt, yy: R * friction(tt, yy).sum())
+    same on every solver path; the forces at many points of it at once (:func:`_outputs`)."""
+    return located_metrics(Interpolant(t, y, rhs), N, F_f, T_B,
+                           lambda tt, yy: _outputs(p, vals, yy)[1:])
 
 
 def _integrate_compiled(p, F_s0, y0, T, rtol, atol, w_stop, budget):

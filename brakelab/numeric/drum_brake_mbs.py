@@ -500,7 +500,7 @@ def simulate(
     held = None
     if stopped:
         held = bool(p["mu_s"] * p["R_d"] * N[:, -1].sum() >= abs(p["T_R"]))
-    located = _located(p, t, y, N, F_f, T_B, G, extra, stick)
+    located = _located(p, t, y, N, F_f, T_B, G, extra, stick, method == "compiled")
     run = MBSRun(
         t,
         y,
@@ -518,33 +518,36 @@ def simulate(
     return run
 
 
-def _located(p, t, y, N, F_f, T_B, G, extra, stick: bool) -> dict:
+def _located(p, t, y, N, F_f, T_B, G, extra, stick: bool, machine: bool) -> dict:
     """Friction and torque peaks and first contacts on the solution's interpolant
-    (:class:`~brakelab.numeric.brake_common.Interpolant`), the same on every path."""
+    (:class:`~brakelab.numeric.brake_common.Interpolant`), the same on every path; the
+    outputs at many points of it at once (with ``machine``, a run on the compiled path,
+    by its compiled outputs; else point by point)."""
     nq = G["nq"]
     f_rhs = G["rhs"]
     rhs, _ = scipy_rhs_jac(f_rhs, None, nq, extra)
     mu, R = p["mu"], p["R_d"]
+    P = np.asarray(extra, float)
+    out_f = compiled.outputs_function(f_rhs, nq, len(extra), nq + 1, nq + 6) if machine else None
 
     def outs(tt, yy):
-        yl = yy[: 2 * nq].tolist()
-        if yl[nq] <= 0.0:
-            yl[nq] = 1e-150
+        if out_f is not None:
+            return out_f(np.ascontiguousarray(tt), np.ascontiguousarray(yy), P)
+        yl = yy[: 2 * nq].copy()
+        yl[nq] = np.where(yl[nq] <= 0.0, 1e-150, yl[nq])
+        return np.array([f_rhs(a, *b, *extra) for a, b in zip(tt.tolist(), yl.T.tolist(),
+                                                               strict=True)])
+
+    def fields(tt, yy):
         with np.errstate(invalid="ignore"):
-            return f_rhs(tt, *yl, *extra)
+            o = outs(tt, yy)
+        n = o[:, nq + 4 : nq + 6].T
+        if stick:
+            f = mu * n
+            return n, f, R * f.sum(axis=0)
+        return n, o[:, nq + 2 : nq + 4].T, o[:, nq]
 
-    def normal(tt, yy):
-        return np.asarray(outs(tt, yy)[nq + 4 : nq + 6], float)
-
-    def friction(tt, yy):
-        o = outs(tt, yy)
-        return mu * np.asarray(o[nq + 4 : nq + 6], float) if stick else np.asarray(
-            o[nq + 2 : nq + 4], float)
-
-    def torque(tt, yy):
-        return R * friction(tt, yy).sum() if stick else float(outs(tt, yy)[nq])
-
-    return located_metrics(Interpolant(t, y, rhs), N, F_f, T_B, normal, friction, torque)
+    return located_metrics(Interpolant(t, y, rhs), N, F_f, T_B, fields)
 
 
 def _integrate_scipy(rhs, jac, y0, T, rtol, atol, stop, method, n_out, f_rhs, extra, nq):

@@ -77,13 +77,21 @@ def drum_figure(title="TKT-300: friction forces and braking torque"):
     return KeptFigure(lambda r: P.panel_figure(r, title=title), redraw)
 
 
+#: the width of a drum or disc slider's label [em]: the longest, "load torque T_R (+
+#: lifting) [N·m]", is 16.1 em in DejaVu Sans (tests/test_panels.py measures every label)
+LABEL_EM = 17.5
+#: the width of the slider's track and readout beside the label [em]
+TRACK_EM = 12
+
+
 def _slider(s: panels.Slider, W):
     """An ipywidgets slider for a panel slider: whole label with its unit, the start
     value on the grid, a readout that shows it (1.245, not 1.2)."""
     return W.FloatSlider(value=s.start, min=s.lo, max=s.hi, step=s.step,
                          description=s.description, readout_format=".4g",
-                         continuous_update=False, style={"description_width": "15em"},
-                         layout=W.Layout(width="27em"))
+                         continuous_update=False,
+                         style={"description_width": f"{LABEL_EM}em"},
+                         layout=W.Layout(width=f"{LABEL_EM + TRACK_EM}em"))
 
 
 def _column_layout(W):

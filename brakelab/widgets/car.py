@@ -85,6 +85,17 @@ def compare_figure():
     return KeptFigure(plots.compare, _redraw, dpi=80)
 
 
+def make_sliders(p: dict) -> dict:
+    """The panel's sliders (:data:`SLIDERS`) at the values of ``p`` (SI)."""
+    import ipywidgets as W
+
+    return {k: W.FloatSlider(value=round(p[k] / fac, 6), min=lo, max=hi, step=step,
+                             description=f"{label} [{unit}]", continuous_update=False,
+                             style={"description_width": "150px"},
+                             layout=W.Layout(width="420px"), readout_format=".4g")
+            for k, (label, unit, fac, lo, hi, step) in SLIDERS.items()}
+
+
 def explorer(base=None):
     """The slider panel (needs ipywidgets and a running kernel)."""
     import ipywidgets as W
@@ -94,12 +105,7 @@ def explorer(base=None):
 
     p = dict(base or C.parameters())
     C.warm_compiled()     # the solver's machine code loaded now, not at the first move
-    sliders = {}
-    for k, (label, unit, fac, lo, hi, step) in SLIDERS.items():
-        sliders[k] = W.FloatSlider(value=round(p[k] / fac, 6), min=lo, max=hi, step=step,
-                                   description=f"{label} [{unit}]", continuous_update=False,
-                                   style={"description_width": "150px"},
-                                   layout=W.Layout(width="420px"), readout_format=".4g")
+    sliders = make_sliders(p)
     couple = W.Checkbox(value=True, description="m3 = m2 (equal wheels)")
     img = W.Image(format="png", layout=W.Layout(max_width="100%", height="auto"))
     info = W.HTML()

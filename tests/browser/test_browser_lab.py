@@ -107,6 +107,13 @@ const f = k.requestExecute({code: "import os; os.environ['BRAKELAB_RESULTS'] = '
 f.done.then(() => done('ok'), e => done('error: ' + e));
 """
 TIMING = re.compile(r"\((solve [^)]*ms)\)")
+#: every shown label of a widget whose text is wider than its box (cut with an ellipsis;
+#: ipywidgets' labels do not wrap): its text and the two widths [px]
+JS_CUT_LABELS = """
+return Array.from(arguments[0].querySelectorAll('.widget-label'))
+  .filter(e => e.offsetParent !== null && e.scrollWidth > e.clientWidth)
+  .map(e => [e.textContent, e.scrollWidth, e.clientWidth]);
+"""
 
 # page-side helpers; ``window.jupyterapp`` is exposed by the ``lab`` fixture
 #: (trusted code cells, code cells) of the open notebook, as JupyterLab holds them
@@ -333,6 +340,9 @@ def test_notebook_runs_and_widgets_respond(lab_page, lab, nb, screenshots):
         size = v.size
         assert size["width"] > 50 and size["height"] > 20, \
             f"{nb.name}: widget {i} is not drawn (size {size})"
+        cut = d.execute_script(JS_CUT_LABELS, v)
+        assert not cut, (f"{nb.name}: widget {i}: labels cut (text, needed px, shown px): "
+                         f"{cut}")
         handles = v.find_elements("css selector", ".widget-slider .noUi-handle")
         if not handles:
             continue
