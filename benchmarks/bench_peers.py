@@ -95,6 +95,45 @@ def test_drum_solve_hand_rk45(benchmark, drum_checked):
 
 
 @pytest.fixture(scope="module")
+def drum_panel_run():
+    """The drum panel's start (Fig. 12 case 3, two-lever model) and its located metrics by
+    both searches, checked to agree (else nothing is timed)."""
+    from brakelab.numeric import panels
+
+    r = panels.drum_run(panels.TWO_LEVER)
+    ref = PD.scalar_located(r)
+    got = _located(r)
+    for a, b in zip([*got["F_f_max"], got["T_B_max"], got["t_contact"]],
+                    [*ref["F_f_max"], ref["T_B_max"], ref["t_contact"]], strict=True):
+        assert abs(a - b) <= 1e-12 * abs(b), (a, b)
+    return r
+
+
+def _located(r):
+    from brakelab.numeric import brake_common as BC
+
+    interp, _ = PD.drum_located_inputs(r)
+    p = r.params
+    vals = D._sym_values(p, r.static["F_s0"])
+    return BC.located_metrics(interp, r.N, r.F_f, r.T_B,
+                              lambda t, y: D._outputs(p, vals, y)[1:])
+
+
+def test_located_brakelab(benchmark, drum_panel_run):
+    """The drum panel's peaks and first contacts on the interpolant: brakelab's batched
+    search (about ten vectorised calls of the shoes' forces)."""
+    benchmark.group = "peers: TKT-300 located peaks"
+    benchmark(_located, drum_panel_run)
+
+
+def test_located_scalar(benchmark, drum_panel_run):
+    """The same by scipy's scalar Brent search and bisection, one call a point (what
+    brakelab did until the batched search: 213 ms of a 251 ms drum panel move, load 7)."""
+    benchmark.group = "peers: TKT-300 located peaks"
+    benchmark.pedantic(PD.scalar_located, (drum_panel_run,), rounds=5, iterations=1)
+
+
+@pytest.fixture(scope="module")
 def mbs_checked():
     p = M.case("table3")
     PD.check_mbs(p)         # the same trajectory's metrics within 1 %: else nothing is timed

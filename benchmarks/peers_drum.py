@@ -286,6 +286,71 @@ def check_mbs(p=None, t_end=None) -> dict:
     return out
 
 
+# --- the located peaks, one scalar call at a time ----------------------------------------
+def scalar_peak(interp, fun, samples) -> float:
+    """The largest value of ``fun(t, y)`` on the interpolant ``interp``
+    (:class:`brakelab.numeric.brake_common.Interpolant`) near the largest of ``samples``,
+    the straightforward way: scipy's bounded Brent search (xatol 1e-10) in each interval
+    beside that sample, one scalar call of ``fun`` per point (brakelab's search until the
+    batched one of :func:`brakelab.numeric.brake_common.located_metrics`)."""
+    from scipy.optimize import minimize_scalar
+
+    k = int(np.argmax(samples))
+    best = float(samples[k])
+    for j in (k - 1, k):
+        if 0 <= j < len(interp.t) - 1 and interp.t[j + 1] > interp.t[j]:
+            r = minimize_scalar(lambda th, j=j: -fun(*interp.at(j, th)), bounds=(0.0, 1.0),
+                                method="bounded", options=dict(xatol=1e-10))
+            best = max(best, -float(r.fun))
+    return best
+
+
+def bisection(interp, k, positive, halvings=50) -> float:
+    """The instant in the interval before point ``k`` where ``positive(t, y)`` turns true:
+    plain bisection on the interpolant, one scalar call a halving."""
+    a, b = 0.0, 1.0
+    for _ in range(halvings):
+        m = 0.5 * (a + b)
+        if positive(*interp.at(k - 1, m)):
+            b = m
+        else:
+            a = m
+    return interp.at(k - 1, b)[0]
+
+
+def drum_located_inputs(run):
+    """(interpolant, one(y) -> (N, F_f, T_B) of one state) of a two-lever drum run."""
+    from brakelab.numeric import brake_common as BC
+    from brakelab.numeric import drum_brake as D
+
+    p, st = run.params, run.static
+    vals = D._sym_values(p, st["F_s0"])
+    rhs, _, _ = D._rhs_factory(p, st["F_s0"])
+
+    def one(y):
+        _, n, f, tb = D._outputs(p, vals, y[:, None])
+        return n[:, 0], f[:, 0], float(tb[0])
+
+    return BC.Interpolant(run.t, run.y, rhs), one
+
+
+def scalar_located(run) -> dict:
+    """The drum run's located peaks and first contacts by :func:`scalar_peak` and
+    :func:`bisection` (scalar calls), as :func:`located_metrics` returns them."""
+    interp, one = drum_located_inputs(run)
+    F = [scalar_peak(interp, lambda t, y, i=i: float(one(y)[1][i]), run.F_f[i])
+         for i in range(2)]
+    T = scalar_peak(interp, lambda t, y: one(y)[2], run.T_B)
+    each = []
+    for i in range(2):
+        k = np.flatnonzero(run.N[i] > 0)
+        each.append(None if not k.size else
+                    bisection(interp, int(k[0]), lambda t, y, i=i: one(y)[0][i] > 0))
+    touching = [v for v in each if v is not None]
+    return dict(F_f_max=F, T_B_max=T, t_contact=min(touching) if touching else None,
+                t_contact_shoe=tuple(each))
+
+
 def _time(fn, repeat=3) -> float:
     from _common import median_time
 

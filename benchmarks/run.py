@@ -65,6 +65,8 @@ RATIO_TARGETS = [
      "TKT-300 braking >= 10x faster than the hand-written RK45"),
     ("bench_peers::test_mbs_solve_kane_rk45", "bench_peers::test_mbs_solve_brakelab", 10.0,
      "multibody TKT-300 braking >= 10x faster than the PyDy-like Kane/RK45 peer"),
+    ("bench_peers::test_located_scalar", "bench_peers::test_located_brakelab", 5.0,
+     "drum panel's located peaks >= 5x faster than the scalar Brent/bisection search"),
 ]
 #: ratio limits: (figure, peer figure, maximum figure/peer, what)
 MAX_RATIO_TARGETS = [

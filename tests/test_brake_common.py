@@ -3,12 +3,18 @@
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import numpy as np
 import pytest
-from scipy.optimize import minimize_scalar
 
 from brakelab.numeric import brake_common as BC
 from brakelab.numeric import drum_brake as D
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+
+import peers_drum as PD  # noqa: E402  (the scalar searches: the benchmark's peer)
 
 #: a two-shoe test signal: shoe i's normal force sin(w t) - c_i (positive from its first
 #: contact), its friction half that, the torque their sum; samples 0.1 s apart
@@ -34,30 +40,6 @@ def _samples(interp):
     return n, f, tb
 
 
-def _scalar_peak(interp, fun, samples):
-    """The search before the batched one: scipy's bounded Brent in each interval beside
-    the largest sample, one scalar call at a time (xatol 1e-10)."""
-    k = int(np.argmax(samples))
-    best = float(samples[k])
-    for j in (k - 1, k):
-        if 0 <= j < len(interp.t) - 1:
-            r = minimize_scalar(lambda th, j=j: -fun(*interp.at(j, th)), bounds=(0.0, 1.0),
-                                method="bounded", options=dict(xatol=1e-10))
-            best = max(best, -float(r.fun))
-    return best
-
-
-def _bisection(interp, k, positive, halvings=50):
-    a, b = 0.0, 1.0
-    for _ in range(halvings):
-        m = 0.5 * (a + b)
-        if positive(*interp.at(k - 1, m)):
-            b = m
-        else:
-            a = m
-    return interp.at(k - 1, b)[0]
-
-
 def test_states_are_the_interpolant_at_many_points():
     interp = _interp()
     k, th = np.array([0, 3, 3, 9]), np.array([0.0, 0.25, 1.0, 0.7])
@@ -76,16 +58,16 @@ def test_peaks_and_contacts_as_the_scalar_searches_find_them():
     n, f, tb = _samples(interp)
     out = BC.located_metrics(interp, n, f, tb, _fields([]))
     for i in range(2):
-        ref = _scalar_peak(interp, lambda tt, yy, i=i: 0.5 * (yy[0] - C[i]), f[i])
+        ref = PD.scalar_peak(interp, lambda tt, yy, i=i: 0.5 * (yy[0] - C[i]), f[i])
         assert out["F_f_max"][i] == pytest.approx(ref, rel=1e-13)
         # the interpolant's peak lies between the samples: above the largest sample
         assert out["F_f_max"][i] > f[i].max() + 1e-4
         first = int(np.flatnonzero(n[i] > 0)[0])
-        assert out["t_contact_shoe"][i] == _bisection(interp, first,
+        assert out["t_contact_shoe"][i] == PD.bisection(interp, first,
                                                       lambda tt, yy, i=i: yy[0] - C[i] > 0)
         # and near the true instant arcsin(c) / w (the interpolant's error, h = 0.1 s)
         assert out["t_contact_shoe"][i] == pytest.approx(np.arcsin(C[i]) / W, abs=1e-4)
-    ref_t = _scalar_peak(interp, lambda tt, yy: 0.5 * (2 * yy[0] - sum(C)), tb)
+    ref_t = PD.scalar_peak(interp, lambda tt, yy: 0.5 * (2 * yy[0] - sum(C)), tb)
     assert out["T_B_max"] == pytest.approx(ref_t, rel=1e-13)
     assert out["t_contact"] == min(out["t_contact_shoe"])
 
@@ -110,25 +92,14 @@ def test_no_contact_and_contact_from_the_start():
 
 
 def test_drum_run_peaks_as_the_scalar_search_finds_them():
-    """On a drum run (the panel's start, Fig. 12 case 3) the located K_d of each shoe and
-    the torque peak are those of the scalar Brent search on the same interpolant, to
-    round-off; the first contact that of 50 bisections."""
+    """On a drum run (the panel's start, Fig. 12 case 3) the located K_d of each shoe, the
+    torque's and the first contact are those of the scalar searches on the same
+    interpolant (the benchmark's peer, benchmarks/peers_drum.py), to round-off."""
     r = D.simulate(D.case("fig12_case3"))
-    p, st = r.params, r.static
-    vals = D._sym_values(p, st["F_s0"])
-    rhs, _, _ = D._rhs_factory(p, st["F_s0"])
-    interp = BC.Interpolant(r.t, r.y, rhs)
-
-    def one(yy):
-        return [a[:, 0] if a.ndim == 2 else a[0] for a in D._outputs(p, vals, yy[:, None])]
-
+    ref = PD.scalar_located(r)
     for i in range(2):
-        ref = _scalar_peak(interp, lambda tt, yy, i=i: float(one(yy)[2][i]), r.F_f[i])
         assert r.metrics["Kd"][f"lever{i + 1}"] == pytest.approx(
-            ref / st["F_static"][i], rel=1e-12)
-    ref_t = _scalar_peak(interp, lambda tt, yy: float(one(yy)[3]), r.T_B)
-    assert r.metrics["Kd_torque"] == pytest.approx(ref_t / st["T_static"], rel=1e-12)
-    first = int(np.flatnonzero((r.N > 0).any(axis=0))[0])
-    shoe = int(np.argmax(r.N[:, first] > 0))
-    assert r.metrics["t_contact"] == pytest.approx(
-        _bisection(interp, first, lambda tt, yy: one(yy)[1][shoe] > 0), rel=0, abs=1e-15)
+            ref["F_f_max"][i] / r.static["F_static"][i], rel=1e-12)
+    assert r.metrics["Kd_torque"] == pytest.approx(ref["T_B_max"] / r.static["T_static"],
+                                                   rel=1e-12)
+    assert r.metrics["t_contact"] == pytest.approx(ref["t_contact"], rel=1e-14)
