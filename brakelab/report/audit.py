@@ -7,6 +7,12 @@ on (a dynamic coefficient on its overshoot K_d − 1), the diagnosis of a fail, 
 two statements of an erratum, and the claim's note, word for word as in ``report.md``.
 One source for both: change a claim's text and the chapter says the same at its next run.
 
+:func:`readings` renders the same rows' reading matrix (issue 19,
+:func:`brakelab.report.verdict.matrix`): every reading a claim computes where the text
+leaves a choice open, with the one criterion of ``data/targets.toml`` ``[judge.readings]``
+that picks the primary one. It reads whatever readings the claims compute (no reading is
+named here), so a claim that adds one shows it at the chapter's next run.
+
 :data:`CHAPTER_CLAIMS` says which claims a chapter closes with (by ID).
 """
 
@@ -15,8 +21,10 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
+from brakelab.report import judge
 from brakelab.report.build import md_text, run_claims
 from brakelab.report.targets import targets
+from brakelab.report.verdict import matrix
 
 #: the drum chapter: its equations, tables 3-4 (3-D model), Figs. 1, 7-12 (the drum's
 #: cases) and 15; the disc chapter: Table 5 (3-D model), Fig. 12 cases 2 and 4, Figs. 13,
@@ -112,3 +120,56 @@ def show(chapter: str, rows: list[dict] | None = None):
     from IPython.display import Markdown
 
     return Markdown(holds_up(chapter, rows))
+
+
+def _choice_name(key: str) -> str:
+    return key.replace("_", " ")
+
+
+def readings(chapter: str, rows: list[dict] | None = None) -> str:
+    """The reading matrix of ``chapter``'s claims (Markdown): what a reading is, the
+    criterion that picks the primary one, and one table row per reading (its choices,
+    brakelab's value, the error on the scored quantity), the primary one in bold."""
+    rows = rows_for(chapter) if rows is None else rows
+    m = matrix(rows)
+    choices = ", ".join(f"*{_choice_name(k)}*" for k in judge.choice_values())
+    lines = [
+        "Where paper B's text leaves a choice open (" + choices + "), brakelab does not "
+        "pick the answer that agrees with the paper. Each combination of the open choices "
+        "is a **reading**: the claim is computed under every one of them. One of them is "
+        "the **primary reading**, the one the claim's status above is judged on; it is "
+        "chosen by one rule for every claim, written in the data before any comparison "
+        "with the paper, so a reading cannot be promoted because it comes closer. The rule: "
+        "the primary reading is " + md_text(judge.reading_criterion()) + ".", ""]
+    if not m:
+        return "\n".join(lines + ["No claim of this chapter has more than one reading.", ""])
+    unit = {r["id"]: r["unit"] for r in rows}
+    keys = list(dict.fromkeys(k for x in m for k in x["choices"]))
+    ids = list(dict.fromkeys(x["id"] for x in m))
+    lines += [f"{len(m)} readings of {len(ids)} claims (the error is on the quantity the "
+              "claim is scored on: for a dynamic coefficient its overshoot K_d − 1):", "",
+              "| claim | paper | " + " | ".join(_choice_name(k) for k in keys)
+              + " | brakelab | error |",
+              "|---|---:|" + "---|" * len(keys) + "---:|---:|"]
+    seen = set()
+    for x in m:
+        first = x["id"] not in seen
+        seen.add(x["id"])
+        u = f" {md_text(unit[x['id']])}" if unit.get(x["id"]) else ""
+        claim = f"**{md_text(x['id'])}**" if first else ""
+        paper = f"{_num(x['paper'])}{u}" if first else ""
+        value = f"{_num(x['value'])}{u}"
+        err = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"
+        cells = [md_text(x["choices"].get(k, "")) for k in keys] + [value, err]
+        if x["primary"]:
+            cells = [f"**{c}**" if c else c for c in cells]
+            cells[-1] += " (primary)"
+        lines.append(f"| {claim} | {paper} | " + " | ".join(cells) + " |")
+    return "\n".join(lines + [""])
+
+
+def show_readings(chapter: str, rows: list[dict] | None = None):
+    """:func:`readings` as a notebook's Markdown output."""
+    from IPython.display import Markdown
+
+    return Markdown(readings(chapter, rows))

@@ -1,0 +1,46 @@
+"""The chapters' closing section (brakelab.report.audit): the report's rows rendered as the
+chapter shows them, the reading matrix included."""
+
+from brakelab.report import audit, judge
+
+
+def _row(tid, readings, paper=2.0, unit=""):
+    return {"id": tid, "paper": paper, "unit": unit, "readings": readings}
+
+
+def _reading(value, rel, primary, **choices):
+    return {"name": "r", "value": value, "rel_error": rel, "primary": primary,
+            "choices": choices}
+
+
+def test_readings_lists_every_reading_of_every_claim_with_the_criterion():
+    rows = [_row("B.x", [_reading(3.0, 1.0, True, model="two-lever"),
+                         _reading(2.1, 0.1, False, model="with the paper's elements")]),
+            _row("B.y", [_reading(5.0, None, False, model="lumped")], unit="N*m"),
+            _row("B.z", [{"name": "no choices", "value": 1.0, "rel_error": 0.0,
+                          "primary": True}])]
+    md = audit.readings("any chapter", rows)
+    assert judge.reading_criterion().split(":")[0] in md
+    table = [line for line in md.splitlines() if line.startswith("| ")]
+    assert table[0] == "| claim | paper | model | brakelab | error |"
+    assert len(table) == 1 + 3          # the header, three readings; B.z names no choice
+    assert table[1].startswith("| **B.x** | 2 | **two-lever** | **3** | **+100.0 %** (primary)")
+    assert table[2].startswith("|  |  | with the paper's elements | 2.1 | +10.0 %")
+    assert "N·m" in table[3] and "**B.y**" in table[3]
+    assert "3 readings of 2 claims" in md
+
+
+def test_a_choice_no_claim_had_before_gets_its_column():
+    """A reading added by another claim (any choice name) shows without a code change."""
+    rows = [_row("B.x", [_reading(1.5, 0.0, True, model="two-lever", spring_law="linear"),
+                         _reading(1.7, 0.4, False, model="two-lever",
+                                  spring_law="progressive")])]
+    table = [line for line in audit.readings("c", rows).splitlines() if line.startswith("| ")]
+    assert table[0] == "| claim | paper | model | spring law | brakelab | error |"
+    assert "progressive" in table[2] and len(table) == 3
+
+
+def test_no_reading_says_so():
+    md = audit.readings("c", [_row("B.x", [])])
+    assert "No claim of this chapter has more than one reading." in md
+    assert "|" not in md
