@@ -90,6 +90,14 @@ def _static_image(cell) -> float | None:
     return None
 
 
+def _heading_between(cells, i: int, j: int) -> bool:
+    """Is there a Markdown heading among the cells strictly between ``i`` and ``j``?"""
+    lo, hi = sorted((i, j))
+    return any(c.get("cell_type") == "markdown"
+               and re.search(r"^#{1,6} ", _source(c), flags=re.M)
+               for c in cells[lo + 1:hi])
+
+
 def _drop_widget_twins(cells) -> int:
     """Drop a slider panel's stored output where a neighbouring cell shows its view.
 
@@ -98,7 +106,10 @@ def _drop_widget_twins(cells) -> int:
     nearest code cell before or after the panel stores a static picture of the same shape
     (aspect within 5 %: the same figure at the paper's values, drawn for a reader without
     a kernel), the page would show that figure twice in a row; the panel's copy is
-    dropped, the static one kept. Returns how many panels' outputs were dropped.
+    dropped, the static one kept. A picture under another heading is another section's
+    figure, not the panel's twin (the drum chapter's energy audit, of about the panel's
+    shape, ends the section before *Try it*). Returns how many panels' outputs were
+    dropped.
     """
     code = [i for i, c in enumerate(cells) if c.get("cell_type") == "code"]
     n = 0
@@ -112,6 +123,7 @@ def _drop_widget_twins(cells) -> int:
         if aspect is None:
             continue
         near = [code[j] for j in (k - 1, k + 1) if 0 <= j < len(code)]
+        near = [j for j in near if not _heading_between(cells, i, j)]
         if any((a := _static_image(cells[j])) and abs(a / aspect - 1) < 0.05 for j in near):
             cells[i]["outputs"] = [o for o in outs if o not in panel]
             n += 1

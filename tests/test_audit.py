@@ -22,10 +22,14 @@ def test_readings_lists_every_reading_of_every_claim_with_the_criterion():
     md = audit.readings("any chapter", rows)
     assert judge.reading_criterion().split(":")[0] in md
     table = [line for line in md.splitlines() if line.startswith("| ")]
-    assert table[0] == "| claim | paper | model | brakelab | error |"
+    assert table[0] == "| claim | paper | reading | brakelab | error |"
     assert len(table) == 1 + 3          # the header, three readings; B.z names no choice
-    assert table[1].startswith("| **B.x** | 2 | **two-lever** | **3** | **+100.0 %** (primary)")
-    assert table[2].startswith("|  |  | with the paper's elements | 2.1 | +10.0 %")
+    assert table[1] == "| **B.x** | 2 | primary — **model: two-lever** | **3** | **+100.0 %** |"
+    kd = [_row("B.k", [_reading(1.5, 0.5, True, model="two-lever")], paper=1.2)]
+    kd[0]["score"] = "overshoot"
+    assert "| **B.k** | 1.2 (0.2) | primary — **model: two-lever** | **1.5 (0.5)** |" \
+        in audit.readings("c", kd)
+    assert table[2] == "|  |  | model: with the paper's elements | 2.1 | +10.0 % |"
     assert "N·m" in table[3] and "**B.y**" in table[3]
     assert "3 readings of 2 claims" in md
 
@@ -36,8 +40,8 @@ def test_a_choice_no_claim_had_before_gets_its_column():
                          _reading(1.7, 0.4, False, model="two-lever",
                                   spring_law="progressive")])]
     table = [line for line in audit.readings("c", rows).splitlines() if line.startswith("| ")]
-    assert table[0] == "| claim | paper | model | spring law | brakelab | error |"
-    assert "progressive" in table[2] and len(table) == 3
+    assert len(table) == 3
+    assert "model: two-lever; spring law: progressive" in table[2]
 
 
 def test_no_reading_says_so():

@@ -180,3 +180,19 @@ def test_book_notebook_hides_figure_code_markers_and_a_panels_twin():
     assert "remove-input" in c[0]["metadata"]["tags"] and "NBVAL" not in c[1]["source"]
     assert c[3]["outputs"] == []                   # its twin (same shape) is beside it
     assert c[5]["outputs"] and c[1]["outputs"]     # no twin: a square figure is another one
+
+
+def test_a_picture_under_another_heading_is_not_a_panels_twin():
+    """The panel keeps its picture when the figure of its shape beside it belongs to the
+    section before (a heading between them): else the static page shows no panel at all."""
+    from brakelab.book import WIDGET_VIEW, book_notebook
+
+    panel = {"output_type": "execute_result", "data": {
+        WIDGET_VIEW: {"model_id": "m"}, "image/png": _png(1011, 587), "text/plain": "panel"}}
+    audit = {"output_type": "display_data", "data": {"image/png": _png(1000, 574)}}
+    nb = {"cells": [_cell([audit], source="P.energy_audit(r3);"),
+                    {"cell_type": "markdown", "source": "## Try it\nThe sliders...",
+                     "metadata": {}},
+                    _cell([panel], source="drum_widget()")]}
+    assert book_notebook(nb)["panels"] == 0
+    assert nb["cells"][2]["outputs"] == [panel]

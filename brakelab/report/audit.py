@@ -18,6 +18,7 @@ named here), so a claim that adds one shows it at the chapter's next run.
 
 from __future__ import annotations
 
+import re
 import tempfile
 from pathlib import Path
 
@@ -123,47 +124,60 @@ def show(chapter: str, rows: list[dict] | None = None):
 
 
 def _choice_name(key: str) -> str:
-    return key.replace("_", " ")
+    """A choice's data name as words (``contact_stiffness`` -> ``contact stiffness``,
+    ``t_B_start`` -> ``t_B start``: an underscore before a word, not a subscript)."""
+    return re.sub(r"_(?=[a-z]{2})", " ", key)
+
+
+def _kd(x, unit: str, score) -> str:
+    """A value with its unit; a dynamic coefficient with its overshoot K_d − 1 in brackets."""
+    out = f"{_num(x)}{unit}"
+    if score == "overshoot" and isinstance(x, int | float):
+        out += f" ({_num(x - 1, 3)})"
+    return out
 
 
 def readings(chapter: str, rows: list[dict] | None = None) -> str:
     """The reading matrix of ``chapter``'s claims (Markdown): what a reading is, the
-    criterion that picks the primary one, and one table row per reading (its choices,
-    brakelab's value, the error on the scored quantity), the primary one in bold."""
+    criterion that picks the primary one, and one table row per reading (its choices, in
+    the order the claims name them, brakelab's value, the error on the scored quantity),
+    the primary one in bold."""
     rows = rows_for(chapter) if rows is None else rows
     m = matrix(rows)
     choices = ", ".join(f"*{_choice_name(k)}*" for k in judge.choice_values())
     lines = [
         "Where paper B's text leaves a choice open (" + choices + "), brakelab does not "
         "pick the answer that agrees with the paper. Each combination of the open choices "
-        "is a **reading**: the claim is computed under every one of them. One of them is "
-        "the **primary reading**, the one the claim's status above is judged on; it is "
-        "chosen by one rule for every claim, written in the data before any comparison "
-        "with the paper, so a reading cannot be promoted because it comes closer. The rule: "
-        "the primary reading is " + md_text(judge.reading_criterion()) + ".", ""]
+        "is a **reading**, and the claim is computed under every one of them. One is the "
+        "**primary reading**, the one the claim's status above is judged on. It is not the "
+        "one closest to the paper: the report's rule, written in the data before any "
+        "comparison and the same for every claim, makes primary "
+        + md_text(judge.reading_criterion()) + ".", ""]
     if not m:
         return "\n".join(lines + ["No claim of this chapter has more than one reading.", ""])
     unit = {r["id"]: r["unit"] for r in rows}
+    score = {r["id"]: r.get("score") for r in rows}
     keys = list(dict.fromkeys(k for x in m for k in x["choices"]))
     ids = list(dict.fromkeys(x["id"] for x in m))
-    lines += [f"{len(m)} readings of {len(ids)} claims (the error is on the quantity the "
-              "claim is scored on: for a dynamic coefficient its overshoot K_d − 1):", "",
-              "| claim | paper | " + " | ".join(_choice_name(k) for k in keys)
-              + " | brakelab | error |",
-              "|---|---:|" + "---|" * len(keys) + "---:|---:|"]
+    lines += [f"{len(m)} readings of {len(ids)} claims, the primary one in bold (the error "
+              "is on the quantity the claim is scored on: for a dynamic coefficient its "
+              "overshoot K_d − 1, given in brackets after K_d):", "",
+              "| claim | paper | reading | brakelab | error |", "|---|---:|---|---:|---:|"]
     seen = set()
     for x in m:
         first = x["id"] not in seen
         seen.add(x["id"])
         u = f" {md_text(unit[x['id']])}" if unit.get(x["id"]) else ""
         claim = f"**{md_text(x['id'])}**" if first else ""
-        paper = f"{_num(x['paper'])}{u}" if first else ""
-        value = f"{_num(x['value'])}{u}"
+        paper = _kd(x["paper"], u, score.get(x["id"])) if first else ""
+        value = _kd(x["value"], u, score.get(x["id"]))
         err = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"
-        cells = [md_text(x["choices"].get(k, "")) for k in keys] + [value, err]
+        reading = "; ".join(f"{_choice_name(k)}: {md_text(x['choices'][k])}"
+                            for k in keys if k in x["choices"])
+        cells = [reading, value, err]
         if x["primary"]:
             cells = [f"**{c}**" if c else c for c in cells]
-            cells[-1] += " (primary)"
+            cells[0] = "primary — " + cells[0]
         lines.append(f"| {claim} | {paper} | " + " | ".join(cells) + " |")
     return "\n".join(lines + [""])
 
