@@ -22,16 +22,21 @@ def test_readings_lists_every_reading_of_every_claim_with_the_criterion():
     md = audit.readings("any chapter", rows)
     assert judge.reading_criterion().split(":")[0] in md
     table = [line for line in md.splitlines() if line.startswith("| ")]
-    assert table[0] == "| claim | paper | reading | brakelab | error |"
-    assert len(table) == 1 + 3          # the header, three readings; B.z names no choice
-    assert table[1] == "| **B.x** | 2 | primary — **model: two-lever** | **3** | **+100.0 %** |"
+    assert table == ["| reading | brakelab | error |",
+                     "| primary — **model: two-lever** | **3** | **+100.0 %** |",
+                     "| model: with the paper's elements | 2.1 | +10.0 % |",
+                     "| reading | brakelab | error |",
+                     "| model: lumped | 5 N·m |  |"]      # B.z names no choice: not listed
+    assert "**B.x**, paper 2:" in md and "**B.y**, paper 2 N·m:" in md and "B.z" not in md
+    assert "3 readings of 2 claims" in md
+
+
+def test_a_dynamic_coefficient_shows_its_overshoot():
     kd = [_row("B.k", [_reading(1.5, 0.5, True, model="two-lever")], paper=1.2)]
     kd[0]["score"] = "overshoot"
-    assert "| **B.k** | 1.2 (0.2) | primary — **model: two-lever** | **1.5 (0.5)** |" \
-        in audit.readings("c", kd)
-    assert table[2] == "|  |  | model: with the paper's elements | 2.1 | +10.0 % |"
-    assert "N·m" in table[3] and "**B.y**" in table[3]
-    assert "3 readings of 2 claims" in md
+    md = audit.readings("c", kd)
+    assert "**B.k**, paper 1.2 (0.2):" in md
+    assert "| primary — **model: two-lever** | **1.5 (0.5)** | **+50.0 %** |" in md
 
 
 def test_a_choice_no_claim_had_before_gets_its_column():
@@ -41,7 +46,7 @@ def test_a_choice_no_claim_had_before_gets_its_column():
                                   spring_law="progressive")])]
     table = [line for line in audit.readings("c", rows).splitlines() if line.startswith("| ")]
     assert len(table) == 3
-    assert "model: two-lever; spring law: progressive" in table[2]
+    assert table[2] == "| model: two-lever; spring law: progressive | 1.7 | +40.0 % |"
 
 
 def test_no_reading_says_so():

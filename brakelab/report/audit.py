@@ -139,9 +139,9 @@ def _kd(x, unit: str, score) -> str:
 
 def readings(chapter: str, rows: list[dict] | None = None) -> str:
     """The reading matrix of ``chapter``'s claims (Markdown): what a reading is, the
-    criterion that picks the primary one, and one table row per reading (its choices, in
-    the order the claims name them, brakelab's value, the error on the scored quantity),
-    the primary one in bold."""
+    criterion that picks the primary one, and per claim (with the paper's value) one table
+    row per reading: its choices, brakelab's value, the error on the scored quantity; the
+    primary one in bold."""
     rows = rows_for(chapter) if rows is None else rows
     m = matrix(rows)
     choices = ", ".join(f"*{_choice_name(k)}*" for k in judge.choice_values())
@@ -159,26 +159,24 @@ def readings(chapter: str, rows: list[dict] | None = None) -> str:
     score = {r["id"]: r.get("score") for r in rows}
     keys = list(dict.fromkeys(k for x in m for k in x["choices"]))
     ids = list(dict.fromkeys(x["id"] for x in m))
-    lines += [f"{len(m)} readings of {len(ids)} claims, the primary one in bold (the error "
-              "is on the quantity the claim is scored on: for a dynamic coefficient its "
-              "overshoot K_d − 1, given in brackets after K_d):", "",
-              "| claim | paper | reading | brakelab | error |", "|---|---:|---|---:|---:|"]
-    seen = set()
-    for x in m:
-        first = x["id"] not in seen
-        seen.add(x["id"])
-        u = f" {md_text(unit[x['id']])}" if unit.get(x["id"]) else ""
-        claim = f"**{md_text(x['id'])}**" if first else ""
-        paper = _kd(x["paper"], u, score.get(x["id"])) if first else ""
-        value = _kd(x["value"], u, score.get(x["id"]))
-        err = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"
-        reading = "; ".join(f"{_choice_name(k)}: {md_text(x['choices'][k])}"
-                            for k in keys if k in x["choices"])
-        cells = [reading, value, err]
-        if x["primary"]:
-            cells = [f"**{c}**" if c else c for c in cells]
-            cells[0] = "primary — " + cells[0]
-        lines.append(f"| {claim} | {paper} | " + " | ".join(cells) + " |")
+    lines += [f"{len(m)} readings of {len(ids)} claims, claim by claim, the primary one in "
+              "bold (the error is on the quantity the claim is scored on: for a dynamic "
+              "coefficient its overshoot K_d − 1, given in brackets after K_d).", ""]
+    for tid in ids:
+        mine = [x for x in m if x["id"] == tid]
+        u = f" {md_text(unit[tid])}" if unit.get(tid) else ""
+        lines += [f"**{md_text(tid)}**, paper {_kd(mine[0]['paper'], u, score.get(tid))}:", "",
+                  "| reading | brakelab | error |", "|---|---:|---:|"]
+        for x in mine:
+            err = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"
+            reading = "; ".join(f"{_choice_name(k)}: {md_text(x['choices'][k])}"
+                                for k in keys if k in x["choices"])
+            cells = [reading, _kd(x["value"], u, score.get(tid)), err]
+            if x["primary"]:
+                cells = [f"**{c}**" if c else c for c in cells]
+                cells[0] = "primary — " + cells[0]
+            lines.append("| " + " | ".join(cells) + " |")
+        lines.append("")
     return "\n".join(lines + [""])
 
 
