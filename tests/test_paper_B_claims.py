@@ -91,6 +91,77 @@ def test_the_reading_matrix_and_its_one_criterion(rows):
 
 
 @pytest.mark.slow
+def test_every_dynamic_claims_matrix_has_model_x_contact_stiffness(rows):
+    """Each paper-B K_d, t_B, Table 5 and Fig. 14 claim lists all four model x k cells, the
+    model with the paper's elements under the SI reading from its own evidence, the
+    primary by the one criterion whatever the values."""
+    from brakelab.reproduction import contact_si_evidence as SE
+
+    ks = judge.choice_values()["contact_stiffness"]
+    si_k = ks[1]
+    drum, disc = SE.drum_evidence()["claims"], SE.disc_evidence()["claims"]
+    for tid, ev, models in (
+            *((t, drum, ("two-lever", "with the paper's elements")) for t in drum),
+            *((t, disc, ("lumped", "rebuilt SIME 45K")) for t in disc)):
+        r = rows[tid]
+        cells = {(x["choices"]["model"], x["choices"]["contact_stiffness"])
+                 for x in r["readings"]}
+        assert cells >= {(m, k) for m in models for k in ks}, tid
+        mbs_si = [x for x in r["readings"] if x["choices"]["model"] == models[1]
+                  and x["choices"]["contact_stiffness"] == si_k]
+        assert [x["value"] for x in mbs_si] == [ev[tid]], tid
+        assert not mbs_si[0]["primary"], tid
+        prim = [x for x in r["readings"] if x["primary"]]
+        assert len(prim) == 1 and prim[0]["choices"]["model"] == models[0], tid
+        assert prim[0]["choices"]["contact_stiffness"] == ks[0], tid
+    # the drum's SI set fails the plausibility criterion (its static penetration), the
+    # printed one passes: the column the matrix shows
+    r = rows["B.fig9.Kd_at_1.25mm"]
+    pl = {x["choices"]["contact_stiffness"]: x["plausible"] for x in r["readings"]}
+    assert pl == {ks[0]: True, si_k: False}
+    assert "static penetration 1.08 mm" in r["detail"]
+
+
+@pytest.mark.slow
+def test_the_si_readings_are_the_models_under_the_si_table():
+    """The SI cells are the models run with data/tkt300.toml [alternatives.contact_si]:
+    the evidence's Fig. 12 case 1 is the multibody model's K_d of the braking torque
+    with those values, and the disc's takes that table's k only."""
+    from brakelab.numeric import disc_brake_mbs as MD
+    from brakelab.numeric import drum_brake_mbs as M
+    from brakelab.reproduction import contact_si_evidence as SE
+
+    v = SE.drum_values()
+    assert set(v) == {"k", "m_L", "h_M"} and v["k"] == DR.alternative()["k"]
+    r = M.simulate(M.case("fig12_case1", **v), t_end=0.35)
+    assert SE.drum_evidence()["claims"]["B.fig12.Kd_case1"] == pytest.approx(
+        r.metrics["Kd_torque"], rel=1e-9)
+    assert SE.disc_values() == {"k": v["k"]}
+    d = MD.simulate(MD.case("fig12_case4", k=v["k"]))
+    assert SE.disc_evidence()["claims"]["B.fig12.Kd_case4"] == pytest.approx(
+        d.metrics["Kd_torque"], rel=1e-9)
+
+
+@pytest.mark.slow
+def test_energy_audits_say_what_they_check(rows):
+    """No K_d claim quotes an energy residual as validation: the planar residual names
+    the rotor alone, the multibody one the integrator, the audit written apart says it
+    compares nothing with the paper (and is below the audit's pass level, 1e-8)."""
+    from brakelab.reproduction import drum_energy_audit as EA
+
+    for tid in ("B.fig10", "B.fig11", "B.fig12"):
+        assert "-only energy balance" in rows[tid]["note"], tid
+        assert "not the forces on the levers or pads" in rows[tid]["note"], tid
+    assert "checks the integrator only" in rows["B.fig9.Kd_at_1.25mm"]["detail"]
+    assert "checks the integrator only" in rows["B.fig12.Kd_case2"]["detail"]
+    a = EA.audits()
+    assert {x["model"] for x in a} == {"two-lever", "with the paper's elements"}
+    assert all(x["residual"] < 1e-8 for x in a), a
+    for tid in ("B.table4.t_B.model3d", "B.table3.t_B.model3d"):
+        assert "validates no K_d or t_B" in rows[tid]["detail"], tid
+
+
+@pytest.mark.slow
 def test_k_claims_are_a_finding_not_a_missing_datum(rows):
     for tid in ("B.fig9.Kd_at_1.25mm", "B.fig12.Kd_case1", "B.fig12.Kd_case3"):
         r = rows[tid]
@@ -159,3 +230,36 @@ def test_table5_numbers_are_data_and_its_prose_a_template():
     note = prose.fill("paper_B_disc", "B.table5.F_N.model3d.note", T_set=n["T_set"],
                       R_e=n["R_e"])
     assert "490.33 N m" in note and "R_e = 0.135 m" in note
+
+
+def test_table4_numbers_are_data_and_its_prose_a_template():
+    """Figs. 7-8 and Table 4's numbers without a simulation: a run with known metrics
+    gives Eq. (3)'s time J omega / T_B (T_R = 0), the delay and the 3 % rule; every
+    template of the group fills from them (a missing or unused field is refused)."""
+    from types import SimpleNamespace
+
+    from brakelab.report import prose
+    from brakelab.report.claims import paper_B_drum as PD
+    from brakelab.reproduction import drum_mbs_identify as MI
+
+    r = SimpleNamespace(
+        metrics={"braking_time": 1.72, "T_B_steady": 480.0, "t_contact": 0.017,
+                 "Kd": {"lever1": 2.5, "lever2": 1.1}},
+        params={"J": 11.0, "omega": 73.0, "T_R": 0.0, "m_L": 2.0, "h_M": 0.24,
+                "T_set": 490.33})
+    si = {"Kd": {"lever1": 1.7, "lever2": 1.03}}
+    mbs = {"identification": {"values": {MI.CLAIMS[1][0]: 0.19}}}
+    n = PD.table4_numbers(r, si, mbs)
+    assert n["t_B_eq3"] == pytest.approx(11.0 * 73.0 / 480.0)
+    assert n["delay_pct"] == pytest.approx(100 * (1.72 / (803 / 480) - 1))
+    assert n["rule"] is (abs(1.72 / (803 / 480) - 1) < 0.03)
+    assert n["overshoot_1"] == pytest.approx(1.5) and n["Kd_2_si"] == 1.03
+    assert n["paper_overshoot_1"] == pytest.approx(paper_value("B.fig8.Kd_magnet_lever") - 1)
+    note = prose.fill("paper_B_drum", "B.table4.T_B.model3d.note", T_set=n["T_set"])
+    assert "(490.33 N m, an input)" in note
+    note = prose.fill("paper_B_drum", "B.fig8.Kd_magnet_lever.note", m_L=n["m_L"],
+                      h_M=n["h_M"], overshoot_1=n["overshoot_1"],
+                      paper_overshoot_1=n["paper_overshoot_1"])
+    assert "m_L = 2 kg, h_M = 0.24 m" in note and "overshoot is 1.50" in note
+    with pytest.raises(ValueError, match="fields missing"):
+        prose.fill("paper_B_drum", "B.fig8.note")

@@ -579,6 +579,20 @@ def test_the_reading_matrix_lists_every_reading_with_its_choices():
     m = verdict.matrix(rows)
     assert [(x["id"], x["value"], x["primary"]) for x in m] == [("K", 1.2, True),
                                                                   ("K", 1.9, False)]
+    # no tolerance, no plausibility given: neither is judged
+    assert [(x["within_tolerance"], x["plausible"]) for x in m] == [(None, None)] * 2
     lines = verdict.matrix_lines(rows)
     assert lines[0].startswith("| claim | model | contact_stiffness | t_B_start |")
+    assert lines[0].endswith("| within tolerance | plausible set |")
     assert "| K (primary) | two-lever |" in lines[2] and "-10.0 %" in lines[3]
+    # with the claim's tolerance and each reading's plausibility: a reading is shown
+    # whether it passes or not, and whether its parameter set is plausible
+    rows[0]["tolerance"] = 0.1
+    rows[0]["readings"][0]["plausible"] = True
+    rows[0]["readings"][1]["plausible"] = False
+    m = verdict.matrix(rows)
+    assert [(x["within_tolerance"], x["plausible"]) for x in m] == [(False, True),
+                                                                     (True, False)]
+    lines = verdict.matrix_lines(rows)
+    assert lines[2].endswith("| -80.0 % | no | yes |")
+    assert lines[3].endswith("| -10.0 % | yes | no |")

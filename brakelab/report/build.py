@@ -43,6 +43,8 @@ def _readings(t: Target, r: Result) -> list[dict]:
                  primary=bool(rd.get("primary", False)))
         if "choices" in rd:
             x["choices"] = dict(rd["choices"])
+        if "plausible" in rd:
+            x["plausible"] = bool(rd["plausible"])
         out.append(x)
     return out
 

@@ -33,7 +33,9 @@ import numpy as np
 from brakelab.numeric import disc_brake as DB
 from brakelab.numeric import drum_brake as DR
 from brakelab.numeric.closed_form import braking_time
+from brakelab.reproduction import contact_si_evidence as SE
 from brakelab.reproduction import disc_mbs_evidence as DE
+from brakelab.reproduction import drum_energy_audit as EA
 from brakelab.reproduction import drum_mbs_evidence as ME
 from brakelab.reproduction import drum_mbs_identify as MI
 
@@ -113,18 +115,64 @@ def _mbs_reading(cid):
     return dict(name=MBS_READING, value=_mbs()["claims"][cid])
 
 
-def _kd_readings(value, cid, si=None):
-    """A TKT-300 K_d claim's readings: the two-lever model with the printed k, with the SI
-    reading of k (``si``, its own lever values, data/tkt300.toml [alternatives]) where
-    computed, and the model with the paper's elements (printed k)."""
-    out = [dict(name="two-lever model (drum-brake)", value=value,
-                choices=_choice("two-lever"))]
-    if si is not None:
-        out.append(dict(name="two-lever model, k in SI (its own lever values)", value=si,
-                        choices=_choice("two-lever", k=SI_K)))
-    out.append(dict(name=MBS_READING, value=_mbs()["claims"][cid],
-                    choices=_choice("with the paper's elements")))
-    return out
+@functools.cache
+def _mbs_si():
+    """The multibody TKT-300 under the SI reading of k
+    (brakelab.reproduction.contact_si_evidence.drum_evidence, on disk)."""
+    return SE.drum_evidence()
+
+
+@functools.cache
+def _plausible(si: bool) -> bool:
+    """Whether the drum set of a reading of k passes the plausibility criterion
+    (data/plausibility.toml; the same for both drum models: one set per reading)."""
+    return SE.drum_plausibility(**(SE.drum_values() if si else {}))["passes"]
+
+
+def _si_text(cid, si) -> str:
+    """The SI reading of k in words, for a TKT-300 claim: both models' values under it
+    (``si``: the two-lever one), their errors on the scored quantity, and why the reading
+    is not primary (its parameter set fails the plausibility criterion)."""
+    from brakelab.report import judge
+    from brakelab.report.targets import targets
+
+    t = targets()[cid]
+    pl = SE.drum_plausibility(**SE.drum_values())
+    v = SE.drum_values()
+    pen, _, hi, _ = pl["checks"]["static_contact"]
+
+    def err(x):
+        e = judge.rel(t, x)
+        return "" if e is None else f" ({100 * e:+.1f} %)"
+
+    mbs = _mbs_si()["claims"][cid]
+    why = (f"that set fails the plausibility criterion ({', '.join(pl['fails'])}: the "
+           f"static penetration {1e3 * pen:.2f} mm is deeper than the {1e3 * hi:g} mm "
+           "smallest gap), so it is no model's primary set, whatever its error"
+           if not pl["passes"] else "that set passes the plausibility criterion")
+    return (f"Under the SI reading of k (k = {_e(v['k'])} N/m^1.5 with its own lever values "
+            f"m_L = {v['m_L']:g} kg, h_M = {v['h_M']:g} m, data/tkt300.toml "
+            f"[alternatives.contact_si]; brakelab.reproduction.contact_si_evidence) the model "
+            f"with the paper's elements gives {mbs:.4g}{err(mbs)}, the two-lever model "
+            f"{si:.4g}{err(si)}; {why}. ")
+
+
+def _kd_readings(value, cid, si):
+    """A TKT-300 K_d claim's readings, model x contact stiffness: the two-lever model
+    (``value``) and the model with the paper's elements, each with the printed k and with
+    its SI reading (``si``: the two-lever value; data/tkt300.toml
+    [alternatives.contact_si], its own lever values, for both models)."""
+    return [
+        dict(name="two-lever model (drum-brake)", value=value,
+             choices=_choice("two-lever"), plausible=_plausible(False)),
+        dict(name="two-lever model, k in SI (its own lever values)", value=si,
+             choices=_choice("two-lever", k=SI_K), plausible=_plausible(True)),
+        dict(name=MBS_READING, value=_mbs()["claims"][cid],
+             choices=_choice("with the paper's elements"), plausible=_plausible(False)),
+        dict(name=MBS_READING + ", k in SI (its own lever values)",
+             value=_mbs_si()["claims"][cid],
+             choices=_choice("with the paper's elements", k=SI_K), plausible=_plausible(True)),
+    ]
 
 
 def _ablation_text():
@@ -155,7 +203,8 @@ def _ablation_detail():
         "same parameters in every row): "
         + "; ".join(f"{r[0]}: {'/'.join(r[1:1 + len(gaps)])}, {r[-3]} s, {r[-2]} s"
                     for r in rows)
-        + ". "
+        + ". " + _mbs_audit_text(max(abs(r["energy_residual"]) for r in _mbs()["ablation"]),
+                                 "TKT-300")
     )
 
 
@@ -245,16 +294,25 @@ def _choice(model, start=None, k=PRINTED_K):
     return out
 
 
-def _tb_matrix(m, cid):
+def _tb_matrix(m, cid, si_m):
     """A TKT-300 braking time's readings: two-lever from the first contact and from the
-    release, the model with the paper's elements from the first contact (its evidence)."""
+    release, the model with the paper's elements from the first contact (its evidence);
+    each model with the printed k and with its SI reading (``si_m``: the two-lever run's
+    metrics under [alternatives.contact_si]), from the first contact."""
     return [
         dict(name="two-lever, from first contact", value=m["braking_time"],
-             choices=_choice("two-lever", "first contact")),
+             choices=_choice("two-lever", "first contact"), plausible=_plausible(False)),
         dict(name="two-lever, from release", value=m["t_stop"],
-             choices=_choice("two-lever", "release")),
+             choices=_choice("two-lever", "release"), plausible=_plausible(False)),
+        dict(name="two-lever, k in SI, from first contact", value=si_m["braking_time"],
+             choices=_choice("two-lever", "first contact", k=SI_K), plausible=_plausible(True)),
         dict(name=MBS_READING + ", from first contact", value=_mbs()["claims"][cid],
-             choices=_choice("with the paper's elements", "first contact")),
+             choices=_choice("with the paper's elements", "first contact"),
+             plausible=_plausible(False)),
+        dict(name=MBS_READING + ", k in SI, from first contact",
+             value=_mbs_si()["claims"][cid],
+             choices=_choice("with the paper's elements", "first contact", k=SI_K),
+             plausible=_plausible(True)),
     ]
 
 
@@ -266,8 +324,46 @@ def _convergence(name):
 
 
 def _audit(*runs):
+    """What the planar runs' own energy residual checks, with its value: the rotor's
+    kinetic energy against the work of the friction and load torques on it (drum or disc
+    alone; :func:`brakelab.numeric.drum_brake.metrics`): the integration of the rotor's
+    equation, not the levers', pads' or contacts' forces, so no K_d rests on it."""
     r = max(abs(x.metrics["energy_residual"]) for x in runs)
-    return f"energy residual max {r:.1e}"
+    disc = [isinstance(x, DB.DiscRun) for x in runs]
+    rotor = "disc" if all(disc) else "drum" if not any(disc) else "drum and disc"
+    return (f"{rotor}-only energy balance residual max {r:.1e} (it checks the integration "
+            f"of the rotor's equation, not the forces on the levers or pads)")
+
+
+def _mbs_audit_text(residual: float, brake: str) -> str:
+    """What a multibody model's own energy residual checks: its power is built from the
+    same expressions as its generalized forces, so the integrator, not the physics."""
+    return (f"The {brake} multibody model's own energy residual, max {residual:.1e}, "
+            "checks the integrator only: its power is built from the same expressions as "
+            "its generalized forces, so a wrong force would balance too; it validates no "
+            "K_d. ")
+
+
+@functools.cache
+def _energy_audits():
+    return EA.audits()
+
+
+def _energy_audit_text(model: str) -> str:
+    """The energy audit written apart from the equations (brakelab.numeric.energy_audit)
+    for the drum model ``model`` ("two-lever" or "with the paper's elements"): what it
+    checks, what not, its residuals."""
+    rows = [r for r in _energy_audits() if r["model"] == model]
+    runs = ", ".join(f"{r['case']} over {r['t_end']:g} s {r['residual']:.0e}" for r in rows)
+    return (
+        f"Energy audit of the {model} model written apart from its equations "
+        "(brakelab.reproduction.drum_energy_audit: every body's energy from its own "
+        "kinematics, every force's power as force . velocity, along the model's "
+        f"trajectory; residual {runs}): it checks that the equations of motion carry "
+        "the forces the bodies' energies imply (an injected spring-moment sign slip or a "
+        "missing contact force raises it above 1e-6, tests/test_energy_audit.py); it "
+        "compares nothing with the paper, so it validates no K_d or t_B of paper B. "
+    )
 
 
 #: which SIME 45K model is primary (stated before any comparison with the paper)
@@ -286,10 +382,35 @@ def _dmbs():
     return DE.evidence()
 
 
-def _disc_readings(value, cid, name="lumped model (disc-brake)"):
-    return [dict(name=name, value=value, choices={"model": "lumped"}),
+@functools.cache
+def _dmbs_si():
+    """The SIME 45K multibody model under the SI reading of k
+    (brakelab.reproduction.contact_si_evidence.disc_evidence, on disk)."""
+    return SE.disc_evidence()
+
+
+def _disc_choice(model, k=PRINTED_K, **more):
+    return {"model": model, "contact_stiffness": k, **more}
+
+
+def _disc_readings(value, cid, si, name="lumped model (disc-brake)", **more):
+    """A SIME 45K claim's readings, model x contact stiffness: the lumped model
+    (``value``; ``si``: its value under the SI reading of k) and the rebuilt SIME 45K,
+    each with the printed k and its SI reading; ``more``: further choices, the same for
+    all four."""
+    return [dict(name=name, value=value, choices=_disc_choice("lumped", **more)),
+            dict(name=name + ", k in SI", value=si,
+                 choices=_disc_choice("lumped", SI_K, **more)),
             dict(name=DISC_MBS_READING, value=_dmbs()["claims"][cid],
-                 choices={"model": "rebuilt SIME 45K"})]
+                 choices=_disc_choice("rebuilt SIME 45K", **more)),
+            dict(name=DISC_MBS_READING + ", k in SI", value=_dmbs_si()["claims"][cid],
+                 choices=_disc_choice("rebuilt SIME 45K", SI_K, **more))]
+
+
+def _disc_si():
+    """The SIME 45K's values under the SI reading of k (data/tkt300.toml
+    [alternatives.contact_si]'s k; no lever values to re-identify)."""
+    return SE.disc_values()
 
 
 def _disc_ablation_rows():

@@ -37,6 +37,16 @@ HEAVY = (
     # derivations and ~44 Radau runs
     *(("brakelab.reproduction.disc_mbs_evidence.evidence", f"brakelab.report.claims.{m}")
       for m in ("paper_B_fig12", "paper_B_disc")),
+    # the same models under the SI reading of the contact stiffness (the reading matrix)
+    *(("brakelab.reproduction.contact_si_evidence.drum_evidence",
+       f"brakelab.report.claims.{m}")
+      for m in ("paper_B_drum", "paper_B_drum_times", "paper_B_fig12")),
+    *(("brakelab.reproduction.contact_si_evidence.disc_evidence",
+       f"brakelab.report.claims.{m}")
+      for m in ("paper_B_fig12", "paper_B_disc")),
+    # the energy audit written apart from the drum models' equations (~8 s of CPU)
+    *(("brakelab.reproduction.drum_energy_audit.audits", f"brakelab.report.claims.{m}")
+      for m in ("paper_B_drum", "paper_B_drum_times")),
 )
 
 #: what the last :meth:`Batch.wait` of this process found: {qualified name: "stored" or the

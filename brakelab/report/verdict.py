@@ -203,25 +203,35 @@ def console(summary: dict) -> list[str]:
 
 def matrix(rows: list[dict]) -> list[dict]:
     """The reading matrix: every reading of every claim whose readings name their choices,
-    ``{"id", "paper", "choices", "value", "rel_error", "primary"}``."""
+    ``{"id", "paper", "choices", "value", "rel_error", "primary", "within_tolerance",
+    "plausible"}``: ``within_tolerance`` whether the reading's error on the scored quantity
+    is inside the claim's tolerance (None: not a number), ``plausible`` whether its
+    parameter set passes the plausibility criterion (None: not judged)."""
     out = []
     for r in rows:
+        tol = r.get("tolerance")
         for rd in r.get("readings", []):
             if "choices" in rd:
+                e = rd["rel_error"]
+                within = (None if e is None or not isinstance(tol, int | float)
+                          else abs(e) <= tol)
                 out.append({"id": r["id"], "paper": r["paper"], "choices": rd["choices"],
-                            "value": rd["value"], "rel_error": rd["rel_error"],
-                            "primary": rd["primary"]})
+                            "value": rd["value"], "rel_error": e, "primary": rd["primary"],
+                            "within_tolerance": within, "plausible": rd.get("plausible")})
     return out
 
 
 def matrix_lines(rows: list[dict], esc=str) -> list[str]:
-    """The reading matrix as one Markdown table (claim, choices, value, error)."""
+    """The reading matrix as one Markdown table (claim, choices, value, error, whether
+    inside the tolerance, whether the reading's parameter set is plausible)."""
     m = matrix(rows)
     if not m:
         return []
     keys = list(dict.fromkeys(k for x in m for k in x["choices"]))
-    out = ["| claim | " + " | ".join(esc(k) for k in keys) + " | brakelab | error |",
-           "|---|" + "---|" * len(keys) + "---:|---:|"]
+    yes = {True: "yes", False: "no", None: ""}
+    out = ["| claim | " + " | ".join(esc(k) for k in keys)
+           + " | brakelab | error | within tolerance | plausible set |",
+           "|---|" + "---|" * len(keys) + "---:|---:|---|---|"]
     for x in m:
         v = x["value"]
         v = f"{v:.4g}" if isinstance(v, int | float) else esc(str(v))
@@ -229,5 +239,6 @@ def matrix_lines(rows: list[dict], esc=str) -> list[str]:
         star = " (primary)" if x["primary"] else ""
         out.append(f"| {esc(x['id'])}{star} | "
                    + " | ".join(esc(x["choices"].get(k, "")) for k in keys)
-                   + f" | {v} | {e} |")
+                   + f" | {v} | {e} | {yes[x.get('within_tolerance')]} | "
+                   f"{yes[x.get('plausible')]} |")
     return out + [""]

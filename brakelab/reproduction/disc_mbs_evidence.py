@@ -14,21 +14,15 @@ from brakelab.reproduction.disc_mbs_what_it_takes import what_it_takes
 
 
 # --- the disc claims under this model --------------------------------------------------
-@results   # the report's heavy runs: kept on disk by the inputs' and the code's hash
-def evidence() -> dict:
-    """What the report quotes of this model, in plain numbers (picklable).
-
-    ``claims``: Fig. 12 cases 2 and 4 (K_d of the braking torque), Table 5 (t_B from the
-    first contact, F_N and F_B per pad), Fig. 14 (peak shaft force per arrangement);
-    ``audit``: the largest energy residual of those runs (the convergence under tenfold
-    tighter tolerances is tested, tests/test_disc_mbs.py); ``ablation``: :func:`ablation`;
-    ``what_it_takes``: :func:`what_it_takes` (rows without the scans);
-    ``first_contact``: Table 5's first contact per pad [s].
-    """
-    r5 = run("table5")
-    r4 = run("fig12_case4")
+def disc_claims(**kw) -> tuple:
+    """``(claims, table5 run, fig12_case4 run, {arrangement: shaft_force()})`` with ``kw``
+    on the cases: this model's value for each SIME 45K dynamic claim of paper B (claim ID
+    -> value; Fig. 14's peaks over 0.2 s)."""
+    r5 = run("table5", **kw)
+    r4 = run("fig12_case4", **kw)
     m5 = r5.metrics
-    arr = {a: shaft_force(case("table5", arrangement=a), t_end=0.2) for a in D1.arrangements()}
+    arr = {a: shaft_force(case("table5", arrangement=a, **kw), t_end=0.2)
+           for a in D1.arrangements()}
     claims = {
         "B.fig12.Kd_case2": m5["Kd_torque"],
         "B.fig12.Kd_case4": r4.metrics["Kd_torque"],
@@ -40,6 +34,22 @@ def evidence() -> dict:
         "B.fig14.F_case2star": arr["2*"]["peak"],
         "B.fig14.F_case3": arr["3"]["peak"],
     }
+    return claims, r5, r4, arr
+
+
+@results   # the report's heavy runs: kept on disk by the inputs' and the code's hash
+def evidence() -> dict:
+    """What the report quotes of this model, in plain numbers (picklable).
+
+    ``claims``: Fig. 12 cases 2 and 4 (K_d of the braking torque), Table 5 (t_B from the
+    first contact, F_N and F_B per pad), Fig. 14 (peak shaft force per arrangement);
+    ``audit``: the largest energy residual of those runs (the convergence under tenfold
+    tighter tolerances is tested, tests/test_disc_mbs.py); ``ablation``: :func:`ablation`;
+    ``what_it_takes``: :func:`what_it_takes` (rows without the scans);
+    ``first_contact``: Table 5's first contact per pad [s].
+    """
+    claims, r5, r4, arr = disc_claims()
+    m5 = r5.metrics
     res = [abs(m5["energy_residual"]), abs(r4.metrics["energy_residual"])]
     res += [a["energy_residual"] for a in arr.values()]
     wit = [{k: v for k, v in r.items() if k != "scan"} for r in what_it_takes()]

@@ -12,18 +12,25 @@ from brakelab.numeric import disc_brake as DB
 from brakelab.numeric import engagement as E
 from brakelab.plots import disc_brake as P
 from brakelab.report.paper_B_shared import (
-    DISC_CRITERION,
     DISC_MBS_READING,
     PHASES,
+    SI_K,
     _audit,
     _closed_tb,
     _disc,
+    _disc_choice,
     _disc_readings,
+    _disc_si,
     _dmbs,
+    _dmbs_si,
     _drum,
 )
 from brakelab.report.registry import Result, claim
 from brakelab.targets import paper_value
+
+#: the two readings of Fig. 13's arrangements (data/targets.toml [judge.readings])
+TEXT_ARR = "the text's (1 at 17 deg, 3 horizontal, two opposite)"
+OTHER_ARR = "the other (1 horizontal, 3 at 17 deg, two mirrored about the vertical)"
 
 
 # --- SIME 45K ----------------------------------------------------------------------
@@ -74,6 +81,7 @@ def table5(ctx):
 
     r = _disc("table5")
     n = table5_numbers(r, _dmbs())
+    si = _disc("table5", **_disc_si()).metrics     # the SI reading of k
 
     def text(key, **more):
         return fill("paper_B_disc", key, **more)
@@ -87,26 +95,32 @@ def table5(ctx):
             "derived",
             readings=[
                 dict(name="lumped, from first contact", value=n["t_B"],
-                     choices={"model": "lumped", "t_B_start": "first contact"}),
+                     choices=_disc_choice("lumped", t_B_start="first contact")),
                 dict(name="lumped, from release", value=n["t_stop"],
-                     choices={"model": "lumped", "t_B_start": "release"}),
+                     choices=_disc_choice("lumped", t_B_start="release")),
+                dict(name="lumped, k in SI, from first contact", value=si["braking_time"],
+                     choices=_disc_choice("lumped", SI_K, t_B_start="first contact")),
                 dict(name=DISC_MBS_READING + ", from first contact", value=n["t_B_mbs"],
-                     choices={"model": "rebuilt SIME 45K", "t_B_start": "first contact"}),
+                     choices=_disc_choice("rebuilt SIME 45K", t_B_start="first contact")),
+                dict(name=DISC_MBS_READING + ", k in SI, from first contact",
+                     value=_dmbs_si()["claims"]["B.table5.t_B.model3d"],
+                     choices=_disc_choice("rebuilt SIME 45K", SI_K,
+                                          t_B_start="first contact")),
             ],
             null=eq3,
             detail=text("B.table5.t_B.model3d.detail", t_B_eq3=n["t_B_eq3"],
                         t_contact_mbs=n["t_contact_mbs"], contact=_table5_contact(r),
-                        audit=_audit(r)),
+                        audit=_audit(r) + "."),
         ),
         "B.table5.F_N.model3d": Result(
             n["F_N"], None,
             text("B.table5.F_N.model3d.note", T_set=n["T_set"], R_e=n["R_e"]), "derived",
-            readings=_disc_readings(n["F_N"], "B.table5.F_N.model3d"),
+            readings=_disc_readings(n["F_N"], "B.table5.F_N.model3d", si["F_N_steady"]),
             detail=text("B.table5.F_N.model3d.detail"),
         ),
         "B.table5.F_B.model3d": Result(
             n["F_B"], None, text("B.table5.F_B.model3d.note"), "derived",
-            readings=_disc_readings(n["F_B"], "B.table5.F_B.model3d"),
+            readings=_disc_readings(n["F_B"], "B.table5.F_B.model3d", si["F_B_steady"]),
         ),
     }
 
@@ -160,18 +174,17 @@ def fig13_14(ctx):
     # calipers diametrically opposite or mirrored about the vertical (at a and pi - a)
     r2 = {a: runs[a] for a in ("2", "2*")}
     mirrored = {a: DB.shaft_force_layout(r2[a], (ang[a], np.pi - ang[a])) for a in r2}
-    one_readings = [
-        dict(name="one caliper at 17 deg", value=F["1"]),
-        dict(name="one caliper at 0 deg", value=F["3"]),
-    ]
-    crit_one = (
-        "the arrangement's number in the text (1: at the manufacturer's 17 deg; 3: the "
-        "remaining one, horizontal); the planar caliper's shaft force does not see the angle"
-    )
-    crit_two = (
-        "the text's purpose of case 2, 'for unloading of the shaft' with 'two or more friction "
-        "pairs': the layout whose pairs cancel, diametrically opposite"
-    )
+    # the SI reading of k (lumped model), each arrangement
+    F_si = {a: _disc("table5", arrangement=a, **_disc_si()).metrics["shaft_force_peak"]
+            for a in arr}
+
+    def readings(tid, a, other):
+        """Model x contact stiffness in the text's arrangement, and the lumped model in
+        the other arrangement (``other``: its value)."""
+        return (_disc_readings(F[a], tid, F_si[a], arrangement=TEXT_ARR)
+                + [dict(name="lumped model, the other arrangement", value=other,
+                        choices=_disc_choice("lumped", arrangement=OTHER_ARR))])
+
     # one caliper: the shaft carries both pads' friction forces, at least 2 F_B = T_set/R_e
     FB_static = 2 * runs["3"].static["F_static"]
     # derived: the peak is 2 F_B set by the torque setting (the caliper has no overshoot)
@@ -193,10 +206,8 @@ def fig13_14(ctx):
             short,
             "derived",
             diagnosis="bounded",
-            readings=[dict(rd, primary=(rd["name"].endswith("17 deg") == tid.endswith("1")))
-                      for rd in one_readings]
-            + [dict(name=DISC_MBS_READING, value=_dmbs()["claims"][tid])],
-            criterion=crit_one + "; " + DISC_CRITERION,
+            readings=readings(tid, "1", F["3"]) if tid.endswith("case1")
+            else readings(tid, "3", F["1"]),
             detail=(one1 if tid.endswith("case1") else one + (
                 "Tension (the report's tensions, fig14_case3_vs_fig12_case2): the paper's "
                 f"{paper:g} N is {paper / (2 * paper_value('B.table5.F_B.model3d')):.4f} "
@@ -213,13 +224,7 @@ def fig13_14(ctx):
             f"the vertical they would load the shaft with {mirrored[a]:.0f} N.",
             "structural",
             diagnosis="bounded",
-            readings=[
-                dict(name="two, diametrically opposite", value=F[a], primary=True),
-                dict(name="two, mirrored about the vertical", value=mirrored[a]),
-                dict(name=DISC_MBS_READING + ", two opposite (gravity along each pillar)",
-                     value=_dmbs()["claims"][tid]),
-            ],
-            criterion=crit_two + "; " + DISC_CRITERION,
+            readings=readings(tid, a, mirrored[a]),
             detail=two,
         )
 
@@ -237,7 +242,7 @@ def fig13_14(ctx):
             "pass" if ok14 else "fail",
             "criterion: two calipers unload the shaft (peak < 10 % of one caliper's). "
             "Structural: two identical opposed calipers cancel in any symmetric rigid model. "
-            + _audit(*runs.values()),
+            + _audit(*runs.values()) + ".",
             "structural",
             f14,
         ),

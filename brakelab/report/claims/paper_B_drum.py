@@ -24,10 +24,12 @@ from brakelab.report.paper_B_shared import (
     _convergence,
     _drum,
     _e,
+    _energy_audit_text,
     _identification_detail,
     _kd_readings,
     _lost,
     _mbs,
+    _si_text,
     _tb_matrix,
     _wit,
     _wit_text,
@@ -64,6 +66,27 @@ def fig1(ctx):
     )
 
 
+def table4_numbers(r, si, mbs) -> dict:
+    """Figs. 7-8 and Table 4 (3-D)'s numbers, as data: from the two-lever run ``r``
+    (``_drum("table4")``), its metrics ``si`` under the SI reading of k and the multibody
+    evidence ``mbs`` (``drum_mbs_evidence.evidence()``). Times [s], torques [N*m],
+    lengths [m], masses [kg]."""
+    m, p = r.metrics, r.params
+    tb, T = m["braking_time"], m["T_B_steady"]
+    tb_cf = _closed_tb(p, T)
+    return {
+        "t_B": tb, "T_B": T, "t_B_eq3": tb_cf, "delay": tb - tb_cf,
+        "delay_pct": 100 * (tb / tb_cf - 1), "rule": abs(tb / tb_cf - 1) < 0.03,
+        "t_contact": m["t_contact"], "Kd_1": m["Kd"]["lever1"], "Kd_2": m["Kd"]["lever2"],
+        "Kd_1_si": si["Kd"]["lever1"], "Kd_2_si": si["Kd"]["lever2"],
+        "m_L": p["m_L"], "h_M": p["h_M"], "T_set": p["T_set"],
+        "overshoot_1": m["Kd"]["lever1"] - 1,
+        "paper_overshoot_1": paper_value("B.fig8.Kd_magnet_lever") - 1,
+        "paper_overshoot_2": paper_value("B.fig8.Kd_other_lever") - 1,
+        "mbs_overshoot_2": mbs["identification"]["values"][MI.CLAIMS[1][0]],
+    }
+
+
 @claim(
     "B.fig7",
     "B.fig8",
@@ -73,94 +96,79 @@ def fig1(ctx):
     "B.table4.T_B.model3d",
 )
 def fig7_8(ctx):
+    from brakelab.report.prose import fill
+
     r = _drum("table4")
-    m = r.metrics
-    tb, T = m["braking_time"], m["T_B_steady"]
-    tb_cf = _closed_tb(r.params, T)
+    si = _drum("table4", **DR.alternative()).metrics   # the SI reading of k
+    n = table4_numbers(r, si, _mbs())
+
+    def text(key, **more):
+        return fill("paper_B_drum", key, **more)
+
     f7 = ctx.figure(
         "B_fig7",
         P.fig7(r, paper_value("B.table4.t_B.model3d"), paper_value("B.table4.T_B.model3d")),
     )
     f8 = ctx.figure("B_fig8", P.friction_forces(r, t_max=0.4))
-    ok7 = abs(tb / paper_value("B.table4.t_B.model3d") - 1) < 0.1
-    delay = tb - tb_cf
+    ok7 = abs(n["t_B"] / paper_value("B.table4.t_B.model3d") - 1) < 0.1
     return {
         "B.fig7": Result(
-            f"t_B = {tb:.3f} s, T_B = {T:.1f} N m",
+            f"t_B = {n['t_B']:.3f} s, T_B = {n['T_B']:.1f} N m",
             "pass" if ok7 else "fail",
-            "criterion: curve rises over the gap and the force rise, then constant; "
-            "t_B within 10 % of the paper's (the evidence of B.table4.t_B.model3d, derived "
-            "as it is). " + _audit(r),
+            text("B.fig7.note", audit=_audit(r)),
             "derived",
             f7,
         ),
         "B.fig8": Result(
-            f"K_d = {m['Kd']['lever1']:.2f} / {m['Kd']['lever2']:.2f}",
-            "pass" if m["Kd"]["lever1"] > m["Kd"]["lever2"] else "fail",
-            "criterion: the lever with the electromagnet has the larger dynamic "
-            "coefficient (shoes contact at different times: "
-            f"first contact at {m['t_contact']:.3f} s).",
+            f"K_d = {n['Kd_1']:.2f} / {n['Kd_2']:.2f}",
+            "pass" if n["Kd_1"] > n["Kd_2"] else "fail",
+            text("B.fig8.note", t_contact=n["t_contact"]),
             "fitted",
             f8,
         ),
         "B.fig8.Kd_magnet_lever": Result(
-            m["Kd"]["lever1"],
+            n["Kd_1"],
             None,
-            "Max friction force / static friction force, lever 1. The lever data "
-            f"(m_L = {r.params['m_L']:g} kg, h_M = {r.params['h_M']:g} m) are identified "
-            "from Fig. 8's overshoots inside the plausibility criterion's bounds "
-            "(data/plausibility.toml) and end at its lower bounds, where the overshoot is "
-            f"{m['Kd']['lever1'] - 1:.2f} against the paper's "
-            f"{paper_value('B.fig8.Kd_magnet_lever') - 1:.2f}: no plausible lever meets it.",
+            text("B.fig8.Kd_magnet_lever.note", m_L=n["m_L"], h_M=n["h_M"],
+                 overshoot_1=n["overshoot_1"], paper_overshoot_1=n["paper_overshoot_1"]),
             "fitted",
             diagnosis="bounded",
-            readings=_kd_readings(m["Kd"]["lever1"], "B.fig8.Kd_magnet_lever"),
-            detail=FITTED + "." + _identification_detail(),
+            readings=_kd_readings(n["Kd_1"], "B.fig8.Kd_magnet_lever", n["Kd_1_si"]),
+            detail=text("B.fig8.Kd_magnet_lever.detail", fitted=FITTED,
+                        si=_si_text("B.fig8.Kd_magnet_lever", n["Kd_1_si"]),
+                        identification=_identification_detail().lstrip()),
         ),
         "B.fig8.Kd_other_lever": Result(
-            m["Kd"]["lever2"],
+            n["Kd_2"],
             None,
-            "Max friction force / static friction force, lever 2, with the lever values "
-            "identified from Fig. 8: no lever pair fits both overshoots. With the paper's "
-            "elements (bushings included) the identification ends at its physical bounds "
-            f"with the overshoot {_mbs()['identification']['values'][MI.CLAIMS[1][0]]:.3f} "
-            f"against the paper's {paper_value('B.fig8.Kd_other_lever') - 1:.2f}: no physical "
-            "lever meets it.",
+            text("B.fig8.Kd_other_lever.note", mbs_overshoot_2=n["mbs_overshoot_2"],
+                 paper_overshoot_2=n["paper_overshoot_2"]),
             "fitted",
             diagnosis="bounded",
-            readings=_kd_readings(m["Kd"]["lever2"], "B.fig8.Kd_other_lever"),
-            detail=FITTED + " (the two-lever fit of both K_d, h_M = 0.10 m below the shoe "
-            "pin, is kept as the named reading [alternatives.fig8_effective] of "
-            "data/tkt300.toml; it fails the plausibility criterion)." + _identification_detail(),
+            readings=_kd_readings(n["Kd_2"], "B.fig8.Kd_other_lever", n["Kd_2_si"]),
+            detail=text("B.fig8.Kd_other_lever.detail", fitted=FITTED,
+                        si=_si_text("B.fig8.Kd_other_lever", n["Kd_2_si"]),
+                        identification=_identification_detail().lstrip()),
         ),
         "B.table4.t_B.model3d": Result(
             None,
             None,
-            f"Simulated braking time from the first contact, {100 * (tb / tb_cf - 1):.2f} % "
-            f"longer than Eq. (3) with the simulated torque ({tb_cf:.4f} s). Not a "
-            "prediction: Eq. (3) with the same torque, a brake without engagement dynamics, "
-            "passes too, and identity E2 fixes the rest within 3 %; the braking time follows "
-            "from the torque setting (derived).",
+            text("B.table4.t_B.model3d.note", delay_pct=n["delay_pct"], t_B_eq3=n["t_B_eq3"]),
             "derived",
-            readings=_tb_matrix(m, "B.table4.t_B.model3d"),
+            readings=_tb_matrix(r.metrics, "B.table4.t_B.model3d", si),
             null={"name": "Eq. (3) with the simulated torque (no engagement dynamics)",
-                  "value": tb_cf},
-            detail=TB_DEF.format(m["t_contact"])
-            + f"Eq. (3) with the simulated steady torque gives {tb_cf:.4f} s, the "
-            f"simulation {100 * (tb / tb_cf - 1):.2f} % more (3 % rule: "
-            f"{'met' if abs(tb / tb_cf - 1) < 0.03 else 'NOT met'}): the delay {delay:.4f} s "
-            f"is the impulse lost while the spring force still rises after contact, "
-            f"int (1 - T_B/T_ss) dt = {_lost(r):.4f} s. "
-            + _audit(r)
-            + "; "
-            + _convergence("table4"),
+                  "value": n["t_B_eq3"]},
+            detail=text("B.table4.t_B.model3d.detail",
+                        t_B_def=TB_DEF.format(n["t_contact"]), t_B_eq3=n["t_B_eq3"],
+                        delay_pct=n["delay_pct"], rule="met" if n["rule"] else "NOT met",
+                        delay=n["delay"], lost=_lost(r), audit=_audit(r),
+                        convergence=_convergence("table4"),
+                        energy_audit=_energy_audit_text("two-lever")),
         ),
         "B.table4.T_B.model3d": Result(
-            T,
+            n["T_B"],
             None,
-            "mean simulated torque in the second half of full force; the "
-            "spring preload is set from the brake's torque setting "
-            "(490.33 N m, an input), the value is the simulated one.",
+            text("B.table4.T_B.model3d.note", T_set=n["T_set"]),
             "input",
         ),
     }
@@ -235,7 +243,8 @@ def fig9(ctx):
             diagnosis="bounded",
             figures=[ab],
             readings=_kd_readings(k[1.25], "B.fig9.Kd_at_1.25mm", si=si),
-            detail=three_k + _ablation_detail() + _ablation_text() + " "
+            detail=three_k + _si_text("B.fig9.Kd_at_1.25mm", si) + _ablation_detail()
+            + _ablation_text() + " "
             + _wit_text("B.fig9.Kd_at_1.25mm") + "Two-lever model: the "
             "model's K_d grows with the magnet lever's closing speed at contact, "
             f"K_d(1.25)/K_d(0.75) = {k[1.25] / k[0.75]:.2f} against the paper's "
@@ -380,7 +389,8 @@ def fig10_11(ctx):
             "predicted",
             diagnosis="bounded",
             readings=readings(k_model, b2, cid),
-            detail=why(b, paper) + other(b2, paper) + "brakelab: "
+            detail=why(b, paper) + other(b2, paper) + _si_text(cid, b2["model_worst"])
+            + "brakelab: "
             + note.format(min(rng), max(rng)) + _mbs_surface(cid),
         )
 
@@ -388,7 +398,7 @@ def fig10_11(ctx):
         "B.fig10": Result(
             f"K_d {k0:.3f} -> {ke:.3f}",
             "pass" if ke > k0 else "fail",
-            "criterion: run-out raises the peak friction moment. " + _audit(r0, re),
+            "criterion: run-out raises the peak friction moment. " + _audit(r0, re) + ".",
             "predicted",
             f10,
             null={"name": "a drum whose run-out the shoes do not feel (K_d of the round "
@@ -398,7 +408,7 @@ def fig10_11(ctx):
         "B.fig11": Result(
             f"K_d {k0:.3f} -> {ko:.3f}",
             "pass" if ko > k0 else "fail",
-            "criterion: ovality raises the peak friction moment. " + _audit(ro),
+            "criterion: ovality raises the peak friction moment. " + _audit(ro) + ".",
             "predicted",
             f11,
             null={"name": "a drum whose ovality the shoes do not feel (K_d of the round "

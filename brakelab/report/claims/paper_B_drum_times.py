@@ -17,6 +17,7 @@ from brakelab.report.paper_B_shared import (
     _closed_tb,
     _convergence,
     _drum,
+    _energy_audit_text,
     _lost,
     _tb_matrix,
     _wit_text,
@@ -113,47 +114,57 @@ def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
     )
 
 
-@claim("B.table3.t_B.model3d", "B.table3.T_B.model3d", "B.table3.F_N.model3d")
-def table3(ctx):
-    r = _drum("table3")
-    m = r.metrics
-    p = r.params
+def table3_numbers(r) -> dict:
+    """Table 3 (3-D)'s numbers, as data, from the two-lever run ``r`` (``_drum("table3")``):
+    times [s], torques [N*m], the normal force [N]; ``contact_needed``: the first contact
+    (from the release) that identity E2 asks for the paper's t_B with its torque."""
+    m, p = r.metrics, r.params
     tb, T = m["braking_time"], m["T_B_steady"]
-    tb_cf = _closed_tb(p, T)
     paper_tb = paper_value("B.table3.t_B.model3d")
     paper_T = paper_value("B.table3.T_B.model3d")
-    need = (p["J"] * p["omega"] - p["T_R"] * paper_tb) / paper_tb
     sel = (r.t >= m["t_contact"]) & (r.t <= m["t_stop"])
-    mean_sim = float(np.trapezoid(r.T_B[sel], r.t[sel]) / tb)
-    c3 = E.contact_for_braking_time(p["J"], p["omega"], paper_T, p["T_R"], DR.rise(p), paper_tb,
-                                    "release", eps=r.static["eps"])
+    return {
+        "t_B": tb, "T_B": T, "t_B_eq3": _closed_tb(p, T), "t_contact": m["t_contact"],
+        "t_stop": m["t_stop"], "T_set": p["T_set"], "paper_t_B": paper_tb,
+        "paper_T_B": paper_T, "F_N": T / (p["mu"] * 2 * p["R_d"]),
+        "T_needed": (p["J"] * p["omega"] - p["T_R"] * paper_tb) / paper_tb,
+        "T_mean": float(np.trapezoid(r.T_B[sel], r.t[sel]) / tb),
+        "contact_needed": E.contact_for_braking_time(
+            p["J"], p["omega"], paper_T, p["T_R"], DR.rise(p), paper_tb, "release",
+            eps=r.static["eps"]),
+    }
+
+
+@claim("B.table3.t_B.model3d", "B.table3.T_B.model3d", "B.table3.F_N.model3d")
+def table3(ctx):
+    from brakelab.report.prose import fill
+
+    r = _drum("table3")
+    n = table3_numbers(r)
+    m = r.metrics
+
+    def text(key, **more):
+        return fill("paper_B_drum", key, **more)
+
     return {
         "B.table3.t_B.model3d": Result(
-            tb,
+            n["t_B"],
             None,
-            f"Simulated braking time from the first contact at {m['t_contact']:.3f} s "
-            f"({m['t_stop']:.4f} s from the release); the datum the paper does not give is "
-            "where its t_B starts: counted from the first contact, identity E2 asks for that "
-            f"contact {c3:.3f} s after the release, earlier than Table 4's at the same gap "
-            "(a tension of the paper, checked in the report).",
+            text("B.table3.t_B.model3d.note", t_contact=n["t_contact"], t_stop=n["t_stop"],
+                 contact_needed=n["contact_needed"]),
             "predicted",
             diagnosis="underdetermined",
-            readings=_tb_matrix(m, "B.table3.t_B.model3d"),
-            detail=_table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need) + ". "
-            + _wit_text("B.table3.t_B.model3d") + _ablation_text(),
+            readings=_tb_matrix(m, "B.table3.t_B.model3d",
+                                 _drum("table3", **DR.alternative()).metrics),
+            detail=_table3_note(r, n["t_B_eq3"], n["T_mean"], n["paper_t_B"], n["paper_T_B"],
+                                n["T_needed"]) + ". "
+            + _wit_text("B.table3.t_B.model3d") + _ablation_text() + " "
+            + _energy_audit_text("with the paper's elements"),
         ),
         "B.table3.T_B.model3d": Result(
-            T,
-            None,
-            "Mean simulated torque at full force; the spring preload is set from the torque "
-            "setting 373.14 N m (an input).",
-            "input",
+            n["T_B"], None, text("B.table3.T_B.model3d.note", T_set=n["T_set"]), "input",
         ),
         "B.table3.F_N.model3d": Result(
-            T / (p["mu"] * 2 * p["R_d"]),
-            None,
-            "Simulated steady normal force on one shoe, T_B/(mu D_d): Eq. (4) with the "
-            "simulated torque, set by the preload solved from the torque setting.",
-            "derived",
+            n["F_N"], None, text("B.table3.F_N.model3d.note"), "derived",
         ),
     }

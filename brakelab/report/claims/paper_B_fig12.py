@@ -18,12 +18,15 @@ from brakelab.report.paper_B_shared import (
     _disc_ablation_detail,
     _disc_ablation_rows,
     _disc_readings,
+    _disc_si,
     _disc_wit_text,
     _dmbs,
     _drum,
     _e,
     _kd_readings,
     _mbs,
+    _mbs_audit_text,
+    _si_text,
     _wit,
     _wit_text,
 )
@@ -100,7 +103,8 @@ def fig12(ctx):
     )
 
     def drum_detail(cid):
-        return n + " " + d3 + " " + _wit_text(cid) + one_k + _ablation_text()
+        return (n + " " + d3 + " " + _wit_text(cid) + one_k + _si_text(cid, si_kd[cid])
+                + _ablation_text())
 
     def drum_result(cid, value):
         return Result(value, None, drum(cid), "predicted", diagnosis=drum_diag(cid),
@@ -134,18 +138,24 @@ def fig12(ctx):
         return ("underdetermined" if any(r["plausible"] for r in disc_wits(cid))
                 else "bounded")
 
+    si_disc = {cid: _disc(case, **_disc_si()).metrics["Kd_torque"]
+               for cid, case in (("B.fig12.Kd_case2", "table5"),
+                                 ("B.fig12.Kd_case4", "fig12_case4"))}
+
     def disc_result(cid, value):
         return Result(value, None, disc_note(cid), "predicted",
                       diagnosis=disc_diag(cid), figures=[disc_tab],
-                      readings=_disc_readings(value, cid),
+                      readings=_disc_readings(value, cid, si_disc[cid]),
                       detail=n + " " + _disc_ablation_detail() + _disc_wit_text(cid)
-                      + f"Multibody energy residual max {_dmbs()['audit']['energy_residual']:.1e}.")
+                      + _mbs_audit_text(max([_dmbs()["audit"]["energy_residual"]]
+                                            + [abs(r["energy_residual"])
+                                               for r in _dmbs()["ablation"]]), "SIME 45K"))
     return {
         "B.fig12": Result(
             [round(x, 3) for x in k],
             "pass" if ok else "fail",
             "criterion: the disc brake's K_d is below the drum brake's for both "
-            "input sets (cases 2 < 1, 4 < 3). " + _audit(c1, c2, c3, c4),
+            "input sets (cases 2 < 1, 4 < 3). " + _audit(c1, c2, c3, c4) + ".",
             "predicted",
             figs,
             null={"name": "closings without impact (K_d = 1 in both brakes: not below)",

@@ -99,7 +99,7 @@ def fig15(ctx):
             "pass" if tb > ta else "fail",
             "criterion: the thruster brake stops later. Derived: by the braking-impulse "
             "identity E2 a slower force rise delays the stop of any STEP-released brake. "
-            + _audit(a, b),
+            + _audit(a, b) + ".",
             "derived",
             figs,
         ),
