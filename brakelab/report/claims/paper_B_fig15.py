@@ -82,41 +82,59 @@ def _step_share(t, t2):
     return z * z * (3 - 2 * z)
 
 
+def fig15_numbers(a, b) -> dict:
+    """Fig. 15's numbers, as data, from the magnet run ``a`` and the thruster run ``b``
+    (``_drum("fig15", actuator=...)``): times [s], increases [%], peak shoe friction [N],
+    the spring relaxation ``eps`` [-] and the one identity E2 asks for (``eps_needed``)."""
+    ta, tb = a.metrics["braking_time"], b.metrics["braking_time"]
+    t_eq3 = _closed_tb(a.params, a.params["T_set"])
+    t_p = b.params["t_piston"]
+    return {
+        "t_B_magnet": ta, "t_B_thruster": tb, "increase": 100 * (tb / ta - 1),
+        "increase_release": 100 * (b.metrics["t_stop"] / a.metrics["t_stop"] - 1),
+        "increase_piston": 100 * (t_eq3 / ta - 1), "t_B_eq3": t_eq3,
+        "F_peak_magnet": float(a.F_f[0].max()), "F_peak_thruster": float(b.F_f[0].max()),
+        "t_stop_thruster": b.metrics["t_stop"], "t_piston": t_p,
+        "share": _step_share(b.metrics["t_stop"], t_p), "eps": a.static["eps"],
+        "eps_needed": _eps_needed(a, b),
+        "paper_increase": paper_value("B.fig15.braking_time_increase"),
+    }
+
+
 @claim("B.fig15", "B.fig15.braking_time_increase", "B.fig15.lower_dynamics")
 def fig15(ctx):
+    from brakelab.report.prose import fill
+
     a = _drum("fig15", actuator="magnet")
     b = _drum("fig15", actuator="thruster")
-    ta, tb = a.metrics["braking_time"], b.metrics["braking_time"]
-    inc = 100 * (tb / ta - 1)
-    figs = ctx.figure("B_fig15", P.fig15(a, b, paper_value("B.fig15.braking_time_increase")))
-    fa, fb = a.F_f[0].max(), b.F_f[0].max()
-    inc_release = 100 * (b.metrics["t_stop"] / a.metrics["t_stop"] - 1)
-    inc_piston = 100 * (_closed_tb(a.params, a.params["T_set"]) / ta - 1)
-    need_eps = _eps_needed(a, b)
+    n = fig15_numbers(a, b)
+
+    def text(key, **more):
+        return fill("paper_B_fig15", key, **more)
+
+    figs = ctx.figure("B_fig15", P.fig15(a, b, n["paper_increase"]))
     return {
         "B.fig15": Result(
-            f"t_B {ta:.3f} s vs {tb:.3f} s",
-            "pass" if tb > ta else "fail",
-            "criterion: the thruster brake stops later. Derived: by the braking-impulse "
-            "identity E2 a slower force rise delays the stop of any STEP-released brake. "
-            + _audit(a, b) + ".",
+            f"t_B {n['t_B_magnet']:.3f} s vs {n['t_B_thruster']:.3f} s",
+            "pass" if n["t_B_thruster"] > n["t_B_magnet"] else "fail",
+            text("B.fig15.note", audit=_audit(a, b)),
             "derived",
             figs,
         ),
         "B.fig15.braking_time_increase": Result(
-            inc,
+            n["increase"],
             None,
-            f"Increase of t_B from the first contact, thruster (force released by a STEP over "
-            f"0.37 s) against magnet; by identity E2 the paper's "
-            f"{paper_value('B.fig15.braking_time_increase'):g} % needs a spring relaxation "
-            f"over the closing stroke eps = {need_eps:.2f}, against the drawing's "
-            f"{a.static['eps']:.3f}: the spring travel is not given.",
+            text("B.fig15.braking_time_increase.note", t_piston=n["t_piston"],
+                 paper_increase=n["paper_increase"], eps_needed=n["eps_needed"],
+                 eps=n["eps"]),
             "predicted",
             diagnosis="underdetermined",
             readings=[
-                dict(name="from first contact, STEP release", value=inc, primary=True),
-                dict(name="from release, STEP release", value=inc_release),
-                dict(name="from first contact, piston at constant speed", value=inc_piston),
+                dict(name="from first contact, STEP release", value=n["increase"],
+                     primary=True),
+                dict(name="from release, STEP release", value=n["increase_release"]),
+                dict(name="from first contact, piston at constant speed",
+                     value=n["increase_piston"]),
                 dict(name="from release, multibody piston law (sigma_T fitted to this claim)",
                      value=_mbs()["fig15_piston"]["increase_release"]),
                 dict(name="from first contact, multibody piston law (same sigma_T)",
@@ -124,24 +142,15 @@ def fig15(ctx):
             ],
             criterion=TB_CRITERION + "; the thruster as paper B models its balancing forces "
             "(a STEP function, Eq. (14), over the piston descent)",
-            detail="100 (t_B,TKTG / t_B,TKT - 1), t_B from first contact to stop (as for every "
-            "case); with J_u and lifting the drum stops "
-            f"({b.metrics['t_stop']:.3f} s after the release) before the thruster's force is "
-            "fully developed. A piston descending at a constant, oil-flow-limited speed would "
-            "only delay the contact (the torque then builds within the contact compliance): "
-            "from the contact on it brakes like the magnet brake without its force rise, "
-            f"Eq. (3) {_closed_tb(a.params, a.params['T_set']):.4f} s; from the release it "
-            "depends on the share of the stroke that closes the gap, which paper B does not "
-            "give. " + _fig15_release(a, b) + " " + _piston_text(),
+            detail=text("B.fig15.braking_time_increase.detail",
+                        t_stop_thruster=n["t_stop_thruster"], t_B_eq3=n["t_B_eq3"],
+                        release=_fig15_release(a, b), piston=_piston_text()),
         ),
         "B.fig15.lower_dynamics": Result(
-            f"peak shoe friction {fb:.0f} N vs {fa:.0f} N",
-            "pass" if fb < fa else "fail",
-            "criterion: peak friction force on a shoe lower with the thruster. By "
-            "construction: the thruster's force is a STEP over 0.37 s and the drum stops "
-            f"{b.metrics['t_stop']:.3f} s after the release, when it has reached "
-            f"{_step_share(b.metrics['t_stop'], 0.37):.2f} of its full value, so its "
-            "peak is lower whatever the dynamics (structural).",
+            f"peak shoe friction {n['F_peak_thruster']:.0f} N vs {n['F_peak_magnet']:.0f} N",
+            "pass" if n["F_peak_thruster"] < n["F_peak_magnet"] else "fail",
+            text("B.fig15.lower_dynamics.note", t_piston=n["t_piston"],
+                 t_stop_thruster=n["t_stop_thruster"], share=n["share"]),
             "structural",
         ),
     }
