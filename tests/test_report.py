@@ -167,7 +167,8 @@ def test_readings_side_by_side(reproduction):
     # t_B from the release is later than from the first contact
     for tid in ("B.table3.t_B.model3d", "B.table4.t_B.model3d", "B.table5.t_B.model3d"):
         r = {(x["choices"]["model"], x["choices"]["t_B_start"]): x["value"]
-             for x in rows[tid]["readings"]}
+             for x in rows[tid]["readings"]
+             if x["choices"]["contact_stiffness"] == "1.1e5 N/mm^1.5 (printed, p in mm)"}
         model = rows[tid]["readings"][0]["choices"]["model"]
         assert r[model, "release"] > r[model, "first contact"], tid
     # the reading matrix: every paper-B K_d claim names its choices, the drum's both
