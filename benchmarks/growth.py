@@ -17,16 +17,13 @@ from __future__ import annotations
 
 import json
 import os
+import platform
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
 
-os.environ["BRAKELAB_RESULTS"] = "off"    # time the computations, not the results cache
-
-import platform  # noqa: E402
-import sys  # noqa: E402
-import time  # noqa: E402
-from concurrent.futures import ProcessPoolExecutor  # noqa: E402
-from pathlib import Path  # noqa: E402
-
-import matplotlib  # noqa: E402
+import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -287,6 +284,10 @@ def table(d) -> str:
 
 
 def main() -> int:
+    # time the computations, not the results cache (set here, not at import: tests/test_perf
+    # imports this module, and an import-time switch turned the results and claim caches
+    # off for the whole test session)
+    os.environ["BRAKELAB_RESULTS"] = "off"
     t0 = time.perf_counter()
     load0 = os.getloadavg()[0]
     only = sys.argv[1:]           # e.g. "mbs_contacts": only that part, the rest from the

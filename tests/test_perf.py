@@ -1,6 +1,7 @@
 """The benchmark machinery is correct (no timing is asserted here): the peers solve the
 same equations as brakelab, and run.py's tables and targets read the figures right."""
 
+import os
 import sys
 from pathlib import Path
 
@@ -9,11 +10,19 @@ import pytest
 
 BENCH = Path(__file__).resolve().parents[1] / "benchmarks"
 sys.path.insert(0, str(BENCH))
+_RESULTS_BEFORE = os.environ.get("BRAKELAB_RESULTS")
 
 import growth  # noqa: E402
 import peers_car  # noqa: E402
 import peers_drum  # noqa: E402
 import run  # noqa: E402
+
+
+def test_importing_the_benchmarks_leaves_the_caches_as_they_were():
+    # growth.py switched BRAKELAB_RESULTS off at import: imported here, it turned the
+    # results and claim caches off for the whole test session (every claim fixture
+    # recomputed on a warm cache); the benchmark scripts switch it off when run
+    assert os.environ.get("BRAKELAB_RESULTS") == _RESULTS_BEFORE
 
 
 def test_car_peers_solve_the_same_equations():

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+from brakelab.cli import main
 from brakelab.data import data_path
 from brakelab.report import expected
 from brakelab.report.build import _decide, console_lines, md_text, summary
@@ -262,7 +263,7 @@ def test_report_md_reads_as_plain_text(reproduction):
 
 
 # --- the record check and the exit status ----------------------------------------------
-def test_check_fails_when_a_recorded_status_changes(tmp_path):
+def test_check_fails_when_a_recorded_status_changes(tmp_path, capsys):
     rec = expected.read()
     good = tmp_path / "good.toml"
     bad = tmp_path / "bad.toml"
@@ -270,13 +271,14 @@ def test_check_fails_when_a_recorded_status_changes(tmp_path):
     expected.write(rows, good)
     rows_bad = [dict(r, status="fail") if r["id"] == "B.eq1" else r for r in rows]
     expected.write(rows_bad, bad)
-    p = _cli("reproduce", "--only", "B.eq1", "--out", str(tmp_path / "r"), "--check",
-             "--expected", str(good))
-    assert p.returncode == 0, p.stderr
-    p = _cli("reproduce", "--only", "B.eq1", "--out", str(tmp_path / "r"), "--check",
-             "--expected", str(bad))
-    assert p.returncode == 1
-    assert "B.eq1: status pass, recorded fail" in p.stderr
+    # in this process (brakelab.cli.main, as the command runs it): a second interpreter
+    # per call cost ~15 s of imports under load; the exit status and the message are the
+    # command's own (test_bad_input_exits_2_with_one_line keeps a real process)
+    args = ["reproduce", "--only", "B.eq1", "--out", str(tmp_path / "r"), "--check"]
+    assert main([*args, "--expected", str(good)]) == 0, capsys.readouterr().err
+    capsys.readouterr()
+    assert main([*args, "--expected", str(bad)]) == 1
+    assert "B.eq1: status pass, recorded fail" in capsys.readouterr().err
 
 
 def test_compare_catches_a_flip_either_way_and_a_basis_change():
@@ -301,10 +303,9 @@ def test_bad_input_exits_2_with_one_line(tmp_path):
     assert p.returncode == 2 and "--record" in p.stderr
 
 
-def test_reproduce_prints_a_short_summary(tmp_path):
-    p = _cli("reproduce", "--only", "B.eq1", "--out", str(tmp_path / "r"))
-    assert p.returncode == 0
-    lines = p.stdout.splitlines()
+def test_reproduce_prints_a_short_summary(tmp_path, capsys):
+    assert main(["reproduce", "--only", "B.eq1", "--out", str(tmp_path / "r")]) == 0
+    lines = capsys.readouterr().out.splitlines()    # in this process, as above
     doc = json.loads((tmp_path / "r" / "report.json").read_text())
     n = len(doc["claims"])     # B.eq1, B.eq10-B.eq19 and B.eq12/13.derivation
     assert n >= 10 and lines == console_lines(doc, tmp_path / "r")

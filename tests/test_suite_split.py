@@ -6,6 +6,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[1]
 #: where the full-run-only tests are: the notebooks, the browser tests, the book's tests
 PLACES = ["notebooks", "tests/browser", "tests/test_book.py"]
@@ -26,6 +28,9 @@ def test_plain_run_collects_no_notebook_browser_or_book_build_test():
         "tests/test_book.py::test_book_notebook_hides_figure_code_markers_and_a_panels_twin"]
 
 
+# full run only: a second pytest process collecting the notebooks under nbval (~20 s under
+# load); the loop keeps its own half above, and the full run is the one this test is about
+@pytest.mark.full
 def test_full_run_collects_them():
     items = _collected("--full")
     assert any(x.startswith("notebooks/") and ".ipynb::Cell" in x for x in items)
