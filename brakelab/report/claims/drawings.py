@@ -13,6 +13,13 @@ from __future__ import annotations
 
 import math
 
+from brakelab.data import load
+from brakelab.numeric import car as C
+from brakelab.numeric import disc_brake as DB
+from brakelab.numeric import drum_brake as DR
+from brakelab.plots import brake_schemes as BS
+from brakelab.plots import car_schemes as CS
+from brakelab.plots import drafting as d
 from brakelab.report.registry import Result, claim
 
 
@@ -20,7 +27,6 @@ def _judge(ctx, name, fig, syms=(), parts=(), dims=None, words=()):
     """Result for drawing ``fig``: ``syms`` (``"C_T*2"``: at least twice), ``parts`` and
     ``words`` (phrases of the paper's text) present, ``dims`` ``{name: length [mm]}``
     drawn to 1e-9 relative."""
-    from brakelab.plots import drafting as d
 
     tags = d.tags(fig)
     shown = " ".join(" ".join(d.texts(fig)).lower().split())   # line breaks as spaces
@@ -55,11 +61,9 @@ def _judge(ctx, name, fig, syms=(), parts=(), dims=None, words=()):
 
 @claim("A.fig1")
 def a_fig1(ctx):
-    from brakelab.numeric import car as C
-    from brakelab.plots import car_schemes as S
 
     p = C.parameters()
-    return _judge(ctx, "A_fig1", S.hydro_kinematic(p),
+    return _judge(ctx, "A_fig1", CS.hydro_kinematic(p),
                   syms=("P", "q", "omega_1", "omega_2", "C_{DR}", "C_U", "P_0", "beta V", "i",
                         "R_T", "R_r"),
                   words=("pump 1", "pump 2", "throttle", "accumulator", "tank", "relief valve",
@@ -70,11 +74,9 @@ def a_fig1(ctx):
 
 @claim("A.fig2")
 def a_fig2(ctx):
-    from brakelab.numeric import car as C
-    from brakelab.plots import car_schemes as S
 
     p = C.parameters()
-    return _judge(ctx, "A_fig2", S.differential_gear(p), syms=("R_T", "R_r", "i", "n_p", "q"),
+    return _judge(ctx, "A_fig2", CS.differential_gear(p), syms=("R_T", "R_r", "i", "n_p", "q"),
                   parts=("a", "b", "c", "d"),
                   dims={"R_T": 1e3 * p["R_T"], "R_r": 1e3 * p["R_r"]},
                   words=("driving roller", "driven roller", "parasitic", "working cylinder",
@@ -83,11 +85,9 @@ def a_fig2(ctx):
 
 @claim("A.fig3")
 def a_fig3(ctx):
-    from brakelab.numeric import car as C
-    from brakelab.plots import car_schemes as S
 
     p = C.parameters()
-    return _judge(ctx, "A_fig3", S.calculation_scheme(p),
+    return _judge(ctx, "A_fig3", CS.calculation_scheme(p),
                   syms=("m_1", "m_2", "m_3", "C_T*2", "X_1", "X_2", "X_3", "F_B", "F_T*2",
                         "F_CT*2"),
                   words=(f"m_1 = {p['m1']:g} kg", f"m_3 = {p['m3']:.4g} kg",
@@ -96,14 +96,10 @@ def a_fig3(ctx):
 
 @claim("B.fig2")
 def b_fig2(ctx):
-    from brakelab.data import load
-    from brakelab.numeric import disc_brake as DB
-    from brakelab.numeric import drum_brake as DR
-    from brakelab.plots import brake_schemes as S
 
     p = DB.case("table5")
     ang = load("paper_B/table1.toml")["45K"]["wrap_angle"]["value"]
-    fig = S.pad_annulus(p["R_o"], p["R_i"], p["D_disc"] / 2, math.radians(ang),
+    fig = BS.pad_annulus(p["R_o"], p["R_i"], p["D_disc"] / 2, math.radians(ang),
                         R_d_drum=DR.case("table4")["R_d"])
     return _judge(ctx, "B_fig2", fig, syms=("R_o", "R_i", "R_d", "theta_1", "theta_2", "R_ave"),
                   dims={"R_o": 1e3 * p["R_o"], "R_i": 1e3 * p["R_i"],
@@ -113,33 +109,27 @@ def b_fig2(ctx):
 
 @claim("B.fig3")
 def b_fig3(ctx):
-    from brakelab.numeric import drum_brake as DR
-    from brakelab.plots import brake_schemes as S
 
     p = DR.case("table4")
-    return _judge(ctx, "B_fig3", S.tkt300_construction(p), parts=tuple(S.TKT300_PARTS),
+    return _judge(ctx, "B_fig3", BS.tkt300_construction(p), parts=tuple(BS.TKT300_PARTS),
                   dims={"R_d": 1e3 * p["R_d"], "h_s": 1e3 * p["h_s"], "H": 1e3 * p["H"]},
-                  words=tuple(S.TKT300_PARTS.values()))
+                  words=tuple(BS.TKT300_PARTS.values()))
 
 
 @claim("B.fig4")
 def b_fig4(ctx):
-    from brakelab.numeric import disc_brake as DB
-    from brakelab.plots import brake_schemes as S
 
     p = DB.case("table5")
-    return _judge(ctx, "B_fig4", S.sime45k_construction(p), parts=tuple(S.SIME45K_PARTS),
+    return _judge(ctx, "B_fig4", BS.sime45k_construction(p), parts=tuple(BS.SIME45K_PARTS),
                   dims={"h_p": 1e3 * p["h_p"], "H_p": 1e3 * p["H_p"],
                         "R_o-R_i": 1e3 * (p["R_o"] - p["R_i"])},
-                  words=tuple(S.SIME45K_PARTS.values()))
+                  words=tuple(BS.SIME45K_PARTS.values()))
 
 
 @claim("B.fig5")
 def b_fig5(ctx):
-    from brakelab.numeric import drum_brake as DR
-    from brakelab.plots import brake_schemes as S
 
-    fig = S.parallel_primitives(DR.case("table4"))
+    fig = BS.parallel_primitives(DR.case("table4"))
     return _judge(ctx, "B_fig5", fig, syms=("Plane01", "Plane02", "theta_1", "theta_2"),
                   parts=(1, 2, 3, 4),
                   words=("axis of rotation of the shoe", "axis of rotation of the drum",
@@ -148,11 +138,9 @@ def b_fig5(ctx):
 
 @claim("B.fig6")
 def b_fig6(ctx):
-    from brakelab.numeric import drum_brake as DR
-    from brakelab.plots import brake_schemes as S
 
     p = DR.case("table4")
-    return _judge(ctx, "B_fig6", S.simulation_elements(p),
+    return _judge(ctx, "B_fig6", BS.simulation_elements(p),
                   syms=("k_s", "F*2", "STEP", "T_R", "omega", "F_n*2", "mu F_n*2", "lambda"),
                   parts=(1, 2, 3), dims={"lambda": 10 * 1e3 * p["gap"]},
                   words=("Eq. (17)", "Eq. 14"))
