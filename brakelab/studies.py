@@ -31,7 +31,17 @@ from pathlib import Path
 
 import numpy as np
 
+from brakelab import progress as _progress
+from brakelab.data import data_path
 from brakelab.errors import DataFileError, ParameterError
+from brakelab.jsonio import atomic_write_bytes, atomic_write_text, dumps
+from brakelab.output import study_text
+from brakelab.params import ParamSpec, convert, option_type, read_toml, read_value
+from brakelab.progress import add_arguments
+
+# the imports left inside functions are lazy on purpose: brakelab.cli imports this module
+# to build its parser, so the models (numeric/, and numba behind them), scipy.stats,
+# matplotlib and dask's distributed load only in the command that runs them
 
 #: samples per task at most: a TKT-300 sample takes ~0.1 s, so a finished task (and the
 #: progress bar) moves about once a second
@@ -230,7 +240,6 @@ def run_study(model: Callable[[dict], dict], tolerances: Sequence[Tolerance], n:
         workers = max(1, sum(executor.nthreads().values()))
     chunk = chunk or max(1, min(CHUNK_MAX, math.ceil(n / (4 * workers))))
     chunks = [X[i:i + chunk] for i in range(0, n, chunk)]
-    from brakelab import progress as _progress
 
     bar = _progress.bar(n, "tolerance study", unit="sample", show=progress)
     results: list = []
@@ -343,9 +352,7 @@ def load_tolerances(path: str | Path | None = None) -> ToleranceSet:
     source, an unknown parameter or key, or a wrong unit raises ParameterError or
     DataFileError (one line).
     """
-    from brakelab.data import data_path
     from brakelab.numeric import drum_brake as D
-    from brakelab.params import ParamSpec, convert, read_toml, read_value
 
     p = Path(path) if path is not None else data_path(DRUM_TOLERANCES)
     raw = read_toml(p, "tolerance file")
@@ -511,7 +518,6 @@ STUDIES = {"drum-tolerance": "TKT-300 drum brake: Monte Carlo over gap, mu, run-
 
 def add_parser(sub) -> None:
     """Add the ``study`` subcommand to the ``brakelab`` parser's subparsers ``sub``."""
-    from brakelab.params import option_type
 
     s = sub.add_parser("study", help="a tolerance study (Monte Carlo), serial, on the local "
                        "cores or on a Dask cluster; the same result for the same seed")
@@ -533,7 +539,6 @@ def add_parser(sub) -> None:
     s.add_argument("--json", action="store_true", help="print the result as JSON")
     s.add_argument("--out", metavar="DIR", default=None,
                    help="write study.json, samples.csv and study.png/.svg there")
-    from brakelab.progress import add_arguments
 
     add_arguments(s)
     s.set_defaults(func=cmd_study)
@@ -696,7 +701,6 @@ def cmd_study(a) -> int:
     if a.json:
         print(_json({k: v for k, v in doc.items() if k not in ("samples", "outputs")}))
         return 0
-    from brakelab.output import study_text
 
     print(study_text(doc, a.name, where, ("Kd_max", "braking_time", "T_B_steady",
                                           "T_B_static"), _input_units(ts)))
@@ -729,7 +733,6 @@ def _write_outputs(out: Path, doc: dict, r, where: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from brakelab.jsonio import atomic_write_bytes, atomic_write_text
 
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -778,6 +781,5 @@ def summary_table(doc: dict, where: str) -> str:
 
 
 def _json(obj) -> str:
-    from brakelab.jsonio import dumps
 
     return dumps(obj, indent=1)
