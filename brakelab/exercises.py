@@ -25,9 +25,18 @@ and optionally a function naming the likely mistake for a wrong answer.
 
 from __future__ import annotations
 
+import decimal
 import math
+import numbers
 from collections.abc import Callable
 from dataclasses import dataclass
+
+from brakelab.output import unit_text
+from brakelab.params import parse_quantity_string
+from brakelab.units import UnitError, check_kind, parse_unit, quantity
+
+# the imports left inside functions are lazy on purpose: an answer imports the model it
+# computes with (numeric/, numba behind it, scipy.optimize) only when it is asked for
 
 #: every exercise, by ID
 REGISTRY: dict[str, Exercise] = {}
@@ -133,7 +142,6 @@ def is_pure(unit: str) -> bool:
 
 
 def _unit_words(unit: str) -> str:
-    from brakelab.output import unit_text
 
     return unit_text(unit) or "a pure number"
 
@@ -147,7 +155,6 @@ def _right_as(unit: str) -> str:
 
 
 def _kind(unit: str) -> str:
-    from brakelab.units import parse_unit
 
     dim = str(parse_unit(unit).dimensionality)
     return _KINDS.get(dim, f"a quantity in {_unit_words(unit)}")
@@ -163,8 +170,6 @@ def _real(x) -> float:
     """``x`` as a float if it is one real number of any type numpy or the standard library
     has (int, float, ``Fraction``, ``Decimal``, a numpy scalar or 0-d array); AnswerError
     in plain words otherwise (a bool, a complex number, an array of several, text)."""
-    import decimal
-    import numbers
 
     if hasattr(x, "ndim") and hasattr(x, "item") and getattr(x, "ndim", None) == 0:
         x = x.item()                          # a numpy scalar or 0-d array
@@ -199,7 +204,6 @@ def _read(answer, unit: str | None) -> tuple[float, str | None]:
         raise AnswerError(f"unit={_short_repr(unit)} is not a unit: give it as text, e.g. "
                           "unit='kN*m'")
     if isinstance(answer, str):
-        from brakelab.params import parse_quantity_string
 
         value, given = parse_quantity_string(answer)
         if isinstance(value, str):
@@ -213,7 +217,6 @@ def _read(answer, unit: str | None) -> tuple[float, str | None]:
 
 def _convert(value: float, given: str | None, target: str) -> float:
     """``value`` in ``given`` expressed in ``target``; AnswerError (plain words) if not."""
-    from brakelab.units import parse_unit, quantity
 
     tgt = "dimensionless" if target in ("", "1") else target
     if given is None:
@@ -223,7 +226,6 @@ def _convert(value: float, given: str | None, target: str) -> float:
     except Exception:  # noqa: BLE001 - any unit pint cannot read
         raise AnswerError(f"'{given}' is not a unit brakelab knows (write e.g. N*m, kN*m, "
                           "kgf*m, s, min, mm, m/s, km/h)") from None
-    from brakelab.units import UnitError, check_kind
 
     try:
         check_kind(given, tgt)
@@ -251,7 +253,6 @@ def _to_unit(answer, unit: str | None, target: str) -> float:
 
 def _same_unit(a: str, b: str) -> bool:
     """``kgf m``, ``kgf*m`` and ``m*kgf`` are one unit; an unreadable one is none."""
-    from brakelab.units import parse_unit
 
     try:
         return parse_unit(_clean_unit(a)) == parse_unit(_clean_unit(b))
@@ -271,7 +272,6 @@ def unit_slip(value: float, given: str | None, target: str, want: float,
     in ``target``. E.g. ``"8.6 min"`` where 8.6 s is right: the number is right, the
     unit is not.
     """
-    from brakelab.output import unit_text
 
     written = given or target
     for a, b, relation in SLIPS:
