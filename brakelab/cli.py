@@ -35,6 +35,7 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import subprocess
 import sys
 import traceback
 import warnings
@@ -51,7 +52,8 @@ from brakelab.errors import (
     ResultError,
 )
 from brakelab.jsonio import check_output_dir, check_output_file, dumps
-from brakelab.params import option_type
+from brakelab.params import load_params, option_type
+from brakelab.progress import ClaimProgress
 from brakelab.progress import add_arguments as add_progress_flags
 
 EXIT_CODES = ("exit status: 0 the command ran to the end; 1 only 'reproduce --check': a "
@@ -74,7 +76,6 @@ def cmd_reproduce(a) -> int:
     """Run every claim and write the report; exit 0 when it is written, whatever the
     claims' statuses; with ``--check`` exit 1 when a status or basis differs from the
     committed record (``--record`` rewrites it)."""
-    from brakelab.progress import ClaimProgress
     from brakelab.report import expected
     from brakelab.report.build import console_lines, write_report
     from brakelab.report.targets import targets
@@ -124,8 +125,6 @@ def cmd_reproduce(a) -> int:
 
 def _load_params(specs, defaults, params_file, sets):
     """The CLI's parameters: ``defaults``, a ``--params`` file, ``--set`` (checked)."""
-    from brakelab.params import load_params
-
     return load_params(specs, defaults, params_file, sets)
 
 
@@ -196,8 +195,6 @@ def cmd_models(a) -> int:
 
 
 def cmd_lab(a) -> int:
-    import subprocess
-
     from brakelab.classroom import lab_command, notebooks_dir, prepare_workspace
 
     ws = Path(a.dir)
@@ -231,14 +228,10 @@ def cmd_answers(a) -> int:
     from brakelab.exercises import REGISTRY, answer_key, for_chapter
 
     if a.chapter and not for_chapter(a.chapter):
-        from brakelab.errors import ParameterError
-
         chapters = sorted({e.chapter for e in REGISTRY.values()})
         raise ParameterError("--chapter", a.chapter, "", "one of " + ", ".join(chapters))
     rows = answer_key(a.chapter)
     if a.json:
-        from brakelab.jsonio import dumps
-
         print(dumps(rows))
         return 0
     for r in rows:
