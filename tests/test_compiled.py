@@ -130,6 +130,32 @@ def test_event_located_on_the_interpolant():
     assert y[1, -1] == pytest.approx(-w / 2, abs=1e-6)
 
 
+def _damped():
+    """q'' = -w**2 q - c u: another model of the same layout (not the oscillator's rhs)."""
+    t, q, u, w, c = sp.symbols("t q u w c")
+    return numeric_function([-(w**2) * q - c * u, sp.Integer(0)], [t, q, u, w, c], "damped",
+                            modules="math")
+
+
+def test_one_integrator_for_every_model():
+    # the Dormand-Prince loop is compiled once (one overload of the shared module), two
+    # models of different constants each bring only their own rhs; the damped one decays
+    # by exp(-c t / 2) (a shared loop that called the wrong rhs would not)
+    w, c = 7.0, 0.8
+    y0 = np.array([1.0, 0.0, 0.0, 0.0])
+    a = compiled.integrate(_oscillator(), 1, (w,), 0.0, y0, 2.0, 1e-10, np.full(4, 1e-12),
+                           0.05, 1, -1e9)
+    b = compiled.integrate(_damped(), 1, (w, c), 0.0, y0, 2.0, 1e-10, np.full(4, 1e-12),
+                           0.05, 1, -1e9)
+    assert len(compiled.integrator().integrate.overloads) == 1
+    assert np.max(np.abs(a[1][0] - np.cos(w * a[0]))) < 1e-7
+    wd = math.sqrt(w**2 - c**2 / 4)
+    exact = np.exp(-c * b[0] / 2) * (np.cos(wd * b[0]) + c / (2 * wd) * np.sin(wd * b[0]))
+    assert np.max(np.abs(b[1][0] - exact)) < 1e-7
+    mod = compiled._module(_damped(), 1, 2, None, None)
+    assert not hasattr(mod, "integrate")    # the variant's module holds no integrator
+
+
 @pytest.mark.parametrize("mod, name", [(D, "drum-brake"), (DB, "disc-brake")])
 def test_compiled_path_keeps_the_run_time_budget(monkeypatch, mod, name):
     # the compiled integrator counts steps, not evaluations: a budget of 600 evaluations

@@ -363,7 +363,8 @@ from brakelab.numeric import drum_brake_mbs as M
 r = M.simulate(M.case("table3"))
 G = M._generated(M.variant(r.params))
 mod = compiled._module(G["rhs"], G["nq"], len(G["params"]) + 5, G["nq"] + 1, G["nq"] + 6)
-miss = sum(sum(f.stats.cache_misses.values()) for f in (mod.integrate, mod.outputs))
+miss = sum(sum(f.stats.cache_misses.values())
+           for f in (compiled.integrator().integrate, mod.rhs, mod.outputs))
 print(json.dumps({"sympy": "sympy" in sys.modules, "misses": miss,
                   "method": r.info["method"], "t_B": r.metrics["braking_time"]}))
 """

@@ -7,11 +7,13 @@ time. Here the fused right-hand side that :mod:`brakelab.codegen` generated for 
 (``_fused()`` of :mod:`brakelab.numeric.drum_brake` / ``disc_brake``; the ``rhs`` of a
 variant of :mod:`brakelab.numeric.drum_brake_mbs`, whose work state is the integrated
 power of its non-potential forces and whose output forces are evaluated by the
-compiled ``outputs``) and an explicit
-Dormand-Prince 5(4) integrator are written into one module beside the generated code
+compiled ``outputs``) is written into a module beside the generated code
 (``<cache>/generated/compiled_*.py``, keyed by the generated source, this module and the
 numba version) and compiled by numba with its on-disk cache, so a warm process loads
-machine code instead of compiling it.
+machine code instead of compiling it; an explicit Dormand-Prince 5(4) integrator, one
+module for every model (``compiled_integrator_*.py``), takes that ``rhs`` as a
+first-class function: it is compiled once per cache folder, not once per model and
+variant (it was about half of a variant's compilation).
 
 The integrator is the one of scipy's ``RK45`` (the same tableau, the error norm
 ``rms(err / (atol + rtol max(|y|, |y_new|)))``, step factor ``0.9 err**(-1/5)`` within
@@ -49,7 +51,7 @@ STATUS = {0: "reached the end time", 1: "stopped by the event", -1: "step size t
 
 #: the right-hand side of a two-lever model: the works of friction (T_B omega) and of T_R
 _RHS_WORKS = '''
-@njit(cache=True)
+@njit(RHS_SIGNATURE, cache=True)
 def rhs(t, y, P, TR):
     r = core(t, {ys}, {ps})
     dy = np.empty({n})
@@ -75,7 +77,7 @@ def _args(y):
     return w
 
 
-@njit(cache=True)
+@njit(RHS_SIGNATURE, cache=True)
 def rhs(t, y, P, TR):
     w = _args(y)
     r = core(t, {ys_w}, {ps})
@@ -213,8 +215,9 @@ def _mean_sq(a, sc):
     return s / a.shape[0]
 
 
-@njit(cache=True)
-def integrate(t0, T, y0, P, TR, rtol, atol, max_step, ev_i, ev_level, max_steps, dense):
+@njit((RHS, float64, float64, float64[::1], float64[::1], float64, float64, float64[::1],
+       float64, int64, float64, int64, int64), cache=True)
+def integrate(rhs, t0, T, y0, P, TR, rtol, atol, max_step, ev_i, ev_level, max_steps, dense):
     n = y0.shape[0]
     cap = 4096
     ts = np.empty(cap)
@@ -315,9 +318,32 @@ def available() -> bool:
     return importlib.util.find_spec("numba") is not None
 
 
+#: the type of every model's ``rhs(t, y, P, TR)`` (time [s], state, the constants, the
+#: load torque [N*m]; the state derivatives): given explicitly, so numba compiles it when
+#: its module is imported (or loads it from its cache) and the one integrator of
+#: :func:`integrator_source` takes it as a first-class function
+RHS_TYPES = ("from numba import float64, int64, types",
+             "RHS_SIGNATURE = float64[::1](float64, float64[::1], float64[::1], float64)",
+             "RHS = types.FunctionType(RHS_SIGNATURE)")
+
+
+def integrator_source() -> str:
+    """The source of the integrator module: :data:`_INTEGRATOR`, with no model in it.
+
+    One module for every model: ``integrate(rhs, ...)`` calls the model's compiled
+    ``rhs`` through its address, so numba compiles the Dormand-Prince loop once per cache
+    folder (about half of what compiling a model's module took) and a new variant compiles
+    only its own right-hand side and outputs. The arithmetic is the same as with the
+    integrator compiled beside each model's ``rhs`` (a call, not an inlined body)."""
+    return "\n".join(['"""The Dormand-Prince integrator of brakelab.numeric.compiled; do not '
+                      'edit."""', f"FORMAT = {FORMAT!r}", "import numpy as np",
+                      "from numba import njit", *RHS_TYPES, _INTEGRATOR])
+
+
 def module_source(core, nq: int, n_extra: int, power: int | None = None,
                   n_out: int | None = None) -> str:
-    """The source of the compiled module: the fused function ``core`` and the integrator.
+    """The source of a model's compiled module: the fused function ``core`` and ``rhs``
+    (integrated by the shared :func:`integrator_source`).
 
     Without ``power``: ``core`` returns the ``nq`` accelerations and T_B, the states are
     ``2 nq + 2`` (positions, speeds, the work of T_B, work of T_R). With ``power`` (the
@@ -338,8 +364,8 @@ def module_source(core, nq: int, n_extra: int, power: int | None = None,
                                 w_f=2 * nq, power=power, n_out=n_out)
     return "\n".join([f'"""Compiled by brakelab.numeric.compiled from {core.__name__}; '
                       'do not edit."""', f"FORMAT = {FORMAT!r}", "import numpy as np",
-                      "from numba import njit", *sorted(imports), "", body,
-                      "core = njit(cache=True)(_core)", rhs, _INTEGRATOR])
+                      "from numba import njit", RHS_TYPES[0], RHS_TYPES[1], *sorted(imports),
+                      "", body, "core = njit(cache=True)(_core)", rhs])
 
 
 def file_name(core, key: str) -> str:
@@ -348,9 +374,20 @@ def file_name(core, key: str) -> str:
 
 @functools.cache
 def solver(core, nq: int, n_extra: int, power: int | None = None, n_out: int | None = None):
-    """The compiled ``integrate`` of the fused function ``core`` (written and imported
-    once per process; numba's cache keeps the machine code across processes)."""
-    return _module(core, nq, n_extra, power, n_out).integrate
+    """The compiled integrator bound to the ``rhs`` of the fused function ``core``
+    (``f(t0, T, y0, P, TR, rtol, atol, max_step, ev_i, ev_level, max_steps, dense)``;
+    each module written and imported once per process; numba's cache keeps the machine
+    code across processes)."""
+    return functools.partial(integrator().integrate, _module(core, nq, n_extra, power, n_out).rhs)
+
+
+@functools.cache
+def integrator():
+    """The module of :func:`integrator_source` (one per process, its machine code in
+    numba's cache)."""
+    src = integrator_source()
+    key = source_key(src, __file__)
+    return import_source(src, f"compiled_integrator_{key}", f"_brakelab_integrator_{key}")
 
 
 def outputs_function(core, nq: int, n_extra: int, power: int, n_out: int):
@@ -454,6 +491,7 @@ def integrate(core, nq, extra, T_R, y0, T, rtol, atol, max_step, ev_i, ev_level,
     in :data:`STATUS`. ``power``, ``n_out``: see :func:`module_source`.
     """
     f = solver(core, nq, len(extra), power, n_out)
-    return f(0.0, float(T), np.asarray(y0, float), np.asarray(extra, float), float(T_R),
-             float(rtol), np.asarray(atol, float), float(max_step), int(ev_i),
+    c = np.ascontiguousarray
+    return f(0.0, float(T), c(y0, float), c(extra, float), float(T_R), float(rtol),
+             c(atol, float), float(max_step), int(ev_i),
              float(ev_level), int(max_steps), int(dense))
