@@ -76,6 +76,8 @@ MAX_RATIO_TARGETS = [
     *[(f"bench_cold::test_variant_cold[{n}]", f"bench_cold::test_variant_warm[{n}]", 3.0,
        f"first run of a multibody variant ({n}), empty cache <= 3x the same command warm")
       for n in ("drum_n_c_4", "drum_bushings_off", "disc_levercam_off")],
+    ("bench_reproduce::test_reproduce_cold", "bench_reproduce::test_reproduce_warm", 10.0,
+     "brakelab reproduce, empty cache <= 10x the same command warm (issue 23)"),
     ("bench_startup::test_startup_brakelab", "bench_startup::test_startup_imports", 1.5,
      "brakelab simulate drum-brake --json <= 1.5x importing numpy + scipy + matplotlib"),
 ]

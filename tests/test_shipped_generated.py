@@ -5,6 +5,7 @@ its builder here gives the same values, names and functions (equal at random arg
 to rounding: the printed text depends on whether the derivation came from its pickle).
 Without these, a fresh install could load code that the sources no longer derive."""
 
+import importlib
 import importlib.util
 from pathlib import Path
 
@@ -33,6 +34,20 @@ def test_the_shipped_models_are_shipped():
                  "brakelab_numeric_disc_brake_mbs__generated",
                  "brakelab_numeric_car_generated"):
         assert stem in names, stem
+
+
+def test_the_variants_a_student_tries_first_are_shipped():
+    # tools/ship_generated.py's VARIANTS (one --set away from a multibody model's
+    # defaults): each has a current shipped file, so its first run derives nothing
+    spec = importlib.util.spec_from_file_location("ship_generated", TOOL)
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    assert ("brakelab.numeric.drum_brake_mbs", "_generated_variant",
+            ((True, 4, True), False)) in tool.VARIANTS
+    for module, name, args in tool.VARIANTS:
+        wrapper = getattr(importlib.import_module(module), name)
+        path = codegen.shipped_path(wrapper.__wrapped__, args)
+        assert path is not None and path.is_file(), (module, name, args)
 
 
 def _same(shipped, built, rng, where="RESULT"):

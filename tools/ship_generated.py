@@ -4,9 +4,12 @@
     BRAKELAB_CACHE=<that folder> .venv/bin/python tools/ship_generated.py
 
 Every call of brakelab's builders whose generated module the cache holds (what a cold
-reproduction, and anything else run in that cache, built) is shipped: its module copied
-under its shipped key (without the sympy and Python versions; built again first where the
-sources changed since); shipped files that are no longer current are removed.
+reproduction, and anything else run in that cache, built) is shipped, and so is every
+call of :data:`VARIANTS` (built here first if the cache lacks it: the multibody variants
+a student tries first, one switch away from the defaults, so that their first run derives
+nothing): its module copied under its shipped key (without the sympy and Python versions;
+built again first where the sources changed since); shipped files that are no longer
+current are removed.
 ``tests/test_shipped_generated.py`` re-derives each shipped file and compares.
 """
 
@@ -17,6 +20,41 @@ import sys
 from pathlib import Path
 
 from brakelab import codegen
+
+#: (module, builder, arguments) shipped besides what the cache holds: the multibody
+#: models' variants one ``--set`` away from their defaults that the report does not run.
+#: The drum (bushings, n_c, armature) at Table 4's defaults (on, 5, armature): another
+#: contact count 1-9 (9: the count of the data file's convergence note), the shoes without
+#: bushings; the disc (bushings, n_c, levercam, armature) at (on, 6, on, armature):
+#: without the lever-cam, without the bushings. Each costs a derivation here (seconds to a
+#: minute), none at run time.
+VARIANTS = (
+    *(("brakelab.numeric.drum_brake_mbs", "_generated_variant", ((True, n, True), False))
+      for n in range(1, 10) if n != 5),
+    ("brakelab.numeric.drum_brake_mbs", "_generated_variant", ((False, 5, True), False)),
+    ("brakelab.numeric.disc_brake_mbs", "_generated", ((True, 6, False, True),)),
+    ("brakelab.numeric.disc_brake_mbs", "_generated", ((False, 6, True, True),)),
+)
+
+
+def build_variants() -> None:
+    """Build every call of :data:`VARIANTS` that the cache lacks into the cache (derived,
+    not loaded from the shipped code: the scan below ships what the cache holds)."""
+    import os
+
+    old = os.environ.get("BRAKELAB_SHIPPED")
+    os.environ["BRAKELAB_SHIPPED"] = "off"
+    try:
+        for module, name, args in VARIANTS:
+            wrapper = getattr(importlib.import_module(module), name)
+            if not wrapper.path(*args).is_file():
+                wrapper(*args)
+                print(f"built {module}.{name}{args!r}")
+    finally:
+        if old is None:
+            os.environ.pop("BRAKELAB_SHIPPED")
+        else:
+            os.environ["BRAKELAB_SHIPPED"] = old
 
 
 def built_from(file: Path) -> tuple:
@@ -34,6 +72,7 @@ def main() -> int:
         print(f"no generated code in the cache folder {src}", file=sys.stderr)
         return 2
     codegen.SHIPPED.mkdir(exist_ok=True)
+    build_variants()
     keep, done = set(), set()
     for f in sorted(src.glob("brakelab_*.py")):
         builder, args = built_from(f)
