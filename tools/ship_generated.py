@@ -66,6 +66,18 @@ def built_from(file: Path) -> tuple:
     return getattr(wrapper, "__wrapped__", wrapper), args
 
 
+def current(file: Path) -> bool:
+    """Is the shipped ``file`` still what its builder's sources key? (A build loads such a
+    file instead of storing it in the cache, so the scan above does not see it: it is kept,
+    not removed.)"""
+    try:
+        builder, args = built_from(file)
+    except Exception:  # noqa: BLE001 - not a generated file, or its builder is gone
+        return False
+    ship = codegen.shipped_path(builder, args)
+    return ship is not None and ship.name == file.name
+
+
 def main() -> int:
     src = codegen.generated_dir()
     if src is None or not src.is_dir():
@@ -93,7 +105,7 @@ def main() -> int:
         keep.add(dest.name)
         print(f"shipped {dest.name}")
     for f in codegen.SHIPPED.glob("*.gen"):
-        if f.name not in keep:
+        if f.name not in keep and not current(f):
             f.unlink()
             print(f"removed {f.name}")
     return 0
