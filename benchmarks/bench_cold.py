@@ -36,12 +36,16 @@ def _run(cache, args):
 
 @pytest.fixture(scope="module")
 def filled(tmp_path_factory):
-    """{command: (its cache folder, what the cold run printed)}, the cold runs once each."""
+    """``filled(command)``: (its cache folder, what its cold run printed), the cold run made
+    once per command and only for the commands selected (``-k drum_n_c_4`` fills one)."""
     out = {}
-    for name, args in COMMANDS.items():
-        d = tmp_path_factory.mktemp(f"cache_{name}")
-        out[name] = (d, _run(d, args))
-    return out
+
+    def fill(name):
+        if name not in out:
+            d = tmp_path_factory.mktemp(f"cache_{name}")
+            out[name] = (d, _run(d, COMMANDS[name]))
+        return out[name]
+    return fill
 
 
 @pytest.mark.parametrize("name", list(COMMANDS))
@@ -56,7 +60,7 @@ def test_variant_cold(benchmark, name, tmp_path):
 
 @pytest.mark.parametrize("name", list(COMMANDS))
 def test_variant_warm(benchmark, name, filled):
-    cache, printed = filled[name]
+    cache, printed = filled(name)
     benchmark.group = "first run of a multibody variant"
     out = benchmark.pedantic(_run, (cache, COMMANDS[name]), rounds=2, iterations=1)
     assert out == printed
