@@ -27,10 +27,17 @@ from brakelab.report.build import md_text, run_claims
 from brakelab.report.targets import targets
 from brakelab.report.verdict import matrix
 
-#: the drum chapter: its equations, tables 3-4 (3-D model), Figs. 1, 7-12 (the drum's
-#: cases) and 15; the disc chapter: Table 5 (3-D model), Fig. 12 cases 2 and 4, Figs. 13,
-#: 14 and the run-out text
+#: the closed-form chapter: Eqs. (1)-(13), (18) and (19), the text's braking times and
+#: inertias, Tables 1-2 and the computational and experimental columns of Tables 3-5,
+#: Fig. 2; the drum chapter: its equations, tables 3-4 (3-D model), Figs. 1, 7-12 (the
+#: drum's cases) and 15; the disc chapter: Table 5 (3-D model), Fig. 12 cases 2 and 4,
+#: Figs. 13, 14 and the run-out text
 CHAPTER_CLAIMS = {
+    "B_closed_form": lambda tid: (
+        tid.startswith("B.eq") and tid != "B.eq17"
+        or tid in ("B.fig2", "B.table1", "B.table2")
+        or tid.startswith(("B.text.t_Bu", "B.text.J2"))
+        or tid.startswith(("B.table3.", "B.table4.", "B.table5.")) and "model3d" not in tid),
     "B_multibody_drum": lambda tid: (
         tid in ("B.eq17", "B.eq18", "B.fig1", "B.fig7", "B.fig10", "B.fig11", "B.fig15")
         or tid.startswith(("B.table3.", "B.table4.")) and "model3d" in tid
