@@ -584,9 +584,10 @@ def test_the_reading_matrix_lists_every_reading_with_its_choices():
     # no tolerance, no plausibility given: neither is judged
     assert [(x["within_tolerance"], x["plausible"]) for x in m] == [(None, None)] * 2
     lines = verdict.matrix_lines(rows)
-    assert lines[0].startswith("| claim | model | contact_stiffness | t_B_start |")
-    assert lines[0].endswith("| within tolerance | plausible set |")
-    assert "| K (primary) | two-lever |" in lines[2] and "-10.0 %" in lines[3]
+    assert lines[0] == ("| claim | reading | brakelab | error | within tolerance | "
+                        "plausible set |")   # narrow: the choices in one cell
+    assert "| K (primary) | model: two-lever; contact stiffness: " in lines[2]
+    assert "t_B start: " in lines[2] and "-10.0 %" in lines[3]
     # with the claim's tolerance and each reading's plausibility: a reading is shown
     # whether it passes or not, and whether its parameter set is plausible
     rows[0]["tolerance"] = 0.1

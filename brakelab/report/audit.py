@@ -18,14 +18,13 @@ named here), so a claim that adds one shows it at the chapter's next run.
 
 from __future__ import annotations
 
-import re
 import tempfile
 from pathlib import Path
 
 from brakelab.report import judge
 from brakelab.report.build import md_text, run_claims
 from brakelab.report.targets import targets
-from brakelab.report.verdict import matrix
+from brakelab.report.verdict import choice_name, matrix
 
 #: the closed-form chapter: Eqs. (1)-(13), (18) and (19), the text's braking times and
 #: inertias, Tables 1-2 and the computational and experimental columns of Tables 3-5,
@@ -130,12 +129,6 @@ def show(chapter: str, rows: list[dict] | None = None):
     return Markdown(holds_up(chapter, rows))
 
 
-def _choice_name(key: str) -> str:
-    """A choice's data name as words (``contact_stiffness`` -> ``contact stiffness``,
-    ``t_B_start`` -> ``t_B start``: an underscore before a word, not a subscript)."""
-    return re.sub(r"_(?=[a-z]{2})", " ", key)
-
-
 def _kd(x, unit: str, score) -> str:
     """A value with its unit; a dynamic coefficient with its overshoot K_d − 1 in brackets."""
     out = f"{_num(x)}{unit}"
@@ -151,7 +144,7 @@ def readings(chapter: str, rows: list[dict] | None = None) -> str:
     primary one in bold."""
     rows = rows_for(chapter) if rows is None else rows
     m = matrix(rows)
-    choices = ", ".join(f"*{_choice_name(k)}*" for k in judge.choice_values())
+    choices = ", ".join(f"*{choice_name(k)}*" for k in judge.choice_values())
     lines = [
         "Where paper B's text leaves a choice open (" + choices + "), brakelab does not "
         "pick the answer that agrees with the paper. Each combination of the open choices "
@@ -176,7 +169,7 @@ def readings(chapter: str, rows: list[dict] | None = None) -> str:
                   "| reading | brakelab | error |", "|---|---:|---:|"]
         for x in mine:
             err = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"
-            reading = "; ".join(f"{_choice_name(k)}: {md_text(x['choices'][k])}"
+            reading = "; ".join(f"{choice_name(k)}: {md_text(x['choices'][k])}"
                                 for k in keys if k in x["choices"])
             cells = [reading, _kd(x["value"], u, score.get(tid)), err]
             if x["primary"]:

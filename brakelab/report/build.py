@@ -483,7 +483,8 @@ def _write_markdown(rows: list[dict], path: Path, title: str,
     if grid:
         lines += ["## The reading matrix", "",
                   "Every reading of the claims whose text leaves a choice open (the model, "
-                  "the contact stiffness's unit, where t_B starts), the primary one by the "
+                  "the contact stiffness's unit, where t_B starts, the disc's arrangement, the "
+                  "thruster's law), the primary one by the "
                   "one criterion above; errors on the scored quantity.", ""] + grid
     details = []
     for paper, name in (("A", "Paper A — differential braking device"),

@@ -16,6 +16,7 @@ All take the report's rows (``report.json``'s ``claims``) and nothing else.
 
 from __future__ import annotations
 
+import re
 from fnmatch import fnmatchcase
 
 from brakelab.report.judge import rules
@@ -201,6 +202,12 @@ def console(summary: dict) -> list[str]:
             f"{v['qualitative']['total']})" for v in summary["verdicts"]]
 
 
+def choice_name(key: str) -> str:
+    """A choice's data name as words (``contact_stiffness`` -> ``contact stiffness``,
+    ``t_B_start`` -> ``t_B start``: an underscore before a word, not a subscript)."""
+    return re.sub(r"_(?=[a-z]{2})", " ", key)
+
+
 def matrix(rows: list[dict]) -> list[dict]:
     """The reading matrix: every reading of every claim whose readings name their choices,
     ``{"id", "paper", "choices", "value", "rel_error", "primary", "within_tolerance",
@@ -222,23 +229,22 @@ def matrix(rows: list[dict]) -> list[dict]:
 
 
 def matrix_lines(rows: list[dict], esc=str) -> list[str]:
-    """The reading matrix as one Markdown table (claim, choices, value, error, whether
-    inside the tolerance, whether the reading's parameter set is plausible)."""
+    """The reading matrix as one narrow Markdown table: the claim, its reading (the
+    choices it takes, ``choice: value``, in one cell: the claims name different choices),
+    the value, the error, whether inside the tolerance, whether the reading's parameter
+    set is plausible."""
     m = matrix(rows)
     if not m:
         return []
-    keys = list(dict.fromkeys(k for x in m for k in x["choices"]))
     yes = {True: "yes", False: "no", None: ""}
-    out = ["| claim | " + " | ".join(esc(k) for k in keys)
-           + " | brakelab | error | within tolerance | plausible set |",
-           "|---|" + "---|" * len(keys) + "---:|---:|---|---|"]
+    out = ["| claim | reading | brakelab | error | within tolerance | plausible set |",
+           "|---|---|---:|---:|---|---|"]
     for x in m:
         v = x["value"]
         v = f"{v:.4g}" if isinstance(v, int | float) else esc(str(v))
         e = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"
         star = " (primary)" if x["primary"] else ""
-        out.append(f"| {esc(x['id'])}{star} | "
-                   + " | ".join(esc(x["choices"].get(k, "")) for k in keys)
-                   + f" | {v} | {e} | {yes[x.get('within_tolerance')]} | "
-                   f"{yes[x.get('plausible')]} |")
+        reading = "; ".join(f"{choice_name(k)}: {c}" for k, c in x["choices"].items())
+        out.append(f"| {esc(x['id'])}{star} | {esc(reading)} | {v} | {e} | "
+                   f"{yes[x.get('within_tolerance')]} | {yes[x.get('plausible')]} |")
     return out + [""]

@@ -13,7 +13,6 @@ from brakelab.numeric import drum_brake_mbs as MB
 from brakelab.numeric import engagement as E
 from brakelab.plots import drum_brake as P
 from brakelab.report.paper_B_shared import (
-    TB_CRITERION,
     _audit,
     _closed_tb,
     _drum,
@@ -82,6 +81,15 @@ def _step_share(t, t2):
     return z * z * (3 - 2 * z)
 
 
+def _fig15_choices(model: str, start: str, law: str) -> dict:
+    """A Fig. 15 reading's choices (data/targets.toml [judge.readings.values]): the drum
+    model, where t_B starts, and the thruster's law."""
+    models = {"two-lever": "two-lever", "mbs": "with the paper's elements"}
+    laws = {"STEP": "STEP over the piston descent (Eq. 14)",
+            "piston": "piston at constant speed", "mbs piston": "multibody piston law"}
+    return {"model": models[model], "t_B_start": start, "thruster_law": laws[law]}
+
+
 def fig15_numbers(a, b) -> dict:
     """Fig. 15's numbers, as data, from the magnet run ``a`` and the thruster run ``b``
     (``_drum("fig15", actuator=...)``): times [s], increases [%], peak shoe friction [N],
@@ -131,17 +139,19 @@ def fig15(ctx):
             diagnosis="underdetermined",
             readings=[
                 dict(name="from first contact, STEP release", value=n["increase"],
-                     primary=True),
-                dict(name="from release, STEP release", value=n["increase_release"]),
+                     choices=_fig15_choices("two-lever", "first contact", "STEP")),
+                dict(name="from release, STEP release", value=n["increase_release"],
+                     choices=_fig15_choices("two-lever", "release", "STEP")),
                 dict(name="from first contact, piston at constant speed",
-                     value=n["increase_piston"]),
+                     value=n["increase_piston"],
+                     choices=_fig15_choices("two-lever", "first contact", "piston")),
                 dict(name="from release, multibody piston law (sigma_T fitted to this claim)",
-                     value=_mbs()["fig15_piston"]["increase_release"]),
+                     value=_mbs()["fig15_piston"]["increase_release"],
+                     choices=_fig15_choices("mbs", "release", "mbs piston")),
                 dict(name="from first contact, multibody piston law (same sigma_T)",
-                     value=_mbs()["fig15_piston"]["increase_contact"]),
+                     value=_mbs()["fig15_piston"]["increase_contact"],
+                     choices=_fig15_choices("mbs", "first contact", "mbs piston")),
             ],
-            criterion=TB_CRITERION + "; the thruster as paper B models its balancing forces "
-            "(a STEP function, Eq. (14), over the piston descent)",
             detail=text("B.fig15.braking_time_increase.detail",
                         t_stop_thruster=n["t_stop_thruster"], t_B_eq3=n["t_B_eq3"],
                         release=_fig15_release(a, b), piston=_piston_text()),
