@@ -25,7 +25,8 @@ def test_plain_run_collects_no_notebook_browser_or_book_build_test():
     # that read the built book go
     assert _collected() == [
         "tests/test_book.py::test_frame_set_writes_frames_manifest_and_html",
-        "tests/test_book.py::test_book_notebook_hides_figure_code_markers_and_a_panels_twin"]
+        "tests/test_book.py::test_book_notebook_hides_figure_code_markers_and_a_panels_twin",
+        "tests/test_book.py::test_a_picture_under_another_heading_is_not_a_panels_twin"]
 
 
 # full run only: a second pytest process collecting the notebooks under nbval (~20 s under
