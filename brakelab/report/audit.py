@@ -24,7 +24,7 @@ from pathlib import Path
 from brakelab.report import judge
 from brakelab.report.build import md_text, run_claims
 from brakelab.report.targets import targets
-from brakelab.report.verdict import choice_name, matrix
+from brakelab.report.verdict import choice_name, matrix, reading_label
 
 #: the closed-form chapter: Eqs. (1)-(13), (18) and (19), the text's braking times and
 #: inertias, Tables 1-2 and the computational and experimental columns of Tables 3-5,
@@ -169,8 +169,7 @@ def readings(chapter: str, rows: list[dict] | None = None) -> str:
                   "| reading | brakelab | error |", "|---|---:|---:|"]
         for x in mine:
             err = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"
-            reading = "; ".join(f"{choice_name(k)}: {md_text(x['choices'][k])}"
-                                for k in keys if k in x["choices"])
+            reading = reading_label(x["choices"], md_text, keys)
             cells = [reading, _kd(x["value"], u, score.get(tid)), err]
             if x["primary"]:
                 cells = [f"**{c}**" if c else c for c in cells]

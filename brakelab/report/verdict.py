@@ -208,6 +208,13 @@ def choice_name(key: str) -> str:
     return re.sub(r"_(?=[a-z]{2})", " ", key)
 
 
+def reading_label(choices: dict, esc=str, order=None) -> str:
+    """A reading's choices as one cell, ``choice: value; ...`` (in ``order`` of the choice
+    keys where given, else the reading's own)."""
+    keys = [k for k in order if k in choices] if order is not None else list(choices)
+    return "; ".join(f"{choice_name(k)}: {esc(choices[k])}" for k in keys)
+
+
 def matrix(rows: list[dict]) -> list[dict]:
     """The reading matrix: every reading of every claim whose readings name their choices,
     ``{"id", "paper", "choices", "value", "rel_error", "primary", "within_tolerance",
@@ -244,7 +251,6 @@ def matrix_lines(rows: list[dict], esc=str) -> list[str]:
         v = f"{v:.4g}" if isinstance(v, int | float) else esc(str(v))
         e = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"
         star = " (primary)" if x["primary"] else ""
-        reading = "; ".join(f"{choice_name(k)}: {c}" for k, c in x["choices"].items())
-        out.append(f"| {esc(x['id'])}{star} | {esc(reading)} | {v} | {e} | "
+        out.append(f"| {esc(x['id'])}{star} | {esc(reading_label(x['choices']))} | {v} | {e} | "
                    f"{yes[x.get('within_tolerance')]} | {yes[x.get('plausible')]} |")
     return out + [""]
