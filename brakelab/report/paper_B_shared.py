@@ -88,11 +88,6 @@ TB_DEF = (
 )
 
 
-#: how the primary t_B reading is chosen (stated before any comparison with the paper)
-TB_CRITERION = (
-    "from the first contact: paper B's t_B is that of Eq. (3), the time the braking torque "
-    "acts (Fig. 1 starts it at the torque's onset)"
-)
 #: which of the two TKT-300 models is primary (stated before any comparison with the paper)
 MODEL_CRITERION = (
     "primary: the model whose undeclared lever data are identified within physical bounds "
