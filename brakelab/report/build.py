@@ -45,6 +45,8 @@ def _readings(t: Target, r: Result) -> list[dict]:
             x["choices"] = dict(rd["choices"])
         if "plausible" in rd:
             x["plausible"] = bool(rd["plausible"])
+        if "passes" in rd:   # a claim that states its own criterion: it, under the reading
+            x["passes"] = bool(rd["passes"])
         out.append(x)
     return out
 

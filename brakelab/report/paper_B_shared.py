@@ -33,6 +33,7 @@ import numpy as np
 from brakelab.numeric import disc_brake as DB
 from brakelab.numeric import drum_brake as DR
 from brakelab.numeric.closed_form import braking_time
+from brakelab.report import judge
 from brakelab.reproduction import contact_si_evidence as SE
 from brakelab.reproduction import disc_mbs_evidence as DE
 from brakelab.reproduction import drum_energy_audit as EA
@@ -94,10 +95,16 @@ MODEL_CRITERION = (
     "from the declared identification claims (the two-lever model, from Fig. 8); the "
     "multibody model's identification ends at its bounds"
 )
-MBS_READING = "with the paper's elements (drum-brake-mbs)"
-#: the two readings of the printed contact stiffness (data/targets.toml [judge.readings])
-PRINTED_K = "1.1e5 N/mm^1.5 (printed, p in mm)"
-SI_K = "1.1e8 N/m^1.5 (SI)"
+#: the readings' choice values, said once in data/targets.toml [judge.readings.values]
+#: and indexed here (a list of another length there fails at import): the models (the
+#: TKT-300's two, the SIME 45K's two), the two readings of the printed contact stiffness,
+#: where t_B starts, Fig. 13's two arrangements, Fig. 15's three thruster laws
+TWO_LEVER, MBS, LUMPED, REBUILT = judge.choice_values()["model"]
+PRINTED_K, SI_K = judge.choice_values()["contact_stiffness"]
+FIRST_CONTACT, RELEASE = judge.choice_values()["t_B_start"]
+TEXT_ARR, OTHER_ARR = judge.choice_values()["arrangement"]
+STEP_LAW, PISTON_LAW, MBS_PISTON_LAW = judge.choice_values()["thruster_law"]
+MBS_READING = MBS + " (drum-brake-mbs)"
 
 
 @functools.cache
@@ -128,7 +135,6 @@ def _si_text(cid, si) -> str:
     """The SI reading of k in words, for a TKT-300 claim: both models' values under it
     (``si``: the two-lever one), their errors on the scored quantity, and why the reading
     is not primary (its parameter set fails the plausibility criterion)."""
-    from brakelab.report import judge
     from brakelab.report.targets import targets
 
     t = targets()[cid]
@@ -152,22 +158,31 @@ def _si_text(cid, si) -> str:
             f"{si:.4g}{err(si)}; {why}. ")
 
 
+def _cells(values, label="", more=None):
+    """The four model x contact-stiffness readings of a TKT-300 claim: ``values`` the
+    claim's value under (two-lever, printed k), (two-lever, SI k), (the paper's elements,
+    printed k), (the paper's elements, SI k), each SI cell on the reading's own lever
+    values (data/tkt300.toml [alternatives.contact_si]; one set for both models, judged by
+    the plausibility criterion); ``label`` ends each reading's name; ``more``: four dicts
+    of further fields (a claim that states its own criterion: ``passes``, its
+    ``rel_error``; a ``name`` of its own)."""
+    rows = (("two-lever model (drum-brake)", TWO_LEVER, PRINTED_K),
+            ("two-lever model, k in SI (its own lever values)", TWO_LEVER, SI_K),
+            (MBS_READING, MBS, PRINTED_K),
+            (MBS_READING + ", k in SI (its own lever values)", MBS, SI_K))
+    more = more or [{}] * len(rows)
+    return [{**dict(name=name + label, value=v, choices=_choice(model, k=k),
+                    plausible=_plausible(k == SI_K)), **extra}
+            for (name, model, k), v, extra in zip(rows, values, more, strict=True)]
+
+
 def _kd_readings(value, cid, si):
-    """A TKT-300 K_d claim's readings, model x contact stiffness: the two-lever model
-    (``value``) and the model with the paper's elements, each with the printed k and with
-    its SI reading (``si``: the two-lever value; data/tkt300.toml
+    """A TKT-300 claim's readings, model x contact stiffness, where both multibody
+    evidences hold its value under ``cid`` (a K_d; a T_B or F_N of Tables 3, 4): the
+    two-lever model (``value``) and the model with the paper's elements, each with the
+    printed k and with its SI reading (``si``: the two-lever value; data/tkt300.toml
     [alternatives.contact_si], its own lever values, for both models)."""
-    return [
-        dict(name="two-lever model (drum-brake)", value=value,
-             choices=_choice("two-lever"), plausible=_plausible(False)),
-        dict(name="two-lever model, k in SI (its own lever values)", value=si,
-             choices=_choice("two-lever", k=SI_K), plausible=_plausible(True)),
-        dict(name=MBS_READING, value=_mbs()["claims"][cid],
-             choices=_choice("with the paper's elements"), plausible=_plausible(False)),
-        dict(name=MBS_READING + ", k in SI (its own lever values)",
-             value=_mbs_si()["claims"][cid],
-             choices=_choice("with the paper's elements", k=SI_K), plausible=_plausible(True)),
-    ]
+    return _cells((value, si, _mbs()["claims"][cid], _mbs_si()["claims"][cid]))
 
 
 def _ablation_text():
@@ -296,18 +311,16 @@ def _tb_matrix(m, cid, si_m):
     metrics under [alternatives.contact_si]), from the first contact."""
     return [
         dict(name="two-lever, from first contact", value=m["braking_time"],
-             choices=_choice("two-lever", "first contact"), plausible=_plausible(False)),
+             choices=_choice(TWO_LEVER, FIRST_CONTACT), plausible=_plausible(False)),
         dict(name="two-lever, from release", value=m["t_stop"],
-             choices=_choice("two-lever", "release"), plausible=_plausible(False)),
+             choices=_choice(TWO_LEVER, RELEASE), plausible=_plausible(False)),
         dict(name="two-lever, k in SI, from first contact", value=si_m["braking_time"],
-             choices=_choice("two-lever", "first contact", k=SI_K), plausible=_plausible(True)),
+             choices=_choice(TWO_LEVER, FIRST_CONTACT, k=SI_K), plausible=_plausible(True)),
         dict(name=MBS_READING + ", from first contact", value=_mbs()["claims"][cid],
-             choices=_choice("with the paper's elements", "first contact"),
-             plausible=_plausible(False)),
+             choices=_choice(MBS, FIRST_CONTACT), plausible=_plausible(False)),
         dict(name=MBS_READING + ", k in SI, from first contact",
              value=_mbs_si()["claims"][cid],
-             choices=_choice("with the paper's elements", "first contact", k=SI_K),
-             plausible=_plausible(True)),
+             choices=_choice(MBS, FIRST_CONTACT, k=SI_K), plausible=_plausible(True)),
     ]
 
 
@@ -346,7 +359,7 @@ def _energy_audits():
 
 def _energy_audit_text(model: str) -> str:
     """The energy audit written apart from the equations (brakelab.numeric.energy_audit)
-    for the drum model ``model`` ("two-lever" or "with the paper's elements"): what it
+    for the drum model ``model`` (:data:`TWO_LEVER` or :data:`MBS`): what it
     checks, what not, its residuals."""
     rows = [r for r in _energy_audits() if r["model"] == model]
     runs = ", ".join(f"{r['case']} over {r['t_end']:g} s {r['residual']:.0e}" for r in rows)
@@ -393,13 +406,13 @@ def _disc_readings(value, cid, si, name="lumped model (disc-brake)", **more):
     (``value``; ``si``: its value under the SI reading of k) and the rebuilt SIME 45K,
     each with the printed k and its SI reading; ``more``: further choices, the same for
     all four."""
-    return [dict(name=name, value=value, choices=_disc_choice("lumped", **more)),
+    return [dict(name=name, value=value, choices=_disc_choice(LUMPED, **more)),
             dict(name=name + ", k in SI", value=si,
-                 choices=_disc_choice("lumped", SI_K, **more)),
+                 choices=_disc_choice(LUMPED, SI_K, **more)),
             dict(name=DISC_MBS_READING, value=_dmbs()["claims"][cid],
-                 choices=_disc_choice("rebuilt SIME 45K", **more)),
+                 choices=_disc_choice(REBUILT, **more)),
             dict(name=DISC_MBS_READING + ", k in SI", value=_dmbs_si()["claims"][cid],
-                 choices=_disc_choice("rebuilt SIME 45K", SI_K, **more))]
+                 choices=_disc_choice(REBUILT, SI_K, **more))]
 
 
 def _disc_si():

@@ -219,15 +219,18 @@ def matrix(rows: list[dict]) -> list[dict]:
     """The reading matrix: every reading of every claim whose readings name their choices,
     ``{"id", "paper", "choices", "value", "rel_error", "primary", "within_tolerance",
     "plausible"}``: ``within_tolerance`` whether the reading's error on the scored quantity
-    is inside the claim's tolerance (None: not a number), ``plausible`` whether its
-    parameter set passes the plausibility criterion (None: not judged)."""
+    is inside the claim's tolerance, for a claim that states its own criterion (a curve,
+    a direction) whether that criterion holds under the reading (its ``passes``; None:
+    neither), ``plausible`` whether its parameter set passes the plausibility criterion
+    (None: not judged)."""
     out = []
     for r in rows:
         tol = r.get("tolerance")
         for rd in r.get("readings", []):
             if "choices" in rd:
                 e = rd["rel_error"]
-                within = (None if e is None or not isinstance(tol, int | float)
+                within = (rd["passes"] if "passes" in rd
+                          else None if e is None or not isinstance(tol, int | float)
                           else abs(e) <= tol)
                 out.append({"id": r["id"], "paper": r["paper"], "choices": rd["choices"],
                             "value": rd["value"], "rel_error": e, "primary": rd["primary"],

@@ -28,6 +28,8 @@ from brakelab.numeric import drum_brake as D2
 from brakelab.numeric import plausibility as P
 from brakelab.reproduction import drum_mbs_runs as MR
 from brakelab.reproduction.disc_mbs_evidence import disc_claims
+from brakelab.reproduction.drum_mbs_evidence import fig9_scan
+from brakelab.reproduction.fig15_piston import fig15_piston
 
 #: the name of the reading's table in data/tkt300.toml [alternatives]
 READING = "contact_si"
@@ -54,15 +56,19 @@ def drum_plausibility(**values) -> dict:
             "checks": {k: (x.value, x.lo, x.hi, x.unit) for k, x in c.items()}}
 
 
-@results   # heavy: 12 multibody runs (the contact under this reading is 32 x softer)
+@results   # heavy: 19 multibody runs (the contact under this reading is 32 x softer)
 def drum_evidence() -> dict:
     """The multibody TKT-300's values under this reading, keyed by claim ID (as
     ``drum_mbs_evidence.evidence()['claims']``: K_d per shoe of Figs. 8, 9 at 1.25 mm;
     the braking torque's K_d of Figs. 10-12, worst of :data:`MR.PHASES` for 10 and 11;
-    t_B from the first contact for Tables 3, 4); ``t_contact`` of Table 4 [s]."""
+    t_B from the first contact, T_B and F_N for Tables 3, 4); ``t_contact`` of Table 4
+    [s]; ``fig9_scan``: K_d against the gap (``drum_mbs_evidence.fig9_scan``);
+    ``fig15_piston``: Fig. 15 with the piston law (``fig15_piston.fig15_piston``, the
+    stored ``sigma_T``)."""
     kw = drum_values()
     r4 = MR.run("table4", 0.35, **kw)
     t4 = MR.run("table4", **kw)
+    r3 = MR.run("table3", **kw)
     claims = {
         "B.fig8.Kd_magnet_lever": r4.metrics["Kd"]["lever1"],
         "B.fig8.Kd_other_lever": r4.metrics["Kd"]["lever2"],
@@ -71,10 +77,16 @@ def drum_evidence() -> dict:
         "B.fig11.Kd_oval": MR.surface_kd("fig11", "ovality", **kw),
         "B.fig12.Kd_case1": MR.run("fig12_case1", 0.35, **kw).metrics["Kd_torque"],
         "B.fig12.Kd_case3": MR.run("fig12_case3", 0.35, **kw).metrics["Kd_torque"],
-        "B.table3.t_B.model3d": MR.run("table3", **kw).metrics["braking_time"],
+        "B.table3.t_B.model3d": r3.metrics["braking_time"],
+        "B.table3.T_B.model3d": r3.metrics["T_B_steady"],
+        "B.table3.F_N.model3d": r3.metrics["N_mean_steady"],
         "B.table4.t_B.model3d": t4.metrics["braking_time"],
+        "B.table4.T_B.model3d": t4.metrics["T_B_steady"],
     }
-    return dict(claims=claims, t_contact=t4.metrics["t_contact"])
+    f15 = fig15_piston(**kw)
+    return dict(claims=claims, t_contact=t4.metrics["t_contact"], fig9_scan=fig9_scan(**kw),
+                fig15_piston={k: (list(v) if isinstance(v, tuple) else v)
+                              for k, v in f15.items()})
 
 
 @results   # heavy: 2 Radau runs and Fig. 14's 6 positioned runs

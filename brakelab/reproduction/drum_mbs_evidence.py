@@ -11,7 +11,7 @@ from brakelab.cache import results
 from brakelab.numeric.drum_brake_mbs import (
     case,
 )
-from brakelab.reproduction.drum_mbs_ablation import ablation
+from brakelab.reproduction.drum_mbs_ablation import ABLATION_STEPS, ablation
 from brakelab.reproduction.drum_mbs_identify import (
     IDENTIFIED,
     _residuals,
@@ -62,6 +62,31 @@ def drum_claims(**kw) -> dict:
     }
     return out
 
+#: the gaps of Fig. 9's scored property (``B.fig9.monotonic``: the paper's gaps 0.6, 0.75,
+#: 1.0, 1.3 mm and 0.3 mm below them, for the slope under 0.6 mm) [m]
+FIG9_SCAN_GAPS = (0.3e-3, 0.6e-3, 0.75e-3, 1.0e-3, 1.3e-3)
+
+
+def _ablation_is_this_model() -> bool:
+    """Whether the ablation's last step runs this model with its own values (its K_d at a
+    gap is then this model's, and is reused by :func:`fig9_scan`)."""
+    last = dict(ABLATION_STEPS[-1][1])
+    n_c = case("fig9")["n_c"]
+    last = {k: (n_c if (k == "n_c" and v is None) else v) for k, v in last.items()}
+    return case("fig9", **last).values == case("fig9").values
+
+
+def fig9_scan(known=None, **kw) -> dict:
+    """K_d (larger shoe) at each gap of :data:`FIG9_SCAN_GAPS` [m] (Fig. 9 inputs, 0.35 s
+    runs, ``kw`` on top): ``{gap: K_d}``. ``known``: K_d already computed for this model
+    with the same ``kw`` (``{gap: K_d}``, e.g. the ablation's last row), taken as they
+    are; the other gaps are run."""
+    known = known or {}
+    return {float(g): (known[float(g)] if float(g) in known
+                       else run("fig9", 0.35, gap=float(g), **kw).metrics["Kd_max"])
+            for g in FIG9_SCAN_GAPS}
+
+
 #: the missed claims :func:`evidence` asks :func:`what_it_takes` about, with the inputs
 #: (Figs. 10, 11 left out: their 3-phase scans cost most and the two-lever model's surface
 #: bound covers them; the rise time, outside its stated range for both, left out)
@@ -77,8 +102,10 @@ EVIDENCE_MISSED = (
 def evidence(missed=EVIDENCE_MISSED) -> dict:
     """What the report quotes of this model, in plain numbers (picklable).
 
-    ``claims``: the K_d and t_B values of :func:`drum_claims` (Figs. 8-12, Tables 3, 4;
-    not Fig. 15's); ``ablation``: :func:`ablation` (gaps in m);
+    ``claims``: the K_d, t_B, T_B and F_N values of :func:`drum_claims` (Figs. 8-12,
+    Tables 3, 4; not Fig. 15's); ``ablation``: :func:`ablation` (gaps in m);
+    ``fig9_scan``: :func:`fig9_scan` (the ablation's last row reused where it is this
+    model);
     ``identification``: the declared claims' targets (target, lo, hi) and this model's
     values at the stored ``m_L``, ``h_M``, ``m_a`` with their :data:`IDENTIFIED` bounds;
     ``what_it_takes``: :func:`what_it_takes` of each ``(claim, inputs)`` of ``missed``
@@ -106,6 +133,8 @@ def evidence(missed=EVIDENCE_MISSED) -> dict:
     wit = [{k: v for k, v in r.items() if k != "scan"}
            for cid, ins in missed for r in what_it_takes(claims=(cid,), inputs=ins)]
     r4 = run("table4", 0.35)
+    r3, t4 = run("table3"), run("table4")
+    ab = ablation()
     claims = {
         "B.fig8.Kd_magnet_lever": r4.metrics["Kd"]["lever1"],
         "B.fig8.Kd_other_lever": r4.metrics["Kd"]["lever2"],
@@ -114,10 +143,15 @@ def evidence(missed=EVIDENCE_MISSED) -> dict:
         "B.fig11.Kd_oval": surface_kd("fig11", "ovality"),
         "B.fig12.Kd_case1": run("fig12_case1", 0.35).metrics["Kd_torque"],
         "B.fig12.Kd_case3": run("fig12_case3", 0.35).metrics["Kd_torque"],
-        "B.table3.t_B.model3d": run("table3").metrics["braking_time"],
-        "B.table4.t_B.model3d": run("table4").metrics["braking_time"],
+        "B.table3.t_B.model3d": r3.metrics["braking_time"],
+        "B.table3.T_B.model3d": r3.metrics["T_B_steady"],
+        "B.table3.F_N.model3d": r3.metrics["N_mean_steady"],
+        "B.table4.t_B.model3d": t4.metrics["braking_time"],
+        "B.table4.T_B.model3d": t4.metrics["T_B_steady"],
     }
     f15 = fig15_piston()
-    return dict(claims=claims, ablation=ablation(), identification=ident, what_it_takes=wit,
+    scan = fig9_scan(known=ab[-1]["Kd"] if _ablation_is_this_model() else None)
+    return dict(claims=claims, ablation=ab, identification=ident, what_it_takes=wit,
+                fig9_scan=scan,
                 fig15_piston={k: (list(v) if isinstance(v, tuple) else v)
                               for k, v in f15.items()})

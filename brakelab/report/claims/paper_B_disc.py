@@ -13,8 +13,14 @@ from brakelab.numeric import engagement as E
 from brakelab.plots import disc_brake as P
 from brakelab.report.paper_B_shared import (
     DISC_MBS_READING,
+    FIRST_CONTACT,
+    LUMPED,
+    OTHER_ARR,
     PHASES,
+    REBUILT,
+    RELEASE,
     SI_K,
+    TEXT_ARR,
     _audit,
     _closed_tb,
     _disc,
@@ -27,10 +33,6 @@ from brakelab.report.paper_B_shared import (
 )
 from brakelab.report.registry import Result, claim
 from brakelab.targets import paper_value
-
-#: the two readings of Fig. 13's arrangements (data/targets.toml [judge.readings])
-TEXT_ARR = "the text's (1 at 17 deg, 3 horizontal, two opposite)"
-OTHER_ARR = "the other (1 horizontal, 3 at 17 deg, two mirrored about the vertical)"
 
 
 # --- SIME 45K ----------------------------------------------------------------------
@@ -95,17 +97,16 @@ def table5(ctx):
             "derived",
             readings=[
                 dict(name="lumped, from first contact", value=n["t_B"],
-                     choices=_disc_choice("lumped", t_B_start="first contact")),
+                     choices=_disc_choice(LUMPED, t_B_start=FIRST_CONTACT)),
                 dict(name="lumped, from release", value=n["t_stop"],
-                     choices=_disc_choice("lumped", t_B_start="release")),
+                     choices=_disc_choice(LUMPED, t_B_start=RELEASE)),
                 dict(name="lumped, k in SI, from first contact", value=si["braking_time"],
-                     choices=_disc_choice("lumped", SI_K, t_B_start="first contact")),
+                     choices=_disc_choice(LUMPED, SI_K, t_B_start=FIRST_CONTACT)),
                 dict(name=DISC_MBS_READING + ", from first contact", value=n["t_B_mbs"],
-                     choices=_disc_choice("rebuilt SIME 45K", t_B_start="first contact")),
+                     choices=_disc_choice(REBUILT, t_B_start=FIRST_CONTACT)),
                 dict(name=DISC_MBS_READING + ", k in SI, from first contact",
                      value=_dmbs_si()["claims"]["B.table5.t_B.model3d"],
-                     choices=_disc_choice("rebuilt SIME 45K", SI_K,
-                                          t_B_start="first contact")),
+                     choices=_disc_choice(REBUILT, SI_K, t_B_start=FIRST_CONTACT)),
             ],
             null=eq3,
             detail=text("B.table5.t_B.model3d.detail", t_B_eq3=n["t_B_eq3"],
@@ -183,7 +184,7 @@ def fig13_14(ctx):
         the other arrangement (``other``: its value)."""
         return (_disc_readings(F[a], tid, F_si[a], arrangement=TEXT_ARR)
                 + [dict(name="lumped model, the other arrangement", value=other,
-                        choices=_disc_choice("lumped", arrangement=OTHER_ARR))])
+                        choices=_disc_choice(LUMPED, arrangement=OTHER_ARR))])
 
     # one caliper: the shaft carries both pads' friction forces, at least 2 F_B = T_set/R_e
     FB_static = 2 * runs["3"].static["F_static"]

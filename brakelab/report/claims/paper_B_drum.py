@@ -20,6 +20,7 @@ from brakelab.report.paper_B_shared import (
     _ablation_rows,
     _ablation_text,
     _audit,
+    _cells,
     _closed_tb,
     _convergence,
     _drum,
@@ -29,6 +30,7 @@ from brakelab.report.paper_B_shared import (
     _kd_readings,
     _lost,
     _mbs,
+    _mbs_si,
     _si_text,
     _tb_matrix,
     _wit,
@@ -110,14 +112,22 @@ def fig7_8(ctx):
         P.fig7(r, paper_value("B.table4.t_B.model3d"), paper_value("B.table4.T_B.model3d")),
     )
     f8 = ctx.figure("B_fig8", P.friction_forces(r, t_max=0.4))
-    ok7 = abs(n["t_B"] / paper_value("B.table4.t_B.model3d") - 1) < 0.1
+    cid = "B.table4.t_B.model3d"
+    # Fig. 7's readings: t_B and T_B of each model x k (the runs of Table 4's readings),
+    # judged by the claim's criterion, t_B within 10 % of the paper's
+    tb_T = ((n["t_B"], n["T_B"]), (si["braking_time"], si["T_B_steady"]),
+            *((e["claims"][cid], e["claims"]["B.table4.T_B.model3d"])
+              for e in (_mbs(), _mbs_si())))
+    err7 = [tb / paper_value(cid) - 1 for tb, _ in tb_T]
     return {
         "B.fig7": Result(
-            f"t_B = {n['t_B']:.3f} s, T_B = {n['T_B']:.1f} N m",
-            "pass" if ok7 else "fail",
+            None,
+            "pass" if abs(err7[0]) < 0.1 else "fail",
             text("B.fig7.note", audit=_audit(r)),
             "derived",
             f7,
+            readings=_cells([f"t_B = {tb:.3f} s, T_B = {T:.1f} N m" for tb, T in tb_T],
+                            more=[dict(rel_error=e, passes=abs(e) < 0.1) for e in err7]),
         ),
         "B.fig8": Result(
             f"K_d = {n['Kd_1']:.2f} / {n['Kd_2']:.2f}",
@@ -170,6 +180,7 @@ def fig7_8(ctx):
             None,
             text("B.table4.T_B.model3d.note", T_set=n["T_set"]),
             "input",
+            readings=_kd_readings(n["T_B"], "B.table4.T_B.model3d", si["T_B_steady"]),
         ),
     }
 
@@ -193,14 +204,59 @@ def _joint_fit():
     )
 
 
+#: Fig. 9's gaps [mm]: the paper's (its property is scored on them) and the scan's
+PAPER_GAPS = (0.6, 0.75, 1.0, 1.3)
+FIG9_GAPS = (0.3, 0.45, 0.6, 0.75, 0.9, 1.0, 1.15, 1.25, 1.3)
+
+
+def fig9_property(k: dict) -> dict:
+    """Fig. 9's scored property of a K_d scan ``k`` ({gap [mm]: K_d}, with 0.3 mm and the
+    paper's gaps): ``rises`` over the paper's gaps, the mean slopes [1/mm] from 0.6 to
+    1.3 mm (``above``) and from 0.3 to 0.6 mm (``below``), ``rapid`` (above > below), and
+    ``text``, the slopes in words."""
+    g = PAPER_GAPS
+    rises = all(k[a] < k[b] for a, b in zip(g, g[1:], strict=False))
+    lo_gap = min(k)
+    above = (k[g[-1]] - k[g[0]]) / (g[-1] - g[0])
+    below = (k[g[0]] - k[lo_gap]) / (g[0] - lo_gap)
+    return dict(rises=rises, rapid=above > below, above=above, below=below,
+                text=f"slope above {g[0]:g} mm {above:.2f}/mm, below {below:.2f}/mm")
+
+
+def _fig9_others(props) -> str:
+    """What the non-primary readings of the model x k matrix say of Fig. 9's property
+    (``props``: :func:`fig9_property` of the four scans, in :func:`_cells`' order)."""
+    names = ("", "the two-lever model under the SI reading of k",
+             "the model with the paper's elements (shoe bushings, contact over the wrap)",
+             "that model under the SI reading of k")
+    ok = [i for i in (1, 2, 3) if props[i]["rises"] and props[i]["rapid"]]
+    each = "; ".join(f"{names[i]}: {props[i]['text']}" for i in (1, 2, 3))
+    if not ok:
+        return ("No other reading of the model x contact-stiffness matrix rises rapidly "
+                f"either ({each}): the paper's elements do not give the paper's shape.")
+    return ("Of the other readings, " + " and ".join(names[i] for i in ok)
+            + f" rise{'s' if len(ok) == 1 else ''} rapidly above 0.6 mm ({each}).")
+
+
+def _mm(scan: dict) -> dict:
+    """A scan keyed by the gap in m as {gap [mm]: K_d}."""
+    return {round(1e3 * g, 6): v for g, v in scan.items()}
+
+
 @claim("B.fig9", "B.fig9.Kd_at_1.25mm", "B.fig9.monotonic")
 def fig9(ctx):
-    gaps = [0.3, 0.45, 0.6, 0.75, 0.9, 1.0, 1.15, 1.25, 1.3]
+    gaps = list(FIG9_GAPS)
     kd = [_drum("fig9", t_end=0.35, gap=g * 1e-3).metrics["Kd_max"] for g in gaps]
     k = dict(zip(gaps, kd, strict=False))
-    paper_gaps = [0.6, 0.75, 1.0, 1.3]
-    mono = all(k[a] < k[b] for a, b in zip(paper_gaps, paper_gaps[1:], strict=False))
-    rapid = (k[1.3] - k[0.6]) / 0.7 > (k[0.6] - k[0.3]) / 0.3
+    paper_gaps = list(PAPER_GAPS)
+    alt = DR.alternative()
+    # the scan under each model x k: the two-lever model's over the same gaps, the
+    # multibody model's over the property's (its evidences, K_d of the larger shoe)
+    scans = (k, {g: _drum("fig9", t_end=0.35, gap=g * 1e-3, **alt).metrics["Kd_max"]
+                 for g in gaps},
+             _mm(_mbs()["fig9_scan"]), _mm(_mbs_si()["fig9_scan"]))
+    props = [fig9_property(x) for x in scans]
+    mono, rapid = props[0]["rises"], props[0]["rapid"]
     figs = ctx.figure(
         "B_fig9", P.fig9(gaps, kd, 1.25, paper_value("B.fig9.Kd_at_1.25mm"), paper_gaps)
     )
@@ -209,7 +265,7 @@ def fig9(ctx):
     ab = ctx.table("drum_ablation", ["step", *(f"Kd_{1e3 * x:g}mm" for x in ab_gaps),
                                      "t_contact_s", "t_B_s", "energy_residual"], ab_rows)
     w = _wit("B.fig9.Kd_at_1.25mm", "k")
-    si = _drum("fig9", t_end=0.35, gap=1.25e-3, **DR.alternative()).metrics["Kd_max"]
+    si = scans[1][1.25]
     three_k = (
         f"The paper prints k; only its unit is ambiguous. With its SI reading the two-lever "
         f"model gives {si:.3f}; with the paper's elements this value needs k = "
@@ -228,6 +284,8 @@ def fig9(ctx):
             "rises at the paper's gaps 0.6 < 0.75 < 1.0 < 1.3 mm.",
             "predicted",
             figs,
+            readings=_cells([[round(v, 3) for v in x.values()] for x in scans],
+                            more=[dict(passes=p["rises"]) for p in props]),
             null={"name": "a closing without impact (K_d = 1 at every gap: no rise)",
                   "value": 1.0, "passes": False},
         ),
@@ -260,18 +318,18 @@ def fig9(ctx):
             "unexplained by any stated input.",
         ),
         "B.fig9.monotonic": Result(
-            f"slope above 0.6 mm {(k[1.3] - k[0.6]) / 0.7:.2f}/mm, below "
-            f"{(k[0.6] - k[0.3]) / 0.3:.2f}/mm",
+            None,
             "pass" if (mono and rapid) else "fail",
             "criterion: K_d increases over the paper's gaps and its mean slope "
             "from 0.6 to 1.3 mm exceeds that from 0.3 to 0.6 mm (the evidence of B.fig9)."
             + ("" if (mono and rapid) else
                " With the traced lever data the primary two-lever model rises about "
-               "linearly in the gap, not rapidly above 0.6 mm; it lacks the paper's shoe "
-               "bushings and contact over the wrap, and the multibody model that has them "
-               "is run at 1.25 mm only (B.fig9.Kd_at_1.25mm), not over the gaps."),
+               "linearly in the gap, not rapidly above 0.6 mm (" + props[0]["text"] + "). "
+               + _fig9_others(props)),
             "predicted",
             diagnosis=None if (mono and rapid) else "model",
+            readings=_cells([p["text"] for p in props],
+                            more=[dict(passes=p["rises"] and p["rapid"]) for p in props]),
             null={"name": "a closing without impact (K_d = 1 at every gap: no rise)",
                   "value": 1.0, "passes": False},
         ),

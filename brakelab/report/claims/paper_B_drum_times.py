@@ -18,6 +18,7 @@ from brakelab.report.paper_B_shared import (
     _convergence,
     _drum,
     _energy_audit_text,
+    _kd_readings,
     _lost,
     _tb_matrix,
     _wit_text,
@@ -142,6 +143,8 @@ def table3(ctx):
     r = _drum("table3")
     n = table3_numbers(r)
     m = r.metrics
+    si = _drum("table3", **DR.alternative())     # the SI reading of k
+    si_n = table3_numbers(si)
 
     def text(key, **more):
         return fill("paper_B_drum", key, **more)
@@ -154,8 +157,7 @@ def table3(ctx):
                  contact_needed=n["contact_needed"]),
             "predicted",
             diagnosis="underdetermined",
-            readings=_tb_matrix(m, "B.table3.t_B.model3d",
-                                 _drum("table3", **DR.alternative()).metrics),
+            readings=_tb_matrix(m, "B.table3.t_B.model3d", si.metrics),
             detail=_table3_note(r, n["t_B_eq3"], n["T_mean"], n["paper_t_B"], n["paper_T_B"],
                                 n["T_needed"]) + ". "
             + _wit_text("B.table3.t_B.model3d") + _ablation_text() + " "
@@ -163,8 +165,10 @@ def table3(ctx):
         ),
         "B.table3.T_B.model3d": Result(
             n["T_B"], None, text("B.table3.T_B.model3d.note", T_set=n["T_set"]), "input",
+            readings=_kd_readings(n["T_B"], "B.table3.T_B.model3d", si_n["T_B"]),
         ),
         "B.table3.F_N.model3d": Result(
             n["F_N"], None, text("B.table3.F_N.model3d.note"), "derived",
+            readings=_kd_readings(n["F_N"], "B.table3.F_N.model3d", si_n["F_N"]),
         ),
     }

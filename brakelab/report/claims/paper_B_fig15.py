@@ -13,10 +13,21 @@ from brakelab.numeric import drum_brake_mbs as MB
 from brakelab.numeric import engagement as E
 from brakelab.plots import drum_brake as P
 from brakelab.report.paper_B_shared import (
+    FIRST_CONTACT,
+    MBS,
+    MBS_PISTON_LAW,
+    PISTON_LAW,
+    PRINTED_K,
+    RELEASE,
+    SI_K,
+    STEP_LAW,
+    TWO_LEVER,
     _audit,
     _closed_tb,
     _drum,
     _mbs,
+    _mbs_si,
+    _plausible,
 )
 from brakelab.report.registry import Result, claim
 from brakelab.targets import paper_value
@@ -81,13 +92,15 @@ def _step_share(t, t2):
     return z * z * (3 - 2 * z)
 
 
-def _fig15_choices(model: str, start: str, law: str) -> dict:
-    """A Fig. 15 reading's choices (data/targets.toml [judge.readings.values]): the drum
-    model, where t_B starts, and the thruster's law."""
-    models = {"two-lever": "two-lever", "mbs": "with the paper's elements"}
-    laws = {"STEP": "STEP over the piston descent (Eq. 14)",
-            "piston": "piston at constant speed", "mbs piston": "multibody piston law"}
-    return {"model": models[model], "t_B_start": start, "thruster_law": laws[law]}
+def _fig15_reading(name, value, model, start, law, k=PRINTED_K) -> dict:
+    """A Fig. 15 reading with its choices (data/targets.toml [judge.readings.values]):
+    the drum model, the contact stiffness's reading (its SI one on its own lever values,
+    data/tkt300.toml [alternatives.contact_si], judged by the plausibility criterion),
+    where t_B starts, and the thruster's law."""
+    return dict(name=name + (", k in SI (its own lever values)" if k == SI_K else ""),
+                value=value, plausible=_plausible(k == SI_K),
+                choices={"model": model, "contact_stiffness": k, "t_B_start": start,
+                         "thruster_law": law})
 
 
 def fig15_numbers(a, b) -> dict:
@@ -116,6 +129,10 @@ def fig15(ctx):
     a = _drum("fig15", actuator="magnet")
     b = _drum("fig15", actuator="thruster")
     n = fig15_numbers(a, b)
+    # the SI reading of k (its own lever values), both actuators
+    alt = DR.alternative()
+    n_si = fig15_numbers(_drum("fig15", actuator="magnet", **alt),
+                         _drum("fig15", actuator="thruster", **alt))
 
     def text(key, **more):
         return fill("paper_B_fig15", key, **more)
@@ -138,19 +155,22 @@ def fig15(ctx):
             "predicted",
             diagnosis="underdetermined",
             readings=[
-                dict(name="from first contact, STEP release", value=n["increase"],
-                     choices=_fig15_choices("two-lever", "first contact", "STEP")),
-                dict(name="from release, STEP release", value=n["increase_release"],
-                     choices=_fig15_choices("two-lever", "release", "STEP")),
-                dict(name="from first contact, piston at constant speed",
-                     value=n["increase_piston"],
-                     choices=_fig15_choices("two-lever", "first contact", "piston")),
-                dict(name="from release, multibody piston law (sigma_T fitted to this claim)",
-                     value=_mbs()["fig15_piston"]["increase_release"],
-                     choices=_fig15_choices("mbs", "release", "mbs piston")),
-                dict(name="from first contact, multibody piston law (same sigma_T)",
-                     value=_mbs()["fig15_piston"]["increase_contact"],
-                     choices=_fig15_choices("mbs", "first contact", "mbs piston")),
+                r for k, m, pist in ((PRINTED_K, n, _mbs()["fig15_piston"]),
+                                     (SI_K, n_si, _mbs_si()["fig15_piston"]))
+                for r in (
+                    _fig15_reading("from first contact, STEP release", m["increase"],
+                                   TWO_LEVER, FIRST_CONTACT, STEP_LAW, k),
+                    _fig15_reading("from release, STEP release", m["increase_release"],
+                                   TWO_LEVER, RELEASE, STEP_LAW, k),
+                    _fig15_reading("from first contact, piston at constant speed",
+                                   m["increase_piston"], TWO_LEVER, FIRST_CONTACT,
+                                   PISTON_LAW, k),
+                    _fig15_reading("from release, multibody piston law (sigma_T fitted to "
+                                   "this claim)", pist["increase_release"], MBS, RELEASE,
+                                   MBS_PISTON_LAW, k),
+                    _fig15_reading("from first contact, multibody piston law (same "
+                                   "sigma_T)", pist["increase_contact"], MBS, FIRST_CONTACT,
+                                   MBS_PISTON_LAW, k))
             ],
             detail=text("B.fig15.braking_time_increase.detail",
                         t_stop_thruster=n["t_stop_thruster"], t_B_eq3=n["t_B_eq3"],
