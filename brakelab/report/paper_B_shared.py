@@ -401,18 +401,26 @@ def _disc_choice(model, k=PRINTED_K, **more):
     return {"model": model, "contact_stiffness": k, **more}
 
 
+def _disc_cells(values, name="lumped model (disc-brake)", extra=None, **more):
+    """A SIME 45K claim's four model x contact-stiffness readings: ``values`` under
+    (lumped, printed k), (lumped, SI k), (rebuilt SIME 45K, printed k), (rebuilt, SI k);
+    ``extra``: four dicts of further fields (``passes`` of a claim with its own
+    criterion); ``more``: further choices, the same for all four."""
+    cells = ((name, LUMPED, PRINTED_K), (name + ", k in SI", LUMPED, SI_K),
+             (DISC_MBS_READING, REBUILT, PRINTED_K), (DISC_MBS_READING + ", k in SI",
+                                                      REBUILT, SI_K))
+    extra = extra or [{}] * len(cells)
+    return [{**dict(name=n, value=v, choices=_disc_choice(m, k, **more)), **x}
+            for (n, m, k), v, x in zip(cells, values, extra, strict=True)]
+
+
 def _disc_readings(value, cid, si, name="lumped model (disc-brake)", **more):
     """A SIME 45K claim's readings, model x contact stiffness: the lumped model
     (``value``; ``si``: its value under the SI reading of k) and the rebuilt SIME 45K,
     each with the printed k and its SI reading; ``more``: further choices, the same for
     all four."""
-    return [dict(name=name, value=value, choices=_disc_choice(LUMPED, **more)),
-            dict(name=name + ", k in SI", value=si,
-                 choices=_disc_choice(LUMPED, SI_K, **more)),
-            dict(name=DISC_MBS_READING, value=_dmbs()["claims"][cid],
-                 choices=_disc_choice(REBUILT, **more)),
-            dict(name=DISC_MBS_READING + ", k in SI", value=_dmbs_si()["claims"][cid],
-                 choices=_disc_choice(REBUILT, SI_K, **more))]
+    return _disc_cells((value, si, _dmbs()["claims"][cid], _dmbs_si()["claims"][cid]),
+                       name, **more)
 
 
 def _disc_si():

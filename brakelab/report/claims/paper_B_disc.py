@@ -24,6 +24,7 @@ from brakelab.report.paper_B_shared import (
     _audit,
     _closed_tb,
     _disc,
+    _disc_cells,
     _disc_choice,
     _disc_readings,
     _disc_si,
@@ -124,6 +125,19 @@ def table5(ctx):
             readings=_disc_readings(n["F_B"], "B.table5.F_B.model3d", si["F_B_steady"]),
         ),
     }
+
+
+def _fig14_readings(F, F_si, arr) -> list[dict]:
+    """Fig. 14's direction under each model x k: the peak shaft force of every
+    arrangement ({arrangement: N}; ``F``, ``F_si``: the lumped model's with the printed k
+    and its SI reading; the rebuilt SIME 45K's from its evidences, by the Fig. 14 claims'
+    IDs), passing when two calipers load the shaft with < 10 % of one caliper's."""
+    ids = {"1": "B.fig14.F_case1", "2": "B.fig14.F_case2", "2*": "B.fig14.F_case2star",
+           "3": "B.fig14.F_case3"}
+    forces = (F, F_si, *({a: e["claims"][ids[a]] for a in arr} for e in (_dmbs(), _dmbs_si())))
+    return _disc_cells([{a: round(f[a], 1) for a in arr} for f in forces],
+                       extra=[dict(passes=bool(f["2"] < 0.1 * f["1"] and f["2*"] < 0.1 * f["3"]))
+                              for f in forces])
 
 
 @claim(
@@ -239,13 +253,14 @@ def fig13_14(ctx):
             f13,
         ),
         "B.fig14": Result(
-            {k: round(v, 1) for k, v in F.items()},
+            None,
             "pass" if ok14 else "fail",
             "criterion: two calipers unload the shaft (peak < 10 % of one caliper's). "
             "Structural: two identical opposed calipers cancel in any symmetric rigid model. "
             + _audit(*runs.values()) + ".",
             "structural",
             f14,
+            readings=_fig14_readings(F, F_si, arr),
         ),
         "B.fig14.F_case1": one_claim("B.fig14.F_case1"),
         "B.fig14.F_case3": one_claim("B.fig14.F_case3"),

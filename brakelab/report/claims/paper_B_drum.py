@@ -119,6 +119,9 @@ def fig7_8(ctx):
             *((e["claims"][cid], e["claims"]["B.table4.T_B.model3d"])
               for e in (_mbs(), _mbs_si())))
     err7 = [tb / paper_value(cid) - 1 for tb, _ in tb_T]
+    kd8 = ((n["Kd_1"], n["Kd_2"]), (n["Kd_1_si"], n["Kd_2_si"]),
+           *((e["claims"]["B.fig8.Kd_magnet_lever"], e["claims"]["B.fig8.Kd_other_lever"])
+             for e in (_mbs(), _mbs_si())))
     return {
         "B.fig7": Result(
             None,
@@ -130,11 +133,14 @@ def fig7_8(ctx):
                             more=[dict(rel_error=e, passes=abs(e) < 0.1) for e in err7]),
         ),
         "B.fig8": Result(
-            f"K_d = {n['Kd_1']:.2f} / {n['Kd_2']:.2f}",
+            None,
             "pass" if n["Kd_1"] > n["Kd_2"] else "fail",
             text("B.fig8.note", t_contact=n["t_contact"]),
             "fitted",
             f8,
+            # the two levers' K_d of each model x k (the Fig. 8 K_d claims' cells)
+            readings=_cells([f"K_d = {a:.2f} / {b:.2f}" for a, b in kd8],
+                            more=[dict(passes=a > b) for a, b in kd8]),
         ),
         "B.fig8.Kd_magnet_lever": Result(
             n["Kd_1"],
@@ -452,23 +458,36 @@ def fig10_11(ctx):
             + note.format(min(rng), max(rng)) + _mbs_surface(cid),
         )
 
+    # the directions under each model x k: the round drum (Fig. 12 case 3's inputs) and
+    # the worst phase of the run-out / ovality (the K_d claims' cells)
+    round_si = _drum("fig12_case3", **alt).metrics["Kd_torque"]
+
+    def raised(cid, k_model, b2):
+        pairs = ((k0, k_model), (round_si, b2["model_worst"]),
+                 *((e["claims"]["B.fig12.Kd_case3"], e["claims"][cid])
+                   for e in (_mbs(), _mbs_si())))
+        return _cells([f"K_d {a:.3f} -> {b:.3f}" for a, b in pairs],
+                      more=[dict(passes=b > a) for a, b in pairs])
+
     return {
         "B.fig10": Result(
-            f"K_d {k0:.3f} -> {ke:.3f}",
+            None,
             "pass" if ke > k0 else "fail",
             "criterion: run-out raises the peak friction moment. " + _audit(r0, re) + ".",
             "predicted",
             f10,
+            readings=raised("B.fig10.Kd_runout", ke, be2),
             null={"name": "a drum whose run-out the shoes do not feel (K_d of the round "
                   "drum)", "value": round(k0, 4), "passes": False},
         ),
         "B.fig10.Kd_runout": bounded("B.fig10.Kd_runout", ke, be, be2, rng_e),
         "B.fig11": Result(
-            f"K_d {k0:.3f} -> {ko:.3f}",
+            None,
             "pass" if ko > k0 else "fail",
             "criterion: ovality raises the peak friction moment. " + _audit(ro) + ".",
             "predicted",
             f11,
+            readings=raised("B.fig11.Kd_oval", ko, bo2),
             null={"name": "a drum whose ovality the shoes do not feel (K_d of the round "
                   "drum)", "value": round(k0, 4), "passes": False},
         ),

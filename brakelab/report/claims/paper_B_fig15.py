@@ -103,6 +103,21 @@ def _fig15_reading(name, value, model, start, law, k=PRINTED_K) -> dict:
                          "thruster_law": law})
 
 
+def _direction_readings(two_lever, mbs, fmt, holds, n, n_si) -> list[dict]:
+    """A Fig. 15 direction under each model x k: the two-lever model's (magnet, thruster)
+    pair ``two_lever(numbers)`` of :func:`fig15_numbers` ``n`` (printed k) and ``n_si``
+    (SI), the multibody model's ``mbs(fig15_piston)`` of its evidences (the piston law:
+    the one thruster law its evidences run), written by ``fmt`` (one format, or the
+    two-lever's and the multibody's), passing where ``holds(magnet, thruster)``."""
+    f2, fm = (fmt, fmt) if isinstance(fmt, str) else fmt
+    cells = ((TWO_LEVER, STEP_LAW, PRINTED_K, two_lever(n), f2),
+             (TWO_LEVER, STEP_LAW, SI_K, two_lever(n_si), f2),
+             (MBS, MBS_PISTON_LAW, PRINTED_K, mbs(_mbs()["fig15_piston"]), fm),
+             (MBS, MBS_PISTON_LAW, SI_K, mbs(_mbs_si()["fig15_piston"]), fm))
+    return [_fig15_reading(f"{model}, {law}", f.format(*pair), model, FIRST_CONTACT, law, k)
+            | {"passes": bool(holds(*pair))} for model, law, k, pair, f in cells]
+
+
 def fig15_numbers(a, b) -> dict:
     """Fig. 15's numbers, as data, from the magnet run ``a`` and the thruster run ``b``
     (``_drum("fig15", actuator=...)``): times [s], increases [%], peak shoe friction [N],
@@ -140,11 +155,15 @@ def fig15(ctx):
     figs = ctx.figure("B_fig15", P.fig15(a, b, n["paper_increase"]))
     return {
         "B.fig15": Result(
-            f"t_B {n['t_B_magnet']:.3f} s vs {n['t_B_thruster']:.3f} s",
+            None,
             "pass" if n["t_B_thruster"] > n["t_B_magnet"] else "fail",
             text("B.fig15.note", audit=_audit(a, b)),
             "derived",
             figs,
+            readings=_direction_readings(
+                lambda m: (m["t_B_magnet"], m["t_B_thruster"]),
+                lambda f: f["t_B"], "t_B {:.3f} s vs {:.3f} s",
+                lambda mag, thr: thr > mag, n, n_si),
         ),
         "B.fig15.braking_time_increase": Result(
             n["increase"],
@@ -177,10 +196,16 @@ def fig15(ctx):
                         release=_fig15_release(a, b), piston=_piston_text()),
         ),
         "B.fig15.lower_dynamics": Result(
-            f"peak shoe friction {n['F_peak_thruster']:.0f} N vs {n['F_peak_magnet']:.0f} N",
+            None,
             "pass" if n["F_peak_thruster"] < n["F_peak_magnet"] else "fail",
             text("B.fig15.lower_dynamics.note", t_piston=n["t_piston"],
                  t_stop_thruster=n["t_stop_thruster"], share=n["share"]),
             "structural",
+            # the multibody cells: the shoes' K_d (the same static force in both brakes)
+            readings=_direction_readings(
+                lambda m: (m["F_peak_magnet"], m["F_peak_thruster"]),
+                lambda f: f["Kd"], ("peak shoe friction {1:.0f} N vs {0:.0f} N",
+                                    "shoe K_d {1:.3f} vs {0:.3f}"),
+                lambda mag, thr: thr < mag, n, n_si),
         ),
     }
