@@ -14,6 +14,15 @@ from brakelab.report.targets import paper_value, targets
 DYNAMIC = [t for t in targets() if t.startswith("B.") and (
     ".model3d" in t or t.startswith(("B.fig7", "B.fig8", "B.fig9", "B.fig10", "B.fig11",
                                      "B.fig12", "B.fig14", "B.fig15")))]
+#: the readings' choice values, indexed from data/targets.toml [judge.readings.values]
+TWO_LEVER, MBS, LUMPED, REBUILT = judge.choice_values()["model"]
+PRINTED_K, SI_K = judge.choice_values()["contact_stiffness"]
+FIRST_CONTACT, RELEASE = judge.choice_values()["t_B_start"]
+#: the SIME 45K's claims (the others are the TKT-300's)
+DISC = ("B.table5.", "B.fig14", "B.fig12.Kd_case2", "B.fig12.Kd_case4")
+#: B.fig12 compares the two brakes: a reading names one model, so its cells are those of
+#: its four K_d claims (B.fig12.Kd_case1-4), not its own
+PAIRED = ("B.fig12",)
 
 
 @pytest.fixture(scope="module")
@@ -79,47 +88,183 @@ def test_the_reading_matrix_and_its_one_criterion(rows):
         prim = [x for x in r["readings"] if x["primary"]]
         assert len(prim) == 1 and judge.is_primary(prim[0]["choices"]), tid
         assert prim[0]["value"] == r["reproduced"], tid
-        assert prim[0]["choices"]["model"] == "two-lever", tid
+        assert prim[0]["choices"]["model"] == TWO_LEVER, tid
     # the SI reading of k is shown where it moves the value most: Fig. 9 at 1.25 mm
     r = rows["B.fig9.Kd_at_1.25mm"]
     v = {x["choices"]["contact_stiffness"]: x["value"] for x in r["readings"]
-         if x["choices"]["model"] == "two-lever"}
+         if x["choices"]["model"] == TWO_LEVER}
     assert set(v) == set(judge.choice_values()["contact_stiffness"])
     si = DR.simulate(DR.case("fig9", gap=1.25e-3, **DR.alternative()), t_end=0.35)
-    assert v["1.1e8 N/m^1.5 (SI)"] == pytest.approx(si.metrics["Kd_max"], rel=1e-9)
-    assert v["1.1e8 N/m^1.5 (SI)"] != pytest.approx(v["1.1e5 N/mm^1.5 (printed, p in mm)"])
+    assert v[SI_K] == pytest.approx(si.metrics["Kd_max"], rel=1e-9)
+    assert v[SI_K] != pytest.approx(v[PRINTED_K])
 
 
 @pytest.mark.slow
 def test_every_dynamic_claims_matrix_has_model_x_contact_stiffness(rows):
-    """Each paper-B K_d, t_B, Table 5 and Fig. 14 claim lists all four model x k cells, the
-    model with the paper's elements under the SI reading from its own evidence, the
-    primary by the one criterion whatever the values."""
+    """Every paper-B dynamic claim (Figs. 7-12, 14, 15, Tables 3-5 3-D) lists all four
+    model x k cells of its brake, each naming its choices, the TKT-300's with the
+    plausibility of its set; the primary by the one criterion whatever the values; where
+    an SI evidence holds the claim, its multibody SI cell is that value."""
     from brakelab.reproduction import contact_si_evidence as SE
 
-    ks = judge.choice_values()["contact_stiffness"]
-    si_k = ks[1]
+    ks = (PRINTED_K, SI_K)
     drum, disc = SE.drum_evidence()["claims"], SE.disc_evidence()["claims"]
-    for tid, ev, models in (
-            *((t, drum, ("two-lever", "with the paper's elements")) for t in drum),
-            *((t, disc, ("lumped", "rebuilt SIME 45K")) for t in disc)):
+    checked = []
+    for tid in DYNAMIC:
+        if tid in PAIRED:
+            continue
         r = rows[tid]
+        models = (LUMPED, REBUILT) if tid.startswith(DISC) else (TWO_LEVER, MBS)
+        assert r["readings"] and all("choices" in x for x in r["readings"]), tid
+        assert r["criterion"] == judge.reading_criterion(), tid
         cells = {(x["choices"]["model"], x["choices"]["contact_stiffness"])
                  for x in r["readings"]}
         assert cells >= {(m, k) for m in models for k in ks}, tid
-        mbs_si = [x for x in r["readings"] if x["choices"]["model"] == models[1]
-                  and x["choices"]["contact_stiffness"] == si_k]
-        assert [x["value"] for x in mbs_si] == [ev[tid]], tid
-        assert not mbs_si[0]["primary"], tid
         prim = [x for x in r["readings"] if x["primary"]]
         assert len(prim) == 1 and prim[0]["choices"]["model"] == models[0], tid
-        assert prim[0]["choices"]["contact_stiffness"] == ks[0], tid
+        assert prim[0]["choices"]["contact_stiffness"] == PRINTED_K, tid
+        assert prim[0]["value"] == r["reproduced"], tid
+        if models[0] == TWO_LEVER:   # one drum set per reading of k, judged alike
+            assert all(x["plausible"] is (x["choices"]["contact_stiffness"] == PRINTED_K)
+                       for x in r["readings"]), tid
+        ev = disc if models[0] == LUMPED else drum
+        if tid in ev:
+            mbs_si = [x for x in r["readings"] if x["choices"]["model"] == models[1]
+                      and x["choices"]["contact_stiffness"] == SI_K]
+            assert [x["value"] for x in mbs_si] == [ev[tid]], tid
+        checked.append(tid)
+    assert len(checked) == len(DYNAMIC) - len(PAIRED) >= 30
     # the drum's SI set fails the plausibility criterion (its static penetration), the
     # printed one passes: the column the matrix shows
     r = rows["B.fig9.Kd_at_1.25mm"]
     pl = {x["choices"]["contact_stiffness"]: x["plausible"] for x in r["readings"]}
-    assert pl == {ks[0]: True, si_k: False}
+    assert pl == {PRINTED_K: True, SI_K: False}
     assert "static penetration 1.08 mm" in r["detail"]
+
+
+def _cell(r, model, k=PRINTED_K, **more):
+    """The one reading of row ``r`` with these choices."""
+    out = [x for x in r["readings"] if x["choices"]["model"] == model
+           and x["choices"]["contact_stiffness"] == k
+           and all(x["choices"][a] == b for a, b in more.items())]
+    assert len(out) == 1, (r["id"], model, k, more)
+    return out[0]
+
+
+@pytest.mark.slow
+def test_table3_4_torques_and_normal_force_read_the_evidences(rows):
+    """T_B of Tables 3, 4 and Table 3's F_N under each model x k: the two-lever SI cell
+    is the model run with [alternatives.contact_si], the multibody cells are the evidences'
+    runs, and every F_N cell is that cell's T_B over mu D_d (Eq. 4)."""
+    from brakelab.reproduction import contact_si_evidence as SE
+    from brakelab.reproduction import drum_mbs_evidence as ME
+
+    mbs, mbs_si = ME.evidence()["claims"], SE.drum_evidence()["claims"]
+    for case, tid in (("table3", "B.table3.T_B.model3d"), ("table4", "B.table4.T_B.model3d")):
+        r = rows[tid]
+        si = DR.simulate(DR.case(case, **DR.alternative()))
+        assert _cell(r, TWO_LEVER, SI_K)["value"] == pytest.approx(
+            si.metrics["T_B_steady"], rel=1e-9), tid
+        assert _cell(r, MBS)["value"] == mbs[tid] and _cell(r, MBS, SI_K)["value"] == mbs_si[tid]
+        # the cells differ (four runs, not one value copied), all within the 10 % tolerance
+        # of an input-set torque (the spring preload comes from the torque setting)
+        assert len({x["value"] for x in r["readings"]}) == 4, tid
+        assert all(abs(x["rel_error"]) < 0.1 for x in r["readings"]), tid
+    p = DR.case("table3")
+    t, f = rows["B.table3.T_B.model3d"], rows["B.table3.F_N.model3d"]
+    for m in (TWO_LEVER, MBS):
+        for k in (PRINTED_K, SI_K):
+            assert _cell(f, m, k)["value"] == pytest.approx(
+                _cell(t, m, k)["value"] / (p["mu"] * 2 * p["R_d"]), rel=1e-9), (m, k)
+
+
+@pytest.mark.slow
+def test_fig7_reads_table4s_braking_times(rows):
+    """Fig. 7's cells are Table 4's t_B (the same evidence) with their T_B, judged by the
+    claim's own criterion: t_B within 10 % of the paper's Table 4 t_B."""
+    f7, t4 = rows["B.fig7"], rows["B.table4.t_B.model3d"]
+    paper = paper_value("B.table4.t_B.model3d")
+    for m in (TWO_LEVER, MBS):
+        for k in (PRINTED_K, SI_K):
+            x = _cell(f7, m, k)
+            tb = _cell(t4, m, k, t_B_start=FIRST_CONTACT)["value"]
+            assert x["value"].startswith(f"t_B = {tb:.3f} s, T_B = "), (m, k)
+            assert x["rel_error"] == pytest.approx(tb / paper - 1, rel=1e-12)
+            assert x["passes"] is (abs(tb / paper - 1) < 0.1)
+
+
+def test_fig9_property_can_fail():
+    """Fig. 9's scored property on scans built to pass and to fail: a rise steeper above
+    0.6 mm passes, a linear rise is not rapid, a dip is not monotonic."""
+    from brakelab.report.claims import paper_B_drum as PD
+
+    gaps = (0.3, *PD.PAPER_GAPS)
+    steep = PD.fig9_property({g: 1 + (g if g <= 0.6 else 0.6 + 3 * (g - 0.6)) for g in gaps})
+    line = PD.fig9_property({g: 1 + 2 * g for g in gaps})
+    dip = PD.fig9_property(dict(zip(gaps, (1.1, 1.5, 1.4, 2.0, 3.0), strict=True)))
+    assert steep["rises"] and steep["rapid"]
+    assert steep["above"] == pytest.approx(3.0) and steep["below"] == pytest.approx(1.0)
+    assert line["rises"] and not line["rapid"]      # equal slopes are not 'rapid'
+    assert not dip["rises"]
+    assert steep["text"] == "slope above 0.6 mm 3.00/mm, below 1.00/mm"
+
+
+@pytest.mark.slow
+def test_fig9_monotonic_reads_the_gap_scan_under_each_model_and_k(rows):
+    """B.fig9.monotonic under each model x k: the multibody scans are the evidences',
+    each reading passes by the property of its own scan; the ablation's last step is the
+    multibody model itself, so its K_d are reused, and a scan point is that model's run."""
+    from brakelab.numeric import drum_brake_mbs as M
+    from brakelab.report.claims import paper_B_drum as PD
+    from brakelab.reproduction import contact_si_evidence as SE
+    from brakelab.reproduction import drum_mbs_evidence as ME
+
+    assert ME._ablation_is_this_model()
+    ev, ev_si = ME.evidence(), SE.drum_evidence()
+    assert set(ev["fig9_scan"]) == set(ME.FIG9_SCAN_GAPS) == set(ev_si["fig9_scan"])
+    for g, v in ev["ablation"][-1]["Kd"].items():
+        if g in ev["fig9_scan"]:
+            assert ev["fig9_scan"][g] == v
+    run = M.simulate(M.case("fig9", gap=1.0e-3, **SE.drum_values()), t_end=0.35)
+    assert ev_si["fig9_scan"][1.0e-3] == pytest.approx(run.metrics["Kd_max"], rel=1e-9)
+    r = rows["B.fig9.monotonic"]
+    f9 = rows["B.fig9"]
+    for m, k, scan in ((MBS, PRINTED_K, ev["fig9_scan"]), (MBS, SI_K, ev_si["fig9_scan"])):
+        p = PD.fig9_property(PD._mm(scan))
+        x = _cell(r, m, k)
+        assert x["value"] == p["text"] and x["passes"] is (p["rises"] and p["rapid"]), (m, k)
+        assert _cell(f9, m, k)["passes"] is p["rises"], (m, k)
+    prim = _cell(r, TWO_LEVER)
+    assert prim["primary"] and prim["value"] == r["reproduced"]
+    assert (r["status"] == "pass") is prim["passes"]
+    # the note says what the multibody scans give (it once said they did not exist)
+    assert "run at 1.25 mm only" not in r["note"]
+
+
+@pytest.mark.slow
+def test_fig15_reads_the_si_contact_stiffness_too(rows):
+    """Fig. 15's increase: the SI cells are the two-lever model under [alternatives.
+    contact_si] (both actuators) and the multibody piston law's SI evidence; the primary
+    stays the two-lever model, printed k, t_B from the first contact, STEP law."""
+    from brakelab.report.claims import paper_B_fig15 as PF
+    from brakelab.reproduction import contact_si_evidence as SE
+
+    r = rows["B.fig15.braking_time_increase"]
+    alt = DR.alternative()
+    a, b = (DR.simulate(DR.case("fig15", actuator=x, **alt)) for x in ("magnet", "thruster"))
+    inc = 100 * (b.metrics["braking_time"] / a.metrics["braking_time"] - 1)
+    step, _, mbs_law = judge.choice_values()["thruster_law"]
+    x = _cell(r, TWO_LEVER, SI_K, t_B_start=FIRST_CONTACT, thruster_law=step)
+    assert x["value"] == pytest.approx(inc, rel=1e-9) and x["plausible"] is False
+    f = SE.drum_evidence()["fig15_piston"]
+    for start, key in ((RELEASE, "increase_release"), (FIRST_CONTACT, "increase_contact")):
+        x = _cell(r, MBS, SI_K, t_B_start=start, thruster_law=mbs_law)
+        assert x["value"] == f[key], start
+    prim = [x for x in r["readings"] if x["primary"]]
+    assert prim == [_cell(r, TWO_LEVER, PRINTED_K, t_B_start=FIRST_CONTACT,
+                          thruster_law=step)]
+    assert len(r["readings"]) == 10   # five readings of each k
+    assert PF.fig15_numbers(a, b)["increase"] == pytest.approx(inc, rel=1e-12)
 
 
 @pytest.mark.slow
@@ -155,7 +300,7 @@ def test_energy_audits_say_what_they_check(rows):
     assert "checks the integrator only" in rows["B.fig9.Kd_at_1.25mm"]["detail"]
     assert "checks the integrator only" in rows["B.fig12.Kd_case2"]["detail"]
     a = EA.audits()
-    assert {x["model"] for x in a} == {"two-lever", "with the paper's elements"}
+    assert {x["model"] for x in a} == {TWO_LEVER, MBS}
     assert all(x["residual"] < 1e-8 for x in a), a
     for tid in ("B.table4.t_B.model3d", "B.table3.t_B.model3d"):
         assert "validates no K_d or t_B" in rows[tid]["detail"], tid
@@ -184,7 +329,7 @@ def test_table3_misses_where_t_B_starts(rows):
     r = rows["B.table3.t_B.model3d"]
     assert r["status"] == "fail" and r["diagnosis"] == "underdetermined"
     starts = {x["choices"]["t_B_start"] for x in r["readings"]}
-    assert starts == {"first contact", "release"}
+    assert starts == {FIRST_CONTACT, RELEASE}
     assert "where its t_B starts" in r["note"]
 
 

@@ -169,9 +169,10 @@ def test_readings_side_by_side(reproduction):
     for tid in ("B.table3.t_B.model3d", "B.table4.t_B.model3d", "B.table5.t_B.model3d"):
         r = {(x["choices"]["model"], x["choices"]["t_B_start"]): x["value"]
              for x in rows[tid]["readings"]
-             if x["choices"]["contact_stiffness"] == "1.1e5 N/mm^1.5 (printed, p in mm)"}
+             if x["choices"]["contact_stiffness"] == _values("contact_stiffness")[0]}
         model = rows[tid]["readings"][0]["choices"]["model"]
-        assert r[model, "release"] > r[model, "first contact"], tid
+        first, release = _values("t_B_start")
+        assert r[model, release] > r[model, first], tid
     # the reading matrix: every paper-B K_d claim names its choices, the drum's both
     # readings of the contact stiffness and both models, the primary by the one criterion
     from brakelab.report import judge
@@ -406,17 +407,27 @@ def test_record_file_is_committed_and_readable():
 
 
 # --- the judge: one criterion for the readings, a null model, stated overrides -----------
-def _choices(model, k="1.1e5 N/mm^1.5 (printed, p in mm)", t0="first contact"):
-    return {"model": model, "contact_stiffness": k, "t_B_start": t0}
+def _values(choice):
+    from brakelab.report import judge
+
+    return judge.choice_values()[choice]
+
+
+def _choices(model, k=None, t0=None):
+    """A reading's choices, the values indexed from data/targets.toml
+    [judge.readings.values] (default: the printed k, t_B from the first contact)."""
+    return {"model": model, "contact_stiffness": _values("contact_stiffness")[0] if k is None
+            else k, "t_B_start": _values("t_B_start")[0] if t0 is None else t0}
 
 
 def test_the_primary_reading_is_the_criterions_not_the_claims():
     from brakelab.report import judge
 
-    rd = [dict(name="mbs", value=1.3, choices=_choices("with the paper's elements")),
-          dict(name="two-lever", value=1.2, choices=_choices("two-lever")),
+    two_lever, mbs = _values("model")[:2]
+    rd = [dict(name="mbs", value=1.3, choices=_choices(mbs)),
+          dict(name="two-lever", value=1.2, choices=_choices(two_lever)),
           dict(name="two-lever, SI k", value=1.9,
-               choices=_choices("two-lever", "1.1e8 N/m^1.5 (SI)"))]
+               choices=_choices(two_lever, _values("contact_stiffness")[1]))]
     r = Result(None, None, "why", "predicted", readings=rd)
     assert r.reproduced == 1.2 and [x["primary"] for x in r.readings] == [False, True, False]
     assert r.criterion == judge.reading_criterion()
@@ -428,7 +439,7 @@ def test_the_primary_reading_is_the_criterions_not_the_claims():
         Result(None, None, "why", "predicted", readings=rd, criterion="the closest")
     with pytest.raises(ValueError, match="unknown"):
         Result(None, None, "why", "predicted",
-               readings=[dict(rd[1], choices=_choices("two-lever", "1 N/m"))])
+               readings=[dict(rd[1], choices=_choices(two_lever, "1 N/m"))])
     with pytest.raises(ValueError, match="exactly one"):   # no reading takes every primary
         Result(None, None, "why", "predicted", readings=[rd[0], rd[2]])
 
@@ -572,11 +583,12 @@ def test_every_tension_quotes_two_statements_and_checks_them():
 def test_the_reading_matrix_lists_every_reading_with_its_choices():
     from brakelab.report import verdict
 
+    two_lever = _values("model")[0]
     rows = [{"id": "K", "paper": 2.0, "readings": [
         {"name": "a", "value": 1.2, "rel_error": -0.8, "primary": True,
-         "choices": _choices("two-lever")},
+         "choices": _choices(two_lever)},
         {"name": "b", "value": 1.9, "rel_error": -0.1, "primary": False,
-         "choices": _choices("two-lever", "1.1e8 N/m^1.5 (SI)")}]},
+         "choices": _choices(two_lever, _values("contact_stiffness")[1])}]},
         {"id": "L", "paper": 1.0, "readings": [{"name": "x", "value": 1.0}]}]
     m = verdict.matrix(rows)
     assert [(x["id"], x["value"], x["primary"]) for x in m] == [("K", 1.2, True),
@@ -599,3 +611,23 @@ def test_the_reading_matrix_lists_every_reading_with_its_choices():
     lines = verdict.matrix_lines(rows)
     assert lines[2].endswith("| -80.0 % | no | yes |")
     assert lines[3].endswith("| -10.0 % | yes | no |")
+    # a claim that states its own criterion (a direction, a curve): each reading says
+    # whether the criterion holds under it, shown in the same column, whatever the error
+    rows[0]["readings"][0]["passes"] = True
+    rows[0]["readings"][1]["passes"] = False
+    m = verdict.matrix(rows)
+    assert [x["within_tolerance"] for x in m] == [True, False]
+    lines = verdict.matrix_lines(rows)
+    assert lines[2].endswith("| -80.0 % | yes | yes |")
+
+
+def test_a_readings_own_criterion_reaches_the_report_row():
+    from brakelab.report.build import _readings
+
+    t = Target("D", "a direction", "qualitative", "", "qualitative", None, "src")
+    rd = [dict(name="a", value="rises", choices=_choices(_values("model")[0]), passes=True),
+          dict(name="b", value="falls", choices=_choices(_values("model")[1]), passes=0)]
+    r = Result(None, "pass", "criterion: rises", "predicted", readings=rd)
+    out = _readings(t, r)
+    assert [x["passes"] for x in out] == [True, False] and out[1]["passes"] is False
+    assert [x["primary"] for x in out] == [True, False] and r.reproduced == "rises"
