@@ -36,7 +36,9 @@ from brakelab.report.paper_B_shared import (
     _wit,
     _wit_text,
 )
+from brakelab.report.prose import fill
 from brakelab.report.registry import Result, claim
+from brakelab.report.targets import targets
 from brakelab.reproduction import drum_identify as DI
 from brakelab.reproduction import drum_mbs_identify as MI
 from brakelab.reproduction import drum_mbs_runs as MR
@@ -98,8 +100,6 @@ def table4_numbers(r, si, mbs) -> dict:
     "B.table4.T_B.model3d",
 )
 def fig7_8(ctx):
-    from brakelab.report.prose import fill
-
     r = _drum("table4")
     si = _drum("table4", **DR.alternative()).metrics   # the SI reading of k
     n = table4_numbers(r, si, _mbs())
@@ -191,9 +191,14 @@ def fig7_8(ctx):
     }
 
 
+#: the friction force's arm about the lever pivot tested at Fig. 9's 1.25 mm [m]
+D_F_TEST = 0.05
+
+
 def _kd9_arm(sense):
-    """K_d at 1.25 mm (Fig. 9 inputs) with the friction arm d_f = 0.05 m, either sense."""
-    return _drum("fig9", t_end=0.35, gap=1.25e-3, d_f=0.05, lift_sense=sense).metrics["Kd_max"]
+    """K_d at 1.25 mm (Fig. 9 inputs) with the friction arm :data:`D_F_TEST`, either sense."""
+    return _drum("fig9", t_end=0.35, gap=1.25e-3, d_f=D_F_TEST,
+                 lift_sense=sense).metrics["Kd_max"]
 
 
 @functools.cache
@@ -202,12 +207,8 @@ def _joint_fit():
     a, b, e = j["best"]
     ms = sorted({r[0] for r in j["table"]})
     hs = sorted({r[1] for r in j["table"]})
-    return (
-        f"over m_L {ms[0]:g}-{ms[-1]:g} kg x h_M {hs[0]:g}-{hs[-1]:g} m "
-        f"({len(j['table'])} pairs) the best pair (m_L {a:g} kg, h_M {b:g} m) still misses one "
-        f"of the three K_d by {100 * e:.1f} %: the model's K_d rises more steeply with the "
-        "gap whatever the levers."
-    )
+    return fill("paper_B_drum", "B.fig9.joint_fit", m_lo=ms[0], m_hi=ms[-1], h_lo=hs[0],
+                h_hi=hs[-1], pairs=len(j["table"]), m_best=a, h_best=b, miss_pct=100 * e)
 
 
 #: Fig. 9's gaps [mm]: the paper's (its property is scored on them) and the scan's
@@ -238,10 +239,10 @@ def _fig9_others(props) -> str:
     ok = [i for i in (1, 2, 3) if props[i]["rises"] and props[i]["rapid"]]
     each = "; ".join(f"{names[i]}: {props[i]['text']}" for i in (1, 2, 3))
     if not ok:
-        return ("No other reading of the model x contact-stiffness matrix rises rapidly "
-                f"either ({each}): the paper's elements do not give the paper's shape.")
-    return ("Of the other readings, " + " and ".join(names[i] for i in ok)
-            + f" rise{'s' if len(ok) == 1 else ''} rapidly above 0.6 mm ({each}).")
+        return fill("paper_B_drum", "B.fig9.monotonic.others_none", each=each)
+    return fill("paper_B_drum", "B.fig9.monotonic.others_some", g_mid=PAPER_GAPS[0],
+                each=each, which=" and ".join(names[i] for i in ok)
+                + (" rises" if len(ok) == 1 else " rise"))
 
 
 def _mm(scan: dict) -> dict:
@@ -272,22 +273,19 @@ def fig9(ctx):
                                      "t_contact_s", "t_B_s", "energy_residual"], ab_rows)
     w = _wit("B.fig9.Kd_at_1.25mm", "k")
     si = scans[1][1.25]
-    three_k = (
-        f"The paper prints k; only its unit is ambiguous. With its SI reading the two-lever "
-        f"model gives {si:.3f}; with the paper's elements this value needs k = "
-        f"{_e(w['needed'])} N/m^1.5, Fig. 12 case 1 "
-        f"{_e(_wit('B.fig12.Kd_case1', 'k')['needed'])} and case 3 "
-        f"{_e(_wit('B.fig12.Kd_case3', 'k')['needed'])}: three claims of one brake need "
-        "three different k, so no reading of the printed k reaches them together (a "
-        "finding: bounded, not underdetermined). "
-    )
+    three_k = fill("paper_B_drum", "B.fig9.Kd_at_1.25mm.three_k", si=si,
+                   k_needed=_e(w["needed"]),
+                   k_case1=_e(_wit("B.fig12.Kd_case1", "k")["needed"]),
+                   k_case3=_e(_wit("B.fig12.Kd_case3", "k")["needed"]))
+    cid = "B.fig9.Kd_at_1.25mm"
+    gap_fig8 = round(1e3 * DR.case("table4")["gap"], 6)   # Fig. 8's gap [mm]
+    g = PAPER_GAPS
     return {
         "B.fig9": Result(
             [round(x, 3) for x in kd],
             "pass" if mono else "fail",
-            f"K_d of the magnet lever at gaps {gaps} mm (descent, T_R = -213.2 N m; "
-            "J, mu, torque not stated: those of the ref. [2] hoist). Criterion: "
-            "rises at the paper's gaps 0.6 < 0.75 < 1.0 < 1.3 mm.",
+            fill("paper_B_drum", "B.fig9.note", gaps=gaps, T_R=DR.case("fig9")["T_R"],
+                 paper_gaps=" < ".join(f"{x:g}" for x in g)),
             "predicted",
             figs,
             readings=_cells([[round(v, 3) for v in x.values()] for x in scans],
@@ -298,40 +296,28 @@ def fig9(ctx):
         "B.fig9.Kd_at_1.25mm": Result(
             k[1.25],
             None,
-            "K_d (magnet lever) at 1.25 mm, the middle of the paper's 1.2-1.3 mm; the "
-            "overshoot rises more steeply with the gap for any lever values, and the paper's "
-            "elements do not change that. With them the paper's value needs the contact "
-            f"stiffness k = {_e(w['needed'])} N/m^1.5 (the two readings of its printed unit: "
-            f"{_e(w['plausible_range'][0])} and {_e(w['plausible_range'][1])}).",
+            fill("paper_B_drum", "B.fig9.Kd_at_1.25mm.note", gap=1.25,
+                 quantity=targets()[cid].quantity, k_needed=_e(w["needed"]),
+                 k_lo=_e(w["plausible_range"][0]), k_hi=_e(w["plausible_range"][1])),
             "predicted",
             diagnosis="bounded",
             figures=[ab],
-            readings=_kd_readings(k[1.25], "B.fig9.Kd_at_1.25mm", si=si),
-            detail=three_k + _si_text("B.fig9.Kd_at_1.25mm", si) + _ablation_detail()
-            + _ablation_text() + " "
-            + _wit_text("B.fig9.Kd_at_1.25mm") + "Two-lever model: the "
-            "model's K_d grows with the magnet lever's closing speed at contact, "
-            f"K_d(1.25)/K_d(0.75) = {k[1.25] / k[0.75]:.2f} against the paper's "
-            f"{paper_value('B.fig9.Kd_at_1.25mm') / paper_value('B.fig8.Kd_magnet_lever'):.2f} "
-            "(its Fig. 9 value over its Fig. 8 value at 0.75 mm). Tested and rejected as "
-            "the cause: the friction force's moment on the levers (arm d_f = 0.05 m, pivot "
-            "outside the lining, energising the magnet lever: "
-            f"{_kd9_arm(-1.0):.3f}"
-            ", de-energising: "
-            f"{_kd9_arm(1.0):.3f}"
-            "); the lever masses are fixed by Fig. 8, and no other pair fits Fig. 8 and "
-            "Fig. 9 together: " + _joint_fit() + " The paper's flatter rise stays "
-            "unexplained by any stated input.",
+            readings=_kd_readings(k[1.25], cid, si=si),
+            detail=fill("paper_B_drum", "B.fig9.Kd_at_1.25mm.detail", three_k=three_k,
+                        si_text=_si_text(cid, si), ablation_detail=_ablation_detail(),
+                        ablation=_ablation_text(), what_it_takes=_wit_text(cid), gap=1.25,
+                        gap_fig8=gap_fig8, ratio=k[1.25] / k[gap_fig8],
+                        paper_ratio=paper_value(cid) / paper_value("B.fig8.Kd_magnet_lever"),
+                        d_f=D_F_TEST, kd_energising=_kd9_arm(-1.0),
+                        kd_deenergising=_kd9_arm(1.0), joint_fit=_joint_fit()),
         ),
         "B.fig9.monotonic": Result(
             None,
             "pass" if (mono and rapid) else "fail",
-            "criterion: K_d increases over the paper's gaps and its mean slope "
-            "from 0.6 to 1.3 mm exceeds that from 0.3 to 0.6 mm (the evidence of B.fig9)."
-            + ("" if (mono and rapid) else
-               " With the traced lever data the primary two-lever model rises about "
-               "linearly in the gap, not rapidly above 0.6 mm (" + props[0]["text"] + "). "
-               + _fig9_others(props)),
+            fill("paper_B_drum", "B.fig9.monotonic.note", g_lo=min(gaps), g_mid=g[0],
+                 g_hi=g[-1], why="" if (mono and rapid) else " " + fill(
+                     "paper_B_drum", "B.fig9.monotonic.why", g_mid=g[0],
+                     slopes=props[0]["text"], others=_fig9_others(props))),
             "predicted",
             diagnosis=None if (mono and rapid) else "model",
             readings=_cells([p["text"] for p in props],
