@@ -11,6 +11,7 @@ import functools
 import numpy as np
 
 from brakelab.numeric import drum_brake as DR
+from brakelab.numeric import drum_brake_mbs as MB
 from brakelab.plots import drum_brake as P
 from brakelab.report.paper_B_shared import (
     FITTED,
@@ -297,7 +298,7 @@ def fig9(ctx):
             k[1.25],
             None,
             fill("paper_B_drum", "B.fig9.Kd_at_1.25mm.note", gap=1.25,
-                 quantity=targets()[cid].quantity, k_needed=_e(w["needed"]),
+                 paper_range=_kd9_range(), k_needed=_e(w["needed"]),
                  k_lo=_e(w["plausible_range"][0]), k_hi=_e(w["plausible_range"][1])),
             "predicted",
             diagnosis="bounded",
@@ -334,12 +335,13 @@ def _surface_bound(name, kind, alt=False):
 
 
 def _mbs_surface(cid):
-    v = _mbs()["claims"][cid]
-    return (
-        f"With the paper's elements (bushings, 5-point lining contact, armature; worst of "
-        f"{len(MR.PHASES)} phases) the multibody model gives {v:.3f}, also below the paper's "
-        f"{paper_value(cid)}: the elements do not lift the bound."
-    )
+    return fill("paper_B_drum", "B.fig10_11.mbs_surface", kd=_mbs()["claims"][cid],
+                phases_mbs=len(MR.PHASES), paper=paper_value(cid), n_c=MB.case("fig10")["n_c"])
+
+
+def _kd9_range() -> str:
+    """The gaps at which paper B reads Fig. 9's K_d (its target's quantity, data)."""
+    return targets()["B.fig9.Kd_at_1.25mm"].quantity.rsplit("gap of ", 1)[1]
 
 
 @claim("B.fig10", "B.fig10.Kd_runout", "B.fig11", "B.fig11.Kd_oval")
@@ -360,23 +362,16 @@ def fig10_11(ctx):
     bo, bo2 = _surface_bound("fig11", "ovality"), _surface_bound("fig11", "ovality", True)
     kd9 = paper_value("B.fig9.Kd_at_1.25mm")
 
-    def other(b2, paper):
+    k_si = _e(DR.alternative()["k"])
+
+    def other(b2):
         if np.isfinite(b2["Kd_bound"]):
-            return (
-                f" The other reading of k (data/tkt300.toml [alternatives.contact_si], 1.1e8 "
-                f"N/m^1.5, its own lever values) gives the bound {b2['Kd_bound']:.3f}: the "
-                "bound holds under both readings. "
-            )
-        return (
-            " Under the other reading of k (data/tkt300.toml [alternatives.contact_si], "
-            f"1.1e8 N/m^1.5) the magnet lever's contact resonance "
-            f"{b2['resonance'] / (2 * np.pi):.1f} Hz lies near the excitation "
-            f"{b2['frequency'] / (2 * np.pi):.1f} Hz: the inertia term "
-            f"({b2['terms']['inertia']:.0f} N) reaches the static force and no steady bound "
-            "exists, so the bound rests on the printed reading of k. The model under that "
-            "reading, worst of the 12 phases, gives "
-            f"{b2['model_worst']:.3f}, also far below. "
-        )
+            return fill("paper_B_drum", "B.fig10_11.other.bound", k_si=k_si,
+                        bound_si=b2["Kd_bound"])
+        return fill("paper_B_drum", "B.fig10_11.other.resonance", k_si=k_si,
+                    f_res=b2["resonance"] / (2 * np.pi), f_exc=b2["frequency"] / (2 * np.pi),
+                    inertia=b2["terms"]["inertia"], phases=len(PHASES),
+                    worst_si=b2["model_worst"])
 
     alt = DR.alternative()
     for b2, name, ph in ((be2, "fig10", "phi_e"), (bo2, "fig11", "phi_o")):
@@ -386,48 +381,27 @@ def fig10_11(ctx):
             )
 
     def short(b, b2, paper, k_model):
-        both = np.isfinite(b2["Kd_bound"])
-        return (
-            f"Worst of 12 phases {k_model:.3f}; any shoe that stays in contact with the paper's "
-            f"inputs has K_d <= {b['Kd_bound']:.3f} "
-            "(brakelab.reproduction.drum_surface.surface_bound), "
-            f"below the paper's {paper}"
-            + (f", also under the SI reading of k (<= {b2['Kd_bound']:.3f})." if both else
-               f"; under the SI reading of k no steady bound exists and the model gives "
-               f"{b2['model_worst']:.3f}.")
-        )
+        tail = (fill("paper_B_drum", "B.fig10_11.short.si_bound", bound_si=b2["Kd_bound"])
+                if np.isfinite(b2["Kd_bound"]) else
+                fill("paper_B_drum", "B.fig10_11.short.si_none", worst_si=b2["model_worst"]))
+        return fill("paper_B_drum", "B.fig10_11.short", phases=len(PHASES), k_model=k_model,
+                    bound=b["Kd_bound"], paper=paper, tail=tail)
 
     def readings(k_model, b2, cid):
         return _kd_readings(k_model, cid, si=b2["model_worst"])
 
     def why(b, paper):
         t = b["terms"]
-        return (
-            f"Upper bound from the paper's own inputs (brakelab.numeric.drum_brake."
-            f"surface_bound), k as in [brake]: the surface moves by "
-            f"{1e3 * b['amplitude']:.3f} mm at {b['frequency']:.1f} 1/s; a shoe that stays in "
-            f"contact gains at most: inertia of m_eff = {b['m_eff']:.0f} kg (the larger of the "
-            f"whole brake, Table 1, and the magnet lever reduced to its shoe, "
-            f"{b['m_reduced']:.0f} kg) x a W^2 x contact-resonance factor "
-            f"{b['amplification']:.3f} = "
-            f"{t['inertia']:.0f} N, contact damping d_max a W = {t['damping']:.0f} N, spring "
-            f"{t['spring']:.0f} N, drum unbalance {t['drum_unbalance']:.0f} N: "
-            f"{b['dN']:.0f} N on {b['N_static']:.0f} N static, K_d <= {b['Kd_steady']:.3f} "
-            f"(whole-arc contact would average the displacement by {b['arc_factor']:.2f}; "
-            "the centre line is the larger). The inertia force stays below the static "
-            f"normal force (lift-off: {b['lift_off']}), so there is no separation and no "
-            "re-impact. The first impact closes at most at "
-            f"v(gap + a) + a W = {b['v_star']:.4f} m/s, the speed a round drum reaches at a "
-            f"gap of {1e3 * b['gap_equivalent']:.2f} mm, where the model's K_d is "
-            f"{b['Kd_impact']:.3f} (magnet lever; friction moment {b['Kd_impact_torque']:.3f}) "
-            f"and the paper's own Fig. 9 stays below {kd9} (reached only at 1.2-1.3 mm). "
-            f"Bound: K_d <= {b['Kd_bound']:.3f} against the paper's {paper}."
-        )
-
-    note = (
-        "K_d of the friction moment (the figure's quantity), max T_B / static T_B, the worst "
-        "of 12 phases of the drum at the release (range {:.3f}-{:.3f}). "
-    )
+        return fill("paper_B_drum", "B.fig10_11.why", amplitude_mm=1e3 * b["amplitude"],
+                    frequency=b["frequency"], m_eff=b["m_eff"], m_reduced=b["m_reduced"],
+                    amplification=b["amplification"], inertia=t["inertia"],
+                    damping=t["damping"], spring=t["spring"],
+                    drum_unbalance=t["drum_unbalance"], dN=b["dN"], N_static=b["N_static"],
+                    Kd_steady=b["Kd_steady"], arc_factor=b["arc_factor"],
+                    lift_off=b["lift_off"], v_star=b["v_star"],
+                    gap_equivalent_mm=1e3 * b["gap_equivalent"], Kd_impact=b["Kd_impact"],
+                    Kd_impact_torque=b["Kd_impact_torque"], kd9=kd9, kd9_range=_kd9_range(),
+                    bound=b["Kd_bound"], paper=paper)
 
     def bounded(cid, k_model, b, b2, rng):
         """The Fig. 10 / Fig. 11 K_d claim: a fail by the bound of ``b``, the SI reading ``b2``."""
@@ -439,9 +413,11 @@ def fig10_11(ctx):
             "predicted",
             diagnosis="bounded",
             readings=readings(k_model, b2, cid),
-            detail=why(b, paper) + other(b2, paper) + _si_text(cid, b2["model_worst"])
-            + "brakelab: "
-            + note.format(min(rng), max(rng)) + _mbs_surface(cid),
+            detail=fill("paper_B_drum", "B.fig10_11.detail", why=why(b, paper),
+                        other=other(b2), si_text=_si_text(cid, b2["model_worst"]),
+                        note=fill("paper_B_drum", "B.fig10_11.note", phases=len(PHASES),
+                                  lo=min(rng), hi=max(rng)),
+                        mbs_surface=_mbs_surface(cid)),
         )
 
     # the directions under each model x k: the round drum (Fig. 12 case 3's inputs) and
