@@ -30,8 +30,13 @@ from brakelab.report.paper_B_shared import (
     _wit,
     _wit_text,
 )
+from brakelab.report.prose import fill
 from brakelab.report.registry import Result, claim
 from brakelab.targets import paper_value
+
+#: the friction force's arms about the lever pivots tested for Fig. 12's cases 1/3 [m]
+#: (up to half the drum diameter)
+ARMS = (0.05, 0.10, 0.15)
 
 
 @claim("B.fig12", "B.fig12.Kd_case1", "B.fig12.Kd_case2", "B.fig12.Kd_case3", "B.fig12.Kd_case4")
@@ -45,14 +50,14 @@ def fig12(ctx):
     )
     k = [x.metrics["Kd_torque"] for x in (c1, c2, c3, c4)]
     ok = k[1] < k[0] and k[3] < k[2]
-    n = "K_d of the braking torque (the figure's quantity): max T_B / static T_B."
+    n = fill("paper_B_fig12", "B.fig12.quantity")
     p1 = c1.params
     swap = _drum("fig12_case3", J=p1["J"], mu=p1["mu"], T_R=p1["T_R"], T_set=p1["T_set"]).metrics[
         "Kd_torque"
     ]
     # the friction force's moment on the levers (the only way mu and the sense of rotation
     # enter K_d): arms up to half the drum diameter, each case in either sense
-    arms = (0.05, 0.10, 0.15)
+    arms = ARMS
     env = []
     for a in arms:
         k3 = [_drum("fig12_case3", d_f=a, lift_sense=s).metrics["Kd_torque"] for s in (1.0, -1.0)]
@@ -61,30 +66,16 @@ def fig12(ctx):
     ratio_max = max(env)
     paper_ratio = paper_value("B.fig12.Kd_case3") / paper_value("B.fig12.Kd_case1")
     N1, N3 = (float(np.mean(x.static["N_static"])) for x in (c1, c3))
-    d3 = (
-        f"The paper's case 3 ({paper_value('B.fig12.Kd_case3')}) and case 1 "
-        f"({paper_value('B.fig12.Kd_case1')}) are the same brake and gap; their ratio is "
-        f"{paper_ratio:.3f}. In brakelab's rigid planar model K_d is a ratio of friction "
-        "forces, mu N_max / mu N_static, so mu cancels; J and T_R act on the drum only and "
-        "change the drum speed, which Coulomb friction (constant mu, Eq. 4) does not feel while "
-        f"the linings slide; the torque settings give static shoe forces {N3:.0f} N vs "
-        f"{N1:.0f} N ({100 * (N3 / N1 - 1):+.1f} %). Case 3 with case 1's J, mu, T_R, T_set "
-        f"gives {swap:.3f} against {k[2]:.3f}. The only path for mu and the sense of rotation "
-        "is the friction force's moment on the levers (self-energising shoes): with arms "
-        f"d_f = {', '.join(f'{a:g}' for a in arms)} m (up to half the drum diameter) and each "
-        f"case in either sense, the ratio stays <= {ratio_max:.3f}. The small-J cases are "
-        "higher in both brakes (cases 3/1 and 4/2 of the paper): systematic, not a misprint, "
-        "and a property the rigid model lacks."
-    )
+    d3 = fill("paper_B_fig12", "B.fig12.drum.cases", paper_3=paper_value("B.fig12.Kd_case3"),
+              paper_1=paper_value("B.fig12.Kd_case1"), paper_ratio=paper_ratio, N3=N3, N1=N1,
+              dN_pct=100 * (N3 / N1 - 1), swap=swap, kd3=k[2],
+              arms=", ".join(f"{a:g}" for a in arms), ratio_max=ratio_max)
+
     def drum(cid):
         w = _wit(cid, "k")
-        return (
-            "K_d of the braking torque (the figure's quantity), max T_B / static T_B; the "
-            "two-lever overshoot does not depend on J, T_R or mu, and the paper's elements "
-            f"give {_mbs()['claims'][cid]:.3f}. With them the paper's value needs the contact "
-            f"stiffness k = {_e(w['needed'])} N/m^1.5 (the two readings of its printed unit: "
-            f"{_e(w['plausible_range'][0])} and {_e(w['plausible_range'][1])})."
-        )
+        return fill("paper_B_fig12", "B.fig12.drum.note", kd_mbs=_mbs()["claims"][cid],
+                    k_needed=_e(w["needed"]), k_lo=_e(w["plausible_range"][0]),
+                    k_hi=_e(w["plausible_range"][1]))
 
     def drum_diag(cid):
         # the paper prints k (only its unit is ambiguous) and Fig. 9 and the two cases
@@ -96,25 +87,17 @@ def fig12(ctx):
                                ("B.fig12.Kd_case3", "fig12_case3"))}
 
     k1, k3 = (_wit(f"B.fig12.Kd_case{c}", "k")["needed"] for c in (1, 3))
-    one_k = (
-        f"The two cases need different contact stiffnesses (case 1 {_e(k1)}, case 3 "
-        f"{_e(k3)} N/m^1.5), and Fig. 9 a third: with the paper's elements no single k "
-        "gives them (the paper prints k; only its unit is ambiguous: a finding). "
-    )
+    one_k = fill("paper_B_fig12", "B.fig12.drum.one_k", k1=_e(k1), k3=_e(k3))
 
     def drum_detail(cid):
-        return (n + " " + d3 + " " + _wit_text(cid) + one_k + _si_text(cid, si_kd[cid])
-                + _ablation_text())
+        return fill("paper_B_fig12", "B.fig12.drum.detail", quantity=n, cases=d3,
+                    what_it_takes=_wit_text(cid), one_k=one_k,
+                    si_text=_si_text(cid, si_kd[cid]), ablation=_ablation_text())
 
     def drum_result(cid, value):
         return Result(value, None, drum(cid), "predicted", diagnosis=drum_diag(cid),
                       readings=_kd_readings(value, cid, si=si_kd[cid]),
                       detail=drum_detail(cid))
-    disc = (
-        "K_d of the braking torque, max T_B / static T_B; the pads touch together and the "
-        "caliper brakes without overshoot, also with the paper's elements (pillar, lever-cam "
-        "and pads on steel pins, distributed pads, armature, stop: {:.4f})."
-    )
     disc_tab = ctx.table("disc_ablation", ["step", "Kd_minus_1_case2", "Kd_minus_1_case4",
                                            "t_contact_s", "t_B_s", "energy_residual"],
                          _disc_ablation_rows()[1])
@@ -129,8 +112,9 @@ def fig12(ctx):
                             f"(plausible {_e(r['plausible_range'][0])}-"
                             f"{_e(r['plausible_range'][1])}{u(r['input'])})"
                             for r in disc_wits(cid) if r["needed"] is not None)
-        return disc.format(_dmbs()["claims"][cid]) + (
-            f" The paper's overshoot would need {needs}." if needs else "")
+        return fill("paper_B_fig12", "B.fig12.disc.note", kd_mbs=_dmbs()["claims"][cid],
+                    needs=" " + fill("paper_B_fig12", "B.fig12.disc.needs", needs=needs)
+                    if needs else "")
 
     def disc_diag(cid):
         # bounded unless some unknown input reaches the paper's value within its
@@ -146,16 +130,18 @@ def fig12(ctx):
         return Result(value, None, disc_note(cid), "predicted",
                       diagnosis=disc_diag(cid), figures=[disc_tab],
                       readings=_disc_readings(value, cid, si_disc[cid]),
-                      detail=n + " " + _disc_ablation_detail() + _disc_wit_text(cid)
-                      + _mbs_audit_text(max([_dmbs()["audit"]["energy_residual"]]
-                                            + [abs(r["energy_residual"])
-                                               for r in _dmbs()["ablation"]]), "SIME 45K"))
+                      detail=fill("paper_B_fig12", "B.fig12.disc.detail", quantity=n,
+                                  ablation=_disc_ablation_detail(),
+                                  what_it_takes=_disc_wit_text(cid),
+                                  audit=_mbs_audit_text(
+                                      max([_dmbs()["audit"]["energy_residual"]]
+                                          + [abs(r["energy_residual"])
+                                             for r in _dmbs()["ablation"]]), "SIME 45K")))
     return {
         "B.fig12": Result(
             [round(x, 3) for x in k],
             "pass" if ok else "fail",
-            "criterion: the disc brake's K_d is below the drum brake's for both "
-            "input sets (cases 2 < 1, 4 < 3). " + _audit(c1, c2, c3, c4) + ".",
+            fill("paper_B_fig12", "B.fig12.note", audit=_audit(c1, c2, c3, c4)),
             "predicted",
             figs,
             null={"name": "closings without impact (K_d = 1 in both brakes: not below)",
