@@ -32,8 +32,13 @@ from brakelab.report.paper_B_shared import (
     _dmbs_si,
     _drum,
 )
+from brakelab.report.prose import fill
 from brakelab.report.registry import Result, claim
 from brakelab.targets import paper_value
+
+#: Fig. 14's criterion: two calipers unload the shaft, their peak below this share of one
+#: caliper's
+UNLOADED = 0.1
 
 
 # --- SIME 45K ----------------------------------------------------------------------
@@ -80,8 +85,6 @@ def table5_numbers(r, mbs) -> dict:
 
 @claim("B.table5.t_B.model3d", "B.table5.F_N.model3d", "B.table5.F_B.model3d")
 def table5(ctx):
-    from brakelab.report.prose import fill
-
     r = _disc("table5")
     n = table5_numbers(r, _dmbs())
     si = _disc("table5", **_disc_si()).metrics     # the SI reading of k
@@ -131,12 +134,14 @@ def _fig14_readings(F, F_si, arr) -> list[dict]:
     """Fig. 14's direction under each model x k: the peak shaft force of every
     arrangement ({arrangement: N}; ``F``, ``F_si``: the lumped model's with the printed k
     and its SI reading; the rebuilt SIME 45K's from its evidences, by the Fig. 14 claims'
-    IDs), passing when two calipers load the shaft with < 10 % of one caliper's."""
+    IDs), passing when two calipers load the shaft with < :data:`UNLOADED` of one
+    caliper's."""
     ids = {"1": "B.fig14.F_case1", "2": "B.fig14.F_case2", "2*": "B.fig14.F_case2star",
            "3": "B.fig14.F_case3"}
     forces = (F, F_si, *({a: e["claims"][ids[a]] for a in arr} for e in (_dmbs(), _dmbs_si())))
     return _disc_cells([{a: round(f[a], 1) for a in arr} for f in forces],
-                       extra=[dict(passes=bool(f["2"] < 0.1 * f["1"] and f["2*"] < 0.1 * f["3"]))
+                       extra=[dict(passes=bool(f["2"] < UNLOADED * f["1"]
+                                               and f["2*"] < UNLOADED * f["3"]))
                               for f in forces])
 
 
@@ -157,34 +162,25 @@ def fig13_14(ctx):
     gv = DB.gravity_asymmetry(DB.case("table5"))
     ang = {a: v[1] for a, v in arr.items()}
     obs = {a: gv["weight"] * np.sin(ang[a]) for a in ("2", "2*")}
-    one = (
-        "one caliper: its two pads' friction forces add on the shaft, 2 F_B "
-        "independent of the caliper's position. "
-    )
+    deg = {a: float(np.degrees(x)) for a, x in ang.items()}
+    mass = DB.case("table5")["m_total"]
+
+    def text(key, **more):
+        return fill("paper_B_disc", key, **more)
+
+    one = text("B.fig14.one")
     FB2 = 2 * runs["3"].metrics["F_B_steady"]
     w1 = 2 * gv["weight"] * np.sin(ang["1"])
-    one1 = one + (
-        f"Observation (not used): the paper's {paper_value('B.fig14.F_case1'):g} N is within "
-        f"{100 * abs((FB2 - w1) / paper_value('B.fig14.F_case1') - 1):.1f} % "
-        f"of 2 F_B - 2 W sin(17 deg) = {FB2 - w1:.0f} N (W: the "
-        "41 kg brake's weight), as cases 2/2* match W sin(angle): the paper's shaft force "
-        "seems to carry a weight component of the calipers."
-    )
-    two = (
-        "Two identical calipers opposite each other: their friction forces form a pure "
-        "couple, the shaft force is zero. Tested: gravity on each caliper's moving parts in "
-        "its own orientation. The pads close along the horizontal disc axis, gravity has "
-        f"component {gv['axial_gravity']:g} along it and does no work on the closing, so "
-        "both calipers close at the same instant at any angle; its moment about the pillar "
-        f"pivot (pillar tilted by {1e3 * gv['theta_c']:.2f} mrad at contact) is "
-        f"{gv['M_gravity']:.3f} N m against the spring's {gv['M_spring']:.0f} N m "
-        f"(ratio {gv['ratio']:.1e}), a shaft force of {gv['shaft_force']:.2f} N at most. No "
-        "stated effect gives 100-200 N. Observation: the paper's values agree with the "
-        f"41 kg brake's weight component W sin(angle) = {obs['2']:.1f} N (17 deg) and "
-        f"{obs['2*']:.1f} N (30 deg), a static load the text does not mention, not a "
-        "braking dynamic. "
-    )
-    ok14 = F["2"] < 0.1 * F["1"] and F["2*"] < 0.1 * F["3"]
+    p1 = paper_value("B.fig14.F_case1")
+    one1 = one + " " + text("B.fig14.F_case1.observation", paper=p1,
+                            miss_pct=100 * abs((FB2 - w1) / p1 - 1), a1=deg["1"],
+                            less_weight=FB2 - w1, mass=mass)
+    two = text("B.fig14.two.detail", axial=gv["axial_gravity"], theta_mrad=1e3 * gv["theta_c"],
+               M_gravity=gv["M_gravity"], M_spring=gv["M_spring"], ratio=gv["ratio"],
+               gravity=gv["shaft_force"], paper_2=paper_value("B.fig14.F_case2"),
+               paper_2s=paper_value("B.fig14.F_case2star"), mass=mass, w2=obs["2"],
+               w2s=obs["2*"], a2=deg["2"], a2s=deg["2*"])
+    ok14 = F["2"] < UNLOADED * F["1"] and F["2*"] < UNLOADED * F["3"]
     # readings of Fig. 13 (no free parameter): one caliper at 17 deg or at 0 deg; two
     # calipers diametrically opposite or mirrored about the vertical (at a and pi - a)
     r2 = {a: runs[a] for a in ("2", "2*")}
@@ -203,18 +199,12 @@ def fig13_14(ctx):
     # one caliper: the shaft carries both pads' friction forces, at least 2 F_B = T_set/R_e
     FB_static = 2 * runs["3"].static["F_static"]
     # derived: the peak is 2 F_B set by the torque setting (the caliper has no overshoot)
-    bound = (
-        f"One caliper loads the shaft with its two pads' friction forces, never less than "
-        f"2 F_B = T_set/R_e = {FB_static:.1f} N at any angle"
-    )
-
     def one_claim(tid):
         paper = paper_value(tid)
         below = paper < FB_static * (1 - 1e-6)
-        short = bound + (
-            f"; the paper's {paper:g} N lies below that bound, and this model gives "
-            f"arrangements 1 and 3 the same {F['1']:.1f} N." if below else "."
-        )
+        short = text("B.fig14.one.note", floor=FB_static,
+                     below=text("B.fig14.one.below", paper=paper, F1=F["1"]) if below
+                     else ".")
         return Result(
             F["1"] if tid.endswith("case1") else F["3"],
             "fail" if below else None,
@@ -223,20 +213,18 @@ def fig13_14(ctx):
             diagnosis="bounded",
             readings=readings(tid, "1", F["3"]) if tid.endswith("case1")
             else readings(tid, "3", F["1"]),
-            detail=(one1 if tid.endswith("case1") else one + (
-                "Tension (the report's tensions, fig14_case3_vs_fig12_case2): the paper's "
-                f"{paper:g} N is {paper / (2 * paper_value('B.table5.F_B.model3d')):.4f} "
-                "of 2 F_B of its Table 5, no overshoot, where Fig. 12 case 2 with the same "
-                f"inputs prints K_d {paper_value('B.fig12.Kd_case2'):g}.")),
+            detail=(one1 if tid.endswith("case1") else one + " " + text(
+                "B.fig14.F_case3.tension", paper=paper,
+                share=paper / (2 * paper_value("B.table5.F_B.model3d")),
+                kd_case2=paper_value("B.fig12.Kd_case2"))),
         )
 
     def two_claim(a, tid):
         return Result(
             F[a],
             None,
-            f"Two identical calipers opposite each other form a pure couple: {F[a]:.2f} N, at "
-            f"most {gv['shaft_force']:.2f} N from gravity on the moving parts; mirrored about "
-            f"the vertical they would load the shaft with {mirrored[a]:.0f} N.",
+            text("B.fig14.two.note", F=F[a], gravity=gv["shaft_force"],
+                 mirrored=mirrored[a]),
             "structural",
             diagnosis="bounded",
             readings=readings(tid, a, mirrored[a]),
@@ -247,17 +235,14 @@ def fig13_14(ctx):
         "B.fig13": Result(
             "arrangements drawn as read from the text",
             "pass",
-            "1: one caliper at 17 deg; 2: two opposed calipers at 17 deg; 2*: at "
-            "30 deg; 3: one caliper horizontal (data/sime45k.toml [arrangements]).",
+            text("B.fig13.note", a1=deg["1"], a2=deg["2"], a2s=deg["2*"]),
             "input",
             f13,
         ),
         "B.fig14": Result(
             None,
             "pass" if ok14 else "fail",
-            "criterion: two calipers unload the shaft (peak < 10 % of one caliper's). "
-            "Structural: two identical opposed calipers cancel in any symmetric rigid model. "
-            + _audit(*runs.values()) + ".",
+            text("B.fig14.note", share_pct=100 * UNLOADED, audit=_audit(*runs.values())),
             "structural",
             f14,
             readings=_fig14_readings(F, F_si, arr),
