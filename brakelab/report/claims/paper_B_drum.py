@@ -17,6 +17,7 @@ from brakelab.report.paper_B_shared import (
     FITTED,
     PHASES,
     TB_DEF,
+    TWO_LEVER,
     _ablation_detail,
     _ablation_rows,
     _ablation_text,
@@ -180,7 +181,7 @@ def fig7_8(ctx):
                         delay_pct=n["delay_pct"], rule="met" if n["rule"] else "NOT met",
                         delay=n["delay"], lost=_lost(r), audit=_audit(r),
                         convergence=_convergence("table4"),
-                        energy_audit=_energy_audit_text("two-lever")),
+                        energy_audit=_energy_audit_text(TWO_LEVER)),
         ),
         "B.table4.T_B.model3d": Result(
             n["T_B"],

@@ -11,6 +11,7 @@ import numpy as np
 from brakelab.numeric import drum_brake as DR
 from brakelab.numeric import engagement as E
 from brakelab.report.paper_B_shared import (
+    MBS,
     TB_DEF,
     _ablation_text,
     _audit,
@@ -26,9 +27,15 @@ from brakelab.report.paper_B_shared import (
 from brakelab.report.registry import Result, claim
 from brakelab.targets import paper_value
 
+#: the lever grid over which Table 3's first contact is compared with Table 4's (m_L [kg],
+#: h_M [m]); its corners test identity E2
+GRID_M_L = (1.0, 2.0, 5.0, 8.0)
+GRID_H_M = (0.05, 0.10, 0.30, 0.50)
 
-def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
-    """Table 3's 3-D braking time against Table 4's, by the braking-impulse identity."""
+
+def _table3_fields(r, tb_cf, paper_tb, paper_T, need) -> dict:
+    """Table 3's 3-D braking time against Table 4's, by the braking-impulse identity: the
+    fields of its detail (data/prose/paper_B_drum.md)."""
     m, p = r.metrics, r.params
     T, tb = m["T_B_steady"], m["braking_time"]
     p4 = DR.case("table4")
@@ -37,7 +44,8 @@ def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
     c4 = DR.required_contact(
         p4, paper_value("B.table4.T_B.model3d"), paper_value("B.table4.t_B.model3d"), half
     )
-    grid3, grid4 = DR.first_contacts(p), DR.first_contacts(p4)
+    grid3 = DR.first_contacts(p, GRID_M_L, GRID_H_M)
+    grid4 = DR.first_contacts(p4, GRID_M_L, GRID_H_M)
     ratio = grid3 / grid4
     st, st4 = r.static, DR.static_state(p4)
     e2 = max(
@@ -54,7 +62,8 @@ def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
             )
             - 1
         )
-        for x in (_drum("table3", m_L=a, h_M=b) for a in (1.0, 8.0) for b in (0.05, 0.5))
+        for x in (_drum("table3", m_L=a, h_M=b) for a in (min(GRID_M_L), max(GRID_M_L))
+                  for b in (min(GRID_H_M), max(GRID_H_M)))
     )
     lo4, hi4 = min(c4["release"]), max(c4["release"])
     # the smallest rise of Table 4's torque (0.1 % steps, up to 1 %) at which the first
@@ -70,49 +79,21 @@ def _table3_note(r, tb_cf, mean_sim, paper_tb, paper_T, need):
     m_need = E.effective_mass_for_contact(
         paper_value("B.table3.F_N.model3d"), p["gap"], DR.rise(p), c3["contact"][1], st["eps"]
     )
-    return (
-        TB_DEF.format(m["t_contact"])
-        + f"brakelab: {tb:.4f} s, {tb - tb_cf:+.4f} s against Eq. (3) with the simulated "
-        f"torque ({tb_cf:.4f} s): the impulse lost while the spring force still rises after "
-        f"contact ({_lost(r):.4f} s) less the load's deceleration of the drum before contact "
-        f"({p['T_R'] * m['t_contact'] / (T + p['T_R']):.4f} s). The paper's {paper_tb} s "
-        f"needs a torque averaging {need:.1f} N m over the braking, above its steady "
-        f"{paper_T} N m. Why this model's levers cannot give that together with Table 4: "
-        "each lever starts and ends at rest, so the normal-force impulse is the spring's, released "
-        "by the STEP of Eq. (14): int T_B dt = T_s Sigma(t) (identity E1, "
-        "brakelab.numeric.engagement, any lever mass or contact law; the impact overshoot "
-        "only returns the momentum the lever gathered in flight), and J w = int (T_B + T_R) "
-        "dt fixes the stop instant from the release with no lever datum (E2; this model "
-        f"with m_L 1 or 8 kg and h_M 0.05 or 0.5 m stops within {100 * e2:.1f} % of it). "
-        "A braking time counted from the first contact then fixes that contact: "
-        f"with the paper's own 3-D torques and the {DR.rise(p):g} s rise, Table 3 "
-        f"({paper_tb} s) needs "
-        f"t_c = {c3['release'][1]:.4f} s, Table 4 ({paper_value('B.table4.t_B.model3d')} s "
-        f"+- {half:g}) needs {lo4:.4f}-{hi4:.4f} s. Before the "
-        "contact the levers fly on the spring alone (same brake, gap and rise; J, T_R, mu "
-        f"do not enter), and Table 3's spring preload is the lower ({st['F_s0']:.0f} N "
-        f"against {st4['F_s0']:.0f} N): over the lever grid m_L 1-8 kg x h_M 0.05-0.5 m this "
-        f"model's first contact is {ratio.min():.3f}-{ratio.max():.3f} times Table 4's, "
-        "later, not earlier. So with this flight and the printed torques the two 3-D braking "
-        "times would not fit together if the load torque acts from the release (the hoist's "
-        "motor and brake switch off together; Eq. (1)). If it acted only from the first "
-        "contact the two come close "
-        f"(Table 3 needs t_c = {c3['contact'][1]:.4f} s, Table 4 {min(c4['contact']):.4f}-"
-        f"{max(c4['contact']):.4f} s), but the first lever then must not close a "
-        f"{1e3 * p['gap']:g} mm gap before that: it needs an inertia reduced to its shoe of "
-        f"at least {m_need:.0f} kg (free flight under the rising spring force, spring "
-        f"relaxation eps = {st['eps']:.3f} at its largest), against {budget:.0f} kg for "
-        "the lever without the magnet if all the brake's mass left after magnet and drum "
-        f"(Table 1) sat at its top (drawing lever ratio L_L/h_s = {p['L_L'] / p['h_s']:.2f}), "
-        f"{whole:.0f} kg for the whole {p['m_total']:g} kg brake. Not an erratum: Table 4's "
-        f"time moves {1e3 * 0.01 * t4:.1f} ms per 1 % of torque (Eq. (3)); Table 3 needs "
-        f"{min(c3['release']):.4f}-{max(c3['release']):.4f} s (+- half its last digit), and "
-        f"with its torque {100 * (up - 1):.1f} % above the printed {T4:g} N m (a 3-D "
-        f"torque the paper prints 0.52 % off its input) Table 4 needs {lo4u:.4f}-{hi4u:.4f} "
-        f"s, which {'overlaps' if lo4u <= max(c3['release']) else 'still misses'} it; and the "
-        "paper never says where t_B starts. "
-        + _audit(r) + "; " + _convergence("table3")
-    )
+    return dict(
+        t_B_def=TB_DEF.format(m["t_contact"]), t_B=tb, delta=tb - tb_cf, t_B_eq3=tb_cf,
+        lost=_lost(r), pre=p["T_R"] * m["t_contact"] / (T + p["T_R"]), paper_tb=paper_tb,
+        need=need, paper_T=paper_T, m_lo=min(GRID_M_L), m_hi=max(GRID_M_L),
+        h_lo=min(GRID_H_M), h_hi=max(GRID_H_M), e2_pct=100 * e2, rise=DR.rise(p),
+        c3_release=c3["release"][1], paper_tb4=t4, half=half, lo4=lo4, hi4=hi4,
+        F_s0_3=st["F_s0"], F_s0_4=st4["F_s0"], ratio_lo=ratio.min(), ratio_hi=ratio.max(),
+        c3_contact=c3["contact"][1], lo4c=min(c4["contact"]), hi4c=max(c4["contact"]),
+        gap_mm=1e3 * p["gap"], m_need=m_need, eps=st["eps"], budget=budget,
+        lever_ratio=p["L_L"] / p["h_s"], whole=whole, m_total=p["m_total"],
+        ms_per_pct=1e3 * 0.01 * t4, lo3=min(c3["release"]), hi3=max(c3["release"]),
+        up_pct=100 * (up - 1), T4=T4, printed_off_pct=100 * (T4 / p4["T_set"] - 1),
+        lo4u=lo4u, hi4u=hi4u,
+        overlap="overlaps" if lo4u <= max(c3["release"]) else "still misses",
+        audit=_audit(r), convergence=_convergence("table3"))
 
 
 def table3_numbers(r) -> dict:
@@ -158,10 +139,11 @@ def table3(ctx):
             "predicted",
             diagnosis="underdetermined",
             readings=_tb_matrix(m, "B.table3.t_B.model3d", si.metrics),
-            detail=_table3_note(r, n["t_B_eq3"], n["T_mean"], n["paper_t_B"], n["paper_T_B"],
-                                n["T_needed"]) + ". "
-            + _wit_text("B.table3.t_B.model3d") + _ablation_text() + " "
-            + _energy_audit_text("with the paper's elements"),
+            detail=text("B.table3.t_B.model3d.detail",
+                        **_table3_fields(r, n["t_B_eq3"], n["paper_t_B"], n["paper_T_B"],
+                                         n["T_needed"]),
+                        what_it_takes=_wit_text("B.table3.t_B.model3d"),
+                        ablation=_ablation_text(), energy_audit=_energy_audit_text(MBS)),
         ),
         "B.table3.T_B.model3d": Result(
             n["T_B"], None, text("B.table3.T_B.model3d.note", T_set=n["T_set"]), "input",
