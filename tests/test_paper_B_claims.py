@@ -408,3 +408,35 @@ def test_table4_numbers_are_data_and_its_prose_a_template():
     assert "m_L = 2 kg, h_M = 0.24 m" in note and "overshoot is 1.50" in note
     with pytest.raises(ValueError, match="fields missing"):
         prose.fill("paper_B_drum", "B.fig8.note")
+
+
+@pytest.mark.slow
+def test_directions_judge_each_reading_by_the_claims_own_criterion(rows):
+    """A direction's readings (Figs. 8, 10, 11, 14, 15) pass by the claim's criterion on
+    that reading's own values, the primary's verdict is the claim's status, and the
+    multibody cells are the evidences' values (the same as the K_d claims' cells)."""
+    import re
+
+    from brakelab.reproduction import drum_mbs_evidence as ME
+
+    def nums(text):
+        return [float(x) for x in re.findall(r"\d+(?:\.\d+)?", text.split("K_d")[-1])]
+
+    rule = {"B.fig8": lambda a, b: a > b, "B.fig10": lambda a, b: b > a,
+            "B.fig11": lambda a, b: b > a, "B.fig15": lambda mag, thr: thr > mag}
+    for tid, holds in rule.items():
+        for x in rows[tid]["readings"]:
+            assert x["passes"] is holds(*nums(x["value"])[-2:]), (tid, x["value"])
+    for x in rows["B.fig15.lower_dynamics"]["readings"]:
+        thr, mag = nums(x["value"])[-2:]     # written thruster first, as the claim
+        assert x["passes"] is (thr < mag), x["value"]
+    for x in rows["B.fig14"]["readings"]:
+        f = x["value"]
+        assert x["passes"] is (f["2"] < 0.1 * f["1"] and f["2*"] < 0.1 * f["3"]), f
+    for tid in (*rule, "B.fig14", "B.fig15.lower_dynamics"):
+        prim = [x for x in rows[tid]["readings"] if x["primary"]]
+        assert prim[0]["passes"] is (rows[tid]["status"] == "pass"), tid
+    ev = ME.evidence()["claims"]
+    x = _cell(rows["B.fig10"], MBS)
+    assert x["value"] == f"K_d {ev['B.fig12.Kd_case3']:.3f} -> {ev['B.fig10.Kd_runout']:.3f}"
+    assert x["value"].endswith(f"{_cell(rows['B.fig10.Kd_runout'], MBS)['value']:.3f}")
