@@ -234,6 +234,9 @@ def test_fig9_monotonic_reads_the_gap_scan_under_each_model_and_k(rows):
         x = _cell(r, m, k)
         assert x["value"] == p["text"] and x["passes"] is (p["rises"] and p["rapid"]), (m, k)
         assert _cell(f9, m, k)["passes"] is p["rises"], (m, k)
+        # Fig. 9's cell: K_d by gap, the multibody model's at the property's gaps
+        assert _cell(f9, m, k)["value"] == {f"{1e3 * g:g} mm": round(v, 3)
+                                            for g, v in scan.items()}, (m, k)
     prim = _cell(r, TWO_LEVER)
     assert prim["primary"] and prim["value"] == r["reproduced"]
     assert (r["status"] == "pass") is prim["passes"]

@@ -98,7 +98,10 @@ class Result:
         them, the primary one is the reading whose every choice is primary by the one
         criterion of ``[judge.readings]`` (:func:`brakelab.report.judge.primary_reading`;
         the claim does not pick it), ``criterion`` is that criterion and ``reproduced``
-        (if not given) the primary value.
+        (if not given) the primary value. A reading may say whether its parameter set is
+        plausible (``plausible``) and, for a claim that states its own criterion (a curve,
+        a direction), whether that criterion holds under it (``passes``; the reading
+        matrix's within-tolerance column).
     criterion : str
         How the primary reading was chosen (it may not look at the paper's value).
     null : dict or None

@@ -284,13 +284,14 @@ def fig9(ctx):
     g = PAPER_GAPS
     return {
         "B.fig9": Result(
-            [round(x, 3) for x in kd],
+            None,
             "pass" if mono else "fail",
             fill("paper_B_drum", "B.fig9.note", gaps=gaps, T_R=DR.case("fig9")["T_R"],
                  paper_gaps=" < ".join(f"{x:g}" for x in g)),
             "predicted",
             figs,
-            readings=_cells([[round(v, 3) for v in x.values()] for x in scans],
+            # each reading's K_d by gap: the multibody scans run at the property's gaps
+            readings=_cells([{f"{g:g} mm": round(v, 3) for g, v in x.items()} for x in scans],
                             more=[dict(passes=p["rises"]) for p in props]),
             null={"name": "a closing without impact (K_d = 1 at every gap: no rise)",
                   "value": 1.0, "passes": False},
