@@ -40,7 +40,7 @@ HEAVY = (
     # the same models under the SI reading of the contact stiffness (the reading matrix)
     *(("brakelab.reproduction.contact_si_evidence.drum_evidence",
        f"brakelab.report.claims.{m}")
-      for m in ("paper_B_drum", "paper_B_drum_times", "paper_B_fig12")),
+      for m in ("paper_B_drum", "paper_B_drum_times", "paper_B_fig12", "paper_B_fig15")),
     *(("brakelab.reproduction.contact_si_evidence.disc_evidence",
        f"brakelab.report.claims.{m}")
       for m in ("paper_B_fig12", "paper_B_disc")),
