@@ -20,8 +20,7 @@ PRINTED_K, SI_K = judge.choice_values()["contact_stiffness"]
 FIRST_CONTACT, RELEASE = judge.choice_values()["t_B_start"]
 #: the SIME 45K's claims (the others are the TKT-300's)
 DISC = ("B.table5.", "B.fig14", "B.fig12.Kd_case2", "B.fig12.Kd_case4")
-#: B.fig12 compares the two brakes: a reading names one model, so its cells are those of
-#: its four K_d claims (B.fig12.Kd_case1-4), not its own
+#: B.fig12 compares the two brakes: its readings name a model per brake (drum, disc)
 PAIRED = ("B.fig12",)
 
 
@@ -102,18 +101,28 @@ def test_the_reading_matrix_and_its_one_criterion(rows):
 @pytest.mark.slow
 def test_every_dynamic_claims_matrix_has_model_x_contact_stiffness(rows):
     """Every paper-B dynamic claim (Figs. 7-12, 14, 15, Tables 3-5 3-D) lists all four
-    model x k cells of its brake, each naming its choices, the TKT-300's with the
-    plausibility of its set; the primary by the one criterion whatever the values; where
-    an SI evidence holds the claim, its multibody SI cell is that value."""
+    model x k cells of its brake (Fig. 12: drum model x disc model x k), each naming its
+    choices, the TKT-300's with the plausibility of its set; the primary by the one
+    criterion whatever the values; where an SI evidence holds the claim, its multibody SI
+    cell is that value."""
     from brakelab.reproduction import contact_si_evidence as SE
 
     ks = (PRINTED_K, SI_K)
     drum, disc = SE.drum_evidence()["claims"], SE.disc_evidence()["claims"]
     checked = []
     for tid in DYNAMIC:
-        if tid in PAIRED:
-            continue
         r = rows[tid]
+        if tid in PAIRED:
+            cells = {(tuple(x["choices"]["model"]), x["choices"]["contact_stiffness"])
+                     for x in r["readings"]}
+            assert cells == {((d, c), k) for d in (TWO_LEVER, MBS) for c in (LUMPED, REBUILT)
+                             for k in ks}, tid
+            prim = [x for x in r["readings"] if x["primary"]]
+            assert [(x["choices"]["model"], x["choices"]["contact_stiffness"]) for x in prim] \
+                == [([TWO_LEVER, LUMPED], PRINTED_K)], tid
+            assert prim[0]["value"] == r["reproduced"] and r["criterion"], tid
+            checked.append(tid)
+            continue
         models = (LUMPED, REBUILT) if tid.startswith(DISC) else (TWO_LEVER, MBS)
         assert r["readings"] and all("choices" in x for x in r["readings"]), tid
         assert r["criterion"] == judge.reading_criterion(), tid
@@ -133,7 +142,7 @@ def test_every_dynamic_claims_matrix_has_model_x_contact_stiffness(rows):
                       and x["choices"]["contact_stiffness"] == SI_K]
             assert [x["value"] for x in mbs_si] == [ev[tid]], tid
         checked.append(tid)
-    assert len(checked) == len(DYNAMIC) - len(PAIRED) >= 30
+    assert len(checked) == len(DYNAMIC) >= 30
     # the drum's SI set fails the plausibility criterion (its static penetration), the
     # printed one passes: the column the matrix shows
     r = rows["B.fig9.Kd_at_1.25mm"]
@@ -415,7 +424,7 @@ def test_table4_numbers_are_data_and_its_prose_a_template():
 
 @pytest.mark.slow
 def test_directions_judge_each_reading_by_the_claims_own_criterion(rows):
-    """A direction's readings (Figs. 8, 10, 11, 14, 15) pass by the claim's criterion on
+    """A direction's readings (Figs. 8, 10-12, 14, 15) pass by the claim's criterion on
     that reading's own values, the primary's verdict is the claim's status, and the
     multibody cells are the evidences' values (the same as the K_d claims' cells)."""
     import re
@@ -433,10 +442,19 @@ def test_directions_judge_each_reading_by_the_claims_own_criterion(rows):
     for x in rows["B.fig15.lower_dynamics"]["readings"]:
         thr, mag = nums(x["value"])[-2:]     # written thruster first, as the claim
         assert x["passes"] is (thr < mag), x["value"]
+    for x in rows["B.fig12"]["readings"]:
+        c1, c2, c3, c4 = x["value"]     # rounded to 3 decimals; the disc's are ~1.000
+        assert x["passes"] is (c2 < c1 and c4 < c3), x["value"]
+    pair = {tuple(x["choices"]["model"]) + (x["choices"]["contact_stiffness"],): x["value"]
+            for x in rows["B.fig12"]["readings"]}
+    kd = {tid: _cell(rows[tid], m, k)["value"] for tid, m in (
+        ("B.fig12.Kd_case1", MBS), ("B.fig12.Kd_case4", REBUILT)) for k in (SI_K,)}
+    assert pair[MBS, REBUILT, SI_K][0] == round(kd["B.fig12.Kd_case1"], 3)
+    assert pair[MBS, REBUILT, SI_K][3] == round(kd["B.fig12.Kd_case4"], 3)
     for x in rows["B.fig14"]["readings"]:
         f = x["value"]
         assert x["passes"] is (f["2"] < 0.1 * f["1"] and f["2*"] < 0.1 * f["3"]), f
-    for tid in (*rule, "B.fig14", "B.fig15.lower_dynamics"):
+    for tid in (*rule, "B.fig12", "B.fig14", "B.fig15.lower_dynamics"):
         prim = [x for x in rows[tid]["readings"] if x["primary"]]
         assert prim[0]["passes"] is (rows[tid]["status"] == "pass"), tid
     ev = ME.evidence()["claims"]

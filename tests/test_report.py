@@ -442,6 +442,21 @@ def test_the_primary_reading_is_the_criterions_not_the_claims():
                readings=[dict(rd[1], choices=_choices(two_lever, "1 N/m"))])
     with pytest.raises(ValueError, match="exactly one"):   # no reading takes every primary
         Result(None, None, "why", "predicted", readings=[rd[0], rd[2]])
+    # a claim about two brakes names one model per brake: primary only when both are
+    lumped, rebuilt = _values("model")[2:]
+    pair = [dict(name=f"{a} + {b}", value=i, choices={"model": [a, b],
+                                                      "contact_stiffness": _values(
+                                                          "contact_stiffness")[0]})
+            for i, (a, b) in enumerate([(mbs, lumped), (two_lever, rebuilt),
+                                        (two_lever, lumped)])]
+    r = Result(None, None, "why", "predicted", readings=pair)
+    assert r.reproduced == 2 and [x["primary"] for x in r.readings] == [False, False, True]
+    with pytest.raises(ValueError, match="unknown"):
+        Result(None, None, "why", "predicted",
+               readings=[dict(pair[2], choices={"model": [two_lever, "drum"]})])
+    from brakelab.report.verdict import reading_label
+
+    assert reading_label(pair[2]["choices"]).startswith(f"model: {two_lever} + {lumped}; ")
 
 
 def _kd_target(**kw):

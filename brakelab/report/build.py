@@ -418,7 +418,8 @@ def _detail(row) -> list[str]:
                 + "brakelab | error |", "|---|" + "---|" * len(keys) + "---:|---:|"]
         for rd in row["readings"]:
             name = md_text(rd["name"]) + (" (primary)" if rd["primary"] else "")
-            ch = "".join(f"{md_text(rd.get('choices', {}).get(k, ''))} | " for k in keys)
+            ch = "".join(f"{md_text(verdict.choice_label(rd.get('choices', {}).get(k, '')))} | "
+                         for k in keys)
             out.append(f"| {name} | {ch}{md_text(_fmt(rd['value']))} | "
                        f"{_pct(rd['rel_error'])} |")
         out.append("")

@@ -59,21 +59,30 @@ def primary_values() -> dict[str, list[str]]:
     return out
 
 
+def each_value(v) -> list:
+    """A choice's values: one, or one per brake of a claim about two brakes (a list, e.g.
+    the model of the drum and of the disc brake in Fig. 12)."""
+    return list(v) if isinstance(v, list | tuple) else [v]
+
+
 def check_choices(choices: dict) -> None:
-    """ValueError unless every choice is known and takes an allowed value."""
+    """ValueError unless every choice is known and takes an allowed value (each of them,
+    where a claim about two brakes names one per brake)."""
     allowed = choice_values()
     for k, v in choices.items():
         if k not in allowed:
             raise ValueError(f"reading choice {k!r} unknown; allowed: {', '.join(allowed)}")
-        if v not in allowed[k]:
+        vals = each_value(v)
+        if not vals or any(x not in allowed[k] for x in vals):
             raise ValueError(f"reading choice {k} = {v!r} unknown; allowed: "
                              f"{', '.join(allowed[k])}")
 
 
 def is_primary(choices: dict) -> bool:
-    """True when every choice of a reading takes its primary value."""
+    """True when every choice of a reading takes its primary value (every one of its
+    values, where it names one per brake)."""
     prim = primary_values()
-    return all(v in prim[k] for k, v in choices.items())
+    return all(x in prim[k] for k, v in choices.items() for x in each_value(v))
 
 
 def primary_reading(readings: list[dict]) -> int:

@@ -212,7 +212,13 @@ def reading_label(choices: dict, esc=str, order=None) -> str:
     """A reading's choices as one cell, ``choice: value; ...`` (in ``order`` of the choice
     keys where given, else the reading's own)."""
     keys = [k for k in order if k in choices] if order is not None else list(choices)
-    return "; ".join(f"{choice_name(k)}: {esc(choices[k])}" for k in keys)
+    return "; ".join(f"{choice_name(k)}: {esc(choice_label(choices[k]))}" for k in keys)
+
+
+def choice_label(v) -> str:
+    """A choice's value as words: one value, or one per brake joined by ' + ' (Fig. 12's
+    drum and disc models)."""
+    return " + ".join(v) if isinstance(v, list | tuple) else str(v)
 
 
 def matrix(rows: list[dict]) -> list[dict]:

@@ -12,6 +12,12 @@ from brakelab.numeric import disc_brake_mbs as MD
 from brakelab.numeric import drum_brake as DR
 from brakelab.plots import drum_brake as P
 from brakelab.report.paper_B_shared import (
+    LUMPED,
+    MBS,
+    PRINTED_K,
+    REBUILT,
+    SI_K,
+    TWO_LEVER,
     _ablation_text,
     _audit,
     _disc,
@@ -21,11 +27,14 @@ from brakelab.report.paper_B_shared import (
     _disc_si,
     _disc_wit_text,
     _dmbs,
+    _dmbs_si,
     _drum,
     _e,
     _kd_readings,
     _mbs,
     _mbs_audit_text,
+    _mbs_si,
+    _plausible,
     _si_text,
     _wit,
     _wit_text,
@@ -37,6 +46,35 @@ from brakelab.targets import paper_value
 #: the friction force's arms about the lever pivots tested for Fig. 12's cases 1/3 [m]
 #: (up to half the drum diameter)
 ARMS = (0.05, 0.10, 0.15)
+
+
+def _pair_readings(k, si_kd, si_disc) -> list[dict]:
+    """Fig. 12's direction under each drum model x disc model x contact stiffness (one k
+    for both brakes, as the paper gives one contact): the four cases' K_d (``k``: the
+    primary models' with the printed k; ``si_kd``, ``si_disc``: the planar models' under
+    the SI reading, by claim ID; the multibody models' from their evidences), passing when
+    the disc brake is below the drum brake for both input sets; ``plausible``: the drum's
+    set (the disc's data are the drawing's, not judged)."""
+    ids = ("B.fig12.Kd_case1", "B.fig12.Kd_case2", "B.fig12.Kd_case3", "B.fig12.Kd_case4")
+    drum = {(TWO_LEVER, PRINTED_K): (k[0], k[2]),
+            (TWO_LEVER, SI_K): (si_kd[ids[0]], si_kd[ids[2]]),
+            (MBS, PRINTED_K): (_mbs()["claims"][ids[0]], _mbs()["claims"][ids[2]]),
+            (MBS, SI_K): (_mbs_si()["claims"][ids[0]], _mbs_si()["claims"][ids[2]])}
+    disc = {(LUMPED, PRINTED_K): (k[1], k[3]),
+            (LUMPED, SI_K): (si_disc[ids[1]], si_disc[ids[3]]),
+            (REBUILT, PRINTED_K): (_dmbs()["claims"][ids[1]], _dmbs()["claims"][ids[3]]),
+            (REBUILT, SI_K): (_dmbs_si()["claims"][ids[1]], _dmbs_si()["claims"][ids[3]])}
+    out = []
+    for kk in (PRINTED_K, SI_K):
+        for dm in (TWO_LEVER, MBS):
+            for cm in (LUMPED, REBUILT):
+                (a, c), (b, d) = drum[dm, kk], disc[cm, kk]
+                out.append(dict(name=f"{dm} drum, {cm} disc" + (", k in SI" if kk == SI_K
+                                                               else ""),
+                                value=[round(x, 3) for x in (a, b, c, d)],
+                                choices={"model": [dm, cm], "contact_stiffness": kk},
+                                plausible=_plausible(kk == SI_K), passes=bool(b < a and d < c)))
+    return out
 
 
 @claim("B.fig12", "B.fig12.Kd_case1", "B.fig12.Kd_case2", "B.fig12.Kd_case3", "B.fig12.Kd_case4")
@@ -139,11 +177,12 @@ def fig12(ctx):
                                              for r in _dmbs()["ablation"]]), "SIME 45K")))
     return {
         "B.fig12": Result(
-            [round(x, 3) for x in k],
+            None,
             "pass" if ok else "fail",
             fill("paper_B_fig12", "B.fig12.note", audit=_audit(c1, c2, c3, c4)),
             "predicted",
             figs,
+            readings=_pair_readings(k, si_kd, si_disc),
             null={"name": "closings without impact (K_d = 1 in both brakes: not below)",
                   "value": [1.0, 1.0, 1.0, 1.0], "passes": False},
         ),
