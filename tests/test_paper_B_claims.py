@@ -248,6 +248,11 @@ def test_fig9_monotonic_reads_the_gap_scan_under_each_model_and_k(rows):
                                             for g, v in scan.items()}, (m, k)
     prim = _cell(r, TWO_LEVER)
     assert prim["primary"] and prim["value"] == r["reproduced"]
+    # a fail's diagnosis follows the other readings: `model` only if one of them has the
+    # rapid rise (the primary lacks what that one has), else `bounded` (no reading has it)
+    if r["status"] == "fail":
+        others = [x["passes"] for x in r["readings"] if not x["primary"]]
+        assert r["diagnosis"] == ("model" if any(others) else "bounded")
     assert (r["status"] == "pass") is prim["passes"]
     # the note says what the multibody scans give (it once said they did not exist)
     assert "run at 1.25 mm only" not in r["note"]

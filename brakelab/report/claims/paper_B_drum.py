@@ -322,7 +322,10 @@ def fig9(ctx):
                      "paper_B_drum", "B.fig9.monotonic.why", g_mid=g[0],
                      slopes=props[0]["text"], others=_fig9_others(props))),
             "predicted",
-            diagnosis=None if (mono and rapid) else "model",
+            # no reading of the matrix with the rapid rise: no model of the stated class
+            # reaches the shape (bounded); one that has it: the primary lacks its elements
+            diagnosis=None if (mono and rapid) else (
+                "model" if any(p["rises"] and p["rapid"] for p in props[1:]) else "bounded"),
             readings=_cells([p["text"] for p in props],
                             more=[dict(passes=p["rises"] and p["rapid"]) for p in props]),
             null={"name": "a closing without impact (K_d = 1 at every gap: no rise)",
