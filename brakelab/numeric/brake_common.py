@@ -4,7 +4,8 @@
   run-out, rise time, torque setting) and the contact, spring and solver parameters of
   its sec. 3.3, as :class:`~brakelab.params.ParamSpec` lists;
 - :class:`CaseFile`: a brake's parameter file, one ``[brake]`` table and the
-  ``[cases.NAME]`` tables of the operating inputs, loaded and unit-checked.
+  ``[cases.NAME]`` tables of the operating inputs, loaded and unit-checked;
+  :func:`layered_case`: a multibody model's case over the simpler model's.
 """
 
 from __future__ import annotations
@@ -96,6 +97,21 @@ class CaseFile:
         """The parameters of case ``name`` (SI), with ``changes`` applied."""
         p = self._case(name)
         return p.replace(**changes) if changes else p
+
+
+def layered_case(base: Params, table: Params, defaults: dict, specs, model: str,
+                 **changes) -> Params:
+    """A multibody model's case: ``defaults`` (its switches), then ``base`` (the same case
+    of the simpler model), then ``table`` (its own table of the data file), then
+    ``changes`` (SI), each of which must be one of ``specs`` (ParameterError naming
+    ``model``); every value keeps its source."""
+    p = Params({**defaults, **base.values, **table.values},
+               {**{k: "default" for k in defaults}, **base.sources, **table.sources},
+               {**base.given, **table.given})
+    for k, v in changes.items():
+        if k not in specs:
+            raise ParameterError(k, v, "", f"a parameter of the {model} model")
+    return p.replace(**changes) if changes else p
 
 
 def hermite(th: float, h: float, y0, f0, y1, f1):

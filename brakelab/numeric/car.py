@@ -61,8 +61,8 @@ from brakelab.numeric.budget import (
     car_stiffness,
     check_t_end,
 )
+from brakelab.numeric.protocol import Model, SimResult
 from brakelab.params import Params, ParamSpec, load_table
-from brakelab.simulate import Model, SimResult
 
 DECAY_FRACTION = 0.05   # "dynamic loads reduced": elastic amplitude below 5 % of initial
 
@@ -686,11 +686,12 @@ def reduced_mass(J_r, i, n_p, R_r):
 CLI_METHOD = "scipy"
 
 
-def _run_model(p, t_end):
-    return simulate(dict(p), t_end=t_end, rtol=1e-8, method=CLI_METHOD)
+def _standard_inputs(p) -> dict:
+    """The standard model's inputs to :func:`simulate`: the parameters as a plain dict."""
+    return dict(p)
 
 
-def _run_differential(p, t_end):
+def _differential_inputs(p) -> dict:
     """The differential model of the CLI: ``m2 = m3`` follow Eq. (3) from ``J_r, i, n_p, R_r``.
 
     A mass given explicitly (``--set m2=...`` or in ``--params``) wins over Eq. (3).
@@ -702,18 +703,13 @@ def _run_differential(p, t_end):
         if p.sources.get(k) != "set by user":
             q[k] = m
     check(q)
-    return simulate(q, t_end=t_end, rtol=1e-8, method=CLI_METHOD)
+    return q
 
-
-#: the units of the metrics of :func:`simulate` (SI; "1": a pure number)
-METRIC_UNITS = {"braking_time": "s", "braking_distance": "m", "period": "s",
-                "force_amplitude": "N", "speed_amplitude": "m/s", "decay_time": "s",
-                "energy_residual": "1"}
 
 def check_differential(p) -> None:
-    """The car-differential's own check (:attr:`brakelab.simulate.Model.check`): whole
-    n_p; the pump mass of Eq. (3) from J_r, i, n_p, R_r within m2's range (the message
-    names the input, not the derived m2), unless m2 and m3 are given."""
+    """The car-differential's own check (:attr:`brakelab.numeric.protocol.Model.check_physics`):
+    whole n_p; the pump mass of Eq. (3) from J_r, i, n_p, R_r within m2's range (the
+    message names the input, not the derived m2), unless m2 and m3 are given."""
     V.integer(p, "n_p")
     m = reduced_mass(p["J_r"], p["i"], p["n_p"], p["R_r"])
     src = getattr(p, "sources", {})
@@ -732,15 +728,37 @@ def check_differential(p) -> None:
             f"R_r**2 = {m:.4g} kg, outside {spec.allowed()}") from None
 
 
-MODELS = [
-    Model("car-standard",
-          "paper A: 3-mass car brake, standard system (constant F_T per wheel), Eq. (4)",
-          {k: SPECS[k] for k in STANDARD_KEYS},
-          lambda: parameters(STANDARD_KEYS), _run_model,
-          metric_units=METRIC_UNITS, case="gaz3110"),
-    Model("car-differential",
-          "paper A: 3-mass car brake, differential system (one pressure, Eqs. 4-6)",
-          {k: SPECS[k] for k in DIFFERENTIAL_KEYS},
-          lambda: parameters(DIFFERENTIAL_KEYS), _run_differential,
-          metric_units=METRIC_UNITS, case="gaz3110", check=check_differential),
-]
+#: the one case of paper A: the GAZ-3110 of ``data/gaz3110.toml``
+CASE = "gaz3110"
+
+
+def _case(keys):
+    def load(name: str, **changes) -> Params:
+        if name != CASE:
+            raise ParameterError("case", name, "", f"{CASE} (paper A's one parameter set)")
+        p = parameters(keys)
+        return p.replace(**changes) if changes else p
+    return load
+
+
+def _model(name: str, summary: str, keys, **kw) -> Model:
+    return Model(name, summary, {k: SPECS[k] for k in keys}, CASE, lambda: [CASE],
+                 _case(keys), simulate,
+                 ("braking_time", "braking_distance", "period", "force_amplitude",
+                  "speed_amplitude", "decay_time", "energy_residual"),
+                 options={"rtol": 1e-8, "method": CLI_METHOD}, tight={"rtol": 1e-9},
+                 convergence_keys=("braking_time", "braking_distance", "period",
+                                   "force_amplitude"), t_max=CAR_T_MAX,
+                 **kw)
+
+
+#: paper A's two brakes on the model protocol (:mod:`brakelab.numeric.protocol`); the car
+#: starts moving with its links relaxed: no static state
+STANDARD = _model("car-standard",
+                  "paper A: 3-mass car brake, standard system (constant F_T per wheel), "
+                  "Eq. (4)", STANDARD_KEYS, prepare=_standard_inputs)
+DIFFERENTIAL = _model("car-differential",
+                      "paper A: 3-mass car brake, differential system (one pressure, Eqs. "
+                      "4-6)", DIFFERENTIAL_KEYS, prepare=_differential_inputs,
+                      check_physics=check_differential)
+MODELS = (STANDARD, DIFFERENTIAL)

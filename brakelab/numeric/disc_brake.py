@@ -23,8 +23,8 @@ from brakelab.numeric import compiled
 from brakelab.numeric.brake_common import CaseFile, contact_specs, operating_specs, spec_table
 from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
 from brakelab.numeric.closed_form import friction_radius
+from brakelab.numeric.protocol import Model
 from brakelab.params import Params, ParamSpec
-from brakelab.simulate import Model, SimResult
 
 DATA = "sime45k.toml"
 
@@ -365,43 +365,16 @@ def metrics(run: DiscRun) -> dict:
     )
 
 
-# --- CLI model ------------------------------------------------------------------------
-def sim_result(run: DiscRun) -> SimResult:
-    """Columns t, phi, omega, T_B, N_a, F_a, N_b, F_b, F_shaft (SI) and the CLI metrics."""
-    cols = dict(
-        t=run.t,
-        phi=run.y[0],
-        omega=run.y[2],
-        T_B=run.T_B,
-        N_a=run.N[0],
-        F_a=run.F_f[0],
-        N_b=run.N[1],
-        F_b=run.F_f[1],
-        F_shaft=np.hypot(*run.shaft),
-    )
-    m = run.metrics
-    return SimResult(
-        cols,
-        dict(
-            braking_time=m["braking_time"],
-            T_B_steady=m["T_B_steady"],
-            Kd=m["Kd"],
-            Kd_max=m["Kd_max"],
-            shaft_force_peak=m["shaft_force_peak"],
-            energy_residual=m["energy_residual"],
-        ),
-    )
+# --- the model protocol (brakelab.numeric.protocol) -----------------------------------
+def columns(run: DiscRun) -> dict:
+    """The CLI's time series of a run: t, phi, omega, T_B, N_a, F_a, N_b, F_b, F_shaft (SI)."""
+    return dict(t=run.t, phi=run.y[0], omega=run.y[2], T_B=run.T_B, N_a=run.N[0],
+                F_a=run.F_f[0], N_b=run.N[1], F_b=run.F_f[1], F_shaft=np.hypot(*run.shaft))
 
 
-def _run_cli(p: Params, t_end: float | None) -> SimResult:
-    # one solve per process: scipy's path (~0.1 s) beats loading numba and the compiled
-    # code (~1 s); the two agree to 1e-3 (tests/test_compiled.py)
-    return sim_result(simulate(p, t_end=t_end, method="LSODA"))
-
-
-#: the units of the CLI metrics of :func:`sim_result` (SI; "1": a pure number)
-METRIC_UNITS = {"braking_time": "s", "T_B_steady": "N*m", "Kd": "1", "Kd_max": "1",
-                "shaft_force_peak": "N", "energy_residual": "1"}
+def case_names() -> list[str]:
+    """The cases of ``data/sime45k.toml`` ([cases.NAME])."""
+    return _CASES.case_names()
 
 
 def check_geometry(p) -> None:
@@ -443,19 +416,24 @@ def check_physics(p) -> None:
             "less the gap (a contact that cannot hold)")
 
 
-MODELS = [
-    Model(
-        "disc-brake",
-        "SIME 45K caliper disc brake; defaults: Table 5 inputs "
-        "(--set arrangement=1|2|2*|3 for Fig. 13/14)",
-        SPECS,
-        lambda: case("table5"),
-        _run_cli,
-        metric_units=METRIC_UNITS,
-        case="table5",
-        check=check_physics,
-    )
-]
+def _static_state(p) -> dict:
+    """:func:`static_state` with the calipers of the arrangement ``p["arrangement"]``."""
+    return static_state(p, arrangements()[p["arrangement"]][0])
+
+
+#: the lumped disc brake on the model protocol. The CLI solves with scipy's LSODA (one
+#: solve per process: loading numba and the compiled code costs more than it saves; the
+#: two agree to 1e-3, tests/test_compiled.py)
+MODEL = Model(
+    "disc-brake",
+    "SIME 45K caliper disc brake; defaults: Table 5 inputs "
+    "(--set arrangement=1|2|2*|3 for Fig. 13/14)",
+    SPECS, "table5", case_names, case, simulate,
+    ("braking_time", "T_B_steady", "Kd", "Kd_max", "shaft_force_peak", "energy_residual"),
+    columns=columns, check_physics=check_physics, static_state=_static_state,
+    options={"method": "LSODA"},
+)
+MODELS = (MODEL,)
 
 
 def gravity_asymmetry(p) -> dict:

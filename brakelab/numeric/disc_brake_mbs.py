@@ -46,12 +46,13 @@ from brakelab.numeric import disc_brake as D1
 from brakelab.numeric.brake_common import (
     compiled_mbs_run,
     engagement_metrics,
+    layered_case,
     scipy_rhs_jac,
     spec_table,
 )
 from brakelab.numeric.budget import RhsBudget, brake_span
+from brakelab.numeric.protocol import Model
 from brakelab.params import Params, ParamSpec, load_table
-from brakelab.simulate import Model, SimResult
 
 DATA = D1.DATA
 
@@ -108,15 +109,7 @@ def _mbs_table() -> Params:
 
 def case(name: str, **changes) -> Params:
     """Paper B's case ``name`` (``data/sime45k.toml`` [cases]) with [brake], then [mbs], SI."""
-    base = D1.case(name)
-    mb = _mbs_table()
-    p = Params({**_DEFAULTS, **base.values, **mb.values},
-               {**{k: "default" for k in _DEFAULTS}, **base.sources, **mb.sources},
-               {**base.given, **mb.given})
-    for k, v in changes.items():
-        if k not in SPECS:
-            raise ParameterError(k, v, "", "a parameter of the disc-brake-mbs model")
-    return p.replace(**changes) if changes else p
+    return layered_case(D1.case(name), _mbs_table(), _DEFAULTS, SPECS, "disc-brake-mbs", **changes)
 
 
 def lumped_values(p) -> dict:
@@ -454,12 +447,9 @@ def metrics(run: DiscMBSRun, G=None, vals=None) -> dict:
 
 
 def convergence(p: Params, **kw) -> dict:
-    """Metrics at the default and at tenfold tighter tolerances, and the largest change."""
-    a = simulate(p, **kw).metrics
-    b = simulate(p, rtol=1e-7, atol_scale=0.1, **kw).metrics
-    keys = ["braking_time", "T_B_steady", "Kd_max", "Kd_torque", "t_contact"]
-    rel = {k: abs(a[k] - b[k]) / abs(b[k]) for k in keys if a[k] is not None and b[k]}
-    return dict(default=a, tight=b, rel_change=rel, max_rel_change=max(rel.values()))
+    """Metrics at the default and at tenfold tighter tolerances, and the largest change
+    (:meth:`brakelab.numeric.protocol.Model.convergence`)."""
+    return MODEL.convergence(p, **kw)
 
 
 # --- the second formulation (Kane) -----------------------------------------------------
@@ -592,36 +582,25 @@ def _positioned(p, t_end, position):
     return _POSITIONED[key]
 
 
-# --- CLI model ------------------------------------------------------------------------
-def sim_result(r: DiscMBSRun) -> SimResult:
-    """Columns t, phi, omega, T_B, N_a, F_a, N_b, F_b (SI) and the CLI metrics."""
+# --- the model protocol (brakelab.numeric.protocol) -----------------------------------
+def columns(r: DiscMBSRun) -> dict:
+    """The CLI's time series of a run: t, phi, omega, T_B, N_a, F_a, N_b, F_b (SI)."""
     nq = len(r.names) // 2
-    cols = dict(t=r.t, phi=r.y[0], omega=r.y[nq], T_B=r.T_B, N_a=r.N[0], F_a=r.F_f[0],
+    return dict(t=r.t, phi=r.y[0], omega=r.y[nq], T_B=r.T_B, N_a=r.N[0], F_a=r.F_f[0],
                 N_b=r.N[1], F_b=r.F_f[1])
-    m = r.metrics
-    keys = ("braking_time", "t_stop", "held", "T_B_steady", "Kd", "Kd_max", "Kd_torque",
-            "t_contact", "energy_residual")
-    return SimResult(cols, {k: m[k] for k in keys}, dict(r.info))
 
 
-#: the units of the CLI metrics of :func:`sim_result` (SI; "1": a pure number)
-METRIC_UNITS = {"braking_time": "s", "t_stop": "s", "held": "1", "T_B_steady": "N*m",
-                "Kd": "1", "Kd_max": "1", "Kd_torque": "1", "t_contact": "s",
-                "energy_residual": "1"}
-
-
-MODELS = [
-    Model(
-        "disc-brake-mbs",
-        "SIME 45K with paper B's elements: pillar, lever-cam and pads on steel pins, "
-        "distributed pad contact, armature, stick stop (--set bushings=off, levercam=off, "
-        "n_c=1, release=step, stop=regularized: the lumped model's structure); defaults: "
-        "Table 5 inputs",
-        SPECS,
-        lambda: case("table5"),
-        lambda p, t_end: sim_result(simulate(p, t_end=t_end)),
-        metric_units=METRIC_UNITS,
-        case="table5",
-        check=D1.check_geometry,
-    )
-]
+#: the multibody disc brake on the model protocol (the CLI solves on the default path)
+MODEL = Model(
+    "disc-brake-mbs",
+    "SIME 45K with paper B's elements: pillar, lever-cam and pads on steel pins, "
+    "distributed pad contact, armature, stick stop (--set bushings=off, levercam=off, "
+    "n_c=1, release=step, stop=regularized: the lumped model's structure); defaults: "
+    "Table 5 inputs",
+    SPECS, "table5", D1.case_names, case, simulate,
+    ("braking_time", "t_stop", "held", "T_B_steady", "Kd", "Kd_max", "Kd_torque",
+     "t_contact", "energy_residual"),
+    columns=columns, check_physics=D1.check_geometry, static_state=static_state,
+    convergence_keys=("braking_time", "T_B_steady", "Kd_max", "Kd_torque", "t_contact"),
+)
+MODELS = (MODEL,)

@@ -45,8 +45,8 @@ from brakelab.numeric.brake_common import (
     spec_table,
 )
 from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
+from brakelab.numeric.protocol import Model
 from brakelab.params import Params, ParamSpec, load_table
-from brakelab.simulate import Model, SimResult
 
 DATA = "tkt300.toml"
 
@@ -596,12 +596,9 @@ def metrics(run: DrumRun, located: dict | None = None) -> dict:
 
 
 def convergence(p: Params, **kw) -> dict:
-    """Metrics at the default and at tenfold tighter tolerances, and the largest change."""
-    a = simulate(p, **kw).metrics
-    b = simulate(p, rtol=1e-7, atol_scale=0.1, **kw).metrics
-    keys = ["braking_time", "T_B_steady", "Kd_max", "Kd_torque"]
-    rel = {k: abs(a[k] - b[k]) / abs(b[k]) for k in keys if a[k] is not None and b[k]}
-    return dict(default=a, tight=b, rel_change=rel, max_rel_change=max(rel.values()))
+    """Metrics at the default and at tenfold tighter tolerances, and the largest change
+    (:meth:`brakelab.numeric.protocol.Model.convergence`)."""
+    return MODEL.convergence(p, **kw)
 
 
 def check_physics(p) -> None:
@@ -631,58 +628,28 @@ def check_physics(p) -> None:
             "cannot hold")
 
 
-# --- CLI model ------------------------------------------------------------------------
-def sim_result(run: DrumRun) -> SimResult:
-    """Columns t, phi, omega, T_B, N_1, F_1, N_2, F_2, F_shaft (SI) and the CLI metrics."""
-    F_shaft = np.hypot(run.F_f[1] - run.F_f[0], run.N[0] - run.N[1])
-    cols = dict(
-        t=run.t,
-        phi=run.y[0],
-        omega=run.y[3],
-        T_B=run.T_B,
-        N_1=run.N[0],
-        F_1=run.F_f[0],
-        N_2=run.N[1],
-        F_2=run.F_f[1],
-        F_shaft=F_shaft,
-    )
-    m = run.metrics
-    metrics = dict(
-        braking_time=m["braking_time"],
-        T_B_steady=m["T_B_steady"],
-        Kd=m["Kd"],
-        Kd_max=m["Kd_max"],
-        shaft_force_peak=m["shaft_force_peak"],
-        energy_residual=m["energy_residual"],
-    )
-    return SimResult(cols, metrics, dict(run.info))
+# --- the model protocol (brakelab.numeric.protocol) -----------------------------------
+def columns(run: DrumRun) -> dict:
+    """The CLI's time series of a run: t, phi, omega, T_B, N_1, F_1, N_2, F_2, F_shaft (SI)."""
+    return dict(t=run.t, phi=run.y[0], omega=run.y[3], T_B=run.T_B, N_1=run.N[0],
+                F_1=run.F_f[0], N_2=run.N[1], F_2=run.F_f[1],
+                F_shaft=np.hypot(run.F_f[1] - run.F_f[0], run.N[0] - run.N[1]))
 
 
-def _run_cli(p: Params, t_end: float | None) -> SimResult:
-    # one solve per process: scipy's path (~0.1 s) beats loading numba and the compiled
-    # code (~1 s). Instants (first contact, t_B) agree with the compiled path to 1e-5,
-    # K_d to 5e-3: peaks and contacts are located on the interpolant, what is left is
-    # each path's integration error at rtol 1e-6 (tests/test_compiled.py, AGREE)
-    return sim_result(simulate(p, t_end=t_end, method="LSODA"))
-
-
-#: the units of the CLI metrics of :func:`sim_result` (SI; "1": a pure number)
-METRIC_UNITS = {"braking_time": "s", "T_B_steady": "N*m", "Kd": "1", "Kd_max": "1",
-                "shaft_force_peak": "N", "energy_residual": "1"}
-
-
-MODELS = [
-    Model(
-        "drum-brake",
-        "TKT-300 drum brake (--set actuator=thruster: TKTG-300M); defaults: Table 4 inputs",
-        SPECS,
-        lambda: case("table4"),
-        _run_cli,
-        metric_units=METRIC_UNITS,
-        case="table4",
-        check=check_physics,
-    )
-]
+#: the two-lever drum brake on the model protocol. The CLI solves with scipy's LSODA: one
+#: solve per process, and loading numba and the compiled code costs more than it saves.
+#: Instants (first contact, t_B) agree with the compiled path to 1e-5, K_d to 5e-3:
+#: peaks and contacts are located on the interpolant, what is left is each path's
+#: integration error at rtol 1e-6 (tests/test_compiled.py, AGREE)
+MODEL = Model(
+    "drum-brake",
+    "TKT-300 drum brake (--set actuator=thruster: TKTG-300M); defaults: Table 4 inputs",
+    SPECS, "table4", case_names, case, simulate,
+    ("braking_time", "T_B_steady", "Kd", "Kd_max", "shaft_force_peak", "energy_residual"),
+    columns=columns, check_physics=check_physics, static_state=static_state,
+    options={"method": "LSODA"},
+)
+MODELS = (MODEL,)
 
 
 # --- the braking impulse: what a braking time says about the first contact ----------

@@ -50,13 +50,14 @@ from brakelab.numeric.brake_common import (
     Interpolant,
     compiled_mbs_run,
     engagement_metrics,
+    layered_case,
     located_metrics,
     scipy_rhs_jac,
     spec_table,
 )
 from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
+from brakelab.numeric.protocol import Model
 from brakelab.params import Params, ParamSpec, load_table
-from brakelab.simulate import Model, SimResult
 
 
 def _symbolic():
@@ -124,17 +125,7 @@ def _mbs_table() -> Params:
 
 def case(name: str, **changes) -> Params:
     """Paper B's case ``name`` (``data/tkt300.toml`` [cases]) with [brake], then [mbs], SI."""
-    base = D2.case(name)
-    mb = _mbs_table()
-    p = Params(
-        {**_DEFAULTS, **base.values, **mb.values},
-        {**{k: "default" for k in _DEFAULTS}, **base.sources, **mb.sources},
-        {**base.given, **mb.given},
-    )
-    for k, v in changes.items():
-        if k not in SPECS:
-            raise ParameterError(k, v, "", "a parameter of the drum-brake-mbs model")
-    return p.replace(**changes) if changes else p
+    return layered_case(D2.case(name), _mbs_table(), _DEFAULTS, SPECS, "drum-brake-mbs", **changes)
 
 
 def variant(p) -> tuple:
@@ -639,12 +630,9 @@ def metrics(run: MBSRun, G=None, vals=None, located: dict | None = None) -> dict
 
 
 def convergence(p: Params, **kw) -> dict:
-    """Metrics at the default and at tenfold tighter tolerances, and the largest change."""
-    a = simulate(p, **kw).metrics
-    b = simulate(p, rtol=1e-7, atol_scale=0.1, **kw).metrics
-    keys = ["braking_time", "T_B_steady", "Kd_max", "Kd_torque", "t_contact"]
-    rel = {k: abs(a[k] - b[k]) / abs(b[k]) for k in keys if a[k] is not None and b[k]}
-    return dict(default=a, tight=b, rel_change=rel, max_rel_change=max(rel.values()))
+    """Metrics at the default and at tenfold tighter tolerances, and the largest change
+    (:meth:`brakelab.numeric.protocol.Model.convergence`)."""
+    return MODEL.convergence(p, **kw)
 
 
 # --- the second formulation (Kane) -----------------------------------------------------
@@ -764,52 +752,24 @@ def spring_relaxation(p, st=None) -> float:
     return float(p["k_s"] * p["H"] * (np.sin(th1) + np.sin(th2)) / st["F_s0"])
 
 
-# --- CLI model ------------------------------------------------------------------------
-def sim_result(r: MBSRun) -> SimResult:
-    """Columns t, phi, omega, T_B, N_1, F_1, N_2, F_2 (SI) and the CLI metrics."""
+# --- the model protocol (brakelab.numeric.protocol) -----------------------------------
+def columns(r: MBSRun) -> dict:
+    """The CLI's time series of a run: t, phi, omega, T_B, N_1, F_1, N_2, F_2 (SI)."""
     nq = len(r.q_names)
-    cols = dict(
-        t=r.t,
-        phi=r.y[0],
-        omega=r.y[nq],
-        T_B=r.T_B,
-        N_1=r.N[0],
-        F_1=r.F_f[0],
-        N_2=r.N[1],
-        F_2=r.F_f[1],
-    )
-    m = r.metrics
-    keys = (
-        "braking_time",
-        "t_stop",
-        "held",
-        "T_B_steady",
-        "Kd",
-        "Kd_max",
-        "Kd_torque",
-        "t_contact",
-        "energy_residual",
-    )
-    return SimResult(cols, {k: m[k] for k in keys}, dict(r.info))
+    return dict(t=r.t, phi=r.y[0], omega=r.y[nq], T_B=r.T_B, N_1=r.N[0], F_1=r.F_f[0],
+                N_2=r.N[1], F_2=r.F_f[1])
 
 
-#: the units of the CLI metrics of :func:`sim_result` (SI; "1": a pure number)
-METRIC_UNITS = {"braking_time": "s", "t_stop": "s", "held": "1", "T_B_steady": "N*m",
-                "Kd": "1", "Kd_max": "1", "Kd_torque": "1", "t_contact": "s",
-                "energy_residual": "1"}
-
-
-MODELS = [
-    Model(
-        "drum-brake-mbs",
-        "TKT-300 with paper B's elements: shoe bushings, lining contact, armature, stick "
-        "stop (--set bushings=off, n_c=1, release=step, stop=regularized: the two-lever "
-        "model's readings); defaults: Table 4 inputs",
-        SPECS,
-        lambda: case("table4"),
-        lambda p, t_end: sim_result(simulate(p, t_end=t_end)),
-        metric_units=METRIC_UNITS,
-        case="table4",
-        check=D2.check_physics,
-    )
-]
+#: the multibody drum brake on the model protocol (the CLI solves on the default path)
+MODEL = Model(
+    "drum-brake-mbs",
+    "TKT-300 with paper B's elements: shoe bushings, lining contact, armature, stick "
+    "stop (--set bushings=off, n_c=1, release=step, stop=regularized: the two-lever "
+    "model's readings); defaults: Table 4 inputs",
+    SPECS, "table4", D2.case_names, case, simulate,
+    ("braking_time", "t_stop", "held", "T_B_steady", "Kd", "Kd_max", "Kd_torque",
+     "t_contact", "energy_residual"),
+    columns=columns, check_physics=D2.check_physics, static_state=static_state,
+    convergence_keys=("braking_time", "T_B_steady", "Kd_max", "Kd_torque", "t_contact"),
+)
+MODELS = (MODEL,)
