@@ -1,6 +1,7 @@
 """Validation by physics: what a parameter set must satisfy beyond each value's range.
 
-Each model declares its own check (:attr:`brakelab.simulate.Model.check`, and
+Each model declares its own check
+(:attr:`brakelab.numeric.protocol.Model.check_physics`, and
 :func:`brakelab.numeric.closed_form_case.check` for ``brakelab closed-form``), built
 from the helpers here; this module knows no model. :func:`check` runs a model's check
 and turns a parameter set without a static state into a

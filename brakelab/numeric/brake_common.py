@@ -114,6 +114,29 @@ def layered_case(base: Params, table: Params, defaults: dict, specs, model: str,
     return p.replace(**changes) if changes else p
 
 
+#: the metrics of the CLI's rigid-lever brakes (``drum-brake``, ``disc-brake``) and of
+#: the multibody ones (``drum-brake-mbs``, ``disc-brake-mbs``); units in
+#: :data:`brakelab.numeric.protocol.METRIC_UNITS`
+RIGID_METRICS = ("braking_time", "T_B_steady", "Kd", "Kd_max", "shaft_force_peak",
+                 "energy_residual")
+MULTIBODY_METRICS = ("braking_time", "t_stop", "held", "T_B_steady", "Kd", "Kd_max",
+                     "Kd_torque", "t_contact", "energy_residual")
+#: what a multibody brake's convergence compares (the first contact too: the armature's
+#: flight sets it)
+MULTIBODY_CONVERGENCE = ("braking_time", "T_B_steady", "Kd_max", "Kd_torque", "t_contact")
+
+
+def run_columns(t, phi, omega, T_B, N, F_f, sides=("1", "2"), **more) -> dict:
+    """The CLI's time series of a brake's run (SI, :meth:`brakelab.numeric.protocol.Model.run`):
+    ``t`` [s], the rotor's ``phi`` [rad] and ``omega`` [rad/s], ``T_B`` [N*m], then each
+    side's normal and friction force ``N_<side>``, ``F_<side>`` [N] (rows of ``N``,
+    ``F_f``), then ``more``."""
+    out = dict(t=t, phi=phi, omega=omega, T_B=T_B)
+    for i, s in enumerate(sides):
+        out[f"N_{s}"], out[f"F_{s}"] = N[i], F_f[i]
+    return {**out, **more}
+
+
 def hermite(th: float, h: float, y0, f0, y1, f1):
     """The cubic Hermite interpolant of one interval at ``th`` in [0, 1]: ends ``y0``,
     ``y1``, derivatives ``f0``, ``f1``, length ``h`` [s]."""

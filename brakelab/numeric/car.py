@@ -1,4 +1,7 @@
-"""Paper A's three-mass brake model: generated solvers, stop events, metrics, energy audit.
+r"""Paper A's three-mass brake model: generated solvers, stop events, metrics, energy audit.
+
+Paper A: V.A. Ryzhikov, D.Y. Batyshchev, "Differential Braking Device", Procedia
+Engineering 206 (2017) 1570-1576, doi:10.1016/j.proeng.2017.10.679.
 
 The state equations come from :func:`brakelab.symbolic.car.state_model` (Lagrange's
 equations, Eq. 4, with Eqs. 5 and 6); :func:`brakelab.codegen.numeric_function`
@@ -35,9 +38,22 @@ Definitions used for the results (all by solver events, never by scanning sample
   ``A = sqrt((F_C12 - F_qs)^2 + (C_T (v1 - v2)/omega_s)^2)`` (``F_qs`` the
   quasi-static link force for the present forces, ``omega_s`` the in-phase
   natural frequency) falls to 5 % of its value at ``t = 0`` (event); ``None`` if it
-  never does (the standard brake);
+  never does (the standard brake):
+
+  .. math::
+
+     A = \sqrt{(F_{C12} - F_{qs})^2 + \left(\frac{C_T (v_1 - v_2)}{\omega_s}\right)^2},
+     \qquad \omega_s = \sqrt{C_T \left(\frac{1}{m_2} + \frac{2}{m_1}\right)};
+
 - *energy residual*: ``(E(0) - E(t_end) - W_R - W_T) / E_kin(0)`` with ``E = T + Pi``
-  (Eqs. 1, 2) and ``W_R``, ``W_T`` the integrated power of resistances and brakes.
+  (Eqs. 1, 2) and ``W_R``, ``W_T`` the integrated power of resistances and brakes:
+
+  .. math::
+
+     r_E = \frac{E(0) - E(t_\mathrm{end}) - W_R - W_T}{\tfrac12 (m_1 + m_2 + m_3) v_0^2}.
+
+The CLI's two models, ``car-standard`` and ``car-differential`` (:data:`MODELS`), are
+objects of the model protocol (:mod:`brakelab.numeric.protocol`).
 """
 
 from __future__ import annotations
@@ -680,9 +696,9 @@ def reduced_mass(J_r, i, n_p, R_r):
 
 
 # --- the CLI models ------------------------------------------------------------------------------
-#: the CLI's solver path: one solve per process, and scipy's (~0.2 s for the standard
-#: brake) beats importing numba and loading the compiled kernel (~0.8 s more per process,
-#: measured); the two agree to round-off (tests/test_car_compiled.py)
+#: the CLI's solver path: one solve per process, and scipy's costs less than importing
+#: numba and loading the compiled kernel (benchmarks/bench_startup.py); the two agree to
+#: round-off (tests/test_car_compiled.py)
 CLI_METHOD = "scipy"
 
 
@@ -707,7 +723,8 @@ def _differential_inputs(p) -> dict:
 
 
 def check_differential(p) -> None:
-    """The car-differential's own check (:attr:`brakelab.numeric.protocol.Model.check_physics`):
+    """The car-differential's own check
+    (:attr:`brakelab.numeric.protocol.Model.check_physics`):
     whole n_p; the pump mass of Eq. (3) from J_r, i, n_p, R_r within m2's range (the
     message names the input, not the derived m2), unless m2 and m3 are given."""
     V.integer(p, "n_p")
@@ -742,10 +759,10 @@ def _case(keys):
 
 
 def _model(name: str, summary: str, keys, **kw) -> Model:
-    return Model(name, summary, {k: SPECS[k] for k in keys}, CASE, lambda: [CASE],
-                 _case(keys), simulate,
-                 ("braking_time", "braking_distance", "period", "force_amplitude",
-                  "speed_amplitude", "decay_time", "energy_residual"),
+    return Model(name=name, summary=summary, specs={k: SPECS[k] for k in keys}, case=CASE,
+                 cases=lambda: [CASE], load=_case(keys), solver=simulate,
+                 metrics=("braking_time", "braking_distance", "period", "force_amplitude",
+                          "speed_amplitude", "decay_time", "energy_residual"),
                  options={"rtol": 1e-8, "method": CLI_METHOD}, tight={"rtol": 1e-9},
                  convergence_keys=("braking_time", "braking_distance", "period",
                                    "force_amplitude"), t_max=CAR_T_MAX,

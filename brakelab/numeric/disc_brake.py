@@ -1,10 +1,25 @@
-"""Simulation of the SIME 45K caliper disc brake (paper B, secs. 3.3, 4.2).
+r"""Simulation of the SIME 45K caliper disc brake (paper B, secs. 3.3, 4.2).
+
+Paper B: "3-D computer research and comparative analysis of dynamic aspects of drum
+brakes and caliper disc brakes" (crane hoisting mechanisms; SolidWorks Motion with the
+ADAMS solver); the copy the project works from gives no authors, journal or DOI.
 
 Equations of motion from :mod:`brakelab.symbolic.disc_brake` (Lagrange; disc angle
-and moving-pillar rotation), contact by Eq. (17), integrated with LSODA (or Radau) and
-the analytic Jacobian, stopped when the disc stops. The force on the shaft (Fig. 14)
-is the vector sum of the pads' friction forces, each tangential to the disc at its
-caliper's position (the pads' axial normal forces cancel pairwise).
+and moving-pillar rotation), contact by Eq. (17), integrated by default on the compiled
+path where numba is installed (:mod:`brakelab.numeric.compiled`), else with scipy's
+LSODA (or Radau) and the analytic Jacobian (the CLI takes LSODA), stopped when the disc
+stops. The force on the shaft (Fig. 14) is the vector sum of the pads' friction forces,
+each tangential to the disc at its caliper's position (the pads' axial normal forces
+cancel pairwise): with ``F`` one caliper's friction (both pads) and ``alpha_j`` the
+calipers' positions,
+
+.. math::
+
+   F_\mathrm{shaft} = F \left|\sum_j (-\sin\alpha_j, \cos\alpha_j)\right|.
+
+The preload from the torque setting is Eq. (5), ``N = T_set / (n_c z mu R_e)`` with
+``z = 2`` pads per caliper. The CLI's ``disc-brake`` (:data:`MODEL`) is an object of the
+model protocol (:mod:`brakelab.numeric.protocol`).
 """
 
 from __future__ import annotations
@@ -20,7 +35,14 @@ from brakelab.codegen import generated, numeric_function
 from brakelab.data import load
 from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric import compiled
-from brakelab.numeric.brake_common import CaseFile, contact_specs, operating_specs, spec_table
+from brakelab.numeric.brake_common import (
+    RIGID_METRICS,
+    CaseFile,
+    contact_specs,
+    operating_specs,
+    run_columns,
+    spec_table,
+)
 from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
 from brakelab.numeric.closed_form import friction_radius
 from brakelab.numeric.protocol import Model
@@ -368,8 +390,8 @@ def metrics(run: DiscRun) -> dict:
 # --- the model protocol (brakelab.numeric.protocol) -----------------------------------
 def columns(run: DiscRun) -> dict:
     """The CLI's time series of a run: t, phi, omega, T_B, N_a, F_a, N_b, F_b, F_shaft (SI)."""
-    return dict(t=run.t, phi=run.y[0], omega=run.y[2], T_B=run.T_B, N_a=run.N[0],
-                F_a=run.F_f[0], N_b=run.N[1], F_b=run.F_f[1], F_shaft=np.hypot(*run.shaft))
+    return run_columns(run.t, run.y[0], run.y[2], run.T_B, run.N, run.F_f, ("a", "b"),
+                       F_shaft=np.hypot(*run.shaft))
 
 
 def case_names() -> list[str]:
@@ -392,8 +414,8 @@ def check_geometry(p) -> None:
 
 
 def check_physics(p) -> None:
-    """The disc-brake's own check (:attr:`brakelab.simulate.Model.check`): the
-    geometry (:func:`check_geometry`), omega above the sticking speed, a pad contact that
+    """The disc-brake's own check (:attr:`brakelab.numeric.protocol.Model.check_physics`):
+    the geometry (:func:`check_geometry`), omega above the sticking speed, a pad contact that
     holds the static force within the pad lever."""
     check_geometry(p)
     w_stick = p["v_eps"] / R_e(p)
@@ -425,11 +447,11 @@ def _static_state(p) -> dict:
 #: solve per process: loading numba and the compiled code costs more than it saves; the
 #: two agree to 1e-3, tests/test_compiled.py)
 MODEL = Model(
-    "disc-brake",
-    "SIME 45K caliper disc brake; defaults: Table 5 inputs "
-    "(--set arrangement=1|2|2*|3 for Fig. 13/14)",
-    SPECS, "table5", case_names, case, simulate,
-    ("braking_time", "T_B_steady", "Kd", "Kd_max", "shaft_force_peak", "energy_residual"),
+    name="disc-brake",
+    summary="SIME 45K caliper disc brake; defaults: Table 5 inputs "
+            "(--set arrangement=1|2|2*|3 for Fig. 13/14)",
+    specs=SPECS, case="table5", cases=case_names, load=case, solver=simulate,
+    metrics=RIGID_METRICS,
     columns=columns, check_physics=check_physics, static_state=_static_state,
     options={"method": "LSODA"},
 )

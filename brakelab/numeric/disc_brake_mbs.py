@@ -26,6 +26,13 @@ The variant is chosen by five parameters: ``bushings`` ("on"/"off"), ``levercam`
 ``bushings=off, levercam=off, n_c=1, release=step, stop=regularized`` is the lumped
 model's structure (:func:`lumped_values` gives its inertia), and the ablation of
 :mod:`brakelab.reproduction.disc_mbs_ablation` walks from the lumped model to the full one.
+
+The CLI's ``disc-brake-mbs`` (:data:`MODEL`) is an object of the model protocol
+(:mod:`brakelab.numeric.protocol`).
+
+Paper B: "3-D computer research and comparative analysis of dynamic aspects of drum
+brakes and caliper disc brakes" (crane hoisting mechanisms; SolidWorks Motion with the
+ADAMS solver); the copy the project works from gives no authors, journal or DOI.
 """
 
 from __future__ import annotations
@@ -44,9 +51,12 @@ from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric import compiled
 from brakelab.numeric import disc_brake as D1
 from brakelab.numeric.brake_common import (
+    MULTIBODY_CONVERGENCE,
+    MULTIBODY_METRICS,
     compiled_mbs_run,
     engagement_metrics,
     layered_case,
+    run_columns,
     scipy_rhs_jac,
     spec_table,
 )
@@ -585,22 +595,19 @@ def _positioned(p, t_end, position):
 # --- the model protocol (brakelab.numeric.protocol) -----------------------------------
 def columns(r: DiscMBSRun) -> dict:
     """The CLI's time series of a run: t, phi, omega, T_B, N_a, F_a, N_b, F_b (SI)."""
-    nq = len(r.names) // 2
-    return dict(t=r.t, phi=r.y[0], omega=r.y[nq], T_B=r.T_B, N_a=r.N[0], F_a=r.F_f[0],
-                N_b=r.N[1], F_b=r.F_f[1])
+    return run_columns(r.t, r.y[0], r.y[len(r.names) // 2], r.T_B, r.N, r.F_f, ("a", "b"))
 
 
 #: the multibody disc brake on the model protocol (the CLI solves on the default path)
 MODEL = Model(
-    "disc-brake-mbs",
-    "SIME 45K with paper B's elements: pillar, lever-cam and pads on steel pins, "
-    "distributed pad contact, armature, stick stop (--set bushings=off, levercam=off, "
-    "n_c=1, release=step, stop=regularized: the lumped model's structure); defaults: "
-    "Table 5 inputs",
-    SPECS, "table5", D1.case_names, case, simulate,
-    ("braking_time", "t_stop", "held", "T_B_steady", "Kd", "Kd_max", "Kd_torque",
-     "t_contact", "energy_residual"),
+    name="disc-brake-mbs",
+    summary="SIME 45K with paper B's elements: pillar, lever-cam and pads on steel pins, "
+            "distributed pad contact, armature, stick stop (--set bushings=off, levercam=off, "
+            "n_c=1, release=step, stop=regularized: the lumped model's structure); defaults: "
+            "Table 5 inputs",
+    specs=SPECS, case="table5", cases=D1.case_names, load=case, solver=simulate,
+    metrics=MULTIBODY_METRICS,
     columns=columns, check_physics=D1.check_geometry, static_state=static_state,
-    convergence_keys=("braking_time", "T_B_steady", "Kd_max", "Kd_torque", "t_contact"),
+    convergence_keys=MULTIBODY_CONVERGENCE,
 )
 MODELS = (MODEL,)

@@ -1,4 +1,8 @@
-"""Simulation of the TKT-300 / TKTG-300M drum brake (paper B, secs. 3.3, 4).
+r"""Simulation of the TKT-300 / TKTG-300M drum brake (paper B, secs. 3.3, 4).
+
+Paper B: "3-D computer research and comparative analysis of dynamic aspects of drum
+brakes and caliper disc brakes" (crane hoisting mechanisms; SolidWorks Motion with the
+ADAMS solver); the copy the project works from gives no authors, journal or DOI.
 
 The equations of motion are derived in :mod:`brakelab.symbolic.drum_brake`
 (Lagrange, minimal coordinates phi, theta_1, theta_2) and lambdified here with
@@ -18,6 +22,20 @@ extra quadrature states: the friction's, and on a drum out of round the normal f
 share) and can be re-run with tolerances tightened tenfold (:func:`convergence`). The
 balance of every body, written apart from the equations of motion so that it catches a
 wrong force, is :mod:`brakelab.numeric.energy_audit`.
+
+The metrics (:func:`metrics`) are paper B's: the braking time from the first contact
+``t_c`` to the stop, and each shoe's dynamic coefficient, its largest friction force over
+the static one,
+
+.. math::
+
+   t_B = t_\mathrm{stop} - t_c, \qquad
+   K_{d,i} = \frac{\max_t F_{f,i}(t)}{\mu N_{i,\mathrm{static}}}, \qquad
+   r_E = \frac{\tfrac12 J \omega_0^2 + W_R - W_f - \tfrac12 J \omega^2}
+              {\tfrac12 J \omega_0^2 + |W_R|}.
+
+The CLI's ``drum-brake`` (:data:`MODEL`) is an object of the model protocol
+(:mod:`brakelab.numeric.protocol`).
 """
 
 from __future__ import annotations
@@ -36,12 +54,14 @@ from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric import compiled
 from brakelab.numeric import engagement as E
 from brakelab.numeric.brake_common import (
+    RIGID_METRICS,
     CaseFile,
     Interpolant,
     contact_specs,
     engagement_metrics,
     located_metrics,
     operating_specs,
+    run_columns,
     spec_table,
 )
 from brakelab.numeric.budget import MAX_RHS, RhsBudget, brake_span
@@ -602,8 +622,8 @@ def convergence(p: Params, **kw) -> dict:
 
 
 def check_physics(p) -> None:
-    """The drum-brake's own check (:attr:`brakelab.simulate.Model.check`): J_drum <= J,
-    omega above the sticking speed, lift_sense +-1, a spring that presses both shoes
+    """The drum-brake's own check (:attr:`brakelab.numeric.protocol.Model.check_physics`):
+    J_drum <= J, omega above the sticking speed, lift_sense +-1, a spring that presses both shoes
     onto the drum; ParameterError naming the parameter the user gave."""
     V.at_most(p, "J_drum", "J", "kg*m**2", "the drum is part of the reduced inertia")
     w_stick = p["v_eps"] / p["R_d"]
@@ -631,9 +651,8 @@ def check_physics(p) -> None:
 # --- the model protocol (brakelab.numeric.protocol) -----------------------------------
 def columns(run: DrumRun) -> dict:
     """The CLI's time series of a run: t, phi, omega, T_B, N_1, F_1, N_2, F_2, F_shaft (SI)."""
-    return dict(t=run.t, phi=run.y[0], omega=run.y[3], T_B=run.T_B, N_1=run.N[0],
-                F_1=run.F_f[0], N_2=run.N[1], F_2=run.F_f[1],
-                F_shaft=np.hypot(run.F_f[1] - run.F_f[0], run.N[0] - run.N[1]))
+    return run_columns(run.t, run.y[0], run.y[3], run.T_B, run.N, run.F_f,
+                       F_shaft=np.hypot(run.F_f[1] - run.F_f[0], run.N[0] - run.N[1]))
 
 
 #: the two-lever drum brake on the model protocol. The CLI solves with scipy's LSODA: one
@@ -642,10 +661,10 @@ def columns(run: DrumRun) -> dict:
 #: peaks and contacts are located on the interpolant, what is left is each path's
 #: integration error at rtol 1e-6 (tests/test_compiled.py, AGREE)
 MODEL = Model(
-    "drum-brake",
-    "TKT-300 drum brake (--set actuator=thruster: TKTG-300M); defaults: Table 4 inputs",
-    SPECS, "table4", case_names, case, simulate,
-    ("braking_time", "T_B_steady", "Kd", "Kd_max", "shaft_force_peak", "energy_residual"),
+    name="drum-brake",
+    summary="TKT-300 drum brake (--set actuator=thruster: TKTG-300M); defaults: Table 4 inputs",
+    specs=SPECS, case="table4", cases=case_names, load=case, solver=simulate,
+    metrics=RIGID_METRICS,
     columns=columns, check_physics=check_physics, static_state=static_state,
     options={"method": "LSODA"},
 )

@@ -30,6 +30,13 @@ The variant of the model is chosen by four parameters: ``bushings`` ("on"/"off")
 ``n_c`` (contact points per lining), ``release`` ("armature"/"step"), ``stop``
 ("stick"/"regularized"); the ablation of :mod:`brakelab.reproduction.drum_mbs_ablation`
 walks from the two-lever model (off, 1, step, regularized) to the full one.
+
+The CLI's ``drum-brake-mbs`` (:data:`MODEL`) is an object of the model protocol
+(:mod:`brakelab.numeric.protocol`).
+
+Paper B: "3-D computer research and comparative analysis of dynamic aspects of drum
+brakes and caliper disc brakes" (crane hoisting mechanisms; SolidWorks Motion with the
+ADAMS solver); the copy the project works from gives no authors, journal or DOI.
 """
 
 from __future__ import annotations
@@ -47,11 +54,14 @@ from brakelab.errors import NoStopError, ParameterError, SolverError
 from brakelab.numeric import compiled
 from brakelab.numeric import drum_brake as D2
 from brakelab.numeric.brake_common import (
+    MULTIBODY_CONVERGENCE,
+    MULTIBODY_METRICS,
     Interpolant,
     compiled_mbs_run,
     engagement_metrics,
     layered_case,
     located_metrics,
+    run_columns,
     scipy_rhs_jac,
     spec_table,
 )
@@ -755,21 +765,18 @@ def spring_relaxation(p, st=None) -> float:
 # --- the model protocol (brakelab.numeric.protocol) -----------------------------------
 def columns(r: MBSRun) -> dict:
     """The CLI's time series of a run: t, phi, omega, T_B, N_1, F_1, N_2, F_2 (SI)."""
-    nq = len(r.q_names)
-    return dict(t=r.t, phi=r.y[0], omega=r.y[nq], T_B=r.T_B, N_1=r.N[0], F_1=r.F_f[0],
-                N_2=r.N[1], F_2=r.F_f[1])
+    return run_columns(r.t, r.y[0], r.y[len(r.q_names)], r.T_B, r.N, r.F_f)
 
 
 #: the multibody drum brake on the model protocol (the CLI solves on the default path)
 MODEL = Model(
-    "drum-brake-mbs",
-    "TKT-300 with paper B's elements: shoe bushings, lining contact, armature, stick "
-    "stop (--set bushings=off, n_c=1, release=step, stop=regularized: the two-lever "
-    "model's readings); defaults: Table 4 inputs",
-    SPECS, "table4", D2.case_names, case, simulate,
-    ("braking_time", "t_stop", "held", "T_B_steady", "Kd", "Kd_max", "Kd_torque",
-     "t_contact", "energy_residual"),
+    name="drum-brake-mbs",
+    summary="TKT-300 with paper B's elements: shoe bushings, lining contact, armature, stick "
+            "stop (--set bushings=off, n_c=1, release=step, stop=regularized: the two-lever "
+            "model's readings); defaults: Table 4 inputs",
+    specs=SPECS, case="table4", cases=D2.case_names, load=case, solver=simulate,
+    metrics=MULTIBODY_METRICS,
     columns=columns, check_physics=D2.check_physics, static_state=static_state,
-    convergence_keys=("braking_time", "T_B_steady", "Kd_max", "Kd_torque", "t_contact"),
+    convergence_keys=MULTIBODY_CONVERGENCE,
 )
 MODELS = (MODEL,)
