@@ -126,3 +126,16 @@ def test_convergence_compares_the_declared_metrics():
     assert c["default"]["braking_time"] != c["tight"]["braking_time"]   # two runs
     # tenfold tighter tolerances move the results by far less than a percent
     assert 0 <= c["max_rel_change"] < 1e-2
+
+
+def test_the_cars_convergence_is_declared_too():
+    """The car has no convergence function of its own: the protocol's runs it at tenfold
+    tighter ``rtol`` (1e-9 against 1e-8)."""
+    from brakelab.numeric import car
+
+    c = car.STANDARD.convergence(dict(car.STANDARD.defaults()), method="scipy")
+    assert set(c["rel_change"]) <= set(car.STANDARD.convergence_keys)
+    assert {"braking_time", "braking_distance"} <= set(c["rel_change"])
+    # rtol 1e-8 against 1e-9: the stop and the distance agree far below the 5 % tolerance
+    # of paper A's simulated values
+    assert c["max_rel_change"] < 1e-4
