@@ -4,7 +4,8 @@
   run-out, rise time, torque setting) and the contact, spring and solver parameters of
   its sec. 3.3, as :class:`~brakelab.params.ParamSpec` lists;
 - :class:`CaseFile`: a brake's parameter file, one ``[brake]`` table and the
-  ``[cases.NAME]`` tables of the operating inputs, loaded and unit-checked.
+  ``[cases.NAME]`` tables of the operating inputs, loaded and unit-checked;
+  :func:`layered_case`: a multibody model's case over the simpler model's.
 """
 
 from __future__ import annotations
@@ -96,6 +97,44 @@ class CaseFile:
         """The parameters of case ``name`` (SI), with ``changes`` applied."""
         p = self._case(name)
         return p.replace(**changes) if changes else p
+
+
+def layered_case(base: Params, table: Params, defaults: dict, specs, model: str,
+                 **changes) -> Params:
+    """A multibody model's case: ``defaults`` (its switches), then ``base`` (the same case
+    of the simpler model), then ``table`` (its own table of the data file), then
+    ``changes`` (SI), each of which must be one of ``specs`` (ParameterError naming
+    ``model``); every value keeps its source."""
+    p = Params({**defaults, **base.values, **table.values},
+               {**{k: "default" for k in defaults}, **base.sources, **table.sources},
+               {**base.given, **table.given})
+    for k, v in changes.items():
+        if k not in specs:
+            raise ParameterError(k, v, "", f"a parameter of the {model} model")
+    return p.replace(**changes) if changes else p
+
+
+#: the metrics of the CLI's rigid-lever brakes (``drum-brake``, ``disc-brake``) and of
+#: the multibody ones (``drum-brake-mbs``, ``disc-brake-mbs``); units in
+#: :data:`brakelab.numeric.protocol.METRIC_UNITS`
+RIGID_METRICS = ("braking_time", "T_B_steady", "Kd", "Kd_max", "shaft_force_peak",
+                 "energy_residual")
+MULTIBODY_METRICS = ("braking_time", "t_stop", "held", "T_B_steady", "Kd", "Kd_max",
+                     "Kd_torque", "t_contact", "energy_residual")
+#: what a multibody brake's convergence compares (the first contact too: the armature's
+#: flight sets it)
+MULTIBODY_CONVERGENCE = ("braking_time", "T_B_steady", "Kd_max", "Kd_torque", "t_contact")
+
+
+def run_columns(t, phi, omega, T_B, N, F_f, sides=("1", "2"), **more) -> dict:
+    """The CLI's time series of a brake's run (SI, :meth:`brakelab.numeric.protocol.Model.run`):
+    ``t`` [s], the rotor's ``phi`` [rad] and ``omega`` [rad/s], ``T_B`` [N*m], then each
+    side's normal and friction force ``N_<side>``, ``F_<side>`` [N] (rows of ``N``,
+    ``F_f``), then ``more``."""
+    out = dict(t=t, phi=phi, omega=omega, T_B=T_B)
+    for i, s in enumerate(sides):
+        out[f"N_{s}"], out[f"F_{s}"] = N[i], F_f[i]
+    return {**out, **more}
 
 
 def hermite(th: float, h: float, y0, f0, y1, f1):

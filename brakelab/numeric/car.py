@@ -1,4 +1,7 @@
-"""Paper A's three-mass brake model: generated solvers, stop events, metrics, energy audit.
+r"""Paper A's three-mass brake model: generated solvers, stop events, metrics, energy audit.
+
+Paper A: V.A. Ryzhikov, D.Y. Batyshchev, "Differential Braking Device", Procedia
+Engineering 206 (2017) 1570-1576, doi:10.1016/j.proeng.2017.10.679.
 
 The state equations come from :func:`brakelab.symbolic.car.state_model` (Lagrange's
 equations, Eq. 4, with Eqs. 5 and 6); :func:`brakelab.codegen.numeric_function`
@@ -35,9 +38,22 @@ Definitions used for the results (all by solver events, never by scanning sample
   ``A = sqrt((F_C12 - F_qs)^2 + (C_T (v1 - v2)/omega_s)^2)`` (``F_qs`` the
   quasi-static link force for the present forces, ``omega_s`` the in-phase
   natural frequency) falls to 5 % of its value at ``t = 0`` (event); ``None`` if it
-  never does (the standard brake);
+  never does (the standard brake):
+
+  .. math::
+
+     A = \sqrt{(F_{C12} - F_{qs})^2 + \left(\frac{C_T (v_1 - v_2)}{\omega_s}\right)^2},
+     \qquad \omega_s = \sqrt{C_T \left(\frac{1}{m_2} + \frac{2}{m_1}\right)};
+
 - *energy residual*: ``(E(0) - E(t_end) - W_R - W_T) / E_kin(0)`` with ``E = T + Pi``
-  (Eqs. 1, 2) and ``W_R``, ``W_T`` the integrated power of resistances and brakes.
+  (Eqs. 1, 2) and ``W_R``, ``W_T`` the integrated power of resistances and brakes:
+
+  .. math::
+
+     r_E = \frac{E(0) - E(t_\mathrm{end}) - W_R - W_T}{\tfrac12 (m_1 + m_2 + m_3) v_0^2}.
+
+The CLI's two models, ``car-standard`` and ``car-differential`` (:data:`MODELS`), are
+objects of the model protocol (:mod:`brakelab.numeric.protocol`).
 """
 
 from __future__ import annotations
@@ -61,8 +77,8 @@ from brakelab.numeric.budget import (
     car_stiffness,
     check_t_end,
 )
+from brakelab.numeric.protocol import Model, SimResult
 from brakelab.params import Params, ParamSpec, load_table
-from brakelab.simulate import Model, SimResult
 
 DECAY_FRACTION = 0.05   # "dynamic loads reduced": elastic amplitude below 5 % of initial
 
@@ -680,17 +696,18 @@ def reduced_mass(J_r, i, n_p, R_r):
 
 
 # --- the CLI models ------------------------------------------------------------------------------
-#: the CLI's solver path: one solve per process, and scipy's (~0.2 s for the standard
-#: brake) beats importing numba and loading the compiled kernel (~0.8 s more per process,
-#: measured); the two agree to round-off (tests/test_car_compiled.py)
+#: the CLI's solver path: one solve per process, and scipy's costs less than importing
+#: numba and loading the compiled kernel (benchmarks/bench_startup.py); the two agree to
+#: round-off (tests/test_car_compiled.py)
 CLI_METHOD = "scipy"
 
 
-def _run_model(p, t_end):
-    return simulate(dict(p), t_end=t_end, rtol=1e-8, method=CLI_METHOD)
+def _standard_inputs(p) -> dict:
+    """The standard model's inputs to :func:`simulate`: the parameters as a plain dict."""
+    return dict(p)
 
 
-def _run_differential(p, t_end):
+def _differential_inputs(p) -> dict:
     """The differential model of the CLI: ``m2 = m3`` follow Eq. (3) from ``J_r, i, n_p, R_r``.
 
     A mass given explicitly (``--set m2=...`` or in ``--params``) wins over Eq. (3).
@@ -702,18 +719,14 @@ def _run_differential(p, t_end):
         if p.sources.get(k) != "set by user":
             q[k] = m
     check(q)
-    return simulate(q, t_end=t_end, rtol=1e-8, method=CLI_METHOD)
+    return q
 
-
-#: the units of the metrics of :func:`simulate` (SI; "1": a pure number)
-METRIC_UNITS = {"braking_time": "s", "braking_distance": "m", "period": "s",
-                "force_amplitude": "N", "speed_amplitude": "m/s", "decay_time": "s",
-                "energy_residual": "1"}
 
 def check_differential(p) -> None:
-    """The car-differential's own check (:attr:`brakelab.simulate.Model.check`): whole
-    n_p; the pump mass of Eq. (3) from J_r, i, n_p, R_r within m2's range (the message
-    names the input, not the derived m2), unless m2 and m3 are given."""
+    """The car-differential's own check
+    (:attr:`brakelab.numeric.protocol.Model.check_physics`):
+    whole n_p; the pump mass of Eq. (3) from J_r, i, n_p, R_r within m2's range (the
+    message names the input, not the derived m2), unless m2 and m3 are given."""
     V.integer(p, "n_p")
     m = reduced_mass(p["J_r"], p["i"], p["n_p"], p["R_r"])
     src = getattr(p, "sources", {})
@@ -732,15 +745,37 @@ def check_differential(p) -> None:
             f"R_r**2 = {m:.4g} kg, outside {spec.allowed()}") from None
 
 
-MODELS = [
-    Model("car-standard",
-          "paper A: 3-mass car brake, standard system (constant F_T per wheel), Eq. (4)",
-          {k: SPECS[k] for k in STANDARD_KEYS},
-          lambda: parameters(STANDARD_KEYS), _run_model,
-          metric_units=METRIC_UNITS, case="gaz3110"),
-    Model("car-differential",
-          "paper A: 3-mass car brake, differential system (one pressure, Eqs. 4-6)",
-          {k: SPECS[k] for k in DIFFERENTIAL_KEYS},
-          lambda: parameters(DIFFERENTIAL_KEYS), _run_differential,
-          metric_units=METRIC_UNITS, case="gaz3110", check=check_differential),
-]
+#: the one case of paper A: the GAZ-3110 of ``data/gaz3110.toml``
+CASE = "gaz3110"
+
+
+def _case(keys):
+    def load(name: str, **changes) -> Params:
+        if name != CASE:
+            raise ParameterError("case", name, "", f"{CASE} (paper A's one parameter set)")
+        p = parameters(keys)
+        return p.replace(**changes) if changes else p
+    return load
+
+
+def _model(name: str, summary: str, keys, **kw) -> Model:
+    return Model(name=name, summary=summary, specs={k: SPECS[k] for k in keys}, case=CASE,
+                 cases=lambda: [CASE], load=_case(keys), solver=simulate,
+                 metrics=("braking_time", "braking_distance", "period", "force_amplitude",
+                          "speed_amplitude", "decay_time", "energy_residual"),
+                 options={"rtol": 1e-8, "method": CLI_METHOD}, tight={"rtol": 1e-9},
+                 convergence_keys=("braking_time", "braking_distance", "period",
+                                   "force_amplitude"), t_max=CAR_T_MAX,
+                 **kw)
+
+
+#: paper A's two brakes on the model protocol (:mod:`brakelab.numeric.protocol`); the car
+#: starts moving with its links relaxed: no static state
+STANDARD = _model("car-standard",
+                  "paper A: 3-mass car brake, standard system (constant F_T per wheel), "
+                  "Eq. (4)", STANDARD_KEYS, prepare=_standard_inputs)
+DIFFERENTIAL = _model("car-differential",
+                      "paper A: 3-mass car brake, differential system (one pressure, Eqs. "
+                      "4-6)", DIFFERENTIAL_KEYS, prepare=_differential_inputs,
+                      check_physics=check_differential)
+MODELS = (STANDARD, DIFFERENTIAL)
