@@ -165,6 +165,7 @@ def fig7_8(ctx):
             diagnosis="bounded",
             readings=_kd_readings(n["Kd_2"], "B.fig8.Kd_other_lever", n["Kd_2_si"]),
             detail=text("B.fig8.Kd_other_lever.detail", fitted=FITTED,
+                        h_M_effective=DR.alternative("fig8_effective")["h_M"],
                         si=_si_text("B.fig8.Kd_other_lever", n["Kd_2_si"]),
                         identification=_identification_detail().lstrip()),
         ),
