@@ -18,7 +18,8 @@ and ``tests/test_layers.py``):
 - :mod:`brakelab.symbolic` -- sympy derivations, symbols named as in the papers;
 - :mod:`brakelab.codegen` -- the one bridge from sympy to numpy (lambdify);
 - :mod:`brakelab.numeric` -- the models: fast numeric functions and solvers built from
-  the symbolic layer (:mod:`brakelab.simulate`: the CLI's model protocol);
+  the symbolic layer, each declared as a :mod:`brakelab.numeric.protocol` model
+  (:mod:`brakelab.simulate` gathers them for the CLI);
 - :mod:`brakelab.reproduction` -- the papers' experiments on the models
   (identifications, ablations, what-it-takes, the evidence the claims read);
 - :mod:`brakelab.plots`, then :mod:`brakelab.report` -- the claim-by-claim reproduction

@@ -11,8 +11,9 @@ transitively, read with :mod:`ast` from the package's source files:
 - every ``import`` and ``from ... import``, at the top of a module or inside a function,
   relative or absolute, with the packages they run (``a/__init__.py`` of ``a.b``);
 - the imports made by name at run time, where the name is written in the module: a
-  string that is a module's name (``"brakelab.numeric.car"`` in ``simulate.PROVIDERS``,
-  ``"brakelab.numeric.drum_brake_mbs.evidence"``: its module), an f-string starting with
+  string that is a module's name (``"brakelab.report.claims.paper_B_disc"`` in
+  ``report.prewarm.HEAVY``; ``"brakelab.reproduction.disc_mbs_evidence.evidence"``: its
+  module), an f-string starting with
   a package's name (``f"brakelab.numeric.{name}"``, ``f"{claims.__name__}.{m.name}"``):
   every module of that package.
 
