@@ -24,7 +24,7 @@ from pathlib import Path
 from brakelab.report import judge
 from brakelab.report.build import md_text, run_claims
 from brakelab.report.targets import targets
-from brakelab.report.verdict import choice_name, matrix, reading_label
+from brakelab.report.verdict import YES_NO, choice_name, matrix, reading_label, value_text
 
 #: the closed-form chapter: Eqs. (1)-(13), (18) and (19), the text's braking times and
 #: inertias, Tables 1-2 and the computational and experimental columns of Tables 3-5,
@@ -131,7 +131,7 @@ def show(chapter: str, rows: list[dict] | None = None):
 
 def _kd(x, unit: str, score) -> str:
     """A value with its unit; a dynamic coefficient with its overshoot K_d − 1 in brackets."""
-    out = f"{_num(x)}{unit}"
+    out = f"{_num(x)}{unit}" if isinstance(x, int | float) else md_text(value_text(x))
     if score == "overshoot" and isinstance(x, int | float):
         out += f" ({_num(x - 1, 3)})"
     return out
@@ -140,8 +140,10 @@ def _kd(x, unit: str, score) -> str:
 def readings(chapter: str, rows: list[dict] | None = None) -> str:
     """The reading matrix of ``chapter``'s claims (Markdown): what a reading is, the
     criterion that picks the primary one, and per claim (with the paper's value) one table
-    row per reading: its choices, brakelab's value, the error on the scored quantity; the
-    primary one in bold."""
+    row per reading: its choices, brakelab's value, the error on the scored quantity,
+    whether it is within the tolerance (or the claim's own criterion holds under it) and
+    whether its parameter set is plausible, the columns of the report's matrix; the primary
+    one in bold."""
     rows = rows_for(chapter) if rows is None else rows
     m = matrix(rows)
     choices = ", ".join(f"*{choice_name(k)}*" for k in judge.choice_values())
@@ -166,11 +168,13 @@ def readings(chapter: str, rows: list[dict] | None = None) -> str:
         mine = [x for x in m if x["id"] == tid]
         u = f" {md_text(unit[tid])}" if unit.get(tid) else ""
         lines += [f"**{md_text(tid)}**, paper {_kd(mine[0]['paper'], u, score.get(tid))}:", "",
-                  "| reading | brakelab | error |", "|---|---:|---:|"]
+                  "| reading | brakelab | error | within tolerance | plausible set |",
+                  "|---|---:|---:|---|---|"]
         for x in mine:
             err = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"
             reading = reading_label(x["choices"], md_text, keys)
-            cells = [reading, _kd(x["value"], u, score.get(tid)), err]
+            cells = [reading, _kd(x["value"], u, score.get(tid)), err,
+                     YES_NO[x["within_tolerance"]], YES_NO[x["plausible"]]]
             if x["primary"]:
                 cells = [f"**{c}**" if c else c for c in cells]
                 cells[0] = "primary — " + cells[0]

@@ -244,6 +244,22 @@ def matrix(rows: list[dict]) -> list[dict]:
     return out
 
 
+def value_text(v) -> str:
+    """A reading's value as text: a number to 4 significant digits, a mapping (K_d by gap)
+    as ``key: value, ...``, a list (one value per lever or brake) as ``a / b``."""
+    if isinstance(v, int | float) and not isinstance(v, bool):
+        return f"{v:.4g}"
+    if isinstance(v, dict):
+        return ", ".join(f"{k}: {value_text(x)}" for k, x in v.items())
+    if isinstance(v, list | tuple):
+        return " / ".join(value_text(x) for x in v)
+    return str(v)
+
+
+#: a reading's yes/no columns (None: not judged, an empty cell)
+YES_NO = {True: "yes", False: "no", None: ""}
+
+
 def matrix_lines(rows: list[dict], esc=str) -> list[str]:
     """The reading matrix as one narrow Markdown table: the claim, its reading (the
     choices it takes, ``choice: value``, in one cell: the claims name different choices),
@@ -252,12 +268,11 @@ def matrix_lines(rows: list[dict], esc=str) -> list[str]:
     m = matrix(rows)
     if not m:
         return []
-    yes = {True: "yes", False: "no", None: ""}
+    yes = YES_NO
     out = ["| claim | reading | brakelab | error | within tolerance | plausible set |",
            "|---|---|---:|---:|---|---|"]
     for x in m:
-        v = x["value"]
-        v = f"{v:.4g}" if isinstance(v, int | float) else esc(str(v))
+        v = esc(value_text(x["value"]))
         e = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"
         star = " (primary)" if x["primary"] else ""
         out.append(f"| {esc(x['id'])}{star} | {esc(reading_label(x['choices']))} | {v} | {e} | "
