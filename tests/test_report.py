@@ -556,6 +556,24 @@ def test_conclusions_table():
     assert "a larger gap raises K_d, rapidly above 0.6 mm" not in c
 
 
+def test_every_prose_template_is_named_by_the_code():
+    """No dead text: each ``## KEY`` of each data/prose file is written, as a string, in the
+    package's source (a template no claim fills would be edited and never read; a key the
+    code asks for and the file lacks is refused at run time by ``prose.fill``)."""
+    from brakelab.report import prose
+
+    root = Path(__file__).resolve().parents[1]
+    src = "\n".join(p.read_text(encoding="utf-8")
+                    for p in (root / "brakelab").rglob("*.py"))
+    files = sorted((root / "data" / "prose").glob("*.md"))
+    assert files
+    for f in files:
+        keys = prose.templates(f.stem)
+        assert keys, f
+        dead = [k for k in keys if f'"{k}"' not in src]
+        assert not dead, (f.name, dead)
+
+
 def test_prose_templates_name_their_fields(tmp_path, monkeypatch):
     from brakelab.report import prose
 

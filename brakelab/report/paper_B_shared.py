@@ -32,8 +32,10 @@ import numpy as np
 
 from brakelab.numeric import disc_brake as DB
 from brakelab.numeric import drum_brake as DR
+from brakelab.numeric import drum_brake_mbs as MB
 from brakelab.numeric.closed_form import braking_time
 from brakelab.report import judge
+from brakelab.report.prose import fill
 from brakelab.reproduction import contact_si_evidence as SE
 from brakelab.reproduction import disc_mbs_evidence as DE
 from brakelab.reproduction import drum_energy_audit as EA
@@ -108,6 +110,11 @@ MBS_READING = MBS + " (drum-brake-mbs)"
 
 
 @functools.cache
+def _text(key: str, **values) -> str:
+    """Template ``key`` of data/prose/paper_B_shared.md with ``values``."""
+    return fill("paper_B_shared", key, **values)
+
+
 def _mbs():
     """The multibody model's numbers (brakelab.reproduction.drum_mbs_evidence.evidence, on disk)."""
     return ME.evidence()
@@ -147,15 +154,10 @@ def _si_text(cid, si) -> str:
         return "" if e is None else f" ({100 * e:+.1f} %)"
 
     mbs = _mbs_si()["claims"][cid]
-    why = (f"that set fails the plausibility criterion ({', '.join(pl['fails'])}: the "
-           f"static penetration {1e3 * pen:.2f} mm is deeper than the {1e3 * hi:g} mm "
-           "smallest gap), so it is no model's primary set, whatever its error"
-           if not pl["passes"] else "that set passes the plausibility criterion")
-    return (f"Under the SI reading of k (k = {_e(v['k'])} N/m^1.5 with its own lever values "
-            f"m_L = {v['m_L']:g} kg, h_M = {v['h_M']:g} m, data/tkt300.toml "
-            f"[alternatives.contact_si]; brakelab.reproduction.contact_si_evidence) the model "
-            f"with the paper's elements gives {mbs:.4g}{err(mbs)}, the two-lever model "
-            f"{si:.4g}{err(si)}; {why}. ")
+    why = (_text("si.passes") if pl["passes"] else
+           _text("si.fails", fails=", ".join(pl["fails"]), pen_mm=1e3 * pen, gap_mm=1e3 * hi))
+    return _text("si", k=_e(v["k"]), m_L=v["m_L"], h_M=v["h_M"], mbs=f"{mbs:.4g}{err(mbs)}",
+                 two_lever=f"{si:.4g}{err(si)}", why=why) + " "
 
 
 def _cells(values, label="", more=None):
@@ -189,13 +191,9 @@ def _ablation_text():
     """One sentence: the paper's elements added one at a time do not close the gaps."""
     a = _mbs()["ablation"]
     g = max(a[0]["Kd"])
-    return (
-        "The paper's elements (elastic shoe bushings, 5-point lining contact, armature, "
-        "Coulomb stop; brakelab.numeric.drum_brake_mbs) added one at a time move K_d at "
-        f"{1e3 * g:g} mm (Fig. 9 inputs) from {a[0]['Kd'][g]:.3f} to {a[-1]['Kd'][g]:.3f} and "
-        f"Table 3's t_B from {a[0]['t_B']:.4f} to {a[-1]['t_B']:.4f} s: they do not close "
-        "the gap, the lever data matter far more."
-    )
+    return _text("ablation", n_c=MB.case("table3")["n_c"], gap_mm=1e3 * g,
+                 kd_first=a[0]["Kd"][g], kd_last=a[-1]["Kd"][g], tb_first=a[0]["t_B"],
+                 tb_last=a[-1]["t_B"])
 
 
 def _ablation_rows():
@@ -207,15 +205,12 @@ def _ablation_rows():
 
 def _ablation_detail():
     gaps, rows = _ablation_rows()
-    head = "/".join(f"{1e3 * x:g}" for x in gaps)
-    return (
-        f"Ablation (K_d at {head} mm, Fig. 9 inputs; first contact and t_B, Table 3 inputs; "
-        "same parameters in every row): "
-        + "; ".join(f"{r[0]}: {'/'.join(r[1:1 + len(gaps)])}, {r[-3]} s, {r[-2]} s"
-                    for r in rows)
-        + ". " + _mbs_audit_text(max(abs(r["energy_residual"]) for r in _mbs()["ablation"]),
-                                 "TKT-300")
-    )
+    return _text(
+        "ablation.detail", gaps="/".join(f"{1e3 * x:g}" for x in gaps),
+        rows="; ".join(f"{r[0]}: {'/'.join(r[1:1 + len(gaps)])}, {r[-3]} s, {r[-2]} s"
+                       for r in rows),
+        audit=_mbs_audit_text(max(abs(r["energy_residual"]) for r in _mbs()["ablation"]),
+                              "TKT-300"))   # the audit's sentence ends with its space
 
 
 def _e(x):
@@ -236,15 +231,13 @@ def _wit_text(cid):
     for r in (x for x in _mbs()["what_it_takes"] if x["claim"] == cid):
         lo, hi = r["plausible_range"]
         if r["needed"] is None:
-            out.append(f"no {r['input']} in {r['range'][0]:g}-{r['range'][1]:g} reaches it")
+            out.append(_text("what_it_takes.none", input=r["input"], lo=r["range"][0],
+                             hi=r["range"][1]))
         else:
-            out.append(f"{r['input']} = {_e(r['needed'])} ("
-                       + ("plausible" if r["plausible"] else "implausible")
-                       + f", range {_e(lo)}-{_e(hi)})")
-    return ("With the paper's elements "
-            "(brakelab.reproduction.drum_mbs_what_it_takes.what_it_takes, "
-            f"model {_mbs()['claims'][cid]:.4g}) the paper's value needs: " + "; ".join(out)
-            + ". ")
+            out.append(_text("what_it_takes.needed", input=r["input"], needed=_e(r["needed"]),
+                             judged="plausible" if r["plausible"] else "implausible",
+                             lo=_e(lo), hi=_e(hi)))
+    return _text("what_it_takes", model=_mbs()["claims"][cid], needs="; ".join(out)) + " "
 
 
 def _identifiability_text():
@@ -258,17 +251,9 @@ def _identifiability_text():
     rows = dict(zip(i["targets"], i["jacobian"], strict=True))
     contact = max(abs(x) for k, r in rows.items() if "contact" in k for x in r)
     down = [n for n, g in i["gradient"].items() if g > 0]
-    return (
-        "Identifiability (d relative error / d ln value at the stored values, central "
-        f"differences of 3 %): singular values {', '.join(f'{x:.3g}' for x in sv)}, so "
-        f"the claims fix two combinations and barely the third ({comb}, condition number "
-        f"{sv[0] / sv[-1]:.0f}); the first-contact claims hardly depend on any of the three "
-        f"(|d error / d ln value| <= {contact:.2g}: they are set by the release and the gap, "
-        "not by the masses, hence diagnosis model for them); the squared error falls as "
-        f"{', '.join(down)} fall, so the optimum lies below the lower bounds: the overshoot "
-        "claims ask for levers, magnet and armature lighter or lower than the physical "
-        "bounds allow (not plausible, diagnosis bounded). "
-    )
+    return _text("identifiability", step_pct=100 * MI.JACOBIAN_STEP,
+                 singular_values=", ".join(f"{x:.3g}" for x in sv), weakest=comb,
+                 condition=sv[0] / sv[-1], contact=contact, falling=", ".join(down)) + " "
 
 
 def _identification_detail():
@@ -277,16 +262,10 @@ def _identification_detail():
                      f"({100 * (i['values'][k] / v[0] - 1):+.0f} %)"
                      for k, v in i["targets"].items())
     at = ", ".join(f"{k} {v:g} in [{lo:g}, {hi:g}]" for k, (v, lo, hi) in i["params"].items())
-    return (
-        " The multibody model with the paper's elements identifies m_L, h_M, m_a together "
-        "from the declared claims (brakelab.reproduction.drum_mbs_identify.identify, least squares "
-        "within physical bounds: "
-        + "; ".join(f"{k} {why}" for k, (_lo, _hi, why) in MI.IDENTIFIED.items())
-        + f"); the fitted values sit at the lower bound of all three ({at}), where the "
-        f"model gives {miss}: no physical lever, magnet or armature of that model meets the "
-        "declared claims, so it is not the primary reading. " + _identifiability_text()
-        + _ablation_text()
-    )
+    return (" " + _text(
+        "identification", names=", ".join(MI.IDENTIFIED),
+        bounds="; ".join(f"{k} {why}" for k, (_lo, _hi, why) in MI.IDENTIFIED.items()),
+        at=at, miss=miss) + " " + _identifiability_text() + _ablation_text())
 
 
 def _tb_readings(m) -> list[dict]:
@@ -346,10 +325,7 @@ def _audit(*runs):
 def _mbs_audit_text(residual: float, brake: str) -> str:
     """What a multibody model's own energy residual checks: its power is built from the
     same expressions as its generalized forces, so the integrator, not the physics."""
-    return (f"The {brake} multibody model's own energy residual, max {residual:.1e}, "
-            "checks the integrator only: its power is built from the same expressions as "
-            "its generalized forces, so a wrong force would balance too; it validates no "
-            "K_d. ")
+    return _text("mbs_audit", brake=brake, residual=residual) + " "
 
 
 @functools.cache

@@ -170,7 +170,11 @@ def identifiability(jac) -> dict:
     return dict(singular_values=s.tolist(), directions=Vt.tolist(), jacobian=Jm.tolist())
 
 
-def identification_jacobian(values: dict, rel_step: float = 0.03) -> np.ndarray:
+#: the step in ln(value) of the identifiability's central differences (about 3 %)
+JACOBIAN_STEP = 0.03
+
+
+def identification_jacobian(values: dict, rel_step: float = JACOBIAN_STEP) -> np.ndarray:
     """d (claim error) / d ln(value) at ``values`` by central differences (claims x params)."""
     names = list(IDENTIFIED)
     tg = identification_targets()
