@@ -60,7 +60,8 @@ def test_a_reading_shows_the_reports_columns_and_a_scan_by_gap_as_text():
                          dict(_reading([2.61, 1.14], None, False, model="mbs"), passes=True)])]
     rows[0]["tolerance"] = 0.1
     table = [line for line in audit.readings("c", rows).splitlines() if line.startswith("| ")]
-    assert table[1] == "| primary — **model: two-lever** | **2.1** | **+5.0 %** | **yes** | **yes** |"
+    assert table[1] == ("| primary — **model: two-lever** | **2.1** | **+5.0 %** | **yes** | "
+                        "**yes** |")
     assert table[2] == "| model: mbs | 3 | +50.0 % | no | no |"
     assert table[4] == ("| primary — **model: two-lever** | **0.3 mm: 1.625, 1 mm: 3.2** |  | "
                         "**no** |  |")
