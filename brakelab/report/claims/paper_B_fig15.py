@@ -29,6 +29,7 @@ from brakelab.report.paper_B_shared import (
     _mbs_si,
     _plausible,
 )
+from brakelab.report.prose import fill
 from brakelab.report.registry import Result, claim
 from brakelab.targets import paper_value
 
@@ -42,38 +43,20 @@ def _fig15_release(a, b):
     target = paper_value("B.fig15.braking_time_increase")
     need = E.eps_for_increase(*args, target, t_c=tc)
     ratio = (need / (1 - need)) / (eps / (1 - eps))  # eps/(1 - eps) ~ (H/h_s)**2
-    return (
-        "By the braking-impulse identity (E2, brakelab.numeric.engagement) the increase "
-        "counted from the release depends on no lever mass or contact datum, only on the "
-        f"spring's relaxation eps over the closing stroke: {E.stop_increase(*args):.1f} % "
-        f"for a spring that does not relax, {E.stop_increase(*args, eps, tc):.1f} % with "
-        f"this model's eps = {eps:.3f} (k_s of paper B, the drawing's spring travel); "
-        f"{target:g} % needs eps = {need:.2f}, a spring travel {np.sqrt(ratio):.1f} times "
-        "the drawing's. Counted from the contact the thruster's later contact lowers it "
-        "further."
-    )
+    return fill("paper_B_fig15", "release_identity", rigid=E.stop_increase(*args),
+                model=E.stop_increase(*args, eps, tc), eps=eps, paper=target, need=need,
+                travel=np.sqrt(ratio))
 
 
 def _piston_text():
     """The TKTG-300M's piston law in the multibody model, with its basis."""
     f = _mbs()["fig15_piston"]
     sigma = MB.case("fig15")["sigma_T"]
-    return (
-        "The thruster as the multibody model's piston law (brakelab.numeric.drum_brake_mbs, "
-        "release=piston: the TGM-50's piston descends at constant speed over its "
-        f"{MB.case('fig15')['t_piston']:g} s and "
-        "the levers follow it until the shoes touch, at the share sigma_T of its stroke): "
-        f"with sigma_T = {sigma:g} the stop comes {f['increase_release']:.1f} % later than the "
-        f"magnet brake's, counted from the release ({f['increase_contact']:+.1f} % from the "
-        "first contact, where the piston brake is always the faster). That reading is "
-        "fitted, not predicted: sigma_T was identified from this claim's "
-        f"{paper_value('B.fig15.braking_time_increase'):g} % (identify_sigma_T), because "
-        "the share of the stroke that closes the gap needs the "
-        "thruster's stroke and the TKTG-300M's linkage ratio, which neither paper B nor a "
-        "public drawing or specification in data/ gives. The same law's lower shoe K_d "
-        f"({f['Kd'][1]:.3f} against the magnet brake's {f['Kd'][0]:.3f}) is its prediction "
-        "for Fig. 15's lower dynamics."
-    )
+    return fill("paper_B_fig15", "piston_law", t_piston=MB.case("fig15")["t_piston"],
+                sigma=sigma, increase_release=f["increase_release"],
+                increase_contact=f["increase_contact"],
+                paper=paper_value("B.fig15.braking_time_increase"), kd_thruster=f["Kd"][1],
+                kd_magnet=f["Kd"][0])
 
 
 def _eps_needed(a, b):
@@ -139,8 +122,6 @@ def fig15_numbers(a, b) -> dict:
 
 @claim("B.fig15", "B.fig15.braking_time_increase", "B.fig15.lower_dynamics")
 def fig15(ctx):
-    from brakelab.report.prose import fill
-
     a = _drum("fig15", actuator="magnet")
     b = _drum("fig15", actuator="thruster")
     n = fig15_numbers(a, b)
