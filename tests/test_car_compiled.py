@@ -134,6 +134,19 @@ def test_kernel_source_is_generated_not_written():
     assert "def _rhs_core(X1, X2, X3, v1, v2, v3, W_R, W_T, d2, d3, s2, s3" in src
 
 
+def test_one_integrator_for_both_systems():
+    # the hybrid integrator is compiled once (its one explicit type takes each system's
+    # rhs and forces as first-class functions), each system compiles only its own
+    for system in K.SYSTEMS:
+        K.warm(system)
+    run = K.integrator().run
+    assert len(run.signatures) == 1 and len(run.overloads) == 1
+    mods = [K.kernel(s) for s in K.SYSTEMS]
+    assert mods[0].rhs is not mods[1].rhs
+    assert "def run(" not in K.module_source("standard")
+    assert "rhs_core" not in K.integrator_source()
+
+
 @pytest.mark.slow
 def test_a_warm_process_loads_the_machine_code():
     # compiled (or loaded) here; a new process with the same cache must load it from
@@ -142,7 +155,7 @@ def test_a_warm_process_loads_the_machine_code():
     code = ("import json; from brakelab.numeric import car as C, car_compiled as K;"
             "p = {k: v for k, v in C.parameters(C.STANDARD_KEYS).items()};"
             "C.simulate.uncached(p, rtol=1e-5, method='compiled');"
-            "d = K.kernel('standard').run.stats;"
+            "d = K.integrator().run.stats;"
             "import sys;"
             "print(json.dumps([sum(d.cache_hits.values()), sum(d.cache_misses.values()),"
             " 'sympy' in sys.modules]))")

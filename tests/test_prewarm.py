@@ -170,7 +170,8 @@ def test_no_pool_and_a_broken_result_fail_only_their_claim(setup, monkeypatch):
 def test_declared_heavy_results_are_cached_functions():
     for name, reader in prewarm.HEAVY:
         f = prewarm.resolve(name)
-        assert callable(f.cached) and f.uncached.__name__ == name.rsplit(".", 1)[1]
+        assert callable(f.cached)
+        assert f.uncached.__name__ == name.split("(")[0].rsplit(".", 1)[1]
         module = importlib.import_module(reader)     # the reader imports its module,
         # itself or through the report module of the helpers it shares with its siblings
         seen = [module, *{sys.modules[v.__module__] for v in vars(module).values()
@@ -178,3 +179,87 @@ def test_declared_heavy_results_are_cached_functions():
                           and v.__module__.startswith("brakelab.report.")}]
         mod = sys.modules[f.__module__]
         assert any(v is mod for m in seen for v in vars(m).values()), reader
+
+
+def _count(tag):
+    """Mark one computation of ``tag`` (a file per call, in the test's cache folder)."""
+    d = cache.cache_dir() / "computed"
+    d.mkdir(parents=True, exist_ok=True)
+    (d / f"{tag}-{os.getpid()}-{len(list(d.iterdir()))}").touch()
+
+
+@results
+def heavy_slow(tag: str):
+    """A stand-in heavy result with an argument: long enough (0.5 s in a worker) that
+    the queue still holds some when this process's own claims are run."""
+    import time
+
+    _count(tag)
+    if multiprocessing.parent_process() is not None:
+        time.sleep(0.5)
+    return {"pid": os.getpid(), "value": float(len(tag))}
+
+
+def test_unstarted_results_are_taken_here_once_each(setup, monkeypatch):
+    # five results for two workers: the pool's queue hands at most three to its workers
+    # before they free up, so at least the last is still unstarted when this process
+    # has run its one claim, and this process computes it; none is computed twice
+    names = [f"{__name__}.heavy_slow(r{i})" for i in range(5)]
+    monkeypatch.setattr(prewarm, "HEAVY", tuple((n, __name__) for n in names))
+    assert prewarm.arguments(names[3]) == ("r3",)
+    assert prewarm.missing({__name__}) == names
+
+    def claim(ctx):
+        vals = {n: heavy_slow(*prewarm.arguments(n)) for n in names}
+        return registry.Result(sum(v["value"] for v in vals.values()), "pass", "reads five",
+                               extra={"pids": [v["pid"] for v in vals.values()]})
+
+    monkeypatch.setitem(registry._CLAIMS, IDS[0], ((IDS[0],), claim))
+    hits = dict(cache.RESULT_STATS)
+    rows = {r["id"]: r for r in build.run_claims(setup / "out", ids={IDS[0], OTHER}, jobs=2)}
+    here = [n for n, s in prewarm.LAST.items() if s == "stored here"]
+    assert names[-1] in here and set(prewarm.LAST.values()) <= {"stored", "stored here"}
+    assert len(prewarm.LAST) == 5
+    pids = rows[IDS[0]]["extra"]["pids"]
+    assert pids[-1] == os.getpid() and pids[0] != os.getpid()
+    done = sorted(p.name.split("-")[0] for p in (cache.cache_dir() / "computed").iterdir())
+    assert done == [f"r{i}" for i in range(5)]          # each once, wherever
+    assert cache.RESULT_STATS["hit"] - hits["hit"] == 5  # the claim loaded all five
+    assert rows[IDS[0]]["reproduced"] == 10.0
+
+
+def test_a_malformed_heavy_name_is_refused():
+    with pytest.raises(ValueError, match="module.function"):
+        prewarm.arguments("brakelab.x.f(a")
+
+
+def test_the_45k_parts_cover_its_missed_claims():
+    # the parts computed side by side are the evidence's: one what-it-takes part per
+    # missed claim, and the evidence made of exactly those
+    from brakelab.reproduction import disc_mbs_what_it_takes as W
+
+    parts = {prewarm.arguments(n)[0] for n, _ in prewarm.HEAVY if "what_it_takes_rows" in n}
+    assert parts == {cid for cid, _, _ in W.MISSED}
+
+
+def test_the_45k_evidence_is_its_parts_in_the_order_of_one_call(monkeypatch):
+    # evidence() from its parts gives what it gave in one piece: the claims' rows of
+    # what_it_takes() in its order (each claim's rows computed alone), without the scans
+    from brakelab.reproduction import disc_mbs_evidence as E
+    from brakelab.reproduction import disc_mbs_what_it_takes as W
+
+    def fake_wit(claims=None, n_grid=3):
+        return [dict(claim=cid, input=i, needed=float(n), scan=[(1.0, 2.0)])
+                for n, (cid, _, inputs) in enumerate(W.MISSED) for i in inputs
+                if claims is None or cid in claims]
+
+    monkeypatch.setenv("BRAKELAB_RESULTS", "off")
+    monkeypatch.setattr(E, "what_it_takes", fake_wit)
+    monkeypatch.setattr(E, "runs_evidence", lambda: dict(
+        claims={"c": 1.0}, ablation=[{"step": "s"}], audit={"energy_residual": 0.0},
+        first_contact=(0.1, 0.2), t_contact=0.1, t_stop=0.5, held=True))
+    ev = E.evidence()
+    assert list(ev) == ["claims", "ablation", "what_it_takes", "audit", "first_contact",
+                        "t_contact", "t_stop", "held"]
+    assert ev["what_it_takes"] == [{k: v for k, v in r.items() if k != "scan"}
+                                   for r in fake_wit()]

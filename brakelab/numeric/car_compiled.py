@@ -74,10 +74,20 @@ def scalar_functions(system: str) -> dict:
     }
 
 
-# The compiled part. ``aux``: C_T [N/m], F_CT [N], m1, m2 [kg], k_B [N s^2/m^2], omega_s
-# [rad/s], the decay level [N] (DECAY_FRACTION A0). Modes m: d2, d3, s2, s3.
-_KERNEL = '''
-@njit(cache=True)
+# The compiled part, in two modules. Each system's (``_SYSTEM``): its generated right-hand
+# side and braking forces wrapped as ``rhs(y, m, pv)`` and ``forces(y, m, pv)`` of one
+# explicit type (:data:`CAR_TYPES`), small to compile. The hybrid integrator's
+# (``_INTEGRATOR``), one for both systems: it takes ``rhs`` and ``forces`` as first-class
+# functions (called through their address, the arithmetic unchanged), so numba compiles
+# it once per cache folder, not once per system (it was most of a system's compilation).
+# ``aux``: C_T [N/m], F_CT [N], m1, m2 [kg], k_B [N s^2/m^2], omega_s [rad/s], the decay
+# level [N] (DECAY_FRACTION A0). Modes m: d2, d3, s2, s3.
+CAR_TYPES = ("from numba import boolean, float64, int64, types",
+             "CAR_SIGNATURE = float64[::1](float64[::1], float64[::1], float64[::1])",
+             "CAR_FUNCTION = types.FunctionType(CAR_SIGNATURE)")
+
+_SYSTEM = '''
+@njit(CAR_SIGNATURE, cache=True)
 def rhs(y, m, pv):
     r = rhs_core({ys}, m[0], m[1], m[2], m[3], {ps})
     dy = np.empty({n})
@@ -85,16 +95,25 @@ def rhs(y, m, pv):
     return dy
 
 
-@njit(cache=True)
-def braking_force(y, m, pv, k):
+@njit(CAR_SIGNATURE, cache=True)
+def forces(y, m, pv):
     r = forces_core({ys}, m[0], m[1], m[2], m[3], {ps})
-    return r[k]
+    out = np.empty(2)
+    out[0] = r[0]
+    out[1] = r[1]
+    return out
+'''
+
+_INTEGRATOR = '''
+@njit(cache=True)
+def braking_force(forces, y, m, pv, k):
+    return forces(y, m, pv)[k]
 
 
 @njit(cache=True)
-def amplitude(y, m, pv, aux):
+def amplitude(forces, y, m, pv, aux):
     """Elastic in-phase mode amplitude [N] (brakelab.numeric.car._Run.amplitude)."""
-    F2 = m[0] * (braking_force(y, m, pv, 0) + aux[1])
+    F2 = m[0] * (braking_force(forces, y, m, pv, 0) + aux[1])
     FB = aux[4] * y[3] ** 2
     Fqs = (F2 / aux[3] - FB / aux[2]) / (1 / aux[3] + 2 / aux[2])
     Fc = aux[0] * (y[0] - y[1])
@@ -102,7 +121,7 @@ def amplitude(y, m, pv, aux):
 
 
 @njit(cache=True)
-def event(kind, y, m, pv, aux):
+def event(rhs, forces, kind, y, m, pv, aux):
     """The event functions of brakelab.numeric.car._Run._events, by kind number."""
     if kind == 0:                      # stop: v1 = 0
         return y[3]
@@ -110,17 +129,18 @@ def event(kind, y, m, pv, aux):
         return y[3 + kind]
     if kind == 3 or kind == 4:         # a stuck pump breaks away: |link| = F_Tj + F_CT
         j = kind - 1
-        return abs(aux[0] * (y[0] - y[j - 1])) - (braking_force(y, m, pv, j - 2) + aux[1])
+        return (abs(aux[0] * (y[0] - y[j - 1]))
+                - (braking_force(forces, y, m, pv, j - 2) + aux[1]))
     if kind == 5:                      # extrema of F_C12: v1 - v2 = 0
         return y[3] - y[4]
     if kind == 6:                      # extrema of v1 - v2
         d = rhs(y, m, pv)
         return d[3] - d[4]
-    return amplitude(y, m, pv, aux) - aux[6]
+    return amplitude(forces, y, m, pv, aux) - aux[6]
 
 
 @njit(cache=True)
-def curvature(kind, y, m, pv):
+def curvature(rhs, kind, y, m, pv):
     """Sign of the second derivative at an extremum event (-1: a maximum)."""
     d = rhs(y, m, pv)
     if kind == 5:
@@ -149,13 +169,13 @@ def dense(x, h, y0, Q):
 
 
 @njit(cache=True)
-def root(kind, ta, tb, ga, h, y0, Q, m, pv, aux):
+def root(rhs, forces, kind, ta, tb, ga, h, y0, Q, m, pv, aux):
     """The event's root in [ta, tb] on the step's dense output (bisection to 4 eps, the
     tolerance solve_ivp asks of brentq)."""
     t0 = ta
     if ga == 0.0:
         return ta
-    gb = event(kind, dense((tb - t0) / h, h, y0, Q), m, pv, aux)
+    gb = event(rhs, forces, kind, dense((tb - t0) / h, h, y0, Q), m, pv, aux)
     if gb == 0.0:
         return tb
     a, b = ta, tb
@@ -163,7 +183,7 @@ def root(kind, ta, tb, ga, h, y0, Q, m, pv, aux):
         c = 0.5 * (a + b)
         if b - a <= 8.881784197001252e-16 * (1.0 + abs(c)):
             return c
-        gc = event(kind, dense((c - t0) / h, h, y0, Q), m, pv, aux)
+        gc = event(rhs, forces, kind, dense((c - t0) / h, h, y0, Q), m, pv, aux)
         if gc == 0.0:
             return c
         if (gc > 0) == (ga > 0):
@@ -174,7 +194,7 @@ def root(kind, ta, tb, ga, h, y0, Q, m, pv, aux):
 
 
 @njit(cache=True)
-def initial_step(y, f, m, pv, T, t, rtol, atol):
+def initial_step(rhs, y, f, m, pv, T, t, rtol, atol):
     """scipy's select_initial_step for order 4 of the error estimate."""
     n = y.shape[0]
     interval = abs(T - t)
@@ -291,8 +311,9 @@ PD = np.array([
     [0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423]])
 
 
-@njit(cache=True)
-def run(y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
+@njit((CAR_FUNCTION, CAR_FUNCTION, float64[::1], float64[::1], float64[::1], float64,
+       float64, float64[::1], boolean, boolean, int64, int64), cache=True)
+def run(rhs, forces, y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
     """The hybrid run (brakelab.numeric.car._Run.run): segments between stick/slip
     switches until the car stops or T [s]."""
     n = y0.shape[0]
@@ -356,11 +377,11 @@ def run(y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
             dirs[nk] = -1.0
             nk += 1
         for e in range(nk):
-            g_old[e] = event(kinds[e], y, m, pv, aux)
+            g_old[e] = event(rhs, forces, kinds[e], y, m, pv, aux)
         segt[nseg, 0] = t
         put(segm, nseg, m)
         f = rhs(y, m, pv)
-        h_abs = initial_step(y, f, m, pv, T, t, rtol, atol)
+        h_abs = initial_step(rhs, y, f, m, pv, T, t, rtol, atol)
         nfev += 2
         ended = False
         while t < T and not ended:
@@ -433,14 +454,15 @@ def run(y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
             # events between the step ends (solve_ivp's find_active_events)
             n_act = 0
             for e in range(nk):
-                g_new[e] = event(kinds[e], y_new, m, pv, aux)
+                g_new[e] = event(rhs, forces, kinds[e], y_new, m, pv, aux)
                 up = g_old[e] <= 0 and g_new[e] >= 0
                 down = g_old[e] >= 0 and g_new[e] <= 0
                 a = (up and dirs[e] > 0) or (down and dirs[e] < 0) or ((up or down)
                                                                        and dirs[e] == 0)
                 act[e] = a
                 if a:
-                    roots[e] = root(kinds[e], t, t_new, g_old[e], h, y, Q, m, pv, aux)
+                    roots[e] = root(rhs, forces, kinds[e], t, t_new, g_old[e], h, y, Q, m, pv,
+                                    aux)
                     n_act += 1
             if n_act == 0:
                 t = t_new
@@ -464,7 +486,7 @@ def run(y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
                     ek[ne] = kinds[e]
                     et[ne] = roots[e]
                     put(ey, ne, ye)
-                    ec[ne] = curvature(kinds[e], ye, m, pv)
+                    ec[ne] = curvature(rhs, kinds[e], ye, m, pv)
                     ne += 1
             if t_term == np.inf:
                 t = t_new
@@ -492,7 +514,7 @@ def run(y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
                     j = kd + 1
                     k = j - 2
                     y[2 + j] = 0.0
-                    Fm = braking_force(y, mo, pv, k)
+                    Fm = braking_force(forces, y, mo, pv, k)
                     link = aux[0] * (y[0] - y[j - 1])
                     if abs(link) <= Fm + aux[1]:
                         m[2 + k] = 1.0
@@ -522,32 +544,53 @@ def run(y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
 
 def module_source(system: str) -> str:
     """The source of the compiled module of ``system``: the generated scalar right-hand
-    side and forces, then the hybrid integrator."""
+    side and forces, wrapped as ``rhs`` and ``forces`` of :data:`CAR_TYPES` (integrated by
+    the shared :func:`integrator_source`)."""
     g = scalar_functions(system)
     rhs_body, rhs_imp = function_source(g["rhs"], "_rhs_core")
     f_body, f_imp = function_source(g["forces"], "_forces_core")
     n = len(g["states"])
-    kernel = _KERNEL.format(ys=", ".join(f"y[{i}]" for i in range(n)),
-                            ps=", ".join(f"pv[{i}]" for i in range(len(g["params"]))), n=n,
-                            assign="\n".join(f"    dy[{i}] = r[{i}]" for i in range(n)))
+    wrappers = _SYSTEM.format(ys=", ".join(f"y[{i}]" for i in range(n)),
+                              ps=", ".join(f"pv[{i}]" for i in range(len(g["params"]))), n=n,
+                              assign="\n".join(f"    dy[{i}] = r[{i}]" for i in range(n)))
     return "\n".join([f'"""Compiled by brakelab.numeric.car_compiled for the {system} brake '
                       'of paper A; do not edit."""', f"FORMAT = {FORMAT!r}", "import math",
-                      "import numpy as np", "from numba import njit",
-                      *sorted(set(rhs_imp) | set(f_imp)), "", rhs_body, f_body,
+                      "import numpy as np", "from numba import njit", CAR_TYPES[0],
+                      CAR_TYPES[1], *sorted(set(rhs_imp) | set(f_imp)), "", rhs_body, f_body,
                       "rhs_core = njit(cache=True)(_rhs_core)",
-                      "forces_core = njit(cache=True)(_forces_core)", kernel])
+                      "forces_core = njit(cache=True)(_forces_core)", wrappers])
+
+
+def integrator_source() -> str:
+    """The source of the hybrid integrator's module, with no system in it: ``run(rhs,
+    forces, ...)`` takes a system's compiled ``rhs`` and ``forces`` (:func:`kernel`) as
+    first-class functions, so numba compiles it once per cache folder."""
+    return "\n".join(['"""The hybrid integrator of brakelab.numeric.car_compiled; do not '
+                      'edit."""', f"FORMAT = {FORMAT!r}", "import math", "import numpy as np",
+                      "from numba import njit", *CAR_TYPES, _INTEGRATOR])
 
 
 @functools.cache
 def kernel(system: str):
-    """The compiled module of ``system`` (written and imported once per process; numba's
-    cache keeps the machine code across processes)."""
+    """The compiled module of ``system`` (``rhs``, ``forces``; written and imported once
+    per process; numba's cache keeps the machine code across processes)."""
     if system not in SYSTEMS:
         raise ValueError(f"the compiled car path integrates {SYSTEMS}, not {system!r}")
     from brakelab.numeric.compiled import import_source, source_key
 
     src = module_source(system)
     stem = f"car_compiled_{system}_{source_key(src, __file__)}"
+    return import_source(src, stem, f"_brakelab_{stem}")
+
+
+@functools.cache
+def integrator():
+    """The module of :func:`integrator_source` (``run``; one per process, its machine
+    code in numba's cache)."""
+    from brakelab.numeric.compiled import import_source, source_key
+
+    src = integrator_source()
+    stem = f"car_integrator_{source_key(src, __file__)}"
     return import_source(src, stem, f"_brakelab_{stem}")
 
 
@@ -569,15 +612,16 @@ class StepsDense:
 
 
 def integrate(system, y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_seg):
-    """Run the compiled hybrid integration; returns a dict of the run (see ``_KERNEL``'s
-    ``run``): ``steps`` (t_old, h, y_old, Q, segment of each step), ``segments``
-    ((t_start, t_end), modes), ``events`` (kind, t, y, curvature), ``stick`` (t, j),
+    """Run the compiled hybrid integration; returns a dict of the run (see
+    ``_INTEGRATOR``'s ``run``): ``steps`` (t_old, h, y_old, Q, segment of each step),
+    ``segments`` ((t_start, t_end), modes), ``events`` (kind, t, y, curvature), ``stick`` (t, j),
     ``y_end``, ``t_end``, ``stopped`` (None if not), ``status``, ``nfev``."""
     mod = kernel(system)
+    c = np.ascontiguousarray
     (st, sh, sy, sq, sseg, segt, segm, ek, et, ey, ec, stick, y_end, t_end, stopped, status,
-     nfev) = mod.run(np.asarray(y0, float), np.asarray(pv, float), np.asarray(aux, float),
-                     float(T), float(rtol), np.asarray(atol, float), bool(extrema),
-                     bool(decay), int(max_nfev), int(max_seg))
+     nfev) = integrator().run(mod.rhs, mod.forces, c(y0, float), c(pv, float), c(aux, float),
+                              float(T), float(rtol), c(atol, float), bool(extrema),
+                              bool(decay), int(max_nfev), int(max_seg))
     return {"steps": (st, sh, sy, sq, sseg), "segments": (segt, segm),
             "events": (ek, et, ey, ec), "stick": stick, "y_end": y_end, "t_end": float(t_end),
             "stopped": None if stopped < 0 else float(stopped), "status": int(status),

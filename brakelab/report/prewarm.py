@@ -6,9 +6,10 @@ cache (:func:`brakelab.cache.results`). Before the claims run one after another,
 :func:`missing` lists those that a claim still to be run (no kept result,
 :mod:`brakelab.report.claim_cache`) will read and that the results cache lacks, and
 :func:`start` has them computed in worker processes (spawned, at most ``jobs``), each
-storing its entry. Meanwhile this process runs the claims that read none of them; it
-waits for the workers (:meth:`Batch.wait`) before the first claim that reads one, which
-then loads it as it would any kept result. The rows are the same as with ``jobs == 1``.
+storing its entry. Meanwhile this process runs the claims that read none of them; then
+it computes the results no worker has started yet and waits for the workers
+(:meth:`Batch.wait`) before the first claim that reads one, which then loads it as it
+would any kept result. The rows are the same as with ``jobs == 1``.
 
 Nothing starts when the results cache is off (``BRAKELAB_CACHE=off`` or
 ``BRAKELAB_RESULTS=off``: a worker's result could not reach the claims), with
@@ -27,26 +28,35 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from brakelab import progress
 from brakelab.cache import results_enabled
 
-#: (heavy result, the claim module that reads it): independent results, each called
-#: without arguments and decorated with :func:`brakelab.cache.results`, that dominate a
-#: cold reproduce (2-core machine, fresh cache)
+#: (heavy result, the claim module that reads it): independent results, each decorated
+#: with :func:`brakelab.cache.results` and called without arguments (``module.function``)
+#: or with one string (``module.function(ARG)``), that dominate a cold reproduce. Listed
+#: longest first, so that the workers take the long ones at once and what is left at the
+#: end is short; this process takes what no worker has started once its own claims are
+#: run (:meth:`Batch.wait`). The CPU seconds beside each: a cold run on 2 cores.
+_DISC_READERS = ("paper_B_fig12", "paper_B_disc")
 HEAVY = (
-    # sympy derivation of 5 model variants, numba compile, ~100 simulations
+    # the 45K's runs of its claims and ablation (~25 s; Radau: its pins are stiff)
+    *(("brakelab.reproduction.disc_mbs_evidence.runs_evidence", f"brakelab.report.claims.{m}")
+      for m in _DISC_READERS),
+    # the TKT-300's 5 variants compiled, ~100 simulations (~21 s)
     *(("brakelab.reproduction.drum_mbs_evidence.evidence", f"brakelab.report.claims.{m}")
       for m in ("paper_B_drum", "paper_B_drum_times", "paper_B_fig12", "paper_B_fig15")),
-    # derivations and ~44 Radau runs
-    *(("brakelab.reproduction.disc_mbs_evidence.evidence", f"brakelab.report.claims.{m}")
-      for m in ("paper_B_fig12", "paper_B_disc")),
+    # what each missed 45K claim would take (~13 s each: ~13 Radau runs); the 45K's
+    # evidence itself is then assembled from its kept parts by the claim that reads it
+    *((f"brakelab.reproduction.disc_mbs_evidence.what_it_takes_rows({cid})",
+       f"brakelab.report.claims.{m}")
+      for cid in ("B.fig12.Kd_case2", "B.fig12.Kd_case4") for m in _DISC_READERS),
+    # the energy audit written apart from the drum models' equations (~4 s)
+    *(("brakelab.reproduction.drum_energy_audit.audits", f"brakelab.report.claims.{m}")
+      for m in ("paper_B_drum", "paper_B_drum_times")),
     # the same models under the SI reading of the contact stiffness (the reading matrix)
+    *(("brakelab.reproduction.contact_si_evidence.disc_evidence",
+       f"brakelab.report.claims.{m}")
+      for m in _DISC_READERS),
     *(("brakelab.reproduction.contact_si_evidence.drum_evidence",
        f"brakelab.report.claims.{m}")
       for m in ("paper_B_drum", "paper_B_drum_times", "paper_B_fig12")),
-    *(("brakelab.reproduction.contact_si_evidence.disc_evidence",
-       f"brakelab.report.claims.{m}")
-      for m in ("paper_B_fig12", "paper_B_disc")),
-    # the energy audit written apart from the drum models' equations (~8 s of CPU)
-    *(("brakelab.reproduction.drum_energy_audit.audits", f"brakelab.report.claims.{m}")
-      for m in ("paper_B_drum", "paper_B_drum_times")),
 )
 
 #: what the last :meth:`Batch.wait` of this process found: {qualified name: "stored" or the
@@ -55,9 +65,20 @@ LAST: dict[str, str] = {}
 
 
 def resolve(name: str):
-    """The function of the qualified name ``name`` (``package.module.function``)."""
-    module, _, attr = name.rpartition(".")
+    """The function of the qualified name ``name`` (``package.module.function``, or with
+    its argument: ``package.module.function(ARG)``)."""
+    module, _, attr = name.split("(", 1)[0].rpartition(".")
     return getattr(importlib.import_module(module), attr)
+
+
+def arguments(name: str) -> tuple:
+    """The arguments of the heavy result ``name``: ``()``, or ``(ARG,)`` for
+    ``package.module.function(ARG)`` (one string)."""
+    if "(" not in name:
+        return ()
+    if not name.endswith(")"):
+        raise ValueError(f"a heavy result is module.function or module.function(ARG): {name!r}")
+    return (name.split("(", 1)[1][:-1],)
 
 
 def missing(readers: set[str]) -> list[str]:
@@ -67,7 +88,8 @@ def missing(readers: set[str]) -> list[str]:
         return []
     out = []
     for name, reader in HEAVY:
-        if reader in readers and name not in out and not resolve(name).cached():
+        if reader in readers and name not in out and not resolve(name).cached(
+                *arguments(name)):
             out.append(name)
     return out
 
@@ -81,10 +103,11 @@ def _start_worker(filters) -> None:
 
 
 def _compute_one(name: str) -> bool:
-    """In a worker: compute ``name``'s result (stored by its decorator); was it stored?"""
+    """In a worker (or, for one no worker has started, here): compute ``name``'s result
+    (stored by its decorator); was it stored?"""
     f = resolve(name)
-    f()
-    return f.cached()
+    f(*arguments(name))
+    return f.cached(*arguments(name))
 
 
 def _picklable_filters():
@@ -127,9 +150,12 @@ class Batch:
                 self.status[n] = f"{type(e).__name__}: {e}"
 
     def wait(self) -> dict[str, str]:
-        """Wait for every worker; ``{name: "stored" or why not}`` (also in :data:`LAST`).
-        Never raises: a result that failed is computed by the claim that reads it."""
+        """Compute here the results no worker has started (:meth:`_take_unstarted`), then
+        wait for every worker; ``{name: "stored", "stored here" or why not}`` (also in
+        :data:`LAST`). Never raises: a result that failed is computed by the claim that
+        reads it."""
         try:
+            self._take_unstarted()
             for fut in as_completed(self._futures):
                 n = self._futures[fut]
                 try:
@@ -144,6 +170,22 @@ class Batch:
             self.close()
         LAST.update(self.status)
         return dict(self.status)
+
+    def _take_unstarted(self) -> None:
+        """This process's claims are run: rather than wait idle, compute here the results
+        still queued, one at a time from the end of the queue (the workers take theirs
+        from its front), each only if no worker has started it (``cancel`` succeeds only
+        then), so none is computed twice."""
+        for fut in reversed(list(self._futures)):
+            if not fut.cancel():      # started: so is every one before it (a queue)
+                break
+            n = self._futures.pop(fut)
+            try:
+                self.status[n] = "stored here" if _compute_one(n) else "computed, not stored"
+            except Exception as e:  # noqa: BLE001 - the claim computes it instead
+                self.status[n] = f"{type(e).__name__}: {e}"
+            self._bar.set_postfix_str(n.rsplit(".", 2)[-2], refresh=False)
+            self._bar.update()
 
     def close(self) -> None:
         """Stop the workers (the unfinished ones' results are computed by the claims)."""
