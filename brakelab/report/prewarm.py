@@ -122,27 +122,67 @@ def _picklable_filters():
 
 
 class Batch:
-    """Heavy results being computed in worker processes (see :func:`start`)."""
+    """Heavy results being computed in worker processes (see :func:`start`).
+
+    The pool is handed one result per worker at a time, the next from the front of the
+    queue as one finishes (a feeder thread: a pool given them all at once hands each
+    worker the next before it is free, and such a result can no longer be taken back),
+    so that what is still queued when this process's own claims are run is computed
+    here (:meth:`wait`), from the end of the queue."""
 
     def __init__(self, names: list[str], readers: set[str], jobs: int, show=None):
         import multiprocessing
+        import threading
+        from collections import deque
 
         #: the claim modules that must wait for this batch before they run
         self.readers = {r for n, r in HEAVY if n in names and r in readers}
         self.status = {n: "not run" for n in names}
-        workers = min(jobs, len(names))
+        self._workers = min(jobs, len(names))
         self._bar = progress.bar(len(names), f"computing {len(names)} heavy results in "
-                                 f"{workers} processes", unit="result", show=show)
+                                 f"{self._workers} processes", unit="result", show=show)
         self._pool = None
         self._futures = {}
+        self._queue = deque(names)
+        self._lock = threading.Lock()
+        self._feeder = None
         try:
-            self._pool = ProcessPoolExecutor(max_workers=workers,
+            self._pool = ProcessPoolExecutor(max_workers=self._workers,
                                              mp_context=multiprocessing.get_context("spawn"),
                                              initializer=_start_worker,
                                              initargs=(_picklable_filters(),))
-            self._futures = {self._pool.submit(_compute_one, n): n for n in names}
+            self._top_up()
         except Exception as e:  # noqa: BLE001 - no pool (spawn refused): run as before
+            self._queue.clear()
             self._fail_rest(e)
+            return
+        self._feeder = threading.Thread(target=self._feed, name="brakelab-prewarm",
+                                        daemon=True)
+        self._feeder.start()
+
+    def _top_up(self) -> list:
+        """Submit from the front of the queue until every worker has one (under the
+        lock); the futures not done."""
+        with self._lock:
+            busy = [f for f in self._futures if not f.done()]
+            while len(busy) < self._workers and self._queue:
+                n = self._queue.popleft()
+                f = self._pool.submit(_compute_one, n)
+                self._futures[f] = n
+                busy.append(f)
+            return busy if self._queue else []
+
+    def _feed(self) -> None:
+        """The feeder thread: top the workers up as each finishes, until the queue is
+        empty (a pool that breaks stops it: this process takes what is left)."""
+        from concurrent.futures import FIRST_COMPLETED
+        from concurrent.futures import wait as wait_any
+
+        try:
+            while busy := self._top_up():
+                wait_any(busy, return_when=FIRST_COMPLETED)
+        except Exception:  # noqa: BLE001 - a broken pool: the rest is computed here
+            pass
 
     def _fail_rest(self, e: BaseException) -> None:
         for n, s in self.status.items():
@@ -156,7 +196,9 @@ class Batch:
         reads it."""
         try:
             self._take_unstarted()
-            for fut in as_completed(self._futures):
+            if self._feeder is not None:
+                self._feeder.join()
+            for fut in as_completed(list(self._futures)):
                 n = self._futures[fut]
                 try:
                     self.status[n] = "stored" if fut.result() else "computed, not stored"
@@ -173,13 +215,13 @@ class Batch:
 
     def _take_unstarted(self) -> None:
         """This process's claims are run: rather than wait idle, compute here the results
-        still queued, one at a time from the end of the queue (the workers take theirs
-        from its front), each only if no worker has started it (``cancel`` succeeds only
-        then), so none is computed twice."""
-        for fut in reversed(list(self._futures)):
-            if not fut.cancel():      # started: so is every one before it (a queue)
-                break
-            n = self._futures.pop(fut)
+        still queued, one at a time from the end of the queue (the workers are handed
+        theirs from its front), so none is computed twice."""
+        while True:
+            with self._lock:
+                if not self._queue:
+                    return
+                n = self._queue.pop()
             try:
                 self.status[n] = "stored here" if _compute_one(n) else "computed, not stored"
             except Exception as e:  # noqa: BLE001 - the claim computes it instead
@@ -189,6 +231,11 @@ class Batch:
 
     def close(self) -> None:
         """Stop the workers (the unfinished ones' results are computed by the claims)."""
+        with self._lock:
+            self._queue.clear()
+        if self._feeder is not None:
+            self._feeder.join()
+            self._feeder = None
         self._futures = {}
         if self._pool is not None:
             self._pool.shutdown(wait=True, cancel_futures=True)
