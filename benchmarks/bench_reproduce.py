@@ -13,9 +13,12 @@ the cold run with ``--jobs 1``. Its peer in the same run,
 *floor*, is the process that only imports what the report imports (every claim module,
 so numpy, scipy, sympy, matplotlib, pint) and exits: what a warm run cannot go below.
 The exit status is not checked (1 means a claim fails, which is a result, not an
-error); a crash (status > 1) fails.
+error); a crash (status > 1) fails. Every run must write the same ``report.json`` (the
+parallel cold run, the one-process cold run and the warm run are the same command: a
+path that answered differently would not be measuring it).
 """
 
+import json
 import os
 import subprocess
 import sys
@@ -39,10 +42,23 @@ def _reproduce(out, cache, *extra):
     return p
 
 
+#: the first report.json written in this run (every later one must equal it)
+_REPORT: list = []
+
+
+def _same_report(out):
+    doc = json.loads((out / "report.json").read_text())
+    if not _REPORT:
+        _REPORT.append(doc)
+    assert doc == _REPORT[0], f"{out}: another report than the first run's"
+
+
 @pytest.fixture(scope="module")
 def filled_cache(tmp_path_factory):
     d = tmp_path_factory.mktemp("cache")
-    _reproduce(tmp_path_factory.mktemp("out"), d)
+    out = tmp_path_factory.mktemp("out")
+    _reproduce(out, d)
+    _same_report(out)
     return d
 
 
@@ -53,6 +69,7 @@ def test_reproduce_cold(benchmark, tmp_path):
         k = next(n)
         _reproduce(tmp_path / f"out{k}", tmp_path / f"cache{k}")
     benchmark.pedantic(cold, rounds=1, iterations=1)
+    _same_report(tmp_path / "out0")
 
 
 def test_reproduce_cold_one_process(benchmark, tmp_path):
@@ -64,6 +81,7 @@ def test_reproduce_cold_one_process(benchmark, tmp_path):
         k = next(n)
         _reproduce(tmp_path / f"out{k}", tmp_path / f"cache{k}", "--jobs", "1")
     benchmark.pedantic(cold, rounds=1, iterations=1)
+    _same_report(tmp_path / "out0")
 
 
 def test_reproduce_warm(benchmark, tmp_path, filled_cache):
@@ -72,6 +90,7 @@ def test_reproduce_warm(benchmark, tmp_path, filled_cache):
     def warm():
         _reproduce(tmp_path / f"out{next(n)}", filled_cache)
     benchmark.pedantic(warm, rounds=2, iterations=1)
+    _same_report(tmp_path / "out1")
 
 
 _FLOOR = ("from brakelab.report.registry import registered; registered(); "

@@ -263,3 +263,20 @@ def test_the_45k_evidence_is_its_parts_in_the_order_of_one_call(monkeypatch):
                         "t_contact", "t_stop", "held"]
     assert ev["what_it_takes"] == [{k: v for k, v in r.items() if k != "scan"}
                                    for r in fake_wit()]
+
+
+@pytest.mark.full   # the 45K's real evidence twice in fresh caches (~2 min of CPU on 2 cores)
+def test_the_parallel_45k_evidence_gives_the_serial_rows(monkeypatch, tmp_path):
+    # the real HEAVY, the real claims of Table 5: its evidence computed in its parts by
+    # the workers (and this process) gives the rows of the one-process run, to the bit
+    monkeypatch.delenv("BRAKELAB_RESULTS", raising=False)
+    rows = {}
+    for jobs in (2, 1):
+        monkeypatch.setenv("BRAKELAB_CACHE", str(tmp_path / f"cache{jobs}"))
+        prewarm.LAST.clear()
+        rows[jobs] = build.run_claims(tmp_path / f"out{jobs}", only="B.table5", jobs=jobs)
+        if jobs == 2:
+            parts = {n for n, r in prewarm.HEAVY if r.endswith("paper_B_disc")}
+            assert set(prewarm.LAST) == parts
+            assert set(prewarm.LAST.values()) <= {"stored", "stored here"}
+    assert rows[2] == rows[1] and len(rows[1]) >= 5
