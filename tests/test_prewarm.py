@@ -280,3 +280,18 @@ def test_the_parallel_45k_evidence_gives_the_serial_rows(monkeypatch, tmp_path):
             assert set(prewarm.LAST) == parts
             assert set(prewarm.LAST.values()) <= {"stored", "stored here"}
     assert rows[2] == rows[1] and len(rows[1]) >= 5
+
+
+def test_a_chapters_audit_uses_the_workers(monkeypatch):
+    # a chapter's first Run All computes the heavy results its claims read as reproduce
+    # does: in default_jobs() workers (2 on two cores or more, 1 on one: no process)
+    from brakelab.report import audit
+
+    seen = []
+    monkeypatch.setattr(audit, "run_claims", lambda out, ids, jobs=1: seen.append(jobs) or [])
+    audit.rows_for("B_multibody_disc")
+    assert seen == [prewarm.default_jobs()]
+    monkeypatch.setattr(os, "cpu_count", lambda: 1)
+    assert prewarm.default_jobs() == 1
+    monkeypatch.setattr(os, "cpu_count", lambda: 8)
+    assert prewarm.default_jobs() == 2

@@ -64,9 +64,13 @@ def chapter_ids(chapter: str) -> list[str]:
 
 
 def rows_for(chapter: str) -> list[dict]:
-    """The report's rows of ``chapter``'s claims (computed, or read from the claim cache)."""
+    """The report's rows of ``chapter``'s claims (computed, or read from the claim cache);
+    on a cold cache the heavy results they read are computed in worker processes as
+    ``reproduce``'s are (:func:`brakelab.report.prewarm.default_jobs`; the same rows)."""
+    from brakelab.report.prewarm import default_jobs
+
     with tempfile.TemporaryDirectory() as d:
-        return run_claims(Path(d), ids=set(chapter_ids(chapter)))
+        return run_claims(Path(d), ids=set(chapter_ids(chapter)), jobs=default_jobs())
 
 
 def _num(x, digits: int = 4) -> str:

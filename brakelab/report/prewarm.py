@@ -64,6 +64,15 @@ HEAVY = (
 LAST: dict[str, str] = {}
 
 
+def default_jobs() -> int:
+    """How many worker processes a chapter's audit uses (as ``reproduce --jobs``'s
+    default, :func:`brakelab.cli.default_jobs`): 2 where there are two cores or more,
+    else 1 (nothing starts)."""
+    import os
+
+    return max(1, min(2, os.cpu_count() or 1))
+
+
 def resolve(name: str):
     """The function of the qualified name ``name`` (``package.module.function``, or with
     its argument: ``package.module.function(ARG)``)."""
