@@ -47,8 +47,10 @@ def fig9_sweep(gaps_mm) -> list[float]:
     """K_d (max over the levers) of the drum brake in load descent, one run per gap."""
     from brakelab.numeric import drum_brake as D
 
-    return [D.simulate(D.case("fig9", gap=g * 1e-3), t_end=FIG9_T_END).metrics["Kd_max"]
-            for g in gaps_mm]
+    return [
+        D.simulate(D.case("fig9", gap=g * 1e-3), t_end=FIG9_T_END).metrics["Kd_max"]
+        for g in gaps_mm
+    ]
 
 
 def show(fig) -> int:
@@ -138,6 +140,8 @@ def panels() -> dict:
         "paper_A": (lambda k: WC.update({"v0": (50 + k) / 3.6}), WC.compare_figure),
         "drum": (lambda k: (WB.drum_update(gap_mm=0.5 + 0.05 * k),), WB.drum_figure),
         "disc": (lambda k: (WB.disc_update(gap_mm=0.5 + 0.05 * k),), WB.disc_figure),
-        "closed_form": (lambda k: ({**start, "J": start["J"] + 0.005 * k},),
-                        lambda: WF.overview_figure(d)),
+        "closed_form": (
+            lambda k: ({**start, "J": start["J"] + 0.005 * k},),
+            lambda: WF.overview_figure(d),
+        ),
     }

@@ -66,19 +66,26 @@ def test_widget_figure(benchmark):
         fig = plots.compare(std, dif)
         fig.canvas.draw()
         plt.close(fig)
+
     benchmark(draw)
 
 
 def _hand_rhs(y, p):
-    m1, m2, m3, CT, kB, FCT, FT = (p[k] for k in ("m1", "m2", "m3", "C_T", "k_B", "F_CT",
-                                                    "F_T"))
+    m1, m2, m3, CT, kB, FCT, FT = (p[k] for k in ("m1", "m2", "m3", "C_T", "k_B", "F_CT", "F_T"))
     X1, X2, X3, v1, v2, v3 = y[:6]
     FB = kB * v1 * v1
-    return np.array([v1, v2, v3,
-                     (-CT * (X1 - X2) - CT * (X1 - X3) - FB) / m1,
-                     (CT * (X1 - X2) - FT - FCT) / m2,
-                     (CT * (X1 - X3) - FT - FCT) / m3,
-                     FB * v1 + FCT * (v2 + v3), FT * (v2 + v3)])
+    return np.array(
+        [
+            v1,
+            v2,
+            v3,
+            (-CT * (X1 - X2) - CT * (X1 - X3) - FB) / m1,
+            (CT * (X1 - X2) - FT - FCT) / m2,
+            (CT * (X1 - X3) - FT - FCT) / m3,
+            FB * v1 + FCT * (v2 + v3),
+            FT * (v2 + v3),
+        ]
+    )
 
 
 Y = np.array([0.3, 0.25, 0.27, 9.0, 8.0, 8.5, 1.0, 2.0])
@@ -107,8 +114,9 @@ def braking_checked():
     return PC.check_braking()
 
 
-@pytest.mark.parametrize("name", ["brakelab", "brakelab scipy path",
-                                  "hand-written numpy + solve_ivp"])
+@pytest.mark.parametrize(
+    "name", ["brakelab", "brakelab scipy path", "hand-written numpy + solve_ivp"]
+)
 def test_braking(benchmark, braking_checked, name):
     benchmark.group = BRAKING
     p = PC.params()
@@ -116,8 +124,7 @@ def test_braking(benchmark, braking_checked, name):
         benchmark(PC.hand_braking, p)
         return
     method = "compiled" if name == "brakelab" else "scipy"
-    r = benchmark(C.simulate.uncached, p, rtol=PC.RTOL, method=method, extrema=False,
-                  decay=False)
+    r = benchmark(C.simulate.uncached, p, rtol=PC.RTOL, method=method, extrema=False, decay=False)
     assert r.info["method"] == ("compiled" if method == "compiled" else "RK45")
 
 
@@ -125,10 +132,22 @@ def _panel_solve(method):
     """What :func:`brakelab.widgets.car.update` solves, by one path."""
     p = dict(C.parameters())
     p["reading"] = "steady"
-    C.simulate.uncached({k: p[k] for k in C.STANDARD_KEYS}, rtol=1e-5, extrema=True,
-                        decay=False, samples=800, method=method)
-    C.simulate.uncached({k: p[k] for k in C.DIFFERENTIAL_KEYS}, rtol=1e-5, extrema=False,
-                        decay=True, samples=800, method=method)
+    C.simulate.uncached(
+        {k: p[k] for k in C.STANDARD_KEYS},
+        rtol=1e-5,
+        extrema=True,
+        decay=False,
+        samples=800,
+        method=method,
+    )
+    C.simulate.uncached(
+        {k: p[k] for k in C.DIFFERENTIAL_KEYS},
+        rtol=1e-5,
+        extrema=False,
+        decay=True,
+        samples=800,
+        method=method,
+    )
 
 
 @pytest.mark.parametrize("name", ["brakelab", "brakelab scipy path"])

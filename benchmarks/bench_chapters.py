@@ -24,12 +24,13 @@ NOTEBOOKS = sorted((Path(__file__).resolve().parents[1] / "notebooks").glob("*.i
 
 def _run_all(nb_path, cache, cwd):
     old = os.environ.get("BRAKELAB_CACHE"), os.environ.get("BRAKELAB_RESULTS")
-    os.environ["BRAKELAB_CACHE"] = str(cache)       # the kernel inherits the environment
+    os.environ["BRAKELAB_CACHE"] = str(cache)  # the kernel inherits the environment
     os.environ.pop("BRAKELAB_RESULTS", None)
     try:
         nb = nbformat.read(nb_path, as_version=4)
-        NotebookClient(nb, timeout=600, kernel_name="python3",
-                       resources={"metadata": {"path": str(cwd)}}).execute()
+        NotebookClient(
+            nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(cwd)}}
+        ).execute()
     finally:
         for k, v in zip(("BRAKELAB_CACHE", "BRAKELAB_RESULTS"), old, strict=True):
             if v is None:
@@ -75,9 +76,11 @@ def test_run_all_cold_then_warm(benchmark, nb, cache, tmp_path):
     benchmark.pedantic(_run_all, (nb, d, tmp_path), rounds=1, iterations=1)
 
 
-_FLOOR_CELL = ("import brakelab.numeric.drum_brake, brakelab.numeric.disc_brake, "
-               "brakelab.numeric.car, brakelab.plots.drum_brake, brakelab.plots.show\n"
-               "from brakelab.report.registry import registered\nregistered()")
+_FLOOR_CELL = (
+    "import brakelab.numeric.drum_brake, brakelab.numeric.disc_brake, "
+    "brakelab.numeric.car, brakelab.plots.drum_brake, brakelab.plots.show\n"
+    "from brakelab.report.registry import registered\nregistered()"
+)
 
 
 def test_run_all_floor(benchmark, cache, tmp_path):

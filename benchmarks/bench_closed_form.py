@@ -28,10 +28,15 @@ def test_derivations_cold(benchmark, tmp_path, monkeypatch):
     monkeypatch.setenv("BRAKELAB_CACHE", "off")
 
     def cold():
-        for f in (S.braking_time, S.friction_radius_uniform_pressure, S.time_disc_vs_drum,
-                  S.normal_force_ratio):
+        for f in (
+            S.braking_time,
+            S.friction_radius_uniform_pressure,
+            S.time_disc_vs_drum,
+            S.normal_force_ratio,
+        ):
             f.cache_clear()
             f()
+
     benchmark.pedantic(cold, rounds=3, iterations=1)
 
 

@@ -63,7 +63,7 @@ def cold(monkeypatch):
 def cached(monkeypatch, tmp_path):
     monkeypatch.setenv("BRAKELAB_CACHE", str(tmp_path / "cache"))
     _clear_all()
-    for f in MODELS.values():        # fill the disk cache once
+    for f in MODELS.values():  # fill the disk cache once
         f()
     yield
     _clear_all()
@@ -73,6 +73,7 @@ def _rounds(fn, rounds):
     def once():
         _clear_all()
         fn()
+
     return once, rounds
 
 

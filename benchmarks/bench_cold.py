@@ -28,8 +28,12 @@ COMMANDS = {
 def _run(cache, args):
     env = {**os.environ, "BRAKELAB_CACHE": str(cache), "MPLBACKEND": "Agg"}
     env.pop("BRAKELAB_RESULTS", None)
-    p = subprocess.run([sys.executable, "-m", "brakelab.cli", "simulate", *args], env=env,
-                       capture_output=True, text=True)
+    p = subprocess.run(
+        [sys.executable, "-m", "brakelab.cli", "simulate", *args],
+        env=env,
+        capture_output=True,
+        text=True,
+    )
     assert p.returncode == 0, p.stderr[-2000:]
     return p.stdout
 
@@ -45,6 +49,7 @@ def filled(tmp_path_factory):
             d = tmp_path_factory.mktemp(f"cache_{name}")
             out[name] = (d, _run(d, COMMANDS[name]))
         return out[name]
+
     return fill
 
 
@@ -55,6 +60,7 @@ def test_variant_cold(benchmark, name, tmp_path):
 
     def cold():
         _run(tmp_path / f"cache{next(n)}", COMMANDS[name])
+
     benchmark.pedantic(cold, rounds=1, iterations=1)
 
 

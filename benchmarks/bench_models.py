@@ -122,8 +122,9 @@ def test_sim_drum_brake_mbs(benchmark):
 
 def test_sim_drum_brake_mbs_scipy(benchmark):
     """The same on scipy's path (Radau for a run this long: LSODA takes twice as long)."""
-    r = benchmark.pedantic(M.simulate, (M.case("table4"),), {"method": "auto"}, rounds=2,
-                           iterations=1)
+    r = benchmark.pedantic(
+        M.simulate, (M.case("table4"),), {"method": "auto"}, rounds=2, iterations=1
+    )
     assert r.stopped
 
 
@@ -148,8 +149,9 @@ def test_sim_disc_brake_mbs_compiled(benchmark):
 
 def test_sim_disc_brake_mbs_scipy(benchmark):
     """The same run on scipy's Radau (the model's default, the report's path); its peer."""
-    r = benchmark.pedantic(MD.simulate, (MD.case("table5"),), {"method": "Radau"}, rounds=3,
-                           iterations=1)
+    r = benchmark.pedantic(
+        MD.simulate, (MD.case("table5"),), {"method": "Radau"}, rounds=3, iterations=1
+    )
     assert r.stopped
 
 
@@ -160,8 +162,9 @@ def test_sim_disc_brake_mbs_case4_compiled(benchmark):
 
 
 def test_sim_disc_brake_mbs_case4_scipy(benchmark):
-    r = benchmark.pedantic(MD.simulate, (MD.case("fig12_case4"),), {"method": "Radau"},
-                           rounds=3, iterations=1)
+    r = benchmark.pedantic(
+        MD.simulate, (MD.case("fig12_case4"),), {"method": "Radau"}, rounds=3, iterations=1
+    )
     assert r.stopped
 
 

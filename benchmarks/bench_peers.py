@@ -26,7 +26,7 @@ CAR_VERSIONS = ["brakelab", "hand-written numpy", "pydy lambdify", "pydy cython"
 @pytest.fixture(scope="module")
 def car_versions():
     vs = PC.versions(CYTHON == "ok")
-    PC.check(vs)            # same equations, same trajectory: else nothing is timed
+    PC.check(vs)  # same equations, same trajectory: else nothing is timed
     return vs
 
 
@@ -83,8 +83,7 @@ def test_drum_solve_brakelab(benchmark, drum_checked):
 def test_drum_solve_brakelab_scipy(benchmark, drum_checked):
     """brakelab's scipy path: the generated RHS and Jacobian, solve_ivp(LSODA)."""
     benchmark.group = "peers: TKT-300 solve"
-    r = benchmark.pedantic(D.simulate, (drum_checked,), {"method": "LSODA"}, rounds=5,
-                           iterations=1)
+    r = benchmark.pedantic(D.simulate, (drum_checked,), {"method": "LSODA"}, rounds=5, iterations=1)
     assert r.stopped
 
 
@@ -103,8 +102,11 @@ def drum_panel_run():
     r = panels.drum_run(panels.TWO_LEVER)
     ref = PD.scalar_located(r)
     got = _located(r)
-    for a, b in zip([*got["F_f_max"], got["T_B_max"], got["t_contact"]],
-                    [*ref["F_f_max"], ref["T_B_max"], ref["t_contact"]], strict=True):
+    for a, b in zip(
+        [*got["F_f_max"], got["T_B_max"], got["t_contact"]],
+        [*ref["F_f_max"], ref["T_B_max"], ref["t_contact"]],
+        strict=True,
+    ):
         assert abs(a - b) <= 1e-12 * abs(b), (a, b)
     return r
 
@@ -115,8 +117,7 @@ def _located(r):
     interp, _ = PD.drum_located_inputs(r)
     p = r.params
     vals = D._sym_values(p, r.static["F_s0"])
-    return BC.located_metrics(interp, r.N, r.F_f, r.T_B,
-                              lambda t, y: D._outputs(p, vals, y)[1:])
+    return BC.located_metrics(interp, r.N, r.F_f, r.T_B, lambda t, y: D._outputs(p, vals, y)[1:])
 
 
 def test_located_brakelab(benchmark, drum_panel_run):
@@ -136,7 +137,7 @@ def test_located_scalar(benchmark, drum_panel_run):
 @pytest.fixture(scope="module")
 def mbs_checked():
     p = M.case("table3")
-    PD.check_mbs(p)         # the same trajectory's metrics within 1 %: else nothing is timed
+    PD.check_mbs(p)  # the same trajectory's metrics within 1 %: else nothing is timed
     return p
 
 
@@ -151,8 +152,7 @@ def test_mbs_solve_brakelab(benchmark, mbs_checked):
 def test_mbs_solve_brakelab_scipy(benchmark, mbs_checked):
     """The same on scipy's path (generated RHS and Jacobian, LSODA)."""
     benchmark.group = "peers: TKT-300 multibody solve"
-    r = benchmark.pedantic(M.simulate, (mbs_checked,), {"method": "auto"}, rounds=3,
-                           iterations=1)
+    r = benchmark.pedantic(M.simulate, (mbs_checked,), {"method": "auto"}, rounds=3, iterations=1)
     assert r.stopped
 
 

@@ -36,8 +36,12 @@ def _env(cache):
 
 def _reproduce(out, cache, *extra):
     env = _env(cache)
-    p = subprocess.run([sys.executable, "-m", "brakelab.cli", "reproduce", "--out", str(out),
-                        *extra], env=env, capture_output=True, text=True)
+    p = subprocess.run(
+        [sys.executable, "-m", "brakelab.cli", "reproduce", "--out", str(out), *extra],
+        env=env,
+        capture_output=True,
+        text=True,
+    )
     assert p.returncode in (0, 1), p.stderr[-2000:]
     return p
 
@@ -68,6 +72,7 @@ def test_reproduce_cold(benchmark, tmp_path):
     def cold():
         k = next(n)
         _reproduce(tmp_path / f"out{k}", tmp_path / f"cache{k}")
+
     benchmark.pedantic(cold, rounds=1, iterations=1)
     _same_report(tmp_path / "out0")
 
@@ -80,6 +85,7 @@ def test_reproduce_cold_one_process(benchmark, tmp_path):
     def cold():
         k = next(n)
         _reproduce(tmp_path / f"out{k}", tmp_path / f"cache{k}", "--jobs", "1")
+
     benchmark.pedantic(cold, rounds=1, iterations=1)
     _same_report(tmp_path / "out0")
 
@@ -89,12 +95,14 @@ def test_reproduce_warm(benchmark, tmp_path, filled_cache):
 
     def warm():
         _reproduce(tmp_path / f"out{next(n)}", filled_cache)
+
     benchmark.pedantic(warm, rounds=2, iterations=1)
     _same_report(tmp_path / "out1")
 
 
-_FLOOR = ("from brakelab.report.registry import registered; registered(); "
-          "import brakelab.report.build")
+_FLOOR = (
+    "from brakelab.report.registry import registered; registered(); import brakelab.report.build"
+)
 
 
 def test_reproduce_warm_floor(benchmark, filled_cache):
@@ -102,4 +110,5 @@ def test_reproduce_warm_floor(benchmark, filled_cache):
 
     def floor():
         subprocess.run([sys.executable, "-c", _FLOOR], env=env, check=True)
+
     benchmark.pedantic(floor, rounds=3, iterations=1)

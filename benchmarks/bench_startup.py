@@ -45,5 +45,4 @@ def test_startup_brakelab(benchmark, cache):
 
 def test_startup_imports(benchmark, cache):
     benchmark.group = "peers: start-up"
-    benchmark.pedantic(_run, ([sys.executable, "-c", IMPORTS], _env(cache)), rounds=5,
-                       iterations=1)
+    benchmark.pedantic(_run, ([sys.executable, "-c", IMPORTS], _env(cache)), rounds=5, iterations=1)

@@ -27,9 +27,13 @@ def _same(a, b):
 
 def test_study_serial(benchmark, reference):
     benchmark.group = "study: TKT-300, 16 samples"
-    r = benchmark.pedantic(drum_tolerance_study, (N,), {"seed": 1, "executor": "serial",
-                                                      "progress": False},
-                           rounds=2, iterations=1)[0]
+    r = benchmark.pedantic(
+        drum_tolerance_study,
+        (N,),
+        {"seed": 1, "executor": "serial", "progress": False},
+        rounds=2,
+        iterations=1,
+    )[0]
     _same(reference, r)
 
 
@@ -38,10 +42,14 @@ def test_study_local_pool(benchmark, reference):
 
     benchmark.group = "study: TKT-300, 16 samples"
     with ProcessPoolExecutor(2) as ex:
-        drum_tolerance_study(2, seed=1, executor=ex, progress=False)     # warm the workers
-        r = benchmark.pedantic(drum_tolerance_study, (N,), {"seed": 1, "executor": ex,
-                                                          "progress": False},
-                               rounds=2, iterations=1)[0]
+        drum_tolerance_study(2, seed=1, executor=ex, progress=False)  # warm the workers
+        r = benchmark.pedantic(
+            drum_tolerance_study,
+            (N,),
+            {"seed": 1, "executor": ex, "progress": False},
+            rounds=2,
+            iterations=1,
+        )[0]
     _same(reference, r)
 
 
@@ -49,10 +57,22 @@ def test_study_dask_local_cluster(benchmark, reference):
     from distributed import Client, LocalCluster
 
     benchmark.group = "study: TKT-300, 16 samples"
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                      dashboard_address=None) as cluster, Client(cluster) as client:
+    with (
+        LocalCluster(
+            n_workers=2,
+            threads_per_worker=1,
+            processes=True,
+            host="127.0.0.1",
+            dashboard_address=None,
+        ) as cluster,
+        Client(cluster) as client,
+    ):
         drum_tolerance_study(2, seed=1, executor=client, progress=False)
-        r = benchmark.pedantic(drum_tolerance_study, (N,), {"seed": 1, "executor": client,
-                                                          "progress": False},
-                               rounds=2, iterations=1)[0]
+        r = benchmark.pedantic(
+            drum_tolerance_study,
+            (N,),
+            {"seed": 1, "executor": client, "progress": False},
+            rounds=2,
+            iterations=1,
+        )[0]
     _same(reference, r)

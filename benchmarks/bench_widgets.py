@@ -57,10 +57,14 @@ def test_encode(benchmark, panel):
     name, _, kept, args = panel
     benchmark.group = f"panel {name}"
     send, k = _sender(name, kept), itertools.count()
-    out = benchmark.pedantic(send, setup=lambda: kept.draw(*args[next(k) % 2]),
-                             rounds=30, warmup_rounds=2)
-    assert out and (out.startswith(b"\x89PNG") if isinstance(out, bytes)
-                    else all(png.startswith(b"\x89PNG") for _, png in out))
+    out = benchmark.pedantic(
+        send, setup=lambda: kept.draw(*args[next(k) % 2]), rounds=30, warmup_rounds=2
+    )
+    assert out and (
+        out.startswith(b"\x89PNG")
+        if isinstance(out, bytes)
+        else all(png.startswith(b"\x89PNG") for _, png in out)
+    )
 
 
 def test_move(benchmark, panel):

@@ -62,10 +62,10 @@ def duration():
     for key, method in (("drum_table4", None), ("drum_table4_scipy", "LSODA")):
         rows = []
         for t_end in T:
-            s, r = _median_time(lambda t_end=t_end, m=method: D.simulate(p, t_end=t_end,
-                                                                         method=m))
-            rows.append({"t_end": t_end, "time": s, "steps": r.info["steps"],
-                         "nfev": r.info["nfev"]})
+            s, r = _median_time(lambda t_end=t_end, m=method: D.simulate(p, t_end=t_end, method=m))
+            rows.append(
+                {"t_end": t_end, "time": s, "steps": r.info["steps"], "nfev": r.info["nfev"]}
+            )
         res[key] = rows
     pc = car_params("standard")
     C.simulate(pc, t_end=0.5)
@@ -101,10 +101,20 @@ def stiffness():
         s, r = _median_time(lambda p=p: D.simulate(p))
         ss, rs = _median_time(lambda p=p: D.simulate(p, method="LSODA"), repeat=1)
         sh, sol = _median_time(lambda p=p: PD.simulate_hand(p)[0], repeat=1)
-        rows.append({"k_factor": f, "k": k0 * f, "time": s, "steps": r.info["steps"],
-                     "nfev": r.info["nfev"], "time_scipy": ss, "steps_scipy": rs.info["steps"],
-                     "time_hand_rk45": sh, "nfev_hand_rk45": sol.nfev,
-                     "Kd_max": r.metrics["Kd_max"]})
+        rows.append(
+            {
+                "k_factor": f,
+                "k": k0 * f,
+                "time": s,
+                "steps": r.info["steps"],
+                "nfev": r.info["nfev"],
+                "time_scipy": ss,
+                "steps_scipy": rs.info["steps"],
+                "time_hand_rk45": sh,
+                "nfev_hand_rk45": sol.nfev,
+                "Kd_max": r.metrics["Kd_max"],
+            }
+        )
     return {"drum_table3": rows}
 
 
@@ -122,7 +132,7 @@ def sweep():
     rows = []
     workers = min(2, os.cpu_count() or 1)
     with ProcessPoolExecutor(max_workers=workers) as ex:
-        list(ex.map(_one_gap, [0.75] * workers))            # warm the workers
+        list(ex.map(_one_gap, [0.75] * workers))  # warm the workers
         for n in [1, 2, 4, 8, 16]:
             gaps = list(np.linspace(0.6, 1.3, n)) if n > 1 else [0.75]
             s, _ = _median_time(lambda gaps=gaps: fig9_sweep(gaps), repeat=1)
@@ -145,8 +155,15 @@ def contacts():
         DB.simulate(p)
         s, r = _median_time(lambda p=p: DB.simulate(p))
         ss, _ = _median_time(lambda p=p: DB.simulate(p, method="LSODA"), repeat=1)
-        rows.append({"arrangement": name, "contact_points": 2 * n_c, "time": s,
-                     "steps": r.info["steps"], "time_scipy": ss})
+        rows.append(
+            {
+                "arrangement": name,
+                "contact_points": 2 * n_c,
+                "time": s,
+                "steps": r.info["steps"],
+                "time_scipy": ss,
+            }
+        )
     return {"disc_table5": rows}
 
 
@@ -166,9 +183,17 @@ def mbs_contacts():
         M.simulate(p)
         s, r = _median_time(lambda p=p: M.simulate(p))
         ss, rs = _median_time(lambda p=p: M.simulate(p, method="auto"), repeat=1)
-        rows.append({"n_c": n_c, "contact_points": 2 * n_c, "time": s,
-                     "steps": r.info["steps"], "time_scipy": ss, "steps_scipy": rs.info["steps"],
-                     "t_B": r.metrics["braking_time"]})
+        rows.append(
+            {
+                "n_c": n_c,
+                "contact_points": 2 * n_c,
+                "time": s,
+                "steps": r.info["steps"],
+                "time_scipy": ss,
+                "steps_scipy": rs.info["steps"],
+                "t_B": r.metrics["braking_time"],
+            }
+        )
     return {"drum_mbs_table3": rows}
 
 
@@ -179,10 +204,12 @@ def _plot(ax, x, y, label, marker="o"):
 def plots(d):
     figs = {}
     fig, ax = plt.subplots(figsize=(6, 4), layout="constrained")
-    for key, label in (("drum_table4", "TKT-300, Table 4 case, compiled"),
-                       ("drum_table4_scipy", "TKT-300, Table 4 case, scipy LSODA"),
-                       ("car_standard", "paper A, standard brake"),
-                       ("car_differential", "paper A, differential brake")):
+    for key, label in (
+        ("drum_table4", "TKT-300, Table 4 case, compiled"),
+        ("drum_table4_scipy", "TKT-300, Table 4 case, scipy LSODA"),
+        ("car_standard", "paper A, standard brake"),
+        ("car_differential", "paper A, differential brake"),
+    ):
         rows = d["duration"][key]
         _plot(ax, [r["t_end"] for r in rows], [r["time"] for r in rows], label)
     ax.set_xlabel("simulated duration t_end [s]")
@@ -206,8 +233,7 @@ def plots(d):
     rows = d["sweep"]["fig9"]
     n = [r["points"] for r in rows]
     _plot(ax, n, [r["time_serial"] for r in rows], "serial")
-    _plot(ax, n, [r["time_pool"] for r in rows], f"process pool, {rows[0]['workers']} workers",
-          "s")
+    _plot(ax, n, [r["time_pool"] for r in rows], f"process pool, {rows[0]['workers']} workers", "s")
     ax.set_xlabel("number of gap points of the Fig. 9 sweep")
     ax.set_ylabel("wall time [s]")
     ax.set_title("Fig. 9 sweep: cost vs number of points", fontsize=10)
@@ -225,8 +251,9 @@ def plots(d):
         _plot(ax, n, [r["time_scipy"] for r in rows], "TKT-300 multibody, scipy", "v")
     ax.set_xlabel("contact points (SIME 45K: pads, Fig. 13; TKT-300: 2 n_c on the linings)")
     ax.set_ylabel("wall time [s]")
-    ax.set_title("SIME 45K (Table 5), TKT-300 multibody (Table 3): cost vs contact points",
-                 fontsize=10)
+    ax.set_title(
+        "SIME 45K (Table 5), TKT-300 multibody (Table 3): cost vs contact points", fontsize=10
+    )
     ax.legend(fontsize=8)
     figs["growth_contacts"] = fig
     return figs
@@ -234,52 +261,74 @@ def plots(d):
 
 def table(d) -> str:
     """The Markdown fragment book/performance.md includes."""
-    L = ["| quantity | model | range | wall time | exponent b (time ~ x^b) |",
-         "|---|---|---|---|---|"]
-    for key, label in (("drum_table4", "TKT-300, Table 4 case, compiled"),
-                       ("drum_table4_scipy", "TKT-300, Table 4 case, scipy"),
-                       ("car_standard", "paper A, standard"),
-                       ("car_differential", "paper A, differential")):
+    L = [
+        "| quantity | model | range | wall time | exponent b (time ~ x^b) |",
+        "|---|---|---|---|---|",
+    ]
+    for key, label in (
+        ("drum_table4", "TKT-300, Table 4 case, compiled"),
+        ("drum_table4_scipy", "TKT-300, Table 4 case, scipy"),
+        ("car_standard", "paper A, standard"),
+        ("car_differential", "paper A, differential"),
+    ):
         rows = d["duration"][key]
         x, y = [r["t_end"] for r in rows], [r["time"] for r in rows]
-        L.append(f"| simulated duration | {label} | {x[0]:g}-{x[-1]:g} s | "
-                 f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {_slope(x, y):.2f} |")
+        L.append(
+            f"| simulated duration | {label} | {x[0]:g}-{x[-1]:g} s | "
+            f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {_slope(x, y):.2f} |"
+        )
     rows = d["stiffness"]["drum_table3"]
     x = [r["k"] for r in rows]
-    for key, label in (("time", "TKT-300 brakelab compiled"),
-                       ("time_scipy", "TKT-300 brakelab scipy"),
-                       ("time_hand_rk45", "TKT-300 hand RK45")):
+    for key, label in (
+        ("time", "TKT-300 brakelab compiled"),
+        ("time_scipy", "TKT-300 brakelab scipy"),
+        ("time_hand_rk45", "TKT-300 hand RK45"),
+    ):
         y = [r[key] for r in rows]
-        L.append(f"| contact stiffness k | {label} | {x[0]:.2g}-{x[-1]:.2g} N/m^1.5 | "
-                 f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {_slope(x, y):.2f} |")
+        L.append(
+            f"| contact stiffness k | {label} | {x[0]:.2g}-{x[-1]:.2g} N/m^1.5 | "
+            f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {_slope(x, y):.2f} |"
+        )
     rows = d["sweep"]["fig9"]
     x = [r["points"] for r in rows]
-    for key, label in (("time_serial", "Fig. 9 serial"),
-                       ("time_pool", f"Fig. 9 pool of {rows[0]['workers']}")):
+    for key, label in (
+        ("time_serial", "Fig. 9 serial"),
+        ("time_pool", f"Fig. 9 pool of {rows[0]['workers']}"),
+    ):
         y = [r[key] for r in rows]
-        L.append(f"| sweep points | {label} | {x[0]}-{x[-1]} points | "
-                 f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {_slope(x, y):.2f} |")
+        L.append(
+            f"| sweep points | {label} | {x[0]}-{x[-1]} points | "
+            f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {_slope(x, y):.2f} |"
+        )
     rows = d["contacts"]["disc_table5"]
     x = [r["contact_points"] for r in rows]
     for key, label in (("time", "SIME 45K compiled"), ("time_scipy", "SIME 45K scipy")):
         y = [r[key] for r in rows]
         b = f"{_slope(x, y):.2f}" if len(set(x)) > 1 else "-"
-        L.append(f"| contact points | {label} | {x[0]}-{x[-1]} points | "
-                 f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {b} |")
+        L.append(
+            f"| contact points | {label} | {x[0]}-{x[-1]} points | "
+            f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {b} |"
+        )
     rows = d["contacts"].get("drum_mbs_table3", [])
     x = [r["contact_points"] for r in rows]
-    for key, label in (("time", "TKT-300 multibody compiled"),
-                       ("time_scipy", "TKT-300 multibody scipy")):
+    for key, label in (
+        ("time", "TKT-300 multibody compiled"),
+        ("time_scipy", "TKT-300 multibody scipy"),
+    ):
         if not rows:
             break
         y = [r[key] for r in rows]
-        L.append(f"| contact points | {label} | {x[0]}-{x[-1]} points | "
-                 f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {_slope(x, y):.2f} |")
+        L.append(
+            f"| contact points | {label} | {x[0]}-{x[-1]} points | "
+            f"{y[0] * 1e3:.0f}-{y[-1] * 1e3:.0f} ms | {_slope(x, y):.2f} |"
+        )
     m = d["machine"]
     L.append("")
-    L.append(f"Measured by `benchmarks/growth.py` on {m['cpus']} CPUs, Python {m['python']}, "
-             f"load average {m['load_before']:.2f} before and {m['load_after']:.2f} after; "
-             f"took {d['elapsed']:.0f} s.")
+    L.append(
+        f"Measured by `benchmarks/growth.py` on {m['cpus']} CPUs, Python {m['python']}, "
+        f"load average {m['load_before']:.2f} before and {m['load_after']:.2f} after; "
+        f"took {d['elapsed']:.0f} s."
+    )
     return "\n".join(L) + "\n"
 
 
@@ -290,34 +339,50 @@ def main() -> int:
     os.environ["BRAKELAB_RESULTS"] = "off"
     t0 = time.perf_counter()
     load0 = os.getloadavg()[0]
-    only = sys.argv[1:]           # e.g. "mbs_contacts": only that part, the rest from the
-    old = {}                      # last growth.json
+    only = sys.argv[1:]  # e.g. "mbs_contacts": only that part, the rest from the
+    old = {}  # last growth.json
     if only and (OUT / "growth.json").is_file():
         old = json.loads((OUT / "growth.json").read_text())
     if only:
         d = {k: old[k] for k in ("duration", "stiffness", "sweep", "contacts")}
         d["contacts"] = {**d["contacts"], **mbs_contacts()}
     else:
-        d = {"duration": duration(), "stiffness": stiffness(), "sweep": sweep(),
-             "contacts": {**contacts(), **mbs_contacts()}}
+        d = {
+            "duration": duration(),
+            "stiffness": stiffness(),
+            "sweep": sweep(),
+            "contacts": {**contacts(), **mbs_contacts()},
+        }
     d["elapsed"] = time.perf_counter() - t0
-    d["machine"] = {"cpus": os.cpu_count(), "python": platform.python_version(),
-                    "load_before": load0, "load_after": os.getloadavg()[0]}
-    if only:    # the table's machine line stays the full run's; this part's is kept apart
+    d["machine"] = {
+        "cpus": os.cpu_count(),
+        "python": platform.python_version(),
+        "load_before": load0,
+        "load_after": os.getloadavg()[0],
+    }
+    if only:  # the table's machine line stays the full run's; this part's is kept apart
         d["mbs_contacts_run"] = {"elapsed": d["elapsed"], **d["machine"]}
         d["elapsed"], d["machine"] = old["elapsed"], old["machine"]
     d["exponents"] = {
-        "duration": {k: _slope([r["t_end"] for r in v], [r["time"] for r in v])
-                     for k, v in d["duration"].items()},
-        "stiffness": {k: _slope([r["k"] for r in d["stiffness"]["drum_table3"]],
-                                [r[k] for r in d["stiffness"]["drum_table3"]])
-                      for k in ("time", "time_scipy", "time_hand_rk45")},
-        "sweep": {k: _slope([r["points"] for r in d["sweep"]["fig9"]],
-                            [r[k] for r in d["sweep"]["fig9"]])
-                  for k in ("time_serial", "time_pool")}}
+        "duration": {
+            k: _slope([r["t_end"] for r in v], [r["time"] for r in v])
+            for k, v in d["duration"].items()
+        },
+        "stiffness": {
+            k: _slope(
+                [r["k"] for r in d["stiffness"]["drum_table3"]],
+                [r[k] for r in d["stiffness"]["drum_table3"]],
+            )
+            for k in ("time", "time_scipy", "time_hand_rk45")
+        },
+        "sweep": {
+            k: _slope([r["points"] for r in d["sweep"]["fig9"]], [r[k] for r in d["sweep"]["fig9"]])
+            for k in ("time_serial", "time_pool")
+        },
+    }
     OUT.mkdir(parents=True, exist_ok=True)
     (OUT / "growth.json").write_text(json.dumps(d, indent=1) + "\n")
-    plt.rcParams["svg.hashsalt"] = "brakelab"       # stable SVG ids
+    plt.rcParams["svg.hashsalt"] = "brakelab"  # stable SVG ids
     for name, fig in plots(d).items():
         fig.savefig(OUT / f"{name}.png", dpi=100)
         fig.savefig(OUT / f"{name}.svg", metadata={"Date": None})

@@ -32,9 +32,9 @@ from scipy.integrate import solve_ivp
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-T_END = 5.0          # [s] end of the compared interval
-RTOL = 1e-8          # [-] as brakelab.numeric.car.simulate's default
-METHOD = "RK45"      # brakelab's choice for the non-stiff standard brake
+T_END = 5.0  # [s] end of the compared interval
+RTOL = 1e-8  # [-] as brakelab.numeric.car.simulate's default
+METHOD = "RK45"  # brakelab's choice for the non-stiff standard brake
 #: agreement of the right-hand sides at random states: max |difference| / max |value|;
 #: the same formulas in a different order of operations: round-off only
 AGREE_RHS = 1e-12
@@ -70,10 +70,11 @@ def brakelab_rhs(p):
     g = C.generated("standard")
     pv = [float(p[k]) for k in g["params"]]
     f = g["rhs"]
-    modes = (1.0, 1.0, 0.0, 0.0)          # both pumps sliding forward (d = +1, s = 0)
+    modes = (1.0, 1.0, 0.0, 0.0)  # both pumps sliding forward (d = +1, s = 0)
 
     def rhs(t, y):
         return np.array(f(*y, *modes, *pv), dtype=float)
+
     return rhs
 
 
@@ -91,12 +92,19 @@ def hand_rhs(p):
         X1, X2, X3, v1, v2, v3 = y[:6]
         F12, F13 = C_T * (X1 - X2), C_T * (X1 - X3)
         FB = k_B * v1 * v1
-        return np.array([v1, v2, v3,
-                         (-F12 - F13 - FB) / m1,
-                         (F12 - F_T - F_CT) / m2,
-                         (F13 - F_T - F_CT) / m3,
-                         FB * v1 + F_CT * (v2 + v3),
-                         F_T * (v2 + v3)])
+        return np.array(
+            [
+                v1,
+                v2,
+                v3,
+                (-F12 - F13 - FB) / m1,
+                (F12 - F_T - F_CT) / m2,
+                (F13 - F_T - F_CT) / m3,
+                FB * v1 + F_CT * (v2 + v3),
+                F_T * (v2 + v3),
+            ]
+        )
+
     return rhs
 
 
@@ -113,33 +121,45 @@ def hand_braking(p, rtol=RTOL):
     """
     m = np.array([p["m1"], p["m2"], p["m3"]])
     C_T, k_B, F_CT, F_T = p["C_T"], p["k_B"], p["F_CT"], p["F_T"]
-    d = [1.0, 1.0]         # sliding directions of pumps 2, 3
-    s = [0.0, 0.0]         # 1: stuck
+    d = [1.0, 1.0]  # sliding directions of pumps 2, 3
+    s = [0.0, 0.0]  # 1: stuck
 
     def rhs(t, y):
         X1, X2, X3, v1, v2, v3 = y[:6]
         F12, F13 = C_T * (X1 - X2), C_T * (X1 - X3)
         FB = k_B * v1 * v1
-        return np.array([v1, v2, v3, (-F12 - F13 - FB) / m[0],
-                         (1 - s[0]) * (F12 - d[0] * F_T - F_CT) / m[1],
-                         (1 - s[1]) * (F13 - d[1] * F_T - F_CT) / m[2],
-                         FB * v1 + F_CT * (d[0] * v2 + d[1] * v3),
-                         F_T * (d[0] * v2 + d[1] * v3)])
+        return np.array(
+            [
+                v1,
+                v2,
+                v3,
+                (-F12 - F13 - FB) / m[0],
+                (1 - s[0]) * (F12 - d[0] * F_T - F_CT) / m[1],
+                (1 - s[1]) * (F13 - d[1] * F_T - F_CT) / m[2],
+                FB * v1 + F_CT * (d[0] * v2 + d[1] * v3),
+                F_T * (d[0] * v2 + d[1] * v3),
+            ]
+        )
 
     def events():
         def stop(t, y):
             return y[3]
+
         stop.terminal, stop.direction = True, -1
         out = [stop]
         for k in (0, 1):
             if s[k] == 0:
+
                 def slide(t, y, k=k):
                     return y[4 + k]
+
                 slide.terminal, slide.direction = True, -d[k]
                 out.append(slide)
             else:
+
                 def brk(t, y, k=k):
                     return abs(C_T * (y[0] - y[1 + k])) - (F_T + F_CT)
+
                 brk.terminal, brk.direction = True, 1
                 out.append(brk)
         return out
@@ -148,8 +168,7 @@ def hand_braking(p, rtol=RTOL):
     t0, switches = 0.0, 0
     while True:
         ev = events()
-        sol = solve_ivp(rhs, (t0, 120.0), y, method=METHOD, rtol=rtol, atol=atol(),
-                        events=ev)
+        sol = solve_ivp(rhs, (t0, 120.0), y, method=METHOD, rtol=rtol, atol=atol(), events=ev)
         t0, y = sol.t[-1], sol.y[:, -1].copy()
         if sol.status != 1:
             raise RuntimeError("the car did not stop")
@@ -162,13 +181,13 @@ def hand_braking(p, rtol=RTOL):
         for k in (0, 1):
             link = C_T * (y[0] - y[1 + k])
             if s[k] == 0 and (len(sol.t_events[1 + k]) or d[k] * y[4 + k] <= atol()[4]):
-                y[4 + k] = 0.0                  # the pump stopped
+                y[4 + k] = 0.0  # the pump stopped
                 if abs(link) <= F_T + F_CT:
                     s[k] = 1.0
                 else:
                     d[k] = float(np.sign(link))
             elif s[k] == 1 and (len(sol.t_events[1 + k]) or abs(link) > F_T + F_CT):
-                s[k], d[k] = 0.0, float(np.sign(link))     # it breaks away
+                s[k], d[k] = 0.0, float(np.sign(link))  # it breaks away
 
 
 #: agreement asked of the hand-written braking with brakelab's (braking time and
@@ -216,9 +235,11 @@ def pydy_system():
         pts.append(P)
     bodies = [Particle(f"mass{k}", pts[k], m[k]) for k in range(3)]
     F12, F13 = C_T * (q[0] - q[1]), C_T * (q[0] - q[2])
-    loads = [(pts[0], (-F12 - F13 - k_B * u[0] ** 2) * N.x),
-             (pts[1], (F12 - F_T - F_CT) * N.x),
-             (pts[2], (F13 - F_T - F_CT) * N.x)]
+    loads = [
+        (pts[0], (-F12 - F13 - k_B * u[0] ** 2) * N.x),
+        (pts[1], (F12 - F_T - F_CT) * N.x),
+        (pts[2], (F13 - F_T - F_CT) * N.x),
+    ]
     kane = KanesMethod(N, q_ind=q, u_ind=u, kd_eqs=[q[k].diff() - u[k] for k in range(3)])
     kane.kanes_equations(bodies, loads)
     return kane, System, (m, C_T, k_B, F_CT, F_T)
@@ -228,14 +249,22 @@ def pydy_rhs(p, generator="lambdify"):
     """PyDy's generated ODE function wrapped for solve_ivp (states X1..3, v1..3)."""
     kane, System, (m, C_T, k_B, F_CT, F_T) = pydy_system()
     sys_ = System(kane)
-    consts = {m[0]: p["m1"], m[1]: p["m2"], m[2]: p["m3"], C_T: p["C_T"], k_B: p["k_B"],
-              F_CT: p["F_CT"], F_T: p["F_T"]}
+    consts = {
+        m[0]: p["m1"],
+        m[1]: p["m2"],
+        m[2]: p["m3"],
+        C_T: p["C_T"],
+        k_B: p["k_B"],
+        F_CT: p["F_CT"],
+        F_T: p["F_T"],
+    }
     sys_.constants = consts
     f = sys_.generate_ode_function(generator=generator)
     cv = np.array([consts[c] for c in sys_.constants_symbols], dtype=float)
 
     def rhs(t, y):
         return f(y, t, cv)
+
     return rhs
 
 
@@ -247,10 +276,16 @@ def pydy_integrator(p, generator="lambdify", n=200):
     """
     kane, System, (m, C_T, k_B, F_CT, F_T) = pydy_system()
     sys_ = System(kane)
-    sys_.constants = {m[0]: p["m1"], m[1]: p["m2"], m[2]: p["m3"], C_T: p["C_T"],
-                      k_B: p["k_B"], F_CT: p["F_CT"], F_T: p["F_T"]}
-    sys_.initial_conditions = {c: (p["v0"] if k >= 3 else 0.0)
-                               for k, c in enumerate(sys_.states)}
+    sys_.constants = {
+        m[0]: p["m1"],
+        m[1]: p["m2"],
+        m[2]: p["m3"],
+        C_T: p["C_T"],
+        k_B: p["k_B"],
+        F_CT: p["F_CT"],
+        F_T: p["F_T"],
+    }
+    sys_.initial_conditions = {c: (p["v0"] if k >= 3 else 0.0) for k, c in enumerate(sys_.states)}
     sys_.times = np.linspace(0, T_END, n)
     sys_.generate_ode_function(generator=generator)
     return functools.partial(sys_.integrate, rtol=RTOL, atol=RTOL)
@@ -260,7 +295,7 @@ def cython_status() -> str:
     """'ok' if PyDy's Cython generator builds here, else the reason (one line)."""
     try:
         pydy_rhs(params(), "cython")
-    except Exception as e:   # noqa: BLE001 - report why it does not build
+    except Exception as e:  # noqa: BLE001 - report why it does not build
         return f"{type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''}"[:200]
     return "ok"
 
@@ -268,15 +303,19 @@ def cython_status() -> str:
 # --- solve and check -------------------------------------------------------------------
 def solve(rhs, n=8):
     p = params()
-    return solve_ivp(rhs, (0.0, T_END), y0(p, n), method=METHOD, rtol=RTOL, atol=atol(n),
-                     dense_output=True)
+    return solve_ivp(
+        rhs, (0.0, T_END), y0(p, n), method=METHOD, rtol=RTOL, atol=atol(n), dense_output=True
+    )
 
 
 def versions(with_cython=None) -> dict:
     """name -> (rhs, number of states)."""
     p = params()
-    v = {"brakelab": (brakelab_rhs(p), 8), "hand-written numpy": (hand_rhs(p), 8),
-         "pydy lambdify": (pydy_rhs(p, "lambdify"), 6)}
+    v = {
+        "brakelab": (brakelab_rhs(p), 8),
+        "hand-written numpy": (hand_rhs(p), 8),
+        "pydy lambdify": (pydy_rhs(p, "lambdify"), 6),
+    }
     if with_cython is None:
         with_cython = cython_status() == "ok"
     if with_cython:
@@ -328,18 +367,34 @@ def main() -> int:
     y = y0(p)
     rows = []
     for name, (f, n) in vs.items():
-        rows.append((name, _time(lambda f=f, n=n: [f(0.0, y[:n]) for _ in range(1000)]) / 1000,
-                     _time(lambda f=f, n=n: solve(f, n)), diff[name]))
+        rows.append(
+            (
+                name,
+                _time(lambda f=f, n=n: [f(0.0, y[:n]) for _ in range(1000)]) / 1000,
+                _time(lambda f=f, n=n: solve(f, n)),
+                diff[name],
+            )
+        )
     for gen in ("lambdify",) + (("cython",) if cs == "ok" else ()):
-        rows.append((f"pydy System.integrate ({gen})", float("nan"),
-                     _time(pydy_integrator(p, gen)), diff["pydy System.integrate"]))
+        rows.append(
+            (
+                f"pydy System.integrate ({gen})",
+                float("nan"),
+                _time(pydy_integrator(p, gen)),
+                diff["pydy System.integrate"],
+            )
+        )
     b_rhs, b_sol = rows[0][1], rows[0][2]
     print(f"paper A 3-mass system, {METHOD} rtol {RTOL:g}, 0-{T_END:g} s; PyDy Cython: {cs}")
-    print(f"{'version':<34}{'rhs [us]':>10}{'x brakelab':>11}{'solve [ms]':>12}"
-          f"{'x brakelab':>11}{'max rel diff':>14}")
+    print(
+        f"{'version':<34}{'rhs [us]':>10}{'x brakelab':>11}{'solve [ms]':>12}"
+        f"{'x brakelab':>11}{'max rel diff':>14}"
+    )
     for name, r, s, d in rows:
-        print(f"{name:<34}{r * 1e6:>10.2f}{r / b_rhs:>11.2f}{s * 1e3:>12.2f}{s / b_sol:>11.2f}"
-              f"{d:>14.1e}")
+        print(
+            f"{name:<34}{r * 1e6:>10.2f}{r / b_rhs:>11.2f}{s * 1e3:>12.2f}{s / b_sol:>11.2f}"
+            f"{d:>14.1e}"
+        )
     return 0
 
 

@@ -58,7 +58,7 @@ def hand_rhs(p):
     e_r, o_v, phi_e, phi_o, v_eps = p["runout"], p["ovality"], p["phi_e"], p["phi_o"], p["v_eps"]
     k, n, d_max, p_max = p["k"], p["n"], p["d_max"], p["p_max"]
     t_r = D.rise(p)
-    psi = (math.pi, 0.0)          # shoe directions: lever 1 left, lever 2 right
+    psi = (math.pi, 0.0)  # shoe directions: lever 1 left, lever 2 right
     # vertical direction of the friction force on each shoe, times the sense of rotation
     # s_w (+1 / -1) where the model has one (brakelab.numeric.drum_brake.sense)
     s_w = D.sense(p) if hasattr(D, "sense") else 1.0
@@ -83,29 +83,41 @@ def hand_rhs(p):
     def rhs(t, y):
         phi, th1, th2, w, W1, W2 = y[:6]
         reg = w * R_d / math.sqrt((w * R_d) ** 2 + v_eps**2)
-        s = H * (math.sin(th1) + math.sin(th2))            # spring shortening
-        Fs = F_s0 - k_s * s                                 # spring force
-        Fb = F_s0 * (1.0 - step01(t, t_r))                 # balancing force, Eq. (14)
+        s = H * (math.sin(th1) + math.sin(th2))  # spring shortening
+        Fs = F_s0 - k_s * s  # spring force
+        Fb = F_s0 * (1.0 - step01(t, t_r))  # balancing force, Eq. (14)
         N, Ff, lev_m = [], [], []
         for i, (th, W) in enumerate(((th1, W1), (th2, W2))):
             a = phi + phi_e - psi[i]
             b = psi[i] - phi - phi_o
-            pen = (d_f * (math.cos(th) - 1) + h_s * math.sin(th) - lam
-                   + e_r * math.cos(a) + o_v * math.cos(b) ** 2)
+            pen = (
+                d_f * (math.cos(th) - 1)
+                + h_s * math.sin(th)
+                - lam
+                + e_r * math.cos(a)
+                + o_v * math.cos(b) ** 2
+            )
             dpen_dth = -d_f * math.sin(th) + h_s * math.cos(th)
             dpen_dphi = -e_r * math.sin(a) + 2 * o_v * math.cos(b) * math.sin(b)
             Ni = contact(pen, dpen_dphi * w + dpen_dth * W)
             Fi = mu * Ni * reg
             dpin_up = -d_f * math.cos(th) - h_s * math.sin(th)
             # lever moment: gravity, spring, balancing force, normal force, friction
-            M = ((gm1 if i == 0 else gm2) * math.sin(th) + Fs * H * math.cos(th)
-                 - Fb * H * math.cos(th) - Ni * dpen_dth + sigma[i] * Fi * dpin_up)
+            M = (
+                (gm1 if i == 0 else gm2) * math.sin(th)
+                + Fs * H * math.cos(th)
+                - Fb * H * math.cos(th)
+                - Ni * dpen_dth
+                + sigma[i] * Fi * dpin_up
+            )
             N.append(Ni)
             Ff.append(Fi)
             lev_m.append(M)
         T_B = R_d * (Ff[0] + Ff[1])
-        return np.array([w, W1, W2, -(T_B + T_R) / J, lev_m[0] / I1, lev_m[1] / I2,
-                         T_B * w, -T_R * w])
+        return np.array(
+            [w, W1, W2, -(T_B + T_R) / J, lev_m[0] / I1, lev_m[1] / I2, T_B * w, -T_R * w]
+        )
+
     return rhs, st
 
 
@@ -123,9 +135,11 @@ def simulate_hand(p, method="RK45", rtol=1e-6):
 
     def stop(t, y):
         return y[3] - w_stop
+
     stop.terminal, stop.direction = True, -1
-    sol = solve_ivp(rhs, (0.0, T), y0, method=method, rtol=rtol, atol=atol, events=stop,
-                    max_step=0.01)
+    sol = solve_ivp(
+        rhs, (0.0, T), y0, method=method, rtol=rtol, atol=atol, events=stop, max_step=0.01
+    )
     return sol, st, rhs
 
 
@@ -134,7 +148,7 @@ def run_metrics(p, sol):
     from brakelab.numeric import drum_brake as D
 
     st = D.static_state(p)
-    G = D._generated()                   # only for the output forces of a given state
+    G = D._generated()  # only for the output forces of a given state
     vals = D._sym_values(p, st["F_s0"])
     t, y = sol.t, sol.y
     z = np.zeros_like(t)
@@ -142,8 +156,14 @@ def run_metrics(p, sol):
     pen = np.asarray(G["pen"](*a), float).reshape(2, -1)
     prt = np.asarray(G["rate"](*a), float).reshape(2, -1)
     with np.errstate(invalid="ignore"):
-        N = np.vstack([np.asarray(G["contact"](pen[i], prt[i], p["k"], p["n"], p["d_max"],
-                                               p["p_max"])[0], float).ravel() for i in range(2)])
+        N = np.vstack(
+            [
+                np.asarray(
+                    G["contact"](pen[i], prt[i], p["k"], p["n"], p["d_max"], p["p_max"])[0], float
+                ).ravel()
+                for i in range(2)
+            ]
+        )
     w = y[3]
     reg = w * p["R_d"] / np.sqrt((w * p["R_d"]) ** 2 + p["v_eps"] ** 2)
     F_f = p["mu"] * N * reg
@@ -165,8 +185,12 @@ def check(p=None) -> dict:
     assert sol.status >= 0, sol.message
     m = run_metrics(p, sol)
     out = {k: abs(m[k] - ref[k]) / abs(ref[k]) for k in KEYS}
-    out.update({f"Kd_{lv}": abs(m["Kd"][lv] - ref["Kd"][lv]) / ref["Kd"][lv]
-                for lv in ("lever1", "lever2")})
+    out.update(
+        {
+            f"Kd_{lv}": abs(m["Kd"][lv] - ref["Kd"][lv]) / ref["Kd"][lv]
+            for lv in ("lever1", "lever2")
+        }
+    )
     bad = {k: v for k, v in out.items() if not v < AGREE}
     assert not bad, f"hand-written drum brake differs from brakelab: {bad}"
     out["nfev_hand"] = sol.nfev
@@ -238,14 +262,15 @@ def simulate_mbs_kane(p, t_end=None, rtol=1e-6):
     net = p["T_set"] + p["T_R"]
     T = t_end if t_end is not None else 4 * (p["J"] * p["omega"] / net) + 2 * D.rise(p) + 0.2
     ang = 1e-9 / p["h_s"]
-    atol = np.array([1e-7, ang, ang] + [1e-9] * (nq - 3) + [1e-6, 1e-5, 1e-5]
-                    + [1e-5] * (nq - 3))
+    atol = np.array([1e-7, ang, ang] + [1e-9] * (nq - 3) + [1e-6, 1e-5, 1e-5] + [1e-5] * (nq - 3))
 
     def stop(t, y):
         return y[nq]
+
     stop.terminal, stop.direction = True, -1
-    sol = solve_ivp(rhs, (0.0, T), y0, method="RK45", rtol=rtol, atol=atol, events=stop,
-                    max_step=0.01)
+    sol = solve_ivp(
+        rhs, (0.0, T), y0, method="RK45", rtol=rtol, atol=atol, events=stop, max_step=0.01
+    )
     return sol, ex
 
 
@@ -260,12 +285,23 @@ def mbs_metrics(p, sol, ex) -> dict:
     yo = sol.y.copy()
     yo[nq] = np.where(yo[nq] == 0.0, 1e-150, yo[nq])
     with np.errstate(invalid="ignore"):
-        o = np.array([G["rhs"](t, *y, *ex["vals"], *cp)
-                      for t, y in zip(sol.t.tolist(), yo.T.tolist(), strict=True)])
-    N = o[:, nq + 4: nq + 6].T
+        o = np.array(
+            [
+                G["rhs"](t, *y, *ex["vals"], *cp)
+                for t, y in zip(sol.t.tolist(), yo.T.tolist(), strict=True)
+            ]
+        )
+    N = o[:, nq + 4 : nq + 6].T
     F_f = p["mu"] * N
-    return engagement_metrics(sol.t, N, p["R_d"] * F_f.sum(axis=0), F_f,
-                              ex["st"]["F_static"], bool(sol.t_events[0].size), D.rise(p))
+    return engagement_metrics(
+        sol.t,
+        N,
+        p["R_d"] * F_f.sum(axis=0),
+        F_f,
+        ex["st"]["F_static"],
+        bool(sol.t_events[0].size),
+        D.rise(p),
+    )
 
 
 def check_mbs(p=None, t_end=None) -> dict:
@@ -278,8 +314,12 @@ def check_mbs(p=None, t_end=None) -> dict:
     assert sol.status >= 0, sol.message
     m = mbs_metrics(p, sol, ex)
     out = {k: abs(m[k] - ref[k]) / abs(ref[k]) for k in MBS_KEYS if ref[k]}
-    out.update({f"Kd_{lv}": abs(m["Kd"][lv] - ref["Kd"][lv]) / ref["Kd"][lv]
-                for lv in ("lever1", "lever2")})
+    out.update(
+        {
+            f"Kd_{lv}": abs(m["Kd"][lv] - ref["Kd"][lv]) / ref["Kd"][lv]
+            for lv in ("lever1", "lever2")
+        }
+    )
     bad = {k: v for k, v in out.items() if not v < MBS_AGREE}
     assert not bad, f"the Kane/RK45 multibody peer differs from brakelab: {bad}"
     out["nfev_peer"] = sol.nfev
@@ -299,8 +339,12 @@ def scalar_peak(interp, fun, samples) -> float:
     best = float(samples[k])
     for j in (k - 1, k):
         if 0 <= j < len(interp.t) - 1 and interp.t[j + 1] > interp.t[j]:
-            r = minimize_scalar(lambda th, j=j: -fun(*interp.at(j, th)), bounds=(0.0, 1.0),
-                                method="bounded", options=dict(xatol=1e-10))
+            r = minimize_scalar(
+                lambda th, j=j: -fun(*interp.at(j, th)),
+                bounds=(0.0, 1.0),
+                method="bounded",
+                options=dict(xatol=1e-10),
+            )
             best = max(best, -float(r.fun))
     return best
 
@@ -338,17 +382,21 @@ def scalar_located(run) -> dict:
     """The drum run's located peaks and first contacts by :func:`scalar_peak` and
     :func:`bisection` (scalar calls), as :func:`located_metrics` returns them."""
     interp, one = drum_located_inputs(run)
-    F = [scalar_peak(interp, lambda t, y, i=i: float(one(y)[1][i]), run.F_f[i])
-         for i in range(2)]
+    F = [scalar_peak(interp, lambda t, y, i=i: float(one(y)[1][i]), run.F_f[i]) for i in range(2)]
     T = scalar_peak(interp, lambda t, y: one(y)[2], run.T_B)
     each = []
     for i in range(2):
         k = np.flatnonzero(run.N[i] > 0)
-        each.append(None if not k.size else
-                    bisection(interp, int(k[0]), lambda t, y, i=i: one(y)[0][i] > 0))
+        each.append(
+            None if not k.size else bisection(interp, int(k[0]), lambda t, y, i=i: one(y)[0][i] > 0)
+        )
     touching = [v for v in each if v is not None]
-    return dict(F_f_max=F, T_B_max=T, t_contact=min(touching) if touching else None,
-                t_contact_shoe=tuple(each))
+    return dict(
+        F_f_max=F,
+        T_B_max=T,
+        t_contact=min(touching) if touching else None,
+        t_contact_shoe=tuple(each),
+    )
 
 
 def _time(fn, repeat=3) -> float:
@@ -367,10 +415,12 @@ def main() -> int:
         tb = _time(lambda p=p: D.simulate(p))
         ts = _time(lambda p=p: D.simulate(p, method="LSODA"))
         th = _time(lambda p=p: simulate_hand(p), repeat=1)
-        print(f"TKT-300 {name}: brakelab compiled {tb * 1e3:.1f} ms, brakelab LSODA "
-              f"{ts * 1e3:.1f} ms, hand-written RK45 {th * 1e3:.1f} ms ({d['nfev_hand']} RHS "
-              f"calls): compiled {th / tb:.1f}x faster than the hand-written RK45; max rel "
-              f"diff {max(v for k, v in d.items() if k != 'nfev_hand'):.1e}")
+        print(
+            f"TKT-300 {name}: brakelab compiled {tb * 1e3:.1f} ms, brakelab LSODA "
+            f"{ts * 1e3:.1f} ms, hand-written RK45 {th * 1e3:.1f} ms ({d['nfev_hand']} RHS "
+            f"calls): compiled {th / tb:.1f}x faster than the hand-written RK45; max rel "
+            f"diff {max(v for k, v in d.items() if k != 'nfev_hand'):.1e}"
+        )
     from brakelab.numeric import drum_brake_mbs as M
 
     p = M.case("table3")
@@ -378,10 +428,12 @@ def main() -> int:
     tb = _time(lambda: M.simulate(p))
     ts = _time(lambda: M.simulate(p, method="auto"), repeat=1)
     th = _time(lambda: simulate_mbs_kane(p), repeat=1)
-    print(f"TKT-300 multibody, table3: brakelab compiled {tb * 1e3:.1f} ms, scipy "
-          f"{ts * 1e3:.1f} ms, Kane + RK45 (PyDy-like) {th * 1e3:.1f} ms ({d['nfev_peer']} "
-          f"RHS calls): compiled {th / tb:.1f}x faster; max rel diff "
-          f"{max(v for k, v in d.items() if k != 'nfev_peer'):.1e}")
+    print(
+        f"TKT-300 multibody, table3: brakelab compiled {tb * 1e3:.1f} ms, scipy "
+        f"{ts * 1e3:.1f} ms, Kane + RK45 (PyDy-like) {th * 1e3:.1f} ms ({d['nfev_peer']} "
+        f"RHS calls): compiled {th / tb:.1f}x faster; max rel diff "
+        f"{max(v for k, v in d.items() if k != 'nfev_peer'):.1e}"
+    )
     return 0
 
 

@@ -37,13 +37,18 @@ TOP = 12
 PHASES = [
     ("brakelab/report/build.py", "run_claims", "all claims"),
     ("brakelab/reproduction/drum_mbs_evidence.py", "evidence", "paper's drum (MBS): evidence"),
-    ("brakelab/numeric/drum_brake_mbs.py", "_generated",
-     "  of it: MBS derivation + code generation (sympy)"),
-    ("brakelab/numeric/drum_brake_mbs.py", "simulate",
-     "  of it: MBS simulations (the first of each variant derives)"),
+    (
+        "brakelab/numeric/drum_brake_mbs.py",
+        "_generated",
+        "  of it: MBS derivation + code generation (sympy)",
+    ),
+    (
+        "brakelab/numeric/drum_brake_mbs.py",
+        "simulate",
+        "  of it: MBS simulations (the first of each variant derives)",
+    ),
     ("brakelab/reproduction/disc_mbs_evidence.py", "evidence", "the 45K (MBS): evidence"),
-    ("numba/core/dispatcher.py", "_compile_for_args",
-     "numba compile (first call of each kernel)"),
+    ("numba/core/dispatcher.py", "_compile_for_args", "numba compile (first call of each kernel)"),
     ("sympy/simplify/simplify.py", "simplify", "sympy simplify"),
     ("scipy/integrate/_ivp/ivp.py", "solve_ivp", "scipy solve_ivp"),
     ("matplotlib/figure.py", "savefig", "matplotlib savefig"),
@@ -74,8 +79,7 @@ json.dump(times, open(sys.argv[3], "w"))
 
 
 def _env(cache: Path) -> dict:
-    env = {**os.environ, "BRAKELAB_CACHE": str(cache), "MPLBACKEND": "Agg",
-           "PYTHONPATH": str(ROOT)}
+    env = {**os.environ, "BRAKELAB_CACHE": str(cache), "MPLBACKEND": "Agg", "PYTHONPATH": str(ROOT)}
     env.pop("BRAKELAB_RESULTS", None)
     return env
 
@@ -86,9 +90,14 @@ def _reproduce(out: Path, cache: Path, prof: Path | None = None) -> float:
     not see)."""
     pre = [sys.executable] + (["-m", "cProfile", "-o", str(prof)] if prof else [])
     t0 = time.perf_counter()
-    subprocess.run(pre + ["-m", "brakelab.cli", "reproduce", "--out", str(out),
-                          "--no-progress", "--jobs", "1"], env=_env(cache), cwd=ROOT,
-                   stdout=subprocess.DEVNULL, check=False)
+    subprocess.run(
+        pre
+        + ["-m", "brakelab.cli", "reproduce", "--out", str(out), "--no-progress", "--jobs", "1"],
+        env=_env(cache),
+        cwd=ROOT,
+        stdout=subprocess.DEVNULL,
+        check=False,
+    )
     return time.perf_counter() - t0
 
 
@@ -100,30 +109,56 @@ def _key(func) -> str:
 def summarise(prof: Path, title: str, cells=None) -> list[str]:
     st = pstats.Stats(str(prof))
     total = max(v[3] for v in st.stats.values())
-    L = [f"{title}: {total:.1f} s under cProfile.", "",
-         "| phase | cumulative | share |", "|---|---|---|"]
+    L = [
+        f"{title}: {total:.1f} s under cProfile.",
+        "",
+        "| phase | cumulative | share |",
+        "|---|---|---|",
+    ]
     for file, name, what in PHASES:
-        cum = sum(v[3] for (f, _, n), v in st.stats.items() if f.endswith(file) and n == name
-                  and not any(c[0].endswith(file) and c[2] == name for c in v[4]))
+        cum = sum(
+            v[3]
+            for (f, _, n), v in st.stats.items()
+            if f.endswith(file)
+            and n == name
+            and not any(c[0].endswith(file) and c[2] == name for c in v[4])
+        )
         if cum > 0:
             L.append(f"| {what} (`{name}`) | {cum:.1f} s | {100 * cum / total:.0f} % |")
-    own = sorted(((v[3], k) for k, v in st.stats.items()
-                  if "/brakelab/" in k[0] and not k[2].startswith("<")),
-                 reverse=True)
+    own = sorted(
+        (
+            (v[3], k)
+            for k, v in st.stats.items()
+            if "/brakelab/" in k[0] and not k[2].startswith("<")
+        ),
+        reverse=True,
+    )
     seen, rows = set(), []
     for cum, k in own:
-        if k[2] in ("wrapper", "main", "cmd_reproduce", "write_report", "run_claims",
-                    "_run_each") or (k[0], k[2]) in seen:
+        if (
+            k[2] in ("wrapper", "main", "cmd_reproduce", "write_report", "run_claims", "_run_each")
+            or (k[0], k[2]) in seen
+        ):
             continue
         seen.add((k[0], k[2]))
         rows.append(f"| `{_key(k)}` | {cum:.1f} s | {100 * cum / total:.0f} % |")
         if len(rows) == TOP:
             break
-    L += ["", "brakelab functions with the largest cumulative time:", "",
-          "| function | cumulative | share |", "|---|---|---|"] + rows
+    L += [
+        "",
+        "brakelab functions with the largest cumulative time:",
+        "",
+        "| function | cumulative | share |",
+        "|---|---|---|",
+    ] + rows
     if cells:
-        L += ["", "Cells by wall time (executed in order in one process, profiled):", "",
-              "| cell | first line | wall |", "|---|---|---|"]
+        L += [
+            "",
+            "Cells by wall time (executed in order in one process, profiled):",
+            "",
+            "| cell | first line | wall |",
+            "|---|---|---|",
+        ]
         for t, i, first in sorted(cells, reverse=True)[:8]:
             first = first.replace("|", "\\|")
             L.append(f"| {i} | `{first}` | {t:.2f} s |")
@@ -135,9 +170,12 @@ def main(argv=None) -> int:
     a.add_argument("workload", choices=["reproduce-cold", "reproduce-warm", "chapter"])
     a.add_argument("notebook", nargs="?", default="notebooks/B_multibody_drum.ipynb")
     a.add_argument("--from", dest="prof", default=None, help="summarise this .prof file")
-    a.add_argument("--cache", default=None,
-                   help="a filled cache folder for the warm workloads (default: a new one, "
-                        "filled by one unprofiled run first)")
+    a.add_argument(
+        "--cache",
+        default=None,
+        help="a filled cache folder for the warm workloads (default: a new one, "
+        "filled by one unprofiled run first)",
+    )
     args = a.parse_args(argv)
     cells = None
     with tempfile.TemporaryDirectory() as d:
@@ -152,15 +190,20 @@ def main(argv=None) -> int:
             _reproduce(d / "out", cache, prof)
         elif args.workload == "chapter":
             nb = str((ROOT / args.notebook).resolve())
-            for _ in range(1 if args.cache else 2):       # the first run fills the cache
-                subprocess.run([sys.executable, "-c", _CHAPTER, nb, str(prof), str(d / "c")],
-                               env=_env(cache), cwd=d, check=True,
-                               stdout=subprocess.DEVNULL)
+            for _ in range(1 if args.cache else 2):  # the first run fills the cache
+                subprocess.run(
+                    [sys.executable, "-c", _CHAPTER, nb, str(prof), str(d / "c")],
+                    env=_env(cache),
+                    cwd=d,
+                    check=True,
+                    stdout=subprocess.DEVNULL,
+                )
             cells = json.loads((d / "c").read_text())
-        title = {"reproduce-cold": "`brakelab reproduce --jobs 1`, empty cache",
-                 "reproduce-warm": "`brakelab reproduce`, warm cache",
-                 "chapter": f"Run All of `{Path(args.notebook).name}`, warm cache"}[
-                     args.workload]
+        title = {
+            "reproduce-cold": "`brakelab reproduce --jobs 1`, empty cache",
+            "reproduce-warm": "`brakelab reproduce`, warm cache",
+            "chapter": f"Run All of `{Path(args.notebook).name}`, warm cache",
+        }[args.workload]
         lines = summarise(prof, title, cells)
     OUT.mkdir(parents=True, exist_ok=True)
     (OUT / f"profile_{args.workload.replace('-', '_')}.inc").write_text("\n".join(lines) + "\n")

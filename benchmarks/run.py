@@ -46,42 +46,82 @@ BOOK = HERE.parent / "book" / "performance"
 #: a figure meets its target when its median is at most the limit; the peer, measured
 #: in the same run, is what the figure cannot go below (the import floor)
 TARGETS = [
-    ("browser::*", 0.100, "slider move -> updated plot in the DOM, JupyterLab in Chromium",
-     None),
-    ("bench_widgets::test_move[*", 0.100, "one slider move in-process (solve, draw, encode)",
-     None),
+    ("browser::*", 0.100, "slider move -> updated plot in the DOM, JupyterLab in Chromium", None),
+    ("bench_widgets::test_move[*", 0.100, "one slider move in-process (solve, draw, encode)", None),
     ("bench_widgets::test_solve[paper_A]", 0.020, "paper A panel: solve", None),
     ("bench_widgets::test_draw[paper_A]", 0.030, "paper A panel: draw", None),
-    ("bench_chapters::test_run_all_cold_then_warm[*", 10.0, "Run All of a chapter, warm cache",
-     "bench_chapters::test_run_all_floor"),
-    ("bench_reproduce::test_reproduce_warm", 10.0, "brakelab reproduce, warm cache",
-     "bench_reproduce::test_reproduce_warm_floor"),
-    ("bench_reproduce::test_reproduce_cold", 60.0, "brakelab reproduce, cold cache",
-     "bench_reproduce::test_reproduce_warm"),
+    (
+        "bench_chapters::test_run_all_cold_then_warm[*",
+        10.0,
+        "Run All of a chapter, warm cache",
+        "bench_chapters::test_run_all_floor",
+    ),
+    (
+        "bench_reproduce::test_reproduce_warm",
+        10.0,
+        "brakelab reproduce, warm cache",
+        "bench_reproduce::test_reproduce_warm_floor",
+    ),
+    (
+        "bench_reproduce::test_reproduce_cold",
+        60.0,
+        "brakelab reproduce, cold cache",
+        "bench_reproduce::test_reproduce_warm",
+    ),
 ]
 #: ratio targets: (slow figure, fast figure, minimum slow/fast, what)
 RATIO_TARGETS = [
-    ("bench_peers::test_drum_solve_hand_rk45", "bench_peers::test_drum_solve_brakelab", 10.0,
-     "TKT-300 braking >= 10x faster than the hand-written RK45"),
-    ("bench_peers::test_mbs_solve_kane_rk45", "bench_peers::test_mbs_solve_brakelab", 10.0,
-     "multibody TKT-300 braking >= 10x faster than the PyDy-like Kane/RK45 peer"),
-    ("bench_peers::test_located_scalar", "bench_peers::test_located_brakelab", 5.0,
-     "drum panel's located peaks >= 5x faster than the scalar Brent/bisection search"),
+    (
+        "bench_peers::test_drum_solve_hand_rk45",
+        "bench_peers::test_drum_solve_brakelab",
+        10.0,
+        "TKT-300 braking >= 10x faster than the hand-written RK45",
+    ),
+    (
+        "bench_peers::test_mbs_solve_kane_rk45",
+        "bench_peers::test_mbs_solve_brakelab",
+        10.0,
+        "multibody TKT-300 braking >= 10x faster than the PyDy-like Kane/RK45 peer",
+    ),
+    (
+        "bench_peers::test_located_scalar",
+        "bench_peers::test_located_brakelab",
+        5.0,
+        "drum panel's located peaks >= 5x faster than the scalar Brent/bisection search",
+    ),
 ]
 #: ratio limits: (figure, peer figure, maximum figure/peer, what)
 MAX_RATIO_TARGETS = [
-    *[(f"bench_chapters::test_run_all_cold[{n}]",
-       f"bench_chapters::test_run_all_cold_then_warm[{n}]", 2.0,
-       f"first Run All of {n}, empty cache <= 2x its warm Run All")
-      for n in ("A_differential_brake", "B_closed_form", "B_multibody_drum",
-                "B_multibody_disc")],
-    *[(f"bench_cold::test_variant_cold[{n}]", f"bench_cold::test_variant_warm[{n}]", 3.0,
-       f"first run of a multibody variant ({n}), empty cache <= 3x the same command warm")
-      for n in ("drum_n_c_4", "drum_bushings_off", "disc_levercam_off")],
-    ("bench_reproduce::test_reproduce_cold", "bench_reproduce::test_reproduce_warm", 10.0,
-     "brakelab reproduce, empty cache <= 10x the same command warm (issue 23)"),
-    ("bench_startup::test_startup_brakelab", "bench_startup::test_startup_imports", 1.5,
-     "brakelab simulate drum-brake --json <= 1.5x importing numpy + scipy + matplotlib"),
+    *[
+        (
+            f"bench_chapters::test_run_all_cold[{n}]",
+            f"bench_chapters::test_run_all_cold_then_warm[{n}]",
+            2.0,
+            f"first Run All of {n}, empty cache <= 2x its warm Run All",
+        )
+        for n in ("A_differential_brake", "B_closed_form", "B_multibody_drum", "B_multibody_disc")
+    ],
+    *[
+        (
+            f"bench_cold::test_variant_cold[{n}]",
+            f"bench_cold::test_variant_warm[{n}]",
+            3.0,
+            f"first run of a multibody variant ({n}), empty cache <= 3x the same command warm",
+        )
+        for n in ("drum_n_c_4", "drum_bushings_off", "disc_levercam_off")
+    ],
+    (
+        "bench_reproduce::test_reproduce_cold",
+        "bench_reproduce::test_reproduce_warm",
+        10.0,
+        "brakelab reproduce, empty cache <= 10x the same command warm (issue 23)",
+    ),
+    (
+        "bench_startup::test_startup_brakelab",
+        "bench_startup::test_startup_imports",
+        1.5,
+        "brakelab simulate drum-brake --json <= 1.5x importing numpy + scipy + matplotlib",
+    ),
 ]
 #: where tests/browser/test_browser_lab.py writes what it measured (not tracked)
 BROWSER = HERE / "results" / "browser_sliders.json"
@@ -98,9 +138,14 @@ def browser_figures(path: Path = BROWSER) -> dict:
     raw = json.loads(path.read_text())
     out = {}
     for name, r in raw.get("panels", {}).items():
-        out[f"browser::{name}"] = {"median": r["latency"], "min": r["latency"], "rounds": 1,
-                                   "group": None, "split": r.get("split", {}),
-                                   "stages": r.get("stages", {})}
+        out[f"browser::{name}"] = {
+            "median": r["latency"],
+            "min": r["latency"],
+            "rounds": 1,
+            "group": None,
+            "split": r.get("split", {}),
+            "stages": r.get("stages", {}),
+        }
     return out
 
 
@@ -108,30 +153,53 @@ def run(select: str | None, files=None) -> dict:
     with tempfile.TemporaryDirectory() as d:
         out = Path(d) / "bench.json"
         targets = [str(HERE / f) for f in files] if files else [str(HERE)]
-        cmd = [sys.executable, "-m", "pytest", *targets, "-q", "-p", "no:cacheprovider",
-               "--benchmark-only", f"--benchmark-json={out}", "-o", "python_files=bench_*.py",
-               "--benchmark-columns=min,median,max,rounds", "--benchmark-sort=name",
-               "-o", "addopts=", "-W", "ignore::DeprecationWarning"]
+        cmd = [
+            sys.executable,
+            "-m",
+            "pytest",
+            *targets,
+            "-q",
+            "-p",
+            "no:cacheprovider",
+            "--benchmark-only",
+            f"--benchmark-json={out}",
+            "-o",
+            "python_files=bench_*.py",
+            "--benchmark-columns=min,median,max,rounds",
+            "--benchmark-sort=name",
+            "-o",
+            "addopts=",
+            "-W",
+            "ignore::DeprecationWarning",
+        ]
         if select:
             cmd += ["-k", select]
         p = subprocess.run(cmd, cwd=HERE.parent)
-        if p.returncode == 5 and not out.is_file():   # -k matched no benchmark (-k browser:
-            return {}                                  # the browser test's figures alone)
+        if p.returncode == 5 and not out.is_file():  # -k matched no benchmark (-k browser:
+            return {}  # the browser test's figures alone)
         if not out.is_file():
             sys.exit(p.returncode or 1)
         data = json.loads(out.read_text())
     res = {}
     for b in data["benchmarks"]:
         file = b["fullname"].split("::")[0].rsplit("/", 1)[-1].removesuffix(".py")
-        res[f"{file}::{b['name']}"] = {"median": b["stats"]["median"], "min": b["stats"]["min"],
-                                       "rounds": b["stats"]["rounds"], "group": b.get("group")}
+        res[f"{file}::{b['name']}"] = {
+            "median": b["stats"]["median"],
+            "min": b["stats"]["min"],
+            "rounds": b["stats"]["rounds"],
+            "group": b.get("group"),
+        }
     return res
 
 
 def machine() -> dict:
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else None
-    return {"python": platform.python_version(), "machine": platform.machine(),
-            "cpus": os.cpu_count(), "load_1min": load}
+    return {
+        "python": platform.python_version(),
+        "machine": platform.machine(),
+        "cpus": os.cpu_count(),
+        "load_1min": load,
+    }
 
 
 def fmt(s: float) -> str:
@@ -167,10 +235,15 @@ def target_lines(res: dict) -> list[str]:
         for name in sorted(n for n in res if _matches(n, pattern)):
             v = res[name]["median"]
             which = name.split("::", 1)[1]
-            vs = (f"; peer {peer.split('::', 1)[1]} {fmt(res[peer]['median']).strip()}"
-                  if peer in res else "")
-            out.append(f"  {'met   ' if v <= limit else 'MISSED'} {what} ({which}): "
-                       f"{fmt(v).strip()} (target {fmt(limit).strip()}{vs})")
+            vs = (
+                f"; peer {peer.split('::', 1)[1]} {fmt(res[peer]['median']).strip()}"
+                if peer in res
+                else ""
+            )
+            out.append(
+                f"  {'met   ' if v <= limit else 'MISSED'} {what} ({which}): "
+                f"{fmt(v).strip()} (target {fmt(limit).strip()}{vs})"
+            )
     for slow, fast, ratio, what in RATIO_TARGETS:
         if slow in res and fast in res:
             r = res[slow]["median"] / res[fast]["median"]
@@ -188,55 +261,73 @@ def target_table(res: dict) -> list[str]:
     for pattern, limit, what, peer in TARGETS:
         for name in sorted(n for n in res if _matches(n, pattern)):
             v = res[name]["median"]
-            vs = (f" vs peer `{peer.split('::', 1)[1]}` {fmt(res[peer]['median']).strip()}"
-                  if peer in res else "")
-            L.append(f"| {what} | `{name.split('::', 1)[1]}`{vs} | {fmt(v).strip()} | "
-                     f"{fmt(limit).strip()} | {'met' if v <= limit else '**missed**'} |")
+            vs = (
+                f" vs peer `{peer.split('::', 1)[1]}` {fmt(res[peer]['median']).strip()}"
+                if peer in res
+                else ""
+            )
+            L.append(
+                f"| {what} | `{name.split('::', 1)[1]}`{vs} | {fmt(v).strip()} | "
+                f"{fmt(limit).strip()} | {'met' if v <= limit else '**missed**'} |"
+            )
     for slow, fast, ratio, what in RATIO_TARGETS:
         if slow in res and fast in res:
             r = res[slow]["median"] / res[fast]["median"]
-            L.append(f"| {what} | `{fast.split('::', 1)[1]}` {fmt(res[fast]['median']).strip()}"
-                     f" vs peer `{slow.split('::', 1)[1]}` {fmt(res[slow]['median']).strip()} | "
-                     f"{r:.1f}x | >= {ratio:g}x | {'met' if r >= ratio else '**missed**'} |")
+            L.append(
+                f"| {what} | `{fast.split('::', 1)[1]}` {fmt(res[fast]['median']).strip()}"
+                f" vs peer `{slow.split('::', 1)[1]}` {fmt(res[slow]['median']).strip()} | "
+                f"{r:.1f}x | >= {ratio:g}x | {'met' if r >= ratio else '**missed**'} |"
+            )
     for fig, peer, ratio, what in MAX_RATIO_TARGETS:
         if fig in res and peer in res:
             r = res[fig]["median"] / res[peer]["median"]
-            L.append(f"| {what} | `{fig.split('::', 1)[1]}` {fmt(res[fig]['median']).strip()} "
-                     f"vs peer `{peer.split('::', 1)[1]}` {fmt(res[peer]['median']).strip()} | "
-                     f"{r:.2f}x | <= {ratio:g}x | {'met' if r <= ratio else '**missed**'} |")
+            L.append(
+                f"| {what} | `{fig.split('::', 1)[1]}` {fmt(res[fig]['median']).strip()} "
+                f"vs peer `{peer.split('::', 1)[1]}` {fmt(res[peer]['median']).strip()} | "
+                f"{r:.2f}x | <= {ratio:g}x | {'met' if r <= ratio else '**missed**'} |"
+            )
     return L
 
 
 def panel_table(res: dict) -> list[str]:
     """Markdown rows: each slider panel's move split in-process (bench_widgets) and, where
     the browser test ran, its latency in the browser and what the browser's side took."""
-    names = sorted({n.split("[", 1)[1].rstrip("]") for n in res
-                    if n.startswith("bench_widgets::test_move[")})
+    names = sorted(
+        {n.split("[", 1)[1].rstrip("]") for n in res if n.startswith("bench_widgets::test_move[")}
+    )
     L = ["| panel | solve | draw | encode | move (in-process) |", "|---|---|---|---|---|"]
     for p in names:
-        row = [res.get(f"bench_widgets::test_{k}[{p}]", {}).get("median")
-               for k in ("solve", "draw", "encode", "move")]
-        L.append(f"| {p} | " + " | ".join("-" if v is None else fmt(v).strip() for v in row)
-                 + " |")
+        row = [
+            res.get(f"bench_widgets::test_{k}[{p}]", {}).get("median")
+            for k in ("solve", "draw", "encode", "move")
+        ]
+        L.append(f"| {p} | " + " | ".join("-" if v is None else fmt(v).strip() for v in row) + " |")
     br = sorted(n for n in res if n.startswith("browser::"))
     if br:
-        L += ["", "In JupyterLab in headless Chromium (tests/browser/test_browser_lab.py): "
-              "slider moved -> new figure in the DOM (median of the moves), the split the "
-              "panel reported for that move, and the stages the page and the kernel's "
-              "messages show (medians each; to kernel: the pointer event to the kernel "
-              "starting on the value; kernel: until it sent the figure; from kernel: the "
-              "figure's way to the page; widget: into the `<img>`; decode: until it "
-              "loaded):", "",
-              "| panel | in the DOM | solve | redraw | draw | encode | to kernel | kernel "
-              "| from kernel | widget | decode |",
-              "|---|---|---|---|---|---|---|---|---|---|---|"]
+        L += [
+            "",
+            "In JupyterLab in headless Chromium (tests/browser/test_browser_lab.py): "
+            "slider moved -> new figure in the DOM (median of the moves), the split the "
+            "panel reported for that move, and the stages the page and the kernel's "
+            "messages show (medians each; to kernel: the pointer event to the kernel "
+            "starting on the value; kernel: until it sent the figure; from kernel: the "
+            "figure's way to the page; widget: into the `<img>`; decode: until it "
+            "loaded):",
+            "",
+            "| panel | in the DOM | solve | redraw | draw | encode | to kernel | kernel "
+            "| from kernel | widget | decode |",
+            "|---|---|---|---|---|---|---|---|---|---|---|",
+        ]
         for n in br:
             r = res[n]
             sp, st = r.get("split", {}), r.get("stages", {})
             cells = [sp.get(k) for k in ("solve", "redraw", "draw", "encode")]
             cells += [st.get(k) for k in BROWSER_STAGES]
-            L.append(f"| {n.split('::', 1)[1]} | {fmt(r['median']).strip()} | "
-                     + " | ".join("-" if v is None else fmt(v).strip() for v in cells) + " |")
+            L.append(
+                f"| {n.split('::', 1)[1]} | {fmt(r['median']).strip()} | "
+                + " | ".join("-" if v is None else fmt(v).strip() for v in cells)
+                + " |"
+            )
     return L
 
 
@@ -260,12 +351,19 @@ def write_book_fragment(results: dict, m: dict) -> None:
     for g, rows in sorted(groups.items()):
         ref = next((v for n, v in rows if "brakelab]" in n or n.endswith("_brakelab")), None)
         for n, v in sorted(rows, key=lambda x: x[1]):
-            L.append(f"| {g.removeprefix('peers: ')} | `{n.split('::', 1)[1]}` | "
-                     f"{fmt(v).strip()} | {v / ref:.2f} |" if ref else "")
-    L += ["", f"Baseline taken with `benchmarks/run.py --save-baseline` on {m['cpus']} CPUs "
-          f"(Python {m['python']}), load average {m['load_1min_before']:.2f} before and "
-          f"{m['load_1min']:.2f} after (the machine is shared: the ratios to a peer in the "
-          "same run are what to compare)."]
+            L.append(
+                f"| {g.removeprefix('peers: ')} | `{n.split('::', 1)[1]}` | "
+                f"{fmt(v).strip()} | {v / ref:.2f} |"
+                if ref
+                else ""
+            )
+    L += [
+        "",
+        f"Baseline taken with `benchmarks/run.py --save-baseline` on {m['cpus']} CPUs "
+        f"(Python {m['python']}), load average {m['load_1min_before']:.2f} before and "
+        f"{m['load_1min']:.2f} after (the machine is shared: the ratios to a peer in the "
+        "same run are what to compare).",
+    ]
     BOOK.mkdir(parents=True, exist_ok=True)
     (BOOK / "benchmarks.inc").write_text("\n".join(L) + "\n")
 
@@ -282,8 +380,11 @@ def main(argv=None) -> int:
     if args.peers:
         files = ["bench_peers.py"]
     elif args.quick:
-        files = sorted(p.name for p in HERE.glob("bench_*.py")
-                       if p.name not in ("bench_reproduce.py", "bench_chapters.py"))
+        files = sorted(
+            p.name
+            for p in HERE.glob("bench_*.py")
+            if p.name not in ("bench_reproduce.py", "bench_chapters.py")
+        )
     load0 = machine()["load_1min"]
     res = run(args.select, files)
     if not args.select or "browser" in args.select:
@@ -298,8 +399,10 @@ def main(argv=None) -> int:
         if ratio is not None and ratio > args.worse:
             flag = "  WORSE"
             worse.append(name)
-        print(f"{name:<66} {fmt(r['median'])} {fmt(b['median']) if b else ' ' * 13} "
-              f"{'' if ratio is None else f'{ratio:7.2f}'}{flag}")
+        print(
+            f"{name:<66} {fmt(r['median'])} {fmt(b['median']) if b else ' ' * 13} "
+            f"{'' if ratio is None else f'{ratio:7.2f}'}{flag}"
+        )
     table = peer_table(res)
     if table:
         print("\npeers (median; ratio to brakelab in the same group):" + "\n".join(table))
@@ -307,21 +410,37 @@ def main(argv=None) -> int:
     if tlines:
         print("\nspeed targets:\n" + "\n".join(tlines))
     m = machine()
-    print(f"\nload average (1 min): {load0:.2f} before, {m['load_1min']:.2f} after; "
-          f"{m['cpus']} cpus")
+    print(
+        f"\nload average (1 min): {load0:.2f} before, {m['load_1min']:.2f} after; {m['cpus']} cpus"
+    )
     if args.save_baseline:
-        merged = {**base.get("results", {}),
-                  **{k: {"median": v["median"], "min": v["min"], "group": v.get("group"),
-                         **({"split": v["split"]} if v.get("split") else {})}
-                     for k, v in res.items()}}
-        BASELINE.write_text(json.dumps({"machine": {**m, "load_1min_before": load0},
-                                        "results": merged}, indent=1, sort_keys=True) + "\n")
+        merged = {
+            **base.get("results", {}),
+            **{
+                k: {
+                    "median": v["median"],
+                    "min": v["min"],
+                    "group": v.get("group"),
+                    **({"split": v["split"]} if v.get("split") else {}),
+                }
+                for k, v in res.items()
+            },
+        }
+        BASELINE.write_text(
+            json.dumps(
+                {"machine": {**m, "load_1min_before": load0}, "results": merged},
+                indent=1,
+                sort_keys=True,
+            )
+            + "\n"
+        )
         print(f"\nbaseline written: {BASELINE.name} ({len(merged)} figures)")
         write_book_fragment(merged, {**m, "load_1min_before": load0})
         return 0
     if worse:
-        print(f"\n{len(worse)} figure(s) worse than {args.worse}x the baseline: "
-              + ", ".join(worse))
+        print(
+            f"\n{len(worse)} figure(s) worse than {args.worse}x the baseline: " + ", ".join(worse)
+        )
         return 1
     return 0
 

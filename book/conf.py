@@ -32,7 +32,7 @@ root_doc = "index"
 
 # notebooks are shown with the outputs stored in them (nbval keeps those current)
 nb_execution_mode = "off"
-nb_ipywidgets_js = {}          # no widget manager from a CDN
+nb_ipywidgets_js = {}  # no widget manager from a CDN
 # with no widget manager a stored widget view renders as nothing: the slider panels carry
 # their figure as image/png beside the view, and the static page shows that instead
 nb_mime_priority_overrides = [("html", "application/vnd.jupyter.widget-view+json", None)]
@@ -47,7 +47,7 @@ suppress_warnings = ["mystnb.unknown_mime_type"]
 
 html_theme = "sphinx_book_theme"
 html_title = "brakelab"
-html_static_path = ["_static", "_generated/static"]   # + the precomputed frames
+html_static_path = ["_static", "_generated/static"]  # + the precomputed frames
 html_js_files = ["frames.js", "file_search.js"]
 html_css_files = ["frames.css", "book.css"]
 html_theme_options = {

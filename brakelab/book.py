@@ -30,22 +30,28 @@ def notation_markdown() -> str:
 
     for m in pkgutil.iter_modules(symbolic.__path__):
         importlib.import_module(f"{symbolic.__name__}.{m.name}")
-    lines = ["# Notation", "",
-             "Every symbol of the symbolic layer: how the paper writes it, its name in "
-             "brakelab's code (function arguments, parameter files, `--set NAME=VALUE`), "
-             "its SI unit and its meaning. Generated from the symbol registry "
-             "(`brakelab.symbolic.notation`).", ""]
-    for paper, title in (("A", "Paper A — differential braking device"),
-                         ("B", "Paper B — crane drum and disc brakes")):
+    lines = [
+        "# Notation",
+        "",
+        "Every symbol of the symbolic layer: how the paper writes it, its name in "
+        "brakelab's code (function arguments, parameter files, `--set NAME=VALUE`), "
+        "its SI unit and its meaning. Generated from the symbol registry "
+        "(`brakelab.symbolic.notation`).",
+        "",
+    ]
+    for paper, title in (
+        ("A", "Paper A — differential braking device"),
+        ("B", "Paper B — crane drum and disc brakes"),
+    ):
         es = [e for e in entries() if e.paper in (paper, "both")]
         if not es:
             continue
-        lines += [f"## {title}", "", "| symbol | code name | unit | meaning |",
-                  "|---|---|---|---|"]
+        lines += [f"## {title}", "", "| symbol | code name | unit | meaning |", "|---|---|---|---|"]
         for e in es:
             unit = "–" if e.unit in ("1", "") else f"`{e.unit}`"
-            lines.append(f"| ${e.latex}$ | `{e.name}` | {unit} | "
-                         f"{e.description.replace('|', '/')} |")
+            lines.append(
+                f"| ${e.latex}$ | `{e.name}` | {unit} | {e.description.replace('|', '/')} |"
+            )
         lines.append("")
     return "\n".join(lines) + "\n"
 
@@ -93,9 +99,10 @@ def _static_image(cell) -> float | None:
 def _heading_between(cells, i: int, j: int) -> bool:
     """Is there a Markdown heading among the cells strictly between ``i`` and ``j``?"""
     lo, hi = sorted((i, j))
-    return any(c.get("cell_type") == "markdown"
-               and re.search(r"^#{1,6} ", _source(c), flags=re.M)
-               for c in cells[lo + 1:hi])
+    return any(
+        c.get("cell_type") == "markdown" and re.search(r"^#{1,6} ", _source(c), flags=re.M)
+        for c in cells[lo + 1 : hi]
+    )
 
 
 def _drop_widget_twins(cells) -> int:
@@ -118,8 +125,9 @@ def _drop_widget_twins(cells) -> int:
         panel = [o for o in outs if WIDGET_VIEW in o.get("data", {})]
         if not panel:
             continue
-        aspect = next((_png_aspect(o["data"]["image/png"]) for o in panel
-                       if o["data"].get("image/png")), None)
+        aspect = next(
+            (_png_aspect(o["data"]["image/png"]) for o in panel if o["data"].get("image/png")), None
+        )
         if aspect is None:
             continue
         near = [code[j] for j in (k - 1, k + 1) if 0 <= j < len(code)]
@@ -193,13 +201,17 @@ def prepare(out: Path, notebooks: Path) -> None:
         copy_chapter(nb, out / "chapters" / nb.name)
     ready = os.environ.get("BRAKELAB_REPORT_DIR")
     if ready and (Path(ready) / "report.json").is_file():
-        shutil.copytree(ready, out / "reproduction")   # a report made moments ago
+        shutil.copytree(ready, out / "reproduction")  # a report made moments ago
     else:
         write_report(out / "reproduction")
     # the book's page of the report: its notes' formulas typeset (report.md is for editors)
     rows = json.loads((out / "reproduction" / "report.json").read_text(encoding="utf-8"))
-    write_markdown(rows["claims"], out / "reproduction" / "report.md",
-                   tensions=rows.get("summary", {}).get("tensions"), style="book")
+    write_markdown(
+        rows["claims"],
+        out / "reproduction" / "report.md",
+        tensions=rows.get("summary", {}).get("tensions"),
+        style="book",
+    )
     (out / "notation.md").write_text(notation_markdown(), encoding="utf-8")
     write_frame_sets(out / "static" / "frames")
 
@@ -236,11 +248,16 @@ def _frames_directive():
                     self.env.note_dependency(str(m))
                     found.append(man)
             if not found:
-                return [nodes.paragraph(text="(No precomputed figure for this chapter yet: "
-                                             "its code is still being written.)")]
+                return [
+                    nodes.paragraph(
+                        text="(No precomputed figure for this chapter yet: "
+                        "its code is still being written.)"
+                    )
+                ]
             up = "../" * self.env.docname.count("/")
-            html = "\n".join(frames.html(man, f"{up}_static/frames/{man['name']}/")
-                             for man in found)
+            html = "\n".join(
+                frames.html(man, f"{up}_static/frames/{man['name']}/") for man in found
+            )
             return [nodes.raw("", html, format="html")]
 
     return Frames

@@ -55,8 +55,12 @@ def _envelope(path: Path, fmt: str, func) -> tuple | None:
             env = pickle.load(f)
     except Exception:  # noqa: BLE001 - any unreadable entry is computed again
         return None
-    if not (isinstance(env, tuple) and len(env) == 4 and env[0] == fmt
-            and env[1] == f"{func.__module__}.{func.__qualname__}"):
+    if not (
+        isinstance(env, tuple)
+        and len(env) == 4
+        and env[0] == fmt
+        and env[1] == f"{func.__module__}.{func.__qualname__}"
+    ):
         return None
     return env
 
@@ -81,12 +85,20 @@ def store_entry(path: Path, func, result) -> None:
 
     kind = f"{type(result).__module__}.{type(result).__qualname__}"
     try:
-        data = pickle.dumps((FORMAT, f"{func.__module__}.{func.__qualname__}", kind, result),
-                            protocol=pickle.HIGHEST_PROTOCOL)
+        data = pickle.dumps(
+            (FORMAT, f"{func.__module__}.{func.__qualname__}", kind, result),
+            protocol=pickle.HIGHEST_PROTOCOL,
+        )
         path.parent.mkdir(parents=True, exist_ok=True)
         atomic_write_bytes(path, data)
-    except (OSError, OutputPathError, pickle.PicklingError, TypeError, AttributeError,
-            RecursionError):
+    except (
+        OSError,
+        OutputPathError,
+        pickle.PicklingError,
+        TypeError,
+        AttributeError,
+        RecursionError,
+    ):
         pass
 
 
@@ -170,8 +182,9 @@ def _results_code_hash(module: str) -> str:
     from brakelab import fingerprint
     from brakelab.data import data_dir  # defaults read inside (the papers' values, cases)
 
-    return fingerprint.key(module, data=(data_dir(),), libs=_RESULT_LIBS,
-                           env=("BRAKELAB_COMPILED",))[:16]
+    return fingerprint.key(
+        module, data=(data_dir(),), libs=_RESULT_LIBS, env=("BRAKELAB_COMPILED",)
+    )[:16]
 
 
 def results_enabled() -> bool:
@@ -211,7 +224,7 @@ def results(func):
     sig = inspect.signature(func)
 
     def entry(*args, **kwargs) -> Path | None:
-        try:   # one key however the arguments are passed (positional, keyword, default)
+        try:  # one key however the arguments are passed (positional, keyword, default)
             bound = sig.bind(*args, **kwargs)
             bound.apply_defaults()
             return results_path(func, **bound.arguments)
@@ -266,12 +279,20 @@ def store_result(path: Path, func, out) -> None:
     from brakelab.jsonio import atomic_write_bytes
 
     try:
-        data = pickle.dumps((RESULT_FORMAT, f"{func.__module__}.{func.__qualname__}",
-                             path.stem, out), protocol=pickle.HIGHEST_PROTOCOL)
+        data = pickle.dumps(
+            (RESULT_FORMAT, f"{func.__module__}.{func.__qualname__}", path.stem, out),
+            protocol=pickle.HIGHEST_PROTOCOL,
+        )
         path.parent.mkdir(parents=True, exist_ok=True)
         atomic_write_bytes(path, data)
-    except (OSError, OutputPathError, pickle.PicklingError, TypeError, AttributeError,
-            RecursionError):
+    except (
+        OSError,
+        OutputPathError,
+        pickle.PicklingError,
+        TypeError,
+        AttributeError,
+        RecursionError,
+    ):
         pass
 
 
@@ -290,7 +311,7 @@ def heal_numba_cache() -> None:
         return
     try:
         from numba.core import caching
-    except ImportError:   # pragma: no cover - numba is a dependency
+    except ImportError:  # pragma: no cover - numba is a dependency
         return
     cls = caching.IndexDataCacheFile
     load_index, load_data = cls._load_index, cls._load_data

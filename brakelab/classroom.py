@@ -38,9 +38,11 @@ def notebooks_dir() -> Path:
     for d in (PACKAGED, SOURCE / "notebooks"):
         if d.is_dir() and any(d.glob("*.ipynb")):
             return d
-    raise DataFileError(f"the chapters are not found at {PACKAGED} nor at "
-                        f"{SOURCE / 'notebooks'}: reinstall brakelab (pip install brakelab "
-                        "from its repository or wheel)")
+    raise DataFileError(
+        f"the chapters are not found at {PACKAGED} nor at "
+        f"{SOURCE / 'notebooks'}: reinstall brakelab (pip install brakelab "
+        "from its repository or wheel)"
+    )
 
 
 def _pristine(notebooks: Path | None) -> list[tuple[Path, str]]:
@@ -49,8 +51,7 @@ def _pristine(notebooks: Path | None) -> list[tuple[Path, str]]:
     return [(p, p.name) for p in sorted(nbs.glob("*.ipynb"))]
 
 
-def prepare_workspace(dest, notebooks=None, reset: bool = False,
-                      log=lambda m: None) -> dict:
+def prepare_workspace(dest, notebooks=None, reset: bool = False, log=lambda m: None) -> dict:
     """Copy the chapters into ``dest``; return what was done.
 
     Without ``reset`` only missing files are copied (a student's work is kept). With
@@ -67,7 +68,7 @@ def prepare_workspace(dest, notebooks=None, reset: bool = False,
             same = filecmp.cmp(src, target, shallow=False)
             if not reset or same:
                 if same:
-                    trust(target)   # a pristine copy made before copies were signed
+                    trust(target)  # a pristine copy made before copies were signed
                 done["kept"].append(rel)
                 continue
             backup = dest / BACKUP / stamp / rel
@@ -121,22 +122,28 @@ def is_trusted(path) -> bool:
 LAB_SETTINGS = Path(__file__).resolve().parent / "lab_settings"
 
 
-def lab_command(root, port: int | None = None, token: str | None = None,
-                open_browser: bool = True) -> list[str]:
+def lab_command(
+    root, port: int | None = None, token: str | None = None, open_browser: bool = True
+) -> list[str]:
     """The JupyterLab command line for a workspace: loopback only, no calls home.
 
     The server neither fetches news nor checks for updates (``news_url=None``,
     ``NeverCheckForUpdate``), and the page neither asks about news nor shows any
     (:data:`LAB_SETTINGS` as the application settings directory).
     """
-    cmd = [sys.executable, "-m", "jupyterlab", "--ServerApp.ip=127.0.0.1",
-           f"--ServerApp.root_dir={Path(root).resolve()}",
-           "--LabApp.news_url=None",
-           "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
-           f"--LabApp.app_settings_dir={LAB_SETTINGS}",
-           "--LabApp.extension_manager=readonly"]
+    cmd = [
+        sys.executable,
+        "-m",
+        "jupyterlab",
+        "--ServerApp.ip=127.0.0.1",
+        f"--ServerApp.root_dir={Path(root).resolve()}",
+        "--LabApp.news_url=None",
+        "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
+        f"--LabApp.app_settings_dir={LAB_SETTINGS}",
+        "--LabApp.extension_manager=readonly",
+    ]
     if hasattr(os, "geteuid") and os.geteuid() == 0:
-        cmd.append("--ServerApp.allow_root=True")   # a CI container
+        cmd.append("--ServerApp.allow_root=True")  # a CI container
     if port is not None:
         cmd += [f"--ServerApp.port={port}", "--ServerApp.port_retries=0"]
     if token is not None:
@@ -153,8 +160,13 @@ def _models() -> dict:
     from brakelab.numeric import closed_form_case
     from brakelab.simulate import models
 
-    out = {"closed-form": (closed_form_case.SPECS, lambda: closed_form_case.defaults(),
-                           closed_form_case.check)}
+    out = {
+        "closed-form": (
+            closed_form_case.SPECS,
+            lambda: closed_form_case.defaults(),
+            closed_form_case.check,
+        )
+    }
     for name, m in models().items():
         out[name] = (m.specs, m.defaults, m.check)
     return out
@@ -179,8 +191,10 @@ def validate_file(path, model: str | None = None):
     table = parameter_table(raw, path)
     keys = set(table) - {"description", "source", "note"}
     if not keys:
-        raise DataFileError(f"{path}: no parameters found; write them as NAME = value lines "
-                            "under [parameters] (see 'brakelab models')")
+        raise DataFileError(
+            f"{path}: no parameters found; write them as NAME = value lines "
+            "under [parameters] (see 'brakelab models')"
+        )
 
     def one(name):
         specs, defaults, physics = ms[name]
@@ -239,8 +253,7 @@ def check_file(path, model: str | None = None, specs=None, echo: bool = True) ->
             print(f"{name}: error: {e}")
         return False
     if echo:
-        print(f"{name}: ok for {model}: {len(p)} parameter(s) "
-              f"({', '.join(sorted(p)) or 'none'})")
+        print(f"{name}: ok for {model}: {len(p)} parameter(s) ({', '.join(sorted(p)) or 'none'})")
     return True
 
 
@@ -254,11 +267,15 @@ def _bad_arguments(path, model, specs) -> str | None:
         return f"{type(x).__name__} {r if len(r) <= 40 else r[:40] + '...'}"
 
     if not isinstance(path, str | os.PathLike):
-        return ("check_file expects the path of a parameter file as text or a "
-                f"pathlib.Path, e.g. check_file('my_hoist.toml'); got {shown(path)}")
+        return (
+            "check_file expects the path of a parameter file as text or a "
+            f"pathlib.Path, e.g. check_file('my_hoist.toml'); got {shown(path)}"
+        )
     if model is not None and not isinstance(model, str):
-        return ("model must be the name of a model as text (closed-form or one of "
-                f"'brakelab models'), or None; got {shown(model)}")
+        return (
+            "model must be the name of a model as text (closed-form or one of "
+            f"'brakelab models'), or None; got {shown(model)}"
+        )
     if specs is not None and not isinstance(specs, Mapping):
         return f"specs must be a mapping name -> ParamSpec, or None; got {shown(specs)}"
     return None

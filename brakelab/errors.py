@@ -25,9 +25,11 @@ EXIT_BAD_INPUT = 2
 EXIT_BUG = 3
 
 #: where a bug is reported (printed with exit status 3)
-REPORT_BUGS = ("please report it with the command line and the output of the same "
-               "command with --debug to the brakelab maintainers (the project's issue "
-               "tracker)")
+REPORT_BUGS = (
+    "please report it with the command line and the output of the same "
+    "command with --debug to the brakelab maintainers (the project's issue "
+    "tracker)"
+)
 
 
 class BrakelabError(Exception):
@@ -56,7 +58,12 @@ class ParameterError(BrakelabError, ValueError):
 
     def __init__(self, name, value, unit="", allowed="", where=""):
         self.name, self.value, self.unit, self.allowed, self.where = (
-            name, value, unit, allowed, where)
+            name,
+            value,
+            unit,
+            allowed,
+            where,
+        )
         u = f" {unit}" if unit and unit not in ("1", "dimensionless") else ""
         loc = f" ({where})" if where else ""
         msg = f"parameter {name} = {_short(value)}{u}{loc} is not allowed: {allowed}"
@@ -66,7 +73,7 @@ class ParameterError(BrakelabError, ValueError):
 def _short(value, limit: int = 60) -> str:
     """``value`` as text, cut to ``limit`` characters (a 500-digit number stays readable)."""
     s = " ".join(str(value).split())
-    return s if len(s) <= limit else s[:limit - 15] + f"... ({len(s)} chars)"
+    return s if len(s) <= limit else s[: limit - 15] + f"... ({len(s)} chars)"
 
 
 class DataFileError(BrakelabError, ValueError):

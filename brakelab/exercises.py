@@ -172,14 +172,17 @@ def _real(x) -> float:
     in plain words otherwise (a bool, a complex number, an array of several, text)."""
 
     if hasattr(x, "ndim") and hasattr(x, "item") and getattr(x, "ndim", None) == 0:
-        x = x.item()                          # a numpy scalar or 0-d array
+        x = x.item()  # a numpy scalar or 0-d array
     elif hasattr(x, "shape") and hasattr(x, "size"):
         raise AnswerError(f"an array of shape {tuple(x.shape)} is not one number")
     if isinstance(x, bool):
         raise AnswerError(f"{x} is a truth value, not a number")
     if not isinstance(x, numbers.Real | decimal.Decimal):
-        kind = "a complex number" if isinstance(x, numbers.Complex) else \
-            f"{type(x).__name__} {_short_repr(x)}"
+        kind = (
+            "a complex number"
+            if isinstance(x, numbers.Complex)
+            else f"{type(x).__name__} {_short_repr(x)}"
+        )
         raise AnswerError(f"{kind} is not a real number")
     try:
         v = float(x)
@@ -201,16 +204,17 @@ def _short_repr(x, limit: int = 40) -> str:
 def _read(answer, unit: str | None) -> tuple[float, str | None]:
     """``(number, unit written or None)`` of an answer; AnswerError if it is not one."""
     if unit is not None and not isinstance(unit, str):
-        raise AnswerError(f"unit={_short_repr(unit)} is not a unit: give it as text, e.g. "
-                          "unit='kN*m'")
+        raise AnswerError(
+            f"unit={_short_repr(unit)} is not a unit: give it as text, e.g. unit='kN*m'"
+        )
     if isinstance(answer, str):
-
         value, given = parse_quantity_string(answer)
         if isinstance(value, str):
-            raise AnswerError(f"{answer!r} is not a number (with an optional unit, "
-                              "e.g. '0.25 kN*m')")
+            raise AnswerError(
+                f"{answer!r} is not a number (with an optional unit, e.g. '0.25 kN*m')"
+            )
         return float(value), _clean_unit(given) if given else (unit and _clean_unit(unit))
-    if hasattr(answer, "to") and hasattr(answer, "magnitude"):   # a pint quantity
+    if hasattr(answer, "to") and hasattr(answer, "magnitude"):  # a pint quantity
         return _real(answer.magnitude), _clean_unit(f"{answer.units:~C}")
     return _real(answer), (_clean_unit(unit) if unit else None)
 
@@ -224,8 +228,10 @@ def _convert(value: float, given: str | None, target: str) -> float:
     try:
         parse_unit(given)
     except Exception:  # noqa: BLE001 - any unit pint cannot read
-        raise AnswerError(f"'{given}' is not a unit brakelab knows (write e.g. N*m, kN*m, "
-                          "kgf*m, s, min, mm, m/s, km/h)") from None
+        raise AnswerError(
+            f"'{given}' is not a unit brakelab knows (write e.g. N*m, kN*m, "
+            "kgf*m, s, min, mm, m/s, km/h)"
+        ) from None
 
     try:
         check_kind(given, tgt)
@@ -236,8 +242,10 @@ def _convert(value: float, given: str | None, target: str) -> float:
     except Exception:  # noqa: BLE001 - a dimension that does not fit the question
         asked = _kind(tgt)
         where = f" (in {_unit_words(tgt)})" if tgt != "dimensionless" else ""
-        raise AnswerError(f"{_echo(value)} {_unit_words(given)} is {_kind(given)}, but "
-                          f"the question asks for {asked}{where}") from None
+        raise AnswerError(
+            f"{_echo(value)} {_unit_words(given)} is {_kind(given)}, but "
+            f"the question asks for {asked}{where}"
+        ) from None
 
 
 def _echo(value: float) -> str:
@@ -264,8 +272,7 @@ def _close(a: float, b: float, rel: float) -> bool:
     return math.isclose(a, b, rel_tol=rel, abs_tol=1e-12)
 
 
-def unit_slip(value: float, given: str | None, target: str, want: float,
-              rel: float) -> str | None:
+def unit_slip(value: float, given: str | None, target: str, want: float, rel: float) -> str | None:
     """The hint for an answer whose number is right in another unit than the one written.
 
     ``value`` as typed, in ``given`` (``None``: a bare number in ``target``); ``want``
@@ -285,10 +292,14 @@ def unit_slip(value: float, given: str | None, target: str, want: float,
             if _close(x, want, rel):
                 mine_u, other_u = unit_text(mine) or mine, unit_text(other) or other
                 if given is None:
-                    return (f"{_echo(value)} would be right in {other_u}, but the question "
-                            f"asks in {mine_u} ({relation})")
-                return (f"{_echo(value)} {mine_u}: the number would be right in {other_u}, "
-                        f"not in {mine_u} ({relation})")
+                    return (
+                        f"{_echo(value)} would be right in {other_u}, but the question "
+                        f"asks in {mine_u} ({relation})"
+                    )
+                return (
+                    f"{_echo(value)} {mine_u}: the number would be right in {other_u}, "
+                    f"not in {mine_u} ({relation})"
+                )
     return None
 
 
@@ -309,12 +320,14 @@ def check(exercise_id: str, answer, unit: str | None = None) -> Verdict:
     """Is ``answer`` right for exercise ``exercise_id``? (see the module docstring)"""
     _builtin()
     if not isinstance(exercise_id, str):
-        return Verdict(False, f"the exercise ID must be text such as "
-                              f"{next(iter(sorted(REGISTRY)), 'B.closed.lowering-1s')!r}; got "
-                              f"{type(exercise_id).__name__} {_short_repr(exercise_id)}")
+        return Verdict(
+            False,
+            f"the exercise ID must be text such as "
+            f"{next(iter(sorted(REGISTRY)), 'B.closed.lowering-1s')!r}; got "
+            f"{type(exercise_id).__name__} {_short_repr(exercise_id)}",
+        )
     if exercise_id not in REGISTRY:
-        return Verdict(False, f"no exercise {exercise_id!r}; known: "
-                              f"{', '.join(sorted(REGISTRY))}")
+        return Verdict(False, f"no exercise {exercise_id!r}; known: {', '.join(sorted(REGISTRY))}")
     ex = REGISTRY[exercise_id]
     if answer is None:
         return Verdict(False, f"{ex.id}: {ex.question}\n  -> {ex.how()}")
@@ -344,7 +357,7 @@ def check(exercise_id: str, answer, unit: str | None = None) -> Verdict:
         return Verdict(True, f"right (within {100 * ex.rel_tol:g} %)")
     hints = []
     unit_hint = unit_slip(value, given, ex.unit, want, ex.rel_tol)
-    if unit_hint:            # the number is right in another unit: that is the whole story
+    if unit_hint:  # the number is right in another unit: that is the whole story
         hints.append(unit_hint)
     else:
         factor = factor_slip(a, want, ex.rel_tol)
@@ -353,9 +366,11 @@ def check(exercise_id: str, answer, unit: str | None = None) -> Verdict:
         slip = ex.mistake(a, want) if ex.mistake else None
         if slip:
             hints.append(slip)
-    hints.append(f"the expected value is {'larger' if want > a else 'smaller'} (in "
-                 f"{_unit_words(ex.unit)})" if not is_pure(ex.unit) else
-                 f"the expected value is {'larger' if want > a else 'smaller'}")
+    hints.append(
+        f"the expected value is {'larger' if want > a else 'smaller'} (in {_unit_words(ex.unit)})"
+        if not is_pure(ex.unit)
+        else f"the expected value is {'larger' if want > a else 'smaller'}"
+    )
     return Verdict(False, "not right (hint: " + "; ".join(hints) + ")")
 
 
@@ -392,13 +407,16 @@ def _b_closed_lowering_1s_mistake(a, want):
 
     p = input_set("table3")
     if a >= p["T_B"]:
-        return ("with T_R >= T_B the brake cannot hold the load at all: lowering, the load "
-                "drives the drum (T_B - T_R)")
+        return (
+            "with T_R >= T_B the brake cannot hold the load at all: lowering, the load "
+            "drives the drum (T_B - T_R)"
+        )
     if a < 0:
         return "check the sign of T_R: lowering, the load torque opposes the brake"
     # lifting instead of lowering: the time with T_B + T_R
-    if math.isclose(cf.braking_time(p["J"], p["omega"], p["T_B"], abs(a), "lifting"), 1.0,
-                    rel_tol=0.02):
+    if math.isclose(
+        cf.braking_time(p["J"], p["omega"], p["T_B"], abs(a), "lifting"), 1.0, rel_tol=0.02
+    ):
         return "check the sign of T_R: that is lifting (T_B + T_R), the question is lowering"
     return None
 
@@ -419,8 +437,10 @@ def _b_closed_friction_radius_mistake(a, want):
     if not 0 < a < 1:
         return "R_i/R_o lies between 0 and 1 for an annular pad"
     r = _ratio_pressure_wear(a)
-    return (f"at R_i/R_o = {a:g} the two radii differ by {100 * (r - 1):.2f} %, not 1 %; "
-            "they approach each other as the pad gets narrow")
+    return (
+        f"at R_i/R_o = {a:g} the two radii differ by {100 * (r - 1):.2f} %, not 1 %; "
+        "they approach each other as the pad gets narrow"
+    )
 
 
 def _b_closed_eq19_lowering_time():
@@ -429,8 +449,9 @@ def _b_closed_eq19_lowering_time():
     from brakelab.report.claims.paper_B_closed_form import reaction_torque_check
 
     p = input_set("table3")
-    return cf.braking_time(p["J"], p["omega"], p["T_B"], reaction_torque_check()["lowering"],
-                           "lowering")
+    return cf.braking_time(
+        p["J"], p["omega"], p["T_B"], reaction_torque_check()["lowering"], "lowering"
+    )
 
 
 def _b_closed_eq19_mistake(a, want):
@@ -439,8 +460,10 @@ def _b_closed_eq19_mistake(a, want):
     from brakelab.report.claims.paper_B_closed_form import reaction_torque_check
 
     p, c = input_set("table3"), reaction_torque_check()
-    t = lambda tr: cf.braking_time(p["J"], p["omega"], p["T_B"], tr, "lowering",  # noqa: E731
-                                   stop_required=False)
+
+    def t(tr):
+        return cf.braking_time(p["J"], p["omega"], p["T_B"], tr, "lowering", stop_required=False)
+
     if _near(a, t(p["T_R"])):
         return "that is the time with the paper's T_R = 213.2 N*m; compute T_R from Eq. (19)"
     if _near(a, t(c["lifting"])):
@@ -484,10 +507,12 @@ def _a_standard_speed_mistake(a, want):
     from brakelab.numeric import car as C
 
     p = C.parameters(C.STANDARD_KEYS)
-    force = 2 * p["F_T"] + 2 * p["F_CT"]         # two braked wheels (the model's halves)
+    force = 2 * p["F_T"] + 2 * p["F_CT"]  # two braked wheels (the model's halves)
     if _near(a, 3.6 * 10.0 * force / p["m1"], 0.05) or _near(a, 10.0 * force / p["m1"], 0.05):
-        return ("a uniform deceleration from the braking forces alone is close but not the "
-                "model: the air resistance and the elastic link change it; simulate")
+        return (
+            "a uniform deceleration from the braking forces alone is close but not the "
+            "model: the air resistance and the elastic link change it; simulate"
+        )
     return None
 
 
@@ -496,8 +521,9 @@ def _a_standard_force_same_distance():
     from scipy.optimize import brentq
 
     target = _a_differential(36)["braking_distance"]
-    return brentq(lambda f: _a_standard(36, F_T=f)["braking_distance"] - target, 100.0, 3000.0,
-                  xtol=0.05)
+    return brentq(
+        lambda f: _a_standard(36, F_T=f)["braking_distance"] - target, 100.0, 3000.0, xtol=0.05
+    )
 
 
 def _a_standard_force_mistake(a, want):
@@ -515,8 +541,10 @@ def _a_differential_time_72():
 def _a_differential_time_mistake(a, want):
     t36 = _a_differential(36)["braking_time"]
     if _near(a, 2 * t36, 0.03):
-        return ("the time does not double: the differential brake's force grows with the "
-                "speed (the pumps' pressure), so a faster car is braked harder")
+        return (
+            "the time does not double: the differential brake's force grows with the "
+            "speed (the pumps' pressure), so a faster car is braked harder"
+        )
     if _near(a, t36, 0.03):
         return "that is the time from the paper's 36 km/h; the question starts twice as fast"
     return None
@@ -561,8 +589,10 @@ def _b_drum_tb_mistake(a, want):
     p = DR.case("table3", J=2.5)
     by_eq3 = [p["J"] * p["omega"] / (t + p["T_R"]) for t in (p["T_set"],)]
     if any(_near(a, x, 0.03) for x in by_eq3):
-        return ("that is Eq. (3) with the set torque: a good estimate, but the torque "
-                "builds up over the spring's rise and overshoots; simulate the model")
+        return (
+            "that is Eq. (3) with the set torque: a good estimate, but the torque "
+            "builds up over the spring's rise and overshoots; simulate the model"
+        )
     if _near(a, p["J"] * p["omega"] / p["T_set"], 0.03):
         return "lifting, the load torque T_R helps the brake: T_B + T_R in Eq. (3)"
     return None
@@ -603,8 +633,10 @@ def _b_disc_shaft_force_mistake(a, want):
     if _near(a, p["mu"] * n, 0.05):
         return "that is the friction force of one pad; the caliper has two pads on the disc"
     if _near(a, n, 0.05) or _near(a, 2 * n, 0.05):
-        return "the pads' normal forces are axial and cancel in the caliper; the shaft feels " \
-               "the friction forces"
+        return (
+            "the pads' normal forces are axial and cancel in the caliper; the shaft feels "
+            "the friction forces"
+        )
     if _near(a, _b_disc_metrics(arrangement="3")["shaft_force_peak"], 0.03):
         return "that is the force at Table 5's torque; the torque asked for is 600 N·m"
     return None
@@ -619,8 +651,10 @@ def _b_disc_tb_mistake(a, want):
 
     p = DB.case("table5", J=5.0)
     if _near(a, p["J"] * p["omega"] / p["T_set"], 0.03):
-        return ("that is Eq. (3) with the set torque: a good estimate, but the torque "
-                "builds up over the spring's rise; simulate the model")
+        return (
+            "that is Eq. (3) with the set torque: a good estimate, but the torque "
+            "builds up over the spring's rise; simulate the model"
+        )
     return None
 
 
@@ -638,75 +672,133 @@ def _builtin() -> None:
 
     if has("brakelab.numeric.closed_form"):
         exercise(
-            "B.closed.lowering-1s", "B_closed_form",
+            "B.closed.lowering-1s",
+            "B_closed_form",
             "With J_1u, omega and T_B of Table 3, at which load torque T_R does the lowering "
             "braking time reach 1 s? (Solve Eq. (3) for T_R.)",
-            "N*m", _b_closed_lowering_1s, rel_tol=0.005,
-            mistake=_b_closed_lowering_1s_mistake)
+            "N*m",
+            _b_closed_lowering_1s,
+            rel_tol=0.005,
+            mistake=_b_closed_lowering_1s_mistake,
+        )
         exercise(
-            "B.closed.friction-radius", "B_closed_form",
+            "B.closed.friction-radius",
+            "B_closed_form",
             "At which ratio R_i/R_o do the uniform-pressure and the uniform-wear friction "
             "radii of an annular pad differ by 1 %?",
-            "1", _b_closed_friction_radius, rel_tol=0.01,
-            mistake=_b_closed_friction_radius_mistake)
+            "1",
+            _b_closed_friction_radius,
+            rel_tol=0.01,
+            mistake=_b_closed_friction_radius_mistake,
+        )
         exercise(
-            "B.closed.eq19-lowering-time", "B_closed_form",
+            "B.closed.eq19-lowering-time",
+            "B_closed_form",
             "Take T_R from Eq. (19) with eta_M = 0.8 and the data of reference [2] instead of "
             "the paper's 213.2 N*m: what is the lowering braking time t_Bu2?",
-            "s", _b_closed_eq19_lowering_time, rel_tol=0.01, mistake=_b_closed_eq19_mistake)
+            "s",
+            _b_closed_eq19_lowering_time,
+            rel_tol=0.01,
+            mistake=_b_closed_eq19_mistake,
+        )
     if has("brakelab.numeric.car"):
         exercise(
-            "A.standard-speed-10s", "A_differential_brake",
+            "A.standard-speed-10s",
+            "A_differential_brake",
             "Design: from which initial speed v0 does the standard brake of the GAZ-3110 "
             "set stop the car in 10 s? (Estimate by hand from the forces first, then find "
-            "it with the model.)", "km/h", _a_standard_speed_10s, rel_tol=0.02,
-            mistake=_a_standard_speed_mistake)
+            "it with the model.)",
+            "km/h",
+            _a_standard_speed_10s,
+            rel_tol=0.02,
+            mistake=_a_standard_speed_mistake,
+        )
         exercise(
-            "A.standard-force-same-distance", "A_differential_brake",
+            "A.standard-force-same-distance",
+            "A_differential_brake",
             "Design: which braking force F_T of the standard brake would stop the car from "
-            "36 km/h in the same distance as the differential brake does?", "N",
-            _a_standard_force_same_distance, rel_tol=0.02, mistake=_a_standard_force_mistake)
+            "36 km/h in the same distance as the differential brake does?",
+            "N",
+            _a_standard_force_same_distance,
+            rel_tol=0.02,
+            mistake=_a_standard_force_mistake,
+        )
         exercise(
-            "A.differential-time-72", "A_differential_brake",
+            "A.differential-time-72",
+            "A_differential_brake",
             "Predict, then run: from 72 km/h (twice the paper's speed), how long does the "
-            "differential brake take to stop the car? Does the time double?", "s",
-            _a_differential_time_72, rel_tol=0.02, mistake=_a_differential_time_mistake)
+            "differential brake take to stop the car? Does the time double?",
+            "s",
+            _a_differential_time_72,
+            rel_tol=0.02,
+            mistake=_a_differential_time_mistake,
+        )
     if has("brakelab.numeric.drum_brake"):
         exercise(
-            "B.drum.gap-for-kd-1.5", "B_multibody_drum",
+            "B.drum.gap-for-kd-1.5",
+            "B_multibody_drum",
             "Design: in the load-descent case of Fig. 9 (two-lever model), which shoe gap "
             "keeps the dynamic coefficient K_d (larger of the two shoes) just at 1.5? Any "
-            "smaller gap keeps it below.", "mm", _b_drum_gap_kd, rel_tol=0.02,
-            mistake=_b_drum_gap_mistake)
+            "smaller gap keeps it below.",
+            "mm",
+            _b_drum_gap_kd,
+            rel_tol=0.02,
+            mistake=_b_drum_gap_mistake,
+        )
         exercise(
-            "B.drum.tB-J2.5", "B_multibody_drum",
+            "B.drum.tB-J2.5",
+            "B_multibody_drum",
             "Estimate t_B from the mean torques by Eq. (3), then simulate: the hoist of "
             "Table 3 (lifting) with a reduced inertia J = 2.5 kg·m². What braking time, from "
-            "the first contact to the stop, does the two-lever model give?", "s",
-            _b_drum_tb_j25, rel_tol=0.01, mistake=_b_drum_tb_mistake)
+            "the first contact to the stop, does the two-lever model give?",
+            "s",
+            _b_drum_tb_j25,
+            rel_tol=0.01,
+            mistake=_b_drum_tb_mistake,
+        )
         exercise(
-            "B.drum.contact-1mm", "B_multibody_drum",
+            "B.drum.contact-1mm",
+            "B_multibody_drum",
             "The gap's closing time: in the case of Table 4 but with a gap of 1.0 mm, how long "
-            "after the release do the shoes first touch the drum (two-lever model)?", "s",
-            _b_drum_contact_1mm, rel_tol=0.02, mistake=_b_contact_mistake)
+            "after the release do the shoes first touch the drum (two-lever model)?",
+            "s",
+            _b_drum_contact_1mm,
+            rel_tol=0.02,
+            mistake=_b_contact_mistake,
+        )
     if has("brakelab.numeric.disc_brake"):
         exercise(
-            "B.disc.shaft-force-600", "B_multibody_disc",
+            "B.disc.shaft-force-600",
+            "B_multibody_disc",
             "Design: the SIME 45K with the inputs of Table 5 and one caliper on the "
             "horizontal (arrangement 3 of Fig. 13), but set to a braking torque of 600 N·m: "
-            "what peak force must the shaft's bearing take?", "N", _b_disc_shaft_force_600,
-            rel_tol=0.02, mistake=_b_disc_shaft_force_mistake)
+            "what peak force must the shaft's bearing take?",
+            "N",
+            _b_disc_shaft_force_600,
+            rel_tol=0.02,
+            mistake=_b_disc_shaft_force_mistake,
+        )
         exercise(
-            "B.disc.tB-J5", "B_multibody_disc",
+            "B.disc.tB-J5",
+            "B_multibody_disc",
             "Estimate t_B by Eq. (3) first, then simulate: the SIME 45K of Table 5 on a "
             "hoist of reduced inertia J = 5 kg·m². What braking time, from the first "
-            "contact to the stop, does the model give?", "s", _b_disc_tb_j5, rel_tol=0.01,
-            mistake=_b_disc_tb_mistake)
+            "contact to the stop, does the model give?",
+            "s",
+            _b_disc_tb_j5,
+            rel_tol=0.01,
+            mistake=_b_disc_tb_mistake,
+        )
         exercise(
-            "B.disc.contact-1mm", "B_multibody_disc",
+            "B.disc.contact-1mm",
+            "B_multibody_disc",
             "The gap's closing time: with the inputs of Table 5 but a pad gap of 1.0 mm, how "
-            "long after the release do the pads first touch the disc?", "s",
-            _b_disc_contact_1mm, rel_tol=0.02, mistake=_b_contact_mistake)
+            "long after the release do the pads first touch the disc?",
+            "s",
+            _b_disc_contact_1mm,
+            rel_tol=0.02,
+            mistake=_b_contact_mistake,
+        )
 
 
 def answer_key(chapter: str | None = None) -> list[dict]:
@@ -719,6 +811,14 @@ def answer_key(chapter: str | None = None) -> list[dict]:
     for ex in REGISTRY.values():
         if chapter and ex.chapter != chapter:
             continue
-        out.append(dict(id=ex.id, chapter=ex.chapter, question=ex.question, unit=ex.unit,
-                        answer=ex.expected(), rel_tol=ex.rel_tol))
+        out.append(
+            dict(
+                id=ex.id,
+                chapter=ex.chapter,
+                question=ex.question,
+                unit=ex.unit,
+                answer=ex.expected(),
+                rel_tol=ex.rel_tol,
+            )
+        )
     return out

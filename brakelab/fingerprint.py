@@ -69,20 +69,21 @@ def _edges(text: bytes, module: str, is_package: bool) -> tuple[tuple[str, ...],
     it imports by a name it does not write down."""
     tree = ast.parse(text)
     here = module.split(".") if is_package else module.split(".")[:-1]
-    alias: dict[str, str] = {}            # local name -> the module it is bound to
-    static: set[str] = set()              # the import statements' names
-    written: set[str] = set()             # module names written as strings
-    dynamic = False                       # an import by a computed name
+    alias: dict[str, str] = {}  # local name -> the module it is bound to
+    static: set[str] = set()  # the import statements' names
+    written: set[str] = set()  # module names written as strings
+    dynamic = False  # an import by a computed name
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             for a in node.names:
                 static.add(a.name)
-                alias[a.asname or a.name.split(".")[0]] = (a.name if a.asname
-                                                           else a.name.split(".")[0])
+                alias[a.asname or a.name.split(".")[0]] = (
+                    a.name if a.asname else a.name.split(".")[0]
+                )
         elif isinstance(node, ast.ImportFrom):
             base = node.module or ""
             if node.level:
-                base = ".".join(here[:len(here) - node.level + 1] + ([base] if base else []))
+                base = ".".join(here[: len(here) - node.level + 1] + ([base] if base else []))
             static.add(base)
             for a in node.names:
                 static.add(f"{base}.{a.name}")
@@ -101,12 +102,16 @@ def _edges(text: bytes, module: str, is_package: bool) -> tuple[tuple[str, ...],
             prefix = None
             if isinstance(first, ast.Constant) and isinstance(first.value, str):
                 m = _NAME.match(first.value)
-                if m and first.value[m.end():] == ".":          # f"brakelab.numeric.{x}"
+                if m and first.value[m.end() :] == ".":  # f"brakelab.numeric.{x}"
                     prefix = m.group()
-            elif (isinstance(first, ast.FormattedValue)           # f"{pkg.__name__}.{x}"
-                  and isinstance(first.value, ast.Attribute) and first.value.attr == "__name__"
-                  and isinstance(first.value.value, ast.Name)
-                  and isinstance(second, ast.Constant) and str(second.value).startswith(".")):
+            elif (
+                isinstance(first, ast.FormattedValue)  # f"{pkg.__name__}.{x}"
+                and isinstance(first.value, ast.Attribute)
+                and first.value.attr == "__name__"
+                and isinstance(first.value.value, ast.Name)
+                and isinstance(second, ast.Constant)
+                and str(second.value).startswith(".")
+            ):
                 prefix = alias.get(first.value.value.id)
             if prefix is not None:
                 written.add(prefix + ".*")
@@ -165,15 +170,18 @@ class Package:
                 tmp.write_bytes(pickle.dumps((_RULES, live), protocol=pickle.HIGHEST_PROTOCOL))
                 tmp.replace(self.store)
             except OSError:
-                pass                         # a cache that cannot be written costs time only
+                pass  # a cache that cannot be written costs time only
         return out
 
     def _targets(self, module: str) -> list[str]:
         """The modules ``module`` imports directly (every one when it is unresolved)."""
         if module not in self._direct:
             names, unresolved = self._imports[module]
-            self._direct[module] = list(self.files) if unresolved else sorted(
-                {r for n in names for r in self._resolve(n)})
+            self._direct[module] = (
+                list(self.files)
+                if unresolved
+                else sorted({r for n in names for r in self._resolve(n)})
+            )
         return self._direct[module]
 
     def _resolve(self, name: str) -> list[str]:
@@ -205,7 +213,7 @@ class Package:
         if module not in self.files:
             return frozenset()
         seen = {m for m in self._resolve(module) if m not in leave_out} | {module}
-        todo = list(seen)                 # the module, and the packages importing it runs
+        todo = list(seen)  # the module, and the packages importing it runs
         while todo:
             for r in self._targets(todo.pop()):
                 if r not in seen and r not in leave_out:
@@ -264,12 +272,23 @@ def _version(lib: str) -> str:
 def libraries(names: tuple[str, ...]) -> str:
     """``name=version`` of each distribution (``-`` when it is not installed) and Python's
     version, as one line (each version read once per process)."""
-    return ",".join([f"{lib}={_version(lib)}" for lib in names] +
-                    [f"python={sys.version.split()[0]}"])
+    return ",".join(
+        [f"{lib}={_version(lib)}" for lib in names] + [f"python={sys.version.split()[0]}"]
+    )
 
 
-def key(module: str | None = None, *, modules=(), leave_out=(), data=(), libs=(), env=(),
-        extra=(), pkg: Package | None = None, versions: bool = True) -> str:
+def key(
+    module: str | None = None,
+    *,
+    modules=(),
+    leave_out=(),
+    data=(),
+    libs=(),
+    env=(),
+    extra=(),
+    pkg: Package | None = None,
+    versions: bool = True,
+) -> str:
     """The key of something computed by ``module``'s code: the hash of the texts of
     ``module``'s sources (:meth:`Package.sources`; a module outside the package: its own
     file), of the sources of ``modules`` too, of the files under the folders ``data``

@@ -115,8 +115,7 @@ def _source_hash() -> str:
     from brakelab import fingerprint
     from brakelab.data import data_dir
 
-    return fingerprint.key(modules=tuple(fingerprint.package().files),
-                           data=(data_dir(),))[:16]
+    return fingerprint.key(modules=tuple(fingerprint.package().files), data=(data_dir(),))[:16]
 
 
 def _cache_root() -> Path | None:
@@ -133,8 +132,11 @@ def _kept_frames(cached: Path, size: int) -> dict | None:
     try:
         manifest = json.loads((cached / "manifest.json").read_text())
         frames = [f for f in cached.iterdir() if f.name != "manifest.json"]
-        if (isinstance(manifest, dict) and len(frames) == size
-                and all(f.stat().st_size > 0 for f in frames)):
+        if (
+            isinstance(manifest, dict)
+            and len(frames) == size
+            and all(f.stat().st_size > 0 for f in frames)
+        ):
             return manifest
     except (OSError, ValueError):
         pass
@@ -148,14 +150,25 @@ def write_frames(fs: FrameSet, out: Path, log=lambda m: None) -> dict:
 
     target = Path(out) / fs.name
     manifest = {
-        "name": fs.name, "title": fs.title, "caption": fs.caption, "chapter": fs.chapter,
+        "name": fs.name,
+        "title": fs.title,
+        "caption": fs.caption,
+        "chapter": fs.chapter,
         "ext": "png",
-        "sliders": [{"name": s.name, "label": s.label, "start": s.start,
-                     "values": s.values, "labels": [s.fmt.format(v) for v in s.values]}
-                    for s in fs.sliders],
+        "sliders": [
+            {
+                "name": s.name,
+                "label": s.label,
+                "start": s.start,
+                "values": s.values,
+                "labels": [s.fmt.format(v) for v in s.values],
+            }
+            for s in fs.sliders
+        ],
     }
-    key = hashlib.sha256(json.dumps([manifest, fs.fixed, _source_hash(), DPI],
-                                    sort_keys=True, default=str).encode()).hexdigest()[:16]
+    key = hashlib.sha256(
+        json.dumps([manifest, fs.fixed, _source_hash(), DPI], sort_keys=True, default=str).encode()
+    ).hexdigest()[:16]
     root = _cache_root()
     cached = root / f"{fs.name}-{key}" if root else None
     hit = _kept_frames(cached, fs.size) if cached is not None else None
@@ -184,7 +197,7 @@ def write_frames(fs: FrameSet, out: Path, log=lambda m: None) -> dict:
     if cached is not None:
         part = cached.with_name(f"{cached.name}.partial{os.getpid()}")
         try:
-            shutil.copytree(target, part)        # complete before it gets its name
+            shutil.copytree(target, part)  # complete before it gets its name
             if cached.exists():
                 shutil.rmtree(cached)
             part.rename(cached)
@@ -210,25 +223,30 @@ def html(manifest: dict, base: str) -> str:
     sl = manifest["sliders"]
     start = [s["start"] for s in sl]
     first = base + frame_file(start)
-    parts = [f'<figure class="bl-frames" data-name="{escape(name)}" '
-             f'data-base="{escape(base)}" data-ext="{manifest["ext"]}">',
-             f'<img class="bl-frame" src="{escape(first)}" alt="{escape(manifest["title"])}" '
-             f'width="{manifest["width"]}" height="{manifest["height"]}">',
-             '<div class="bl-sliders">']
+    parts = [
+        f'<figure class="bl-frames" data-name="{escape(name)}" '
+        f'data-base="{escape(base)}" data-ext="{manifest["ext"]}">',
+        f'<img class="bl-frame" src="{escape(first)}" alt="{escape(manifest["title"])}" '
+        f'width="{manifest["width"]}" height="{manifest["height"]}">',
+        '<div class="bl-sliders">',
+    ]
     for k, s in enumerate(sl):
         sid = f"bl-{name}-{s['name']}"
         parts.append(
             f'<label class="bl-slider" for="{escape(sid)}"><span class="bl-label">'
-            f'{escape(s["label"])}</span>'
+            f"{escape(s['label'])}</span>"
             f'<input type="range" id="{escape(sid)}" name="{escape(s["name"])}" min="0" '
             f'max="{len(s["values"]) - 1}" step="1" value="{start[k]}" '
             f"data-labels='{escape(json.dumps(s['labels']), quote=True)}'>"
-            f'<output for="{escape(sid)}">{escape(s["labels"][start[k]])}</output></label>')
+            f'<output for="{escape(sid)}">{escape(s["labels"][start[k]])}</output></label>'
+        )
     parts.append("</div>")
     cap = manifest.get("caption") or ""
-    parts.append(f'<figcaption><strong>{escape(manifest["title"])}.</strong> '
-                 f'{escape(cap)} <em class="bl-note">Precomputed: '
-                 f'{_count(sl)} frames, no kernel needed.</em></figcaption>')
+    parts.append(
+        f"<figcaption><strong>{escape(manifest['title'])}.</strong> "
+        f'{escape(cap)} <em class="bl-note">Precomputed: '
+        f"{_count(sl)} frames, no kernel needed.</em></figcaption>"
+    )
     parts.append("</figure>")
     return "\n".join(parts)
 
@@ -276,8 +294,7 @@ def _b_normal_forces(T_B):
 
     p3, p5 = input_set("table3"), input_set("table5")
     fig, ax = _fig()
-    plots.normal_forces_vs_mu(T_B, p3["R_d"], p5["R_o"], p5["R_i"], p5["k_f"], mu=p3["mu"],
-                              ax=ax)
+    plots.normal_forces_vs_mu(T_B, p3["R_d"], p5["R_o"], p5["R_i"], p5["k_f"], mu=p3["mu"], ax=ax)
     ax.set_ylim(0, 16)
     return fig
 
@@ -290,12 +307,14 @@ def _b_force_ratio(R_i_mm):
     fig, ax = _fig()
     plots.normal_force_ratio(p3["R_d"], p5["R_o"], R_i_mm * 1e-3, p5["k_f"], ax=ax)
     ax.set_ylim(0.5, 3.5)
-    ax.set_title(f"Eq. (13) for a pad from $R_i$ = {R_i_mm:g} mm to $R_o$ = "
-                 f"{p5['R_o'] * 1e3:.0f} mm", fontsize=10)
+    ax.set_title(
+        f"Eq. (13) for a pad from $R_i$ = {R_i_mm:g} mm to $R_o$ = {p5['R_o'] * 1e3:.0f} mm",
+        fontsize=10,
+    )
     return fig
 
 
-_A_V0 = [10, 20, 30, 36, 40, 50, 60, 70, 80, 90, 100, 110, 120]   # km/h; 36 = paper A's
+_A_V0 = [10, 20, 30, 36, 40, 50, 60, 70, 80, 90, 100, 110, 120]  # km/h; 36 = paper A's
 
 
 def _a_car(v0_kmh):
@@ -314,17 +333,20 @@ def _a_car(v0_kmh):
     for a in axs:
         a.set_xlim(0, 1.05 * t_max)
     f_max = max(max(abs(r.columns["F_C12"]).max(), abs(r.columns["F_C13"]).max()) for r in runs)
-    for a in (axs[0], axs[1]):   # row-major: speeds on top, link forces below
+    for a in (axs[0], axs[1]):  # row-major: speeds on top, link forces below
         a.set_ylim(0, v0_kmh / 3.6 * 1.1)
     for a in (axs[2], axs[3]):
         a.set_ylim(-0.1 * f_max, 1.1 * f_max)
-    fig.suptitle(f"Paper A, braking from $v_0$ = {v0_kmh:g} km/h: standard (left) and "
-                 "differential (right) brake; axes fit this speed", fontsize=11)
+    fig.suptitle(
+        f"Paper A, braking from $v_0$ = {v0_kmh:g} km/h: standard (left) and "
+        "differential (right) brake; axes fit this speed",
+        fontsize=11,
+    )
     return fig
 
 
-_B_GAPS = [0.3, 0.5, 0.7, 0.9, 1.1, 1.3]      # mm, paper B sec. 4.2: 0.3-1.3 mm
-_B_MUS = [0.33, 0.38, 0.44, 0.5]               # paper B sec. 4.2: 0.33-0.5
+_B_GAPS = [0.3, 0.5, 0.7, 0.9, 1.1, 1.3]  # mm, paper B sec. 4.2: 0.3-1.3 mm
+_B_MUS = [0.33, 0.38, 0.44, 0.5]  # paper B sec. 4.2: 0.33-0.5
 
 
 @functools.cache
@@ -348,10 +370,16 @@ def _b_drum_torque(gap_mm, mu, model="two-lever"):
     start = (gap_mm, mu) == (_B_GAPS[0], _B_MUS[0])
     name = "TKT-300" if model == "two-lever" else "TKT-300 multibody"
     return torque_and_kd(
-        r, None if start else run(_B_GAPS[0], _B_MUS[0]), _B_GAPS,
-        {f"$K_d$ at $\\mu$ = {mu:g} (moves with μ)": [run(g, mu).metrics["Kd_max"]
-                                                    for g in _B_GAPS]},
-        gap_mm, r.metrics["Kd_max"],
+        r,
+        None if start else run(_B_GAPS[0], _B_MUS[0]),
+        _B_GAPS,
+        {
+            f"$K_d$ at $\\mu$ = {mu:g} (moves with μ)": [
+                run(g, mu).metrics["Kd_max"] for g in _B_GAPS
+            ]
+        },
+        gap_mm,
+        r.metrics["Kd_max"],
         label=f"this frame: gap {gap_mm:g} mm, $\\mu$ = {mu:g}",
         ref_label=f"start of the sliders: gap {_B_GAPS[0]:g} mm, $\\mu$ = {_B_MUS[0]:g}",
         title=f"{name}: braking torque, gap {gap_mm:g} mm, $\\mu$ = {mu:g}",
@@ -359,15 +387,16 @@ def _b_drum_torque(gap_mm, mu, model="two-lever"):
         kd_label="$K_d$ (max over the shoes) [-]",
         t_max=max(run(g, min(_B_MUS)).t[-1] for g in _B_GAPS),
         T_top=max(run(g, max(_B_MUS)).T_B.max() for g in _B_GAPS),
-        kd_top=max(run(g, m).metrics["Kd_max"] for g in _B_GAPS for m in _B_MUS))
+        kd_top=max(run(g, m).metrics["Kd_max"] for g in _B_GAPS for m in _B_MUS),
+    )
 
 
 def _b_drum_mbs_torque(gap_mm, mu):
     return _b_drum_torque(gap_mm, mu, model="multibody")
 
 
-_D_RUNOUTS = [0.0, 0.1, 0.25, 0.5]           # mm, paper B sec. 4.2: 0.25 mm studied
-_D_GAPS = [0.3, 0.6, 0.9, 1.3]                # mm, paper B sec. 4.2: 0.3-1.3 mm
+_D_RUNOUTS = [0.0, 0.1, 0.25, 0.5]  # mm, paper B sec. 4.2: 0.25 mm studied
+_D_GAPS = [0.3, 0.6, 0.9, 1.3]  # mm, paper B sec. 4.2: 0.3-1.3 mm
 
 
 @functools.cache
@@ -386,81 +415,131 @@ def _b_disc_runout(runout_mm, gap_mm):
     runs = {e: [_b_disc_run(e, g) for g in _D_GAPS] for e in _D_RUNOUTS}
     start = (runout_mm, gap_mm) == (0.0, _D_GAPS[0])
     return torque_and_kd(
-        r, None if start else _b_disc_run(0.0, _D_GAPS[0]), _D_GAPS,
+        r,
+        None if start else _b_disc_run(0.0, _D_GAPS[0]),
+        _D_GAPS,
         {f"run-out {e:g} mm": [x.metrics["Kd_torque"] for x in rs] for e, rs in runs.items()},
-        gap_mm, r.metrics["Kd_torque"],
+        gap_mm,
+        r.metrics["Kd_torque"],
         label=f"this frame: run-out {runout_mm:g} mm, gap {gap_mm:g} mm",
         ref_label=f"start of the sliders: round disc, gap {_D_GAPS[0]:g} mm",
         title=f"SIME 45K: braking torque, run-out {runout_mm:g} mm, gap {gap_mm:g} mm",
         kd_title="$K_d$ against the gap, 4 run-outs (ring: this frame)",
-        kd_label="$K_d$ of the braking torque [-]", t_max=0.4,
+        kd_label="$K_d$ of the braking torque [-]",
+        t_max=0.4,
         T_top=max(x.T_B.max() for rs in runs.values() for x in rs),
         kd_top=max(x.metrics["Kd_torque"] for rs in runs.values() for x in rs),
-        same_note="run-out moves the friction radius,\nnot the pad forces (the lesson)")
+        same_note="run-out moves the friction radius,\nnot the pad forces (the lesson)",
+    )
 
 
 def _register_builtin() -> None:
     global _BUILTIN_DONE
     _BUILTIN_DONE = True
     if has("brakelab.plots.closed_form"):
-        register(FrameSet(
-            "B-closed-braking-time", "Braking time against the load torque",
-            _b_braking_time, [Slider("J", "J [kg·m²]", [0.5, 1.0, 1.245, 2, 3, 4, 5, 6, 8,
-                                                        10, 12], start=2)],
-            chapter="B_closed_form",
-            caption="Eq. (3), lifting and lowering, with ω and T_B of Table 3; move the "
-                    "reduced inertia J (1.245 kg·m² is the hoist of reference [2])."))
-        register(FrameSet(
-            "B-closed-normal-forces", "Normal force on one shoe and on one pad against μ",
-            _b_normal_forces, [Slider("T_B", "T_B [N·m]", [100, 200, 300, 373.14, 400, 500,
-                                                            600, 700, 800, 900, 1000],
-                                      fmt="{:.0f}", start=3)],
-            chapter="B_closed_form",
-            caption="Eqs. (4) and (5) with the TKT-300 drum and the SIME 45K pad; move the "
-                    "braking torque T_B (373 N·m is Table 3's)."))
-        register(FrameSet(
-            "B-closed-force-ratio", "N_2/N_1 against the equivalent friction radius",
-            _b_force_ratio, [Slider("R_i_mm", "R_i [mm]", [40, 55, 70, 85, 100, 115, 130,
-                                                            145], start=5)],
-            chapter="B_closed_form",
-            caption="Eq. (13) with the three friction-radius laws for the pad; move the "
-                    "pad's inner radius R_i (115 mm is the SIME 45K's)."))
+        register(
+            FrameSet(
+                "B-closed-braking-time",
+                "Braking time against the load torque",
+                _b_braking_time,
+                [Slider("J", "J [kg·m²]", [0.5, 1.0, 1.245, 2, 3, 4, 5, 6, 8, 10, 12], start=2)],
+                chapter="B_closed_form",
+                caption="Eq. (3), lifting and lowering, with ω and T_B of Table 3; move the "
+                "reduced inertia J (1.245 kg·m² is the hoist of reference [2]).",
+            )
+        )
+        register(
+            FrameSet(
+                "B-closed-normal-forces",
+                "Normal force on one shoe and on one pad against μ",
+                _b_normal_forces,
+                [
+                    Slider(
+                        "T_B",
+                        "T_B [N·m]",
+                        [100, 200, 300, 373.14, 400, 500, 600, 700, 800, 900, 1000],
+                        fmt="{:.0f}",
+                        start=3,
+                    )
+                ],
+                chapter="B_closed_form",
+                caption="Eqs. (4) and (5) with the TKT-300 drum and the SIME 45K pad; move the "
+                "braking torque T_B (373 N·m is Table 3's).",
+            )
+        )
+        register(
+            FrameSet(
+                "B-closed-force-ratio",
+                "N_2/N_1 against the equivalent friction radius",
+                _b_force_ratio,
+                [Slider("R_i_mm", "R_i [mm]", [40, 55, 70, 85, 100, 115, 130, 145], start=5)],
+                chapter="B_closed_form",
+                caption="Eq. (13) with the three friction-radius laws for the pad; move the "
+                "pad's inner radius R_i (115 mm is the SIME 45K's).",
+            )
+        )
     if has("brakelab.widgets.car") and has("brakelab.plots.car"):
-        register(FrameSet(
-            "A-car-v0", "Speeds and link forces against time, over the initial speed",
-            _a_car, [Slider("v0_kmh", "v₀ [km/h]", _A_V0, start=3)],
-            chapter="A_differential_brake",
-            caption="Paper A's three-mass model with the GAZ-3110 set: the standard "
-                    "(constant-force) brake against the differential brake; move the speed "
-                    "at which braking starts (36 km/h is the paper's). The axes fit each "
-                    "speed: read the numbers on the axes, not the heights, across frames."))
+        register(
+            FrameSet(
+                "A-car-v0",
+                "Speeds and link forces against time, over the initial speed",
+                _a_car,
+                [Slider("v0_kmh", "v₀ [km/h]", _A_V0, start=3)],
+                chapter="A_differential_brake",
+                caption="Paper A's three-mass model with the GAZ-3110 set: the standard "
+                "(constant-force) brake against the differential brake; move the speed "
+                "at which braking starts (36 km/h is the paper's). The axes fit each "
+                "speed: read the numbers on the axes, not the heights, across frames.",
+            )
+        )
     if has("brakelab.numeric.panels") and has("brakelab.numeric.drum_brake"):
-        register(FrameSet(
-            "B-drum-gap-mu", "Drum-brake torque and K_d, over the gap and μ",
-            _b_drum_torque, [Slider("gap_mm", "gap [mm]", _B_GAPS, start=0),
-                             Slider("mu", "μ [-]", _B_MUS, start=0)],
-            chapter="B_multibody_drum",
-            caption="TKT-300, two-lever model (electromagnet, Fig. 12 case 3: lifting): the "
-                    "braking torque over time and the dynamic coefficient K_d against the shoe "
-                    "gap; "
-                    "move the gap and the friction coefficient (paper B, sec. 4.2 ranges)."))
+        register(
+            FrameSet(
+                "B-drum-gap-mu",
+                "Drum-brake torque and K_d, over the gap and μ",
+                _b_drum_torque,
+                [
+                    Slider("gap_mm", "gap [mm]", _B_GAPS, start=0),
+                    Slider("mu", "μ [-]", _B_MUS, start=0),
+                ],
+                chapter="B_multibody_drum",
+                caption="TKT-300, two-lever model (electromagnet, Fig. 12 case 3: lifting): the "
+                "braking torque over time and the dynamic coefficient K_d against the shoe "
+                "gap; "
+                "move the gap and the friction coefficient (paper B, sec. 4.2 ranges).",
+            )
+        )
     if has("brakelab.numeric.panels") and has("brakelab.numeric.drum_brake_mbs"):
-        register(FrameSet(
-            "B-drum-mbs-gap-mu", "Multibody drum-brake torque and K_d, over the gap and μ",
-            _b_drum_mbs_torque, [Slider("gap_mm", "gap [mm]", _B_GAPS, start=0),
-                                 Slider("mu", "μ [-]", _B_MUS, start=0)],
-            chapter="B_multibody_drum",
-            caption="TKT-300 with paper B's elements (shoe bushings, lining contact at 5 "
-                    "points, armature, Coulomb stop), the same inputs and figure as the "
-                    "two-lever frames: move the gap and the friction coefficient."))
+        register(
+            FrameSet(
+                "B-drum-mbs-gap-mu",
+                "Multibody drum-brake torque and K_d, over the gap and μ",
+                _b_drum_mbs_torque,
+                [
+                    Slider("gap_mm", "gap [mm]", _B_GAPS, start=0),
+                    Slider("mu", "μ [-]", _B_MUS, start=0),
+                ],
+                chapter="B_multibody_drum",
+                caption="TKT-300 with paper B's elements (shoe bushings, lining contact at 5 "
+                "points, armature, Coulomb stop), the same inputs and figure as the "
+                "two-lever frames: move the gap and the friction coefficient.",
+            )
+        )
     if has("brakelab.numeric.panels") and has("brakelab.numeric.disc_brake"):
-        register(FrameSet(
-            "B-disc-runout-gap", "Disc-brake torque and K_d, over the run-out and the gap",
-            _b_disc_runout, [Slider("runout_mm", "run-out [mm]", _D_RUNOUTS, start=0),
-                             Slider("gap_mm", "gap [mm]", _D_GAPS, start=0)],
-            chapter="B_multibody_disc",
-            caption="SIME 45K multibody model (Table 5 inputs, one caliper): the braking "
-                    "torque over time and K_d against the pad gap for four radial run-outs. "
-                    "The four K_d curves lie on each other: that is the lesson. Radial run-out "
-                    "moves the disc's friction radius, not the pad forces, so the disc brake "
-                    "does not feel it (the drum brake does, Fig. 10)."))
+        register(
+            FrameSet(
+                "B-disc-runout-gap",
+                "Disc-brake torque and K_d, over the run-out and the gap",
+                _b_disc_runout,
+                [
+                    Slider("runout_mm", "run-out [mm]", _D_RUNOUTS, start=0),
+                    Slider("gap_mm", "gap [mm]", _D_GAPS, start=0),
+                ],
+                chapter="B_multibody_disc",
+                caption="SIME 45K multibody model (Table 5 inputs, one caliper): the braking "
+                "torque over time and K_d against the pad gap for four radial run-outs. "
+                "The four K_d curves lie on each other: that is the lesson. Radial run-out "
+                "moves the disc's friction radius, not the pad forces, so the disc brake "
+                "does not feel it (the drum brake does, Fig. 10).",
+            )
+        )

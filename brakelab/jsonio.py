@@ -63,7 +63,7 @@ def _umask() -> int:
     return old
 
 
-_MODE = 0o666 & ~_umask()   # what open(path, "w") would give a new file
+_MODE = 0o666 & ~_umask()  # what open(path, "w") would give a new file
 
 
 def atomic_write_bytes(path, data: bytes) -> Path:
@@ -78,7 +78,7 @@ def atomic_write_bytes(path, data: bytes) -> Path:
     (b'one', ['x.txt'])
     """
     p = Path(path)
-    if p.exists() and not p.is_file():       # never replace /dev/null or a folder
+    if p.exists() and not p.is_file():  # never replace /dev/null or a folder
         raise OutputPathError(f"cannot write {p}: it exists and is not a regular file")
     tmp = None
     try:
@@ -122,8 +122,9 @@ def check_output_file(path, flag: str) -> Path:
     if str(path).endswith(("/", os.sep)):
         raise OutputPathError(f"{flag} {path}: ends with '/', a folder; give a file name")
     if p.exists() and not p.is_file():
-        raise OutputPathError(f"{where}: exists and is not a regular file (a device or a "
-                              "pipe); give a file name")
+        raise OutputPathError(
+            f"{where}: exists and is not a regular file (a device or a pipe); give a file name"
+        )
     parent = p.parent
     if not parent.exists():
         _refuse_ancestors(parent, where)
@@ -170,5 +171,6 @@ def _probe(folder: Path, where: str) -> None:
         os.close(fd)
         os.unlink(tmp)
     except OSError as e:
-        raise OutputPathError(f"{where}: cannot write in {folder} "
-                              f"({e.strerror or type(e).__name__})") from None
+        raise OutputPathError(
+            f"{where}: cannot write in {folder} ({e.strerror or type(e).__name__})"
+        ) from None

@@ -44,7 +44,7 @@ def number(x, digits: int = DIGITS) -> str:
     if x == 0:
         return "0"
     mantissa, exp = f"{x:.{digits - 1}e}".split("e")
-    e = int(exp)          # the exponent after rounding (9999.6 -> 1.000e4)
+    e = int(exp)  # the exponent after rounding (9999.6 -> 1.000e4)
     if -3 <= e < 4:
         return f"{x:.{max(digits - 1 - e, 0)}f}"
     return f"{mantissa}e{e}"
@@ -77,8 +77,12 @@ def quantity(x, unit: str | None) -> str:
     return f"{s} {u}" if u and x is not None and not isinstance(x, str) else s
 
 
-def units(specs: Mapping, metric_units: Mapping | None = None, metrics: Mapping | None = None,
-          names: Iterable[str] | None = None) -> dict:
+def units(
+    specs: Mapping,
+    metric_units: Mapping | None = None,
+    metrics: Mapping | None = None,
+    names: Iterable[str] | None = None,
+) -> dict:
     """The ``units`` object of a ``--json`` document.
 
     Every parameter of ``specs`` (name -> ParamSpec; only those in ``names`` if given)
@@ -88,10 +92,10 @@ def units(specs: Mapping, metric_units: Mapping | None = None, metrics: Mapping 
     """
     out: dict = {}
     values = names if isinstance(names, Mapping) else {}
-    for k in (names if names is not None else specs):
+    for k in names if names is not None else specs:
         s = specs[k]
         out[k] = None if s.choices else ("1" if s.dimensionless else s.unit_for(values))
-    for k in (metrics or {}):
+    for k in metrics or {}:
         out[k] = (metric_units or {})[k]
     return out
 
@@ -125,8 +129,9 @@ def input_text(value, unit: str | None) -> str:
     return quantity(v, unit)
 
 
-def inputs_block(params: Mapping, specs: Mapping, changed_keys: Iterable[str] = (),
-                 width: int = 92) -> list[str]:
+def inputs_block(
+    params: Mapping, specs: Mapping, changed_keys: Iterable[str] = (), width: int = 92
+) -> list[str]:
     """Every input as ``name = value unit``, several to a line; changed ones marked ``*``.
 
     In the order of ``specs`` (the model's own order), then any others.
@@ -144,7 +149,7 @@ def inputs_block(params: Mapping, specs: Mapping, changed_keys: Iterable[str] = 
     per = max(1, (width - 2) // w)
     lines = []
     for i in range(0, len(cells), per):
-        lines.append("  " + "".join(f"{c:<{w}}" for c in cells[i:i + per]).rstrip())
+        lines.append("  " + "".join(f"{c:<{w}}" for c in cells[i : i + per]).rstrip())
     return lines
 
 
@@ -155,8 +160,9 @@ def _inputs_heading(marked: list[str]) -> str:
 
 
 # --- brakelab simulate --------------------------------------------------------------------
-def metric_rows(metrics: Mapping, metric_units: Mapping,
-                undefined: Mapping | None = None) -> list[tuple[str, str]]:
+def metric_rows(
+    metrics: Mapping, metric_units: Mapping, undefined: Mapping | None = None
+) -> list[tuple[str, str]]:
     """``(label, value with unit)`` of each metric; a dict metric (``Kd``) one row per key;
     a metric the run does not define (``undefined``: {metric: reason}) as ``n/a (reason)``."""
     rows = []
@@ -174,8 +180,14 @@ def metric_rows(metrics: Mapping, metric_units: Mapping,
     return rows
 
 
-def simulation_text(model, params: Mapping, metrics: Mapping, defaults: Mapping,
-                    t_end: float | None = None, undefined: Mapping | None = None) -> str:
+def simulation_text(
+    model,
+    params: Mapping,
+    metrics: Mapping,
+    defaults: Mapping,
+    t_end: float | None = None,
+    undefined: Mapping | None = None,
+) -> str:
     """What ``brakelab simulate MODEL`` prints: the model and case, the inputs, the results."""
     marked = changed(params, defaults)
     head = f"{model.name}: {model.summary}"
@@ -227,17 +239,17 @@ def closed_form_rows(results: Mapping) -> list[tuple[str, str]]:
     return rows
 
 
-def closed_form_text(case: str, params: Mapping, specs: Mapping, results: Mapping,
-                     defaults: Mapping) -> str:
+def closed_form_text(
+    case: str, params: Mapping, specs: Mapping, results: Mapping, defaults: Mapping
+) -> str:
     """What ``brakelab closed-form`` prints: the case, its inputs, the results."""
     marked = [k for k in changed(params, defaults)]
-    lines = [f"closed-form: paper B's Eqs. (3)-(7), (13); case: {case}",
-             _inputs_heading(marked)]
+    lines = [f"closed-form: paper B's Eqs. (3)-(7), (13); case: {case}", _inputs_heading(marked)]
     lines += inputs_block(params, specs, marked)
     rows = closed_form_rows(results)
     if any("lifting = lowering" in a for a, _ in rows):
         tr = params.get("T_R", 0.0)
-        note = (f"lifting and lowering take the same time: T_R = {quantity(tr, 'N*m')}")
+        note = f"lifting and lowering take the same time: T_R = {quantity(tr, 'N*m')}"
         lines.append(f"results ({note}):")
     else:
         lines.append("results:")
@@ -274,24 +286,30 @@ def model_text(model, defaults: Mapping | None = None) -> str:
         lines.append("  results (unit):")
         cells = [f"{k} [{unit_text(u) or '-'}]" for k, u in model.metric_units.items()]
         for i in range(0, len(cells), 4):
-            lines.append("    " + ", ".join(cells[i:i + 4]))
+            lines.append("    " + ", ".join(cells[i : i + 4]))
     return "\n".join(lines)
 
 
 # --- brakelab study -----------------------------------------------------------------------
-def study_text(doc: Mapping, name: str, where: str, outputs: Iterable[str],
-               input_units: Mapping) -> str:
+def study_text(
+    doc: Mapping, name: str, where: str, outputs: Iterable[str], input_units: Mapping
+) -> str:
     """What ``brakelab study NAME`` prints: the case, the tolerances, each output's spread."""
     u = doc["units"]
-    s, sens, most, nom = doc["summary"], doc["sensitivity"], doc["most_influential"], \
-        doc["nominal"]
-    lines = [f"{name}: {doc['n']} samples, seed {doc['seed']}, case {doc['case']}, run {where}",
-             "inputs (nominal ± half-width, distribution; sources in the tolerance file):"]
+    s, sens, most, nom = doc["summary"], doc["sensitivity"], doc["most_influential"], doc["nominal"]
+    lines = [
+        f"{name}: {doc['n']} samples, seed {doc['seed']}, case {doc['case']}, run {where}",
+        "inputs (nominal ± half-width, distribution; sources in the tolerance file):",
+    ]
     rows = []
     for t in doc["tolerances"]:
         iu = input_units.get(t["name"])
-        rows.append((t["name"], f"{input_text(t['nominal'], iu)} ± "
-                                f"{input_text(t['half_width'], iu)} ({t['dist']})"))
+        rows.append(
+            (
+                t["name"],
+                f"{input_text(t['nominal'], iu)} ± {input_text(t['half_width'], iu)} ({t['dist']})",
+            )
+        )
     lines += aligned(rows)
     head = ("output", "nominal", "mean", "std", "5 %", "95 %")
     table = []
@@ -302,13 +320,24 @@ def study_text(doc: Mapping, name: str, where: str, outputs: Iterable[str],
             table.append((label, "no finite values", "", "", "", "", ""))
             continue
         m = most.get(k)
-        table.append((label, number(nom[k]), number(s[k]["mean"]), number(s[k]["std"]),
-                      number(s[k]["p05"]), number(s[k]["p95"]),
-                      f"{m} ({sens[k][m]:+.2f})" if m is not None else "none (no variation)"))
+        table.append(
+            (
+                label,
+                number(nom[k]),
+                number(s[k]["mean"]),
+                number(s[k]["std"]),
+                number(s[k]["p05"]),
+                number(s[k]["p95"]),
+                f"{m} ({sens[k][m]:+.2f})" if m is not None else "none (no variation)",
+            )
+        )
     w0 = max(len(head[0]), *(len(r[0]) for r in table)) if table else len(head[0])
     lines.append("results:")
-    lines.append(f"  {head[0]:<{w0}}" + "".join(f"{h:>10}" for h in head[1:])
-                 + "   most influential (rank corr.)")
+    lines.append(
+        f"  {head[0]:<{w0}}"
+        + "".join(f"{h:>10}" for h in head[1:])
+        + "   most influential (rank corr.)"
+    )
     for r in table:
         lines.append(f"  {r[0]:<{w0}}" + "".join(f"{c:>10}" for c in r[1:6]) + f"   {r[6]}")
     return "\n".join(lines)

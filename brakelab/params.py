@@ -105,9 +105,13 @@ class ParamSpec:
         try:
             v = float(value_si)
         except (OverflowError, TypeError, ValueError):
-            raise ParameterError(self.name, value_si, given_unit or self.unit,
-                                 "must be a finite number; " + self.allowed(),
-                                 where) from None
+            raise ParameterError(
+                self.name,
+                value_si,
+                given_unit or self.unit,
+                "must be a finite number; " + self.allowed(),
+                where,
+            ) from None
         ok = math.isfinite(v)
         ok = ok and (v > self.lo if self.lo_open else v >= self.lo)
         ok = ok and (v < self.hi if self.hi_open else v <= self.hi)
@@ -115,8 +119,10 @@ class ParamSpec:
         if ok and v < self.floor:
             ok = False
             u = "" if self.dimensionless else f" {self.unit}"
-            allowed += (f", and not below {self.floor:g}{u} (a smaller value would divide "
-                        "by almost zero: a zero or a wrong unit?)")
+            allowed += (
+                f", and not below {self.floor:g}{u} (a smaller value would divide "
+                "by almost zero: a zero or a wrong unit?)"
+            )
         if not ok:
             shown = given if given is not None else v
             shown = f"{shown:.12g}" if isinstance(shown, float) else shown
@@ -133,8 +139,14 @@ MAX_FILE_BYTES = 1_000_000
 MAX_DEPTH = 20
 
 
-def option_type(flag: str, kind=float, lo: float = -math.inf, hi: float = math.inf,
-                unit: str = "", lo_open: bool = False):
+def option_type(
+    flag: str,
+    kind=float,
+    lo: float = -math.inf,
+    hi: float = math.inf,
+    unit: str = "",
+    lo_open: bool = False,
+):
     """An argparse ``type=`` for a numeric option: the value and its allowed range in the
     one-line message (``argument --port: --port = 70000 is not allowed: ...``).
 
@@ -145,9 +157,12 @@ def option_type(flag: str, kind=float, lo: float = -math.inf, hi: float = math.i
 
     u = f" {unit}" if unit else ""
     what = "a whole number" if kind is int else "a number"
-    if kind is int:                      # whole numbers printed whole (not 9.22337e+18)
-        allowed = (f"must be {lo:d} {'<' if lo_open else '<='} {flag}"
-                   + (f" <= {hi:d}" if hi < math.inf else "") + u)
+    if kind is int:  # whole numbers printed whole (not 9.22337e+18)
+        allowed = (
+            f"must be {lo:d} {'<' if lo_open else '<='} {flag}"
+            + (f" <= {hi:d}" if hi < math.inf else "")
+            + u
+        )
     else:
         allowed = ParamSpec(flag, unit, lo, hi, lo_open=lo_open).allowed()
 
@@ -156,7 +171,8 @@ def option_type(flag: str, kind=float, lo: float = -math.inf, hi: float = math.i
             x = kind(text)
         except (ValueError, OverflowError):
             raise argparse.ArgumentTypeError(
-                f"{flag} = {text!r}{u} is not allowed: must be {what}; {allowed}") from None
+                f"{flag} = {text!r}{u} is not allowed: must be {what}; {allowed}"
+            ) from None
         ok = math.isfinite(x) and (x > lo if lo_open else x >= lo) and x <= hi
         if not ok:
             raise argparse.ArgumentTypeError(f"{flag} = {text}{u} is not allowed: {allowed}")
@@ -223,24 +239,34 @@ def convert(spec: ParamSpec, value, unit: str | None, where: str = ""):
         try:
             float(value)
         except OverflowError:
-            raise ParameterError(spec.name, value, unit or spec.unit,
-                                 "too large a number; " + spec.allowed(), where) from None
+            raise ParameterError(
+                spec.name, value, unit or spec.unit, "too large a number; " + spec.allowed(), where
+            ) from None
     if unit is not None and not isinstance(unit, str):
-        raise ParameterError(spec.name, value, repr(unit),
-                             f"the unit must be text such as \"{spec.unit}\"", where)
+        raise ParameterError(
+            spec.name, value, repr(unit), f'the unit must be text such as "{spec.unit}"', where
+        )
     if unit is None or unit.strip() == "":
         if not spec.dimensionless:
             raise ParameterError(
-                spec.name, value, "(no unit)",
-                f"a value in {spec.unit} needs its unit, e.g. \"{value} {spec.unit}\"",
-                where)
+                spec.name,
+                value,
+                "(no unit)",
+                f'a value in {spec.unit} needs its unit, e.g. "{value} {spec.unit}"',
+                where,
+            )
         unit = "dimensionless"
     target = spec.unit if not spec.dimensionless else "dimensionless"
     try:
         v = to_unit(value, unit, target)
     except UnitError as e:
-        raise ParameterError(spec.name, value, unit, f"{e}; expected a unit of {spec.unit}"
-                             if "expected" not in str(e) else str(e), where) from None
+        raise ParameterError(
+            spec.name,
+            value,
+            unit,
+            f"{e}; expected a unit of {spec.unit}" if "expected" not in str(e) else str(e),
+            where,
+        ) from None
     return spec.check(v, given=value, given_unit=unit, where=where)
 
 
@@ -277,7 +303,8 @@ def read_value(spec: ParamSpec, raw, where: str):
         if "value" not in raw or extra:
             raise DataFileError(
                 f"{where}: parameter {spec.name} must be a table with keys value, unit, "
-                f"source (and optionally note); got keys {sorted(raw)}")
+                f"source (and optionally note); got keys {sorted(raw)}"
+            )
         source = str(raw.get("source", ""))
         value, unit = raw["value"], raw.get("unit")
         if spec.choices:
@@ -285,15 +312,15 @@ def read_value(spec: ParamSpec, raw, where: str):
     elif isinstance(raw, str) and not spec.choices:
         value, unit = parse_quantity_string(raw)
         if isinstance(value, str):
-            raise ParameterError(spec.name, repr(raw), "", "must be a number with its unit",
-                                 where)
+            raise ParameterError(spec.name, repr(raw), "", "must be a number with its unit", where)
     else:
         value, unit = raw, None
     return convert(spec, value, unit, where), source
 
 
-def load_table(table: Mapping, specs: Mapping[str, ParamSpec], where: str,
-               required: Iterable[str] = ()) -> Params:
+def load_table(
+    table: Mapping, specs: Mapping[str, ParamSpec], where: str, required: Iterable[str] = ()
+) -> Params:
     """Check one TOML table of parameters against ``specs``."""
     if not isinstance(table, Mapping):
         raise DataFileError(f"{where}: expected a table of parameters")
@@ -303,7 +330,8 @@ def load_table(table: Mapping, specs: Mapping[str, ParamSpec], where: str,
             continue
         if key not in specs:
             raise DataFileError(
-                f"{where}: unknown parameter '{key}'; allowed: {', '.join(sorted(specs))}")
+                f"{where}: unknown parameter '{key}'; allowed: {', '.join(sorted(specs))}"
+            )
         spec = specs[key]
         v, src = read_value(spec, raw, f"{where}, key {key}")
         out.values[key] = v
@@ -335,28 +363,34 @@ def read_toml(path: str | Path, what: str = "parameter file") -> dict:
             data = f.read(MAX_FILE_BYTES + 1)
     except OSError as e:
         raise DataFileError(f"{what} {p} cannot be read: {e.strerror or e}") from None
-    except ValueError as e:            # a path with a NUL character
+    except ValueError as e:  # a path with a NUL character
         raise DataFileError(f"{what} {str(path)[:80]!r} is not a usable path ({e})") from None
     if len(data) > MAX_FILE_BYTES:
-        raise DataFileError(f"{what} {p} is larger than {MAX_FILE_BYTES // 1000} kB; "
-                            "a parameter file is a few lines of TOML")
+        raise DataFileError(
+            f"{what} {p} is larger than {MAX_FILE_BYTES // 1000} kB; "
+            "a parameter file is a few lines of TOML"
+        )
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as e:
-        raise DataFileError(f"{what} {p} is not UTF-8 text (byte {e.start}: "
-                            f"{data[e.start:e.start + 1]!r}); save it as UTF-8") from None
+        raise DataFileError(
+            f"{what} {p} is not UTF-8 text (byte {e.start}: "
+            f"{data[e.start : e.start + 1]!r}); save it as UTF-8"
+        ) from None
     if text.startswith("\ufeff"):
-        text = text[1:]               # a byte-order mark some editors write
+        text = text[1:]  # a byte-order mark some editors write
     try:
         raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         raise DataFileError(f"{what} {p} is not valid TOML: {e}") from None
     except RecursionError:
-        raise DataFileError(f"{what} {p}: arrays or tables nested too deeply "
-                            f"(at most {MAX_DEPTH} levels)") from None
+        raise DataFileError(
+            f"{what} {p}: arrays or tables nested too deeply (at most {MAX_DEPTH} levels)"
+        ) from None
     if _depth(raw) > MAX_DEPTH:
-        raise DataFileError(f"{what} {p}: arrays or tables nested too deeply "
-                            f"(at most {MAX_DEPTH} levels)")
+        raise DataFileError(
+            f"{what} {p}: arrays or tables nested too deeply (at most {MAX_DEPTH} levels)"
+        )
     return raw
 
 
@@ -370,11 +404,14 @@ def _refuse_link(p: Path, what: str) -> None:
         os.stat(p)
     except OSError as e:
         if e.errno == errno.ELOOP:
-            raise DataFileError(f"{what} {p} is a loop of symbolic links (it points back "
-                                "to itself); give the file itself") from None
+            raise DataFileError(
+                f"{what} {p} is a loop of symbolic links (it points back "
+                "to itself); give the file itself"
+            ) from None
     if p.is_symlink():
-        raise DataFileError(f"{what} {p} is a symbolic link to {os.readlink(p)}, which "
-                            "does not exist")
+        raise DataFileError(
+            f"{what} {p} is a symbolic link to {os.readlink(p)}, which does not exist"
+        )
 
 
 def _depth(x, level: int = 0) -> int:
@@ -394,30 +431,38 @@ def parameter_table(raw: Mapping, path) -> Mapping:
         return raw
     table = raw["parameters"]
     if not isinstance(table, Mapping):
-        kind = (("an array of tables" if all(isinstance(x, dict) for x in table)
-                 else "an array") if isinstance(table, list) else type(table).__name__)
-        raise DataFileError(f"{path}: 'parameters' must be one table [parameters] of "
-                            f"NAME = value lines, not {kind}")
+        kind = (
+            ("an array of tables" if all(isinstance(x, dict) for x in table) else "an array")
+            if isinstance(table, list)
+            else type(table).__name__
+        )
+        raise DataFileError(
+            f"{path}: 'parameters' must be one table [parameters] of NAME = value lines, not {kind}"
+        )
     extra = set(raw) - {"parameters", "meta"}
     if extra:
-        raise DataFileError(f"{path}: unknown section(s) {sorted(extra)}; "
-                            "put parameters under [parameters]")
+        raise DataFileError(
+            f"{path}: unknown section(s) {sorted(extra)}; put parameters under [parameters]"
+        )
     return table
 
 
-def load_params(specs: Mapping[str, ParamSpec], defaults: Params, params_file=None,
-                sets: Iterable[str] = ()) -> Params:
+def load_params(
+    specs: Mapping[str, ParamSpec], defaults: Params, params_file=None, sets: Iterable[str] = ()
+) -> Params:
     """``defaults`` changed by a parameter file (``--params``) and ``--set`` assignments,
     each value unit- and range-checked (the CLI's and the notebooks' one loader)."""
     p = defaults
     follows = {k for k, s in specs.items() if s.unit_follows}
-    later: list = []          # (name, how) of a value whose unit follows another's value
+    later: list = []  # (name, how) of a value whose unit follows another's value
     if params_file is not None:
         raw = read_toml(params_file)
         table = parameter_table(raw, params_file)
         if not set(table) - {"description", "source", "note"}:
-            raise DataFileError(f"{params_file}: no parameters found; write them as NAME = "
-                                "value lines under [parameters] (see 'brakelab models')")
+            raise DataFileError(
+                f"{params_file}: no parameters found; write them as NAME = "
+                "value lines under [parameters] (see 'brakelab models')"
+            )
         now = {k: v for k, v in table.items() if k not in follows}
         later += [(k, ("file", v)) for k, v in table.items() if k in follows]
         loaded = load_table(now, specs, str(params_file))
@@ -428,7 +473,7 @@ def load_params(specs: Mapping[str, ParamSpec], defaults: Params, params_file=No
             continue
         k, v = parse_assignment(s, specs)
         p = p.replace(**{k: v})
-    for k, (how, item) in later:       # in N/m**n at the n just read (k of F = k p**n)
+    for k, (how, item) in later:  # in N/m**n at the n just read (k of F = k p**n)
         spec = specs[k]
         own = {k: replace(spec, unit=spec.unit_for(p))}
         if how == "file":
@@ -456,20 +501,31 @@ def parse_assignment(text: str, specs: Mapping[str, ParamSpec]):
     if not eq or not name:
         raise DataFileError(f"--set expects NAME=VALUE, got '{text}'")
     if name not in specs:
-        raise DataFileError(f"--set: unknown parameter '{name}'; allowed: "
-                            f"{', '.join(sorted(specs))}")
+        raise DataFileError(
+            f"--set: unknown parameter '{name}'; allowed: {', '.join(sorted(specs))}"
+        )
     spec = specs[name]
     where = "--set"
     if spec.choices:
         return name, spec.check(value.strip(), where=where)
     v, unit = parse_quantity_string(value)
     if isinstance(v, str):
-        raise ParameterError(name, repr(value.strip()), "", "must be a number" + (
-            " (dimensionless)" if spec.dimensionless else
-            f" (with an optional unit; bare numbers are in {spec.unit})"), where)
-    if math.isinf(v) and "inf" not in value.lower():      # 1e999, a 500-digit number
-        raise ParameterError(name, value.strip(), "", "too large a number; "
-                             + spec.allowed(), where)
+        raise ParameterError(
+            name,
+            repr(value.strip()),
+            "",
+            "must be a number"
+            + (
+                " (dimensionless)"
+                if spec.dimensionless
+                else f" (with an optional unit; bare numbers are in {spec.unit})"
+            ),
+            where,
+        )
+    if math.isinf(v) and "inf" not in value.lower():  # 1e999, a 500-digit number
+        raise ParameterError(
+            name, value.strip(), "", "too large a number; " + spec.allowed(), where
+        )
     if unit is None:
         unit = "dimensionless" if spec.dimensionless else spec.unit
     return name, convert(spec, v, unit, where)

@@ -56,7 +56,7 @@ def enabled(show: bool | None = None, stream=None) -> bool:
     stream = sys.stderr if stream is None else stream
     try:
         return bool(stream.isatty())
-    except (AttributeError, ValueError):   # no isatty, or a closed stream
+    except (AttributeError, ValueError):  # no isatty, or a closed stream
         return False
 
 
@@ -95,16 +95,25 @@ class _Hidden:
 class Bar(_Hidden):
     """A tqdm bar on ``file`` (default stderr) whose clock moves every :data:`TICK` s."""
 
-    def __init__(self, total: int | None, desc: str, unit: str = "it", file=None,
-                 tick: float | None = None):
+    def __init__(
+        self, total: int | None, desc: str, unit: str = "it", file=None, tick: float | None = None
+    ):
         from tqdm import tqdm  # the plain terminal bar (never the notebook widget)
 
-        self._bar = tqdm(total=total, desc=desc, unit=unit, file=file or sys.stderr,
-                         leave=False, dynamic_ncols=True, mininterval=0.2,
-                         smoothing=0.1)
+        self._bar = tqdm(
+            total=total,
+            desc=desc,
+            unit=unit,
+            file=file or sys.stderr,
+            leave=False,
+            dynamic_ncols=True,
+            mininterval=0.2,
+            smoothing=0.1,
+        )
         self._stop = threading.Event()
-        self._ticker = threading.Thread(target=self._tick, args=(tick or TICK,),
-                                        name="brakelab-progress", daemon=True)
+        self._ticker = threading.Thread(
+            target=self._tick, args=(tick or TICK,), name="brakelab-progress", daemon=True
+        )
         self._ticker.start()
 
     def _tick(self, every: float) -> None:
@@ -144,8 +153,9 @@ class Bar(_Hidden):
             self._bar.close()
 
 
-def bar(total: int | None, desc: str, unit: str = "it", show: bool | None = None,
-        file=None) -> _Hidden:
+def bar(
+    total: int | None, desc: str, unit: str = "it", show: bool | None = None, file=None
+) -> _Hidden:
     """A progress bar of ``total`` steps (``None``: unknown), or a silent stand-in.
 
     Use it as a context manager (or call ``close()``); ``update(k)`` advances it by
@@ -156,12 +166,17 @@ def bar(total: int | None, desc: str, unit: str = "it", show: bool | None = None
     return Bar(total, desc, unit, file)
 
 
-def track(iterable: Iterable, desc: str, total: int | None = None, unit: str = "it",
-          show: bool | None = None) -> Iterator:
+def track(
+    iterable: Iterable,
+    desc: str,
+    total: int | None = None,
+    unit: str = "it",
+    show: bool | None = None,
+) -> Iterator:
     """Iterate over ``iterable`` with a bar that advances once per item (a sweep)."""
     if total is None:
         try:
-            total = len(iterable)   # type: ignore[arg-type]
+            total = len(iterable)  # type: ignore[arg-type]
         except TypeError:
             total = None
     with bar(total, desc, unit, show) as b:
@@ -211,8 +226,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     """
     configure(None)
     g = parser.add_mutually_exclusive_group()
-    g.add_argument("--progress", dest="progress", action=_Flag, nargs=0, const=True,
-                   default=None, help="show a progress bar on stderr (default: only when "
-                   "stderr is a terminal)")
-    g.add_argument("--no-progress", dest="progress", action=_Flag, nargs=0, const=False,
-                   help="never show a progress bar")
+    g.add_argument(
+        "--progress",
+        dest="progress",
+        action=_Flag,
+        nargs=0,
+        const=True,
+        default=None,
+        help="show a progress bar on stderr (default: only when stderr is a terminal)",
+    )
+    g.add_argument(
+        "--no-progress",
+        dest="progress",
+        action=_Flag,
+        nargs=0,
+        const=False,
+        help="never show a progress bar",
+    )

@@ -29,8 +29,13 @@ from brakelab.numeric.protocol import (  # noqa: F401 - the names this module al
 )
 
 #: every simulation model, in the order of their modules
-MODELS: tuple[SimulationModel, ...] = (*car.MODELS, *drum_brake.MODELS, *drum_brake_mbs.MODELS,
-                                       *disc_brake.MODELS, *disc_brake_mbs.MODELS)
+MODELS: tuple[SimulationModel, ...] = (
+    *car.MODELS,
+    *drum_brake.MODELS,
+    *drum_brake_mbs.MODELS,
+    *disc_brake.MODELS,
+    *disc_brake_mbs.MODELS,
+)
 
 
 def register(models) -> dict[str, SimulationModel]:

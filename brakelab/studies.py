@@ -90,8 +90,9 @@ class Tolerance:
         if self.dist not in ("uniform", "normal"):
             raise ParameterError(f"{self.name}.dist", self.dist, "", "uniform or normal")
         if not (self.half_width >= 0 and math.isfinite(self.half_width)):
-            raise ParameterError(f"{self.name}.half_width", self.half_width, "",
-                                 "must be a finite number >= 0")
+            raise ParameterError(
+                f"{self.name}.half_width", self.half_width, "", "must be a finite number >= 0"
+            )
 
 
 def sample(tolerances: Sequence[Tolerance], n: int, seed: int) -> np.ndarray:
@@ -157,7 +158,7 @@ class StudyResult:
 
         res = {}
         for k, y in self.outputs.items():
-            ok = np.isfinite(y)              # e.g. a braking time of a run that never stops
+            ok = np.isfinite(y)  # e.g. a braking time of a run that never stops
             ry = rankdata(y[ok])
             res[k] = {}
             for j, n in enumerate(self.names):
@@ -189,25 +190,45 @@ class StudyResult:
                 out[k] = {"n": 0}
                 continue
             q = np.quantile(v, [0.05, 0.5, 0.95])
-            out[k] = {"n": int(v.size), "mean": float(np.mean(v)),
-                      "std": float(np.std(v, ddof=1)) if v.size > 1 else 0.0,
-                      "min": float(v.min()), "p05": float(q[0]), "median": float(q[1]),
-                      "p95": float(q[2]), "max": float(v.max())}
+            out[k] = {
+                "n": int(v.size),
+                "mean": float(np.mean(v)),
+                "std": float(np.std(v, ddof=1)) if v.size > 1 else 0.0,
+                "min": float(v.min()),
+                "p05": float(q[0]),
+                "median": float(q[1]),
+                "p95": float(q[2]),
+                "max": float(v.max()),
+            }
         return out
 
     def to_dict(self) -> dict:
         """Everything as plain JSON-able data (inputs and outputs as lists)."""
-        return {"seed": self.seed, "n": int(self.inputs.shape[0]), "inputs": self.names,
-                "samples": {n: self.inputs[:, j].tolist() for j, n in enumerate(self.names)},
-                "outputs": {k: [None if not np.isfinite(x) else float(x) for x in v]
-                            for k, v in self.outputs.items()},
-                "summary": self.summary(), "sensitivity": self.sensitivity(),
-                "most_influential": self.most_influential()}
+        return {
+            "seed": self.seed,
+            "n": int(self.inputs.shape[0]),
+            "inputs": self.names,
+            "samples": {n: self.inputs[:, j].tolist() for j, n in enumerate(self.names)},
+            "outputs": {
+                k: [None if not np.isfinite(x) else float(x) for x in v]
+                for k, v in self.outputs.items()
+            },
+            "summary": self.summary(),
+            "sensitivity": self.sensitivity(),
+            "most_influential": self.most_influential(),
+        }
 
 
-def run_study(model: Callable[[dict], dict], tolerances: Sequence[Tolerance], n: int,
-              seed: int, base: Mapping | None = None, executor="local", chunk: int | None = None,
-              progress: bool | None = None) -> StudyResult:
+def run_study(
+    model: Callable[[dict], dict],
+    tolerances: Sequence[Tolerance],
+    n: int,
+    seed: int,
+    base: Mapping | None = None,
+    executor="local",
+    chunk: int | None = None,
+    progress: bool | None = None,
+) -> StudyResult:
     """Monte Carlo over ``tolerances``: ``n`` samples of ``model(params) -> {name: float}``.
 
     Parameters
@@ -239,7 +260,7 @@ def run_study(model: Callable[[dict], dict], tolerances: Sequence[Tolerance], n:
     if _is_dask_client(executor):
         workers = max(1, sum(executor.nthreads().values()))
     chunk = chunk or max(1, min(CHUNK_MAX, math.ceil(n / (4 * workers))))
-    chunks = [X[i:i + chunk] for i in range(0, n, chunk)]
+    chunks = [X[i : i + chunk] for i in range(0, n, chunk)]
 
     bar = _progress.bar(n, "tolerance study", unit="sample", show=progress)
     results: list = []
@@ -251,8 +272,9 @@ def run_study(model: Callable[[dict], dict], tolerances: Sequence[Tolerance], n:
         elif _is_dask_client(executor):
             from distributed import as_completed
 
-            futs = [executor.submit(_evaluate_chunk, model, names, base, c, pure=False)
-                    for c in chunks]
+            futs = [
+                executor.submit(_evaluate_chunk, model, names, base, c, pure=False) for c in chunks
+            ]
             index = {f.key: i for i, f in enumerate(futs)}
             parts: list = [None] * len(futs)
             for f in as_completed(futs):
@@ -265,25 +287,33 @@ def run_study(model: Callable[[dict], dict], tolerances: Sequence[Tolerance], n:
             from concurrent.futures import FIRST_COMPLETED, Executor, ProcessPoolExecutor, wait
 
             own = executor == "local"
-            counted = own and _progress.enabled(progress)   # per sample, through a queue
+            counted = own and _progress.enabled(progress)  # per sample, through a queue
             queue = multiprocessing.SimpleQueue() if counted else None
-            ex = (ProcessPoolExecutor(max_workers=workers, initializer=_count_into if counted
-                                      else None, initargs=(queue,) if counted else ())
-                  if own else executor)
+            ex = (
+                ProcessPoolExecutor(
+                    max_workers=workers,
+                    initializer=_count_into if counted else None,
+                    initargs=(queue,) if counted else (),
+                )
+                if own
+                else executor
+            )
             if not isinstance(ex, Executor):
-                raise ParameterError("executor", executor, "",
-                                     "'serial', 'local', a dask Client or an Executor")
+                raise ParameterError(
+                    "executor", executor, "", "'serial', 'local', a dask Client or an Executor"
+                )
             try:
                 futs = [ex.submit(_evaluate_chunk, model, names, base, c) for c in chunks]
                 pending = set(futs)
                 while pending:
-                    finished, pending = wait(pending, timeout=_progress.TICK / 4,
-                                             return_when=FIRST_COMPLETED)
+                    finished, pending = wait(
+                        pending, timeout=_progress.TICK / 4, return_when=FIRST_COMPLETED
+                    )
                     if counted:
                         bar.update(_drain(queue))
                     else:
                         bar.update(sum(len(f.result()) for f in finished))
-                for f in futs:                      # in order: results line up with inputs
+                for f in futs:  # in order: results line up with inputs
                     results.extend(f.result())
                 if counted:
                     bar.update(n - bar.n)
@@ -292,9 +322,9 @@ def run_study(model: Callable[[dict], dict], tolerances: Sequence[Tolerance], n:
                     ex.shutdown()
                 if queue is not None:
                     queue.close()
-    finally:                                    # also when a sample fails
+    finally:  # also when a sample fails
         bar.close()
-    if len(results) != n:   # pragma: no cover - a lost task
+    if len(results) != n:  # pragma: no cover - a lost task
         raise RuntimeError(f"study: {len(results)} results for {n} samples")
     keys = list(results[0]) if results else []
     outputs = {k: np.array([r[k] for r in results], dtype=float) for k in keys}
@@ -319,17 +349,26 @@ def classic_drum_brake(p: Mapping) -> dict:
     """
     from brakelab.numeric import closed_form as cf
 
-    torque = cf.drum_torque(p["mu"], p["N_1"], 2 * p["R_d"])   # Eq. (4)
-    return {"T_B": torque,
-            "t_B": cf.braking_time(p["J"], p["omega"], torque, p.get("T_R", 0.0),
-                                   p.get("mode", "lifting"))}
+    torque = cf.drum_torque(p["mu"], p["N_1"], 2 * p["R_d"])  # Eq. (4)
+    return {
+        "T_B": torque,
+        "t_B": cf.braking_time(
+            p["J"], p["omega"], torque, p.get("T_R", 0.0), p.get("mode", "lifting")
+        ),
+    }
 
 
 # --- the TKT-300 tolerance study ----------------------------------------------------------
 DRUM_TOLERANCES = "studies/tkt300_tolerances.toml"
 #: the outputs of :func:`tkt300_model`, with their units
-DRUM_OUTPUTS = {"Kd_max": "1", "Kd_lever1": "1", "Kd_lever2": "1", "braking_time": "s",
-                "T_B_steady": "N*m", "T_B_static": "N*m"}
+DRUM_OUTPUTS = {
+    "Kd_max": "1",
+    "Kd_lever1": "1",
+    "Kd_lever2": "1",
+    "braking_time": "s",
+    "T_B_steady": "N*m",
+    "T_B_static": "N*m",
+}
 
 
 @dataclass(frozen=True)
@@ -358,15 +397,20 @@ def load_tolerances(path: str | Path | None = None) -> ToleranceSet:
     raw = read_toml(p, "tolerance file")
     extra = set(raw) - {"meta", "tolerances"}
     if extra:
-        raise DataFileError(f"{p}: unknown section(s) {sorted(extra)}; a tolerance file has "
-                            "[meta] and [tolerances.NAME] tables")
+        raise DataFileError(
+            f"{p}: unknown section(s) {sorted(extra)}; a tolerance file has "
+            "[meta] and [tolerances.NAME] tables"
+        )
     meta = raw.get("meta", {})
     if not isinstance(meta, dict):
-        raise DataFileError(f"{p}: 'meta' must be a table [meta] (model, case, description), "
-                            f"not {type(meta).__name__}")
+        raise DataFileError(
+            f"{p}: 'meta' must be a table [meta] (model, case, description), "
+            f"not {type(meta).__name__}"
+        )
     if meta.get("model", "drum-brake") != "drum-brake":
-        raise DataFileError(f"{p}: [meta] model = {meta.get('model')!r}: only 'drum-brake' "
-                            "has a tolerance study")
+        raise DataFileError(
+            f"{p}: [meta] model = {meta.get('model')!r}: only 'drum-brake' has a tolerance study"
+        )
     case = meta.get("case", "table3")
     if not isinstance(case, str) or case not in D.case_names():
         raise ParameterError("case", case, "", "one of " + ", ".join(D.case_names()), str(p))
@@ -377,15 +421,21 @@ def load_tolerances(path: str | Path | None = None) -> ToleranceSet:
     for name, t in tabs.items():
         where = f"{p.name} [tolerances.{name}]"
         if not isinstance(t, dict):
-            raise DataFileError(f"{where}: must be a table with nominal, half_width, source "
-                                f"(optional dist, lo, hi), not {type(t).__name__} {t!r}"[:300])
+            raise DataFileError(
+                f"{where}: must be a table with nominal, half_width, source "
+                f"(optional dist, lo, hi), not {type(t).__name__} {t!r}"[:300]
+            )
         if name not in D.SPECS or D.SPECS[name].choices:
-            raise DataFileError(f"{where}: '{name}' is not a numeric parameter of the "
-                                "drum-brake model (see 'brakelab models')")
+            raise DataFileError(
+                f"{where}: '{name}' is not a numeric parameter of the "
+                "drum-brake model (see 'brakelab models')"
+            )
         extra = set(t) - {"nominal", "half_width", "dist", "lo", "hi", "source"}
         if extra or "nominal" not in t or "half_width" not in t:
-            raise DataFileError(f"{where}: needs nominal, half_width, source (optional dist, "
-                                f"lo, hi); got {sorted(t)}")
+            raise DataFileError(
+                f"{where}: needs nominal, half_width, source (optional dist, "
+                f"lo, hi); got {sorted(t)}"
+            )
         if not str(t.get("source", "")).strip():
             raise DataFileError(f"{where}: every tolerance needs its source or assumption")
         spec = D.SPECS[name]
@@ -398,18 +448,22 @@ def load_tolerances(path: str | Path | None = None) -> ToleranceSet:
             hw = read_value(hw_spec, hw_raw, f"{where}, half_width")[0]
         bounds = {}
         for b, default in (("lo", spec.lo), ("hi", spec.hi)):
-            bounds[b] = (read_value(spec, t[b], f"{where}, {b}")[0] if b in t else default)
+            bounds[b] = read_value(spec, t[b], f"{where}, {b}")[0] if b in t else default
         if not bounds["lo"] <= nominal <= bounds["hi"]:
-            raise ParameterError(f"{name}.lo/hi", f"[{bounds['lo']:g}, {bounds['hi']:g}]",
-                                 spec.unit, f"lo <= nominal = {nominal:g} <= hi", where)
+            raise ParameterError(
+                f"{name}.lo/hi",
+                f"[{bounds['lo']:g}, {bounds['hi']:g}]",
+                spec.unit,
+                f"lo <= nominal = {nominal:g} <= hi",
+                where,
+            )
         dist = t.get("dist", "uniform")
         if dist not in ("uniform", "normal"):
-            raise ParameterError(f"{name}.dist", repr(dist)[:60], "", "uniform or normal",
-                                 where)
-        tols.append(Tolerance(name, nominal, hw, dist, bounds["lo"],
-                              bounds["hi"], str(t["source"])))
-    return ToleranceSet("drum-brake", case, tuple(tols), str(meta.get("description", "")),
-                        str(p))
+            raise ParameterError(f"{name}.dist", repr(dist)[:60], "", "uniform or normal", where)
+        tols.append(
+            Tolerance(name, nominal, hw, dist, bounds["lo"], bounds["hi"], str(t["source"]))
+        )
+    return ToleranceSet("drum-brake", case, tuple(tols), str(meta.get("description", "")), str(p))
 
 
 def tkt300_model(p: Mapping) -> dict:
@@ -435,10 +489,14 @@ def tkt300_model(p: Mapping) -> dict:
         changes["T_set"] = c["T_set"] * changes["mu"] / p.get("mu_set", c["mu"])
     m = D.simulate(c.replace(**changes)).metrics
     tb = m["braking_time"]
-    return {"Kd_max": float(m["Kd_max"]), "Kd_lever1": float(m["Kd"]["lever1"]),
-            "Kd_lever2": float(m["Kd"]["lever2"]),
-            "braking_time": float("nan") if tb is None else float(tb),
-            "T_B_steady": float(m["T_B_steady"]), "T_B_static": float(m["T_B_static"])}
+    return {
+        "Kd_max": float(m["Kd_max"]),
+        "Kd_lever1": float(m["Kd"]["lever1"]),
+        "Kd_lever2": float(m["Kd"]["lever2"]),
+        "braking_time": float("nan") if tb is None else float(tb),
+        "T_B_steady": float(m["T_B_steady"]),
+        "T_B_static": float(m["T_B_static"]),
+    }
 
 
 def _warm_tkt300():
@@ -450,9 +508,15 @@ def _warm_tkt300():
     return True
 
 
-def drum_tolerance_study(n: int = 200, seed: int = 1, executor="local",
-                         tolerances: str | Path | None = None, chunk: int | None = None,
-                         progress: bool | None = None, estimate=None):
+def drum_tolerance_study(
+    n: int = 200,
+    seed: int = 1,
+    executor="local",
+    tolerances: str | Path | None = None,
+    chunk: int | None = None,
+    progress: bool | None = None,
+    estimate=None,
+):
     """Monte Carlo of the TKT-300 over the tolerances of ``tolerances`` (file).
 
     ``executor``: ``"serial"``, ``"local"`` (process pool on the local cores) or a
@@ -462,21 +526,34 @@ def drum_tolerance_study(n: int = 200, seed: int = 1, executor="local",
     nominal sample's time x n / workers) before the samples run; it may raise.
     """
     ts = load_tolerances(tolerances)
-    _warm_tkt300()          # forked pool workers inherit the generated functions
+    _warm_tkt300()  # forked pool workers inherit the generated functions
     if _is_dask_client(executor):
         executor.run(_warm_tkt300)
     base = {"case": ts.case}
     mu_t = [t for t in ts.tolerances if t.name == "mu"]
     if mu_t:
-        base["mu_set"] = mu_t[0].nominal     # the spring is set for the nominal mu
+        base["mu_set"] = mu_t[0].nominal  # the spring is set for the nominal mu
     t0 = time.perf_counter()
     nominal = tkt300_model({**base, **{t.name: t.nominal for t in ts.tolerances}})
     if estimate is not None:
-        workers = (max(1, sum(executor.nthreads().values())) if _is_dask_client(executor)
-                   else 1 if executor == "serial" else os.cpu_count() or 1)
+        workers = (
+            max(1, sum(executor.nthreads().values()))
+            if _is_dask_client(executor)
+            else 1
+            if executor == "serial"
+            else os.cpu_count() or 1
+        )
         estimate(n * (time.perf_counter() - t0) / workers, workers)
-    r = run_study(tkt300_model, ts.tolerances, n, seed, base=base, executor=executor,
-                  chunk=chunk, progress=progress)
+    r = run_study(
+        tkt300_model,
+        ts.tolerances,
+        n,
+        seed,
+        base=base,
+        executor=executor,
+        chunk=chunk,
+        progress=progress,
+    )
     return r, ts, nominal
 
 
@@ -486,8 +563,9 @@ def plot_study(result: StudyResult, outputs=("Kd_max", "braking_time"), units=No
 
     units = units or DRUM_OUTPUTS
     sens = result.sensitivity()
-    fig, axs = plt.subplots(1, len(outputs) + 1, figsize=(4.2 * (len(outputs) + 1), 3.4),
-                            layout="constrained")
+    fig, axs = plt.subplots(
+        1, len(outputs) + 1, figsize=(4.2 * (len(outputs) + 1), 3.4), layout="constrained"
+    )
     for ax, k in zip(axs, outputs, strict=False):
         v = result.outputs[k]
         v = v[np.isfinite(v)]
@@ -512,33 +590,63 @@ def plot_study(result: StudyResult, outputs=("Kd_max", "braking_time"), units=No
 
 
 # --- command line: brakelab study drum-tolerance ----------------------------------------------
-STUDIES = {"drum-tolerance": "TKT-300 drum brake: Monte Carlo over gap, mu, run-out, ovality "
-                             "and spring rise time (data/studies/tkt300_tolerances.toml)"}
+STUDIES = {
+    "drum-tolerance": "TKT-300 drum brake: Monte Carlo over gap, mu, run-out, ovality "
+    "and spring rise time (data/studies/tkt300_tolerances.toml)"
+}
 
 
 def add_parser(sub) -> None:
     """Add the ``study`` subcommand to the ``brakelab`` parser's subparsers ``sub``."""
 
-    s = sub.add_parser("study", help="a tolerance study (Monte Carlo), serial, on the local "
-                       "cores or on a Dask cluster; the same result for the same seed")
-    s.add_argument("name", choices=sorted(STUDIES), help="; ".join(
-        f"{k}: {v}" for k, v in STUDIES.items()))
-    s.add_argument("--n", type=option_type("--n", int, N_MIN, N_MAX), default=200,
-                   help=f"number of samples, {N_MIN}..{N_MAX} (default 200), and at most "
-                   f"~{STUDY_MAX_SECONDS / 3600:g} h of work: the study times the nominal "
-                   "sample first and refuses an estimate (its time x n / workers) beyond "
-                   "that, so the largest n allowed depends on the machine and its load")
-    s.add_argument("--seed", type=option_type("--seed", int, 0, 2**63 - 1), default=1,
-                   help="random seed >= 0 (default 1)")
-    s.add_argument("--executor", choices=("serial", "local"), default="local",
-                   help="serial, or a process pool on the local cores (default)")
-    s.add_argument("--scheduler", metavar="ADDRESS", default=None,
-                   help="run on the Dask cluster of this scheduler (e.g. tcp://10.0.0.5:8786)")
-    s.add_argument("--tolerances", metavar="FILE", default=None,
-                   help="tolerance file (default data/studies/tkt300_tolerances.toml)")
+    s = sub.add_parser(
+        "study",
+        help="a tolerance study (Monte Carlo), serial, on the local "
+        "cores or on a Dask cluster; the same result for the same seed",
+    )
+    s.add_argument(
+        "name", choices=sorted(STUDIES), help="; ".join(f"{k}: {v}" for k, v in STUDIES.items())
+    )
+    s.add_argument(
+        "--n",
+        type=option_type("--n", int, N_MIN, N_MAX),
+        default=200,
+        help=f"number of samples, {N_MIN}..{N_MAX} (default 200), and at most "
+        f"~{STUDY_MAX_SECONDS / 3600:g} h of work: the study times the nominal "
+        "sample first and refuses an estimate (its time x n / workers) beyond "
+        "that, so the largest n allowed depends on the machine and its load",
+    )
+    s.add_argument(
+        "--seed",
+        type=option_type("--seed", int, 0, 2**63 - 1),
+        default=1,
+        help="random seed >= 0 (default 1)",
+    )
+    s.add_argument(
+        "--executor",
+        choices=("serial", "local"),
+        default="local",
+        help="serial, or a process pool on the local cores (default)",
+    )
+    s.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        default=None,
+        help="run on the Dask cluster of this scheduler (e.g. tcp://10.0.0.5:8786)",
+    )
+    s.add_argument(
+        "--tolerances",
+        metavar="FILE",
+        default=None,
+        help="tolerance file (default data/studies/tkt300_tolerances.toml)",
+    )
     s.add_argument("--json", action="store_true", help="print the result as JSON")
-    s.add_argument("--out", metavar="DIR", default=None,
-                   help="write study.json, samples.csv and study.png/.svg there")
+    s.add_argument(
+        "--out",
+        metavar="DIR",
+        default=None,
+        help="write study.json, samples.csv and study.png/.svg there",
+    )
 
     add_arguments(s)
     s.set_defaults(func=cmd_study)
@@ -559,15 +667,21 @@ def _connect(address: str):
     that never answers, one that closes at once are refused without the client, which
     would wait for an answer without a bound or read a web page's first bytes as a frame
     length)."""
+
     def refuse(why: str):
-        return ParameterError("--scheduler", address, "", "a reachable Dask scheduler "
-                              f"address such as tcp://127.0.0.1:8786 ({why})")
+        return ParameterError(
+            "--scheduler",
+            address,
+            "",
+            f"a reachable Dask scheduler address such as tcp://127.0.0.1:8786 ({why})",
+        )
 
     try:
         from distributed import Client
     except ImportError:
-        raise ParameterError("--scheduler", address, "", "needs dask[distributed] "
-                             "(pip install 'brakelab[cluster]')") from None
+        raise ParameterError(
+            "--scheduler", address, "", "needs dask[distributed] (pip install 'brakelab[cluster]')"
+        ) from None
     why = probe_scheduler(address)
     if why is not None:
         raise refuse(why)
@@ -640,17 +754,20 @@ def probe_scheduler(address: str, seconds: float = PROBE_SECONDS) -> str | None:
         with socket.create_connection((host, port), timeout=left()) as sock:
             (size,) = struct.unpack("<Q", read(sock, 8))
             if not 0 < size <= HANDSHAKE_MAX_BYTES:
-                return (f"the server at {host}:{port} answered, but not with a Dask "
-                        "handshake: not a Dask scheduler")
+                return (
+                    f"the server at {host}:{port} answered, but not with a Dask "
+                    "handshake: not a Dask scheduler"
+                )
             body = read(sock, size)
     except TimeoutError:
-        return (f"no answer from {host}:{port} within {seconds:g} s: a Dask scheduler "
-                "greets at once")
+        return f"no answer from {host}:{port} within {seconds:g} s: a Dask scheduler greets at once"
     except ConnectionRefusedError:
         return f"nothing listens at {host}:{port} (connection refused)"
     except (_Closed, ConnectionError):
-        return (f"the server at {host}:{port} closed the connection without a Dask "
-                "handshake: not a Dask scheduler")
+        return (
+            f"the server at {host}:{port} closed the connection without a Dask "
+            "handshake: not a Dask scheduler"
+        )
     except (OSError, UnicodeError, ValueError) as e:
         return " ".join(str(e).split())[:160] or type(e).__name__
     try:
@@ -662,8 +779,10 @@ def probe_scheduler(address: str, seconds: float = PROBE_SECONDS) -> str | None:
     except Exception:  # noqa: BLE001 - bytes that are not Dask frames
         info = None
     if not (isinstance(info, dict) and "pickle-protocol" in info):
-        return (f"the server at {host}:{port} answered, but not with a Dask handshake: "
-                "not a Dask scheduler")
+        return (
+            f"the server at {host}:{port} answered, but not with a Dask handshake: "
+            "not a Dask scheduler"
+        )
     return None
 
 
@@ -676,34 +795,66 @@ def cmd_study(a) -> int:
 
     def estimate(seconds, workers):
         if seconds > STUDY_MAX_SECONDS:
-            raise ParameterError("--n", a.n, "", f"at most ~{STUDY_MAX_SECONDS / 3600:.3g} h of "
-                                 f"work: {a.n} samples would take ~{seconds / 3600:.2g} h on "
-                                 f"{workers} worker(s); use fewer samples or a cluster")
+            raise ParameterError(
+                "--n",
+                a.n,
+                "",
+                f"at most ~{STUDY_MAX_SECONDS / 3600:.3g} h of "
+                f"work: {a.n} samples would take ~{seconds / 3600:.2g} h on "
+                f"{workers} worker(s); use fewer samples or a cluster",
+            )
         if seconds > STUDY_WARN_SECONDS:
-            print(f"brakelab: study: {a.n} samples will take about {seconds / 60:.2g} min on "
-                  f"{workers} worker(s)", file=sys.stderr, flush=True)
+            print(
+                f"brakelab: study: {a.n} samples will take about {seconds / 60:.2g} min on "
+                f"{workers} worker(s)",
+                file=sys.stderr,
+                flush=True,
+            )
 
     client = _connect(a.scheduler) if a.scheduler else None
     try:
-        r, ts, nominal = drum_tolerance_study(a.n, a.seed, client or a.executor, a.tolerances,
-                                              progress=a.progress, estimate=estimate)
+        r, ts, nominal = drum_tolerance_study(
+            a.n, a.seed, client or a.executor, a.tolerances, progress=a.progress, estimate=estimate
+        )
         where = f"dask {a.scheduler}" if client else a.executor
     finally:
         if client is not None:
             client.close()
-    doc = {"study": a.name, "case": ts.case, "executor": where,
-           "tolerances": [{"name": t.name, "nominal": t.nominal, "half_width": t.half_width,
-                           "dist": t.dist, "lo": t.lo, "hi": t.hi, "source": t.source}
-                          for t in ts.tolerances],
-           "units": {**DRUM_OUTPUTS, **_input_units(ts)}, "nominal": nominal, **r.to_dict()}
+    doc = {
+        "study": a.name,
+        "case": ts.case,
+        "executor": where,
+        "tolerances": [
+            {
+                "name": t.name,
+                "nominal": t.nominal,
+                "half_width": t.half_width,
+                "dist": t.dist,
+                "lo": t.lo,
+                "hi": t.hi,
+                "source": t.source,
+            }
+            for t in ts.tolerances
+        ],
+        "units": {**DRUM_OUTPUTS, **_input_units(ts)},
+        "nominal": nominal,
+        **r.to_dict(),
+    }
     if a.out:
         _write_outputs(Path(a.out), doc, r, where)
     if a.json:
         print(_json({k: v for k, v in doc.items() if k not in ("samples", "outputs")}))
         return 0
 
-    print(study_text(doc, a.name, where, ("Kd_max", "braking_time", "T_B_steady",
-                                          "T_B_static"), _input_units(ts)))
+    print(
+        study_text(
+            doc,
+            a.name,
+            where,
+            ("Kd_max", "braking_time", "T_B_steady", "T_B_static"),
+            _input_units(ts),
+        )
+    )
     if a.out:
         print(f"wrote {Path(a.out) / 'study.json'}, samples.csv, study.png/.svg")
     sys.stdout.flush()
@@ -715,8 +866,12 @@ def _input_units(ts: ToleranceSet) -> dict:
     """The SI unit of each uncertain input of ``ts`` (the drum model's specifications)."""
     from brakelab.numeric import drum_brake as D
 
-    return {t.name: ("1" if D.SPECS[t.name].dimensionless else D.SPECS[t.name].unit)
-            for t in ts.tolerances}
+    return {
+        t.name: ("1" if D.SPECS[t.name].dimensionless else D.SPECS[t.name].unit)
+        for t in ts.tolerances
+    }
+
+
 def _most(sens: dict, most: dict, k: str) -> str:
     """``"input (+0.83)"``, or ``"none (no variation)"`` when nothing correlates."""
     m = most.get(k)
@@ -733,7 +888,6 @@ def _write_outputs(out: Path, doc: dict, r, where: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as e:
@@ -744,7 +898,7 @@ def _write_outputs(out: Path, doc: dict, r, where: str) -> None:
     buf = io.StringIO()
     np.savetxt(buf, rows, delimiter=",", header=",".join(cols), comments="", fmt="%.17g")
     atomic_write_text(out / "samples.csv", buf.getvalue())
-    plt.rcParams["svg.hashsalt"] = "brakelab"          # stable SVG ids
+    plt.rcParams["svg.hashsalt"] = "brakelab"  # stable SVG ids
     fig = plot_study(r)
     try:
         for ext, kw in (("png", {"dpi": 110}), ("svg", {"metadata": {"Date": None}})):
@@ -759,24 +913,35 @@ def _write_outputs(out: Path, doc: dict, r, where: str) -> None:
 def summary_table(doc: dict, where: str) -> str:
     """The study's result as a Markdown table (also plain-text readable)."""
     s, sens, most, nom = doc["summary"], doc["sensitivity"], doc["most_influential"], doc["nominal"]
-    L = [f"{doc['n']} samples, seed {doc['seed']}, case {doc['case']}, run {where}.", "",
-         "| output | nominal | mean | std | 5 % | 95 % | most influential (rank corr.) |",
-         "|---|---|---|---|---|---|---|"]
+    L = [
+        f"{doc['n']} samples, seed {doc['seed']}, case {doc['case']}, run {where}.",
+        "",
+        "| output | nominal | mean | std | 5 % | 95 % | most influential (rank corr.) |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for k, u in DRUM_OUTPUTS.items():
         if s[k].get("n", 0) == 0:
             continue
         unit = "" if u in ("", "1") else f" [{u}]"
-        L.append(f"| {k}{unit} | {nom[k]:.4g} | {s[k]['mean']:.4g} | {s[k]['std']:.3g} | "
-                 f"{s[k]['p05']:.4g} | {s[k]['p95']:.4g} | {_most(sens, most, k)} |")
-    L += ["", "Rank correlation of each output with each input:", "",
-          "| output | " + " | ".join(doc["inputs"]) + " |",
-          "|---|" + "---|" * len(doc["inputs"])]
+        L.append(
+            f"| {k}{unit} | {nom[k]:.4g} | {s[k]['mean']:.4g} | {s[k]['std']:.3g} | "
+            f"{s[k]['p05']:.4g} | {s[k]['p95']:.4g} | {_most(sens, most, k)} |"
+        )
+    L += [
+        "",
+        "Rank correlation of each output with each input:",
+        "",
+        "| output | " + " | ".join(doc["inputs"]) + " |",
+        "|---|" + "---|" * len(doc["inputs"]),
+    ]
     for k in DRUM_OUTPUTS:
         L.append(f"| {k} | " + " | ".join(f"{sens[k][n]:+.2f}" for n in doc["inputs"]) + " |")
     L += ["", "Tolerances:", ""]
     for t in doc["tolerances"]:
-        L.append(f"- `{t['name']}`: {t['nominal']:.4g} +- {t['half_width']:.3g} (SI, "
-                 f"{t['dist']}); {t['source']}")
+        L.append(
+            f"- `{t['name']}`: {t['nominal']:.4g} +- {t['half_width']:.3g} (SI, "
+            f"{t['dist']}); {t['source']}"
+        )
     return "\n".join(L) + "\n"
 
 

@@ -63,17 +63,29 @@ def targets() -> dict[str, Target]:
                 raise DataFileError(f"targets.toml: ID {tid} appears twice")
             score = t.get("score", "value")
             if score not in SCORES:
-                raise DataFileError(f"targets.toml entry {tid}: unknown score {score!r}; "
-                                    f"allowed: {', '.join(SCORES)}")
-            out[tid] = Target(tid, t["quantity"], t.get("paper", kind), t.get("unit", ""),
-                              kind, t.get("tolerance"), t["source"], score,
-                              t.get("override"), t.get("same_evidence"))
+                raise DataFileError(
+                    f"targets.toml entry {tid}: unknown score {score!r}; "
+                    f"allowed: {', '.join(SCORES)}"
+                )
+            out[tid] = Target(
+                tid,
+                t["quantity"],
+                t.get("paper", kind),
+                t.get("unit", ""),
+                kind,
+                t.get("tolerance"),
+                t["source"],
+                score,
+                t.get("override"),
+                t.get("same_evidence"),
+            )
         except KeyError as e:
             raise DataFileError(f"targets.toml entry {i}: missing key {e}") from None
     for tid, t in out.items():
         if t.same_evidence is not None and t.same_evidence not in out:
-            raise DataFileError(f"targets.toml entry {tid}: same_evidence "
-                                f"{t.same_evidence!r} is no target ID")
+            raise DataFileError(
+                f"targets.toml entry {tid}: same_evidence {t.same_evidence!r} is no target ID"
+            )
     return out
 
 

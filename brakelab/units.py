@@ -47,8 +47,7 @@ def registry() -> pint.UnitRegistry:
     d = cache_dir()
     if d is not None:
         try:
-            ureg = _Registry(autoconvert_offset_to_baseunit=True,
-                             healing_cache=d / "pint")
+            ureg = _Registry(autoconvert_offset_to_baseunit=True, healing_cache=d / "pint")
             if _works(ureg):
                 return _formatted(ureg)
         except Exception:  # noqa: BLE001 - a cache folder that cannot be used: parse
@@ -79,8 +78,7 @@ class _Registry(pint.UnitRegistry):
     def __init__(self, *args, healing_cache=None, **kwargs):
         super().__init__(*args, **kwargs)
         if healing_cache is not None:
-            dc = _healing(pint.delegates.build_disk_cache_class(self.non_int_type))(
-                healing_cache)
+            dc = _healing(pint.delegates.build_disk_cache_class(self.non_int_type))(healing_cache)
             self._diskcache = dc
             self._def_parser._diskcache = dc
 
@@ -99,8 +97,13 @@ def _healing(base):
                     env = pickle.load(f)
             except Exception:  # noqa: BLE001 - unreadable: parse again
                 return None
-            if (isinstance(env, tuple) and len(env) == 3 and env[0] == PINT_FORMAT
-                    and env[1] == cache_path.stem and env[2]):
+            if (
+                isinstance(env, tuple)
+                and len(env) == 3
+                and env[0] == PINT_FORMAT
+                and env[1] == cache_path.stem
+                and env[2]
+            ):
                 return env[2]
             return None
 
@@ -110,15 +113,25 @@ def _healing(base):
 
             cache_path = cache_path or self.cache_path_for(header)
             try:
-                atomic_write_bytes(cache_path, pickle.dumps(
-                    (PINT_FORMAT, cache_path.stem, converted_object),
-                    protocol=pickle.HIGHEST_PROTOCOL))
-            except (OSError, OutputPathError, pickle.PicklingError, TypeError,
-                    AttributeError, RecursionError):
-                pass          # a cache that cannot be written only costs time
+                atomic_write_bytes(
+                    cache_path,
+                    pickle.dumps(
+                        (PINT_FORMAT, cache_path.stem, converted_object),
+                        protocol=pickle.HIGHEST_PROTOCOL,
+                    ),
+                )
+            except (
+                OSError,
+                OutputPathError,
+                pickle.PicklingError,
+                TypeError,
+                AttributeError,
+                RecursionError,
+            ):
+                pass  # a cache that cannot be written only costs time
             return cache_path
 
-    Healing._store_header = False     # pint's .json headers: nothing reads them
+    Healing._store_header = False  # pint's .json headers: nothing reads them
     return Healing
 
 
@@ -149,8 +162,7 @@ def _parse(unit: str):
     if s in ("", "1", "-", "dimensionless"):
         return registry().Quantity(1.0, "dimensionless")
     if len(s) > MAX_UNIT_CHARS:
-        raise UnitError(f"a unit of {len(s)} characters cannot be read "
-                        f"(at most {MAX_UNIT_CHARS})")
+        raise UnitError(f"a unit of {len(s)} characters cannot be read (at most {MAX_UNIT_CHARS})")
     bad = _FORBIDDEN.search(s)
     if bad:
         raise UnitError(f"unit '{s}': the character {bad.group()!r} has no place in a unit")
@@ -160,7 +172,7 @@ def _parse(unit: str):
         q = registry().parse_expression(s)
     except pint.errors.UndefinedUnitError as e:
         raise UnitError(f"unknown unit '{s}' ({' '.join(str(e).split())})") from None
-    except Exception:     # pint's parser raises TokenError, ZeroDivisionError, SyntaxError...
+    except Exception:  # pint's parser raises TokenError, ZeroDivisionError, SyntaxError...
         raise UnitError(f"unit '{s}' cannot be read (check brackets and operators)") from None
     if not isinstance(q, pint.Quantity):
         q = registry().Quantity(q, "dimensionless")
@@ -193,16 +205,19 @@ def _same_kind(q, t, shown: str, target: str) -> None:
     wanted = set(t.to_root_units().units._units)
     for root, what in _OTHER_KIND.items():
         if root in given and root not in wanted:
-            raise UnitError(f"unit '{shown}' measures {what}, not a mechanical quantity "
-                            f"(expected {target})")
+            raise UnitError(
+                f"unit '{shown}' measures {what}, not a mechanical quantity (expected {target})"
+            )
     for name in q.units._units:
         bases = {b for _, b, _ in registry().parse_unit_name(name)}
         if bases & set(_LOG):
-            raise UnitError(f"unit '{shown}' is a logarithmic ratio, not a factor "
-                            f"(expected {target})")
+            raise UnitError(
+                f"unit '{shown}' is a logarithmic ratio, not a factor (expected {target})"
+            )
         if bases & {"gray", "sievert", "rem"}:
-            raise UnitError(f"unit '{shown}' is a radiation dose, not a mechanical "
-                            f"quantity (expected {target})")
+            raise UnitError(
+                f"unit '{shown}' is a radiation dose, not a mechanical quantity (expected {target})"
+            )
 
 
 def check_kind(unit: str, target: str) -> None:
@@ -219,7 +234,7 @@ def _unnamed_angle(value, q, t, shown: str, target: str) -> None:
     try:
         f = registry().Quantity(1.0, q.units).to(t.units).magnitude
     except pint.errors.DimensionalityError:
-        return                     # refused below with the dimension
+        return  # refused below with the dimension
     if math.isclose(f, 1.0, rel_tol=1e-12):
         return
     if q.dimensionality == registry().Quantity(1.0, "1/s").dimensionality:
@@ -227,15 +242,21 @@ def _unnamed_angle(value, q, t, shown: str, target: str) -> None:
         per = shown.split("/", 1)[-1].strip() if "/" in shown else shown
         eg = f" = {rpm:.4g} {target}" if rpm is not None and math.isfinite(rpm) else ""
         if not math.isclose(f, 1 / 60, rel_tol=1e-12):
-            raise UnitError(f"unit '{shown}' names no angle: revolutions or radians per "
-                            f"{per}? write '{value:g} rad/{per}' or '{value:g} turn/{per}' "
-                            f"(expected {target})")
-        raise UnitError(f"unit '{shown}' names no angle: in DIN and GOST drawings "
-                        "min⁻¹ means revolutions per minute, a plain reading radians per "
-                        f"minute; write '{value:g} rpm' for revolutions per minute{eg}, or "
-                        f"'{value:g} rad/{per}' (expected {target})")
-    raise UnitError(f"unit '{shown}' names no angle and is not 1 in {target}: write the "
-                    f"angle's unit (rad, deg, turn) (expected {target})")
+            raise UnitError(
+                f"unit '{shown}' names no angle: revolutions or radians per "
+                f"{per}? write '{value:g} rad/{per}' or '{value:g} turn/{per}' "
+                f"(expected {target})"
+            )
+        raise UnitError(
+            f"unit '{shown}' names no angle: in DIN and GOST drawings "
+            "min⁻¹ means revolutions per minute, a plain reading radians per "
+            f"minute; write '{value:g} rpm' for revolutions per minute{eg}, or "
+            f"'{value:g} rad/{per}' (expected {target})"
+        )
+    raise UnitError(
+        f"unit '{shown}' names no angle and is not 1 in {target}: write the "
+        f"angle's unit (rad, deg, turn) (expected {target})"
+    )
 
 
 def to_unit(value: float, unit: str | None, target: str) -> float:
@@ -258,15 +279,20 @@ def to_unit(value: float, unit: str | None, target: str) -> float:
     a_t = _angles(t)
     factor = 1.0
     a_g = _angles(q)
-    named = a_g != 0 or _hertz(q) != 0      # the unit names an angle (rad, deg, Hz, rpm)
+    named = a_g != 0 or _hertz(q) != 0  # the unit names an angle (rad, deg, Hz, rpm)
     if a_t != 0:
         hz = _hertz(q)
         a_g += hz
-        factor = (2 * math.pi) ** hz         # a hertz is one cycle (2 pi rad) per second
+        factor = (2 * math.pi) ** hz  # a hertz is one cycle (2 pi rad) per second
     if a_g != a_t and (a_g != 0 or (named and a_t != 0)):
         shown = unit.strip()
-        what = ("is an angle" if a_g > 0 else "holds an inverse angle" if a_g < 0
-                else "mixes angle units")
+        what = (
+            "is an angle"
+            if a_g > 0
+            else "holds an inverse angle"
+            if a_g < 0
+            else "mixes angle units"
+        )
         has = "this quantity has none" if a_t == 0 else f"this quantity has rad**{a_t}"
         raise UnitError(f"unit '{shown}' {what}; {has} (expected {target})")
     if a_t != 0 and not named:

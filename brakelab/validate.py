@@ -49,8 +49,9 @@ def integer(p, name: str, unit: str = "") -> None:
 def at_most(p, small: str, big: str, unit: str, what: str) -> None:
     """``p[small] <= p[big]`` (when both are present); ``what`` says why."""
     if small in p and big in p and p[small] > p[big]:
-        raise ParameterError(small, f"{p[small]:g}", unit,
-                             f"must be <= {big} = {p[big]:g} {unit} ({what})")
+        raise ParameterError(
+            small, f"{p[small]:g}", unit, f"must be <= {big} = {p[big]:g} {unit} ({what})"
+        )
 
 
 def radii(p) -> None:
@@ -59,9 +60,12 @@ def radii(p) -> None:
         n = given(p, ("R_i", "R_o"))
         other = "R_o" if n == "R_i" else "R_i"
         rel = "<" if n == "R_i" else ">"
-        raise ParameterError(n, f"{p[n]:g}", "m",
-                             f"must be {rel} {other} = {p[other]:g} m (inner radius below "
-                             "the outer)")
+        raise ParameterError(
+            n,
+            f"{p[n]:g}",
+            "m",
+            f"must be {rel} {other} = {p[other]:g} m (inner radius below the outer)",
+        )
 
 
 def rotor_inertia(p) -> None:
@@ -79,7 +83,10 @@ def check(model: str, p: Mapping, physics: Callable[[Mapping], None] | None) -> 
         physics(p)
     except BrakelabError:
         raise
-    except (ArithmeticError, ValueError) as e:       # a geometry without a static state
-        raise ParameterError("parameters", "(as given)", "",
-                             f"no static state of the {model} exists for them "
-                             f"({type(e).__name__}: {e})") from None
+    except (ArithmeticError, ValueError) as e:  # a geometry without a static state
+        raise ParameterError(
+            "parameters",
+            "(as given)",
+            "",
+            f"no static state of the {model} exists for them ({type(e).__name__}: {e})",
+        ) from None

@@ -43,10 +43,13 @@ FULL_FIXTURES = frozenset({"reproduction", "book"})
 
 
 def pytest_addoption(parser):
-    parser.addoption("--full", action="store_true",
-                     help="the whole suite (the README's test command): also the notebooks "
-                          "under nbval, the book, the whole reproduction, the browser tests "
-                          "and the tests marked full")
+    parser.addoption(
+        "--full",
+        action="store_true",
+        help="the whole suite (the README's test command): also the notebooks "
+        "under nbval, the book, the whole reproduction, the browser tests "
+        "and the tests marked full",
+    )
 
 
 def pytest_configure(config):
@@ -57,17 +60,22 @@ def pytest_configure(config):
     os.environ.setdefault("JUPYTER_DATA_DIR", str(config.rootpath / ".cache" / "jupyter-data"))
     if config.getoption("--full"):
         if not config.pluginmanager.hasplugin("nbval"):
-            raise pytest.UsageError("--full runs the notebooks under nbval, which is not "
-                                    "installed: pip install -e '.[test]'")
+            raise pytest.UsageError(
+                "--full runs the notebooks under nbval, which is not "
+                "installed: pip install -e '.[test]'"
+            )
         config.option.nbval = True
 
 
 def full_only(item) -> bool:
     """Is ``item`` part of the full run only? (marked ``full`` or ``browser``, under
     ``tests/browser/``, or using a fixture of :data:`FULL_FIXTURES`)"""
-    return bool(item.get_closest_marker("full") or item.get_closest_marker("browser")
-                or "tests/browser/" in str(item.path).replace(os.sep, "/")
-                or FULL_FIXTURES & set(getattr(item, "fixturenames", ())))
+    return bool(
+        item.get_closest_marker("full")
+        or item.get_closest_marker("browser")
+        or "tests/browser/" in str(item.path).replace(os.sep, "/")
+        or FULL_FIXTURES & set(getattr(item, "fixturenames", ()))
+    )
 
 
 def pytest_collection_modifyitems(config, items):
@@ -82,8 +90,10 @@ def pytest_collection_modifyitems(config, items):
 def pytest_report_header(config):
     if config.getoption("--full"):
         return "brakelab: the whole suite (--full)"
-    return ("brakelab: unit tests and doctests; the notebooks, the book, the whole "
-            "reproduction and the browser tests run with --full")
+    return (
+        "brakelab: unit tests and doctests; the notebooks, the book, the whole "
+        "reproduction and the browser tests run with --full"
+    )
 
 
 @pytest.fixture(scope="session")
@@ -93,9 +103,13 @@ def reproduction(request):
     under ``$BRAKELAB_CACHE``) is what ``.ci/run``'s ``reproduce --check`` reads again."""
     out = request.config.rootpath / "build" / "reproduction"
     if out.exists():
-        shutil.rmtree(out)          # no file left from an earlier run passes for this one's
-    p = subprocess.run([sys.executable, "-m", "brakelab.cli", "reproduce", "--out", str(out),
-                        "--json"], capture_output=True, text=True, timeout=1800)
+        shutil.rmtree(out)  # no file left from an earlier run passes for this one's
+    p = subprocess.run(
+        [sys.executable, "-m", "brakelab.cli", "reproduce", "--out", str(out), "--json"],
+        capture_output=True,
+        text=True,
+        timeout=1800,
+    )
     return p.returncode, json.loads(p.stdout), out, p.stderr
 
 
@@ -113,8 +127,24 @@ def book(tmp_path_factory, request):
     out = tmp_path_factory.mktemp("book")
     root = Path(__file__).resolve().parents[1]
     env = dict(os.environ, BRAKELAB_REPORT_DIR=str(reproduction[2]))
-    p = subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", "-b", "html",
-                        "-d", str(out / "doctrees"), str(root / "book"), str(out / "html")],
-                       capture_output=True, text=True, env=env, timeout=1800)
+    p = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "sphinx",
+            "-W",
+            "--keep-going",
+            "-b",
+            "html",
+            "-d",
+            str(out / "doctrees"),
+            str(root / "book"),
+            str(out / "html"),
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=1800,
+    )
     assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
     return out / "html"

@@ -9,24 +9,31 @@ def _row(tid, readings, paper=2.0, unit=""):
 
 
 def _reading(value, rel, primary, **choices):
-    return {"name": "r", "value": value, "rel_error": rel, "primary": primary,
-            "choices": choices}
+    return {"name": "r", "value": value, "rel_error": rel, "primary": primary, "choices": choices}
 
 
 def test_readings_lists_every_reading_of_every_claim_with_the_criterion():
-    rows = [_row("B.x", [_reading(3.0, 1.0, True, model="two-lever"),
-                         _reading(2.1, 0.1, False, model="with the paper's elements")]),
-            _row("B.y", [_reading(5.0, None, False, model="lumped")], unit="N*m"),
-            _row("B.z", [{"name": "no choices", "value": 1.0, "rel_error": 0.0,
-                          "primary": True}])]
+    rows = [
+        _row(
+            "B.x",
+            [
+                _reading(3.0, 1.0, True, model="two-lever"),
+                _reading(2.1, 0.1, False, model="with the paper's elements"),
+            ],
+        ),
+        _row("B.y", [_reading(5.0, None, False, model="lumped")], unit="N*m"),
+        _row("B.z", [{"name": "no choices", "value": 1.0, "rel_error": 0.0, "primary": True}]),
+    ]
     md = audit.readings("any chapter", rows)
     assert judge.reading_criterion().split(":")[0] in md
     table = [line for line in md.splitlines() if line.startswith("| ")]
-    assert table == ["| reading | brakelab | error | within tolerance | plausible set |",
-                     "| primary — **model: two-lever** | **3** | **+100.0 %** |  |  |",
-                     "| model: with the paper's elements | 2.1 | +10.0 % |  |  |",
-                     "| reading | brakelab | error | within tolerance | plausible set |",
-                     "| model: lumped | 5 N·m |  |  |  |"]  # B.z names no choice: not listed
+    assert table == [
+        "| reading | brakelab | error | within tolerance | plausible set |",
+        "| primary — **model: two-lever** | **3** | **+100.0 %** |  |  |",
+        "| model: with the paper's elements | 2.1 | +10.0 % |  |  |",
+        "| reading | brakelab | error | within tolerance | plausible set |",
+        "| model: lumped | 5 N·m |  |  |  |",
+    ]  # B.z names no choice: not listed
     assert "**B.x**, paper 2:" in md and "**B.y**, paper 2 N·m:" in md and "B.z" not in md
     assert "3 readings of 2 claims" in md
 
@@ -41,9 +48,15 @@ def test_a_dynamic_coefficient_shows_its_overshoot():
 
 def test_a_choice_no_claim_had_before_gets_its_column():
     """A reading added by another claim (any choice name) shows without a code change."""
-    rows = [_row("B.x", [_reading(1.5, 0.0, True, model="two-lever", spring_law="linear"),
-                         _reading(1.7, 0.4, False, model="two-lever",
-                                  spring_law="progressive")])]
+    rows = [
+        _row(
+            "B.x",
+            [
+                _reading(1.5, 0.0, True, model="two-lever", spring_law="linear"),
+                _reading(1.7, 0.4, False, model="two-lever", spring_law="progressive"),
+            ],
+        )
+    ]
     table = [line for line in audit.readings("c", rows).splitlines() if line.startswith("| ")]
     assert len(table) == 3
     assert table[2] == "| model: two-lever; spring law: progressive | 1.7 | +40.0 % |  |  |"
@@ -53,18 +66,34 @@ def test_a_reading_shows_the_reports_columns_and_a_scan_by_gap_as_text():
     """The chapter's table has the report's matrix columns: within the claim's tolerance
     (or its own criterion, ``passes``) and whether the reading's set is plausible; a value
     that is K_d by gap or one per lever reads as text, not as a Python dict or list."""
-    rows = [_row("B.x", [dict(_reading(2.1, 0.05, True, model="two-lever"), plausible=True),
-                         dict(_reading(3.0, 0.5, False, model="mbs"), plausible=False)]),
-            _row("B.c", [dict(_reading({"0.3 mm": 1.6245, "1 mm": 3.2}, None, True,
-                                       model="two-lever"), passes=False),
-                         dict(_reading([2.61, 1.14], None, False, model="mbs"), passes=True)])]
+    rows = [
+        _row(
+            "B.x",
+            [
+                dict(_reading(2.1, 0.05, True, model="two-lever"), plausible=True),
+                dict(_reading(3.0, 0.5, False, model="mbs"), plausible=False),
+            ],
+        ),
+        _row(
+            "B.c",
+            [
+                dict(
+                    _reading({"0.3 mm": 1.6245, "1 mm": 3.2}, None, True, model="two-lever"),
+                    passes=False,
+                ),
+                dict(_reading([2.61, 1.14], None, False, model="mbs"), passes=True),
+            ],
+        ),
+    ]
     rows[0]["tolerance"] = 0.1
     table = [line for line in audit.readings("c", rows).splitlines() if line.startswith("| ")]
-    assert table[1] == ("| primary — **model: two-lever** | **2.1** | **+5.0 %** | **yes** | "
-                        "**yes** |")
+    assert table[1] == (
+        "| primary — **model: two-lever** | **2.1** | **+5.0 %** | **yes** | **yes** |"
+    )
     assert table[2] == "| model: mbs | 3 | +50.0 % | no | no |"
-    assert table[4] == ("| primary — **model: two-lever** | **0.3 mm: 1.625, 1 mm: 3.2** |  | "
-                        "**no** |  |")
+    assert table[4] == (
+        "| primary — **model: two-lever** | **0.3 mm: 1.625, 1 mm: 3.2** |  | **no** |  |"
+    )
     assert table[5] == "| model: mbs | 2.61 / 1.14 |  | yes |  |"
 
 

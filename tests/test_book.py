@@ -60,13 +60,17 @@ def test_frame_set_writes_frames_manifest_and_html(tmp_path, monkeypatch):
         ax.plot([0, 1], [a, b])
         return f
 
-    fs = frames.FrameSet("T-test", "a test", fig, [frames.Slider("a", "a", [0, 1, 2]),
-                                                   frames.Slider("b", "b", [3, 4])])
+    fs = frames.FrameSet(
+        "T-test",
+        "a test",
+        fig,
+        [frames.Slider("a", "a", [0, 1, 2]), frames.Slider("b", "b", [3, 4])],
+    )
     m = frames.write_frames(fs, tmp_path / "out")
     files = sorted(p.name for p in (tmp_path / "out" / "T-test").glob("*.png"))
     assert files == sorted(frames.frame_file(i) for i, _ in fs.grid()) and len(files) == 6
     assert json.loads((tmp_path / "out" / "T-test" / "manifest.json").read_text()) == m
-    again = frames.write_frames(fs, tmp_path / "out2")        # from the cache
+    again = frames.write_frames(fs, tmp_path / "out2")  # from the cache
     assert again == m
     html = frames.html(m, "_static/frames/T-test/")
     assert html.count('type="range"') == 2 and 'src="_static/frames/T-test/1-1.png"' in html
@@ -110,10 +114,17 @@ def test_no_untypeset_math_nor_test_marker_on_any_page(book):
 def test_figures_show_picture_and_caption_once_without_their_code(book):
     for nb in (ROOT / "notebooks").glob("*.ipynb"):
         page = (book / "_generated" / "chapters" / f"{nb.stem}.html").read_text(encoding="utf-8")
-        cells = re.findall(r'<div class="cell tag_figure:([^ "]+)[^"]*"[^>]*>(.*?)\n</div>\n</div>',
-                           page, flags=re.S)
-        tagged = [t for c in __import__("json").loads(nb.read_text())["cells"]
-                  for t in c.get("metadata", {}).get("tags", []) if t.startswith("figure:")]
+        cells = re.findall(
+            r'<div class="cell tag_figure:([^ "]+)[^"]*"[^>]*>(.*?)\n</div>\n</div>',
+            page,
+            flags=re.S,
+        )
+        tagged = [
+            t
+            for c in __import__("json").loads(nb.read_text())["cells"]
+            for t in c.get("metadata", {}).get("tags", [])
+            if t.startswith("figure:")
+        ]
         assert len(cells) == len(tagged), nb.stem
         for tid, body in cells:
             assert "cell_input" not in body, f"{nb.stem}: {tid} shows its code"
@@ -135,11 +146,14 @@ def test_report_page_typesets_its_formulas_and_writes_units_plainly(book):
 @pytest.mark.slow
 def test_developer_pages_apart_and_a_bibliography(book):
     index = (book / "index.html").read_text(encoding="utf-8")
-    caps = re.findall(r'<p aria-level="2" class="caption" role="heading">'
-                      r'<span class="caption-text">([^<]+)</span>', index)
+    caps = re.findall(
+        r'<p aria-level="2" class="caption" role="heading">'
+        r'<span class="caption-text">([^<]+)</span>',
+        index,
+    )
     assert caps and caps[-1].startswith("Appendix"), caps
-    tail = index[index.index(caps[-1]):]
-    assert "performance.html" in tail and "performance.html" not in index[:index.index(caps[-1])]
+    tail = index[index.index(caps[-1]) :]
+    assert "performance.html" in tail and "performance.html" not in index[: index.index(caps[-1])]
     bib = " ".join(_text(book / "bibliography.html").split())
     assert "Procedia Engineering 206 (2017) 1570–1576" in bib
     assert "10.1016/j.proeng.2017.10.679" in bib and "ISO 1219" in bib
@@ -156,30 +170,44 @@ def _png(w, h) -> str:
 
 
 def _cell(outputs, tags=(), source="x"):
-    return {"cell_type": "code", "source": source, "metadata": {"tags": list(tags)},
-            "outputs": outputs, "execution_count": 1}
+    return {
+        "cell_type": "code",
+        "source": source,
+        "metadata": {"tags": list(tags)},
+        "outputs": outputs,
+        "execution_count": 1,
+    }
 
 
 def test_book_notebook_hides_figure_code_markers_and_a_panels_twin():
     from brakelab.book import WIDGET_VIEW, book_notebook
 
-    panel = {"output_type": "execute_result", "data": {
-        WIDGET_VIEW: {"model_id": "m"}, "image/png": _png(800, 480), "text/plain": "panel"}}
+    panel = {
+        "output_type": "execute_result",
+        "data": {
+            WIDGET_VIEW: {"model_id": "m"},
+            "image/png": _png(800, 480),
+            "text/plain": "panel",
+        },
+    }
     static = {"output_type": "display_data", "data": {"image/png": _png(1011, 611)}}
     other = {"output_type": "display_data", "data": {"image/png": _png(500, 500)}}
-    nb = {"cells": [
-        _cell([static], tags=["figure:A.fig6a"], source="# NBVAL_IGNORE_OUTPUT\nfigure(...)"),
-        _cell([static], source="# NBVAL_IGNORE_OUTPUT\nplots.compare(std, dif);"),
-        {"cell_type": "markdown", "source": "With a kernel, move the sliders.", "metadata": {}},
-        _cell([panel], source="explorer()"),
-        _cell([other], source="plots.other();"),
-        _cell([dict(panel)], source="drum_widget()")]}
+    nb = {
+        "cells": [
+            _cell([static], tags=["figure:A.fig6a"], source="# NBVAL_IGNORE_OUTPUT\nfigure(...)"),
+            _cell([static], source="# NBVAL_IGNORE_OUTPUT\nplots.compare(std, dif);"),
+            {"cell_type": "markdown", "source": "With a kernel, move the sliders.", "metadata": {}},
+            _cell([panel], source="explorer()"),
+            _cell([other], source="plots.other();"),
+            _cell([dict(panel)], source="drum_widget()"),
+        ]
+    }
     done = book_notebook(nb)
     c = nb["cells"]
     assert done == {"markers": 2, "figures": 1, "panels": 1, "links": 0}
     assert "remove-input" in c[0]["metadata"]["tags"] and "NBVAL" not in c[1]["source"]
-    assert c[3]["outputs"] == []                   # its twin (same shape) is beside it
-    assert c[5]["outputs"] and c[1]["outputs"]     # no twin: a square figure is another one
+    assert c[3]["outputs"] == []  # its twin (same shape) is beside it
+    assert c[5]["outputs"] and c[1]["outputs"]  # no twin: a square figure is another one
 
 
 def test_a_picture_under_another_heading_is_not_a_panels_twin():
@@ -187,12 +215,21 @@ def test_a_picture_under_another_heading_is_not_a_panels_twin():
     section before (a heading between them): else the static page shows no panel at all."""
     from brakelab.book import WIDGET_VIEW, book_notebook
 
-    panel = {"output_type": "execute_result", "data": {
-        WIDGET_VIEW: {"model_id": "m"}, "image/png": _png(1011, 587), "text/plain": "panel"}}
+    panel = {
+        "output_type": "execute_result",
+        "data": {
+            WIDGET_VIEW: {"model_id": "m"},
+            "image/png": _png(1011, 587),
+            "text/plain": "panel",
+        },
+    }
     audit = {"output_type": "display_data", "data": {"image/png": _png(1000, 574)}}
-    nb = {"cells": [_cell([audit], source="P.energy_audit(r3);"),
-                    {"cell_type": "markdown", "source": "## Try it\nThe sliders...",
-                     "metadata": {}},
-                    _cell([panel], source="drum_widget()")]}
+    nb = {
+        "cells": [
+            _cell([audit], source="P.energy_audit(r3);"),
+            {"cell_type": "markdown", "source": "## Try it\nThe sliders...", "metadata": {}},
+            _cell([panel], source="drum_widget()"),
+        ]
+    }
     assert book_notebook(nb)["panels"] == 0
     assert nb["cells"][2]["outputs"] == [panel]

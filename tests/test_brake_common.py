@@ -23,7 +23,7 @@ W, C = 7.0, (0.3, 0.6)
 
 def _interp():
     t = np.linspace(0.0, 1.0, 11)
-    y = np.vstack([np.sin(W * t), np.cos(W * t)])      # the state and its own rate
+    y = np.vstack([np.sin(W * t), np.cos(W * t)])  # the state and its own rate
     return BC.Interpolant(t, y, lambda tt, yy: np.array([W * yy[1], -W * yy[0]]))
 
 
@@ -32,6 +32,7 @@ def _fields(calls):
         calls.append(len(tt))
         n = np.vstack([yy[0] - c for c in C])
         return n, 0.5 * n, 0.5 * n.sum(axis=0)
+
     return fields
 
 
@@ -63,8 +64,9 @@ def test_peaks_and_contacts_as_the_scalar_searches_find_them():
         # the interpolant's peak lies between the samples: above the largest sample
         assert out["F_f_max"][i] > f[i].max() + 1e-4
         first = int(np.flatnonzero(n[i] > 0)[0])
-        assert out["t_contact_shoe"][i] == PD.bisection(interp, first,
-                                                      lambda tt, yy, i=i: yy[0] - C[i] > 0)
+        assert out["t_contact_shoe"][i] == PD.bisection(
+            interp, first, lambda tt, yy, i=i: yy[0] - C[i] > 0
+        )
         # and near the true instant arcsin(c) / w (the interpolant's error, h = 0.1 s)
         assert out["t_contact_shoe"][i] == pytest.approx(np.arcsin(C[i]) / W, abs=1e-4)
     ref_t = PD.scalar_peak(interp, lambda tt, yy: 0.5 * (2 * yy[0] - sum(C)), tb)
@@ -99,7 +101,7 @@ def test_drum_run_peaks_as_the_scalar_search_finds_them():
     ref = PD.scalar_located(r)
     for i in range(2):
         assert r.metrics["Kd"][f"lever{i + 1}"] == pytest.approx(
-            ref["F_f_max"][i] / r.static["F_static"][i], rel=1e-12)
-    assert r.metrics["Kd_torque"] == pytest.approx(ref["T_B_max"] / r.static["T_static"],
-                                                   rel=1e-12)
+            ref["F_f_max"][i] / r.static["F_static"][i], rel=1e-12
+        )
+    assert r.metrics["Kd_torque"] == pytest.approx(ref["T_B_max"] / r.static["T_static"], rel=1e-12)
     assert r.metrics["t_contact"] == pytest.approx(ref["t_contact"], rel=1e-14)

@@ -25,7 +25,7 @@ def test_every_paper_A_claim_as_recorded(rows):
     for tid, r in rows.items():
         assert (r["status"], r["basis"]) == (rec[tid]["status"], rec[tid]["basis"]), tid
         if r["status"] == "erratum":
-            assert "Eq." in r["note"] and len(r["note"]) > 100   # the derivation is given
+            assert "Eq." in r["note"] and len(r["note"]) > 100  # the derivation is given
             assert len(r["quotes"]) == 2 and r["detail"]
 
 
@@ -65,7 +65,7 @@ def test_decay_rate_reported_beside_the_decay_time(rows):
     names = [x["name"] for x in r["readings"]]
     assert names == ["band 10 %", "band 5 %", "band 2 %"] and r["criterion"]
     vals = [x["value"] for x in r["readings"]]
-    assert vals == sorted(vals)      # a tighter band takes longer
+    assert vals == sorted(vals)  # a tighter band takes longer
 
 
 def test_unidentifiable_split_is_plausible_and_flagged():
@@ -75,8 +75,10 @@ def test_unidentifiable_split_is_plausible_and_flagged():
     p = C.parameters()
     raw = load("gaz3110.toml")
     for k in ("i", "q", "J_r"):
-        assert "not identifiable" in raw["parameters"][k]["note"] or "split" in raw[
-            "parameters"][k]["note"], k
+        assert (
+            "not identifiable" in raw["parameters"][k]["note"]
+            or "split" in raw["parameters"][k]["note"]
+        ), k
     u = raw["unidentifiable"]["i_q"]
     # the product is what the fit fixes: the stored split keeps it (6 digits stored)
     assert p["i"] * p["q"] * 1e6 == pytest.approx(u["value"], rel=1e-5)

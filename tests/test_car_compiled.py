@@ -43,10 +43,16 @@ CASES = {
     "standard, 120 km/h, unequal pumps": (_p(C.STANDARD_KEYS, v0=120 / 3.6, m3=40.0), 1e-5, {}),
     "standard, stiff link": (_p(C.STANDARD_KEYS, C_T=80e3, F_T=1500.0), 1e-6, {}),
     "steady, report tolerances": (_p(C.DIFFERENTIAL_KEYS, reading="steady"), 1e-8, {}),
-    "steady, panel": (_p(C.DIFFERENTIAL_KEYS, reading="steady"), 1e-5,
-                      {"extrema": False, "samples": 800}),
-    "steady, unequal pumps, high P_0": (_p(C.DIFFERENTIAL_KEYS, reading="steady", m3=60.0,
-                                           P_0=4e5), 1e-6, {}),
+    "steady, panel": (
+        _p(C.DIFFERENTIAL_KEYS, reading="steady"),
+        1e-5,
+        {"extrema": False, "samples": 800},
+    ),
+    "steady, unequal pumps, high P_0": (
+        _p(C.DIFFERENTIAL_KEYS, reading="steady", m3=60.0, P_0=4e5),
+        1e-6,
+        {},
+    ),
 }
 
 
@@ -60,14 +66,14 @@ def test_compiled_matches_scipy(name):
     p, rtol, kw = CASES[name]
     a = C.simulate.uncached(p, rtol=rtol, method="compiled", **kw)
     b = C.simulate.uncached(p, rtol=rtol, method="scipy", **kw)
-    assert a.info["method"] == "compiled" and b.info["method"] == "RK45"   # scipy's
+    assert a.info["method"] == "compiled" and b.info["method"] == "RK45"  # scipy's
     assert a.metrics["braking_time"] is not None
     for k, x in b.metrics.items():
         y = a.metrics[k]
         assert (x is None) == (y is None), (k, y, x)
         if x is None:
             continue
-        if k == "energy_residual":   # itself a round-off-sized number: absolute
+        if k == "energy_residual":  # itself a round-off-sized number: absolute
             assert abs(y - x) < AGREE, (k, y, x)
         else:
             assert abs(y - x) <= AGREE * abs(x), (k, y, x)
@@ -89,7 +95,7 @@ def test_compiled_matches_scipy(name):
 def test_default_method_and_off_switch(monkeypatch):
     p = _p(C.STANDARD_KEYS)
     assert C.simulate.uncached(p, rtol=1e-5).info["method"] == "compiled"
-    q = _p(C.DIFFERENTIAL_KEYS)           # compressible: stiff, scipy's Radau
+    q = _p(C.DIFFERENTIAL_KEYS)  # compressible: stiff, scipy's Radau
     assert C._method("compressible", None) == "scipy"
     assert q["reading"] == "compressible"
     monkeypatch.setenv("BRAKELAB_COMPILED", "off")
@@ -152,15 +158,23 @@ def test_a_warm_process_loads_the_machine_code():
     # compiled (or loaded) here; a new process with the same cache must load it from
     # numba's cache, not compile it again, and import the generated source, not sympy
     C.simulate.uncached(_p(C.STANDARD_KEYS), rtol=1e-5, method="compiled")
-    code = ("import json; from brakelab.numeric import car as C, car_compiled as K;"
-            "p = {k: v for k, v in C.parameters(C.STANDARD_KEYS).items()};"
-            "C.simulate.uncached(p, rtol=1e-5, method='compiled');"
-            "d = K.integrator().run.stats;"
-            "import sys;"
-            "print(json.dumps([sum(d.cache_hits.values()), sum(d.cache_misses.values()),"
-            " 'sympy' in sys.modules]))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         env=dict(os.environ), timeout=600, check=True)
+    code = (
+        "import json; from brakelab.numeric import car as C, car_compiled as K;"
+        "p = {k: v for k, v in C.parameters(C.STANDARD_KEYS).items()};"
+        "C.simulate.uncached(p, rtol=1e-5, method='compiled');"
+        "d = K.integrator().run.stats;"
+        "import sys;"
+        "print(json.dumps([sum(d.cache_hits.values()), sum(d.cache_misses.values()),"
+        " 'sympy' in sys.modules]))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        env=dict(os.environ),
+        timeout=600,
+        check=True,
+    )
     hits, misses, sympy = json.loads(out.stdout.strip().splitlines()[-1])
-    assert (hits, misses) == (1, 0)     # machine code loaded, nothing compiled
-    assert not sympy                    # the generated source loaded, nothing derived
+    assert (hits, misses) == (1, 0)  # machine code loaded, nothing compiled
+    assert not sympy  # the generated source loaded, nothing derived

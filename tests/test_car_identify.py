@@ -43,5 +43,4 @@ def test_fluid_volume_not_identifiable_and_fit_blocks_full_rank():
 def test_stored_roller_inertia_gives_the_stored_mass_through_eq3():
     p = C.parameters()
     # 6 significant digits stored
-    assert C.reduced_mass(p["J_r"], p["i"], p["n_p"], p["R_r"]) == pytest.approx(p["m2"],
-                                                                                  rel=1e-5)
+    assert C.reduced_mass(p["J_r"], p["i"], p["n_p"], p["R_r"]) == pytest.approx(p["m2"], rel=1e-5)

@@ -38,13 +38,14 @@ def test_period_and_amplitudes_against_linear_theory(p_std):
 
 
 def test_small_oscillation_period_is_an_eigenvalue_of_M_inv_K(p_std):
-    p = {**p_std, "k_B": 0.0, "F_T": 1.0, "F_CT": 0.0}     # a small step
+    p = {**p_std, "k_B": 0.0, "F_T": 1.0, "F_CT": 0.0}  # a small step
     M = np.diag([p["m1"], p["m2"], p["m3"]])
     K = p["C_T"] * np.array([[2, -1, -1], [-1, 1, 0], [-1, 0, 1]])
     w2 = np.sort(np.linalg.eigvals(np.linalg.solve(M, K)).real)
     # the in-phase mode is the highest one; omega^2 = C_T (m1 + 2 m2)/(m1 m2)
-    assert w2[2] == pytest.approx(p["C_T"] * (p["m1"] + 2 * p["m2"]) / (p["m1"] * p["m2"]),
-                                  rel=1e-12)
+    assert w2[2] == pytest.approx(
+        p["C_T"] * (p["m1"] + 2 * p["m2"]) / (p["m1"] * p["m2"]), rel=1e-12
+    )
     # the displacements are ~5e-5 m: tighten the (rtol-scaled) absolute tolerance
     m = C.simulate(p, t_end=1.0, rtol=1e-11).metrics
     assert m["period"] == pytest.approx(2 * math.pi / math.sqrt(w2[2]), rel=1e-5)
@@ -53,11 +54,11 @@ def test_small_oscillation_period_is_an_eigenvalue_of_M_inv_K(p_std):
 def test_standard_mean_deceleration_against_closed_form(p_std):
     p = {**p_std, "k_B": 0.0}
     lt = C.linear_theory(p)
-    n = 10                       # after whole periods the elastic motion is back in phase
+    n = 10  # after whole periods the elastic motion is back in phase
     r = C.simulate(p, t_end=n * lt["period"])
     a_sim = (p["v0"] - r.columns["v1"][-1]) / r.columns["t"][-1]
     a_cf = 2 * (p["F_T"] + p["F_CT"]) / (p["m1"] + p["m2"] + p["m3"])
-    assert a_sim == pytest.approx(a_cf, rel=1e-6)        # tolerance: solver, rtol 1e-8
+    assert a_sim == pytest.approx(a_cf, rel=1e-6)  # tolerance: solver, rtol 1e-8
 
 
 @pytest.mark.parametrize("which", ["std", "compressible", "steady"])
@@ -65,12 +66,18 @@ def test_results_unchanged_when_tolerance_tightened(which, p_std, p_dif):
     p = p_std if which == "std" else {**p_dif, "reading": which}
     a = C.simulate(p, rtol=1e-8).metrics
     b = C.simulate(p, rtol=1e-9).metrics
-    for k in ("braking_time", "braking_distance", "period", "force_amplitude",
-              "speed_amplitude", "decay_time"):
+    for k in (
+        "braking_time",
+        "braking_distance",
+        "period",
+        "force_amplitude",
+        "speed_amplitude",
+        "decay_time",
+    ):
         if a[k] is None:
             assert b[k] is None
             continue
-        assert b[k] == pytest.approx(a[k], rel=5e-3), k     # the 0.5 % of the brief
+        assert b[k] == pytest.approx(a[k], rel=5e-3), k  # the 0.5 % of the brief
 
 
 @pytest.mark.parametrize("case", ["std", "compressible", "steady", "asym"])
@@ -104,8 +111,7 @@ def test_stop_event_and_sticking(p_std):
     assert r.columns["v1"][-1] == 0.0
     assert m["braking_distance"] == pytest.approx(r.columns["X1"][-1])
     # the drums oscillate about the car's speed: they stop (and are held) before the car
-    assert r.info["stick_events"] and min(e[0] for e in r.info["stick_events"]) < m[
-        "braking_time"]
+    assert r.info["stick_events"] and min(e[0] for e in r.info["stick_events"]) < m["braking_time"]
 
 
 def test_differential_forces_equal_with_unequal_wheels(p_dif):
@@ -137,7 +143,14 @@ def test_generated_rhs_against_hand_written_numpy(p_std):
     m1, m2, m3, CT = p["m1"], p["m2"], p["m3"], p["C_T"]
     FB = p["k_B"] * y[3] ** 2
     F = p["F_T"] + p["F_CT"]
-    ref = [y[3], y[4], y[5], (-CT * (y[0] - y[1]) - CT * (y[0] - y[2]) - FB) / m1,
-           (CT * (y[0] - y[1]) - F) / m2, (CT * (y[0] - y[2]) - F) / m3,
-           FB * y[3] + p["F_CT"] * (y[4] + y[5]), p["F_T"] * (y[4] + y[5])]
+    ref = [
+        y[3],
+        y[4],
+        y[5],
+        (-CT * (y[0] - y[1]) - CT * (y[0] - y[2]) - FB) / m1,
+        (CT * (y[0] - y[1]) - F) / m2,
+        (CT * (y[0] - y[2]) - F) / m3,
+        FB * y[3] + p["F_CT"] * (y[4] + y[5]),
+        p["F_T"] * (y[4] + y[5]),
+    ]
     np.testing.assert_allclose(d, ref, rtol=1e-13)

@@ -8,7 +8,7 @@ from brakelab.widgets import car as W
 
 
 def test_update_answers_well_under_a_second():
-    base, _ = W.update({})                         # generated functions built once
+    base, _ = W.update({})  # generated functions built once
     t0 = time.perf_counter()
     std, dif = W.update({"C_T": 30000.0, "v0": 15.0, "P_0": 0.15e6})
     dt = time.perf_counter() - t0

@@ -14,7 +14,7 @@ import pytest
 from brakelab.plots import render
 from brakelab.report import build, claim_cache, registry
 
-CHEAP = "B.eq3"   # a closed-form claim that writes a figure (png + svg)
+CHEAP = "B.eq3"  # a closed-form claim that writes a figure (png + svg)
 
 
 @pytest.fixture
@@ -47,7 +47,7 @@ def test_kept_result_is_the_computed_one(counted, tmp_path):
     assert counted == [1] and any(f.endswith(".png") for f in files1)
     rows2, files2 = _run(tmp_path / "b")
     assert counted == [1], "the second run ran the claim again"
-    assert rows2 == rows1 and files2 == files1       # the same rows, the same file bytes
+    assert rows2 == rows1 and files2 == files1  # the same rows, the same file bytes
 
 
 def test_a_changed_data_file_runs_the_claim_again(counted, tmp_path, monkeypatch):
@@ -71,10 +71,10 @@ def test_changed_settings_or_source_change_the_key(counted, monkeypatch):
     with build._report_style():
         k0 = claim_cache.entry_path(func)
         with matplotlib.rc_context({"lines.linewidth": 3.0}):
-            assert claim_cache.entry_path(func) != k0        # drawn otherwise: run again
-        assert claim_cache.entry_path(func, ("png",)) != k0   # other formats
+            assert claim_cache.entry_path(func) != k0  # drawn otherwise: run again
+        assert claim_cache.entry_path(func, ("png",)) != k0  # other formats
         monkeypatch.setattr(claim_cache, "_code_key", lambda m: "edited")
-        assert claim_cache.entry_path(func) != k0            # its module's source changed
+        assert claim_cache.entry_path(func) != k0  # its module's source changed
 
 
 def test_cache_off_corrupt_entry_and_raising_claim(counted, tmp_path, monkeypatch):
@@ -84,7 +84,7 @@ def test_cache_off_corrupt_entry_and_raising_claim(counted, tmp_path, monkeypatc
         path = claim_cache.entry_path(func)
     path.write_bytes(b"not a pickle")
     _run(tmp_path / "b")
-    assert counted == [1, 1]                          # corrupt: run again, rewritten
+    assert counted == [1, 1]  # corrupt: run again, rewritten
     _run(tmp_path / "c")
     assert counted == [1, 1]
     monkeypatch.setenv("BRAKELAB_RESULTS", "off")
@@ -104,7 +104,7 @@ def test_cache_off_corrupt_entry_and_raising_claim(counted, tmp_path, monkeypatc
     rows = build.run_claims(tmp_path / "e", ids={CHEAP})
     assert rows[0]["status"] == "fail" and "raised" in rows[0]["note"]
     with build._report_style():
-        assert not claim_cache.entry_path(raising).exists()   # a failure is not kept
+        assert not claim_cache.entry_path(raising).exists()  # a failure is not kept
 
 
 def _figure(y):
@@ -130,7 +130,7 @@ def test_figure_cache_gives_savefig_bytes(tmp_path, monkeypatch):
     _figure(y).savefig(buf, format="png", dpi=60, metadata={"Software": None})
     assert first == kept == buf.getvalue()
     k = render.figure_key(_figure(y), specs)
-    assert render.figure_key(_figure(y * 1.001), specs) != k          # other data
+    assert render.figure_key(_figure(y * 1.001), specs) != k  # other data
     assert render.figure_key(_figure(y), [("png", {"dpi": 61})]) != k  # other arguments
     monkeypatch.setenv("BRAKELAB_CACHE", "off")
     assert render.render(_figure(y), specs)[0] == first
@@ -138,11 +138,17 @@ def test_figure_cache_gives_savefig_bytes(tmp_path, monkeypatch):
 
 def test_figure_key_is_the_same_in_another_process():
     # a transform's links to its parents pickle as memory addresses: left out of the key
-    code = ("import matplotlib; matplotlib.use('Agg'); import numpy as np, sys; "
-            "sys.path.insert(0, 'tests'); from test_claim_cache import _figure; "
-            "from brakelab.plots.render import figure_key; "
-            "print(figure_key(_figure(np.sin(np.linspace(0, 3, 50))), [('png', {})]))")
+    code = (
+        "import matplotlib; matplotlib.use('Agg'); import numpy as np, sys; "
+        "sys.path.insert(0, 'tests'); from test_claim_cache import _figure; "
+        "from brakelab.plots.render import figure_key; "
+        "print(figure_key(_figure(np.sin(np.linspace(0, 3, 50))), [('png', {})]))"
+    )
     root = Path(__file__).resolve().parents[1]
-    keys = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                           check=True, cwd=root).stdout.strip() for _ in range(2)}
+    keys = {
+        subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=root
+        ).stdout.strip()
+        for _ in range(2)
+    }
     assert len(keys) == 1 and None not in keys and "None" not in keys

@@ -29,8 +29,7 @@ def test_workspace_copies_keeps_and_resets(tmp_path):
         assert (ROOT / "notebooks" / p.name).read_bytes() == p.read_bytes()
 
 
-def test_workspace_copies_are_trusted_and_a_students_file_is_not_signed(tmp_path,
-                                                                         monkeypatch):
+def test_workspace_copies_are_trusted_and_a_students_file_is_not_signed(tmp_path, monkeypatch):
     """JupyterLab runs a notebook's stored HTML/JavaScript (the drum chapter's animation)
     only if the notebook is trusted: the workspace's pristine copies are signed into the
     Jupyter trust database; a student's changed file is not."""
@@ -52,7 +51,7 @@ def test_workspace_copies_are_trusted_and_a_students_file_is_not_signed(tmp_path
     # the check is the one JupyterLab makes: its own notary, its own database
     assert NotebookNotary().check_signature(nbformat.read(str(ws / NOTEBOOKS[1].name), 4))
     assert (tmp_path / "jupyter" / "nbsignatures.db").is_file()
-    classroom.prepare_workspace(ws, reset=True)     # the pristine copy back, trusted
+    classroom.prepare_workspace(ws, reset=True)  # the pristine copy back, trusted
     assert classroom.is_trusted(student)
 
 
@@ -75,19 +74,22 @@ def test_check_params_ok_and_errors(tmp_path, capsys):
     assert main(["check-params", str(ok)]) == 0
     assert "ok for closed-form" in capsys.readouterr().out
     bad = tmp_path / "bad.toml"
-    bad.write_text('[parameters]\nmu = 1.5\n')
+    bad.write_text("[parameters]\nmu = 1.5\n")
     assert main(["check-params", str(bad), "--model", "closed-form"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "mu = 1.5" in err and "0 < mu <= 1" in err
     nounit = tmp_path / "nounit.toml"
-    nounit.write_text('[parameters]\nR_o = 150\n')
+    nounit.write_text("[parameters]\nR_o = 150\n")
     assert main(["check-params", str(nounit)]) == 2
     assert "R_o" in capsys.readouterr().err
     assert main(["check-params", str(ok), "--model", "no-such"]) == 2
     assert "unknown model" in capsys.readouterr().err
     # the same message as the CLI that uses the file
-    p = subprocess.run([sys.executable, "-m", "brakelab.cli", "closed-form", "--params",
-                        str(bad)], capture_output=True, text=True)
+    p = subprocess.run(
+        [sys.executable, "-m", "brakelab.cli", "closed-form", "--params", str(bad)],
+        capture_output=True,
+        text=True,
+    )
     assert p.returncode == 2 and "mu = 1.5" in p.stderr and "0 < mu <= 1" in p.stderr
 
 
@@ -121,14 +123,15 @@ def test_lab_settings_fit_the_installed_jupyterlab():
     import jupyterlab
 
     lab = Path(jupyterlab.__file__).parent
-    schema = json.loads((lab / "schemas" / "@jupyterlab" / "apputils-extension"
-                         / "notification.json").read_text())
+    schema = json.loads(
+        (lab / "schemas" / "@jupyterlab" / "apputils-extension" / "notification.json").read_text()
+    )
     overrides = json.loads((classroom.LAB_SETTINGS / "overrides.json").read_text())
     for key, value in overrides[NOTIFICATION].items():
         prop = schema["properties"][key]
         allowed = [c["const"] for c in prop.get("oneOf", [])] or [True, False]
         assert value in allowed, (key, value, allowed)
-    assert overrides[NOTIFICATION]["fetchNews"] == "false"          # "Never"
+    assert overrides[NOTIFICATION]["fetchNews"] == "false"  # "Never"
     assert overrides[NOTIFICATION]["checkForUpdates"] is False
     # the announcements plugin (the one that asks about news) is part of the built app
     built = "".join(p.read_text(errors="ignore") for p in (lab / "static").glob("*.js"))
@@ -138,7 +141,10 @@ def test_lab_settings_fit_the_installed_jupyterlab():
 def test_workspace_is_ignored_by_git():
     import fnmatch
 
-    patterns = [ln.strip() for ln in (ROOT / ".gitignore").read_text().splitlines()
-                if ln.strip() and not ln.startswith("#")]
+    patterns = [
+        ln.strip()
+        for ln in (ROOT / ".gitignore").read_text().splitlines()
+        if ln.strip() and not ln.startswith("#")
+    ]
     ws = classroom.DEFAULT_WORKSPACE
     assert any(fnmatch.fnmatch(f"{ws}/", p) or p.rstrip("/") == ws for p in patterns)

@@ -10,8 +10,9 @@ from brakelab.cli import main
 
 
 def run(*args):
-    p = subprocess.run([sys.executable, "-m", "brakelab.cli", *args], capture_output=True,
-                       text=True, timeout=300)
+    p = subprocess.run(
+        [sys.executable, "-m", "brakelab.cli", *args], capture_output=True, text=True, timeout=300
+    )
     return p.returncode, p.stdout, p.stderr
 
 
@@ -22,16 +23,19 @@ def test_closed_form_json(capsys):
     assert doc["results"]["t_B_lifting [s]"] < doc["results"]["t_B_lowering [s]"]
 
 
-@pytest.mark.parametrize("args, pattern", [
-    (["--set", "J=0"], "parameter J = 0"),
-    (["--set", "J=-2"], "parameter J = -2"),
-    (["--set", "mu=0"], "parameter mu = 0"),
-    (["--set", "mu=1.01"], "parameter mu = 1.01"),
-    (["--case", "table5", "--set", "R_i=0.16"], "parameter R_i = 0.16 m"),
-    (["--set", "R_d=150 kg"], "wrong dimension"),
-    (["--set", "T_B=100"], "cannot hold the load"),
-    (["--set", "nonsense=1"], "unknown parameter 'nonsense'"),
-])
+@pytest.mark.parametrize(
+    "args, pattern",
+    [
+        (["--set", "J=0"], "parameter J = 0"),
+        (["--set", "J=-2"], "parameter J = -2"),
+        (["--set", "mu=0"], "parameter mu = 0"),
+        (["--set", "mu=1.01"], "parameter mu = 1.01"),
+        (["--case", "table5", "--set", "R_i=0.16"], "parameter R_i = 0.16 m"),
+        (["--set", "R_d=150 kg"], "wrong dimension"),
+        (["--set", "T_B=100"], "cannot hold the load"),
+        (["--set", "nonsense=1"], "unknown parameter 'nonsense'"),
+    ],
+)
 def test_bad_input_exit_2_one_line(capsys, args, pattern):
     assert main(["closed-form", *args]) == 2
     err = capsys.readouterr().err
@@ -76,5 +80,7 @@ def test_reproduce_jobs_reaches_the_report(tmp_path, monkeypatch):
     assert main(["reproduce", "--out", str(tmp_path), "--jobs=1"]) == 0
     assert main(["reproduce", "--out", str(tmp_path)]) == 0
     assert seen == [3, 1, min(2, os.cpu_count() or 1)] and cli.default_jobs() == seen[-1]
-    assert "--jobs N" in cli.build_parser()._subparsers._group_actions[0].choices[
-        "reproduce"].format_help()
+    assert (
+        "--jobs N"
+        in cli.build_parser()._subparsers._group_actions[0].choices["reproduce"].format_help()
+    )

@@ -37,14 +37,19 @@ def test_lifting_faster_than_lowering():
 def test_no_stop_is_an_error():
     with pytest.raises(NoStopError, match="cannot hold the load"):
         cf.braking_time(1.0, 70.0, 200.0, 250.0, "lowering")
-    t = cf.braking_time(1.0, 70.0, np.array([200.0, 300.0]), 250.0, "lowering",
-                        stop_required=False)
+    t = cf.braking_time(1.0, 70.0, np.array([200.0, 300.0]), 250.0, "lowering", stop_required=False)
     assert np.isinf(t[0]) and np.isfinite(t[1])
 
 
-@pytest.mark.parametrize("kw, name", [
-    (dict(J=0.0, omega=70, T_B=400), "J"), (dict(J=-1, omega=70, T_B=400), "J"),
-    (dict(J=1, omega=70, T_B=-5), "T_B"), (dict(J=1, omega=np.nan, T_B=5), "omega")])
+@pytest.mark.parametrize(
+    "kw, name",
+    [
+        (dict(J=0.0, omega=70, T_B=400), "J"),
+        (dict(J=-1, omega=70, T_B=400), "J"),
+        (dict(J=1, omega=70, T_B=-5), "T_B"),
+        (dict(J=1, omega=np.nan, T_B=5), "omega"),
+    ],
+)
 def test_bad_inputs(kw, name):
     with pytest.raises(ParameterError, match=rf"parameter {name} ="):
         cf.braking_time(**kw)

@@ -57,8 +57,8 @@ def test_eq10_eq12_eq13_derived():
 def test_dimension_check_catches_wrong_dimensions():
     for e in (S.eq1, S.eq3, S.eq4, S.eq5, S.eq7, S.eq12, S.eq13):
         assert S.dimension_check(e)
-    assert not S.dimension_check(S.eq19_printed)            # Q a mass: not a torque
-    assert S.dimension_check(S.reaction_torque().result)    # Q g: a torque
+    assert not S.dimension_check(S.eq19_printed)  # Q a mass: not a torque
+    assert S.dimension_check(S.reaction_torque().result)  # Q g: a torque
     assert not S.dimension_check(sp.Eq(S.T_B, S.J * S.omega))
 
 
@@ -74,6 +74,6 @@ def test_cached_derivation_equals_fresh(tmp_path, monkeypatch):
     S.braking_time.cache_clear()
     a = S.braking_time()
     S.braking_time.cache_clear()
-    b = S.braking_time()            # read back from the disk cache
+    b = S.braking_time()  # read back from the disk cache
     assert list(tmp_path.glob("*.pkl"))
     assert sp.simplify(a.result.rhs - b.result.rhs) == 0

@@ -36,8 +36,9 @@ def test_numba_is_there():
     assert compiled.available()
 
 
-@pytest.mark.parametrize("name,t_end", [("table4", None), ("table3", None), ("fig9", 0.35),
-                                        ("fig12_case3", None)])
+@pytest.mark.parametrize(
+    "name,t_end", [("table4", None), ("table3", None), ("fig9", 0.35), ("fig12_case3", None)]
+)
 def test_drum_compiled_matches_scipy(name, t_end):
     p = D.case(name)
     a = D.simulate(p, t_end=t_end, method="compiled")
@@ -45,7 +46,7 @@ def test_drum_compiled_matches_scipy(name, t_end):
     assert a.info["method"] == "compiled" and b.info["method"] == "LSODA"
     assert a.stopped == b.stopped
     if t_end is None:
-        assert a.stopped          # the stop event is kept
+        assert a.stopped  # the stop event is kept
     rel = _rel(a.metrics, b.metrics)
     assert rel and max(rel.values()) < AGREE, rel
     for lv in ("lever1", "lever2"):
@@ -90,7 +91,7 @@ def test_default_is_compiled_and_off_switch(monkeypatch):
     assert not compiled.available()
     assert D.simulate(p).info["method"] == "LSODA"
     monkeypatch.delenv("BRAKELAB_COMPILED")
-    monkeypatch.setenv("BRAKELAB_CACHE", "off")      # nowhere to keep the machine code
+    monkeypatch.setenv("BRAKELAB_CACHE", "off")  # nowhere to keep the machine code
     assert not compiled.available()
 
 
@@ -98,8 +99,9 @@ def _oscillator():
     """q'' = -w**2 q as a 'model' with one coordinate (the fused-function layout: t, q,
     u, parameters -> acceleration, torque); torque 0."""
     t, q, u, w = sp.symbols("t q u w")
-    return numeric_function([-(w**2) * q, sp.Integer(0)], [t, q, u, w], "oscillator",
-                            modules="math")
+    return numeric_function(
+        [-(w**2) * q, sp.Integer(0)], [t, q, u, w], "oscillator", modules="math"
+    )
 
 
 def test_integrator_against_the_exact_solution():
@@ -107,8 +109,7 @@ def test_integrator_against_the_exact_solution():
     core = _oscillator()
     y0 = np.array([1.0, 0.0, 0.0, 0.0])
     atol = np.full(4, 1e-12)
-    t, y, status, nfev = compiled.integrate(core, 1, (w,), 0.0, y0, 2.0, 1e-10, atol, 0.05,
-                                            1, -1e9)
+    t, y, status, nfev = compiled.integrate(core, 1, (w,), 0.0, y0, 2.0, 1e-10, atol, 0.05, 1, -1e9)
     assert status == 0 and t[-1] == pytest.approx(2.0, abs=1e-12)
     # Dormand-Prince 5(4) at rtol 1e-10: global error of order 1e-9 over 2.2 periods;
     # a wrong tableau coefficient gives 1e-3 or worse
@@ -122,8 +123,9 @@ def test_event_located_on_the_interpolant():
     w = 7.0
     core = _oscillator()
     y0 = np.array([1.0, 0.0, 0.0, 0.0])
-    t, y, status, _ = compiled.integrate(core, 1, (w,), 0.0, y0, 2.0, 1e-8, np.full(4, 1e-10),
-                                         0.05, 1, -w / 2)
+    t, y, status, _ = compiled.integrate(
+        core, 1, (w,), 0.0, y0, 2.0, 1e-8, np.full(4, 1e-10), 0.05, 1, -w / 2
+    )
     assert status == 1
     # cubic Hermite interpolant of a step of at most 0.05 s: error ~ (w h)**4 / 384
     assert t[-1] == pytest.approx(math.pi / 6 / w, abs=1e-6)
@@ -133,8 +135,9 @@ def test_event_located_on_the_interpolant():
 def _damped():
     """q'' = -w**2 q - c u: another model of the same layout (not the oscillator's rhs)."""
     t, q, u, w, c = sp.symbols("t q u w c")
-    return numeric_function([-(w**2) * q - c * u, sp.Integer(0)], [t, q, u, w, c], "damped",
-                            modules="math")
+    return numeric_function(
+        [-(w**2) * q - c * u, sp.Integer(0)], [t, q, u, w, c], "damped", modules="math"
+    )
 
 
 def test_one_integrator_for_every_model():
@@ -143,17 +146,19 @@ def test_one_integrator_for_every_model():
     # by exp(-c t / 2) (a shared loop that called the wrong rhs would not)
     w, c = 7.0, 0.8
     y0 = np.array([1.0, 0.0, 0.0, 0.0])
-    a = compiled.integrate(_oscillator(), 1, (w,), 0.0, y0, 2.0, 1e-10, np.full(4, 1e-12),
-                           0.05, 1, -1e9)
-    b = compiled.integrate(_damped(), 1, (w, c), 0.0, y0, 2.0, 1e-10, np.full(4, 1e-12),
-                           0.05, 1, -1e9)
+    a = compiled.integrate(
+        _oscillator(), 1, (w,), 0.0, y0, 2.0, 1e-10, np.full(4, 1e-12), 0.05, 1, -1e9
+    )
+    b = compiled.integrate(
+        _damped(), 1, (w, c), 0.0, y0, 2.0, 1e-10, np.full(4, 1e-12), 0.05, 1, -1e9
+    )
     assert len(compiled.integrator().integrate.overloads) == 1
     assert np.max(np.abs(a[1][0] - np.cos(w * a[0]))) < 1e-7
     wd = math.sqrt(w**2 - c**2 / 4)
     exact = np.exp(-c * b[0] / 2) * (np.cos(wd * b[0]) + c / (2 * wd) * np.sin(wd * b[0]))
     assert np.max(np.abs(b[1][0] - exact)) < 1e-7
     mod = compiled._module(_damped(), 1, 2, None, None)
-    assert not hasattr(mod, "integrate")    # the variant's module holds no integrator
+    assert not hasattr(mod, "integrate")  # the variant's module holds no integrator
 
 
 @pytest.mark.parametrize("mod, name", [(D, "drum-brake"), (DB, "disc-brake")])
@@ -166,5 +171,4 @@ def test_compiled_path_keeps_the_run_time_budget(monkeypatch, mod, name):
 
     monkeypatch.setitem(budget.MAX_RHS, name, 600)
     with pytest.raises(BudgetError, match="budget of 600 evaluations is spent"):
-        mod.simulate(mod.case("table4" if mod is D else "table5"),
-                     method="compiled")
+        mod.simulate(mod.case("table4" if mod is D else "table5"), method="compiled")

@@ -31,10 +31,19 @@ def test_contact_points_split_the_paper_force_and_area():
     outs, _, args, nq = S.fused(True, 6, True, True)
     N_a = outs[nq + 2]
     sub = {a: 0 for a in args}
-    sub.update({S.omega: 1, S.R_o: sp.Rational(155, 1000), S.R_i: sp.Rational(115, 1000),
-                S.x_a: sp.Rational(4, 10000), S.lam: sp.Rational(3, 10000),
-                SF.k: 10**9, SF.n: sp.Rational(3, 2), SF.d_max: 1,
-                SF.p_max: sp.Rational(1, 10000)})
+    sub.update(
+        {
+            S.omega: 1,
+            S.R_o: sp.Rational(155, 1000),
+            S.R_i: sp.Rational(115, 1000),
+            S.x_a: sp.Rational(4, 10000),
+            S.lam: sp.Rational(3, 10000),
+            SF.k: 10**9,
+            SF.n: sp.Rational(3, 2),
+            SF.d_max: 1,
+            SF.p_max: sp.Rational(1, 10000),
+        }
+    )
     assert float(N_a.subs(sub)) == pytest.approx(1e9 * 1e-4**1.5, rel=1e-12)
     Ro, Ri = 0.155, 0.115
     r = [float(x.subs({S.R_o: Ro, S.R_i: Ri})) for x, _ in S.contact_points(6)]
@@ -140,8 +149,18 @@ def test_cli_model_and_bad_input(capsys):
 
     from brakelab.cli import main
 
-    args = ["simulate", "disc-brake-mbs", "--set", "J=0.987", "--set", "T_R=213.2",
-            "--set", "mu=0.33", "--set", "T_set=373.14"]
+    args = [
+        "simulate",
+        "disc-brake-mbs",
+        "--set",
+        "J=0.987",
+        "--set",
+        "T_R=213.2",
+        "--set",
+        "mu=0.33",
+        "--set",
+        "T_set=373.14",
+    ]
     assert main([*args, "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["metrics"]["held"] is True and out["metrics"]["braking_time"] > 0
@@ -180,10 +199,14 @@ _KEYS = ("braking_time", "t_stop", "T_B_steady", "F_N_steady", "F_B_steady")
 AGREE_KD_BASE = 2e-4
 
 
-@pytest.mark.parametrize("name,changes,t_end,kd_tol", [
-    ("fig12_case4", {}, None, AGREE_KD),
-    ("fig12_case4", {"arrangement": "1"}, 0.1, AGREE_KD),
-    ("table5", M.BASE_VARIANT, None, AGREE_KD_BASE)])
+@pytest.mark.parametrize(
+    "name,changes,t_end,kd_tol",
+    [
+        ("fig12_case4", {}, None, AGREE_KD),
+        ("fig12_case4", {"arrangement": "1"}, 0.1, AGREE_KD),
+        ("table5", M.BASE_VARIANT, None, AGREE_KD_BASE),
+    ],
+)
 def test_compiled_matches_scipy(name, changes, t_end, kd_tol):
     p = M.case(name, **changes)
     a = M.simulate(p, t_end=t_end, method="compiled")
@@ -199,13 +222,13 @@ def test_compiled_matches_scipy(name, changes, t_end, kd_tol):
     assert abs(ma["t_contact"] / mb["t_contact"] - 1) < AGREE_TC
     rel = {k: abs(ma[k] / mb[k] - 1) for k in _KEYS if mb.get(k)}
     assert rel and max(rel.values()) < AGREE, rel
-    assert abs(ma["energy_residual"]) < 1e-6   # the audit holds on the compiled path too
+    assert abs(ma["energy_residual"]) < 1e-6  # the audit holds on the compiled path too
 
 
 def test_compiled_default_where_available_and_off_switch(monkeypatch):
     p = M.case("fig12_case4")
     assert M.simulate(p, t_end=0.05, method=None).info["method"] == "compiled"
-    assert M.simulate(p, t_end=0.05).info["method"] == "Radau"   # the report's default
+    assert M.simulate(p, t_end=0.05).info["method"] == "Radau"  # the report's default
     monkeypatch.setenv("BRAKELAB_COMPILED", "off")
     assert M.simulate(p, t_end=0.05, method=None).info["method"] == "Radau"
 

@@ -45,7 +45,7 @@ def test_calculation_scheme_has_the_symbols_of_eq4():
     for s in ("m_1", "m_2", "m_3", "X_1", "X_2", "X_3", "F_B"):
         assert names.count(s) == 1, s
     for s in ("C_T", "F_T", "F_CT"):
-        assert names.count(s) == 2, s      # two links; F_T and F_CT on each pump row
+        assert names.count(s) == 2, s  # two links; F_T and F_CT on each pump row
 
 
 def test_claim_fails_when_a_label_is_missing(tmp_path):
@@ -55,8 +55,7 @@ def test_claim_fails_when_a_label_is_missing(tmp_path):
     ok = D._judge(Context(tmp_path), "ok", fig, syms=("m_1", "C_T*2"))
     assert ok.status == "pass" and ok.basis == "input" and ok.figures
     fig = A.calculation_scheme(C.parameters())
-    bad = D._judge(Context(tmp_path), "bad", fig, syms=("m_4", "C_T*3"),
-                   dims={"R_T": 125.0})
+    bad = D._judge(Context(tmp_path), "bad", fig, syms=("m_4", "C_T*3"), dims={"R_T": 125.0})
     assert bad.status == "fail"
     assert "symbol m_4" in bad.note and "C_T x3" in bad.note and "R_T: drawn nan" in bad.note
 
@@ -76,5 +75,5 @@ def test_animation_player_is_self_contained():
     from brakelab.plots import mechanism as M
 
     html = M.html_player(DR.simulate(DR.case("table3"), t_end=0.06), frames=3, t_max=0.05)
-    assert html.count("data:image/png;base64,") == 3 + 1     # the list and the first frame
+    assert html.count("data:image/png;base64,") == 3 + 1  # the list and the first frame
     assert "http" not in html and "//cdn" not in html and "<link" not in html

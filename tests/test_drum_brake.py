@@ -40,10 +40,11 @@ def test_static_state_is_the_dynamics_equilibrium():
     G = D._generated()
     vals = D._sym_values(p, st["F_s0"])
     th = st["theta_c"]
-    acc = np.asarray(G["acc"](0.0, th, th, p["omega"], 0.0, 0.0, *st["N_static"], 0.0, *vals),
-                     float).ravel()
+    acc = np.asarray(
+        G["acc"](0.0, th, th, p["omega"], 0.0, 0.0, *st["N_static"], 0.0, *vals), float
+    ).ravel()
     lev = D.lever_properties(p)
-    weight = lev["m_1"] * p["g"] * lev["h_1c"] * np.sin(th) / lev["I_1"]   # [rad/s**2]
+    weight = lev["m_1"] * p["g"] * lev["h_1c"] * np.sin(th) / lev["I_1"]  # [rad/s**2]
     assert weight > 1e-3
     # 1e-6 of the weight moment: the fixed point on the contact angle converges to
     # rounding (4 iterations); reg(v) = 1 - 4e-9 at omega R_d = 11 m/s, v_eps = 1 mm/s

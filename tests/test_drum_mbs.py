@@ -310,14 +310,17 @@ MBS_AGREE = 5e-3
 MBS_KEYS = ("braking_time", "t_stop", "Kd_max", "Kd_torque", "T_B_steady", "t_contact")
 
 
-@pytest.mark.parametrize("name,t_end,changes,tol", [
-    ("table3", None, {}, MBS_AGREE),
-    ("table4", 0.35, {}, MBS_AGREE),
-    ("fig9", 0.35, {"gap": 1.25e-3}, MBS_AGREE),
-    ("table3", None, dict(M.BASE_VARIANT), MBS_AGREE),
-    ("fig9", None, {"mu_s": 0.05}, MBS_AGREE),     # lowering to the stop, not held
-    ("fig15", None, dict(actuator="thruster", release="piston"), 1e-2),
-])
+@pytest.mark.parametrize(
+    "name,t_end,changes,tol",
+    [
+        ("table3", None, {}, MBS_AGREE),
+        ("table4", 0.35, {}, MBS_AGREE),
+        ("fig9", 0.35, {"gap": 1.25e-3}, MBS_AGREE),
+        ("table3", None, dict(M.BASE_VARIANT), MBS_AGREE),
+        ("fig9", None, {"mu_s": 0.05}, MBS_AGREE),  # lowering to the stop, not held
+        ("fig15", None, dict(actuator="thruster", release="piston"), 1e-2),
+    ],
+)
 def test_compiled_matches_scipy(name, t_end, changes, tol):
     p = M.case(name, **changes)
     a = M.simulate(p, t_end=t_end, method="compiled")
@@ -325,7 +328,7 @@ def test_compiled_matches_scipy(name, t_end, changes, tol):
     assert a.info["method"] == "compiled" and b.info["method"] in ("LSODA", "Radau")
     assert a.stopped == b.stopped and a.held == b.held
     if t_end is None:
-        assert a.stopped                     # the stop event and the stick condition kept
+        assert a.stopped  # the stop event and the stick condition kept
     for k in MBS_KEYS:
         if b.metrics[k] is not None:
             assert a.metrics[k] == pytest.approx(b.metrics[k], rel=tol), k
@@ -333,7 +336,7 @@ def test_compiled_matches_scipy(name, t_end, changes, tol):
         assert a.metrics["Kd"][lv] == pytest.approx(b.metrics["Kd"][lv], rel=tol), lv
     assert abs(a.metrics["energy_residual"]) < 1e-4  # the charter's 1 %, with a margin
     nq = len(a.q_names)
-    if a.stopped:   # the drum's speed at the stop: zero (stick) or v_eps / R_d
+    if a.stopped:  # the drum's speed at the stop: zero (stick) or v_eps / R_d
         w_stop = 0.0 if p["stop"] == "stick" else p["v_eps"] / p["R_d"]
         assert abs(a.y[nq, -1] - w_stop) < 1e-9
 
@@ -349,7 +352,7 @@ def test_compiled_keeps_the_run_time_budget(monkeypatch):
     from brakelab.errors import BudgetError
     from brakelab.numeric import budget
 
-    monkeypatch.setitem(budget.MAX_RHS, "drum-brake-mbs-compiled", 600)   # 100 steps: too few
+    monkeypatch.setitem(budget.MAX_RHS, "drum-brake-mbs-compiled", 600)  # 100 steps: too few
     with pytest.raises(BudgetError, match="budget of 600 evaluations is spent"):
         M.simulate(M.case("table3"), method="compiled")
 
@@ -375,19 +378,20 @@ def _warm_probe():
     import subprocess
     import sys
 
-    p = subprocess.run([sys.executable, "-c", _WARM_PROBE], capture_output=True, text=True,
-                       timeout=900)
+    p = subprocess.run(
+        [sys.executable, "-c", _WARM_PROBE], capture_output=True, text=True, timeout=900
+    )
     assert p.returncode == 0, p.stderr[-3000:]
     return json.loads(p.stdout.strip().splitlines()[-1])
 
 
 @pytest.mark.slow
 def test_warm_process_neither_derives_nor_compiles():
-    first = _warm_probe()          # may build (cold cache): derive, lambdify, compile
+    first = _warm_probe()  # may build (cold cache): derive, lambdify, compile
     warm = _warm_probe()
     assert warm["method"] == "compiled"
-    assert not warm["sympy"]       # the generated functions loaded as source
-    assert warm["misses"] == 0     # numba's machine code loaded from its cache
+    assert not warm["sympy"]  # the generated functions loaded as source
+    assert warm["misses"] == 0  # numba's machine code loaded from its cache
     assert warm["t_B"] == first["t_B"]
 
 
@@ -399,14 +403,24 @@ def test_table2_dof_map_from_the_joint_inventory():
     raw = load("paper_B/closed_form_inputs.toml")["table2"]
     n = {k: int(v["value"]) for k, v in raw.items() if isinstance(v, dict)}
     # the inventory's count is Table 2's Gruebler count
-    assert d["total"] == gruebler_dof(n["moving_parts"], {
-        "revolute": n["revolute"], "fixed": n["fixed"],
-        "parallel_primitive": n["parallel_primitive"]}, redundant=n["redundant"])
+    assert d["total"] == gruebler_dof(
+        n["moving_parts"],
+        {
+            "revolute": n["revolute"],
+            "fixed": n["fixed"],
+            "parallel_primitive": n["parallel_primitive"],
+        },
+        redundant=n["redundant"],
+    )
     # the in-plane freedoms are this model's coordinates, in its order
     assert d["coordinates"] == [s.name for s in S.derive(True, 5, True).q]
     # the others: each shoe's axial translation and its turn about the vertical
-    assert d["out_of_plane"] == [("shoe 1", "tz"), ("shoe 1", "ry"), ("shoe 2", "tz"),
-                                 ("shoe 2", "ry")]
+    assert d["out_of_plane"] == [
+        ("shoe 1", "tz"),
+        ("shoe 1", "ry"),
+        ("shoe 2", "tz"),
+        ("shoe 2", "ry"),
+    ]
 
 
 def test_drum_widget_frames_and_drawing_take_either_model():
@@ -428,7 +442,7 @@ def test_drum_widget_frames_and_drawing_take_either_model():
     # the drawing places each shoe by its own displacement on the bushing
     i = int(np.argmax(b.N[0] > 0))
     shifts = mechanism._shoe_shifts(b, i, [None, None], 40.0)
-    assert shifts[0] == pytest.approx(40.0 * b.y[3, i])         # x_sh1, inward (+x)
-    assert shifts[1] == pytest.approx(-40.0 * b.y[5, i])        # x_sh2, inward (-x)
+    assert shifts[0] == pytest.approx(40.0 * b.y[3, i])  # x_sh1, inward (+x)
+    assert shifts[1] == pytest.approx(-40.0 * b.y[5, i])  # x_sh2, inward (-x)
     assert mechanism.draw(b, i).axes
     assert "B-drum-mbs-gap-mu" in frames.registry()

@@ -24,11 +24,13 @@ FAIL = 1e-6
 
 def _spring_slip(p, F_s0):
     """The spring's moment on lever 1 with its sign slipped (-2 x the right one)."""
+
     def dq(t, y, n):
         c = p["H"] * (math.sin(y[1]) + math.sin(y[2]))
         out = np.zeros(n)
         out[1] = -2 * (F_s0 - p["k_s"] * c) * p["H"] * math.cos(y[1])
         return out
+
     return dq
 
 
@@ -40,8 +42,9 @@ def _no_drum_normal_moment(audit_obj, n):
     def dq(t, y):
         out = np.zeros(n)
         for N, psi, _ in audit_obj.normal_forces(t, y):
-            out[0] += N * A.surface(y[0], 1.0, psi, p)[1]   # + N dp/dphi cancels it
+            out[0] += N * A.surface(y[0], 1.0, psi, p)[1]  # + N dp/dphi cancels it
         return out
+
     return dq
 
 
@@ -69,7 +72,7 @@ def test_two_lever_catches_a_missing_contact_moment(t4):
     p, F_s0 = t4
     _, _, forces = D._rhs_factory(p, F_s0)
 
-    def dq(t, y):   # lever 1's normal-force moment cancelled
+    def dq(t, y):  # lever 1's normal-force moment cancelled
         N = forces(t, np.append(y, [0.0, 0.0]))[0][0]
         th = y[1]
         return np.array([0.0, N[0] * (p["h_s"] * math.cos(th) - p["d_f"] * math.sin(th)), 0.0])
@@ -99,8 +102,9 @@ def test_multibody_passes_and_catches_a_spring_sign_slip(t3m):
     p, F_s0 = t3m
     ok = A.audit_multibody(p, t_end=0.03, rtol=1e-7)
     assert ok["residual"] < PASS, ok["residual"]
-    bad = A.audit_multibody(p, t_end=0.03, rtol=1e-7,
-                            inject=lambda t, y: _spring_slip(p, F_s0)(t, y, 7))
+    bad = A.audit_multibody(
+        p, t_end=0.03, rtol=1e-7, inject=lambda t, y: _spring_slip(p, F_s0)(t, y, 7)
+    )
     assert bad["residual"] > FAIL, bad["residual"]
 
 
@@ -108,11 +112,11 @@ def test_multibody_catches_a_missing_contact_force_on_a_shoe(t3m):
     p, F_s0 = t3m
     aud = A.Multibody(p, F_s0, D.rise(p), D.sense(p), M.bushing_stiffness(p))
 
-    def dq(t, y):   # shoe 1's contact forces left out of its inward equation
+    def dq(t, y):  # shoe 1's contact forces left out of its inward equation
         out = np.zeros(7)
         for N, psi, i in aud.normal_forces(t, y):
             if i == 0:
-                out[3] += N * math.cos(psi - math.pi)   # -N dp/dx_1 cancelled
+                out[3] += N * math.cos(psi - math.pi)  # -N dp/dx_1 cancelled
         return out
 
     bad = A.audit_multibody(p, t_end=0.03, rtol=1e-7, inject=dq)

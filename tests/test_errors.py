@@ -35,66 +35,95 @@ def rejected(capsys, args, pattern):
 
 # --- paths and streams -----------------------------------------------------------------
 def test_csv_paths_refused_before_the_run(tmp_path, capsys):
-    rejected(capsys, ["simulate", "car-standard", "--csv", tmp_path / "missing" / "x.csv"],
-             r"--csv .*missing does not exist")
+    rejected(
+        capsys,
+        ["simulate", "car-standard", "--csv", tmp_path / "missing" / "x.csv"],
+        r"--csv .*missing does not exist",
+    )
     rejected(capsys, ["simulate", "car-standard", "--csv", tmp_path], r"is a directory")
-    rejected(capsys, ["simulate", "car-standard", "--csv", f"{tmp_path}/x.csv/"],
-             r"ends with '/', a folder")
+    rejected(
+        capsys,
+        ["simulate", "car-standard", "--csv", f"{tmp_path}/x.csv/"],
+        r"ends with '/', a folder",
+    )
     (tmp_path / "afile").write_text("x")
-    rejected(capsys, ["simulate", "car-standard", "--csv", tmp_path / "afile" / "x.csv"],
-             r"afile is a file, not a folder")
+    rejected(
+        capsys,
+        ["simulate", "car-standard", "--csv", tmp_path / "afile" / "x.csv"],
+        r"afile is a file, not a folder",
+    )
     # never replaced by a regular file (os.replace onto /dev/null would, as root)
-    rejected(capsys, ["simulate", "car-standard", "--csv", "/dev/null"],
-             r"--csv /dev/null: exists and is not a regular file")
+    rejected(
+        capsys,
+        ["simulate", "car-standard", "--csv", "/dev/null"],
+        r"--csv /dev/null: exists and is not a regular file",
+    )
     with pytest.raises(OutputPathError, match="not a regular file"):
         jsonio.atomic_write_text("/dev/null", "x")
     # a place nobody can write in, also as root (a read-only chmod would not stop root)
-    rejected(capsys, ["simulate", "car-standard", "--csv", "/proc/brakelab-x.csv"],
-             r"--csv /proc/brakelab-x.csv: cannot write in /proc")
+    rejected(
+        capsys,
+        ["simulate", "car-standard", "--csv", "/proc/brakelab-x.csv"],
+        r"--csv /proc/brakelab-x.csv: cannot write in /proc",
+    )
 
 
 def test_out_and_dir_paths(tmp_path, capsys):
     f = tmp_path / "afile"
     f.write_text("x")
     rejected(capsys, ["reproduce", "--out", f, "--only", "B.eq"], r"--out .*is a file")
-    rejected(capsys, ["reproduce", "--out", f / "sub", "--only", "B.eq"],
-             r"afile is a file, not a folder")
+    rejected(
+        capsys,
+        ["reproduce", "--out", f / "sub", "--only", "B.eq"],
+        r"afile is a file, not a folder",
+    )
     rejected(capsys, ["lab", "--dir", f, "--dry-run"], r"--dir .*is a file, not a folder")
     rejected(capsys, ["study", "drum-tolerance", "--out", f, "--n", "3"], r"--out .*is a file")
 
 
 def test_closed_pipe_is_quiet():
     """``brakelab models | head -n 1``: exit 0, nothing on stderr."""
-    p = subprocess.run(f"'{sys.executable}' -m brakelab.cli models | head -n 1; "
-                       "exit ${PIPESTATUS[0]}", shell=True, executable="/bin/bash",
-                       capture_output=True, text=True, timeout=120)
+    p = subprocess.run(
+        f"'{sys.executable}' -m brakelab.cli models | head -n 1; exit ${{PIPESTATUS[0]}}",
+        shell=True,
+        executable="/bin/bash",
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert p.returncode == 0 and p.stderr == "", p.stderr
     assert p.stdout.count("\n") == 1
 
 
 # --- files -----------------------------------------------------------------------------
-@pytest.mark.parametrize("data, pattern", [
-    ('[parameters]\nmu = 0.3 # \xe9\n'.encode("latin-1"), r"not UTF-8 text \(byte 24"),
-    ('[parameters]\nmu = 0.3\n'.encode("utf-16"), r"not UTF-8 text \(byte 0"),
-    (bytes(range(256)), r"not UTF-8 text"),
-    (b"x = " + b"[" * 3000 + b"]" * 3000, r"nested too deeply"),
-    (b"[parameters]\nx = " + b"[" * 50 + b"]" * 50, r"nested too deeply"),
-    (b"[parameters]\n" + b"a." * 60 + b"b = 1\n", r"nested too deeply"),
-    (b"[parameters]\nJ = { value = 1" + b"0" * 500 + b', unit = "kg*m**2" }\n',
-     r"J = 1000000.*\(501 chars\) kg\*m\*\*2 .* too large a number"),
-    (b"parameters = 5\n", r"'parameters' must be one table .* not int"),
-    (b"[[parameters]]\nJ = 1\n", r"not an array of tables"),
-    (b"", r"no parameters found"),
-    (b"[parameters]\n", r"no parameters found"),
-])
+@pytest.mark.parametrize(
+    "data, pattern",
+    [
+        ("[parameters]\nmu = 0.3 # \xe9\n".encode("latin-1"), r"not UTF-8 text \(byte 24"),
+        ("[parameters]\nmu = 0.3\n".encode("utf-16"), r"not UTF-8 text \(byte 0"),
+        (bytes(range(256)), r"not UTF-8 text"),
+        (b"x = " + b"[" * 3000 + b"]" * 3000, r"nested too deeply"),
+        (b"[parameters]\nx = " + b"[" * 50 + b"]" * 50, r"nested too deeply"),
+        (b"[parameters]\n" + b"a." * 60 + b"b = 1\n", r"nested too deeply"),
+        (
+            b"[parameters]\nJ = { value = 1" + b"0" * 500 + b', unit = "kg*m**2" }\n',
+            r"J = 1000000.*\(501 chars\) kg\*m\*\*2 .* too large a number",
+        ),
+        (b"parameters = 5\n", r"'parameters' must be one table .* not int"),
+        (b"[[parameters]]\nJ = 1\n", r"not an array of tables"),
+        (b"", r"no parameters found"),
+        (b"[parameters]\n", r"no parameters found"),
+    ],
+)
 def test_parameter_files(tmp_path, capsys, data, pattern):
     f = tmp_path / "p.toml"
     f.write_bytes(data)
     rejected(capsys, ["check-params", f], pattern)
 
 
-@pytest.mark.parametrize("text", ["", "# only a comment\n", "[parameters]\n",
-                                  "[parameters]\ndescription = 'mine'\n"])
+@pytest.mark.parametrize(
+    "text", ["", "# only a comment\n", "[parameters]\n", "[parameters]\ndescription = 'mine'\n"]
+)
 def test_empty_parameter_file_refused_by_every_command(tmp_path, capsys, text):
     f = tmp_path / "p.toml"
     f.write_text(text)
@@ -112,80 +141,122 @@ def test_parameter_file_not_a_file(tmp_path, capsys):
     rejected(capsys, ["closed-form", "--params", big], r"larger than 1000 kB")
 
 
-@pytest.mark.parametrize("text, pattern", [
-    ("[meta]\ncase = 'table3'\n[tolerances]\ngap = 5\n",
-     r"\[tolerances.gap\]: must be a table .* not int 5"),
-    ("meta = 5\n[tolerances.gap]\nnominal = '0.75 mm'\nhalf_width = '0.1 mm'\nsource = 'x'\n",
-     r"'meta' must be a table"),
-    ("[tolerances.gap]\nnominal = '0.75 mm'\nhalf_width = '0.1 mm'\nlo = '1 mm'\n"
-     "hi = '0.5 mm'\nsource = 'x'\n", r"gap.lo/hi = \[0.001, 0.0005\] m .*lo <= nominal"),
-    ("[tolerances.gap]\nnominal = '0.75 mm'\nhalf_width = '0.1 mm'\ndist = 3\nsource = 'x'\n",
-     r"gap.dist = 3 .*uniform or normal"),
-    ("[meta]\ncase = 5\n[tolerances.gap]\nnominal = '0.75 mm'\nhalf_width = '0.1 mm'\n"
-     "source = 'x'\n", r"parameter case = 5"),
-    ("[tolerances]\n[other]\n", r"unknown section\(s\) \['other'\]"),
-])
+@pytest.mark.parametrize(
+    "text, pattern",
+    [
+        (
+            "[meta]\ncase = 'table3'\n[tolerances]\ngap = 5\n",
+            r"\[tolerances.gap\]: must be a table .* not int 5",
+        ),
+        (
+            "meta = 5\n[tolerances.gap]\nnominal = '0.75 mm'\nhalf_width = '0.1 mm'\n"
+            "source = 'x'\n",
+            r"'meta' must be a table",
+        ),
+        (
+            "[tolerances.gap]\nnominal = '0.75 mm'\nhalf_width = '0.1 mm'\nlo = '1 mm'\n"
+            "hi = '0.5 mm'\nsource = 'x'\n",
+            r"gap.lo/hi = \[0.001, 0.0005\] m .*lo <= nominal",
+        ),
+        (
+            "[tolerances.gap]\nnominal = '0.75 mm'\nhalf_width = '0.1 mm'\ndist = 3\n"
+            "source = 'x'\n",
+            r"gap.dist = 3 .*uniform or normal",
+        ),
+        (
+            "[meta]\ncase = 5\n[tolerances.gap]\nnominal = '0.75 mm'\nhalf_width = '0.1 mm'\n"
+            "source = 'x'\n",
+            r"parameter case = 5",
+        ),
+        ("[tolerances]\n[other]\n", r"unknown section\(s\) \['other'\]"),
+    ],
+)
 def test_tolerance_files(tmp_path, capsys, text, pattern):
     f = tmp_path / "t.toml"
     f.write_text(text)
-    rejected(capsys, ["study", "drum-tolerance", "--tolerances", f, "--n", "3",
-                      "--executor", "serial"], pattern)
+    rejected(
+        capsys,
+        ["study", "drum-tolerance", "--tolerances", f, "--n", "3", "--executor", "serial"],
+        pattern,
+    )
 
 
 def test_tolerance_file_not_utf8(tmp_path, capsys):
     f = tmp_path / "t.toml"
     f.write_bytes("[tolerances.gap]\n".encode("utf-16"))
-    rejected(capsys, ["study", "drum-tolerance", "--tolerances", f, "--n", "3"],
-             r"tolerance file .* is not UTF-8")
+    rejected(
+        capsys,
+        ["study", "drum-tolerance", "--tolerances", f, "--n", "3"],
+        r"tolerance file .* is not UTF-8",
+    )
 
 
 # --- units -----------------------------------------------------------------------------
-@pytest.mark.parametrize("value, pattern", [
-    ("J=1 )", r"parameter J = 1.0 \) .*unit '\)' cannot be read"),
-    ("J=1 kg*(m", r"unit 'kg\*\(m' cannot be read"),
-    ("J=1 1/0", r"unit '1/0' cannot be read"),
-    ("J=1/0", r"parameter J"),
-    ("J=1 2 kg*m**2", r"holds a number"),
-    ("J=1 kg*m**2**9", r"powers must be small integers"),
-    ("J=1 kg*m**400", r"powers must be small integers"),
-    ("J=1 kg*m**2*rad", r"is an angle; this quantity has none"),
-    ("mu=0.3 rad", r"parameter mu = 0.3 rad .*is an angle; this quantity has none"),
-    ("mu=0.3 deg", r"is an angle"),
-    ("J=1 furlong", r"unknown unit 'furlong'|wrong dimension"),
-    ("J=1.2 kg*m**2;", r"the character ';' has no place in a unit"),    # pint skips it
-    ("J=1.2 kg*m**2 # c", r"the character '#' has no place"),          # pint: a comment
-    ("omega=10 Hz/rad", r"unit 'Hz/rad' mixes angle units"),
-    ("omega=10 m", r"wrong dimension"),
-])
+@pytest.mark.parametrize(
+    "value, pattern",
+    [
+        ("J=1 )", r"parameter J = 1.0 \) .*unit '\)' cannot be read"),
+        ("J=1 kg*(m", r"unit 'kg\*\(m' cannot be read"),
+        ("J=1 1/0", r"unit '1/0' cannot be read"),
+        ("J=1/0", r"parameter J"),
+        ("J=1 2 kg*m**2", r"holds a number"),
+        ("J=1 kg*m**2**9", r"powers must be small integers"),
+        ("J=1 kg*m**400", r"powers must be small integers"),
+        ("J=1 kg*m**2*rad", r"is an angle; this quantity has none"),
+        ("mu=0.3 rad", r"parameter mu = 0.3 rad .*is an angle; this quantity has none"),
+        ("mu=0.3 deg", r"is an angle"),
+        ("J=1 furlong", r"unknown unit 'furlong'|wrong dimension"),
+        ("J=1.2 kg*m**2;", r"the character ';' has no place in a unit"),  # pint skips it
+        ("J=1.2 kg*m**2 # c", r"the character '#' has no place"),  # pint: a comment
+        ("omega=10 Hz/rad", r"unit 'Hz/rad' mixes angle units"),
+        ("omega=10 m", r"wrong dimension"),
+    ],
+)
 def test_unit_strings(capsys, value, pattern):
     rejected(capsys, ["closed-form", "--set", value], pattern)
 
 
-@pytest.mark.parametrize("value, si", [
-    ("omega=10Hz", 20 * math.pi),        # a hertz is a cycle per second: 2 pi rad/s
-    ("omega=0.01 kHz", 20 * math.pi),
-    ("omega=600 rpm", 20 * math.pi),
-    ("omega=62.83185307179586 1/s", 20 * math.pi),   # paper B's 1/s is rad/s
-    ("omega=3600 deg/s", 20 * math.pi),
-    ("mu=30 percent", 0.3),
-])
+@pytest.mark.parametrize(
+    "value, si",
+    [
+        ("omega=10Hz", 20 * math.pi),  # a hertz is a cycle per second: 2 pi rad/s
+        ("omega=0.01 kHz", 20 * math.pi),
+        ("omega=600 rpm", 20 * math.pi),
+        ("omega=62.83185307179586 1/s", 20 * math.pi),  # paper B's 1/s is rad/s
+        ("omega=3600 deg/s", 20 * math.pi),
+        ("mu=30 percent", 0.3),
+    ],
+)
 def test_units_converted(capsys, value, si):
     assert main(["closed-form", "--set", value, "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     name = value.split("=")[0]
-    assert doc["parameters"][name] == pytest.approx(si, rel=1e-12)   # exact conversions
+    assert doc["parameters"][name] == pytest.approx(si, rel=1e-12)  # exact conversions
 
 
 # --- tiny positive numbers ---------------------------------------------------------------
-@pytest.mark.parametrize("model, name", [
-    ("car-standard", "m1"), ("car-standard", "m2"), ("car-standard", "m3"),
-    ("car-differential", "R_T"), ("car-differential", "R_r"), ("car-differential", "R_K"),
-    ("car-differential", "beta"), ("car-differential", "V"), ("car-differential", "i"),
-    ("drum-brake", "omega"), ("disc-brake", "omega"),
-])
+@pytest.mark.parametrize(
+    "model, name",
+    [
+        ("car-standard", "m1"),
+        ("car-standard", "m2"),
+        ("car-standard", "m3"),
+        ("car-differential", "R_T"),
+        ("car-differential", "R_r"),
+        ("car-differential", "R_K"),
+        ("car-differential", "beta"),
+        ("car-differential", "V"),
+        ("car-differential", "i"),
+        ("drum-brake", "omega"),
+        ("disc-brake", "omega"),
+    ],
+)
 def test_tiny_values_named_by_themselves(capsys, model, name):
-    err = rejected(capsys, ["simulate", model, "--set", f"{name}=1e-300"],
-                   rf"parameter {name} = 1e-300 .*not below")
+    err = rejected(
+        capsys,
+        ["simulate", model, "--set", f"{name}=1e-300"],
+        rf"parameter {name} = 1e-300 .*not below",
+    )
     assert "Warning" not in err
 
 
@@ -195,56 +266,78 @@ def test_tiny_closed_form(capsys):
 
 def test_eq3_mass_names_the_input(capsys):
     """i small but above its floor: Eq. (3)'s m2 is out of range; the message names i."""
-    rejected(capsys, ["simulate", "car-differential", "--set", "i=1e-5"],
-             r"parameter i = 1e-05 is not allowed: .*Eq. \(3\) gives the pump mass m2")
+    rejected(
+        capsys,
+        ["simulate", "car-differential", "--set", "i=1e-5"],
+        r"parameter i = 1e-05 is not allowed: .*Eq. \(3\) gives the pump mass m2",
+    )
 
 
-@pytest.mark.parametrize("args, pattern", [
-    (["--t-end", "-inf"], r"--t-end = -inf s is not allowed"),
-    (["--t-end", "-1"], r"--t-end = -1 s is not allowed"),
-    (["--t-end", "nan"], r"--t-end = nan s is not allowed"),
-    (["--t-end", "abc"], r"--t-end = 'abc' s is not allowed: must be a number"),
-])
+@pytest.mark.parametrize(
+    "args, pattern",
+    [
+        (["--t-end", "-inf"], r"--t-end = -inf s is not allowed"),
+        (["--t-end", "-1"], r"--t-end = -1 s is not allowed"),
+        (["--t-end", "nan"], r"--t-end = nan s is not allowed"),
+        (["--t-end", "abc"], r"--t-end = 'abc' s is not allowed: must be a number"),
+    ],
+)
 def test_t_end_values_in_message(capsys, args, pattern):
     rejected(capsys, ["simulate", "drum-brake", *args], pattern)
 
 
 # --- physically impossible -----------------------------------------------------------------
-@pytest.mark.parametrize("args, pattern", [
-    (["simulate", "disc-brake", "--set", "R_o=0.3"], r"R_o = 0.3 m .*<= D_disc/2"),
-    (["simulate", "disc-brake", "--set", "R_i=0.16"], r"R_i = 0.16 m .*< R_o = 0.155 m"),
-    (["simulate", "drum-brake", "--set", "J_drum=20"], r"J_drum = 20 kg\*m\*\*2 .*<= J ="),
-    (["closed-form", "--case", "table5", "--set", "z=1.5"], r"z = 1.5 .*whole number"),
-    (["simulate", "car-differential", "--set", "n_p=2.5"], r"n_p = 2.5 .*whole number"),
-    (["reproduce", "--only", "ZZZ"], r"--only = 'ZZZ' .*none starts with it"),
-    (["reproduce", "--only", ""], r"--only = '' .*leave --only out"),
-    (["reproduce", "--jobs", "0"], r"--jobs = 0 is not allowed: must be 1 <= --jobs"),
-    (["reproduce", "--jobs", "-2"], r"--jobs = -2 is not allowed: must be 1 <= --jobs"),
-    (["reproduce", "--jobs", "x"], r"--jobs = 'x' is not allowed: must be a whole number"),
-    (["reproduce", "--jobs", "1.5"], r"--jobs = '1.5' .*whole number; must be 1 <= --jobs"),
-    (["study", "drum-tolerance", "--scheduler", ""], r"--scheduler = '' .*address"),
-    (["lab", "--port", "-1", "--dry-run"], r"--port = -1 is not allowed: must be 1 <="),
-    (["lab", "--port", "70000", "--dry-run"], r"--port = 70000 .*<= 65535"),
-    (["study", "drum-tolerance", "--seed", "-1"], r"--seed = -1 is not allowed: must be 0"),
-    (["simulate", "disc-brake", "--set", "k=4e4"], r"parameter k = 40000 .*too soft"),
-    (["simulate", "disc-brake", "--set", "h_p=0.02", "--set", "k=1e6"],
-     r"parameter k = 1e\+06 .*beyond the pad lever h_p = 0.02 m"),
-    (["simulate", "drum-brake", "--set", "omega=1e-5"], r"omega = 1e-05 .*> v_eps/R_d"),
-    (["simulate", "drum-brake", "--set", "d_f=0.2", "--set", "h_s=0.02", "--set", "H=3"],
-     r"parameter d_f = 0.2 m .*does not press both shoes"),
-])
+@pytest.mark.parametrize(
+    "args, pattern",
+    [
+        (["simulate", "disc-brake", "--set", "R_o=0.3"], r"R_o = 0.3 m .*<= D_disc/2"),
+        (["simulate", "disc-brake", "--set", "R_i=0.16"], r"R_i = 0.16 m .*< R_o = 0.155 m"),
+        (["simulate", "drum-brake", "--set", "J_drum=20"], r"J_drum = 20 kg\*m\*\*2 .*<= J ="),
+        (["closed-form", "--case", "table5", "--set", "z=1.5"], r"z = 1.5 .*whole number"),
+        (["simulate", "car-differential", "--set", "n_p=2.5"], r"n_p = 2.5 .*whole number"),
+        (["reproduce", "--only", "ZZZ"], r"--only = 'ZZZ' .*none starts with it"),
+        (["reproduce", "--only", ""], r"--only = '' .*leave --only out"),
+        (["reproduce", "--jobs", "0"], r"--jobs = 0 is not allowed: must be 1 <= --jobs"),
+        (["reproduce", "--jobs", "-2"], r"--jobs = -2 is not allowed: must be 1 <= --jobs"),
+        (["reproduce", "--jobs", "x"], r"--jobs = 'x' is not allowed: must be a whole number"),
+        (["reproduce", "--jobs", "1.5"], r"--jobs = '1.5' .*whole number; must be 1 <= --jobs"),
+        (["study", "drum-tolerance", "--scheduler", ""], r"--scheduler = '' .*address"),
+        (["lab", "--port", "-1", "--dry-run"], r"--port = -1 is not allowed: must be 1 <="),
+        (["lab", "--port", "70000", "--dry-run"], r"--port = 70000 .*<= 65535"),
+        (["study", "drum-tolerance", "--seed", "-1"], r"--seed = -1 is not allowed: must be 0"),
+        (["simulate", "disc-brake", "--set", "k=4e4"], r"parameter k = 40000 .*too soft"),
+        (
+            ["simulate", "disc-brake", "--set", "h_p=0.02", "--set", "k=1e6"],
+            r"parameter k = 1e\+06 .*beyond the pad lever h_p = 0.02 m",
+        ),
+        (["simulate", "drum-brake", "--set", "omega=1e-5"], r"omega = 1e-05 .*> v_eps/R_d"),
+        (
+            ["simulate", "drum-brake", "--set", "d_f=0.2", "--set", "h_s=0.02", "--set", "H=3"],
+            r"parameter d_f = 0.2 m .*does not press both shoes",
+        ),
+    ],
+)
 def test_impossible_inputs(capsys, args, pattern):
     rejected(capsys, args, pattern)
 
 
-@pytest.mark.parametrize("args, pattern", [
-    (["simulate", "disc-brake-mbs", "--set", "R_i=0.2", "--set", "R_o=0.1"],
-     r"R_i = 0.2 m .*< R_o = 0.1 m"),
-    (["simulate", "disc-brake-mbs", "--set", "R_o=0.3", "--set", "D_disc=0.4"],
-     r"R_o = 0.3 m .*<= D_disc/2"),
-    (["simulate", "drum-brake-mbs", "--set", "J_drum=5", "--set", "J=1"],
-     r"J_drum = 5 kg\*m\*\*2 .*<= J = 1"),
-])
+@pytest.mark.parametrize(
+    "args, pattern",
+    [
+        (
+            ["simulate", "disc-brake-mbs", "--set", "R_i=0.2", "--set", "R_o=0.1"],
+            r"R_i = 0.2 m .*< R_o = 0.1 m",
+        ),
+        (
+            ["simulate", "disc-brake-mbs", "--set", "R_o=0.3", "--set", "D_disc=0.4"],
+            r"R_o = 0.3 m .*<= D_disc/2",
+        ),
+        (
+            ["simulate", "drum-brake-mbs", "--set", "J_drum=5", "--set", "J=1"],
+            r"J_drum = 5 kg\*m\*\*2 .*<= J = 1",
+        ),
+    ],
+)
 def test_multibody_models_check_the_physics(capsys, args, pattern):
     # the multibody models take the same physical checks as the models they extend
     rejected(capsys, args, pattern)
@@ -264,33 +357,43 @@ def test_check_params_uses_the_physics(tmp_path, capsys):
 
 # --- hangs ---------------------------------------------------------------------------------
 @pytest.mark.timeout(60)
-@pytest.mark.parametrize("args, pattern", [
-    (["--t-end", "1e-300"], r"--t-end = 1e-300 s .*0.001 <= --t-end <= 60 s"),
-    (["--set", "T_R=-490.3"], r"the drum does not stop within 60 s: Eq. \(3\) predicts"),
-    (["--set", "T_R=-490.33"], r"the brake cannot stop the load"),
-    (["--set", "T_R=-489"], r"the drum does not stop within 60 s"),
-    (["--set", "T_R=-490.3", "--t-end", "1e6"], r"--t-end = 1000000 s"),
-    (["--set", "J=1000", "--set", "omega=300", "--set", "T_set=1"],
-     r"does not stop within 60 s: .*= 3e\+05 s"),
-    (["--set", "k_s=1e8", "--set", "T_set=1"], r"does not stop within 60 s"),
-])
+@pytest.mark.parametrize(
+    "args, pattern",
+    [
+        (["--t-end", "1e-300"], r"--t-end = 1e-300 s .*0.001 <= --t-end <= 60 s"),
+        (["--set", "T_R=-490.3"], r"the drum does not stop within 60 s: Eq. \(3\) predicts"),
+        (["--set", "T_R=-490.33"], r"the brake cannot stop the load"),
+        (["--set", "T_R=-489"], r"the drum does not stop within 60 s"),
+        (["--set", "T_R=-490.3", "--t-end", "1e6"], r"--t-end = 1000000 s"),
+        (
+            ["--set", "J=1000", "--set", "omega=300", "--set", "T_set=1"],
+            r"does not stop within 60 s: .*= 3e\+05 s",
+        ),
+        (["--set", "k_s=1e8", "--set", "T_set=1"], r"does not stop within 60 s"),
+    ],
+)
 def test_former_drum_hangs(capsys, args, pattern):
     rejected(capsys, ["simulate", "drum-brake", *args], pattern)
 
 
 @pytest.mark.timeout(60)
 def test_former_car_hang(capsys):
-    rejected(capsys, ["simulate", "car-standard", "--set", "m2=1e-9", "--set", "m3=1e-9",
-                      "--set", "C_T=1e9"], r"m2 = 1e-09 kg .*not below")
-    rejected(capsys, ["simulate", "car-standard", "--set", "m2=1e-3", "--set", "m3=1e-3",
-                      "--set", "C_T=1e9"], r"the link is too stiff for the masses")
+    rejected(
+        capsys,
+        ["simulate", "car-standard", "--set", "m2=1e-9", "--set", "m3=1e-9", "--set", "C_T=1e9"],
+        r"m2 = 1e-09 kg .*not below",
+    )
+    rejected(
+        capsys,
+        ["simulate", "car-standard", "--set", "m2=1e-3", "--set", "m3=1e-3", "--set", "C_T=1e9"],
+        r"the link is too stiff for the masses",
+    )
 
 
 @pytest.mark.timeout(60)
 def test_disc_lowering_with_t_end_ends(capsys):
     """A brake that cannot stop, with --t-end: runs the span and says it did not stop."""
-    assert main(["simulate", "disc-brake", "--set", "T_R=-600", "--t-end", "0.5",
-                 "--json"]) == 0
+    assert main(["simulate", "disc-brake", "--set", "T_R=-600", "--t-end", "0.5", "--json"]) == 0
     m = json.loads(capsys.readouterr().out)["metrics"]
     assert m["braking_time"] is None and m["Kd_max"] > 0
 
@@ -301,15 +404,22 @@ def test_rhs_budget_ends_a_run(monkeypatch, capsys):
     from brakelab.numeric import budget
 
     monkeypatch.setitem(budget.MAX_RHS, "drum-brake", 500)
-    rejected(capsys, ["simulate", "drum-brake"], r"drum-brake: the solver's budget of 500 "
-             r"evaluations is spent at t = .* the contact is too stiff")
+    rejected(
+        capsys,
+        ["simulate", "drum-brake"],
+        r"drum-brake: the solver's budget of 500 "
+        r"evaluations is spent at t = .* the contact is too stiff",
+    )
 
 
 @pytest.mark.slow
 @pytest.mark.timeout(120)
 def test_stiff_contact_spends_the_budget(capsys):
-    rejected(capsys, ["simulate", "drum-brake", "--set", "k=1e13", "--set", "d_max=1e6"],
-             r"budget of 250000 evaluations is spent .*the contact is too stiff")
+    rejected(
+        capsys,
+        ["simulate", "drum-brake", "--set", "k=1e13", "--set", "d_max=1e6"],
+        r"budget of 250000 evaluations is spent .*the contact is too stiff",
+    )
 
 
 @pytest.mark.timeout(60)
@@ -323,8 +433,11 @@ def test_study_estimate_refuses(monkeypatch, capsys):
     from brakelab import studies
 
     monkeypatch.setattr(studies, "STUDY_MAX_SECONDS", 1e-6)
-    rejected(capsys, ["study", "drum-tolerance", "--n", "3", "--executor", "serial"],
-             r"--n = 3 .*at most ~2.78e-10 h of work: 3 samples would take")
+    rejected(
+        capsys,
+        ["study", "drum-tolerance", "--n", "3", "--executor", "serial"],
+        r"--n = 3 .*at most ~2.78e-10 h of work: 3 samples would take",
+    )
 
 
 def test_study_estimate_warns(monkeypatch, capsys):
@@ -333,8 +446,9 @@ def test_study_estimate_warns(monkeypatch, capsys):
     monkeypatch.setattr(studies, "STUDY_WARN_SECONDS", 0.0)
     assert main(["study", "drum-tolerance", "--n", "3", "--executor", "serial", "--json"]) == 0
     err = capsys.readouterr().err
-    assert re.fullmatch(r"brakelab: study: 3 samples will take about .* min on 1 worker\(s\)\n",
-                        err), err
+    assert re.fullmatch(
+        r"brakelab: study: 3 samples will take about .* min on 1 worker\(s\)\n", err
+    ), err
 
 
 def test_constant_output_does_not_crash(capsys):
@@ -349,14 +463,17 @@ def test_constant_output_does_not_crash(capsys):
 
 
 # --- results checked -------------------------------------------------------------------------
-@pytest.mark.parametrize("metrics, pattern", [
-    ({"energy_residual": float("nan")}, r"energy_residual = nan .*not a finite number"),
-    ({"T_B_steady": -3.0}, r"T_B_steady = -3 .*cannot be negative"),
-    ({"Kd": {"lever1": -0.4, "lever2": 1.1}}, r"Kd.lever1 = -0.4 .*ratio of forces > 0"),
-    ({"Kd_max": 0.0}, r"no friction contact during the run"),
-    ({"braking_time": float("inf")}, r"braking_time = inf"),
-    ({"energy_residual": 0.2}, r"energy audit does not close"),
-])
+@pytest.mark.parametrize(
+    "metrics, pattern",
+    [
+        ({"energy_residual": float("nan")}, r"energy_residual = nan .*not a finite number"),
+        ({"T_B_steady": -3.0}, r"T_B_steady = -3 .*cannot be negative"),
+        ({"Kd": {"lever1": -0.4, "lever2": 1.1}}, r"Kd.lever1 = -0.4 .*ratio of forces > 0"),
+        ({"Kd_max": 0.0}, r"no friction contact during the run"),
+        ({"braking_time": float("inf")}, r"braking_time = inf"),
+        ({"energy_residual": 0.2}, r"energy audit does not close"),
+    ],
+)
 def test_metrics_checked(metrics, pattern):
     with pytest.raises(ResultError, match=pattern):
         check_metrics("drum-brake", metrics)
@@ -373,13 +490,18 @@ def test_tiny_omega_disc_is_finite(capsys):
     m = doc["metrics"]
     assert math.isfinite(m["energy_residual"]) and m["Kd_max"] > 0
     # the disc stops before the spring force is full: no steady torque, and it says why
-    assert m["T_B_steady"] is None and "before the spring force was full" in \
-        doc["undefined"]["T_B_steady"]
+    assert (
+        m["T_B_steady"] is None
+        and "before the spring force was full" in doc["undefined"]["T_B_steady"]
+    )
 
 
 def test_drum_stopping_before_contact(capsys):
-    rejected(capsys, ["simulate", "drum-brake", "--set", "omega=0.01"],
-             r"no friction contact during the run")
+    rejected(
+        capsys,
+        ["simulate", "drum-brake", "--set", "omega=0.01"],
+        r"no friction contact during the run",
+    )
 
 
 # --- exit codes -----------------------------------------------------------------------------
@@ -388,8 +510,12 @@ def test_exit_codes_documented(capsys):
 
     assert main(["--help"]) == 0
     out = capsys.readouterr().out
-    for code in ("0 the command ran to the end", "1 only 'reproduce --check'", "2 bad input",
-                 "3 an internal error"):
+    for code in (
+        "0 the command ran to the end",
+        "1 only 'reproduce --check'",
+        "2 bad input",
+        "3 an internal error",
+    ):
         assert code in " ".join(out.split())
     doc = " ".join(cli.__doc__.split())
     assert "- 2: bad input" in doc and "- 3: an internal error" in doc
@@ -433,16 +559,19 @@ def test_cache_entry_with_the_wrong_object(tmp_path, monkeypatch):
     d = cache.derivation(twice)
     path = cache.cache_path(twice, 3)
     path.parent.mkdir(parents=True, exist_ok=True)
-    for wrong in (5, ("brakelab-derivation-1", "other.func", "builtins.dict", {"y": 0}),
-                  ("brakelab-derivation-1", f"{__name__}.twice", "builtins.dict", [1])):
+    for wrong in (
+        5,
+        ("brakelab-derivation-1", "other.func", "builtins.dict", {"y": 0}),
+        ("brakelab-derivation-1", f"{__name__}.twice", "builtins.dict", [1]),
+    ):
         path.write_bytes(pickle.dumps(wrong))
         d.cache_clear()
-        assert d(3) == {"y": 6}                        # derived again, not the wrong object
+        assert d(3) == {"y": 6}  # derived again, not the wrong object
     assert len(calls) == 3
     d.cache_clear()
-    assert d(3) == {"y": 6} and len(calls) == 3        # the rewritten entry is used
+    assert d(3) == {"y": 6} and len(calls) == 3  # the rewritten entry is used
     assert cache.load_entry(path, twice) == ({"y": 6},)
-    assert [p.name for p in path.parent.iterdir()] == [path.name]   # no temporary files
+    assert [p.name for p in path.parent.iterdir()] == [path.name]  # no temporary files
 
 
 # --- half-written output --------------------------------------------------------------------
@@ -482,8 +611,8 @@ def test_atomic_write_disk_full(tmp_path, monkeypatch):
     monkeypatch.setattr(os, "fsync", full)
     with pytest.raises(OutputPathError, match=r"cannot write .*x.csv: No space left"):
         jsonio.atomic_write_text(f, "new\n")
-    assert f.read_text() == "old\n"                            # the old file intact
-    assert [p.name for p in tmp_path.iterdir()] == ["x.csv"]   # no temporary left
+    assert f.read_text() == "old\n"  # the old file intact
+    assert [p.name for p in tmp_path.iterdir()] == ["x.csv"]  # no temporary left
 
 
 def test_csv_written_whole(tmp_path, capsys):

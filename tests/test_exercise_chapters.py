@@ -71,8 +71,10 @@ def test_no_answer_is_printed_in_its_chapter(stem, key):
         r = key[ex.id]
         for token in typed(float(r["answer"]), r["unit"]):
             hit = re.search(rf"(?<![\d.]){re.escape(token)}(?![\d])", text)
-            assert hit is None, (f"{stem}: the answer of {ex.id} ({token} {r['unit']}) is "
-                                 f"printed: ...{text[max(0, hit.start() - 80):hit.end() + 40]}...")
+            assert hit is None, (
+                f"{stem}: the answer of {ex.id} ({token} {r['unit']}) is "
+                f"printed: ...{text[max(0, hit.start() - 80) : hit.end() + 40]}..."
+            )
 
 
 def test_the_checker_says_right_to_the_key(key):

@@ -42,7 +42,8 @@ def test_units_and_hints():
     v = E.check("B.closed.lowering-1s", want * 1e3)
     assert "factor 1000" in repr(v)
     assert "3 kg is a mass, but the question asks for a torque" in repr(
-        E.check("B.closed.lowering-1s", 3, unit="kg"))
+        E.check("B.closed.lowering-1s", 3, unit="kg")
+    )
     assert "the sign of T_R" in repr(E.check("B.closed.lowering-1s", -want))
     assert "how" not in repr(E.check("nope", 1)) and "no exercise" in repr(E.check("nope", 1))
     q = repr(E.check("B.closed.lowering-1s", None))
@@ -50,9 +51,9 @@ def test_units_and_hints():
 
 
 # --- unit slips: each hint, and no library wording --------------------------------------------
-TORQUE = "B.closed.lowering-1s"         # answered in N*m
-TIME = "B.closed.eq19-lowering-time"    # answered in s
-FORCE = "B.disc.shaft-force-600"        # answered in N
+TORQUE = "B.closed.lowering-1s"  # answered in N*m
+TIME = "B.closed.eq19-lowering-time"  # answered in s
+FORCE = "B.disc.shaft-force-600"  # answered in N
 
 
 @pytest.fixture(scope="module")
@@ -64,8 +65,17 @@ def want(registry):
 def _no_jargon(text):
     # pint's own wording ("Cannot convert from", "DimensionalityError", "dimensionality",
     # "UndefinedUnitError", the [length] notation) must never reach a student
-    for w in ("Cannot convert", "Dimensionality", "dimensionality", "Undefined", "[mass]",
-              "[length]", "[time]", "Traceback", "Error"):
+    for w in (
+        "Cannot convert",
+        "Dimensionality",
+        "dimensionality",
+        "Undefined",
+        "[mass]",
+        "[length]",
+        "[time]",
+        "Traceback",
+        "Error",
+    ):
         assert w not in text, (w, text)
 
 
@@ -73,7 +83,7 @@ def test_a_force_where_a_torque_is_asked(want):
     v = repr(E.check(TORQUE, f"{want[TORQUE]:.4g} N"))
     assert not E.check(TORQUE, f"{want[TORQUE]:.4g} N")
     assert f"{want[TORQUE]:.4g} N is a force, but the question asks for a torque (in N·m)" in v
-    assert "the number would be right in N·m" in v   # the number was right, the unit not
+    assert "the number would be right in N·m" in v  # the number was right, the unit not
     _no_jargon(v)
     # a wrong number with a wrong dimension: the dimension is named, no claim on the number
     v = repr(E.check(TORQUE, f"{2 * want[TORQUE]:.4g} N"))
@@ -97,23 +107,23 @@ def test_minutes_for_seconds(want, written, factor):
 
 
 def test_bare_number_in_minutes_or_off_by_60(want):
-    v = repr(E.check(TIME, want[TIME] / 60))      # the time given in minutes, as a number
+    v = repr(E.check(TIME, want[TIME] / 60))  # the time given in minutes, as a number
     assert "would be right in min, but the question asks in s" in v, v
     v = repr(E.check(TIME, want[TIME] * 60))
     assert "a factor 60: minutes or seconds?" in v, v
-    assert E.check(TIME, f"{want[TIME] / 60:.6g} min")    # minutes with their unit are right
+    assert E.check(TIME, f"{want[TIME] / 60:.6g} min")  # minutes with their unit are right
 
 
 def test_kgf_and_kgf_m(want):
     t = want[TORQUE]
-    assert E.check(TORQUE, f"{t / 9.80665:.5g} kgf*m")        # a right answer in kgf·m
-    v = repr(E.check(TORQUE, f"{t:.4g} kgf*m"))                # N·m number, kgf·m unit
+    assert E.check(TORQUE, f"{t / 9.80665:.5g} kgf*m")  # a right answer in kgf·m
+    v = repr(E.check(TORQUE, f"{t:.4g} kgf*m"))  # N·m number, kgf·m unit
     assert "the number would be right in N·m, not in kgf·m (1 kgf·m = 9.807 N·m)" in v, v
     # the exercise's own hint (T_R >= T_B) is not added: the unit explains the answer
     assert "cannot hold" not in v
-    for spelt in ("kgf m", "m*kgf", "kgf·m"):                  # however kgf·m is written
+    for spelt in ("kgf m", "m*kgf", "kgf·m"):  # however kgf·m is written
         assert "not in kgf·m" in repr(E.check(TORQUE, f"{t:.4g} {spelt}")), spelt
-    v = repr(E.check(TORQUE, t / 9.80665))                     # a bare number in kgf·m
+    v = repr(E.check(TORQUE, t / 9.80665))  # a bare number in kgf·m
     assert "would be right in kgf·m, but the question asks in N·m" in v, v
     f = float(E.REGISTRY[FORCE].expected())
     v = repr(E.check(FORCE, f"{f:.4g} kgf"))
@@ -125,8 +135,8 @@ def test_kgf_and_kgf_m(want):
 def test_km_per_h_or_m_per_s():
     # no exercise asks for a speed yet: the rules themselves, on a made-up expected value;
     # rel = 0.01 is the exercises' usual 1 % (36 km/h is 10 m/s exactly)
-    assert E.unit_slip(36.0, None, "m/s", 12.0, 0.01) is None        # no unit explains it
-    hint = E.unit_slip(36.0, None, "m/s", 10.0, 0.01)                # 36 km/h = 10 m/s
+    assert E.unit_slip(36.0, None, "m/s", 12.0, 0.01) is None  # no unit explains it
+    hint = E.unit_slip(36.0, None, "m/s", 10.0, 0.01)  # 36 km/h = 10 m/s
     assert hint == "36 would be right in km/h, but the question asks in m/s (1 m/s = 3.6 km/h)"
     hint = E.unit_slip(10.0, "km/h", "m/s", 10.0, 0.01)
     assert "the number would be right in m/s, not in km/h" in hint
@@ -136,9 +146,11 @@ def test_km_per_h_or_m_per_s():
 
 
 def test_unreadable_answers_in_plain_words():
-    for answer, words in (("abc", "'abc' is not a number"),
-                          ("3 xyz", "'xyz' is not a unit brakelab knows"),
-                          ("3 m", "3 m is a length, but the question asks for a torque")):
+    for answer, words in (
+        ("abc", "'abc' is not a number"),
+        ("3 xyz", "'xyz' is not a unit brakelab knows"),
+        ("3 m", "3 m is a length, but the question asks for a torque"),
+    ):
         v = repr(E.check(TORQUE, answer))
         assert not E.check(TORQUE, answer)
         assert words in v and "answer with a number in N*m" in v, v

@@ -20,11 +20,31 @@ FIGURE_ID = re.compile(r"^[AB]\.fig\d+[a-z]?$")
 #: which chapter shows which of the papers' figures (Fig. 12 compares the drum and the disc
 #: brake, so both multibody chapters show it)
 CHAPTERS = {
-    "A_differential_brake": {"A.fig1", "A.fig2", "A.fig3", "A.fig4a", "A.fig4b", "A.fig5a",
-                             "A.fig5b", "A.fig6a", "A.fig6b"},
+    "A_differential_brake": {
+        "A.fig1",
+        "A.fig2",
+        "A.fig3",
+        "A.fig4a",
+        "A.fig4b",
+        "A.fig5a",
+        "A.fig5b",
+        "A.fig6a",
+        "A.fig6b",
+    },
     "B_closed_form": {"B.fig2"},
-    "B_multibody_drum": {"B.fig1", "B.fig3", "B.fig5", "B.fig6", "B.fig7", "B.fig8", "B.fig9",
-                         "B.fig10", "B.fig11", "B.fig12", "B.fig15"},
+    "B_multibody_drum": {
+        "B.fig1",
+        "B.fig3",
+        "B.fig5",
+        "B.fig6",
+        "B.fig7",
+        "B.fig8",
+        "B.fig9",
+        "B.fig10",
+        "B.fig11",
+        "B.fig12",
+        "B.fig15",
+    },
     "B_multibody_disc": {"B.fig4", "B.fig12", "B.fig13", "B.fig14"},
 }
 
@@ -35,25 +55,39 @@ def _cells(name):
 
 
 def _figure_tags(cell):
-    return [t.split(":", 1)[1] for t in cell.get("metadata", {}).get("tags", [])
-            if t.startswith("figure:")]
+    return [
+        t.split(":", 1)[1]
+        for t in cell.get("metadata", {}).get("tags", [])
+        if t.startswith("figure:")
+    ]
 
 
 def test_the_chapters_cover_every_figure_target():
-    ids = {t for t, v in targets().items()
-           if FIGURE_ID.match(t) and v.kind in ("curve", "figure", "drawing")}
-    assert len(ids) == 9 + 15                   # paper A: Figs. 1-3, 4a-6b; paper B: Figs. 1-15
+    ids = {
+        t
+        for t, v in targets().items()
+        if FIGURE_ID.match(t) and v.kind in ("curve", "figure", "drawing")
+    }
+    assert len(ids) == 9 + 15  # paper A: Figs. 1-3, 4a-6b; paper B: Figs. 1-15
     shown = set().union(*CHAPTERS.values())
     assert ids == shown, (sorted(ids - shown), sorted(shown - ids))
     drawings = {t for t, v in targets().items() if v.kind == "drawing"}
-    assert drawings == {"A.fig1", "A.fig2", "A.fig3", "B.fig2", "B.fig3", "B.fig4", "B.fig5",
-                        "B.fig6"}
+    assert drawings == {
+        "A.fig1",
+        "A.fig2",
+        "A.fig3",
+        "B.fig2",
+        "B.fig3",
+        "B.fig4",
+        "B.fig5",
+        "B.fig6",
+    }
 
 
 @pytest.mark.parametrize("name", sorted(CHAPTERS))
 def test_each_figure_once_in_its_chapter(name):
     tagged = [t for c in _cells(name) for t in _figure_tags(c)]
-    assert sorted(tagged) == sorted(CHAPTERS[name]), name      # every one, none twice
+    assert sorted(tagged) == sorted(CHAPTERS[name]), name  # every one, none twice
 
 
 @pytest.mark.parametrize("name", sorted(CHAPTERS))
@@ -62,8 +96,11 @@ def test_figure_cells_show_one_picture_and_its_caption(name):
         for tid in _figure_tags(c):
             outs = c.get("outputs", [])
             pics = [o for o in outs if "image/png" in o.get("data", {})]
-            caps = ["".join(o["data"]["text/markdown"]) for o in outs
-                    if "text/markdown" in o.get("data", {})]
+            caps = [
+                "".join(o["data"]["text/markdown"])
+                for o in outs
+                if "text/markdown" in o.get("data", {})
+            ]
             assert len(pics) == 1, (name, tid, len(pics))
             assert len(caps) == 1, (name, tid)
             fig_no = tid.split(".fig", 1)[1]
@@ -76,8 +113,11 @@ def test_no_picture_is_shown_twice_in_a_cell():
     # an expression returning a Figure at the end of a cell shows it a second time
     for name in CHAPTERS:
         for c in _cells(name):
-            pngs = ["".join(o["data"]["image/png"]) for o in c.get("outputs", [])
-                    if "image/png" in o.get("data", {})]
+            pngs = [
+                "".join(o["data"]["image/png"])
+                for o in c.get("outputs", [])
+                if "image/png" in o.get("data", {})
+            ]
             assert len(pngs) == len(set(pngs)), (name, c["source"][:80])
 
 
@@ -97,24 +137,30 @@ def test_no_output_refers_to_a_remote_url(path):
         for o in c.get("outputs", []):
             for mime, v in o.get("data", {}).items():
                 if mime.startswith("image/"):
-                    continue                      # base64 pictures
+                    continue  # base64 pictures
                 text = "".join(v) if isinstance(v, list) else json.dumps(v)
                 m = REMOTE.search(text)
-                assert not m, (path.name, mime, text[max(0, m.start() - 60):m.end() + 40])
+                assert not m, (path.name, mime, text[max(0, m.start() - 60) : m.end() + 40])
             text = "".join(o.get("text", ""))
             assert not REMOTE.search(text), (path.name, text[:120])
 
 
 def test_chapter_a_renders_the_mass_and_stiffness_matrices():
     # sp.Eq(Symbol, Matrix) evaluates to False: the chapter once printed "False False"
-    cell = next(c for c in _cells("A_differential_brake")
-                if "S.mass_stiffness()" in "".join(c["source"]))
-    latex = ["".join(o["data"]["text/latex"]) for o in cell["outputs"]
-             if "text/latex" in o.get("data", {})]
+    cell = next(
+        c for c in _cells("A_differential_brake") if "S.mass_stiffness()" in "".join(c["source"])
+    )
+    latex = [
+        "".join(o["data"]["text/latex"])
+        for o in cell["outputs"]
+        if "text/latex" in o.get("data", {})
+    ]
     assert any("M = " in s and "matrix" in s for s in latex)
     assert any("K = " in s and "C_{T}" in s for s in latex)
-    shown = ["".join(o.get("data", {}).get("text/plain", "")) + "".join(o.get("text", ""))
-             for o in cell["outputs"]]
+    shown = [
+        "".join(o.get("data", {}).get("text/plain", "")) + "".join(o.get("text", ""))
+        for o in cell["outputs"]
+    ]
     assert not any(s.strip() == "False" for s in shown) and "False" not in " ".join(latex)
 
 

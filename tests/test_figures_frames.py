@@ -15,9 +15,23 @@ def _run(scale=1.0):
 
 
 def _frame(curves, ref):
-    return torque_and_kd(_run(), ref, [0.3, 0.6, 0.9], curves, 0.3, 1.1, label="this frame",
-                         ref_label="start", title="t", kd_title="k", kd_label="K_d",
-                         t_max=1.0, T_top=400, kd_top=2.0, same_note="why")
+    return torque_and_kd(
+        _run(),
+        ref,
+        [0.3, 0.6, 0.9],
+        curves,
+        0.3,
+        1.1,
+        label="this frame",
+        ref_label="start",
+        title="t",
+        kd_title="k",
+        kd_label="K_d",
+        t_max=1.0,
+        T_top=400,
+        kd_top=2.0,
+        same_note="why",
+    )
 
 
 def _texts(ax):

@@ -15,7 +15,7 @@ import pytest
 from brakelab import cache, codegen, fingerprint
 from brakelab.data import data_dir
 
-EVIDENCE = "brakelab.reproduction.drum_mbs_evidence"     # the module of the report's heavy result
+EVIDENCE = "brakelab.reproduction.drum_mbs_evidence"  # the module of the report's heavy result
 
 
 @pytest.fixture
@@ -34,7 +34,7 @@ def _read(root):
 
 
 def _key(root, data, module=EVIDENCE):
-    fingerprint.data_hash.cache_clear()      # the data files read afresh too
+    fingerprint.data_hash.cache_clear()  # the data files read afresh too
     pkg = _read(root)
     return fingerprint.key(module, data=(data,), libs=cache._RESULT_LIBS, pkg=pkg)
 
@@ -45,10 +45,11 @@ def _edit(path: Path):
 
 def _imported_at_import(module: str) -> set[str]:
     """The brakelab modules that importing ``module`` loads, in a fresh process."""
-    code = (f"import json, sys, {module}\n"
-            "print(json.dumps(sorted(m for m in sys.modules if m.split('.')[0] == 'brakelab')))")
-    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                       timeout=300)
+    code = (
+        f"import json, sys, {module}\n"
+        "print(json.dumps(sorted(m for m in sys.modules if m.split('.')[0] == 'brakelab')))"
+    )
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, p.stderr[-2000:]
     return set(json.loads(p.stdout))
 
@@ -59,8 +60,12 @@ def test_sources_hold_every_module_an_import_loads():
     src = fingerprint.package().sources(EVIDENCE)
     loaded = _imported_at_import(EVIDENCE)
     assert loaded - {"brakelab.fingerprint"} <= src, sorted(loaded - src)
-    assert {"brakelab.units", "brakelab.data", "brakelab.params", "brakelab.symbolic.notation"
-            } <= src
+    assert {
+        "brakelab.units",
+        "brakelab.data",
+        "brakelab.params",
+        "brakelab.symbolic.notation",
+    } <= src
     # and only what it reads: no widget, no claim, no notebook helper
     assert not {m for m in src if m.startswith(("brakelab.widgets", "brakelab.report.claims"))}
 
@@ -68,7 +73,7 @@ def test_sources_hold_every_module_an_import_loads():
 def test_an_edit_to_units_or_a_function_level_import_recomputes(copy):
     root, data = copy
     k0 = _key(root, data)
-    assert _key(root, data) == k0                          # the same sources: the same key
+    assert _key(root, data) == k0  # the same sources: the same key
     _edit(root / "units.py")
     k1 = _key(root, data)
     assert k1 != k0
@@ -89,7 +94,7 @@ def test_an_edit_elsewhere_keeps_the_key(copy):
     for rel in ("widgets/brakes.py", "plots/drum_brake.py", "cli.py"):
         _edit(root / rel)
     assert _key(root, data) == k0
-    _edit(data / "tkt300.toml")                            # a data file: read at run time
+    _edit(data / "tkt300.toml")  # a data file: read at run time
     assert _key(root, data) != k0
 
 
@@ -97,7 +102,7 @@ def test_results_path_follows_the_sources(copy, monkeypatch, tmp_path):
     # the results cache end to end: its path for the same call moves when units.py changes
     root, data = copy
     monkeypatch.setenv("BRAKELAB_CACHE", str(tmp_path / "c"))
-    monkeypatch.delenv("BRAKELAB_RESULTS", raising=False)    # the results cache on
+    monkeypatch.delenv("BRAKELAB_RESULTS", raising=False)  # the results cache on
     from brakelab.reproduction import drum_mbs_evidence
 
     func = drum_mbs_evidence.evidence.uncached
@@ -125,12 +130,12 @@ def test_generated_code_and_claim_keys_follow_the_sources(copy, monkeypatch):
     h0 = codegen.derivation_hash(builder)
     assert codegen.derivation_hash(builder) == h0
     c0 = claim_cache._code_key.__wrapped__("brakelab.report.claims.paper_A")
-    _edit(root / "widgets" / "car.py")                      # read by neither
+    _edit(root / "widgets" / "car.py")  # read by neither
     assert codegen.derivation_hash(builder) == h0
     assert claim_cache._code_key.__wrapped__("brakelab.report.claims.paper_A") == c0
-    _edit(root / "report" / "claims" / "paper_B_drum.py")   # another claim module
+    _edit(root / "report" / "claims" / "paper_B_drum.py")  # another claim module
     assert claim_cache._code_key.__wrapped__("brakelab.report.claims.paper_A") == c0
-    _edit(root / "symbolic" / "drum_brake.py")               # the derivation it lambdifies
+    _edit(root / "symbolic" / "drum_brake.py")  # the derivation it lambdifies
     assert codegen.derivation_hash(builder) != h0
     assert codegen.derivation_hash(builder, ("x",)) != codegen.derivation_hash(builder)
     _edit(root / "units.py")
@@ -178,8 +183,12 @@ def _probe_package(tmp_path) -> Path:
             def load(x):
                 return importlib.import_module(x)
         """,
-        "b.py": "", "c.py": "", "lone.py": "import os\n",
-        "sub/__init__.py": "", "sub/one.py": "from brakelab import lone\n", "sub/two.py": "",
+        "b.py": "",
+        "c.py": "",
+        "lone.py": "import os\n",
+        "sub/__init__.py": "",
+        "sub/one.py": "from brakelab import lone\n",
+        "sub/two.py": "",
     }
     for name, text in files.items():
         (root / name).write_text(textwrap.dedent(text))
@@ -189,14 +198,17 @@ def _probe_package(tmp_path) -> Path:
 def test_imports_by_name_are_followed(tmp_path):
     pkg = fingerprint.Package(_probe_package(tmp_path))
     base = {"brakelab"}
-    assert pkg.sources("brakelab.listed") == base | {"brakelab.listed", "brakelab.b",
-                                                      "brakelab.c"}
+    assert pkg.sources("brakelab.listed") == base | {"brakelab.listed", "brakelab.b", "brakelab.c"}
     every_sub = {"brakelab.sub", "brakelab.sub.one", "brakelab.sub.two", "brakelab.lone"}
     assert pkg.sources("brakelab.prefixed") == base | {"brakelab.prefixed"} | every_sub
     assert pkg.sources("brakelab.discovered") == base | {"brakelab.discovered"} | every_sub
-    assert pkg.sources("brakelab.relative") == base | {"brakelab.relative", "brakelab.b",
-                                                        "brakelab.sub", "brakelab.sub.one",
-                                                        "brakelab.lone"}
+    assert pkg.sources("brakelab.relative") == base | {
+        "brakelab.relative",
+        "brakelab.b",
+        "brakelab.sub",
+        "brakelab.sub.one",
+        "brakelab.lone",
+    }
     # a name the rules cannot read: the module is taken to read the whole package
     assert pkg.unresolved == ["brakelab.blind"]
     assert pkg.sources("brakelab.blind") == set(pkg.files)
@@ -223,6 +235,6 @@ def test_a_warm_process_parses_only_what_changed(tmp_path, monkeypatch):
     _edit(root / "b.py")
     fingerprint.Package(root, store)
     assert parsed == ["brakelab.b"]
-    store.write_bytes(b"not a pickle")                    # unreadable: parsed again, no error
+    store.write_bytes(b"not a pickle")  # unreadable: parsed again, no error
     parsed.clear()
     assert fingerprint.Package(root, store)._imports == first._imports and parsed

@@ -33,27 +33,33 @@ def _probe(cache_dir):
     # the cache alone: not the shipped code (brakelab.codegen.SHIPPED), which would
     # serve the cold process
     env = {**os.environ, "BRAKELAB_CACHE": str(cache_dir), "BRAKELAB_SHIPPED": "off"}
-    p = subprocess.run([sys.executable, "-c", _PROBE], capture_output=True, text=True,
-                       env=env, timeout=600)
+    p = subprocess.run(
+        [sys.executable, "-c", _PROBE], capture_output=True, text=True, env=env, timeout=600
+    )
     assert p.returncode == 0, p.stderr[-3000:]
     return json.loads(p.stdout.strip().splitlines()[-1])
 
 
-@pytest.mark.full   # derives and lambdifies the drum brake in a fresh cache, in a new
+@pytest.mark.full  # derives and lambdifies the drum brake in a fresh cache, in a new
 #                    process (over a minute on 2 cores)
 def test_warm_process_imports_generated_source_without_sympy(tmp_path):
     cold = _probe(tmp_path)
-    assert cold["sympy"]                       # built: derived and lambdified
+    assert cold["sympy"]  # built: derived and lambdified
     files = sorted((tmp_path / "generated").glob("brakelab_numeric_drum_brake__fused_*.py"))
     assert len(files) == 1
     warm = _probe(tmp_path)
-    assert not warm["sympy"]                   # loaded: sympy never imported
+    assert not warm["sympy"]  # loaded: sympy never imported
     assert warm["file"] == str(files[0])
-    assert warm["value"] == cold["value"]      # the same function, bit for bit
-    assert (warm["name"], warm["args"], warm["doc"]) == (
-        cold["name"], cold["args"], cold["doc"]) == (
-        "drum_brake_rhs", ["t", "phi", "theta_1"],
-        "Accelerations and braking torque of the drum brake.")
+    assert warm["value"] == cold["value"]  # the same function, bit for bit
+    assert (
+        (warm["name"], warm["args"], warm["doc"])
+        == (cold["name"], cold["args"], cold["doc"])
+        == (
+            "drum_brake_rhs",
+            ["t", "phi", "theta_1"],
+            "Accelerations and braking torque of the drum brake.",
+        )
+    )
     # a broken file is not used: the functions are built again and the file rewritten
     files[0].write_text("this is not python")
     again = _probe(tmp_path)
@@ -67,8 +73,9 @@ def test_generated_module_round_trip(tmp_path):
     import sympy as sp
 
     x, y = sp.symbols("x y")
-    f = codegen.numeric_function(sp.Piecewise((x, x > 0), (sp.nan, True)) + sp.sqrt(y),
-                                 [x, y], "probe_np")
+    f = codegen.numeric_function(
+        sp.Piecewise((x, x > 0), (sp.nan, True)) + sp.sqrt(y), [x, y], "probe_np"
+    )
     h = codegen.numeric_function(sp.sin(x), [x], "probe_np_sin")
     g = codegen.numeric_function([sp.sin(x) * y, y**2], [x, y], "probe_math", modules="math")
     out = {"f": f, "pair": (g, "label"), "n": 3, "h": h}
@@ -84,6 +91,7 @@ def test_generated_module_round_trip(tmp_path):
     # both use sin, one from math, one from numpy: each loaded function keeps its own, so
     # its source and imports (what a compiled solver's key is made from) are the built one's
     import math
+
     assert back["pair"][0].__globals__["sin"] is math.sin
     assert back["h"].__globals__["sin"] is np.sin
     for built, loaded in ((f, back["f"]), (g, back["pair"][0]), (h, back["h"])):
@@ -101,16 +109,16 @@ def test_results_cache_hits_and_keys(tmp_path, monkeypatch):
         return {"sum": np.array([a + b])}
 
     r1 = heavy(1.0)
-    r2 = heavy(1.0, b=2)           # the same inputs, passed another way: loaded
+    r2 = heavy(1.0, b=2)  # the same inputs, passed another way: loaded
     assert calls == [(1.0, 2.0)] and r1["sum"][0] == r2["sum"][0] == 3.0
-    r2["sum"][0] = -1              # a caller's change does not reach the cache
+    r2["sum"][0] = -1  # a caller's change does not reach the cache
     assert heavy(1, 2.0)["sum"][0] == 3.0 and len(calls) == 1
     heavy(1.0, b=2.5)
     heavy(1.0, extra="x")
-    assert len(calls) == 3         # other inputs: computed
+    assert len(calls) == 3  # other inputs: computed
     monkeypatch.setenv("BRAKELAB_RESULTS", "off")
     heavy(1.0)
-    assert len(calls) == 4         # switched off: computed
+    assert len(calls) == 4  # switched off: computed
 
 
 def test_results_cache_skips_what_it_cannot_key(tmp_path, monkeypatch):
@@ -139,13 +147,17 @@ def test_panel_shows_its_figure_without_a_kernel(make):
     from brakelab.widgets import closed_form as WF
     from brakelab.widgets.panel import STATIC_TEXT
 
-    w = {"drum": WB.drum_widget, "disc": WB.disc_widget, "car": WC.explorer,
-         "closed_form": WF.explorer}[make]()
+    w = {
+        "drum": WB.drum_widget,
+        "disc": WB.disc_widget,
+        "car": WC.explorer,
+        "closed_form": WF.explorer,
+    }[make]()
     data = w._repr_mimebundle_()
-    assert "application/vnd.jupyter.widget-view+json" in data     # live with a kernel
-    assert data["text/plain"] == STATIC_TEXT                      # not the widget repr
+    assert "application/vnd.jupyter.widget-view+json" in data  # live with a kernel
+    assert data["text/plain"] == STATIC_TEXT  # not the widget repr
     import io
 
     img = Image.open(io.BytesIO(base64.b64decode(data["image/png"])))
     assert img.format == "PNG" and img.size[0] > 400 and img.size[1] > 200
-    assert len(set(np.asarray(img.convert("L")).ravel().tolist())) > 10   # a drawing
+    assert len(set(np.asarray(img.convert("L")).ravel().tolist())) > 10  # a drawing

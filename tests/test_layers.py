@@ -21,8 +21,17 @@ ROOT = Path(__file__).resolve().parents[1] / "brakelab"
 #: names it (``brakelab.numeric`` holds every ``brakelab.numeric.*``); each floor may
 #: import its own and the floors before it (ARCHITECTURE.md, "Layers")
 FLOORS = (
-    ("base", ("brakelab", "brakelab.errors", "brakelab.jsonio", "brakelab.progress",
-              "brakelab.output", "brakelab.cachedir")),
+    (
+        "base",
+        (
+            "brakelab",
+            "brakelab.errors",
+            "brakelab.jsonio",
+            "brakelab.progress",
+            "brakelab.output",
+            "brakelab.cachedir",
+        ),
+    ),
     ("data", ("brakelab.units", "brakelab.params", "brakelab.data", "brakelab.targets")),
     ("caches", ("brakelab.cache",)),
     ("symbolic", ("brakelab.symbolic",)),
@@ -32,8 +41,16 @@ FLOORS = (
     ("plots", ("brakelab.plots",)),
     ("report", ("brakelab.report",)),
     ("widgets", ("brakelab.widgets",)),
-    ("top", ("brakelab.frames", "brakelab.book", "brakelab.classroom", "brakelab.exercises",
-             "brakelab.cli")),
+    (
+        "top",
+        (
+            "brakelab.frames",
+            "brakelab.book",
+            "brakelab.classroom",
+            "brakelab.exercises",
+            "brakelab.cli",
+        ),
+    ),
 )
 
 #: imports the layering still allows, each with the reason: (importer, imported). None
@@ -89,8 +106,7 @@ def floor_of(module: str) -> int:
     best = None
     for i, (_name, prefixes) in enumerate(FLOORS):
         for p in prefixes:
-            if (module == p or module.startswith(p + ".")) and (
-                    best is None or len(p) > best[1]):
+            if (module == p or module.startswith(p + ".")) and (best is None or len(p) > best[1]):
                 best = (i, len(p))
     if best is None:
         raise LookupError(module)
@@ -98,8 +114,12 @@ def floor_of(module: str) -> int:
 
 
 def upward(graph) -> list[tuple[str, str]]:
-    return sorted((a, b) for a, bs in graph.items() for b in bs
-                  if floor_of(b) > floor_of(a) and (a, b) not in KNOWN)
+    return sorted(
+        (a, b)
+        for a, bs in graph.items()
+        for b in bs
+        if floor_of(b) > floor_of(a) and (a, b) not in KNOWN
+    )
 
 
 def cycles(graph) -> list[list[str]]:
@@ -148,8 +168,10 @@ def test_every_module_has_a_floor():
 
 
 def test_no_import_runs_up_the_floors():
-    bad = [f"{a} ({FLOORS[floor_of(a)][0]}) imports {b} ({FLOORS[floor_of(b)][0]})"
-           for a, b in upward(import_graph())]
+    bad = [
+        f"{a} ({FLOORS[floor_of(a)][0]}) imports {b} ({FLOORS[floor_of(b)][0]})"
+        for a, b in upward(import_graph())
+    ]
     assert not bad, "\n".join(bad)
 
 
@@ -191,5 +213,7 @@ def test_the_checks_find_a_cycle_and_an_upward_import():
 
 def test_the_graph_sees_imports_inside_functions():
     # report.claims.paper_B_closed_form imports Table 2's inventory inside a claim
-    assert "brakelab.reproduction.table2_dof" in import_graph()[
-        "brakelab.report.claims.paper_B_closed_form"]
+    assert (
+        "brakelab.reproduction.table2_dof"
+        in import_graph()["brakelab.report.claims.paper_B_closed_form"]
+    )

@@ -14,17 +14,36 @@ from brakelab.units import parse_unit
 
 MODELS = models()
 #: a short run is enough for the keys and units (the values are tested elsewhere)
-T_END = {"car-standard": "0.5", "car-differential": "0.5", "drum-brake": "0.3",
-         "drum-brake-mbs": "0.3", "disc-brake": "0.3", "disc-brake-mbs": "0.3"}
+T_END = {
+    "car-standard": "0.5",
+    "car-differential": "0.5",
+    "drum-brake": "0.3",
+    "drum-brake-mbs": "0.3",
+    "disc-brake": "0.3",
+    "disc-brake-mbs": "0.3",
+}
 
 
-@pytest.mark.parametrize("x, text", [
-    (1.7042408233174684, "1.704"), (6758.609, "6759"), (30711.8, "3.071e4"),
-    (9.62e-9, "9.620e-9"), (0.21, "0.2100"), (-0.5, "-0.5000"), (624.0, "624.0"),
-    (9999.6, "1.000e4"),          # rounding moves it up a decade: still 4 digits
-    (0.00099996, "0.001000"), (0.0001234, "1.234e-4"), (0.0, "0"), (2, "2"),
-    (None, "n/a"), ("both", "both"), (float("inf"), "inf"),
-])
+@pytest.mark.parametrize(
+    "x, text",
+    [
+        (1.7042408233174684, "1.704"),
+        (6758.609, "6759"),
+        (30711.8, "3.071e4"),
+        (9.62e-9, "9.620e-9"),
+        (0.21, "0.2100"),
+        (-0.5, "-0.5000"),
+        (624.0, "624.0"),
+        (9999.6, "1.000e4"),  # rounding moves it up a decade: still 4 digits
+        (0.00099996, "0.001000"),
+        (0.0001234, "1.234e-4"),
+        (0.0, "0"),
+        (2, "2"),
+        (None, "n/a"),
+        ("both", "both"),
+        (float("inf"), "inf"),
+    ],
+)
 def test_four_significant_digits(x, text):
     assert O.number(x) == text
 
@@ -61,7 +80,7 @@ def test_simulate_json_gives_every_unit_and_the_case(name, capsys):
         else:
             assert units[k] == ("1" if spec.dimensionless else spec.unit)
     for k in doc["metrics"]:
-        parse_unit(units[k])                       # a unit pint reads
+        parse_unit(units[k])  # a unit pint reads
     # the metrics every model shares, with their physical units
     assert units["braking_time"] == "s" and units["energy_residual"] == "1"
     assert doc["changed"] == []
@@ -69,11 +88,17 @@ def test_simulate_json_gives_every_unit_and_the_case(name, capsys):
 
 def test_metric_units_are_physical():
     """The declared unit has the dimension of what the metric is (not just any string)."""
-    ureg_dim = {k: str(parse_unit(u).dimensionality) for m in MODELS.values()
-                for k, u in m.metric_units.items()}
+    ureg_dim = {
+        k: str(parse_unit(u).dimensionality)
+        for m in MODELS.values()
+        for k, u in m.metric_units.items()
+    }
     assert ureg_dim["braking_distance"] == "[length]"
-    assert ureg_dim["force_amplitude"] == ureg_dim["shaft_force_peak"] == \
-        "[mass] * [length] / [time] ** 2"
+    assert (
+        ureg_dim["force_amplitude"]
+        == ureg_dim["shaft_force_peak"]
+        == "[mass] * [length] / [time] ** 2"
+    )
     assert ureg_dim["T_B_steady"] == "[mass] * [length] ** 2 / [time] ** 2"
     assert ureg_dim["speed_amplitude"] == "[length] / [time]"
     assert ureg_dim["Kd"] == ureg_dim["Kd_max"] == "dimensionless"
@@ -98,9 +123,9 @@ def test_simulate_text_for_people(capsys):
     m = MODELS["drum-brake"]
     assert out.splitlines()[1] == f"case: {m.case}; simulated for at most 0.3000 s"
     assert "changed from the case: gap" in out and "gap* = 0.5000 mm" in out
-    for k in m.specs:                                      # every input is shown
+    for k in m.specs:  # every input is shown
         assert re.search(rf"\b{re.escape(k)}\*? = ", out), k
-    assert "{" not in out                                  # no Python dict (Kd per lever)
+    assert "{" not in out  # no Python dict (Kd per lever)
     lines = _result_lines(out)
     assert any(ln.split()[:2] == ["Kd", "lever1"] for ln in lines)
     assert any(ln.split()[:2] == ["Kd", "lever2"] for ln in lines)
@@ -129,12 +154,12 @@ def test_closed_form_lifting_and_lowering_apart_only_where_they_differ(capsys):
     from brakelab.numeric import closed_form_case as case
 
     p4 = case.defaults("table4")
-    assert p4["T_R"] == 0                                  # the reason they coincide
+    assert p4["T_R"] == 0  # the reason they coincide
     assert main(["closed-form", "--case", "table4"]) == 0
     out = capsys.readouterr().out
     assert "case: table4" in out
     assert "t_B (lifting = lowering)" in out and "t_B_lifting" not in out
-    assert f"J = {O.quantity(p4['J'], 'kg*m**2')}" in out      # the inputs, with units
+    assert f"J = {O.quantity(p4['J'], 'kg*m**2')}" in out  # the inputs, with units
     assert f"T_B = {O.quantity(p4['T_B'], 'N*m')}" in out
     p3 = case.defaults("table3")
     assert p3["T_R"] != 0
@@ -176,8 +201,7 @@ def test_study_prints_units_case_and_inputs(capsys):
     out = capsys.readouterr().out
     assert ", case " in out.splitlines()[0]
     assert "braking_time [s]" in out and "T_B_steady [N·m]" in out
-    assert re.search(r"^  gap +\d", out, re.M)              # the uncertain inputs, shown
+    assert re.search(r"^  gap +\d", out, re.M)  # the uncertain inputs, shown
     assert " mm ± " in out
-    doc = _json(capsys, "study", "drum-tolerance", "--n", "3", "--executor", "serial",
-                "--json")
+    doc = _json(capsys, "study", "drum-tolerance", "--n", "3", "--executor", "serial", "--json")
     assert doc["case"] and doc["units"]["gap"] == "m" and doc["units"]["braking_time"] == "s"

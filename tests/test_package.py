@@ -30,8 +30,21 @@ def _run(cmd, **kw):
 @pytest.fixture(scope="module")
 def wheel(tmp_path_factory):
     dist = tmp_path_factory.mktemp("dist")
-    _run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
-          "--no-index", "-q", "-w", dist, ROOT])
+    _run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "wheel",
+            "--no-deps",
+            "--no-build-isolation",
+            "--no-index",
+            "-q",
+            "-w",
+            dist,
+            ROOT,
+        ]
+    )
     (whl,) = dist.glob("brakelab-*.whl")
     return whl
 
@@ -51,13 +64,29 @@ def test_lab_prepares_a_trusted_workspace_from_an_installed_wheel(wheel, tmp_pat
     venv = tmp_path / "venv"
     _run([sys.executable, "-m", "venv", "--without-pip", venv])
     py = venv / ("Scripts/python.exe" if os.name == "nt" else "bin/python")
-    purelib = Path(_run([py, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
-                        cwd=tmp_path).strip())
-    deps = [p for p in site.getsitepackages() + [sysconfig.get_paths()["purelib"]]
-            if Path(p).is_dir()]
+    purelib = Path(
+        _run(
+            [py, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"], cwd=tmp_path
+        ).strip()
+    )
+    deps = [
+        p for p in site.getsitepackages() + [sysconfig.get_paths()["purelib"]] if Path(p).is_dir()
+    ]
     (purelib / "test_deps.pth").write_text("\n".join(dict.fromkeys(deps)) + "\n")
-    _run([sys.executable, "-m", "pip", "--python", py, "install", "-q", "--no-index",
-          "--no-deps", wheel])
+    _run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "--python",
+            py,
+            "install",
+            "-q",
+            "--no-index",
+            "--no-deps",
+            wheel,
+        ]
+    )
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME")}
     env["JUPYTER_DATA_DIR"] = str(tmp_path / "jupyter")
     ws = tmp_path / "class"
@@ -66,12 +95,14 @@ def test_lab_prepares_a_trusted_workspace_from_an_installed_wheel(wheel, tmp_pat
     packaged = purelib / "brakelab" / "_notebooks"
     assert f"the {len(NOTEBOOKS)} chapters of {packaged}" in dry, dry
     assert not ws.exists()
-    script = ("import json, brakelab, brakelab.classroom as c; "
-              f"d = c.prepare_workspace({str(ws)!r}); "
-              f"print(json.dumps([brakelab.__file__, d['copied'], "
-              f"[c.is_trusted(c.Path({str(ws)!r}) / n) for n in d['copied']]]))")
+    script = (
+        "import json, brakelab, brakelab.classroom as c; "
+        f"d = c.prepare_workspace({str(ws)!r}); "
+        f"print(json.dumps([brakelab.__file__, d['copied'], "
+        f"[c.is_trusted(c.Path({str(ws)!r}) / n) for n in d['copied']]]))"
+    )
     where, copied, trusted = json.loads(_run([py, "-c", script], cwd=tmp_path, env=env))
-    assert Path(where).is_relative_to(purelib), where      # the wheel's brakelab, not the clone's
+    assert Path(where).is_relative_to(purelib), where  # the wheel's brakelab, not the clone's
     assert sorted(copied) == [nb.name for nb in NOTEBOOKS]
     for nb in NOTEBOOKS:
         assert (ws / nb.name).read_bytes() == nb.read_bytes(), nb.name

@@ -35,7 +35,7 @@ def test_drum_panel_starts_at_the_papers_values():
 
 def test_a_start_off_the_grid_is_a_clear_data_error(monkeypatch):
     table = {**load("tkt300.toml")["panel"]}
-    table["J"] = {**table["J"], "step": 0.1}           # 1.245 is not 0.5 + k 0.1
+    table["J"] = {**table["J"], "step": 0.1}  # 1.245 is not 0.5 + k 0.1
     monkeypatch.setattr(P, "_panel_table", lambda data: table)
     P.sliders.cache_clear()
     try:
@@ -75,7 +75,7 @@ def test_drum_panel_axes_hold_the_peak_they_report():
     force, torque = kept.fig.axes
     assert r.F_f.max() <= force.get_ylim()[1]
     assert r.T_B.max() <= torque.get_ylim()[1]
-    assert r.metrics["Kd_max"] > 2       # the case is the one the issue saw off the chart
+    assert r.metrics["Kd_max"] > 2  # the case is the one the issue saw off the chart
 
 
 # --- every slider's label is whole -------------------------------------------------------
@@ -96,7 +96,7 @@ def _text_px(text: str) -> float:
     from matplotlib.ft2font import FT2Font
 
     font = FT2Font(str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans.ttf"))
-    font.set_size(FONT_PX, 72)          # 72 dpi: the size is in pixels
+    font.set_size(FONT_PX, 72)  # 72 dpi: the size is in pixels
     font.set_text(text, 0.0)
     return font.get_width_height()[0] / 64
 
@@ -138,5 +138,7 @@ def test_every_slider_label_is_whole(name):
     assert sliders
     for s in sliders:
         need, have = SLACK * _text_px(s.description), _css_px(s.style.description_width)
-        assert need <= have, (f"{name}: label {s.description!r} needs {need:.0f} px, "
-                              f"has {have:.0f} px ({s.style.description_width})")
+        assert need <= have, (
+            f"{name}: label {s.description!r} needs {need:.0f} px, "
+            f"has {have:.0f} px ({s.style.description_width})"
+        )

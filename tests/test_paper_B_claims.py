@@ -11,9 +11,17 @@ from brakelab.report import expected, judge
 from brakelab.report.build import evaluate
 from brakelab.report.targets import paper_value, targets
 
-DYNAMIC = [t for t in targets() if t.startswith("B.") and (
-    ".model3d" in t or t.startswith(("B.fig7", "B.fig8", "B.fig9", "B.fig10", "B.fig11",
-                                     "B.fig12", "B.fig14", "B.fig15")))]
+DYNAMIC = [
+    t
+    for t in targets()
+    if t.startswith("B.")
+    and (
+        ".model3d" in t
+        or t.startswith(
+            ("B.fig7", "B.fig8", "B.fig9", "B.fig10", "B.fig11", "B.fig12", "B.fig14", "B.fig15")
+        )
+    )
+]
 #: the readings' choice values, indexed from data/targets.toml [judge.readings.values]
 TWO_LEVER, MBS, LUMPED, REBUILT = judge.choice_values()["model"]
 PRINTED_K, SI_K = judge.choice_values()["contact_stiffness"]
@@ -49,8 +57,9 @@ def test_table1_pressure_is_table4s_3d_torque(rows):
     from brakelab.report.claims.paper_B_closed_form import table1
 
     d = table1()["TKT-300"]
-    n_eq4 = cf.drum_normal_force(paper_value("B.table4.T_B.model3d"), input_set("table4")["mu"],
-                                 d["diameter"])
+    n_eq4 = cf.drum_normal_force(
+        paper_value("B.table4.T_B.model3d"), input_set("table4")["mu"], d["diameter"]
+    )
     assert r["reproduced"][1] == pytest.approx(d["pad_pressure"] * d["contact_area"])
     assert r["reproduced"][1] == pytest.approx(n_eq4, rel=3e-4)
     # with Table 1's own torque setting it would not agree within the printed digits
@@ -64,7 +73,7 @@ def test_braking_times_are_derived_and_their_null_model_passes_too(rows):
         r = rows[tid]
         assert r["basis"] == "derived" and r["status"] == "pass", tid
         n = r["null"]
-        assert n is not None and n["passes"] is True, tid   # why it is not a prediction
+        assert n is not None and n["passes"] is True, tid  # why it is not a prediction
         # identity E2: the simulated stop within 3 % of Eq. (3) with the same torque
         assert abs(r["reproduced"] / n["value"] - 1) < 0.03, tid
         if case is not None:
@@ -79,9 +88,16 @@ def test_braking_times_are_derived_and_their_null_model_passes_too(rows):
 @pytest.mark.slow
 def test_the_reading_matrix_and_its_one_criterion(rows):
     crit = judge.reading_criterion()
-    for tid in ("B.table3.t_B.model3d", "B.table4.t_B.model3d", "B.fig8.Kd_magnet_lever",
-                "B.fig9.Kd_at_1.25mm", "B.fig10.Kd_runout", "B.fig11.Kd_oval",
-                "B.fig12.Kd_case1", "B.fig12.Kd_case3"):
+    for tid in (
+        "B.table3.t_B.model3d",
+        "B.table4.t_B.model3d",
+        "B.fig8.Kd_magnet_lever",
+        "B.fig9.Kd_at_1.25mm",
+        "B.fig10.Kd_runout",
+        "B.fig11.Kd_oval",
+        "B.fig12.Kd_case1",
+        "B.fig12.Kd_case3",
+    ):
         r = rows[tid]
         assert r["criterion"] == crit, tid
         prim = [x for x in r["readings"] if x["primary"]]
@@ -90,8 +106,11 @@ def test_the_reading_matrix_and_its_one_criterion(rows):
         assert prim[0]["choices"]["model"] == TWO_LEVER, tid
     # the SI reading of k is shown where it moves the value most: Fig. 9 at 1.25 mm
     r = rows["B.fig9.Kd_at_1.25mm"]
-    v = {x["choices"]["contact_stiffness"]: x["value"] for x in r["readings"]
-         if x["choices"]["model"] == TWO_LEVER}
+    v = {
+        x["choices"]["contact_stiffness"]: x["value"]
+        for x in r["readings"]
+        if x["choices"]["model"] == TWO_LEVER
+    }
     assert set(v) == set(judge.choice_values()["contact_stiffness"])
     si = DR.simulate(DR.case("fig9", gap=1.25e-3, **DR.alternative()), t_end=0.35)
     assert v[SI_K] == pytest.approx(si.metrics["Kd_max"], rel=1e-9)
@@ -113,33 +132,41 @@ def test_every_dynamic_claims_matrix_has_model_x_contact_stiffness(rows):
     for tid in DYNAMIC:
         r = rows[tid]
         if tid in PAIRED:
-            cells = {(tuple(x["choices"]["model"]), x["choices"]["contact_stiffness"])
-                     for x in r["readings"]}
-            assert cells == {((d, c), k) for d in (TWO_LEVER, MBS) for c in (LUMPED, REBUILT)
-                             for k in ks}, tid
+            cells = {
+                (tuple(x["choices"]["model"]), x["choices"]["contact_stiffness"])
+                for x in r["readings"]
+            }
+            assert cells == {
+                ((d, c), k) for d in (TWO_LEVER, MBS) for c in (LUMPED, REBUILT) for k in ks
+            }, tid
             prim = [x for x in r["readings"] if x["primary"]]
-            assert [(x["choices"]["model"], x["choices"]["contact_stiffness"]) for x in prim] \
-                == [([TWO_LEVER, LUMPED], PRINTED_K)], tid
+            assert [(x["choices"]["model"], x["choices"]["contact_stiffness"]) for x in prim] == [
+                ([TWO_LEVER, LUMPED], PRINTED_K)
+            ], tid
             assert prim[0]["value"] == r["reproduced"] and r["criterion"], tid
             checked.append(tid)
             continue
         models = (LUMPED, REBUILT) if tid.startswith(DISC) else (TWO_LEVER, MBS)
         assert r["readings"] and all("choices" in x for x in r["readings"]), tid
         assert r["criterion"] == judge.reading_criterion(), tid
-        cells = {(x["choices"]["model"], x["choices"]["contact_stiffness"])
-                 for x in r["readings"]}
+        cells = {(x["choices"]["model"], x["choices"]["contact_stiffness"]) for x in r["readings"]}
         assert cells >= {(m, k) for m in models for k in ks}, tid
         prim = [x for x in r["readings"] if x["primary"]]
         assert len(prim) == 1 and prim[0]["choices"]["model"] == models[0], tid
         assert prim[0]["choices"]["contact_stiffness"] == PRINTED_K, tid
         assert prim[0]["value"] == r["reproduced"], tid
-        if models[0] == TWO_LEVER:   # one drum set per reading of k, judged alike
-            assert all(x["plausible"] is (x["choices"]["contact_stiffness"] == PRINTED_K)
-                       for x in r["readings"]), tid
+        if models[0] == TWO_LEVER:  # one drum set per reading of k, judged alike
+            assert all(
+                x["plausible"] is (x["choices"]["contact_stiffness"] == PRINTED_K)
+                for x in r["readings"]
+            ), tid
         ev = disc if models[0] == LUMPED else drum
         if tid in ev:
-            mbs_si = [x for x in r["readings"] if x["choices"]["model"] == models[1]
-                      and x["choices"]["contact_stiffness"] == SI_K]
+            mbs_si = [
+                x
+                for x in r["readings"]
+                if x["choices"]["model"] == models[1] and x["choices"]["contact_stiffness"] == SI_K
+            ]
             assert [x["value"] for x in mbs_si] == [ev[tid]], tid
         checked.append(tid)
     assert len(checked) == len(DYNAMIC) >= 30
@@ -153,9 +180,13 @@ def test_every_dynamic_claims_matrix_has_model_x_contact_stiffness(rows):
 
 def _cell(r, model, k=PRINTED_K, **more):
     """The one reading of row ``r`` with these choices."""
-    out = [x for x in r["readings"] if x["choices"]["model"] == model
-           and x["choices"]["contact_stiffness"] == k
-           and all(x["choices"][a] == b for a, b in more.items())]
+    out = [
+        x
+        for x in r["readings"]
+        if x["choices"]["model"] == model
+        and x["choices"]["contact_stiffness"] == k
+        and all(x["choices"][a] == b for a, b in more.items())
+    ]
     assert len(out) == 1, (r["id"], model, k, more)
     return out[0]
 
@@ -173,7 +204,8 @@ def test_table3_4_torques_and_normal_force_read_the_evidences(rows):
         r = rows[tid]
         si = DR.simulate(DR.case(case, **DR.alternative()))
         assert _cell(r, TWO_LEVER, SI_K)["value"] == pytest.approx(
-            si.metrics["T_B_steady"], rel=1e-9), tid
+            si.metrics["T_B_steady"], rel=1e-9
+        ), tid
         assert _cell(r, MBS)["value"] == mbs[tid] and _cell(r, MBS, SI_K)["value"] == mbs_si[tid]
         # the cells differ (four runs, not one value copied), all within the 10 % tolerance
         # of an input-set torque (the spring preload comes from the torque setting)
@@ -184,7 +216,8 @@ def test_table3_4_torques_and_normal_force_read_the_evidences(rows):
     for m in (TWO_LEVER, MBS):
         for k in (PRINTED_K, SI_K):
             assert _cell(f, m, k)["value"] == pytest.approx(
-                _cell(t, m, k)["value"] / (p["mu"] * 2 * p["R_d"]), rel=1e-9), (m, k)
+                _cell(t, m, k)["value"] / (p["mu"] * 2 * p["R_d"]), rel=1e-9
+            ), (m, k)
 
 
 @pytest.mark.slow
@@ -213,7 +246,7 @@ def test_fig9_property_can_fail():
     dip = PD.fig9_property(dict(zip(gaps, (1.1, 1.5, 1.4, 2.0, 3.0), strict=True)))
     assert steep["rises"] and steep["rapid"]
     assert steep["above"] == pytest.approx(3.0) and steep["below"] == pytest.approx(1.0)
-    assert line["rises"] and not line["rapid"]      # equal slopes are not 'rapid'
+    assert line["rises"] and not line["rapid"]  # equal slopes are not 'rapid'
     assert not dip["rises"]
     assert steep["text"] == "slope above 0.6 mm 3.00/mm, below 1.00/mm"
 
@@ -244,8 +277,9 @@ def test_fig9_monotonic_reads_the_gap_scan_under_each_model_and_k(rows):
         assert x["value"] == p["text"] and x["passes"] is (p["rises"] and p["rapid"]), (m, k)
         assert _cell(f9, m, k)["passes"] is p["rises"], (m, k)
         # Fig. 9's cell: K_d by gap, the multibody model's at the property's gaps
-        assert _cell(f9, m, k)["value"] == {f"{1e3 * g:g} mm": round(v, 3)
-                                            for g, v in scan.items()}, (m, k)
+        assert _cell(f9, m, k)["value"] == {
+            f"{1e3 * g:g} mm": round(v, 3) for g, v in scan.items()
+        }, (m, k)
     prim = _cell(r, TWO_LEVER)
     assert prim["primary"] and prim["value"] == r["reproduced"]
     # a fail's diagnosis follows the other readings: `model` only if one of them has the
@@ -278,9 +312,8 @@ def test_fig15_reads_the_si_contact_stiffness_too(rows):
         x = _cell(r, MBS, SI_K, t_B_start=start, thruster_law=mbs_law)
         assert x["value"] == f[key], start
     prim = [x for x in r["readings"] if x["primary"]]
-    assert prim == [_cell(r, TWO_LEVER, PRINTED_K, t_B_start=FIRST_CONTACT,
-                          thruster_law=step)]
-    assert len(r["readings"]) == 10   # five readings of each k
+    assert prim == [_cell(r, TWO_LEVER, PRINTED_K, t_B_start=FIRST_CONTACT, thruster_law=step)]
+    assert len(r["readings"]) == 10  # five readings of each k
     assert PF.fig15_numbers(a, b)["increase"] == pytest.approx(inc, rel=1e-12)
 
 
@@ -297,11 +330,13 @@ def test_the_si_readings_are_the_models_under_the_si_table():
     assert set(v) == {"k", "m_L", "h_M"} and v["k"] == DR.alternative()["k"]
     r = M.simulate(M.case("fig12_case1", **v), t_end=0.35)
     assert SE.drum_evidence()["claims"]["B.fig12.Kd_case1"] == pytest.approx(
-        r.metrics["Kd_torque"], rel=1e-9)
+        r.metrics["Kd_torque"], rel=1e-9
+    )
     assert SE.disc_values() == {"k": v["k"]}
     d = MD.simulate(MD.case("fig12_case4", k=v["k"]))
     assert SE.disc_evidence()["claims"]["B.fig12.Kd_case4"] == pytest.approx(
-        d.metrics["Kd_torque"], rel=1e-9)
+        d.metrics["Kd_torque"], rel=1e-9
+    )
 
 
 @pytest.mark.slow
@@ -356,8 +391,8 @@ def test_fig14_one_caliper_below_its_bound_fails_by_a_stated_rule(rows):
     # 2 F_B = T_set / R_e: the floor of one caliper's shaft force at any angle
     assert r["status"] == "fail" and r["rule"] == judge.rules()["overrides"]["below_bound"]
     assert paper_value("B.fig14.F_case1") < r["reproduced"]
-    assert abs(r["rel_error"]) < targets()["B.fig14.F_case1"].tolerance   # inside it
-    assert rows["B.fig14.F_case2"]["reproduced"] < 1.0     # a pure couple: ~0 N
+    assert abs(r["rel_error"]) < targets()["B.fig14.F_case1"].tolerance  # inside it
+    assert rows["B.fig14.F_case2"]["reproduced"] < 1.0  # a pure couple: ~0 N
     assert "fig14_case3_vs_fig12_case2" in rows["B.fig14.F_case3"]["detail"]
 
 
@@ -378,19 +413,29 @@ def test_table5_numbers_are_data_and_its_prose_a_template():
     from brakelab.report.claims import paper_B_disc as PB
 
     r = SimpleNamespace(
-        metrics={"braking_time": 1.7, "t_stop": 1.75, "T_B_steady": 490.0,
-                 "F_N_steady": 4300.0, "F_B_steady": 1806.0},
-        params={"J": 10.0, "omega": 70.0, "T_R": 0.0, "T_set": 490.33, "R_o": 0.155,
-                "R_i": 0.115})
-    mbs = {"claims": {"B.table5.t_B.model3d": 1.8, "B.table5.F_N.model3d": 4400.0,
-                      "B.table5.F_B.model3d": 1848.0}, "t_contact": 0.1}
+        metrics={
+            "braking_time": 1.7,
+            "t_stop": 1.75,
+            "T_B_steady": 490.0,
+            "F_N_steady": 4300.0,
+            "F_B_steady": 1806.0,
+        },
+        params={"J": 10.0, "omega": 70.0, "T_R": 0.0, "T_set": 490.33, "R_o": 0.155, "R_i": 0.115},
+    )
+    mbs = {
+        "claims": {
+            "B.table5.t_B.model3d": 1.8,
+            "B.table5.F_N.model3d": 4400.0,
+            "B.table5.F_B.model3d": 1848.0,
+        },
+        "t_contact": 0.1,
+    }
     n = PB.table5_numbers(r, mbs)
     assert n["t_B_eq3"] == pytest.approx(10.0 * 70.0 / 490.0)
     assert n["delay_pct"] == pytest.approx(100 * (1.7 / (700 / 490) - 1))
     assert n["R_e"] == pytest.approx(0.135)
     assert n["t_B_mbs"] == 1.8 and n["T_set"] == 490.33
-    note = prose.fill("paper_B_disc", "B.table5.F_N.model3d.note", T_set=n["T_set"],
-                      R_e=n["R_e"])
+    note = prose.fill("paper_B_disc", "B.table5.F_N.model3d.note", T_set=n["T_set"], R_e=n["R_e"])
     assert "490.33 N m" in note and "R_e = 0.135 m" in note
 
 
@@ -405,10 +450,14 @@ def test_table4_numbers_are_data_and_its_prose_a_template():
     from brakelab.reproduction import drum_mbs_identify as MI
 
     r = SimpleNamespace(
-        metrics={"braking_time": 1.72, "T_B_steady": 480.0, "t_contact": 0.017,
-                 "Kd": {"lever1": 2.5, "lever2": 1.1}},
-        params={"J": 11.0, "omega": 73.0, "T_R": 0.0, "m_L": 2.0, "h_M": 0.24,
-                "T_set": 490.33})
+        metrics={
+            "braking_time": 1.72,
+            "T_B_steady": 480.0,
+            "t_contact": 0.017,
+            "Kd": {"lever1": 2.5, "lever2": 1.1},
+        },
+        params={"J": 11.0, "omega": 73.0, "T_R": 0.0, "m_L": 2.0, "h_M": 0.24, "T_set": 490.33},
+    )
     si = {"Kd": {"lever1": 1.7, "lever2": 1.03}}
     mbs = {"identification": {"values": {MI.CLAIMS[1][0]: 0.19}}}
     n = PD.table4_numbers(r, si, mbs)
@@ -419,9 +468,14 @@ def test_table4_numbers_are_data_and_its_prose_a_template():
     assert n["paper_overshoot_1"] == pytest.approx(paper_value("B.fig8.Kd_magnet_lever") - 1)
     note = prose.fill("paper_B_drum", "B.table4.T_B.model3d.note", T_set=n["T_set"])
     assert "(490.33 N m, an input)" in note
-    note = prose.fill("paper_B_drum", "B.fig8.Kd_magnet_lever.note", m_L=n["m_L"],
-                      h_M=n["h_M"], overshoot_1=n["overshoot_1"],
-                      paper_overshoot_1=n["paper_overshoot_1"])
+    note = prose.fill(
+        "paper_B_drum",
+        "B.fig8.Kd_magnet_lever.note",
+        m_L=n["m_L"],
+        h_M=n["h_M"],
+        overshoot_1=n["overshoot_1"],
+        paper_overshoot_1=n["paper_overshoot_1"],
+    )
     assert "m_L = 2 kg, h_M = 0.24 m" in note and "overshoot is 1.50" in note
     with pytest.raises(ValueError, match="fields missing"):
         prose.fill("paper_B_drum", "B.fig8.note")
@@ -439,21 +493,30 @@ def test_directions_judge_each_reading_by_the_claims_own_criterion(rows):
     def nums(text):
         return [float(x) for x in re.findall(r"\d+(?:\.\d+)?", text.split("K_d")[-1])]
 
-    rule = {"B.fig8": lambda a, b: a > b, "B.fig10": lambda a, b: b > a,
-            "B.fig11": lambda a, b: b > a, "B.fig15": lambda mag, thr: thr > mag}
+    rule = {
+        "B.fig8": lambda a, b: a > b,
+        "B.fig10": lambda a, b: b > a,
+        "B.fig11": lambda a, b: b > a,
+        "B.fig15": lambda mag, thr: thr > mag,
+    }
     for tid, holds in rule.items():
         for x in rows[tid]["readings"]:
             assert x["passes"] is holds(*nums(x["value"])[-2:]), (tid, x["value"])
     for x in rows["B.fig15.lower_dynamics"]["readings"]:
-        thr, mag = nums(x["value"])[-2:]     # written thruster first, as the claim
+        thr, mag = nums(x["value"])[-2:]  # written thruster first, as the claim
         assert x["passes"] is (thr < mag), x["value"]
     for x in rows["B.fig12"]["readings"]:
-        c1, c2, c3, c4 = x["value"]     # rounded to 3 decimals; the disc's are ~1.000
+        c1, c2, c3, c4 = x["value"]  # rounded to 3 decimals; the disc's are ~1.000
         assert x["passes"] is (c2 < c1 and c4 < c3), x["value"]
-    pair = {tuple(x["choices"]["model"]) + (x["choices"]["contact_stiffness"],): x["value"]
-            for x in rows["B.fig12"]["readings"]}
-    kd = {tid: _cell(rows[tid], m, k)["value"] for tid, m in (
-        ("B.fig12.Kd_case1", MBS), ("B.fig12.Kd_case4", REBUILT)) for k in (SI_K,)}
+    pair = {
+        tuple(x["choices"]["model"]) + (x["choices"]["contact_stiffness"],): x["value"]
+        for x in rows["B.fig12"]["readings"]
+    }
+    kd = {
+        tid: _cell(rows[tid], m, k)["value"]
+        for tid, m in (("B.fig12.Kd_case1", MBS), ("B.fig12.Kd_case4", REBUILT))
+        for k in (SI_K,)
+    }
     assert pair[MBS, REBUILT, SI_K][0] == round(kd["B.fig12.Kd_case1"], 3)
     assert pair[MBS, REBUILT, SI_K][3] == round(kd["B.fig12.Kd_case4"], 3)
     for x in rows["B.fig14"]["readings"]:

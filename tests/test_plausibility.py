@@ -11,12 +11,17 @@ from brakelab.numeric import plausibility as P
 def test_primary_set_passes_and_is_the_same_for_both_drum_models():
     a, b = D.case("table4"), M.case("table4")
     for k in ("m_L", "h_M", "m_M", "I_M", "L_L", "m_sh", "h_s", "H", "d_f", "k", "n"):
-        assert a[k] == b[k], k          # one parameter set serves both models
+        assert a[k] == b[k], k  # one parameter set serves both models
     for p in (a, b):
         checks = P.drum_checks(p)
         assert P.passes(p), {k: (c.passes, c.value) for k, c in checks.items()}
-        assert set(checks) == {"lever_mass", "magnet_height", "mass_budget", "proportions",
-                               "static_contact"}
+        assert set(checks) == {
+            "lever_mass",
+            "magnet_height",
+            "mass_budget",
+            "proportions",
+            "static_contact",
+        }
 
 
 def test_former_effective_lever_data_fail_the_magnet_height():
@@ -24,7 +29,7 @@ def test_former_effective_lever_data_fail_the_magnet_height():
     c = P.drum_checks(p)
     assert not c["magnet_height"].passes
     assert c["magnet_height"].value == pytest.approx(0.10)
-    assert c["magnet_height"].lo == pytest.approx(0.24)   # the shoe pin's height
+    assert c["magnet_height"].lo == pytest.approx(0.24)  # the shoe pin's height
     assert not P.passes(p)
 
 

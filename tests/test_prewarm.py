@@ -19,8 +19,8 @@ from brakelab import cache
 from brakelab.cache import results
 from brakelab.report import build, prewarm, registry
 
-IDS = ("A.eq3", "A.eq4")   # two cheap claim IDs whose functions the tests replace
-OTHER = "A.eq5"            # and one that reads no heavy result (another module)
+IDS = ("A.eq3", "A.eq4")  # two cheap claim IDs whose functions the tests replace
+OTHER = "A.eq5"  # and one that reads no heavy result (another module)
 
 
 @results
@@ -51,8 +51,9 @@ def _claim_b(ctx):
 
 def _claim_other(ctx):
     # run while the workers compute: the batch not yet waited for
-    return registry.Result(0.0, "pass", "reads nothing heavy",
-                           extra={"waited": sorted(prewarm.LAST)})
+    return registry.Result(
+        0.0, "pass", "reads nothing heavy", extra={"waited": sorted(prewarm.LAST)}
+    )
 
 
 _claim_other.__module__ = "brakelab.report.claims.paper_A"
@@ -64,12 +65,13 @@ def setup(monkeypatch, tmp_path):
     monkeypatch.setenv("BRAKELAB_CACHE", str(tmp_path / "cache"))
     monkeypatch.delenv("BRAKELAB_RESULTS", raising=False)
     monkeypatch.delenv("FAIL_IN_WORKER", raising=False)
-    registry.registered()                     # the real claims first, then replace two
+    registry.registered()  # the real claims first, then replace two
     for tid, f in zip(IDS, (_claim_a, _claim_b), strict=True):
         monkeypatch.setitem(registry._CLAIMS, tid, ((tid,), f))
     monkeypatch.setitem(registry._CLAIMS, OTHER, ((OTHER,), _claim_other))
-    monkeypatch.setattr(prewarm, "HEAVY", ((f"{__name__}.heavy_a", __name__),
-                                           (f"{__name__}.heavy_b", __name__)))
+    monkeypatch.setattr(
+        prewarm, "HEAVY", ((f"{__name__}.heavy_a", __name__), (f"{__name__}.heavy_b", __name__))
+    )
     prewarm.LAST.clear()
     return tmp_path
 
@@ -96,12 +98,12 @@ def test_missing_results_are_computed_by_workers_and_then_loaded(setup):
     rows = _rows(setup / "out", jobs=2)
     assert prewarm.LAST == {f"{__name__}.heavy_a": "stored", f"{__name__}.heavy_b": "stored"}
     assert heavy_a.cached() and heavy_b.cached()
-    for tid in IDS:            # computed in a worker, loaded by the claim here
+    for tid in IDS:  # computed in a worker, loaded by the claim here
         assert rows[tid]["status"] == "pass"
         assert rows[tid]["extra"]["pid"] != os.getpid()
     assert cache.RESULT_STATS["hit"] - hits["hit"] == 2
     assert cache.RESULT_STATS["miss"] == hits["miss"]
-    assert rows[OTHER]["extra"]["waited"] == []   # it ran while the workers computed
+    assert rows[OTHER]["extra"]["waited"] == []  # it ran while the workers computed
     # the same rows as the sequential path, but for who computed them
     shutil.rmtree(setup / "cache")
     prewarm.LAST.clear()
@@ -115,17 +117,17 @@ def test_missing_results_are_computed_by_workers_and_then_loaded(setup):
 
 def test_warm_runs_start_no_process(setup, monkeypatch):
     made = _no_pool(monkeypatch)
-    heavy_a(), heavy_b()                       # both results kept
-    _rows(setup / "a", jobs=2)                 # claims run (not kept yet), results loaded
-    _rows(setup / "b", jobs=2)                 # claims kept too
+    heavy_a(), heavy_b()  # both results kept
+    _rows(setup / "a", jobs=2)  # claims run (not kept yet), results loaded
+    _rows(setup / "b", jobs=2)  # claims kept too
     assert made == []
-    shutil.rmtree(setup / "cache" / "results")   # results gone, but no claim reads them
+    shutil.rmtree(setup / "cache" / "results")  # results gone, but no claim reads them
     _rows(setup / "c", jobs=2)
     assert made == []
     shutil.rmtree(setup / "cache")
-    _rows(setup / "d", jobs=1)                 # --jobs 1: as before, in this process
+    _rows(setup / "d", jobs=1)  # --jobs 1: as before, in this process
     shutil.rmtree(setup / "cache")
-    monkeypatch.setenv("BRAKELAB_RESULTS", "off")   # nothing a worker could share
+    monkeypatch.setenv("BRAKELAB_RESULTS", "off")  # nothing a worker could share
     assert prewarm.missing({__name__}) == []
     _rows(setup / "e", jobs=2)
     assert made == [] and prewarm.LAST == {}
@@ -144,15 +146,16 @@ def test_a_failing_worker_leaves_the_run_working(setup, monkeypatch, capsys):
 
     monkeypatch.setenv("FAIL_IN_WORKER", "a")
     bar = ClaimProgress("reproduce", show=True)
-    rows = {r["id"]: r for r in build.run_claims(setup / "out", ids={*IDS, OTHER}, jobs=2,
-                                                 progress=bar)}
+    rows = {
+        r["id"]: r for r in build.run_claims(setup / "out", ids={*IDS, OTHER}, jobs=2, progress=bar)
+    }
     bar.close()
     assert "computing 2 heavy results in 2 processes" in capsys.readouterr().err
     assert prewarm.LAST[f"{__name__}.heavy_a"].startswith("RuntimeError: heavy_a broke")
     assert prewarm.LAST[f"{__name__}.heavy_b"] == "stored"
     a, b = rows[IDS[0]], rows[IDS[1]]
-    assert a["status"] == "pass" and a["extra"]["pid"] == os.getpid()   # computed here
-    assert b["status"] == "pass" and b["extra"]["pid"] != os.getpid()   # from the worker
+    assert a["status"] == "pass" and a["extra"]["pid"] == os.getpid()  # computed here
+    assert b["status"] == "pass" and b["extra"]["pid"] != os.getpid()  # from the worker
 
 
 def test_no_pool_and_a_broken_result_fail_only_their_claim(setup, monkeypatch):
@@ -172,11 +175,18 @@ def test_declared_heavy_results_are_cached_functions():
         f = prewarm.resolve(name)
         assert callable(f.cached)
         assert f.uncached.__name__ == name.split("(")[0].rsplit(".", 1)[1]
-        module = importlib.import_module(reader)     # the reader imports its module,
+        module = importlib.import_module(reader)  # the reader imports its module,
         # itself or through the report module of the helpers it shares with its siblings
-        seen = [module, *{sys.modules[v.__module__] for v in vars(module).values()
-                          if callable(v) and getattr(v, "__module__", None)
-                          and v.__module__.startswith("brakelab.report.")}]
+        seen = [
+            module,
+            *{
+                sys.modules[v.__module__]
+                for v in vars(module).values()
+                if callable(v)
+                and getattr(v, "__module__", None)
+                and v.__module__.startswith("brakelab.report.")
+            },
+        ]
         mod = sys.modules[f.__module__]
         assert any(v is mod for m in seen for v in vars(m).values()), reader
 
@@ -211,8 +221,12 @@ def test_unstarted_results_are_taken_here_once_each(setup, monkeypatch):
 
     def claim(ctx):
         vals = {n: heavy_slow(*prewarm.arguments(n)) for n in names}
-        return registry.Result(sum(v["value"] for v in vals.values()), "pass", "reads five",
-                               extra={"pids": [v["pid"] for v in vals.values()]})
+        return registry.Result(
+            sum(v["value"] for v in vals.values()),
+            "pass",
+            "reads five",
+            extra={"pids": [v["pid"] for v in vals.values()]},
+        )
 
     monkeypatch.setitem(registry._CLAIMS, IDS[0], ((IDS[0],), claim))
     hits = dict(cache.RESULT_STATS)
@@ -223,7 +237,7 @@ def test_unstarted_results_are_taken_here_once_each(setup, monkeypatch):
     pids = rows[IDS[0]]["extra"]["pids"]
     assert pids[-1] == os.getpid() and pids[0] != os.getpid()
     done = sorted(p.name.split("-")[0] for p in (cache.cache_dir() / "computed").iterdir())
-    assert done == [f"r{i}" for i in range(5)]          # each once, wherever
+    assert done == [f"r{i}" for i in range(5)]  # each once, wherever
     assert cache.RESULT_STATS["hit"] - hits["hit"] == 5  # the claim loaded all five
     assert rows[IDS[0]]["reproduced"] == 10.0
 
@@ -249,23 +263,43 @@ def test_the_45k_evidence_is_its_parts_in_the_order_of_one_call(monkeypatch):
     from brakelab.reproduction import disc_mbs_what_it_takes as W
 
     def fake_wit(claims=None, n_grid=3):
-        return [dict(claim=cid, input=i, needed=float(n), scan=[(1.0, 2.0)])
-                for n, (cid, _, inputs) in enumerate(W.MISSED) for i in inputs
-                if claims is None or cid in claims]
+        return [
+            dict(claim=cid, input=i, needed=float(n), scan=[(1.0, 2.0)])
+            for n, (cid, _, inputs) in enumerate(W.MISSED)
+            for i in inputs
+            if claims is None or cid in claims
+        ]
 
     monkeypatch.setenv("BRAKELAB_RESULTS", "off")
     monkeypatch.setattr(E, "what_it_takes", fake_wit)
-    monkeypatch.setattr(E, "runs_evidence", lambda: dict(
-        claims={"c": 1.0}, ablation=[{"step": "s"}], audit={"energy_residual": 0.0},
-        first_contact=(0.1, 0.2), t_contact=0.1, t_stop=0.5, held=True))
+    monkeypatch.setattr(
+        E,
+        "runs_evidence",
+        lambda: dict(
+            claims={"c": 1.0},
+            ablation=[{"step": "s"}],
+            audit={"energy_residual": 0.0},
+            first_contact=(0.1, 0.2),
+            t_contact=0.1,
+            t_stop=0.5,
+            held=True,
+        ),
+    )
     ev = E.evidence()
-    assert list(ev) == ["claims", "ablation", "what_it_takes", "audit", "first_contact",
-                        "t_contact", "t_stop", "held"]
-    assert ev["what_it_takes"] == [{k: v for k, v in r.items() if k != "scan"}
-                                   for r in fake_wit()]
+    assert list(ev) == [
+        "claims",
+        "ablation",
+        "what_it_takes",
+        "audit",
+        "first_contact",
+        "t_contact",
+        "t_stop",
+        "held",
+    ]
+    assert ev["what_it_takes"] == [{k: v for k, v in r.items() if k != "scan"} for r in fake_wit()]
 
 
-@pytest.mark.full   # the 45K's real evidence twice in fresh caches (~2 min of CPU on 2 cores)
+@pytest.mark.full  # the 45K's real evidence twice in fresh caches (~2 min of CPU on 2 cores)
 def test_the_parallel_45k_evidence_gives_the_serial_rows(monkeypatch, tmp_path):
     # the real HEAVY, the real claims of Table 5: its evidence computed in its parts by
     # the workers (and this process) gives the rows of the one-process run, to the bit

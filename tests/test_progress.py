@@ -24,15 +24,15 @@ class _Terminal(io.StringIO):
 
 
 def test_when_a_bar_shows(monkeypatch):
-    assert progress.enabled(stream=io.StringIO()) is False      # a pipe or a file
-    assert progress.enabled(stream=_Terminal()) is True          # a terminal
+    assert progress.enabled(stream=io.StringIO()) is False  # a pipe or a file
+    assert progress.enabled(stream=_Terminal()) is True  # a terminal
     monkeypatch.setenv("BRAKELAB_PROGRESS", "1")
     assert progress.enabled(stream=io.StringIO()) is True
     monkeypatch.setenv("BRAKELAB_PROGRESS", "0")
     assert progress.enabled(stream=_Terminal()) is False
-    progress.configure(True)                                     # --progress beats the env
+    progress.configure(True)  # --progress beats the env
     assert progress.enabled(stream=io.StringIO()) is True
-    progress.configure(False)                                    # --no-progress
+    progress.configure(False)  # --no-progress
     assert progress.enabled(stream=_Terminal()) is False
     assert progress.enabled(True, stream=io.StringIO()) is True  # the caller beats all
 
@@ -58,7 +58,7 @@ def test_the_clock_moves_without_a_step(monkeypatch):
     b = progress.bar(10, "slow step", show=True, file=out)
     try:
         first = out.getvalue().count("\r")
-        deadline = time.monotonic() + 10      # generous: the machine may be busy
+        deadline = time.monotonic() + 10  # generous: the machine may be busy
         while out.getvalue().count("\r") < first + 2 and time.monotonic() < deadline:
             time.sleep(0.02)
         assert out.getvalue().count("\r") >= first + 2, out.getvalue()
@@ -79,7 +79,7 @@ def test_claim_hook_follows_run_claims(tmp_path, capsys):
     rows = run_claims(tmp_path, only="B.eq1", progress=lambda *a: calls.append(a))
     assert rows and calls
     total = calls[0][1]
-    assert [c[0] for c in calls] == list(range(1, total + 1))     # once per claim, in order
+    assert [c[0] for c in calls] == list(range(1, total + 1))  # once per claim, in order
     assert all(c[1] == total for c in calls)
     assert all(c[2].startswith("B.eq1") for c in calls)
     assert {c[2] for c in calls} <= {r["id"] for r in rows}
@@ -97,9 +97,9 @@ def test_reproduce_flags(tmp_path, capsys):
     assert "reproduce:" in capsys.readouterr().err
     assert main(args + ["--no-progress"]) == 0
     assert "reproduce:" not in capsys.readouterr().err
-    assert main(args) == 0                    # automatic: stderr here is not a terminal
+    assert main(args) == 0  # automatic: stderr here is not a terminal
     assert "reproduce:" not in capsys.readouterr().err
-    try:                                      # one or the other (argparse's exit, or main's)
+    try:  # one or the other (argparse's exit, or main's)
         code = main(args + ["--progress", "--no-progress"])
     except SystemExit as e:
         code = e.code
@@ -124,11 +124,18 @@ def test_study_counts_single_samples(executor, capsys):
     """One chunk holds all 10 samples: a bar counting chunks would jump from 0 to 10."""
     from brakelab.studies import Tolerance, run_study
 
-    r = run_study(slow_sample, [Tolerance("x", 1.0, 0.1)], n=10, seed=2, executor=executor,
-                  chunk=10, progress=True)
+    r = run_study(
+        slow_sample,
+        [Tolerance("x", 1.0, 0.1)],
+        n=10,
+        seed=2,
+        executor=executor,
+        chunk=10,
+        progress=True,
+    )
     assert r.outputs["y"].tolist() == (2 * r.inputs[:, 0]).tolist()
     seen = _counts(capsys.readouterr().err, 10)
-    assert seen & set(range(1, 10)), seen     # some count between 0 and 10 was drawn
+    assert seen & set(range(1, 10)), seen  # some count between 0 and 10 was drawn
 
 
 def test_worker_queue_counts_every_sample():
@@ -185,6 +192,12 @@ def test_a_failing_study_closes_its_bar():
 
     before = len(tickers())
     with pytest.raises(ValueError, match="a sample that fails"):
-        run_study(failing_sample, [Tolerance("x", 1.0, 0.1)], n=3, seed=1, executor="serial",
-                  progress=True)
-    assert len(tickers()) == before           # no clock left ticking
+        run_study(
+            failing_sample,
+            [Tolerance("x", 1.0, 0.1)],
+            n=3,
+            seed=1,
+            executor="serial",
+            progress=True,
+        )
+    assert len(tickers()) == before  # no clock left ticking

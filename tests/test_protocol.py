@@ -25,8 +25,14 @@ from brakelab.units import to_unit
 NAMES = sorted(models())
 #: a short run that still reaches each brake's first contact (the car's first link-force
 #: extrema come within 0.5 s), so every declared metric is computed, not only named
-T_END = {"car-standard": 0.5, "car-differential": 0.5, "drum-brake": 0.08,
-         "drum-brake-mbs": 0.08, "disc-brake": 0.05, "disc-brake-mbs": 0.02}
+T_END = {
+    "car-standard": 0.5,
+    "car-differential": 0.5,
+    "drum-brake": 0.08,
+    "drum-brake-mbs": 0.08,
+    "disc-brake": 0.05,
+    "disc-brake-mbs": 0.02,
+}
 
 
 def test_every_model_is_registered_once_and_conforms():
@@ -53,7 +59,7 @@ def test_simulate_returns_every_declared_metric(name):
     m = models()[name]
     res = m.run(m.defaults(), T_END[name])
     assert isinstance(res, SimResult)
-    assert list(res.metrics) == list(m.metrics)      # each one, in the declared order
+    assert list(res.metrics) == list(m.metrics)  # each one, in the declared order
     assert next(iter(res.columns)) == "t"
     assert res.metrics["energy_residual"] is not None
 
@@ -100,15 +106,26 @@ class _Partial:
 
 
 def test_a_model_missing_a_member_is_refused_by_name():
-    with pytest.raises(ProtocolError, match=r"model 'partial' does not satisfy the model "
-                       r"protocol .*no member 'convergence' \(convergence\(p\)"):
+    with pytest.raises(
+        ProtocolError,
+        match=r"model 'partial' does not satisfy the model "
+        r"protocol .*no member 'convergence' \(convergence\(p\)",
+    ):
         register([_Partial()])
     obj = _Partial()
     obj.convergence = "not a function"
     with pytest.raises(ProtocolError, match="member 'convergence' is not callable"):
         conform(obj)
-    assert set(MEMBERS) >= {"specs", "case_names", "static_state", "simulate", "metric_units",
-                            "convergence", "check", "run"}
+    assert set(MEMBERS) >= {
+        "specs",
+        "case_names",
+        "static_state",
+        "simulate",
+        "metric_units",
+        "convergence",
+        "check",
+        "run",
+    }
 
 
 def test_a_metric_without_a_unit_and_a_name_given_twice_are_refused():
@@ -123,7 +140,7 @@ def test_convergence_compares_the_declared_metrics():
     at the default and at tenfold tighter tolerances, on the keys the model declares."""
     c = drum_brake.convergence(drum_brake.case("table4"))
     assert set(c["rel_change"]) == set(drum_brake.MODEL.convergence_keys)
-    assert c["default"]["braking_time"] != c["tight"]["braking_time"]   # two runs
+    assert c["default"]["braking_time"] != c["tight"]["braking_time"]  # two runs
     # tenfold tighter tolerances move the results by far less than a percent
     assert 0 <= c["max_rel_change"] < 1e-2
 

@@ -17,9 +17,32 @@ from brakelab.report.build import _decide, console_lines, md_text, summary
 from brakelab.report.registry import BASES, DIAGNOSES, STATUSES, Result
 from brakelab.targets import Target, targets
 
-KEYS = {"id", "quantity", "unit", "paper", "reproduced", "rel_error", "tolerance", "status",
-        "note", "source", "basis", "figures", "score", "scored", "diagnosis", "quotes",
-        "readings", "criterion", "detail", "latex", "extra", "null", "same_evidence", "rule"}
+KEYS = {
+    "id",
+    "quantity",
+    "unit",
+    "paper",
+    "reproduced",
+    "rel_error",
+    "tolerance",
+    "status",
+    "note",
+    "source",
+    "basis",
+    "figures",
+    "score",
+    "scored",
+    "diagnosis",
+    "quotes",
+    "readings",
+    "criterion",
+    "detail",
+    "latex",
+    "extra",
+    "null",
+    "same_evidence",
+    "rule",
+}
 
 
 def target_ids():
@@ -28,8 +51,12 @@ def target_ids():
 
 
 def _cli(*args, timeout=600):
-    return subprocess.run([sys.executable, "-m", "brakelab.cli", *args], capture_output=True,
-                          text=True, timeout=timeout)
+    return subprocess.run(
+        [sys.executable, "-m", "brakelab.cli", *args],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
 
 
 # --- the whole run ----------------------------------------------------------------------
@@ -83,32 +110,48 @@ def test_summary_by_basis_and_status(reproduction):
     # the summary is a function of the rows; the paper's tensions come with a whole report
     assert {k: v for k, v in s.items() if k != "tensions"} == summary(doc["claims"])
     drawings = [c for c in doc["claims"] if targets()[c["id"]].kind == "drawing"]
-    assert s["drawings"]["total"] == len(drawings) > 0        # counted apart
-    assert sum(c["total"] for c in s["by_basis"].values()) == s["total"] \
+    assert s["drawings"]["total"] == len(drawings) > 0  # counted apart
+    assert (
+        sum(c["total"] for c in s["by_basis"].values())
+        == s["total"]
         == len(doc["claims"]) - len(drawings)
+    )
     for st in STATUSES:
         assert sum(c[st] for c in s["by_basis"].values()) == s[st]
     # the headline: quantitative predictions, each evidence once
     tg = targets()
-    pred = [c for c in doc["claims"] if c["basis"] == "predicted"
-            and tg[c["id"]].kind in ("number", "range", "table")]
+    pred = [
+        c
+        for c in doc["claims"]
+        if c["basis"] == "predicted" and tg[c["id"]].kind in ("number", "range", "table")
+    ]
     groups = {c["same_evidence"] or c["id"] for c in pred}
     q = s["predictions"]["quantitative"]
     assert q["total"] == len(groups) and q["pass"] <= q["total"]
     assert s["headline"].startswith(f"quantitative predictions: {q['pass']} of {q['total']}")
     # the verdicts: one per part, by the rule, consistent with their counts
     parts = [v["part"] for v in s["verdicts"]]
-    assert parts[:4] == ["paper A", "paper B closed form", "paper B drum multibody",
-                         "paper B disc multibody"]
+    assert parts[:4] == [
+        "paper A",
+        "paper B closed form",
+        "paper B drum multibody",
+        "paper B disc multibody",
+    ]
     for v in s["verdicts"]:
         cell = v["quantitative"] if v["quantitative"]["total"] else v["qualitative"]
-        want = ("reproduced" if cell["total"] and cell["pass"] == cell["total"] else
-                "not reproduced" if cell["pass"] == 0 else "partially reproduced")
+        want = (
+            "reproduced"
+            if cell["total"] and cell["pass"] == cell["total"]
+            else "not reproduced"
+            if cell["pass"] == 0
+            else "partially reproduced"
+        )
         assert v["verdict"] == want, v
     assert {c["conclusion"] for c in s["conclusions"]} >= {
         "the disc brake is less dynamic than the drum brake",
         "a larger gap raises K_d, rapidly above 0.6 mm",
-        "the hydraulic thruster lengthens t_B"}
+        "the hydraulic thruster lengthens t_B",
+    }
     assert len(s["tensions"]) >= 3
 
 
@@ -127,7 +170,7 @@ def test_no_kd_claim_passes_outside_its_overshoot_tolerance(reproduction):
     _, doc, _, _ = reproduction
     tg = targets()
     kd = [c for c in doc["claims"] if tg[c["id"]].score == "overshoot"]
-    assert len(kd) >= 9   # Figs. 8-12
+    assert len(kd) >= 9  # Figs. 8-12
     for c in kd:
         sc = c["scored"]
         rel = (sc["brakelab"] - sc["paper"]) / sc["paper"]
@@ -140,26 +183,37 @@ def test_no_kd_claim_passes_outside_its_overshoot_tolerance(reproduction):
 def test_claims_the_model_cannot_tell_apart_do_not_both_pass(reproduction):
     _, doc, _, _ = reproduction
     tg = targets()
-    nums = [c for c in doc["claims"] if tg[c["id"]].kind == "number"
-            and isinstance(c["reproduced"], int | float)]
+    nums = [
+        c
+        for c in doc["claims"]
+        if tg[c["id"]].kind == "number" and isinstance(c["reproduced"], int | float)
+    ]
     pairs = []
     for i, a in enumerate(nums):
-        for b in nums[i + 1:]:
+        for b in nums[i + 1 :]:
             same = abs(a["reproduced"] - b["reproduced"]) <= 1e-9 * max(abs(a["reproduced"]), 1)
-            apart = abs(a["paper"] / b["paper"] - 1) > 1e-3   # different printed values
+            apart = abs(a["paper"] / b["paper"] - 1) > 1e-3  # different printed values
             if same and apart:
                 pairs.append((a["id"], b["id"]))
                 assert not (a["status"] == b["status"] == "pass"), (a["id"], b["id"])
-    assert ("B.fig14.F_case1", "B.fig14.F_case3") in pairs   # one caliper at 17 or 0 deg
+    assert ("B.fig14.F_case1", "B.fig14.F_case3") in pairs  # one caliper at 17 or 0 deg
 
 
 @pytest.mark.slow
 def test_readings_side_by_side(reproduction):
     _, doc, _, _ = reproduction
     rows = {c["id"]: c for c in doc["claims"]}
-    for tid in ("B.table3.t_B.model3d", "B.table4.t_B.model3d", "B.table5.t_B.model3d",
-                "B.fig15.braking_time_increase", "B.fig14.F_case1", "B.fig14.F_case2",
-                "B.fig14.F_case2star", "B.fig10.Kd_runout", "B.fig11.Kd_oval"):
+    for tid in (
+        "B.table3.t_B.model3d",
+        "B.table4.t_B.model3d",
+        "B.table5.t_B.model3d",
+        "B.fig15.braking_time_increase",
+        "B.fig14.F_case1",
+        "B.fig14.F_case2",
+        "B.fig14.F_case2star",
+        "B.fig10.Kd_runout",
+        "B.fig11.Kd_oval",
+    ):
         c = rows[tid]
         assert len(c["readings"]) >= 2 and c["criterion"], tid
         prim = [r for r in c["readings"] if r["primary"]]
@@ -167,9 +221,11 @@ def test_readings_side_by_side(reproduction):
         assert prim[0]["rel_error"] == pytest.approx(c["rel_error"]), tid
     # t_B from the release is later than from the first contact
     for tid in ("B.table3.t_B.model3d", "B.table4.t_B.model3d", "B.table5.t_B.model3d"):
-        r = {(x["choices"]["model"], x["choices"]["t_B_start"]): x["value"]
-             for x in rows[tid]["readings"]
-             if x["choices"]["contact_stiffness"] == _values("contact_stiffness")[0]}
+        r = {
+            (x["choices"]["model"], x["choices"]["t_B_start"]): x["value"]
+            for x in rows[tid]["readings"]
+            if x["choices"]["contact_stiffness"] == _values("contact_stiffness")[0]
+        }
         model = rows[tid]["readings"][0]["choices"]["model"]
         first, release = _values("t_B_start")
         assert r[model, release] > r[model, first], tid
@@ -184,8 +240,13 @@ def test_readings_side_by_side(reproduction):
         assert c["criterion"] == judge.reading_criterion(), tid
         models = {x["choices"]["model"] for x in c["readings"]}
         assert len(models) == 2, tid
-    for tid in ("B.fig9.Kd_at_1.25mm", "B.fig10.Kd_runout", "B.fig11.Kd_oval",
-                "B.fig12.Kd_case1", "B.fig12.Kd_case3"):
+    for tid in (
+        "B.fig9.Kd_at_1.25mm",
+        "B.fig10.Kd_runout",
+        "B.fig11.Kd_oval",
+        "B.fig12.Kd_case1",
+        "B.fig12.Kd_case3",
+    ):
         ks = {x["choices"]["contact_stiffness"] for x in rows[tid]["readings"]}
         assert len(ks) == 2, tid
 
@@ -202,7 +263,7 @@ def test_printed_summary_fits_a_terminal(reproduction):
     lines = console_lines(doc, out)
     assert len(lines) <= 30
     assert all(len(x) <= 200 for x in lines)
-    body = lines[lines.index("not pass:") + 1:-1]
+    body = lines[lines.index("not pass:") + 1 : -1]
     assert all(len(x) <= 120 for x in body)
     rest = [x for x in body if x.lstrip().startswith("... and ")]
     shown = {x.split()[0] for x in body if x not in rest}
@@ -225,22 +286,22 @@ def test_report_page_scans(reproduction):
     _, doc, out, _ = reproduction
     text = (out / "report.md").read_text(encoding="utf-8")
     lines = text.splitlines()
-    assert lines[2].startswith("**Verdict:** paper A ")       # the verdicts lead
+    assert lines[2].startswith("**Verdict:** paper A ")  # the verdicts lead
     assert doc["summary"]["headline"] in lines[4]
     assert lines[6].startswith("| part | verdict |")
     basis = next(i for i, x in enumerate(lines) if x.startswith("| basis |"))
-    assert basis < lines.index("## How the claims are scored")   # the counts before the rules
+    assert basis < lines.index("## How the claims are scored")  # the counts before the rules
     for line in lines:
         if line.startswith("|"):
-            assert line.count(" | ") <= 6, line[:80]   # at most 7 columns
+            assert line.count(" | ") <= 6, line[:80]  # at most 7 columns
     md = MarkdownIt("commonmark").enable("table").use(dollarmath_plugin)
     tokens = md.parse(text)
     maths = [t.content for t in tokens if t.type == "math_block"]
-    assert any(r"\frac" in m for m in maths)   # sympy's LaTeX, shown as display math
+    assert any(r"\frac" in m for m in maths)  # sympy's LaTeX, shown as display math
     html = md.render(text)
     plain = re.sub(r'<(div|span) class="math[^"]*">.*?</\1>', "", html, flags=re.S)
-    assert r"\frac" not in plain and r"\left" not in plain   # no raw LaTeX outside math
-    assert "J*omega/t_B" in plain                              # B.eq2's note, no emphasis
+    assert r"\frac" not in plain and r"\left" not in plain  # no raw LaTeX outside math
+    assert "J*omega/t_B" in plain  # B.eq2's note, no emphasis
     n_png = sum(f.endswith(".png") for c in doc["claims"] for f in c["figures"])
     assert html.count("<img") == n_png
     # every figure captioned, by the claim it belongs to (not a running number)
@@ -256,12 +317,12 @@ def test_report_md_reads_as_plain_text(reproduction):
     as units (kg·m², not kg*m**2), no sympy Matrix(...) dump."""
     _, doc, out, _ = reproduction
     text = (out / "report.md").read_text(encoding="utf-8")
-    prose = re.sub(r"^\$\$\n.*?\n\$\$$", "", text, flags=re.S | re.M)   # display math out
+    prose = re.sub(r"^\$\$\n.*?\n\$\$$", "", text, flags=re.S | re.M)  # display math out
     assert "<wbr>" not in text
     escapes = re.findall(r"\\[()\[\]*_#+!$~{}<>`\\]", prose)
     assert not escapes, escapes[:10]
     assert "kg*m**2" not in prose and "kg*m^2" not in prose and "Matrix([" not in prose
-    assert "kg·m²" in prose           # the notes' J = ... kg*m**2, written as a unit
+    assert "kg·m²" in prose  # the notes' J = ... kg*m**2, written as a unit
 
 
 # --- the record check and the exit status ----------------------------------------------
@@ -284,10 +345,14 @@ def test_check_fails_when_a_recorded_status_changes(tmp_path, capsys):
 
 
 def test_compare_catches_a_flip_either_way_and_a_basis_change():
-    rec = {"X": {"status": "fail", "basis": "predicted"}, "Y": {"status": "pass",
-                                                               "basis": "derived"}}
-    rows = [{"id": "X", "status": "pass", "basis": "predicted"},
-            {"id": "Y", "status": "pass", "basis": "fitted"}]
+    rec = {
+        "X": {"status": "fail", "basis": "predicted"},
+        "Y": {"status": "pass", "basis": "derived"},
+    }
+    rows = [
+        {"id": "X", "status": "pass", "basis": "predicted"},
+        {"id": "Y", "status": "pass", "basis": "fitted"},
+    ]
     d = expected.compare(rows, rec)
     assert d == ["X: status pass, recorded fail", "Y: basis fitted, recorded derived"]
     assert expected.compare(rows[:1], rec, full=True)[-1].startswith("Y: recorded")
@@ -307,9 +372,9 @@ def test_bad_input_exits_2_with_one_line(tmp_path):
 
 def test_reproduce_prints_a_short_summary(tmp_path, capsys):
     assert main(["reproduce", "--only", "B.eq1", "--out", str(tmp_path / "r")]) == 0
-    lines = capsys.readouterr().out.splitlines()    # in this process, as above
+    lines = capsys.readouterr().out.splitlines()  # in this process, as above
     doc = json.loads((tmp_path / "r" / "report.json").read_text())
-    n = len(doc["claims"])     # B.eq1, B.eq10-B.eq19 and B.eq12/13.derivation
+    n = len(doc["claims"])  # B.eq1, B.eq10-B.eq19 and B.eq12/13.derivation
     assert n >= 10 and lines == console_lines(doc, tmp_path / "r")
     s = doc["summary"]
     # the headline and the verdicts lead, then the counts
@@ -329,9 +394,9 @@ def test_decide_by_tolerance():
     assert _decide(r, Result(0.12))[0] == "pass"
     assert _decide(r, Result(0.2))[0] == "fail"
     s = Target("S", "q", "symbolic", "", "symbolic", None, "src")
-    assert _decide(s, Result("x"))[0] == "fail"       # a curve/symbolic claim must decide
+    assert _decide(s, Result("x"))[0] == "fail"  # a curve/symbolic claim must decide
     d = Target("D", "q", "drawing", "", "drawing", None, "src")
-    assert _decide(d, Result("drawn", "pass"))[0] == "pass"   # a drawing decides itself
+    assert _decide(d, Result("drawn", "pass"))[0] == "pass"  # a drawing decides itself
     assert _decide(d, Result("drawn"))[0] == "fail"
 
 
@@ -340,8 +405,8 @@ def test_a_dynamic_coefficient_is_scored_on_its_overshoot():
     # a brake with no overshoot at all fails, although K_d is within 10 % of 1.05
     status, rel = _decide(t, Result(1.0001))
     assert status == "fail" and rel == pytest.approx(-0.998)
-    assert _decide(t, Result(1.054))[0] == "pass"      # overshoot 0.054 against 0.05: +8 %
-    assert _decide(t, Result(1.056))[0] == "fail"      # +12 %
+    assert _decide(t, Result(1.054))[0] == "pass"  # overshoot 0.054 against 0.05: +8 %
+    assert _decide(t, Result(1.056))[0] == "fail"  # +12 %
 
 
 def test_result_rules():
@@ -358,12 +423,14 @@ def test_result_rules():
 def test_markdown_text_is_never_emphasis():
     from markdown_it import MarkdownIt
 
-    assert md_text("J*omega/(T_B + T_R*s)") == "`J*omega/(T_B + T_R*s)`"   # one code span
+    assert md_text("J*omega/(T_B + T_R*s)") == "`J*omega/(T_B + T_R*s)`"  # one code span
     assert md_text("a | b") == r"a \| b" and md_text("a | b", cell=False) == "a | b"
     html = MarkdownIt("commonmark").render(md_text("i*q and 2*C_T, then m*s*x", cell=False))
     assert "<em>" not in html and "i*q" in html and "2*C_T" in html
-    assert md_text("J = 1.245 kg*m**2, T = 5 N*m, a = 2 m/s**2") == \
-        "J = 1.245 kg·m², T = 5 N·m, a = 2 m/s²"
+    assert (
+        md_text("J = 1.245 kg*m**2, T = 5 N*m, a = 2 m/s**2")
+        == "J = 1.245 kg·m², T = 5 N·m, a = 2 m/s²"
+    )
 
 
 def test_a_notes_matrix_reads_as_rows_and_is_typeset_in_the_book():
@@ -375,7 +442,7 @@ def test_a_notes_matrix_reads_as_rows_and_is_typeset_in_the_book():
         assert r"$\left[\begin{matrix}m_{1} & 0\\0 & m_{2}\end{matrix}\right]$" in md_text(note)
     assert table_note(note, 120) == "its Hessian is M = [matrix below]; v'Mv/2 gives T"
     cut = table_note("word " * 40, 30)
-    assert cut.endswith("word…") and len(cut) <= 30     # cut at a word, never inside one
+    assert cut.endswith("word…") and len(cut) <= 30  # cut at a word, never inside one
 
 
 def test_no_closed_form_claim_is_an_automatic_erratum():
@@ -416,18 +483,26 @@ def _values(choice):
 def _choices(model, k=None, t0=None):
     """A reading's choices, the values indexed from data/targets.toml
     [judge.readings.values] (default: the printed k, t_B from the first contact)."""
-    return {"model": model, "contact_stiffness": _values("contact_stiffness")[0] if k is None
-            else k, "t_B_start": _values("t_B_start")[0] if t0 is None else t0}
+    return {
+        "model": model,
+        "contact_stiffness": _values("contact_stiffness")[0] if k is None else k,
+        "t_B_start": _values("t_B_start")[0] if t0 is None else t0,
+    }
 
 
 def test_the_primary_reading_is_the_criterions_not_the_claims():
     from brakelab.report import judge
 
     two_lever, mbs = _values("model")[:2]
-    rd = [dict(name="mbs", value=1.3, choices=_choices(mbs)),
-          dict(name="two-lever", value=1.2, choices=_choices(two_lever)),
-          dict(name="two-lever, SI k", value=1.9,
-               choices=_choices(two_lever, _values("contact_stiffness")[1]))]
+    rd = [
+        dict(name="mbs", value=1.3, choices=_choices(mbs)),
+        dict(name="two-lever", value=1.2, choices=_choices(two_lever)),
+        dict(
+            name="two-lever, SI k",
+            value=1.9,
+            choices=_choices(two_lever, _values("contact_stiffness")[1]),
+        ),
+    ]
     r = Result(None, None, "why", "predicted", readings=rd)
     assert r.reproduced == 1.2 and [x["primary"] for x in r.readings] == [False, True, False]
     assert r.criterion == judge.reading_criterion()
@@ -438,22 +513,35 @@ def test_the_primary_reading_is_the_criterions_not_the_claims():
     with pytest.raises(ValueError, match="not their own"):
         Result(None, None, "why", "predicted", readings=rd, criterion="the closest")
     with pytest.raises(ValueError, match="unknown"):
-        Result(None, None, "why", "predicted",
-               readings=[dict(rd[1], choices=_choices(two_lever, "1 N/m"))])
-    with pytest.raises(ValueError, match="exactly one"):   # no reading takes every primary
+        Result(
+            None,
+            None,
+            "why",
+            "predicted",
+            readings=[dict(rd[1], choices=_choices(two_lever, "1 N/m"))],
+        )
+    with pytest.raises(ValueError, match="exactly one"):  # no reading takes every primary
         Result(None, None, "why", "predicted", readings=[rd[0], rd[2]])
     # a claim about two brakes names one model per brake: primary only when both are
     lumped, rebuilt = _values("model")[2:]
-    pair = [dict(name=f"{a} + {b}", value=i, choices={"model": [a, b],
-                                                      "contact_stiffness": _values(
-                                                          "contact_stiffness")[0]})
-            for i, (a, b) in enumerate([(mbs, lumped), (two_lever, rebuilt),
-                                        (two_lever, lumped)])]
+    pair = [
+        dict(
+            name=f"{a} + {b}",
+            value=i,
+            choices={"model": [a, b], "contact_stiffness": _values("contact_stiffness")[0]},
+        )
+        for i, (a, b) in enumerate([(mbs, lumped), (two_lever, rebuilt), (two_lever, lumped)])
+    ]
     r = Result(None, None, "why", "predicted", readings=pair)
     assert r.reproduced == 2 and [x["primary"] for x in r.readings] == [False, False, True]
     with pytest.raises(ValueError, match="unknown"):
-        Result(None, None, "why", "predicted",
-               readings=[dict(pair[2], choices={"model": [two_lever, "drum"]})])
+        Result(
+            None,
+            None,
+            "why",
+            "predicted",
+            readings=[dict(pair[2], choices={"model": [two_lever, "drum"]})],
+        )
     from brakelab.report.verdict import reading_label
 
     assert reading_label(pair[2]["choices"]).startswith(f"model: {two_lever} + {lumped}; ")
@@ -471,13 +559,16 @@ def test_a_passing_prediction_names_a_null_model_that_fails():
     assert bare["status"] == "fail" and bare["diagnosis"] == "contract"
     assert "null model" in bare["note"]
     # a closing without impact: no overshoot, fails by the same tolerance
-    ok = _row(t, Result(1.51, None, "why", "predicted", null={"name": "no impact",
-                                                             "value": 1.0}))
+    ok = _row(t, Result(1.51, None, "why", "predicted", null={"name": "no impact", "value": 1.0}))
     assert ok["status"] == "pass" and ok["null"]["passes"] is False
     # a null model that passes too: the claim could not have failed
-    both = _row(t, Result(1.51, None, "why", "predicted",
-                          null={"name": "Eq. (3)", "value": 1.49, "passes": False}))
-    assert both["null"]["passes"] is True          # judged by the report, not the claim
+    both = _row(
+        t,
+        Result(
+            1.51, None, "why", "predicted", null={"name": "Eq. (3)", "value": 1.49, "passes": False}
+        ),
+    )
+    assert both["null"]["passes"] is True  # judged by the report, not the claim
     assert both["status"] == "fail" and "passes too" in both["note"]
     # not a prediction, or a failed one: no null model asked for
     assert _row(t, Result(1.51, None, "why", "derived"))["status"] == "pass"
@@ -495,21 +586,27 @@ def test_a_status_against_the_tolerance_needs_a_stated_rule():
     assert row["status"] == "fail" and row["diagnosis"] == "bounded"
     assert row["rule"] == judge.rules()["overrides"]["below_bound"]
     # a status that agrees with the tolerance needs no rule
-    assert _row(_kd_target(), Result(1.9, "fail", "w", "derived",
-                                     diagnosis="bounded"))["diagnosis"] == "bounded"
+    assert (
+        _row(_kd_target(), Result(1.9, "fail", "w", "derived", diagnosis="bounded"))["diagnosis"]
+        == "bounded"
+    )
 
 
 def _r(tid, status, basis="predicted", same=None, value=None):
-    return {"id": tid, "status": status, "basis": basis, "same_evidence": same,
-            "reproduced": value}
+    return {"id": tid, "status": status, "basis": basis, "same_evidence": same, "reproduced": value}
 
 
 def test_same_evidence_is_counted_once_and_drawings_apart():
     from brakelab.report import verdict
 
-    rows = [_r("B.table4.t_B.model3d", "pass"), _r("B.fig7", "pass", same="B.table4.t_B.model3d"),
-            _r("B.fig9", "pass"), _r("B.fig9.monotonic", "fail", same="B.fig9"),
-            _r("B.fig9.Kd_at_1.25mm", "fail"), _r("B.fig3", "pass", "input")]
+    rows = [
+        _r("B.table4.t_B.model3d", "pass"),
+        _r("B.fig7", "pass", same="B.table4.t_B.model3d"),
+        _r("B.fig9", "pass"),
+        _r("B.fig9.monotonic", "fail", same="B.fig9"),
+        _r("B.fig9.Kd_at_1.25mm", "fail"),
+        _r("B.fig3", "pass", "input"),
+    ]
     h = verdict.headline(rows)
     # Table 4's t_B with Fig. 7 is one quantitative evidence; Fig. 9 and its monotonic
     # claim one qualitative one that fails with its weaker member
@@ -523,8 +620,11 @@ def test_same_evidence_is_counted_once_and_drawings_apart():
 def test_verdict_rule_per_part():
     from brakelab.report import verdict
 
-    drum = [_r("B.fig8.Kd_other_lever", "fail", "fitted"), _r("B.fig9.Kd_at_1.25mm", "fail"),
-            _r("B.fig10.Kd_runout", "fail")]
+    drum = [
+        _r("B.fig8.Kd_other_lever", "fail", "fitted"),
+        _r("B.fig9.Kd_at_1.25mm", "fail"),
+        _r("B.fig10.Kd_runout", "fail"),
+    ]
     disc = [_r("B.table5.t_B.model3d", "pass"), _r("B.fig14.F_case1", "fail")]
     cf = [_r("B.text.t_Bu1", "pass", "derived"), _r("B.eq8", "erratum", "derived")]
     v = {x["part"]: x for x in verdict.verdicts(drum + disc + cf)}
@@ -535,22 +635,29 @@ def test_verdict_rule_per_part():
     assert v["paper B closed form"]["erratum"] == 1
     for tid in targets():
         if targets()[tid].kind != "drawing":
-            assert verdict.part_of(tid) is not None, tid   # every claim has its part
+            assert verdict.part_of(tid) is not None, tid  # every claim has its part
 
 
 def test_conclusions_table():
     from brakelab.report import verdict
 
-    rows = [_r("B.fig10", "pass"), _r("B.fig10.Kd_runout", "fail", value=1.4),
-            _r("B.fig11", "pass"), _r("B.fig11.Kd_oval", "fail", value=1.5),
-            _r("B.fig14", "pass", "structural"), _r("B.fig14.F_case2", "fail", "structural"),
-            _r("B.fig14.F_case2star", "fail", "structural"),
-            _r("B.fig15.lower_dynamics", "fail")]
+    rows = [
+        _r("B.fig10", "pass"),
+        _r("B.fig10.Kd_runout", "fail", value=1.4),
+        _r("B.fig11", "pass"),
+        _r("B.fig11.Kd_oval", "fail", value=1.5),
+        _r("B.fig14", "pass", "structural"),
+        _r("B.fig14.F_case2", "fail", "structural"),
+        _r("B.fig14.F_case2star", "fail", "structural"),
+        _r("B.fig15.lower_dynamics", "fail"),
+    ]
     c = {x["conclusion"]: x["verdict"] for x in verdict.conclusions(rows)}
     assert c["radial run-out raises K_d"] == "direction only"
     assert c["ovality raises K_d more than run-out"] == "direction only"
-    assert c["two calipers at 17 deg are the best arrangement (they unload the shaft)"] \
+    assert (
+        c["two calipers at 17 deg are the best arrangement (they unload the shaft)"]
         == "by construction"
+    )
     assert c["the hydraulic thruster lowers the dynamics"] == "not reproduced"
     # its claims are not in the rows
     assert "a larger gap raises K_d, rapidly above 0.6 mm" not in c
@@ -563,8 +670,7 @@ def test_every_prose_template_is_named_by_the_code():
     from brakelab.report import prose
 
     root = Path(__file__).resolve().parents[1]
-    src = "\n".join(p.read_text(encoding="utf-8")
-                    for p in (root / "brakelab").rglob("*.py"))
+    src = "\n".join(p.read_text(encoding="utf-8") for p in (root / "brakelab").rglob("*.py"))
     files = sorted((root / "data" / "prose").glob("*.md"))
     assert files
     for f in files:
@@ -579,13 +685,16 @@ def test_prose_templates_name_their_fields(tmp_path, monkeypatch):
 
     (tmp_path / "prose").mkdir()
     (tmp_path / "prose" / "x.md").write_text(
-        "## a.note\nK_d {kd:.3f} against\nthe paper's {paper}.\n\nSecond paragraph.\n"
-        "## b\nnone\n", encoding="utf-8")
+        "## a.note\nK_d {kd:.3f} against\nthe paper's {paper}.\n\nSecond paragraph.\n## b\nnone\n",
+        encoding="utf-8",
+    )
     monkeypatch.setattr(prose, "data_path", lambda name: tmp_path / name)
     prose.templates.cache_clear()
     try:
-        assert prose.fill("x", "a.note", kd=1.23456, paper=1.67) == \
-            "K_d 1.235 against the paper's 1.67.\n\nSecond paragraph."
+        assert (
+            prose.fill("x", "a.note", kd=1.23456, paper=1.67)
+            == "K_d 1.235 against the paper's 1.67.\n\nSecond paragraph."
+        )
         assert prose.fill("x", "b") == "none"
         with pytest.raises(ValueError, match="missing"):
             prose.fill("x", "a.note", kd=1.0)
@@ -601,9 +710,11 @@ def test_every_tension_quotes_two_statements_and_checks_them():
     from brakelab.report import tensions
 
     items = tensions.tensions()
-    assert {t["id"] for t in items} >= {"fig14_case3_vs_fig12_case2",
-                                        "table3_vs_table4_first_contact",
-                                        "eq14_vs_eq18_step_arguments"}
+    assert {t["id"] for t in items} >= {
+        "fig14_case3_vs_fig12_case2",
+        "table3_vs_table4_first_contact",
+        "eq14_vs_eq18_step_arguments",
+    }
     for t in items:
         assert len(t["quotes"]) == 2 and t["quotes"][0] != t["quotes"][1], t["id"]
         assert t["kind"] in ("erratum", "tension") and t["check"], t["id"]
@@ -617,20 +728,37 @@ def test_the_reading_matrix_lists_every_reading_with_its_choices():
     from brakelab.report import verdict
 
     two_lever = _values("model")[0]
-    rows = [{"id": "K", "paper": 2.0, "readings": [
-        {"name": "a", "value": 1.2, "rel_error": -0.8, "primary": True,
-         "choices": _choices(two_lever)},
-        {"name": "b", "value": 1.9, "rel_error": -0.1, "primary": False,
-         "choices": _choices(two_lever, _values("contact_stiffness")[1])}]},
-        {"id": "L", "paper": 1.0, "readings": [{"name": "x", "value": 1.0}]}]
+    rows = [
+        {
+            "id": "K",
+            "paper": 2.0,
+            "readings": [
+                {
+                    "name": "a",
+                    "value": 1.2,
+                    "rel_error": -0.8,
+                    "primary": True,
+                    "choices": _choices(two_lever),
+                },
+                {
+                    "name": "b",
+                    "value": 1.9,
+                    "rel_error": -0.1,
+                    "primary": False,
+                    "choices": _choices(two_lever, _values("contact_stiffness")[1]),
+                },
+            ],
+        },
+        {"id": "L", "paper": 1.0, "readings": [{"name": "x", "value": 1.0}]},
+    ]
     m = verdict.matrix(rows)
-    assert [(x["id"], x["value"], x["primary"]) for x in m] == [("K", 1.2, True),
-                                                                  ("K", 1.9, False)]
+    assert [(x["id"], x["value"], x["primary"]) for x in m] == [("K", 1.2, True), ("K", 1.9, False)]
     # no tolerance, no plausibility given: neither is judged
     assert [(x["within_tolerance"], x["plausible"]) for x in m] == [(None, None)] * 2
     lines = verdict.matrix_lines(rows)
-    assert lines[0] == ("| claim | reading | brakelab | error | within tolerance | "
-                        "plausible set |")   # narrow: the choices in one cell
+    assert lines[0] == (
+        "| claim | reading | brakelab | error | within tolerance | plausible set |"
+    )  # narrow: the choices in one cell
     assert "| K (primary) | model: two-lever; contact stiffness: " in lines[2]
     assert "t_B start: " in lines[2] and "-10.0 %" in lines[3]
     # with the claim's tolerance and each reading's plausibility: a reading is shown
@@ -639,8 +767,7 @@ def test_the_reading_matrix_lists_every_reading_with_its_choices():
     rows[0]["readings"][0]["plausible"] = True
     rows[0]["readings"][1]["plausible"] = False
     m = verdict.matrix(rows)
-    assert [(x["within_tolerance"], x["plausible"]) for x in m] == [(False, True),
-                                                                     (True, False)]
+    assert [(x["within_tolerance"], x["plausible"]) for x in m] == [(False, True), (True, False)]
     lines = verdict.matrix_lines(rows)
     assert lines[2].endswith("| -80.0 % | no | yes |")
     assert lines[3].endswith("| -10.0 % | yes | no |")
@@ -658,8 +785,10 @@ def test_a_readings_own_criterion_reaches_the_report_row():
     from brakelab.report.build import _readings
 
     t = Target("D", "a direction", "qualitative", "", "qualitative", None, "src")
-    rd = [dict(name="a", value="rises", choices=_choices(_values("model")[0]), passes=True),
-          dict(name="b", value="falls", choices=_choices(_values("model")[1]), passes=0)]
+    rd = [
+        dict(name="a", value="rises", choices=_choices(_values("model")[0]), passes=True),
+        dict(name="b", value="falls", choices=_choices(_values("model")[1]), passes=0),
+    ]
     r = Result(None, "pass", "criterion: rises", "predicted", readings=rd)
     out = _readings(t, r)
     assert [x["passes"] for x in out] == [True, False] and out[1]["passes"] is False

@@ -59,8 +59,7 @@ def _leftovers(folder: Path) -> list[str]:
 
 
 # --- 1. every cache heals ----------------------------------------------------------------
-_CLOSED_FORM = [sys.executable, "-m", "brakelab.cli", "closed-form", "--case", "table4",
-                "--json"]
+_CLOSED_FORM = [sys.executable, "-m", "brakelab.cli", "closed-form", "--case", "table4", "--json"]
 
 
 def _cli(env_cache: Path):
@@ -74,12 +73,12 @@ def test_a_truncated_pint_cache_heals(tmp_path):
     assert first.returncode == 0, first.stderr
     files = sorted((tmp_path / "pint").glob("*.pickle"))
     assert files, "pint keeps its cache under $BRAKELAB_CACHE/pint"
-    for f in files:                          # a kill or a full disk while pint wrote them
+    for f in files:  # a kill or a full disk while pint wrote them
         f.write_bytes(f.read_bytes()[:37])
     second = _cli(tmp_path)
     assert second.returncode == 0, second.stderr
     assert json.loads(second.stdout)["results"] == json.loads(first.stdout)["results"]
-    for f in files:                          # rewritten whole, in brakelab's envelope
+    for f in files:  # rewritten whole, in brakelab's envelope
         env = pickle.loads(f.read_bytes())
         assert env[0] == "brakelab-pint-1" and env[1] == f.stem
     assert not _leftovers(tmp_path / "pint")
@@ -106,14 +105,14 @@ def test_pint_entry_under_another_key_is_a_miss(tmp_path):
     cls = units._healing(pint.delegates.build_disk_cache_class(float))
     dc = cls(tmp_path)
 
-    class Header:                            # what pint's header offers rawload
+    class Header:  # what pint's header offers rawload
         def is_valid(self, path):
             return path.exists()
 
     a, b = tmp_path / "aaa.pickle", tmp_path / "bbb.pickle"
     dc.rawsave(None, {"defs": 1}, a)
     assert dc.rawload(Header(), a) == {"defs": 1}
-    b.write_bytes(a.read_bytes())            # an entry under another key
+    b.write_bytes(a.read_bytes())  # an entry under another key
     assert dc.rawload(Header(), b) is None
     b.write_bytes(b"\x80\x05garbage")
     assert dc.rawload(Header(), b) is None
@@ -137,10 +136,10 @@ def test_results_entry_under_another_key_is_recomputed(tmp_path, monkeypatch):
     assert f(3.0) == {"y": 9.0} and f(4.0) == {"y": 16.0} and calls == [3.0, 4.0]
     p3 = cache.results_path(f.uncached, x=3.0)
     p4 = cache.results_path(f.uncached, x=4.0)
-    p4.write_bytes(p3.read_bytes())          # 3's entry now sits under 4's key
+    p4.write_bytes(p3.read_bytes())  # 3's entry now sits under 4's key
     assert f(4.0) == {"y": 16.0} and calls == [3.0, 4.0, 4.0]
-    assert f(4.0) == {"y": 16.0} and calls == [3.0, 4.0, 4.0]     # rewritten: a hit
-    p3.write_bytes(p3.read_bytes()[:20])     # truncated
+    assert f(4.0) == {"y": 16.0} and calls == [3.0, 4.0, 4.0]  # rewritten: a hit
+    p3.write_bytes(p3.read_bytes()[:20])  # truncated
     assert f(3.0) == {"y": 9.0} and calls[-1] == 3.0
     env = pickle.loads(p3.read_bytes())
     assert env[:3] == ("brakelab-result-1", "robust_probe.square", p3.stem)
@@ -149,7 +148,7 @@ def test_results_entry_under_another_key_is_recomputed(tmp_path, monkeypatch):
 def test_results_cache_on_a_full_disk_leaves_no_temporary_file(tmp_path, monkeypatch):
     f, calls = _square_results(tmp_path, monkeypatch)
     _full_disk(monkeypatch)
-    assert f(5.0) == {"y": 25.0}             # the result, though it could not be kept
+    assert f(5.0) == {"y": 25.0}  # the result, though it could not be kept
     assert not _leftovers(tmp_path) and not any((tmp_path / "results").rglob("*.pkl"))
 
 
@@ -180,7 +179,7 @@ def test_a_torn_compiled_module_is_written_again(tmp_path, monkeypatch):
     monkeypatch.setenv("BRAKELAB_CACHE", str(tmp_path))
     src = "X = 41 + 1\n"
     (tmp_path / "generated").mkdir()
-    (tmp_path / "generated" / "robust_torn.py").write_text("X = 41 +")   # a torn write
+    (tmp_path / "generated" / "robust_torn.py").write_text("X = 41 +")  # a torn write
     mod = compiled.import_source(src, "robust_torn", "_brakelab_robust_torn")
     assert mod.X == 42
     assert (tmp_path / "generated" / "robust_torn.py").read_text() == src
@@ -199,21 +198,26 @@ print(nbprobe.f(20))
 
 def test_a_truncated_numba_cache_heals(tmp_path):
     (tmp_path / "nbprobe.py").write_text(
-        "from numba import njit\n\n@njit(cache=True)\ndef f(x):\n    return x + 22\n")
+        "from numba import njit\n\n@njit(cache=True)\ndef f(x):\n    return x + 22\n"
+    )
 
     def go():
-        return subprocess.run([sys.executable, "-c", _NUMBA_PROBE, str(tmp_path)],
-                              capture_output=True, text=True, timeout=300)
+        return subprocess.run(
+            [sys.executable, "-c", _NUMBA_PROBE, str(tmp_path)],
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
 
     assert go().stdout.strip() == "42"
     kept = list((tmp_path / "__pycache__").glob("nbprobe.f-*.nb*"))
     assert {p.suffix for p in kept} == {".nbi", ".nbc"}
     for p in kept:
-        p.write_bytes(p.read_bytes()[:9])    # without the heal: UnpicklingError
+        p.write_bytes(p.read_bytes()[:9])  # without the heal: UnpicklingError
     again = go()
     assert again.returncode == 0 and again.stdout.strip() == "42", again.stderr[-800:]
     index = next((tmp_path / "__pycache__").glob("nbprobe.f-*.nbi"))
-    assert index.stat().st_size > 9          # the index was rewritten whole
+    assert index.stat().st_size > 9  # the index was rewritten whole
 
 
 def test_a_broken_frame_set_is_drawn_again(tmp_path):
@@ -221,13 +225,13 @@ def test_a_broken_frame_set_is_drawn_again(tmp_path):
 
     d = tmp_path / "set-key"
     d.mkdir()
-    (d / "manifest.json").write_text('{"name": "x", "slid')          # truncated
+    (d / "manifest.json").write_text('{"name": "x", "slid')  # truncated
     (d / "f0.png").write_bytes(b"png")
     assert frames._kept_frames(d, 1) is None and not d.exists()
     d.mkdir()
     (d / "manifest.json").write_text('{"name": "x"}')
     (d / "f0.png").write_bytes(b"png")
-    assert frames._kept_frames(d, 2) is None                          # a frame missing
+    assert frames._kept_frames(d, 2) is None  # a frame missing
     d.mkdir()
     (d / "manifest.json").write_text('{"name": "x"}')
     (d / "f0.png").write_bytes(b"png")
@@ -289,34 +293,56 @@ def test_an_interrupted_report_run_leaves_a_folder_that_says_so(tmp_path, monkey
     monkeypatch.undo()
     code, out, err, _ = run(["reproduce", "--only", "B.eq1", "--out", tmp_path])
     assert code == 0, err
-    assert not (tmp_path / build.INCOMPLETE).exists()     # whole again: the note is gone
+    assert not (tmp_path / build.INCOMPLETE).exists()  # whole again: the note is gone
 
 
 # --- 2. every file the user names through the one loader ---------------------------------
-@pytest.mark.parametrize("content, words", [
-    (b"claims = 7\n", ["'claims' must be a table", "an integer"]),
-    (b'claims = ["A.x"]\n', ["'claims' must be a table", "an array"]),
-    (b"[other]\nx = 1\n", ["'claims' must be a table", "missing"]),
-    (b'[claims]\n"B.y" = "pass"\n', ["claim 'B.y' must be a table", "a string"]),
-    (b'[claims]\n"B.y" = { status = 3 }\n', ["claim 'B.y'"]),
-    (b"[claims]\n\xe9t\xe9 = 1\n", ["not UTF-8"]),
-    (b"\x00\x01\x02", ["not valid TOML"]),
-    (b"x = " + b"[" * 60 + b"]" * 60 + b"\n", ["nested too deeply"]),
-])
+@pytest.mark.parametrize(
+    "content, words",
+    [
+        (b"claims = 7\n", ["'claims' must be a table", "an integer"]),
+        (b'claims = ["A.x"]\n', ["'claims' must be a table", "an array"]),
+        (b"[other]\nx = 1\n", ["'claims' must be a table", "missing"]),
+        (b'[claims]\n"B.y" = "pass"\n', ["claim 'B.y' must be a table", "a string"]),
+        (b'[claims]\n"B.y" = { status = 3 }\n', ["claim 'B.y'"]),
+        (b"[claims]\n\xe9t\xe9 = 1\n", ["not UTF-8"]),
+        (b"\x00\x01\x02", ["not valid TOML"]),
+        (b"x = " + b"[" * 60 + b"]" * 60 + b"\n", ["nested too deeply"]),
+    ],
+)
 def test_expected_file_is_read_by_the_checked_loader(tmp_path, content, words):
     f = tmp_path / "record.toml"
     f.write_bytes(content)
-    refused(["reproduce", "--check", "--expected", f, "--only", "B.eq1", "--out",
-             tmp_path / "out"], "--expected", *words)
+    refused(
+        ["reproduce", "--check", "--expected", f, "--only", "B.eq1", "--out", tmp_path / "out"],
+        "--expected",
+        *words,
+    )
 
 
 def test_expected_special_and_missing_files(tmp_path):
-    refused(["reproduce", "--check", "--expected", "/dev/zero", "--only", "B.eq1",
-             "--out", tmp_path], "not a regular file")
-    refused(["reproduce", "--check", "--expected", tmp_path / "none.toml", "--only",
-             "B.eq1", "--out", tmp_path], "does not exist")
-    refused(["reproduce", "--record", "--expected", tmp_path, "--out", tmp_path],
-            "--expected", "directory")
+    refused(
+        ["reproduce", "--check", "--expected", "/dev/zero", "--only", "B.eq1", "--out", tmp_path],
+        "not a regular file",
+    )
+    refused(
+        [
+            "reproduce",
+            "--check",
+            "--expected",
+            tmp_path / "none.toml",
+            "--only",
+            "B.eq1",
+            "--out",
+            tmp_path,
+        ],
+        "does not exist",
+    )
+    refused(
+        ["reproduce", "--record", "--expected", tmp_path, "--out", tmp_path],
+        "--expected",
+        "directory",
+    )
 
 
 def test_symlink_loop_as_params_is_named_a_loop(tmp_path):
@@ -376,14 +402,21 @@ class _Server:
             c.close()
 
 
-@pytest.mark.parametrize("kind, words", [
-    ("close", ["closed the connection"]), ("silent", ["no answer"]),
-    ("http", ["no answer"]), ("talker", ["not a Dask scheduler"])])
+@pytest.mark.parametrize(
+    "kind, words",
+    [
+        ("close", ["closed the connection"]),
+        ("silent", ["no answer"]),
+        ("http", ["no answer"]),
+        ("talker", ["not a Dask scheduler"]),
+    ],
+)
 def test_scheduler_that_is_not_one_is_refused_within_a_bound(kind, words):
     srv = _Server(kind)
     try:
-        code, _, err, dt = run(["study", "drum-tolerance", "--n", "4", "--scheduler",
-                                f"tcp://127.0.0.1:{srv.port}"])
+        code, _, err, dt = run(
+            ["study", "drum-tolerance", "--n", "4", "--scheduler", f"tcp://127.0.0.1:{srv.port}"]
+        )
     finally:
         srv.close()
     assert code == 2 and err.count("\n") == 1 and "--scheduler" in err, err
@@ -399,9 +432,8 @@ def test_scheduler_address_without_a_port_and_a_refused_port():
     s = socket.socket()
     s.bind(("127.0.0.1", 0))
     port = s.getsockname()[1]
-    s.close()                                # nothing listens there now
-    refused(["study", "drum-tolerance", "--scheduler", f"127.0.0.1:{port}"],
-            "connection refused")
+    s.close()  # nothing listens there now
+    refused(["study", "drum-tolerance", "--scheduler", f"127.0.0.1:{port}"], "connection refused")
 
 
 # --- 4. a result means what it says -------------------------------------------------------
@@ -428,12 +460,17 @@ def test_metrics_of_a_whole_run_are_numbers():
 
 def test_the_car_and_the_brakes_treat_does_not_stop_alike():
     # without --t-end (until the stop): refused, like a brake that cannot stop
-    refused(["simulate", "car-standard", "--set", "F_T=0.4", "--set", "F_CT=0", "--set",
-             "k_B=0"], "does not stop", "--t-end")
+    refused(
+        ["simulate", "car-standard", "--set", "F_T=0.4", "--set", "F_CT=0", "--set", "k_B=0"],
+        "does not stop",
+        "--t-end",
+    )
     refused(["simulate", "drum-brake", "--set", "T_R=-1500"], "cannot stop")
     # with --t-end: shown up to that time, the stop's metrics n/a with the reason
-    for args in (["car-standard", "--set", "F_T=0.4", "--set", "F_CT=0", "--set", "k_B=0",
-                  "--t-end", "4"], ["drum-brake", "--set", "T_R=-1500", "--t-end", "0.4"]):
+    for args in (
+        ["car-standard", "--set", "F_T=0.4", "--set", "F_CT=0", "--set", "k_B=0", "--t-end", "4"],
+        ["drum-brake", "--set", "T_R=-1500", "--t-end", "0.4"],
+    ):
         code, out, err, _ = run(["simulate", *args, "--json"])
         doc = json.loads(out)
         assert code == 0 and doc["metrics"]["braking_time"] is None, err
@@ -464,13 +501,20 @@ def test_closed_form_takes_what_its_relations_read():
     assert code == 0 and json.loads(out)["changed"] == ["T_R"]
 
 
-@pytest.mark.parametrize("setting, words", [
-    ("omega=25 Bq", ["radioactivity"]), ("omega=3 MBq", ["radioactivity"]),
-    ("omega=1e-9 Ci", ["radioactivity"]), ("mu=0.2 count", ["counts"]),
-    ("mu=6 dB", ["logarithmic"]), ("T_R=3 Gy", ["radiation dose"]),
-    ("omega=9 baud", ["information"]),
-    ("omega=500 1/min", ["DIN and GOST", "500 rpm", "52.36 rad/s"]),
-    ("omega=2 1/h", ["revolutions or radians per h"])])
+@pytest.mark.parametrize(
+    "setting, words",
+    [
+        ("omega=25 Bq", ["radioactivity"]),
+        ("omega=3 MBq", ["radioactivity"]),
+        ("omega=1e-9 Ci", ["radioactivity"]),
+        ("mu=0.2 count", ["counts"]),
+        ("mu=6 dB", ["logarithmic"]),
+        ("T_R=3 Gy", ["radiation dose"]),
+        ("omega=9 baud", ["information"]),
+        ("omega=500 1/min", ["DIN and GOST", "500 rpm", "52.36 rad/s"]),
+        ("omega=2 1/h", ["revolutions or radians per h"]),
+    ],
+)
 def test_units_of_another_kind_are_refused(setting, words):
     refused(["closed-form", "--set", setting], *words)
 
@@ -483,23 +527,27 @@ def test_rpm_and_per_second_are_read_as_written():
 
 
 def test_k_is_in_newton_per_metre_to_the_n():
-    code, out, err, _ = run(["simulate", "disc-brake", "--set", "n=1", "--set",
-                             "k=20 N/um", "--t-end", "0.3", "--json"])
+    code, out, err, _ = run(
+        ["simulate", "disc-brake", "--set", "n=1", "--set", "k=20 N/um", "--t-end", "0.3", "--json"]
+    )
     doc = json.loads(out)
     assert code == 0, err
     assert doc["parameters"]["k"] == pytest.approx(2e7) and doc["units"]["k"] == "N/m**1"
-    code, out, _, _ = run(["simulate", "disc-brake", "--set", "n=1", "--set",
-                           "k=2e7 N/m", "--t-end", "0.3"])
+    code, out, _, _ = run(
+        ["simulate", "disc-brake", "--set", "n=1", "--set", "k=2e7 N/m", "--t-end", "0.3"]
+    )
     assert "k* = 2.000e7 N/m¹" in out
-    refused(["simulate", "disc-brake", "--set", "n=1", "--set", "k=3e9 N/m**1.5"],
-            "parameter k", "N/m**1")
+    refused(
+        ["simulate", "disc-brake", "--set", "n=1", "--set", "k=3e9 N/m**1.5"],
+        "parameter k",
+        "N/m**1",
+    )
 
 
 def test_k_in_a_parameter_file_follows_the_file_s_n(tmp_path):
     f = tmp_path / "soft.toml"
     f.write_text('[parameters]\nk = "2e4 N/mm"\nn = 1\n')
-    code, out, err, _ = run(["simulate", "disc-brake", "--params", f, "--t-end", "0.3",
-                             "--json"])
+    code, out, err, _ = run(["simulate", "disc-brake", "--params", f, "--t-end", "0.3", "--json"])
     assert code == 0 and json.loads(out)["parameters"]["k"] == pytest.approx(2e7), err
 
 
@@ -514,9 +562,17 @@ def _want():
     return float(REGISTRY[ID].expected())
 
 
-@pytest.mark.parametrize("answer", [
-    lambda w: np.array(w), lambda w: np.float32(w), lambda w: np.float64(w),
-    lambda w: Decimal(repr(w)), lambda w: Fraction(w), lambda w: np.array([w])[0]])
+@pytest.mark.parametrize(
+    "answer",
+    [
+        lambda w: np.array(w),
+        lambda w: np.float32(w),
+        lambda w: np.float64(w),
+        lambda w: Decimal(repr(w)),
+        lambda w: Fraction(w),
+        lambda w: np.array([w])[0],
+    ],
+)
 def test_check_accepts_every_real_number_type(answer):
     from brakelab.exercises import check
 
@@ -524,12 +580,21 @@ def test_check_accepts_every_real_number_type(answer):
     assert v and str(v).startswith("right")
 
 
-@pytest.mark.parametrize("answer, unit, words", [
-    (10**500, None, ["too large"]), (-(10**401), None, ["too large"]),
-    (Decimal("1e999"), None, ["too large"]), (0.5, 7, ["unit=7 is not a unit"]),
-    (0.5, ["m"], ["is not a unit"]), (2 + 1j, None, ["complex"]),
-    (False, None, ["truth value"]), (np.ones(3), None, ["array of shape (3,)"]),
-    ({"a": 1}, None, ["dict"]), (float("nan"), None, ["not a finite number"])])
+@pytest.mark.parametrize(
+    "answer, unit, words",
+    [
+        (10**500, None, ["too large"]),
+        (-(10**401), None, ["too large"]),
+        (Decimal("1e999"), None, ["too large"]),
+        (0.5, 7, ["unit=7 is not a unit"]),
+        (0.5, ["m"], ["is not a unit"]),
+        (2 + 1j, None, ["complex"]),
+        (False, None, ["truth value"]),
+        (np.ones(3), None, ["array of shape (3,)"]),
+        ({"a": 1}, None, ["dict"]),
+        (float("nan"), None, ["not a finite number"]),
+    ],
+)
 def test_check_refuses_in_one_line_with_what_it_expects(answer, unit, words):
     from brakelab.exercises import check
 
@@ -569,6 +634,7 @@ def test_check_file_with_a_model_that_is_not_text(tmp_path, capsys):
 def test_study_n_help_says_the_estimate_bounds_it():
     from brakelab.cli import build_parser
 
-    text = " ".join(build_parser()._subparsers._group_actions[0].choices["study"]
-                    .format_help().split())
+    text = " ".join(
+        build_parser()._subparsers._group_actions[0].choices["study"].format_help().split()
+    )
     assert "100000" in text and "4 h of work" in text and "estimate" in text

@@ -29,10 +29,12 @@ def test_the_shipped_models_are_shipped():
     # the derivations a fresh reproduce, chapter or default command needs first: the
     # two-lever drum's, the multibody drum's and disc's variants the report runs, paper A's car
     names = {f.name.rsplit("_", 1)[0] for f in FILES}
-    for stem in ("brakelab_numeric_drum_brake__generated",
-                 "brakelab_numeric_drum_brake_mbs__generated_variant",
-                 "brakelab_numeric_disc_brake_mbs__generated",
-                 "brakelab_numeric_car_generated"):
+    for stem in (
+        "brakelab_numeric_drum_brake__generated",
+        "brakelab_numeric_drum_brake_mbs__generated_variant",
+        "brakelab_numeric_disc_brake_mbs__generated",
+        "brakelab_numeric_car_generated",
+    ):
         assert stem in names, stem
 
 
@@ -42,8 +44,11 @@ def test_the_variants_a_student_tries_first_are_shipped():
     spec = importlib.util.spec_from_file_location("ship_generated", TOOL)
     tool = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(tool)
-    assert ("brakelab.numeric.drum_brake_mbs", "_generated_variant",
-            ((True, 4, True), False)) in tool.VARIANTS
+    assert (
+        "brakelab.numeric.drum_brake_mbs",
+        "_generated_variant",
+        ((True, 4, True), False),
+    ) in tool.VARIANTS
     for module, name, args in tool.VARIANTS:
         wrapper = getattr(importlib.import_module(module), name)
         path = codegen.shipped_path(wrapper.__wrapped__, args)
@@ -99,12 +104,15 @@ def test_a_fresh_install_loads_the_shipped_code_without_sympy(tmp_path):
     import subprocess
     import sys
 
-    probe = ("import json, sys\nfrom brakelab.numeric import drum_brake as D\nf, jf = D._fused()\n"
-             "print(json.dumps({'sympy': 'sympy' in sys.modules, 'file': f.__code__.co_filename}))")
+    probe = (
+        "import json, sys\nfrom brakelab.numeric import drum_brake as D\nf, jf = D._fused()\n"
+        "print(json.dumps({'sympy': 'sympy' in sys.modules, 'file': f.__code__.co_filename}))"
+    )
     env = {**os.environ, "BRAKELAB_CACHE": str(tmp_path)}
     env.pop("BRAKELAB_SHIPPED", None)
-    p = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
-                       env=env, timeout=600)
+    p = subprocess.run(
+        [sys.executable, "-c", probe], capture_output=True, text=True, env=env, timeout=600
+    )
     assert p.returncode == 0, p.stderr[-3000:]
     got = json.loads(p.stdout.strip().splitlines()[-1])
     assert not got["sympy"]

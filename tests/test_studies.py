@@ -6,11 +6,12 @@ import pytest
 from brakelab.errors import ParameterError
 from brakelab.studies import Tolerance, classic_drum_brake, run_study, sample
 
-BASE = {"N_1": 4000.0, "R_d": 0.15, "J": 1.245, "omega": 73.3, "T_R": 100.0,
-        "mode": "lowering"}
-TOL = [Tolerance("mu", 0.4, 0.05, lo=0.01, hi=1.0),          # wide: should dominate
-       Tolerance("R_d", 0.15, 0.0005, lo=0.1),               # +-0.5 mm on the radius
-       Tolerance("N_1", 4000.0, 40.0, dist="normal", lo=0.0)]
+BASE = {"N_1": 4000.0, "R_d": 0.15, "J": 1.245, "omega": 73.3, "T_R": 100.0, "mode": "lowering"}
+TOL = [
+    Tolerance("mu", 0.4, 0.05, lo=0.01, hi=1.0),  # wide: should dominate
+    Tolerance("R_d", 0.15, 0.0005, lo=0.1),  # +-0.5 mm on the radius
+    Tolerance("N_1", 4000.0, 40.0, dist="normal", lo=0.0),
+]
 
 
 def test_sampling_is_seeded_and_bounded():
@@ -21,17 +22,18 @@ def test_sampling_is_seeded_and_bounded():
 
 
 def test_serial_equals_local_cores_and_chunking():
-    s = run_study(classic_drum_brake, TOL, 64, seed=3, base=BASE, executor="serial",
-                  progress=False)
-    p = run_study(classic_drum_brake, TOL, 64, seed=3, base=BASE, executor="local", chunk=5,
-                  progress=False)
+    s = run_study(classic_drum_brake, TOL, 64, seed=3, base=BASE, executor="serial", progress=False)
+    p = run_study(
+        classic_drum_brake, TOL, 64, seed=3, base=BASE, executor="local", chunk=5, progress=False
+    )
     for k in s.outputs:
-        assert np.array_equal(s.outputs[k], p.outputs[k])      # bit for bit
+        assert np.array_equal(s.outputs[k], p.outputs[k])  # bit for bit
 
 
 def test_sensitivity_finds_the_dominant_input():
-    r = run_study(classic_drum_brake, TOL, 400, seed=11, base=BASE, executor="serial",
-                  progress=False)
+    r = run_study(
+        classic_drum_brake, TOL, 400, seed=11, base=BASE, executor="serial", progress=False
+    )
     assert r.most_influential() == {"T_B": "mu", "t_B": "mu"}
     rho = r.sensitivity()
     assert rho["T_B"]["mu"] > 0.9 and rho["t_B"]["mu"] < -0.9  # more friction, shorter stop
@@ -44,12 +46,20 @@ def test_sensitivity_finds_the_dominant_input():
 def test_dask_local_cluster_same_result():
     from distributed import Client, LocalCluster
 
-    s = run_study(classic_drum_brake, TOL, 40, seed=5, base=BASE, executor="serial",
-                  progress=False)
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                      dashboard_address=None) as cluster, Client(cluster) as client:
-        d = run_study(classic_drum_brake, TOL, 40, seed=5, base=BASE, executor=client,
-                      chunk=3, progress=False)
+    s = run_study(classic_drum_brake, TOL, 40, seed=5, base=BASE, executor="serial", progress=False)
+    with (
+        LocalCluster(
+            n_workers=2,
+            threads_per_worker=1,
+            processes=True,
+            host="127.0.0.1",
+            dashboard_address=None,
+        ) as cluster,
+        Client(cluster) as client,
+    ):
+        d = run_study(
+            classic_drum_brake, TOL, 40, seed=5, base=BASE, executor=client, chunk=3, progress=False
+        )
     for k in s.outputs:
         assert np.array_equal(s.outputs[k], d.outputs[k])
 

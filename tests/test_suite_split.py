@@ -14,9 +14,14 @@ PLACES = ["notebooks", "tests/browser", "tests/test_book.py"]
 
 
 def _collected(*opts) -> list[str]:
-    p = subprocess.run([sys.executable, "-m", "pytest", "--collect-only", "-q", *opts,
-                        *PLACES], capture_output=True, text=True, cwd=ROOT, timeout=600)
-    assert p.returncode in (0, 5), p.stdout[-2000:] + p.stderr[-2000:]   # 5: none selected
+    p = subprocess.run(
+        [sys.executable, "-m", "pytest", "--collect-only", "-q", *opts, *PLACES],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=600,
+    )
+    assert p.returncode in (0, 5), p.stdout[-2000:] + p.stderr[-2000:]  # 5: none selected
     return [x for x in p.stdout.splitlines() if "::" in x]
 
 
@@ -26,7 +31,8 @@ def test_plain_run_collects_no_notebook_browser_or_book_build_test():
     assert _collected() == [
         "tests/test_book.py::test_frame_set_writes_frames_manifest_and_html",
         "tests/test_book.py::test_book_notebook_hides_figure_code_markers_and_a_panels_twin",
-        "tests/test_book.py::test_a_picture_under_another_heading_is_not_a_panels_twin"]
+        "tests/test_book.py::test_a_picture_under_another_heading_is_not_a_panels_twin",
+    ]
 
 
 # full run only: a second pytest process collecting the notebooks under nbval (~20 s under

@@ -15,7 +15,7 @@ def test_drum_fused_rhs_is_the_subs_of_the_closure(var):
     sub = S.closure(m, var[1], var[2])
     outs, _, nq = S.fused_rhs(*var)
     assert outs[:nq] == [a.subs(sub) for a in m.acc]
-    assert outs[nq:nq + 2] == [m.T_B.subs(sub), m.power.subs(sub)]
+    assert outs[nq : nq + 2] == [m.T_B.subs(sub), m.power.subs(sub)]
 
 
 def test_disc_fused_is_the_subs_of_the_closure():
@@ -24,4 +24,4 @@ def test_disc_fused_is_the_subs_of_the_closure():
     sub = DS.closure(m, 1, False)
     outs, _, _, nq = DS.fused(*var)
     assert outs[:nq] == [a.subs(sub) for a in m.acc]
-    assert outs[nq:nq + 2] == [m.T_B.subs(sub), m.power.subs(sub)]
+    assert outs[nq : nq + 2] == [m.T_B.subs(sub), m.power.subs(sub)]

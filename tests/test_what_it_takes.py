@@ -40,10 +40,10 @@ def test_the_scan_and_a_decreasing_value():
         return 1.0 / x
 
     r = crossing(value, 0.25, 1.0, 16.0, n_grid=5, steps=3, illinois=True)
-    assert r["needed"] == pytest.approx(4.0, rel=1e-9)   # on a grid point: exact
+    assert r["needed"] == pytest.approx(4.0, rel=1e-9)  # on a grid point: exact
     assert r["xs"].tolist() == pytest.approx([1.0, 2.0, 4.0, 8.0, 16.0])
     assert r["ys"] == pytest.approx([1.0, 0.5, 0.25, 0.125, 0.0625])
-    assert len(calls) == 5 + 3                             # the scan, then the steps
+    assert len(calls) == 5 + 3  # the scan, then the steps
 
 
 def test_no_crossing_in_the_range():

@@ -44,11 +44,14 @@ def _redraw(fig, state):
             ax.set_ylim(-lim, lim)
 
 
-@pytest.mark.parametrize("moves, mode", [
-    ([((1.0, 2.0), (0.5, 2.0)), ((0.8, 2.0), (0.4, 2.0))], "blit"),     # curves only
-    ([((1.0, 2.0), (0.5, 2.0)), ((1.0, 2.0), (3.0, 5.0))], "axes"),     # one axes rescales
-    ([((1.0, 2.0), (0.5, 2.0)), ((3.0, 4.0), (3.0, 5.0))], "full"),     # both rescale
-])
+@pytest.mark.parametrize(
+    "moves, mode",
+    [
+        ([((1.0, 2.0), (0.5, 2.0)), ((0.8, 2.0), (0.4, 2.0))], "blit"),  # curves only
+        ([((1.0, 2.0), (0.5, 2.0)), ((1.0, 2.0), (3.0, 5.0))], "axes"),  # one axes rescales
+        ([((1.0, 2.0), (0.5, 2.0)), ((3.0, 4.0), (3.0, 5.0))], "full"),  # both rescale
+    ],
+)
 def test_kept_frame_is_the_fresh_figure(moves, mode):
     # whatever a move redraws (curves only, one axes, all), the frame is pixel for pixel
     # the one a figure made afresh at that state shows: nothing of the old frame stays
@@ -90,19 +93,20 @@ def test_closed_form_panel_holds_the_relations(closed_form_panel):
     np.testing.assert_allclose(up, J * om / (T_B + np.asarray(tr)), rtol=1e-12)
     tr, down = a["down"].get_data()
     ok = np.asarray(tr) < T_B
-    np.testing.assert_allclose(np.asarray(down)[ok], J * om / (T_B - np.asarray(tr)[ok]),
-                               rtol=1e-12)
-    assert np.isnan(np.asarray(down)[~ok]).all()         # no stop while lowering past T_B
+    np.testing.assert_allclose(
+        np.asarray(down)[ok], J * om / (T_B - np.asarray(tr)[ok]), rtol=1e-12
+    )
+    assert np.isnan(np.asarray(down)[~ok]).all()  # no stop while lowering past T_B
     assert a["p_up"].get_data()[1][0] == pytest.approx(J * om / (T_B + T_R), rel=1e-12)
     assert a["p_down"].get_data()[1][0] == pytest.approx(J * om / (T_B - T_R), rel=1e-12)
     assert a["nostop"].get_x() == T_B
     ratio = a["p_ratio"].get_data()[1][0]
     assert ratio == pytest.approx(1 - (d["J_drum"] - d["J_disc"]) / J, rel=1e-12)
     R_o, R_i = v["R_o"] * 1e-3, v["R_i"] * 1e-3
-    r_wear = (R_o + R_i) / 2 * d["k_f"]                   # Eq. (7), uniform wear
+    r_wear = (R_o + R_i) / 2 * d["k_f"]  # Eq. (7), uniform wear
     x, y = a["p_laws"][0].get_data()
     assert x[0] == pytest.approx(1e3 * r_wear, rel=1e-12)
-    assert y[0] == pytest.approx(d["R_d"] / r_wear, rel=1e-12)           # Eq. (13)
+    assert y[0] == pytest.approx(d["R_d"] / r_wear, rel=1e-12)  # Eq. (13)
     m, n1 = a["n1"].get_data()
     np.testing.assert_allclose(n1, 1e-3 * T_B / (np.asarray(m) * 2 * d["R_d"]), rtol=1e-12)
     _, n2 = a["n2"].get_data()
@@ -119,7 +123,8 @@ def test_closed_form_panel_no_lowering_point_past_T_B(closed_form_panel):
     a = kept.overview.a
     assert len(a["p_down"].get_data()[0]) == 0 and len(a["p_up"].get_data()[0]) == 1
     assert a["p_up"].get_data()[1][0] == pytest.approx(
-        cf.braking_time(start["J"], start["omega"], 400.0, 600.0, "lifting"), rel=1e-12)
+        cf.braking_time(start["J"], start["omega"], 400.0, 600.0, "lifting"), rel=1e-12
+    )
 
 
 def test_closed_form_axes_span_the_sliders():
@@ -141,15 +146,16 @@ def test_explorer_sends_the_panels_a_move_changed():
     tiles = list(grid.children)
     assert len(tiles) == 4
     first = [bytes(t.value) for t in tiles]
-    sliders[0].value = sliders[0].value + 1.0              # J: Eqs. (3) and (12) move
+    sliders[0].value = sliders[0].value + 1.0  # J: Eqs. (3) and (12) move
     now = [bytes(t.value) for t in tiles]
     assert [a != b for a, b in zip(first, now, strict=True)] == [True, True, False, False]
     # the tiles side by side are the frame a viewer without a kernel shows
     whole = _pixels(base64.b64decode(box._repr_mimebundle_()["image/png"]))
-    rows = [np.concatenate([_pixels(now[2 * r]), _pixels(now[2 * r + 1])], axis=1)
-            for r in range(2)]
+    rows = [
+        np.concatenate([_pixels(now[2 * r]), _pixels(now[2 * r + 1])], axis=1) for r in range(2)
+    ]
     assert np.array_equal(np.concatenate(rows, axis=0), whole)
-    sliders[-1].value = sliders[-2].value + 5               # R_i above R_o: one line, no figure
+    sliders[-1].value = sliders[-2].value + 5  # R_i above R_o: one line, no figure
     assert "Not possible" in msg.value
 
 

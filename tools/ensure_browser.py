@@ -31,13 +31,16 @@ def main() -> int:
         env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
         print(f"ensure_browser: installing {' '.join(todo)} with apt-get", flush=True)
         subprocess.run([apt, "update", "-q"], check=True, env=env, stdout=subprocess.DEVNULL)
-        subprocess.run([apt, "install", "-y", "-q", *todo], check=True, env=env,
-                       stdout=subprocess.DEVNULL)
+        subprocess.run(
+            [apt, "install", "-y", "-q", *todo], check=True, env=env, stdout=subprocess.DEVNULL
+        )
         if not missing():
             return 0
-    print("ensure_browser: the browser tests need the system's Chromium and ChromeDriver; "
-          f"install them, e.g. 'sudo apt-get install -y {' '.join(NEEDED.values())}'",
-          file=sys.stderr)
+    print(
+        "ensure_browser: the browser tests need the system's Chromium and ChromeDriver; "
+        f"install them, e.g. 'sudo apt-get install -y {' '.join(NEEDED.values())}'",
+        file=sys.stderr,
+    )
     return 1
 
 

@@ -42,7 +42,7 @@ def kernelspec(name: str = KERNEL) -> dict:
 def clean(nb, kernel: str = KERNEL) -> None:
     nb.metadata.pop("widgets", None)
     nb.metadata = {k: v for k, v in nb.metadata.items() if k in ("kernelspec", "language_info")}
-    nb.metadata["kernelspec"] = kernelspec(kernel)   # as JupyterLab would write it on open
+    nb.metadata["kernelspec"] = kernelspec(kernel)  # as JupyterLab would write it on open
     for i, c in enumerate(nb.cells):
         c.metadata = {k: v for k, v in c.metadata.items() if k in KEEP_CELL_META}
         c.id = f"c{i:02d}"  # stable ids: no churn in diffs
@@ -51,8 +51,9 @@ def clean(nb, kernel: str = KERNEL) -> None:
 def execute(path: Path, timeout: int = 600) -> float:
     nb = nbformat.read(path, as_version=4)
     t0 = time.perf_counter()
-    NotebookClient(nb, timeout=timeout, kernel_name=KERNEL,
-                   resources={"metadata": {"path": str(path.parent)}}).execute()
+    NotebookClient(
+        nb, timeout=timeout, kernel_name=KERNEL, resources={"metadata": {"path": str(path.parent)}}
+    ).execute()
     dt = time.perf_counter() - t0
     clean(nb, KERNEL)
     nbformat.write(nb, path, version=4)
@@ -66,8 +67,9 @@ def main(argv) -> int:
     paths = [Path(a) for a in argv] or sorted((ROOT / "notebooks").glob("*.ipynb"))
     for p in paths:
         if p.suffix != ".ipynb" or not p.is_file():
-            print(f"execute_notebooks: error: {p}: not a notebook file (NAME.ipynb)",
-                  file=sys.stderr)
+            print(
+                f"execute_notebooks: error: {p}: not a notebook file (NAME.ipynb)", file=sys.stderr
+            )
             return 2
     for p in paths:
         print(f"{p.name}: {execute(p):.1f} s")

@@ -29,8 +29,11 @@ from brakelab import codegen
 #: without the lever-cam, without the bushings. Each costs a derivation here (seconds to a
 #: minute), none at run time.
 VARIANTS = (
-    *(("brakelab.numeric.drum_brake_mbs", "_generated_variant", ((True, n, True), False))
-      for n in range(1, 10) if n != 5),
+    *(
+        ("brakelab.numeric.drum_brake_mbs", "_generated_variant", ((True, n, True), False))
+        for n in range(1, 10)
+        if n != 5
+    ),
     ("brakelab.numeric.drum_brake_mbs", "_generated_variant", ((False, 5, True), False)),
     ("brakelab.numeric.disc_brake_mbs", "_generated", ((True, 6, False, True),)),
     ("brakelab.numeric.disc_brake_mbs", "_generated", ((False, 6, True, True),)),
@@ -89,7 +92,7 @@ def main() -> int:
     for f in sorted(src.glob("brakelab_*.py")):
         builder, args = built_from(f)
         wrapper = getattr(sys.modules[builder.__module__], builder.__name__)
-        if wrapper.path(*args) != f:   # built by older sources: derived again, here
+        if wrapper.path(*args) != f:  # built by older sources: derived again, here
             wrapper(*args)
             f = wrapper.path(*args)
             if f.name in done or not f.is_file():

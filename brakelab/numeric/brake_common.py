@@ -26,16 +26,30 @@ CASE_REQUIRED = ("J", "omega", "T_R", "gap", "mu", "T_set")
 def operating_specs(rotor: str, surface: str) -> list[ParamSpec]:
     """Specs of the operating inputs; ``rotor`` is "drum"/"disc", ``surface`` "lining"/"pad"."""
     return [
-        ParamSpec("J", "kg*m**2", 0.05, 1e3,
-                  description=f"reduced moment of inertia at the {rotor} shaft"),
-        ParamSpec("omega", "rad/s", 0, 300, lo_open=True,
-                  description=f"{rotor} speed when the brake is applied"),
+        ParamSpec(
+            "J", "kg*m**2", 0.05, 1e3, description=f"reduced moment of inertia at the {rotor} shaft"
+        ),
+        ParamSpec(
+            "omega",
+            "rad/s",
+            0,
+            300,
+            lo_open=True,
+            description=f"{rotor} speed when the brake is applied",
+        ),
         ParamSpec("mu", "1", 0.05, 1.0, description=f"coefficient of friction {surface}/{rotor}"),
         ParamSpec("T_R", "N*m", -5e3, 5e3, description="reaction torque: + lifting, - lowering"),
-        ParamSpec("gap", "m", 0, 0.005, lo_open=True,
-                  description=f"gap lambda between {surface} and {rotor}"),
-        ParamSpec("runout", "m", 0, 0.002,
-                  description=f"radial run-out of the {rotor} (axis offset)"),
+        ParamSpec(
+            "gap",
+            "m",
+            0,
+            0.005,
+            lo_open=True,
+            description=f"gap lambda between {surface} and {rotor}",
+        ),
+        ParamSpec(
+            "runout", "m", 0, 0.002, description=f"radial run-out of the {rotor} (axis offset)"
+        ),
     ]
 
 
@@ -43,8 +57,14 @@ def contact_specs() -> list[ParamSpec]:
     """Spring, contact (Eq. 17), gravity and friction-regularisation parameters (sec. 3.3)."""
     return [
         ParamSpec("k_s", "N/m", 0, 1e8, description="spring stiffness"),
-        ParamSpec("k", "N/m**1.5", 1, 1e13, description="contact stiffness, Eq. (17), in "
-                  "N/m**n", unit_follows=("n", "N/m**{}")),
+        ParamSpec(
+            "k",
+            "N/m**1.5",
+            1,
+            1e13,
+            description="contact stiffness, Eq. (17), in N/m**n",
+            unit_follows=("n", "N/m**{}"),
+        ),
         ParamSpec("n", "1", 1, 3, description="contact exponent, Eq. (17)"),
         ParamSpec("d_max", "N*s/m", 0, 1e6, description="maximum contact damping, Eq. (17)"),
         ParamSpec("p_max", "m", 1e-7, 0.01, description="penetration of full damping, Eq. (17)"),
@@ -87,11 +107,14 @@ class CaseFile:
         if name not in raw["cases"]:
             raise ParameterError("case", name, "", "one of " + ", ".join(raw["cases"]))
         b = self.brake_params()
-        c = load_table(raw["cases"][name], self.specs, f"{self.data} [cases.{name}]",
-                       required=CASE_REQUIRED)
-        return Params({**self.defaults, **b.values, **c.values},
-                      {**{k: "default" for k in self.defaults}, **b.sources, **c.sources},
-                      {**b.given, **c.given})
+        c = load_table(
+            raw["cases"][name], self.specs, f"{self.data} [cases.{name}]", required=CASE_REQUIRED
+        )
+        return Params(
+            {**self.defaults, **b.values, **c.values},
+            {**{k: "default" for k in self.defaults}, **b.sources, **c.sources},
+            {**b.given, **c.given},
+        )
 
     def case(self, name: str, **changes) -> Params:
         """The parameters of case ``name`` (SI), with ``changes`` applied."""
@@ -99,15 +122,18 @@ class CaseFile:
         return p.replace(**changes) if changes else p
 
 
-def layered_case(base: Params, table: Params, defaults: dict, specs, model: str,
-                 **changes) -> Params:
+def layered_case(
+    base: Params, table: Params, defaults: dict, specs, model: str, **changes
+) -> Params:
     """A multibody model's case: ``defaults`` (its switches), then ``base`` (the same case
     of the simpler model), then ``table`` (its own table of the data file), then
     ``changes`` (SI), each of which must be one of ``specs`` (ParameterError naming
     ``model``); every value keeps its source."""
-    p = Params({**defaults, **base.values, **table.values},
-               {**{k: "default" for k in defaults}, **base.sources, **table.sources},
-               {**base.given, **table.given})
+    p = Params(
+        {**defaults, **base.values, **table.values},
+        {**{k: "default" for k in defaults}, **base.sources, **table.sources},
+        {**base.given, **table.given},
+    )
     for k, v in changes.items():
         if k not in specs:
             raise ParameterError(k, v, "", f"a parameter of the {model} model")
@@ -117,10 +143,25 @@ def layered_case(base: Params, table: Params, defaults: dict, specs, model: str,
 #: the metrics of the CLI's rigid-lever brakes (``drum-brake``, ``disc-brake``) and of
 #: the multibody ones (``drum-brake-mbs``, ``disc-brake-mbs``); units in
 #: :data:`brakelab.numeric.protocol.METRIC_UNITS`
-RIGID_METRICS = ("braking_time", "T_B_steady", "Kd", "Kd_max", "shaft_force_peak",
-                 "energy_residual")
-MULTIBODY_METRICS = ("braking_time", "t_stop", "held", "T_B_steady", "Kd", "Kd_max",
-                     "Kd_torque", "t_contact", "energy_residual")
+RIGID_METRICS = (
+    "braking_time",
+    "T_B_steady",
+    "Kd",
+    "Kd_max",
+    "shaft_force_peak",
+    "energy_residual",
+)
+MULTIBODY_METRICS = (
+    "braking_time",
+    "t_stop",
+    "held",
+    "T_B_steady",
+    "Kd",
+    "Kd_max",
+    "Kd_torque",
+    "t_contact",
+    "energy_residual",
+)
 #: what a multibody brake's convergence compares (the first contact too: the armature's
 #: flight sets it)
 MULTIBODY_CONVERGENCE = ("braking_time", "T_B_steady", "Kd_max", "Kd_torque", "t_contact")
@@ -169,8 +210,10 @@ class Interpolant:
     def at(self, k: int, th: float) -> tuple[float, np.ndarray]:
         """(time, state) at ``th`` in [0, 1] of the interval from point ``k`` to ``k + 1``."""
         h = float(self.t[k + 1] - self.t[k])
-        return (float(self.t[k]) + th * h,
-                hermite(th, h, self.y[:, k], self._rate(k), self.y[:, k + 1], self._rate(k + 1)))
+        return (
+            float(self.t[k]) + th * h,
+            hermite(th, h, self.y[:, k], self._rate(k), self.y[:, k + 1], self._rate(k + 1)),
+        )
 
     def states(self, k, th) -> tuple[np.ndarray, np.ndarray]:
         """(times, states x points) at ``th[m]`` in [0, 1] of the intervals ``k[m]`` (each
@@ -180,9 +223,10 @@ class Interpolant:
         ends, i = np.unique(np.concatenate([k, k + 1]), return_inverse=True)
         f = np.stack([self._rate(int(j)) for j in ends], axis=1)
         h = self.t[k + 1] - self.t[k]
-        return (self.t[k] + th * h,
-                hermite(th, h, self.y[:, k], f[:, i[:len(k)]], self.y[:, k + 1],
-                        f[:, i[len(k):]]))
+        return (
+            self.t[k] + th * h,
+            hermite(th, h, self.y[:, k], f[:, i[: len(k)]], self.y[:, k + 1], f[:, i[len(k) :]]),
+        )
 
 
 #: each pass of :func:`located_metrics` samples a search's bracket at this many sections
@@ -240,7 +284,7 @@ class _Crossing:
     def take(self, values) -> None:
         n, w = self.n, (self.b - self.a) / self.n
         pos = np.flatnonzero(values > 0)
-        i = int(pos[0]) + 1 if pos.size else n          # the first section end that is positive
+        i = int(pos[0]) + 1 if pos.size else n  # the first section end that is positive
         self.a, self.b = self.a + (i - 1) * w, (self.b if i == n else self.a + i * w)
         self.left -= int(np.log2(n))
         self.done = self.left <= 0
@@ -276,22 +320,32 @@ def located_metrics(interp: Interpolant, N, F_f, T_B, fields) -> dict:
         if not live:
             break
         parts = [s.points() for s in live]
-        rows = np.vstack(fields(*interp.states(np.concatenate([p[0] for p in parts]),
-                                               np.concatenate([p[1] for p in parts]))))
+        rows = np.vstack(
+            fields(
+                *interp.states(
+                    np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
+                )
+            )
+        )
         at = 0
         for s, (j, _) in zip(live, parts, strict=True):
-            s.take(rows[s.row, at:at + len(j)])
+            s.take(rows[s.row, at : at + len(j)])
             at += len(j)
     t_each = [None] * n
     for i, c in crossings.items():
         t_each[i] = float(interp.t[0]) if c.k < 0 else interp.at(c.k, c.b)[0]
     touching = [v for v in t_each if v is not None]
-    return dict(F_f_max=[p.best for p in peaks[:n]], T_B_max=peaks[n].best,
-                t_contact=min(touching) if touching else None, t_contact_shoe=tuple(t_each))
+    return dict(
+        F_f_max=[p.best for p in peaks[:n]],
+        T_B_max=peaks[n].best,
+        t_contact=min(touching) if touching else None,
+        t_contact_shoe=tuple(t_each),
+    )
 
 
-def engagement_metrics(t, N, T_B, F_f, F_static, stopped: bool, t_rise: float,
-                       located: dict | None = None) -> dict:
+def engagement_metrics(
+    t, N, T_B, F_f, F_static, stopped: bool, t_rise: float, located: dict | None = None
+) -> dict:
     """The braking metrics both drum models report (paper B's definitions).
 
     ``t`` [s] the samples from the release, ``N`` [N] the shoes' normal forces (shoes x
@@ -319,10 +373,11 @@ def engagement_metrics(t, N, T_B, F_f, F_static, stopped: bool, t_rise: float,
         win = (t >= lo) & (t <= t_end_window)
         if win.sum() < 3:
             win = t >= t_c
-        tw, Tw = t[win], T_B[win]     # time average (trapezoid) over the window
+        tw, Tw = t[win], T_B[win]  # time average (trapezoid) over the window
         T_ss = float(np.trapezoid(Tw, tw) / (tw[-1] - tw[0])) if tw[-1] > tw[0] else float(Tw[-1])
-    F_max = located["F_f_max"] if located is not None else [F_f[i].max()
-                                                            for i in range(len(F_static))]
+    F_max = (
+        located["F_f_max"] if located is not None else [F_f[i].max() for i in range(len(F_static))]
+    )
     Kd = {f"lever{i + 1}": float(F_max[i] / F_static[i]) for i in range(len(F_static))}
     return dict(t_stop=t_stop, t_contact=t_c, braking_time=tb, T_B_steady=T_ss, Kd=Kd)
 
@@ -355,8 +410,9 @@ def scipy_rhs_jac(f_rhs, f_jac, nq: int, extra):
     return rhs, jac
 
 
-def compiled_mbs_run(G, extra, y0, T, rtol, atol, w_stop, budget, model: str,
-                     n_out: int | None = None):
+def compiled_mbs_run(
+    G, extra, y0, T, rtol, atol, w_stop, budget, model: str, n_out: int | None = None
+):
     """The compiled path of a multibody brake (:mod:`brakelab.numeric.compiled`): the
     generated right-hand side of ``G`` (output ``nq + 1`` the power of the non-potential
     forces) and the Dormand-Prince pair in machine code, the stop (the rotor speed, state
@@ -367,14 +423,29 @@ def compiled_mbs_run(G, extra, y0, T, rtol, atol, w_stop, budget, model: str,
     nq = G["nq"]
     n_o = nq + 6
     with np.errstate(all="ignore"):
-        t, y, status, nfev = compiled.integrate(G["rhs"], nq, extra, 0.0, y0, T, rtol, atol,
-                                                0.01, nq, w_stop, max_steps=budget.steps(),
-                                                power=nq + 1, n_out=n_o)
+        t, y, status, nfev = compiled.integrate(
+            G["rhs"],
+            nq,
+            extra,
+            0.0,
+            y0,
+            T,
+            rtol,
+            atol,
+            0.01,
+            nq,
+            w_stop,
+            max_steps=budget.steps(),
+            power=nq + 1,
+            n_out=n_o,
+        )
     if status == -2:
         budget.spent(float(t[-1]))
     if status < 0 or not np.isfinite(y).all():
-        raise SolverError(f"{model} integration failed: {compiled.STATUS.get(status)}; "
-                          "check the parameters (contact stiffness, gap, forces)")
+        raise SolverError(
+            f"{model} integration failed: {compiled.STATUS.get(status)}; "
+            "check the parameters (contact stiffness, gap, forces)"
+        )
     steps = len(t)
     if n_out is not None and len(t) > n_out:
         keep = np.unique(np.linspace(0, len(t) - 1, n_out).astype(int))
@@ -382,5 +453,4 @@ def compiled_mbs_run(G, extra, y0, T, rtol, atol, w_stop, budget, model: str,
     out_f = compiled.outputs_function(G["rhs"], nq, len(extra), nq + 1, n_o)
     with np.errstate(all="ignore"):
         outs = out_f(np.ascontiguousarray(t), np.ascontiguousarray(y), np.asarray(extra, float))
-    return t, y, status == 1, outs, dict(nfev=int(nfev), njev=0, steps=steps,
-                                         method="compiled")
+    return t, y, status == 1, outs, dict(nfev=int(nfev), njev=0, steps=steps, method="compiled")

@@ -36,14 +36,18 @@ CAR_T_MAX = 600.0
 #: disc), ~8.5e3 (car, standard, RK45) and ~1.4e4 (car, differential, Radau); at
 #: ~15-20 us per evaluation (~50 us with Radau's Jacobian work for the differential car)
 #: each limit costs <= ~10 s
-MAX_RHS = {"drum-brake": 250_000, "disc-brake": 250_000, "car": 500_000,
-           "car-differential": 150_000,
-           # the multibody TKT-300 (drum_brake_mbs): its default runs need ~2e4 (Table 4
-           # with Radau); ~40 us per evaluation, so the limit costs <= ~10 s
-           "drum-brake-mbs": 250_000,
-           # its compiled path: explicit steps bounded by the stiff contact, ~1e5
-           # evaluations for Table 4's 1.7 s, ~1-3 us each: the same ~10 s
-           "drum-brake-mbs-compiled": 3_000_000}
+MAX_RHS = {
+    "drum-brake": 250_000,
+    "disc-brake": 250_000,
+    "car": 500_000,
+    "car-differential": 150_000,
+    # the multibody TKT-300 (drum_brake_mbs): its default runs need ~2e4 (Table 4
+    # with Radau); ~40 us per evaluation, so the limit costs <= ~10 s
+    "drum-brake-mbs": 250_000,
+    # its compiled path: explicit steps bounded by the stiff contact, ~1e5
+    # evaluations for Table 4's 1.7 s, ~1-3 us each: the same ~10 s
+    "drum-brake-mbs-compiled": 3_000_000,
+}
 #: RK45 right-hand-side evaluations per elastic period of the car at rtol 1e-8
 #: (measured: 8.5e3 evaluations for 30 periods of the default run), for the estimate
 CAR_RHS_PER_PERIOD = 300
@@ -65,8 +69,16 @@ def check_t_end(t_end: float | None, t_max: float) -> float | None:
     return spec.check(t_end)
 
 
-def brake_span(rotor: str, J: float, omega: float, T_set: float, T_R: float,
-               rise: float, t_end: float | None, span: float) -> float:
+def brake_span(
+    rotor: str,
+    J: float,
+    omega: float,
+    T_set: float,
+    T_R: float,
+    rise: float,
+    t_end: float | None,
+    span: float,
+) -> float:
     """The span to integrate [s]: ``t_end`` (checked), or ``span`` (the model's own
     prediction) if it fits the cap; a span beyond the cap is refused up front.
 
@@ -83,7 +95,8 @@ def brake_span(rotor: str, J: float, omega: float, T_set: float, T_R: float,
         f"the {rotor} does not stop within {BRAKE_T_MAX:g} s: Eq. (3) predicts "
         f"t_B = J omega/(T_set + T_R) = {J:g}*{omega:g}/({T_set:g} + {T_R:g}) = {t_b:.4g} s "
         f"(the run would need {span:.4g} s); raise T_set or lower J, omega or |T_R|, "
-        f"or give --t-end <= {BRAKE_T_MAX:g} s to see the start")
+        f"or give --t-end <= {BRAKE_T_MAX:g} s to see the start"
+    )
 
 
 class RhsBudget:
@@ -98,11 +111,13 @@ class RhsBudget:
 
     def wrap(self, f):
         """``f(t, y)`` counted."""
+
         def counted(t, y):
             self.n += 1
             if self.n > self.limit:
                 self.spent(t)
             return f(t, y)
+
         return counted
 
     def steps(self, evaluations_per_step: int = 6) -> int:
@@ -114,7 +129,8 @@ class RhsBudget:
         """Raise the :class:`BudgetError` of a run that used its budget at ``t`` [s]."""
         raise BudgetError(
             f"{self.what}: the solver's budget of {self.limit} evaluations is spent "
-            f"at t = {t:.4g} s of {self.span:.4g} s: {self.hint}")
+            f"at t = {t:.4g} s of {self.span:.4g} s: {self.hint}"
+        )
 
 
 def car_stiffness(p, span: float, system: str = "car") -> None:
@@ -133,4 +149,5 @@ def car_stiffness(p, span: float, system: str = "car") -> None:
             f"the link is too stiff for the masses: C_T = {p['C_T']:g} N/m with "
             f"m2 = {p['m2']:g} kg, m1 = {p['m1']:g} kg gives an elastic period of "
             f"{period:.3g} s; {span:.4g} s of braking would need ~{need:.2g} solver "
-            f"evaluations (budget {limit}): lower C_T or raise m2, m3")
+            f"evaluations (budget {limit}): lower C_T or raise m2, m3"
+        )

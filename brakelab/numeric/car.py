@@ -80,60 +80,198 @@ from brakelab.numeric.budget import (
 from brakelab.numeric.protocol import Model, SimResult
 from brakelab.params import Params, ParamSpec, load_table
 
-DECAY_FRACTION = 0.05   # "dynamic loads reduced": elastic amplitude below 5 % of initial
+DECAY_FRACTION = 0.05  # "dynamic loads reduced": elastic amplitude below 5 % of initial
 
 #: Every parameter of paper A's model (SI units).
-SPECS: dict[str, ParamSpec] = {p.name: p for p in (
-    ParamSpec("m1", "kg", 0, 1e5, lo_open=True, latex="m_1",
-              description="car mass reduced to the wheel shaft"),
-    ParamSpec("m2", "kg", 0, 1e4, lo_open=True, latex="m_2",
-              description="reduced mass of pump/braked wheel 2, Eq. (3)"),
-    ParamSpec("m3", "kg", 0, 1e4, lo_open=True, latex="m_3",
-              description="reduced mass of pump/braked wheel 3, Eq. (3)"),
-    ParamSpec("C_T", "N/m", 0, 1e9, lo_open=True, latex="C_T",
-              description="reduced stiffness of shafts and rollers, each link, Eq. (2)"),
-    ParamSpec("v0", "m/s", 0, 70, lo_open=True, latex="v_0",
-              description="initial speed of the car"),
-    ParamSpec("F_T", "N", 0, 1e6, lo_open=True, latex="F_T",
-              description="constant braking force per wheel, standard brake"),
-    ParamSpec("F_CT", "N", 0, 1e5, latex="F_{CT}",
-              description="resistance force of the car per braked wheel row, Eq. (4)"),
-    ParamSpec("k_B", "N*s**2/m**2", 0, 100, latex="k_B",
-              description="air resistance factor, F_B = k_B v1^2, Eq. (4)"),
-    ParamSpec("q", "m**3", 0, 1e-2, lo_open=True, latex="q",
-              description="volumetric constant of a pump (per revolution), Eqs. (5), (6)"),
-    ParamSpec("eta", "1", 0, 1, lo_open=True, latex=r"\eta",
-              description="efficiency of the drive, Eq. (5)"),
-    ParamSpec("i", "1", 0, 1e3, lo_open=True, latex="i",
-              description="reduction ratio of the toothed gearing, Eqs. (3), (5)"),
-    ParamSpec("J_r", "kg*m**2", 0, 10, lo_open=True, latex="J_r",
-              description="moment of inertia of a roller, Eq. (3)"),
-    ParamSpec("n_p", "1", 1, 100, latex="n_p",
-              description="number of rollers per pump, Eq. (3)"),
-    ParamSpec("R_T", "m", 0, 1, lo_open=True, latex="R_T",
-              description="brake drum radius, Eq. (5)"),
-    ParamSpec("R_r", "m", 0, 0.5, lo_open=True, latex="R_r",
-              description="roller radius, Eqs. (3), (5)"),
-    ParamSpec("R_K", "m", 0, 2, lo_open=True, latex="R_K",
-              description="wheel radius, Eq. (5)"),
-    ParamSpec("P_0", "Pa", 0, 1e7, latex="P_0",
-              description="accumulator pre-pressure of the pressure line"),
-    ParamSpec("C_DR", "m**3/(s*Pa)", 0, 1e-3, lo_open=True, latex="C_{DR}",
-              description="throttle flow coefficient, Eq. (6)"),
-    ParamSpec("C_U", "m**3/(s*Pa)", 0, 1e-3, latex="C_U",
-              description="leakage coefficient of the pumps, Eq. (6)"),
-    ParamSpec("beta", "1/Pa", 0, 1e-6, lo_open=True, latex=r"\beta",
-              description="elasticity coefficient of the hydraulics (1/bulk modulus), Eq. (6)"),
-    ParamSpec("V", "m**3", 0, 1, lo_open=True, latex="V",
-              description="volume of hydraulic liquid, Eq. (6)"),
-    ParamSpec("reading", "", choices=("compressible", "steady"),
-              description="Eq. (6): pressure state with beta V dP/dt, or the steady balance"),
-)}
+SPECS: dict[str, ParamSpec] = {
+    p.name: p
+    for p in (
+        ParamSpec(
+            "m1",
+            "kg",
+            0,
+            1e5,
+            lo_open=True,
+            latex="m_1",
+            description="car mass reduced to the wheel shaft",
+        ),
+        ParamSpec(
+            "m2",
+            "kg",
+            0,
+            1e4,
+            lo_open=True,
+            latex="m_2",
+            description="reduced mass of pump/braked wheel 2, Eq. (3)",
+        ),
+        ParamSpec(
+            "m3",
+            "kg",
+            0,
+            1e4,
+            lo_open=True,
+            latex="m_3",
+            description="reduced mass of pump/braked wheel 3, Eq. (3)",
+        ),
+        ParamSpec(
+            "C_T",
+            "N/m",
+            0,
+            1e9,
+            lo_open=True,
+            latex="C_T",
+            description="reduced stiffness of shafts and rollers, each link, Eq. (2)",
+        ),
+        ParamSpec(
+            "v0", "m/s", 0, 70, lo_open=True, latex="v_0", description="initial speed of the car"
+        ),
+        ParamSpec(
+            "F_T",
+            "N",
+            0,
+            1e6,
+            lo_open=True,
+            latex="F_T",
+            description="constant braking force per wheel, standard brake",
+        ),
+        ParamSpec(
+            "F_CT",
+            "N",
+            0,
+            1e5,
+            latex="F_{CT}",
+            description="resistance force of the car per braked wheel row, Eq. (4)",
+        ),
+        ParamSpec(
+            "k_B",
+            "N*s**2/m**2",
+            0,
+            100,
+            latex="k_B",
+            description="air resistance factor, F_B = k_B v1^2, Eq. (4)",
+        ),
+        ParamSpec(
+            "q",
+            "m**3",
+            0,
+            1e-2,
+            lo_open=True,
+            latex="q",
+            description="volumetric constant of a pump (per revolution), Eqs. (5), (6)",
+        ),
+        ParamSpec(
+            "eta",
+            "1",
+            0,
+            1,
+            lo_open=True,
+            latex=r"\eta",
+            description="efficiency of the drive, Eq. (5)",
+        ),
+        ParamSpec(
+            "i",
+            "1",
+            0,
+            1e3,
+            lo_open=True,
+            latex="i",
+            description="reduction ratio of the toothed gearing, Eqs. (3), (5)",
+        ),
+        ParamSpec(
+            "J_r",
+            "kg*m**2",
+            0,
+            10,
+            lo_open=True,
+            latex="J_r",
+            description="moment of inertia of a roller, Eq. (3)",
+        ),
+        ParamSpec(
+            "n_p", "1", 1, 100, latex="n_p", description="number of rollers per pump, Eq. (3)"
+        ),
+        ParamSpec(
+            "R_T", "m", 0, 1, lo_open=True, latex="R_T", description="brake drum radius, Eq. (5)"
+        ),
+        ParamSpec(
+            "R_r",
+            "m",
+            0,
+            0.5,
+            lo_open=True,
+            latex="R_r",
+            description="roller radius, Eqs. (3), (5)",
+        ),
+        ParamSpec("R_K", "m", 0, 2, lo_open=True, latex="R_K", description="wheel radius, Eq. (5)"),
+        ParamSpec(
+            "P_0",
+            "Pa",
+            0,
+            1e7,
+            latex="P_0",
+            description="accumulator pre-pressure of the pressure line",
+        ),
+        ParamSpec(
+            "C_DR",
+            "m**3/(s*Pa)",
+            0,
+            1e-3,
+            lo_open=True,
+            latex="C_{DR}",
+            description="throttle flow coefficient, Eq. (6)",
+        ),
+        ParamSpec(
+            "C_U",
+            "m**3/(s*Pa)",
+            0,
+            1e-3,
+            latex="C_U",
+            description="leakage coefficient of the pumps, Eq. (6)",
+        ),
+        ParamSpec(
+            "beta",
+            "1/Pa",
+            0,
+            1e-6,
+            lo_open=True,
+            latex=r"\beta",
+            description="elasticity coefficient of the hydraulics (1/bulk modulus), Eq. (6)",
+        ),
+        ParamSpec(
+            "V",
+            "m**3",
+            0,
+            1,
+            lo_open=True,
+            latex="V",
+            description="volume of hydraulic liquid, Eq. (6)",
+        ),
+        ParamSpec(
+            "reading",
+            "",
+            choices=("compressible", "steady"),
+            description="Eq. (6): pressure state with beta V dP/dt, or the steady balance",
+        ),
+    )
+}
 
 COMMON = ("m1", "m2", "m3", "C_T", "v0", "F_CT", "k_B")
 STANDARD_KEYS = COMMON + ("F_T",)
-DIFFERENTIAL_KEYS = COMMON + ("J_r", "n_p", "q", "eta", "i", "R_T", "R_r", "R_K", "P_0",
-                              "C_DR", "C_U", "beta", "V", "reading")
+DIFFERENTIAL_KEYS = COMMON + (
+    "J_r",
+    "n_p",
+    "q",
+    "eta",
+    "i",
+    "R_T",
+    "R_r",
+    "R_K",
+    "P_0",
+    "C_DR",
+    "C_U",
+    "beta",
+    "V",
+    "reading",
+)
 
 DATA_FILE = "gaz3110.toml"
 
@@ -152,8 +290,11 @@ def parameters(keys=None) -> Params:
     p = _parameter_file()
     if keys is None:
         return Params(dict(p.values), dict(p.sources), dict(p.given))
-    return Params({k: p.values[k] for k in keys}, {k: p.sources[k] for k in keys},
-                  {k: p.given[k] for k in keys})
+    return Params(
+        {k: p.values[k] for k in keys},
+        {k: p.sources[k] for k in keys},
+        {k: p.given[k] for k in keys},
+    )
 
 
 def check(p) -> None:
@@ -165,7 +306,7 @@ def check(p) -> None:
 
 
 # --- generated functions ----------------------------------------------------------------
-@_kept_source   # kept on disk as source: a warm process neither derives nor imports sympy
+@_kept_source  # kept on disk as source: a warm process neither derives nor imports sympy
 def generated(system: str) -> dict:
     """Lambdified right-hand side, Jacobian and force expressions of ``system``."""
     import sympy as sp
@@ -175,30 +316,49 @@ def generated(system: str) -> dict:
     sm = S.state_model(system)
     args = [*sm.states, *sm.modes, *sm.params]
     out = {
-        "rhs": numeric_function(list(sm.rhs), args, f"rhs_{system}",
-                                f"State derivatives, paper A Eq. (4), {system} brake.",
-                                "list of state derivatives (SI)"),
-        "forces": numeric_function([sm.forces[k] for k in ("F_T2", "F_T3", "F_C12", "F_C13")],
-                                   args, f"forces_{system}",
-                                   "Braking forces F_T2, F_T3 [N] (magnitudes) and link "
-                                   "forces F_C12, F_C13 [N].", "[N]"),
+        "rhs": numeric_function(
+            list(sm.rhs),
+            args,
+            f"rhs_{system}",
+            f"State derivatives, paper A Eq. (4), {system} brake.",
+            "list of state derivatives (SI)",
+        ),
+        "forces": numeric_function(
+            [sm.forces[k] for k in ("F_T2", "F_T3", "F_C12", "F_C13")],
+            args,
+            f"forces_{system}",
+            "Braking forces F_T2, F_T3 [N] (magnitudes) and link forces F_C12, F_C13 [N].",
+            "[N]",
+        ),
         "states": tuple(s.name for s in sm.states),
         "params": tuple(s.name for s in sm.params),
     }
     if system != "standard":
         u = S.pump_speed_ratio()
-        Pst = S.pressure().result["steady"].rhs.subs(
-            {sp.Symbol("omega_1"): u * S.v2, sp.Symbol("omega_2"): u * S.v3})
-        out["P_steady"] = numeric_function(Pst, [S.v2, S.v3, *sm.params], "P_eq6_steady",
-                                           "Pressure of the steady flow balance, Eq. (6).",
-                                           "P [Pa]")
+        Pst = (
+            S.pressure()
+            .result["steady"]
+            .rhs.subs({sp.Symbol("omega_1"): u * S.v2, sp.Symbol("omega_2"): u * S.v3})
+        )
+        out["P_steady"] = numeric_function(
+            Pst,
+            [S.v2, S.v3, *sm.params],
+            "P_eq6_steady",
+            "Pressure of the steady flow balance, Eq. (6).",
+            "P [Pa]",
+        )
         F_per_P = S.braking_force().result.rhs.subs(S.P, 1)
-        out["F_per_P"] = numeric_function(F_per_P, list(sm.params), "F_T_per_P_eq5",
-                                          "Braking force per unit pressure, Eq. (5).",
-                                          "F_T/P [m**2]")
+        out["F_per_P"] = numeric_function(
+            F_per_P,
+            list(sm.params),
+            "F_T_per_P_eq5",
+            "Braking force per unit pressure, Eq. (5).",
+            "F_T/P [m**2]",
+        )
     if system == "compressible":
-        out["jac"] = numeric_function(sm.jac.tolist(), args, f"jac_{system}",
-                                      "Jacobian of the state derivatives.", "matrix")
+        out["jac"] = numeric_function(
+            sm.jac.tolist(), args, f"jac_{system}", "Jacobian of the state derivatives.", "matrix"
+        )
     return out
 
 
@@ -229,7 +389,7 @@ def linear_theory(p) -> dict:
     FT = p.get("F_T", 0.0)
     f = -np.array([p["k_B"] * p["v0"] ** 2, FT + p["F_CT"], FT + p["F_CT"]])
     a = f.sum() / m.sum()
-    rhs = f - m * a                              # load in the accelerating frame
+    rhs = f - m * a  # load in the accelerating frame
     xs = np.linalg.lstsq(K, rhs, rcond=None)[0]  # K singular; rhs has zero sum
     # project the deflection onto the elastic modes (M-orthogonal)
     amp = {}
@@ -240,17 +400,23 @@ def linear_theory(p) -> dict:
     k_s = max((1, 2), key=lambda k: abs(amp[k][0] - amp[k][1]) + abs(amp[k][0] - amp[k][2]))
     om = math.sqrt(w2[k_s])
     d12 = abs(amp[k_s][0] - amp[k_s][1])
-    return {"omega": om, "period": 2 * math.pi / om, "force_amplitude": c * d12,
-            "speed_amplitude": om * d12,
-            "periods": [2 * math.pi / math.sqrt(x) for x in w2[1:]],
-            "mean_deceleration": -a}
+    return {
+        "omega": om,
+        "period": 2 * math.pi / om,
+        "force_amplitude": c * d12,
+        "speed_amplitude": om * d12,
+        "periods": [2 * math.pi / math.sqrt(x) for x in w2[1:]],
+        "mean_deceleration": -a,
+    }
 
 
 # --- the hybrid (stick-slip) integration -----------------------------------------------------
 #: segments between stick/slip switches a run may have before it is refused as chatter
 MAX_SEGMENTS = 200
-_CHATTER = (f"car model: more than {MAX_SEGMENTS} stick/slip switches; "
-            "the pumps chatter (check F_T, C_T and the masses)")
+_CHATTER = (
+    f"car model: more than {MAX_SEGMENTS} stick/slip switches; "
+    "the pumps chatter (check F_T, C_T and the masses)"
+)
 
 
 class _Run:
@@ -266,13 +432,14 @@ class _Run:
         self.t_end = t_end
         self.n = len(self.g["states"])
         self.iP = self.g["states"].index("P") if "P" in self.g["states"] else None
-        self.modes = [1.0, 1.0, 0.0, 0.0]           # d2, d3, s2, s3
+        self.modes = [1.0, 1.0, 0.0, 0.0]  # d2, d3, s2, s3
         self.extrema = extrema
         self.decay = decay
         m1, m2, C_T = p["m1"], p["m2"], p["C_T"]
         self.omega_s = math.sqrt(C_T * (1 / m2 + 2 / m1))
-        self.scale = np.array([1, 1, 1, 1, 1, 1] + ([1e5] if self.iP is not None else [])
-                              + [1e2, 1e2], dtype=float)
+        self.scale = np.array(
+            [1, 1, 1, 1, 1, 1] + ([1e5] if self.iP is not None else []) + [1e2, 1e2], dtype=float
+        )
 
     # right-hand side and Jacobian with the current modes
     def f(self, t, y):
@@ -329,25 +496,40 @@ class _Run:
                 raise SolverError(_CHATTER)
             events, kinds = self._events()
             kw = {"jac": self.jac} if method == "Radau" else {}
-            sol = solve_ivp(f, (t0, self.t_end), y, method=method, rtol=self.rtol,
-                            atol=atol, events=events, dense_output=True, **kw)
+            sol = solve_ivp(
+                f,
+                (t0, self.t_end),
+                y,
+                method=method,
+                rtol=self.rtol,
+                atol=atol,
+                events=events,
+                dense_output=True,
+                **kw,
+            )
             if sol.status < 0:
-                raise SolverError(f"car model: the ODE solver failed at t = {sol.t[-1]:.4g} s "
-                                  f"({sol.message})")
+                raise SolverError(
+                    f"car model: the ODE solver failed at t = {sol.t[-1]:.4g} s ({sol.message})"
+                )
             ts.append(sol.t)
             ys.append(sol.y)
             modes_log.append((sol.t[0], sol.t[-1], list(self.modes), sol.sol))
             for kind, te, ye in zip(kinds, sol.t_events, sol.y_events, strict=True):
                 if kind in ev and len(te):
                     # classify extrema now, with this segment's modes
-                    ev[kind].extend((a, b, self._curvature(kind, a, b))
-                                    for a, b in zip(te, ye, strict=True))
+                    ev[kind].extend(
+                        (a, b, self._curvature(kind, a, b)) for a, b in zip(te, ye, strict=True)
+                    )
             t0 = sol.t[-1]
             y = sol.y[:, -1].copy()
-            if sol.status == 1:                      # a terminal event: which one?
-                hit = [(k, te[-1]) for k, te in zip(kinds, sol.t_events, strict=True)
-                       if len(te) and k in ("stop", "slide2", "slide3", "break2", "break3")
-                       and abs(te[-1] - t0) <= 1e-12 * max(1.0, t0)]
+            if sol.status == 1:  # a terminal event: which one?
+                hit = [
+                    (k, te[-1])
+                    for k, te in zip(kinds, sol.t_events, strict=True)
+                    if len(te)
+                    and k in ("stop", "slide2", "slide3", "break2", "break3")
+                    and abs(te[-1] - t0) <= 1e-12 * max(1.0, t0)
+                ]
                 for k, _ in hit:
                     if k == "stop":
                         stopped = t0
@@ -371,83 +553,121 @@ class _Run:
         y[3:6] = p["v0"]
         self.A0 = self.amplitude(self._steady_start(y))
         budget = self._budget()
-        aux = [p["C_T"], p["F_CT"], p["m1"], p["m2"], p["k_B"], self.omega_s,
-               DECAY_FRACTION * self.A0]
+        aux = [
+            p["C_T"],
+            p["F_CT"],
+            p["m1"],
+            p["m2"],
+            p["k_B"],
+            self.omega_s,
+            DECAY_FRACTION * self.A0,
+        ]
         with np.errstate(all="ignore"):
-            out = K.integrate(self.system, y, self.pv, aux, self.t_end, self.rtol,
-                              self.rtol * self.scale, self.extrema, self.decay, budget.limit,
-                              MAX_SEGMENTS)
+            out = K.integrate(
+                self.system,
+                y,
+                self.pv,
+                aux,
+                self.t_end,
+                self.rtol,
+                self.rtol * self.scale,
+                self.extrema,
+                self.decay,
+                budget.limit,
+                MAX_SEGMENTS,
+            )
         status = out["status"]
         if status == -2:
             budget.spent(out["t_end"])
         if status == -3:
             raise SolverError(_CHATTER)
         if status < 0 or not np.isfinite(out["y_end"]).all():
-            raise SolverError(f"car model: the ODE solver failed at t = {out['t_end']:.4g} s "
-                              f"({K.STATUS.get(status)})")
+            raise SolverError(
+                f"car model: the ODE solver failed at t = {out['t_end']:.4g} s "
+                f"({K.STATUS.get(status)})"
+            )
         st, sh, sy, sq, sseg = out["steps"]
         segt, segm = out["segments"]
         self.segments = []
         for s_i, ((ta, tb), modes) in enumerate(zip(segt, segm, strict=True)):
             sel = sseg == s_i
-            self.segments.append((float(ta), float(tb), [float(x) for x in modes],
-                                  K.StepsDense(st[sel], sh[sel], sy[sel], sq[sel])))
+            self.segments.append(
+                (
+                    float(ta),
+                    float(tb),
+                    [float(x) for x in modes],
+                    K.StepsDense(st[sel], sh[sel], sy[sel], sq[sel]),
+                )
+            )
         ev = {"dF": [], "dw": [], "decay": [], "stick": []}
         for kd, te, ye, c in zip(*out["events"], strict=True):
             ev[K.KINDS[kd]].append((float(te), ye, float(c)))
         ev["stick"] = [(float(t), int(j)) for t, j in out["stick"]]
         self.ev, self.stopped = ev, out["stopped"]
         self.ts = [np.array([0.0, out["t_end"]])]
-        self.ys = [np.stack([y, out["y_end"]], axis=1)]   # the ends (A_end is read there)
-        self.info = {"method": "compiled", "segments": len(self.segments),
-                     "nfev": out["nfev"]}
+        self.ys = [np.stack([y, out["y_end"]], axis=1)]  # the ends (A_end is read there)
+        self.info = {"method": "compiled", "segments": len(self.segments), "nfev": out["nfev"]}
         return self
 
     def _budget(self):
         p = self.p
-        return RhsBudget(MAX_RHS["car" if self.system == "standard" else "car-differential"],
-                         "car model", "the link is too stiff for the masses "
-                         f"(C_T = {p['C_T']:g} N/m, m2 = {p['m2']:g} kg, m3 = {p['m3']:g} kg) "
-                         "or the pressure too fast (beta, V); shorten --t-end", self.t_end)
+        return RhsBudget(
+            MAX_RHS["car" if self.system == "standard" else "car-differential"],
+            "car model",
+            "the link is too stiff for the masses "
+            f"(C_T = {p['C_T']:g} N/m, m2 = {p['m2']:g} kg, m3 = {p['m3']:g} kg) "
+            "or the pressure too fast (beta, V); shorten --t-end",
+            self.t_end,
+        )
 
     def _events(self):
         evs, kinds = [], []
 
         def stop(t, y):
             return y[3]
+
         stop.terminal, stop.direction = True, -1
         evs.append(stop)
         kinds.append("stop")
         for j in (2, 3):
             k = j - 2
-            if self.modes[2 + k] == 0:           # sliding: ends when v_j = 0
+            if self.modes[2 + k] == 0:  # sliding: ends when v_j = 0
+
                 def slide(t, y, j=j):
                     return y[2 + j]
+
                 slide.terminal, slide.direction = True, -self.modes[k]
                 evs.append(slide)
                 kinds.append(f"slide{j}")
-            else:                                # stuck: breaks away when the link wins
+            else:  # stuck: breaks away when the link wins
+
                 def brk(t, y, j=j):
                     Fm = self.forces(y)[j - 2]
                     return abs(self.p["C_T"] * (y[0] - y[j - 1])) - (Fm + self.p["F_CT"])
+
                 brk.terminal, brk.direction = True, 1
                 evs.append(brk)
                 kinds.append(f"break{j}")
         if self.extrema:
-            def dF(t, y):                        # extrema of F_C12: dF/dt = C_T (v1 - v2)
+
+            def dF(t, y):  # extrema of F_C12: dF/dt = C_T (v1 - v2)
                 return y[3] - y[4]
+
             dF.direction = 0
             evs.append(dF)
             kinds.append("dF")
 
-            def dw(t, y):                        # extrema of v1 - v2
+            def dw(t, y):  # extrema of v1 - v2
                 d = self.f(t, y)
                 return d[3] - d[4]
+
             evs.append(dw)
             kinds.append("dw")
         if self.decay:
+
             def dec(t, y):
                 return self.amplitude(y) - DECAY_FRACTION * self.A0
+
             dec.direction = -1
             evs.append(dec)
             kinds.append("decay")
@@ -456,9 +676,9 @@ class _Run:
     def _curvature(self, kind, t, y):
         """Sign of the second derivative at an extremum event (-1: a maximum)."""
         d = self.f(t, y)
-        if kind == "dF":           # F_C12' = C_T (v1 - v2); F_C12'' ~ v1' - v2'
+        if kind == "dF":  # F_C12' = C_T (v1 - v2); F_C12'' ~ v1' - v2'
             return math.copysign(1.0, d[3] - d[4])
-        if kind == "dw":           # w = v1 - v2; w'' along the flow, finite difference
+        if kind == "dw":  # w = v1 - v2; w'' along the flow, finite difference
             h = 1e-6
             d2 = self.f(t + h, y + h * d)
             return math.copysign(1.0, (d2[3] - d2[4]) - (d[3] - d[4]))
@@ -470,7 +690,7 @@ class _Run:
         Fm = self.forces(y)[k]
         link = self.p["C_T"] * (y[0] - y[j - 1])
         if abs(link) <= Fm + self.p["F_CT"]:
-            self.modes[2 + k] = 1.0               # held by friction
+            self.modes[2 + k] = 1.0  # held by friction
             ev["stick"].append((t, j))
         else:
             self.modes[k] = math.copysign(1.0, link)
@@ -492,9 +712,10 @@ def _split_extrema(r):
 
 
 # --- public API -----------------------------------------------------------------------------
-@results   # kept on disk by its inputs' hash: chapters, claims and frame sets share the runs
-def simulate(p, t_end=None, rtol=1e-8, system=None, extrema=True, decay=True,
-             samples=2000, method=None) -> SimResult:
+@results  # kept on disk by its inputs' hash: chapters, claims and frame sets share the runs
+def simulate(
+    p, t_end=None, rtol=1e-8, system=None, extrema=True, decay=True, samples=2000, method=None
+) -> SimResult:
     """Simulate paper A's brake with parameters ``p`` (mapping, SI).
 
     Parameters
@@ -530,7 +751,7 @@ def simulate(p, t_end=None, rtol=1e-8, system=None, extrema=True, decay=True,
     method = _method(system, method)
     horizon = 120.0 if t_end is None else check_t_end(float(t_end), CAR_T_MAX)
     r = _Run(p, system, rtol, horizon, extrema, decay)
-    if system == "standard":     # the stop Eq. (4) predicts without air drag, or t_end
+    if system == "standard":  # the stop Eq. (4) predicts without air drag, or t_end
         stop = p["v0"] * (p["m1"] + p["m2"] + p["m3"]) / (2 * (p["F_T"] + p["F_CT"]))
     else:
         stop = CAR_DIFFERENTIAL_SPAN
@@ -561,14 +782,18 @@ def _method(system: str, method) -> str:
     from brakelab.numeric import car_compiled, compiled
 
     if method is None:
-        return ("compiled" if system in car_compiled.SYSTEMS and compiled.available()
-                else "scipy")
+        return "compiled" if system in car_compiled.SYSTEMS and compiled.available() else "scipy"
     if method not in METHODS:
         raise ParameterError("method", method, "", f"one of {', '.join(METHODS)}")
     if method == "compiled" and system not in car_compiled.SYSTEMS:
-        raise ParameterError("method", method, "", "'scipy' for the compressible reading "
-                             "of Eq. (6) (stiff: Radau), or 'compiled' with reading = steady "
-                             "or the standard brake")
+        raise ParameterError(
+            "method",
+            method,
+            "",
+            "'scipy' for the compressible reading "
+            "of Eq. (6) (stiff: Radau), or 'compiled' with reading = steady "
+            "or the standard brake",
+        )
     return method
 
 
@@ -577,7 +802,7 @@ def _result(r, samples):
     t_end = r.ts[-1][-1]
     grid = np.linspace(0.0, t_end, samples)
     cols_t, cols_y, cols_m = [], [], []
-    for (ta, tb, modes, sol) in r.segments:
+    for ta, tb, modes, sol in r.segments:
         sel = grid[(grid >= ta) & (grid < tb)]
         tt = np.concatenate([sel, [tb]]) if tb > ta else np.array([tb])
         yy = sol(tt)
@@ -591,8 +816,12 @@ def _result(r, samples):
         Y[3, -1] = 0.0
     names = r.g["states"]
     ix = {n: k for k, n in enumerate(names)}
-    F = np.array([np.broadcast_to(np.asarray(x, dtype=float), t.shape)
-                  for x in r.g["forces"](*Y, *Mo, *r.pv)])
+    F = np.array(
+        [
+            np.broadcast_to(np.asarray(x, dtype=float), t.shape)
+            for x in r.g["forces"](*Y, *Mo, *r.pv)
+        ]
+    )
     # a stuck pump: the brake holds with the static force C_T (X1 - Xj) - F_CT (its share)
     for k in (0, 1):
         stuck = Mo[2 + k] == 1
@@ -603,10 +832,24 @@ def _result(r, samples):
     acc = [np.broadcast_to(np.asarray(D[3 + k], dtype=float), t.shape) for k in range(3)]
     m = np.array([p["m1"], p["m2"], p["m3"]])
     E = 0.5 * (m[:, None] * Y[3:6] ** 2).sum(0) + 0.5 * p["C_T"] * (
-        (Y[0] - Y[1]) ** 2 + (Y[0] - Y[2]) ** 2)
-    cols = {"t": t, "X1": Y[0], "X2": Y[1], "X3": Y[2], "v1": Y[3], "v2": Y[4], "v3": Y[5],
-            "F_C12": F[2], "F_C13": F[3], "F_T2": F[0], "F_T3": F[1],
-            "a1": acc[0], "a2": acc[1], "a3": acc[2]}
+        (Y[0] - Y[1]) ** 2 + (Y[0] - Y[2]) ** 2
+    )
+    cols = {
+        "t": t,
+        "X1": Y[0],
+        "X2": Y[1],
+        "X3": Y[2],
+        "v1": Y[3],
+        "v2": Y[4],
+        "v3": Y[5],
+        "F_C12": F[2],
+        "F_C13": F[3],
+        "F_T2": F[0],
+        "F_T3": F[1],
+        "a1": acc[0],
+        "a2": acc[1],
+        "a3": acc[2],
+    }
     if "P" in ix:
         cols["P"] = Y[ix["P"]]
     elif r.system == "steady":
@@ -617,12 +860,22 @@ def _result(r, samples):
     cols["E"] = E
     Ekin0 = 0.5 * m.sum() * p["v0"] ** 2
     residual = (E[0] - E[-1] - Y[ix["W_R"], -1] - Y[ix["W_T"], -1]) / Ekin0
-    metrics = {"braking_time": r.stopped,
-               "braking_distance": float(Y[0, -1]) if r.stopped is not None else None,
-               "period": None, "force_amplitude": None, "speed_amplitude": None,
-               "decay_time": None, "energy_residual": float(residual)}
-    info = {"system": r.system, "stick_events": r.ev["stick"], "A0": r.A0,
-            "omega_s": r.omega_s, **r.info}
+    metrics = {
+        "braking_time": r.stopped,
+        "braking_distance": float(Y[0, -1]) if r.stopped is not None else None,
+        "period": None,
+        "force_amplitude": None,
+        "speed_amplitude": None,
+        "decay_time": None,
+        "energy_residual": float(residual),
+    }
+    info = {
+        "system": r.system,
+        "stick_events": r.ev["stick"],
+        "A0": r.A0,
+        "omega_s": r.omega_s,
+        **r.info,
+    }
     # extrema of F_C12 and of v1 - v2, and the decay time
     if r.extrema:
         ex = _split_extrema(r)
@@ -654,14 +907,26 @@ def _say_undefined(metrics: dict, info: dict, r: _Run) -> None:
     why = info.setdefault("undefined", {})
     end = "the stop" if r.stopped is not None else "the end of the run"
     reasons = {
-        "period": (f"fewer than two maxima of the link force F_C12 before {end}"
-                   if r.extrema else "the link force's extrema were not tracked"),
-        "force_amplitude": (f"no minimum of F_C12 after its first maximum before {end}"
-                            if r.extrema else "the link force's extrema were not tracked"),
-        "speed_amplitude": (f"no minimum of v1 - v2 after its first maximum before {end}"
-                            if r.extrema else "the relative speed's extrema were not tracked"),
-        "decay_time": (f"the elastic-mode amplitude stays above 5 % of its start until {end}"
-                       if r.decay else "the decay was not tracked"),
+        "period": (
+            f"fewer than two maxima of the link force F_C12 before {end}"
+            if r.extrema
+            else "the link force's extrema were not tracked"
+        ),
+        "force_amplitude": (
+            f"no minimum of F_C12 after its first maximum before {end}"
+            if r.extrema
+            else "the link force's extrema were not tracked"
+        ),
+        "speed_amplitude": (
+            f"no minimum of v1 - v2 after its first maximum before {end}"
+            if r.extrema
+            else "the relative speed's extrema were not tracked"
+        ),
+        "decay_time": (
+            f"the elastic-mode amplitude stays above 5 % of its start until {end}"
+            if r.decay
+            else "the decay was not tracked"
+        ),
     }
     for k, reason in reasons.items():
         if metrics.get(k) is None:
@@ -683,8 +948,13 @@ def _eq3():
     from brakelab.symbolic import car as S
 
     d = S.reduced_pump_mass().result
-    return numeric_function(d.rhs, [S.J_r, S.i, S.n_p, S.R_r], "m2_eq3",
-                            "Reduced pump mass, paper A Eq. (3).", "m2 [kg]")
+    return numeric_function(
+        d.rhs,
+        [S.J_r, S.i, S.n_p, S.R_r],
+        "m2_eq3",
+        "Reduced pump mass, paper A Eq. (3).",
+        "m2 [kg]",
+    )
 
 
 def reduced_mass(J_r, i, n_p, R_r):
@@ -731,7 +1001,7 @@ def check_differential(p) -> None:
     m = reduced_mass(p["J_r"], p["i"], p["n_p"], p["R_r"])
     src = getattr(p, "sources", {})
     if all(src.get(k) == "set by user" for k in ("m2", "m3")):
-        return                               # masses given explicitly win over Eq. (3)
+        return  # masses given explicitly win over Eq. (3)
     spec = SPECS["m2"]
     try:
         spec.check(m)
@@ -739,10 +1009,13 @@ def check_differential(p) -> None:
         n = V.given(p, ("i", "J_r", "n_p", "R_r"))
         u = {"J_r": "kg*m**2", "R_r": "m"}.get(n, "")
         raise ParameterError(
-            n, f"{p[n]:g}", u,
+            n,
+            f"{p[n]:g}",
+            u,
             f"with J_r = {p['J_r']:g} kg*m**2, i = {p['i']:g}, n_p = {p['n_p']:g}, "
             f"R_r = {p['R_r']:g} m Eq. (3) gives the pump mass m2 = J_r i**2 n_p / "
-            f"R_r**2 = {m:.4g} kg, outside {spec.allowed()}") from None
+            f"R_r**2 = {m:.4g} kg, outside {spec.allowed()}",
+        ) from None
 
 
 #: the one case of paper A: the GAZ-3110 of ``data/gaz3110.toml``
@@ -755,27 +1028,49 @@ def _case(keys):
             raise ParameterError("case", name, "", f"{CASE} (paper A's one parameter set)")
         p = parameters(keys)
         return p.replace(**changes) if changes else p
+
     return load
 
 
 def _model(name: str, summary: str, keys, **kw) -> Model:
-    return Model(name=name, summary=summary, specs={k: SPECS[k] for k in keys}, case=CASE,
-                 cases=lambda: [CASE], load=_case(keys), solver=simulate,
-                 metrics=("braking_time", "braking_distance", "period", "force_amplitude",
-                          "speed_amplitude", "decay_time", "energy_residual"),
-                 options={"rtol": 1e-8, "method": CLI_METHOD}, tight={"rtol": 1e-9},
-                 convergence_keys=("braking_time", "braking_distance", "period",
-                                   "force_amplitude"), t_max=CAR_T_MAX,
-                 **kw)
+    return Model(
+        name=name,
+        summary=summary,
+        specs={k: SPECS[k] for k in keys},
+        case=CASE,
+        cases=lambda: [CASE],
+        load=_case(keys),
+        solver=simulate,
+        metrics=(
+            "braking_time",
+            "braking_distance",
+            "period",
+            "force_amplitude",
+            "speed_amplitude",
+            "decay_time",
+            "energy_residual",
+        ),
+        options={"rtol": 1e-8, "method": CLI_METHOD},
+        tight={"rtol": 1e-9},
+        convergence_keys=("braking_time", "braking_distance", "period", "force_amplitude"),
+        t_max=CAR_T_MAX,
+        **kw,
+    )
 
 
 #: paper A's two brakes on the model protocol (:mod:`brakelab.numeric.protocol`); the car
 #: starts moving with its links relaxed: no static state
-STANDARD = _model("car-standard",
-                  "paper A: 3-mass car brake, standard system (constant F_T per wheel), "
-                  "Eq. (4)", STANDARD_KEYS, prepare=_standard_inputs)
-DIFFERENTIAL = _model("car-differential",
-                      "paper A: 3-mass car brake, differential system (one pressure, Eqs. "
-                      "4-6)", DIFFERENTIAL_KEYS, prepare=_differential_inputs,
-                      check_physics=check_differential)
+STANDARD = _model(
+    "car-standard",
+    "paper A: 3-mass car brake, standard system (constant F_T per wheel), Eq. (4)",
+    STANDARD_KEYS,
+    prepare=_standard_inputs,
+)
+DIFFERENTIAL = _model(
+    "car-differential",
+    "paper A: 3-mass car brake, differential system (one pressure, Eqs. 4-6)",
+    DIFFERENTIAL_KEYS,
+    prepare=_differential_inputs,
+    check_physics=check_differential,
+)
 MODELS = (STANDARD, DIFFERENTIAL)

@@ -44,15 +44,19 @@ from brakelab.codegen import FORMAT, function_source, generated, numeric_functio
 SYSTEMS = ("standard", "steady")
 
 #: status codes of the compiled run
-STATUS = {0: "reached the end time", 1: "the car stopped", -1: "step size too small",
-          -2: "budget of right-hand-side evaluations spent",
-          -3: "more than the allowed stick/slip switches"}
+STATUS = {
+    0: "reached the end time",
+    1: "the car stopped",
+    -1: "step size too small",
+    -2: "budget of right-hand-side evaluations spent",
+    -3: "more than the allowed stick/slip switches",
+}
 
 #: event kinds, as the compiled loop numbers them (``_Run._events`` names them)
 KINDS = ("stop", "slide2", "slide3", "break2", "break3", "dF", "dw", "decay")
 
 
-@generated   # kept on disk as source: a warm process neither derives nor imports sympy
+@generated  # kept on disk as source: a warm process neither derives nor imports sympy
 def scalar_functions(system: str) -> dict:
     """The right-hand side and the forces of ``system`` lambdified for scalar calls
     (``modules="math"``: plain arithmetic that numba compiles), from the same
@@ -62,13 +66,22 @@ def scalar_functions(system: str) -> dict:
     sm = S.state_model(system)
     args = [*sm.states, *sm.modes, *sm.params]
     return {
-        "rhs": numeric_function(tuple(sm.rhs), args, f"rhs_{system}_scalar",
-                                f"State derivatives, paper A Eq. (4), {system} brake.",
-                                "list of state derivatives (SI)", modules="math"),
-        "forces": numeric_function(tuple(sm.forces[k] for k in ("F_T2", "F_T3")), args,
-                                   f"braking_forces_{system}_scalar",
-                                   "Braking forces F_T2, F_T3 [N] (magnitudes).", "[N]",
-                                   modules="math"),
+        "rhs": numeric_function(
+            tuple(sm.rhs),
+            args,
+            f"rhs_{system}_scalar",
+            f"State derivatives, paper A Eq. (4), {system} brake.",
+            "list of state derivatives (SI)",
+            modules="math",
+        ),
+        "forces": numeric_function(
+            tuple(sm.forces[k] for k in ("F_T2", "F_T3")),
+            args,
+            f"braking_forces_{system}_scalar",
+            "Braking forces F_T2, F_T3 [N] (magnitudes).",
+            "[N]",
+            modules="math",
+        ),
         "states": tuple(s.name for s in sm.states),
         "params": tuple(s.name for s in sm.params),
     }
@@ -82,11 +95,13 @@ def scalar_functions(system: str) -> dict:
 # it once per cache folder, not once per system (it was most of a system's compilation).
 # ``aux``: C_T [N/m], F_CT [N], m1, m2 [kg], k_B [N s^2/m^2], omega_s [rad/s], the decay
 # level [N] (DECAY_FRACTION A0). Modes m: d2, d3, s2, s3.
-CAR_TYPES = ("from numba import boolean, float64, int64, types",
-             "CAR_SIGNATURE = float64[::1](float64[::1], float64[::1], float64[::1])",
-             "CAR_FUNCTION = types.FunctionType(CAR_SIGNATURE)")
+CAR_TYPES = (
+    "from numba import boolean, float64, int64, types",
+    "CAR_SIGNATURE = float64[::1](float64[::1], float64[::1], float64[::1])",
+    "CAR_FUNCTION = types.FunctionType(CAR_SIGNATURE)",
+)
 
-_SYSTEM = '''
+_SYSTEM = """
 @njit(CAR_SIGNATURE, cache=True)
 def rhs(y, m, pv):
     r = rhs_core({ys}, m[0], m[1], m[2], m[3], {ps})
@@ -102,7 +117,7 @@ def forces(y, m, pv):
     out[0] = r[0]
     out[1] = r[1]
     return out
-'''
+"""
 
 _INTEGRATOR = '''
 @njit(cache=True)
@@ -550,24 +565,48 @@ def module_source(system: str) -> str:
     rhs_body, rhs_imp = function_source(g["rhs"], "_rhs_core")
     f_body, f_imp = function_source(g["forces"], "_forces_core")
     n = len(g["states"])
-    wrappers = _SYSTEM.format(ys=", ".join(f"y[{i}]" for i in range(n)),
-                              ps=", ".join(f"pv[{i}]" for i in range(len(g["params"]))), n=n,
-                              assign="\n".join(f"    dy[{i}] = r[{i}]" for i in range(n)))
-    return "\n".join([f'"""Compiled by brakelab.numeric.car_compiled for the {system} brake '
-                      'of paper A; do not edit."""', f"FORMAT = {FORMAT!r}", "import math",
-                      "import numpy as np", "from numba import njit", CAR_TYPES[0],
-                      CAR_TYPES[1], *sorted(set(rhs_imp) | set(f_imp)), "", rhs_body, f_body,
-                      "rhs_core = njit(cache=True)(_rhs_core)",
-                      "forces_core = njit(cache=True)(_forces_core)", wrappers])
+    wrappers = _SYSTEM.format(
+        ys=", ".join(f"y[{i}]" for i in range(n)),
+        ps=", ".join(f"pv[{i}]" for i in range(len(g["params"]))),
+        n=n,
+        assign="\n".join(f"    dy[{i}] = r[{i}]" for i in range(n)),
+    )
+    return "\n".join(
+        [
+            f'"""Compiled by brakelab.numeric.car_compiled for the {system} brake '
+            'of paper A; do not edit."""',
+            f"FORMAT = {FORMAT!r}",
+            "import math",
+            "import numpy as np",
+            "from numba import njit",
+            CAR_TYPES[0],
+            CAR_TYPES[1],
+            *sorted(set(rhs_imp) | set(f_imp)),
+            "",
+            rhs_body,
+            f_body,
+            "rhs_core = njit(cache=True)(_rhs_core)",
+            "forces_core = njit(cache=True)(_forces_core)",
+            wrappers,
+        ]
+    )
 
 
 def integrator_source() -> str:
     """The source of the hybrid integrator's module, with no system in it: ``run(rhs,
     forces, ...)`` takes a system's compiled ``rhs`` and ``forces`` (:func:`kernel`) as
     first-class functions, so numba compiles it once per cache folder."""
-    return "\n".join(['"""The hybrid integrator of brakelab.numeric.car_compiled; do not '
-                      'edit."""', f"FORMAT = {FORMAT!r}", "import math", "import numpy as np",
-                      "from numba import njit", *CAR_TYPES, _INTEGRATOR])
+    return "\n".join(
+        [
+            '"""The hybrid integrator of brakelab.numeric.car_compiled; do not edit."""',
+            f"FORMAT = {FORMAT!r}",
+            "import math",
+            "import numpy as np",
+            "from numba import njit",
+            *CAR_TYPES,
+            _INTEGRATOR,
+        ]
+    )
 
 
 @functools.cache
@@ -606,7 +645,7 @@ class StepsDense:
         i = np.clip(np.searchsorted(self.t0, tt, side="right") - 1, 0, len(self.t0) - 1)
         h = self.h[i]
         x = ((tt - self.t0[i]) / h)[:, None]
-        Q = self.Q[i]                                                # times x n x 4
+        Q = self.Q[i]  # times x n x 4
         poly = (((Q[:, :, 3] * x + Q[:, :, 2]) * x + Q[:, :, 1]) * x + Q[:, :, 0]) * x
         return (self.y0[i] + h[:, None] * poly).T
 
@@ -618,14 +657,49 @@ def integrate(system, y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_
     ``y_end``, ``t_end``, ``stopped`` (None if not), ``status``, ``nfev``."""
     mod = kernel(system)
     c = np.ascontiguousarray
-    (st, sh, sy, sq, sseg, segt, segm, ek, et, ey, ec, stick, y_end, t_end, stopped, status,
-     nfev) = integrator().run(mod.rhs, mod.forces, c(y0, float), c(pv, float), c(aux, float),
-                              float(T), float(rtol), c(atol, float), bool(extrema),
-                              bool(decay), int(max_nfev), int(max_seg))
-    return {"steps": (st, sh, sy, sq, sseg), "segments": (segt, segm),
-            "events": (ek, et, ey, ec), "stick": stick, "y_end": y_end, "t_end": float(t_end),
-            "stopped": None if stopped < 0 else float(stopped), "status": int(status),
-            "nfev": int(nfev)}
+    (
+        st,
+        sh,
+        sy,
+        sq,
+        sseg,
+        segt,
+        segm,
+        ek,
+        et,
+        ey,
+        ec,
+        stick,
+        y_end,
+        t_end,
+        stopped,
+        status,
+        nfev,
+    ) = integrator().run(
+        mod.rhs,
+        mod.forces,
+        c(y0, float),
+        c(pv, float),
+        c(aux, float),
+        float(T),
+        float(rtol),
+        c(atol, float),
+        bool(extrema),
+        bool(decay),
+        int(max_nfev),
+        int(max_seg),
+    )
+    return {
+        "steps": (st, sh, sy, sq, sseg),
+        "segments": (segt, segm),
+        "events": (ek, et, ey, ec),
+        "stick": stick,
+        "y_end": y_end,
+        "t_end": float(t_end),
+        "stopped": None if stopped < 0 else float(stopped),
+        "status": int(status),
+        "nfev": int(nfev),
+    }
 
 
 def warm(system: str) -> None:
@@ -637,5 +711,16 @@ def warm(system: str) -> None:
     n = len(g["states"])
     y = np.zeros(n)
     y[3:6] = 1.0
-    integrate(system, y, np.ones(len(g["params"])), np.ones(7), 1e-9, 1e-3, np.full(n, 1e-3),
-              False, False, 100, 2)
+    integrate(
+        system,
+        y,
+        np.ones(len(g["params"])),
+        np.ones(7),
+        1e-9,
+        1e-3,
+        np.full(n, 1e-3),
+        False,
+        False,
+        100,
+        2,
+    )

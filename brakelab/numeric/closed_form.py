@@ -19,32 +19,53 @@ from brakelab.errors import NoStopError, ParameterError
 from brakelab.params import ParamSpec
 
 #: What each closed-form parameter may be (SI units).
-SPECS: dict[str, ParamSpec] = {p.name: p for p in (
-    ParamSpec("J", "kg*m**2", 0, 1e4, lo_open=True,
-              description="reduced moment of inertia at the brake shaft", latex="J"),
-    ParamSpec("omega", "rad/s", 0, 1e3, lo_open=True,
-              description="angular velocity of the drum/disc when braking starts",
-              latex=r"\omega"),
-    ParamSpec("T_B", "N*m", 0, 1e5, lo_open=True, description="braking torque",
-              latex="T_B"),
-    ParamSpec("T_R", "N*m", 0, 1e5, description="reaction (load) torque, magnitude",
-              latex="T_R"),
-    ParamSpec("mu", "1", 0, 1, lo_open=True, description="coefficient of friction",
-              latex=r"\mu"),
-    ParamSpec("R_d", "m", 0, 2, lo_open=True, description="drum radius", latex="R_d"),
-    ParamSpec("R_o", "m", 0, 2, lo_open=True, description="outer friction radius",
-              latex="R_o"),
-    ParamSpec("R_i", "m", 0, 2, lo_open=True, description="inner friction radius",
-              latex="R_i"),
-    ParamSpec("k_f", "1", 0.5, 1.5, description="pad-shape coefficient", latex="k_f"),
-    ParamSpec("z", "1", 1, 8, description="number of friction pairs", latex="z"),
-    ParamSpec("J_drum", "kg*m**2", 0, 1e3, lo_open=True, description="drum inertia",
-              latex=r"J_{drum}"),
-    ParamSpec("J_disc", "kg*m**2", 0, 1e3, lo_open=True, description="disc inertia",
-              latex=r"J_{disc}"),
-    ParamSpec("mode", "", choices=("lifting", "lowering"),
-              description="load lifting (T_B + T_R) or load descent (T_B - T_R)"),
-)}
+SPECS: dict[str, ParamSpec] = {
+    p.name: p
+    for p in (
+        ParamSpec(
+            "J",
+            "kg*m**2",
+            0,
+            1e4,
+            lo_open=True,
+            description="reduced moment of inertia at the brake shaft",
+            latex="J",
+        ),
+        ParamSpec(
+            "omega",
+            "rad/s",
+            0,
+            1e3,
+            lo_open=True,
+            description="angular velocity of the drum/disc when braking starts",
+            latex=r"\omega",
+        ),
+        ParamSpec("T_B", "N*m", 0, 1e5, lo_open=True, description="braking torque", latex="T_B"),
+        ParamSpec(
+            "T_R", "N*m", 0, 1e5, description="reaction (load) torque, magnitude", latex="T_R"
+        ),
+        ParamSpec(
+            "mu", "1", 0, 1, lo_open=True, description="coefficient of friction", latex=r"\mu"
+        ),
+        ParamSpec("R_d", "m", 0, 2, lo_open=True, description="drum radius", latex="R_d"),
+        ParamSpec("R_o", "m", 0, 2, lo_open=True, description="outer friction radius", latex="R_o"),
+        ParamSpec("R_i", "m", 0, 2, lo_open=True, description="inner friction radius", latex="R_i"),
+        ParamSpec("k_f", "1", 0.5, 1.5, description="pad-shape coefficient", latex="k_f"),
+        ParamSpec("z", "1", 1, 8, description="number of friction pairs", latex="z"),
+        ParamSpec(
+            "J_drum", "kg*m**2", 0, 1e3, lo_open=True, description="drum inertia", latex=r"J_{drum}"
+        ),
+        ParamSpec(
+            "J_disc", "kg*m**2", 0, 1e3, lo_open=True, description="disc inertia", latex=r"J_{disc}"
+        ),
+        ParamSpec(
+            "mode",
+            "",
+            choices=("lifting", "lowering"),
+            description="load lifting (T_B + T_R) or load descent (T_B - T_R)",
+        ),
+    )
+}
 
 SIGN = {"lifting": 1.0, "lowering": -1.0}
 
@@ -78,37 +99,84 @@ def _generated():
     wear = S.friction_radius_uniform_wear().result.rhs
     pres = S.friction_radius_uniform_pressure().result.rhs
     return dict(
-        t_B=numeric_function(bt, [S.J, S.omega, S.T_B, S.T_R, S.s], "t_B_eq3",
-                             "Braking time, paper B Eq. (3).", "t_B [s]", paper="B"),
-        T_B1=numeric_function(S.drum_torque().result.rhs, [S.mu_1, S.N_1, S.D_d], "T_B1_eq4",
-                              "Drum-brake torque, Eq. (4).", "T_B1 [N*m]"),
-        N_1=numeric_function(n1, [S.T_B1, S.mu_1, S.D_d], "N_1_eq4",
-                             "Normal force on one shoe, Eq. (4) solved for N_1.", "N_1 [N]"),
-        N_2=numeric_function(n2, [S.T_B2, S.z, S.mu_2, S.R_e], "N_2_eq5",
-                             "Normal force on one pad, Eq. (5) solved for N_2.", "N_2 [N]"),
-        R_e=numeric_function(S.eq6.rhs, [S.R_ave, S.k_f], "R_e_eq6",
-                             "Equivalent friction radius, Eq. (6).", "R_e [m]"),
-        R_wear=numeric_function(wear, [S.R_o, S.R_i], "R_ave_eq7",
-                                "Average friction radius, uniform wear, Eq. (7).",
-                                "R_ave [m]"),
-        R_pressure=numeric_function(pres, [S.R_o, S.R_i], "R_ave_uniform_pressure",
-                                    "Average friction radius, uniform pressure (the "
-                                    "correct form of Eq. (8)).", "R_ave [m]"),
-        R_eq8_printed=numeric_function(S.R_ave_eq8_printed, [S.R_o, S.R_i],
-                                       "R_ave_eq8_printed",
-                                       "Eq. (8) as printed (not a friction radius).",
-                                       "[m]"),
-        t_B2=numeric_function(S.time_disc_vs_drum().result.rhs,
-                              [S.t_B1, S.J_1, S.J_drum, S.J_disc], "t_B2_eq12",
-                              "Disc-brake braking time from the drum brake's, Eq. (12).",
-                              "t_B2 [s]"),
-        N2_over_N1=numeric_function(S.normal_force_ratio().result.rhs / S.N_1,
-                                    [S.R_d, S.R_e], "N2_over_N1_eq13",
-                                    "Normal-force ratio N_2/N_1, Eq. (13).", "[-]"),
-        T_R=numeric_function(S.reaction_torque().result.rhs,
-                             [S.Q, S.g, S.D, S.beta, S.u_M], "T_R_eq19",
-                             "Reaction torque, Eq. (19) with the load weight Q g.",
-                             "T_R [N*m]"),
+        t_B=numeric_function(
+            bt,
+            [S.J, S.omega, S.T_B, S.T_R, S.s],
+            "t_B_eq3",
+            "Braking time, paper B Eq. (3).",
+            "t_B [s]",
+            paper="B",
+        ),
+        T_B1=numeric_function(
+            S.drum_torque().result.rhs,
+            [S.mu_1, S.N_1, S.D_d],
+            "T_B1_eq4",
+            "Drum-brake torque, Eq. (4).",
+            "T_B1 [N*m]",
+        ),
+        N_1=numeric_function(
+            n1,
+            [S.T_B1, S.mu_1, S.D_d],
+            "N_1_eq4",
+            "Normal force on one shoe, Eq. (4) solved for N_1.",
+            "N_1 [N]",
+        ),
+        N_2=numeric_function(
+            n2,
+            [S.T_B2, S.z, S.mu_2, S.R_e],
+            "N_2_eq5",
+            "Normal force on one pad, Eq. (5) solved for N_2.",
+            "N_2 [N]",
+        ),
+        R_e=numeric_function(
+            S.eq6.rhs,
+            [S.R_ave, S.k_f],
+            "R_e_eq6",
+            "Equivalent friction radius, Eq. (6).",
+            "R_e [m]",
+        ),
+        R_wear=numeric_function(
+            wear,
+            [S.R_o, S.R_i],
+            "R_ave_eq7",
+            "Average friction radius, uniform wear, Eq. (7).",
+            "R_ave [m]",
+        ),
+        R_pressure=numeric_function(
+            pres,
+            [S.R_o, S.R_i],
+            "R_ave_uniform_pressure",
+            "Average friction radius, uniform pressure (the correct form of Eq. (8)).",
+            "R_ave [m]",
+        ),
+        R_eq8_printed=numeric_function(
+            S.R_ave_eq8_printed,
+            [S.R_o, S.R_i],
+            "R_ave_eq8_printed",
+            "Eq. (8) as printed (not a friction radius).",
+            "[m]",
+        ),
+        t_B2=numeric_function(
+            S.time_disc_vs_drum().result.rhs,
+            [S.t_B1, S.J_1, S.J_drum, S.J_disc],
+            "t_B2_eq12",
+            "Disc-brake braking time from the drum brake's, Eq. (12).",
+            "t_B2 [s]",
+        ),
+        N2_over_N1=numeric_function(
+            S.normal_force_ratio().result.rhs / S.N_1,
+            [S.R_d, S.R_e],
+            "N2_over_N1_eq13",
+            "Normal-force ratio N_2/N_1, Eq. (13).",
+            "[-]",
+        ),
+        T_R=numeric_function(
+            S.reaction_torque().result.rhs,
+            [S.Q, S.g, S.D, S.beta, S.u_M],
+            "T_R_eq19",
+            "Reaction torque, Eq. (19) with the load weight Q g.",
+            "T_R [N*m]",
+        ),
     )
 
 
@@ -159,7 +227,8 @@ def braking_time(J, omega, T_B, T_R=0.0, mode="lifting", stop_required=True):
             raise NoStopError(
                 f"parameter T_B = {tb:g} N*m is not allowed while lowering with "
                 f"T_R = {tr:g} N*m: the brake cannot hold the load (T_B must exceed T_R; "
-                "no stop)")
+                "no stop)"
+            )
     with np.errstate(divide="ignore", invalid="ignore"):
         tb = _generated()["t_B"](J, omega, T_B, T_R, SIGN[mode])
     tb = np.where(net > 0, tb, np.inf)
@@ -218,8 +287,12 @@ def friction_radius(R_o, R_i, law="wear"):
         ri = np.broadcast_to(np.asarray(R_i, float), np.broadcast(R_i, R_o).shape)
         ro = np.broadcast_to(np.asarray(R_o, float), ri.shape)
         k = np.flatnonzero(ri >= ro)[0]
-        raise ParameterError("R_i", f"{ri.flat[k]:g}", "m",
-                             f"must be < R_o = {ro.flat[k]:g} m (inner radius below outer)")
+        raise ParameterError(
+            "R_i",
+            f"{ri.flat[k]:g}",
+            "m",
+            f"must be < R_o = {ro.flat[k]:g} m (inner radius below outer)",
+        )
     key = {"wear": "R_wear", "pressure": "R_pressure", "eq8-printed": "R_eq8_printed"}
     if law not in key:
         raise ParameterError("law", law, "", "one of wear, pressure, eq8-printed")

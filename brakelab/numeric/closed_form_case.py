@@ -20,16 +20,33 @@ INPUTS = "paper_B/closed_form_inputs.toml"
 #: parameters of an input set (SI); those of :data:`closed_form.SPECS` and a few more
 SPECS: dict[str, ParamSpec] = {
     **{k: v for k, v in cf.SPECS.items() if k != "mode"},
-    "mode": ParamSpec("mode", "", choices=("both", "lifting", "lowering"),
-                      description="load lifting, load descent, or both"),
+    "mode": ParamSpec(
+        "mode",
+        "",
+        choices=("both", "lifting", "lowering"),
+        description="load lifting, load descent, or both",
+    ),
     "Q": ParamSpec("Q", "kg", 0, 1e6, lo_open=True, description="nominal load capacity"),
     "v": ParamSpec("v", "m/s", 0, 10, lo_open=True, description="load (hoisting) speed"),
-    "eta_M": ParamSpec("eta_M", "1", 0, 1, lo_open=True,
-                       description="efficiency of the hoisting mechanism"),
-    "J_1": ParamSpec("J_1", "kg*m**2", 0, 1e4, lo_open=True,
-                     description="reduced inertia, stand experiment [1] (drum brake)"),
-    "J_1u": ParamSpec("J_1u", "kg*m**2", 0, 1e4, lo_open=True,
-                      description="reduced inertia, hoist of ref. [2] (drum brake)"),
+    "eta_M": ParamSpec(
+        "eta_M", "1", 0, 1, lo_open=True, description="efficiency of the hoisting mechanism"
+    ),
+    "J_1": ParamSpec(
+        "J_1",
+        "kg*m**2",
+        0,
+        1e4,
+        lo_open=True,
+        description="reduced inertia, stand experiment [1] (drum brake)",
+    ),
+    "J_1u": ParamSpec(
+        "J_1u",
+        "kg*m**2",
+        0,
+        1e4,
+        lo_open=True,
+        description="reduced inertia, hoist of ref. [2] (drum brake)",
+    ),
 }
 
 
@@ -70,8 +87,7 @@ def evaluate(p) -> dict:
     for m in modes:
         out[f"t_B_{m} [s]"] = cf.braking_time(p["J"], p["omega"], p["T_B"], T_R, m)
     if "mu" in p and "R_d" in p and "R_o" not in p:
-        out["N_1 (one shoe, Eq. 4) [N]"] = cf.drum_normal_force(p["T_B"], p["mu"],
-                                                                2 * p["R_d"])
+        out["N_1 (one shoe, Eq. 4) [N]"] = cf.drum_normal_force(p["T_B"], p["mu"], 2 * p["R_d"])
     if "R_o" in p and "R_i" in p:
         r_w = cf.friction_radius(p["R_o"], p["R_i"], "wear")
         r_p = cf.friction_radius(p["R_o"], p["R_i"], "pressure")
@@ -80,8 +96,7 @@ def evaluate(p) -> dict:
         z = p.get("z", 2)
         out["R_ave uniform wear (Eq. 7) [m]"] = r_w
         out["R_ave uniform pressure [m]"] = r_p
-        out["R_ave Eq. 8 as printed [m]"] = cf.friction_radius(p["R_o"], p["R_i"],
-                                                                "eq8-printed")
+        out["R_ave Eq. 8 as printed [m]"] = cf.friction_radius(p["R_o"], p["R_i"], "eq8-printed")
         out["R_e (Eq. 6) [m]"] = r_e
         if "mu" in p:
             n2 = cf.disc_normal_force(p["T_B"], p["mu"], r_e, z)
@@ -130,7 +145,11 @@ def refuse_unread(p, changed) -> None:
             spec = SPECS[k]
             uses = ", ".join(x for x in SPECS if x in read)
             raise ParameterError(
-                k, p[k], spec.unit, f"not an input of the closed-form relations: {k} "
+                k,
+                p[k],
+                spec.unit,
+                f"not an input of the closed-form relations: {k} "
                 f"({spec.description}) is recorded with the case but no relation of Eqs. "
                 f"(3)-(7), (13) reads it, so changing it would change no result; they read "
-                f"{uses} (a heavier load acts through T_R and J)")
+                f"{uses} (a heavier load acts through T_R and J)",
+            )

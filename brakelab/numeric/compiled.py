@@ -46,11 +46,15 @@ import numpy as np
 from brakelab.codegen import FORMAT, function_source, generated_dir
 
 #: status codes of :func:`integrate`
-STATUS = {0: "reached the end time", 1: "stopped by the event", -1: "step size too small",
-          -2: "too many steps"}
+STATUS = {
+    0: "reached the end time",
+    1: "stopped by the event",
+    -1: "step size too small",
+    -2: "too many steps",
+}
 
 #: the right-hand side of a two-lever model: the works of friction (T_B omega) and of T_R
-_RHS_WORKS = '''
+_RHS_WORKS = """
 @njit(RHS_SIGNATURE, cache=True)
 def rhs(t, y, P, TR):
     r = core(t, {ys}, {ps})
@@ -59,7 +63,7 @@ def rhs(t, y, P, TR):
     dy[{w_f}] = r[{nq}] * y[{nq}]
     dy[{w_r}] = -TR * y[{nq}]
     return dy
-'''
+"""
 
 #: the right-hand side of a model whose fused function returns the power of its
 #: non-potential forces (output ``power``): one work state. The drum speed is taken at
@@ -111,15 +115,23 @@ DOPRI = {
     "k2": ("t + h / 5", "k1 / 5"),
     "k3": ("t + 3 * h / 10", "3 * k1 / 40 + 9 * k2 / 40"),
     "k4": ("t + 4 * h / 5", "44 * k1 / 45 - 56 * k2 / 15 + 32 * k3 / 9"),
-    "k5": ("t + 8 * h / 9",
-           "19372 * k1 / 6561 - 25360 * k2 / 2187 + 64448 * k3 / 6561 - 212 * k4 / 729"),
-    "k6": ("t + h",
-           "9017 * k1 / 3168 - 355 * k2 / 33 + 46732 * k3 / 5247 + 49 * k4 / 176 "
-           "- 5103 * k5 / 18656"),
-    "yn": ("t + h", "35 * k1 / 384 + 500 * k3 / 1113 + 125 * k4 / 192 - 2187 * k5 / 6784 "
-           "+ 11 * k6 / 84"),
-    "e": (None, "71 * k1 / 57600 - 71 * k3 / 16695 + 71 * k4 / 1920 - 17253 * k5 / 339200 "
-          "+ 22 * k6 / 525 - k7 / 40"),
+    "k5": (
+        "t + 8 * h / 9",
+        "19372 * k1 / 6561 - 25360 * k2 / 2187 + 64448 * k3 / 6561 - 212 * k4 / 729",
+    ),
+    "k6": (
+        "t + h",
+        "9017 * k1 / 3168 - 355 * k2 / 33 + 46732 * k3 / 5247 + 49 * k4 / 176 - 5103 * k5 / 18656",
+    ),
+    "yn": (
+        "t + h",
+        "35 * k1 / 384 + 500 * k3 / 1113 + 125 * k4 / 192 - 2187 * k5 / 6784 + 11 * k6 / 84",
+    ),
+    "e": (
+        None,
+        "71 * k1 / 57600 - 71 * k3 / 16695 + 71 * k4 / 1920 - 17253 * k5 / 339200 "
+        "+ 22 * k6 / 525 - k7 / 40",
+    ),
 }
 
 
@@ -139,8 +151,10 @@ def stage_loop(target: str, combo: str, base: str | None, indent: str = "       
 
     term = re.sub(r"\bk(\d)\b", r"k\1[i]", combo)
     rhs = f"h * ({term})" if base is None else f"{base}[i] + h * ({term})"
-    return (f"{indent}{target} = np.empty(n)\n{indent}for i in range(n):\n"
-            f"{indent}    {target}[i] = {rhs}")
+    return (
+        f"{indent}{target} = np.empty(n)\n{indent}for i in range(n):\n"
+        f"{indent}    {target}[i] = {rhs}"
+    )
 
 
 def _dopri_step() -> str:
@@ -322,9 +336,11 @@ def available() -> bool:
 #: load torque [N*m]; the state derivatives): given explicitly, so numba compiles it when
 #: its module is imported (or loads it from its cache) and the one integrator of
 #: :func:`integrator_source` takes it as a first-class function
-RHS_TYPES = ("from numba import float64, int64, types",
-             "RHS_SIGNATURE = float64[::1](float64, float64[::1], float64[::1], float64)",
-             "RHS = types.FunctionType(RHS_SIGNATURE)")
+RHS_TYPES = (
+    "from numba import float64, int64, types",
+    "RHS_SIGNATURE = float64[::1](float64, float64[::1], float64[::1], float64)",
+    "RHS = types.FunctionType(RHS_SIGNATURE)",
+)
 
 
 def integrator_source() -> str:
@@ -335,13 +351,21 @@ def integrator_source() -> str:
     folder (about half of what compiling a model's module took) and a new variant compiles
     only its own right-hand side and outputs. The arithmetic is the same as with the
     integrator compiled beside each model's ``rhs`` (a call, not an inlined body)."""
-    return "\n".join(['"""The Dormand-Prince integrator of brakelab.numeric.compiled; do not '
-                      'edit."""', f"FORMAT = {FORMAT!r}", "import numpy as np",
-                      "from numba import njit", *RHS_TYPES, _INTEGRATOR])
+    return "\n".join(
+        [
+            '"""The Dormand-Prince integrator of brakelab.numeric.compiled; do not edit."""',
+            f"FORMAT = {FORMAT!r}",
+            "import numpy as np",
+            "from numba import njit",
+            *RHS_TYPES,
+            _INTEGRATOR,
+        ]
+    )
 
 
-def module_source(core, nq: int, n_extra: int, power: int | None = None,
-                  n_out: int | None = None) -> str:
+def module_source(
+    core, nq: int, n_extra: int, power: int | None = None, n_out: int | None = None
+) -> str:
     """The source of a model's compiled module: the fused function ``core`` and ``rhs``
     (integrated by the shared :func:`integrator_source`).
 
@@ -351,21 +375,43 @@ def module_source(core, nq: int, n_extra: int, power: int | None = None,
     drum): ``2 nq + 1`` states (positions, speeds, that work), and ``outputs`` evaluates
     the ``n_out`` outputs of ``core`` at every output point."""
     body, imports = function_source(core, "_core")
-    assign = "\n".join([f"    dy[{i}] = y[{nq + i}]" for i in range(nq)]
-                       + [f"    dy[{nq + i}] = r[{i}]" for i in range(nq)])
+    assign = "\n".join(
+        [f"    dy[{i}] = y[{nq + i}]" for i in range(nq)]
+        + [f"    dy[{nq + i}] = r[{i}]" for i in range(nq)]
+    )
     ys = ", ".join(f"y[{i}]" for i in range(2 * nq))
     ps = ", ".join(f"P[{i}]" for i in range(n_extra))
     if power is None:
-        rhs = _RHS_WORKS.format(ys=ys, ps=ps, n=2 * nq + 2, assign=assign, nq=nq,
-                                w_f=2 * nq, w_r=2 * nq + 1)
+        rhs = _RHS_WORKS.format(
+            ys=ys, ps=ps, n=2 * nq + 2, assign=assign, nq=nq, w_f=2 * nq, w_r=2 * nq + 1
+        )
     else:
         ys_w = ", ".join("w" if i == nq else f"y[{i}]" for i in range(2 * nq))
-        rhs = _RHS_POWER.format(ys_w=ys_w, ps=ps, n=2 * nq + 1, assign=assign, nq=nq,
-                                w_f=2 * nq, power=power, n_out=n_out)
-    return "\n".join([f'"""Compiled by brakelab.numeric.compiled from {core.__name__}; '
-                      'do not edit."""', f"FORMAT = {FORMAT!r}", "import numpy as np",
-                      "from numba import njit", RHS_TYPES[0], RHS_TYPES[1], *sorted(imports),
-                      "", body, "core = njit(cache=True)(_core)", rhs])
+        rhs = _RHS_POWER.format(
+            ys_w=ys_w,
+            ps=ps,
+            n=2 * nq + 1,
+            assign=assign,
+            nq=nq,
+            w_f=2 * nq,
+            power=power,
+            n_out=n_out,
+        )
+    return "\n".join(
+        [
+            f'"""Compiled by brakelab.numeric.compiled from {core.__name__}; do not edit."""',
+            f"FORMAT = {FORMAT!r}",
+            "import numpy as np",
+            "from numba import njit",
+            RHS_TYPES[0],
+            RHS_TYPES[1],
+            *sorted(imports),
+            "",
+            body,
+            "core = njit(cache=True)(_core)",
+            rhs,
+        ]
+    )
 
 
 def file_name(core, key: str) -> str:
@@ -481,8 +527,23 @@ def _drop_bytecode(file: Path) -> None:
 DENSE = 3
 
 
-def integrate(core, nq, extra, T_R, y0, T, rtol, atol, max_step, ev_i, ev_level,
-              max_steps=200_000, dense=DENSE, power=None, n_out=None):
+def integrate(
+    core,
+    nq,
+    extra,
+    T_R,
+    y0,
+    T,
+    rtol,
+    atol,
+    max_step,
+    ev_i,
+    ev_level,
+    max_steps=200_000,
+    dense=DENSE,
+    power=None,
+    n_out=None,
+):
     """Integrate the model of ``core`` from 0 to ``T`` [s] with the stop event
     ``y[ev_i]`` falling through ``ev_level``.
 
@@ -492,6 +553,17 @@ def integrate(core, nq, extra, T_R, y0, T, rtol, atol, max_step, ev_i, ev_level,
     """
     f = solver(core, nq, len(extra), power, n_out)
     c = np.ascontiguousarray
-    return f(0.0, float(T), c(y0, float), c(extra, float), float(T_R), float(rtol),
-             c(atol, float), float(max_step), int(ev_i),
-             float(ev_level), int(max_steps), int(dense))
+    return f(
+        0.0,
+        float(T),
+        c(y0, float),
+        c(extra, float),
+        float(T_R),
+        float(rtol),
+        c(atol, float),
+        float(max_step),
+        int(ev_i),
+        float(ev_level),
+        int(max_steps),
+        int(dense),
+    )

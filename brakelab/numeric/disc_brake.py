@@ -54,20 +54,27 @@ DATA = "sime45k.toml"
 SPECS: dict[str, ParamSpec] = spec_table(
     operating_specs("disc", "pad"),
     [
-        ParamSpec("lateral", "m", 0, 0.002,
-                  description="lateral run-out of the disc face at the pads"),
-        ParamSpec("rise_time", "s", 0.005, 2.0,
-                  description="time over which the spring force develops"),
+        ParamSpec(
+            "lateral", "m", 0, 0.002, description="lateral run-out of the disc face at the pads"
+        ),
+        ParamSpec(
+            "rise_time", "s", 0.005, 2.0, description="time over which the spring force develops"
+        ),
         ParamSpec("T_set", "N*m", 1, 5e3, description="torque setting of the brake(s)"),
-        ParamSpec("arrangement", "", choices=("1", "2", "2*", "3"),
-                  description="Fig. 13 arrangement (1: one caliper at 17 deg, 2/2*: two "
-                  "opposed at 17/30 deg, 3: one at 0 deg)"),
+        ParamSpec(
+            "arrangement",
+            "",
+            choices=("1", "2", "2*", "3"),
+            description="Fig. 13 arrangement (1: one caliper at 17 deg, 2/2*: two "
+            "opposed at 17/30 deg, 3: one at 0 deg)",
+        ),
         ParamSpec("R_o", "m", 0.01, 1.0, description="outer friction radius"),
         ParamSpec("R_i", "m", 0.01, 1.0, description="inner friction radius"),
         ParamSpec("D_disc", "m", 0.05, 2.0, description="disc diameter"),
         ParamSpec("J_disc", "kg*m**2", 0, 100, description="disc inertia (part of J)"),
-        ParamSpec("m_p", "kg", 0.1, 200,
-                  description="mass of the moving pillar with armature and pads"),
+        ParamSpec(
+            "m_p", "kg", 0.1, 200, description="mass of the moving pillar with armature and pads"
+        ),
         ParamSpec("h_p", "m", 0.02, 2, description="pad line above the pillar pivot"),
         ParamSpec("H_p", "m", 0.02, 3, description="spring attachment above the pillar pivot"),
         ParamSpec("m_total", "kg", 0, 1e4, description="total mass of one brake (caliper)"),
@@ -284,12 +291,24 @@ def simulate(
         return Jm.copy()
 
     net = p["T_set"] + p["T_R"]
-    T = brake_span("disc", p["J"], p["omega"], p["T_set"], p["T_R"], t_r, t_end,
-                   4 * p["J"] * p["omega"] / max(net, 1.0) + 2 * t_r + 0.2)
-    budget = RhsBudget(MAX_RHS["disc-brake"], "disc-brake",
-                       f"the contact is too stiff for this span (k = {p['k']:g} N/m**{p['n']:g}, "
-                       f"n = {p['n']:g}, k_s = {p['k_s']:g} N/m, d_max = {p['d_max']:g} "
-                       "N*s/m); soften it or shorten --t-end", T)
+    T = brake_span(
+        "disc",
+        p["J"],
+        p["omega"],
+        p["T_set"],
+        p["T_R"],
+        t_r,
+        t_end,
+        4 * p["J"] * p["omega"] / max(net, 1.0) + 2 * t_r + 0.2,
+    )
+    budget = RhsBudget(
+        MAX_RHS["disc-brake"],
+        "disc-brake",
+        f"the contact is too stiff for this span (k = {p['k']:g} N/m**{p['n']:g}, "
+        f"n = {p['n']:g}, k_s = {p['k_s']:g} N/m, d_max = {p['d_max']:g} "
+        "N*s/m); soften it or shorten --t-end",
+        T,
+    )
     y0 = np.array([0.0, 0.0, p["omega"], 0.0, 0.0, 0.0])
     ang_tol = 1e-9 / p["h_p"]
     atol = atol_scale * np.array([1e-7, ang_tol, 1e-6, 1e-5, 1e-3, 1e-3])
@@ -300,23 +319,31 @@ def simulate(
         method = "compiled" if compiled.available() else "LSODA"
     if method == "compiled":
         with np.errstate(all="ignore"):
-            t, y, status, nfev = compiled.integrate(f_rhs, 2, extra, TR, y0, T, rtol, atol,
-                                                    0.01, 2, w_stop,
-                                                    max_steps=budget.steps())
+            t, y, status, nfev = compiled.integrate(
+                f_rhs, 2, extra, TR, y0, T, rtol, atol, 0.01, 2, w_stop, max_steps=budget.steps()
+            )
         if status == -2:
             budget.spent(float(t[-1]))
         if status < 0 or not np.isfinite(y).all():
             raise SolverError(f"disc-brake integration failed: {compiled.STATUS.get(status)}")
-        stopped, info = status == 1, dict(nfev=int(nfev), njev=0, steps=len(t),
-                                           method="compiled")
+        stopped, info = status == 1, dict(nfev=int(nfev), njev=0, steps=len(t), method="compiled")
     else:
 
         def stop(t, y):
             return y[2] - w_stop
 
         stop.terminal, stop.direction = True, -1
-        sol = solve_ivp(budget.wrap(rhs), (0.0, T), y0, method=method, jac=jac, rtol=rtol,
-                        atol=atol, events=stop, max_step=0.01)
+        sol = solve_ivp(
+            budget.wrap(rhs),
+            (0.0, T),
+            y0,
+            method=method,
+            jac=jac,
+            rtol=rtol,
+            atol=atol,
+            events=stop,
+            max_step=0.01,
+        )
         if sol.status < 0:
             raise SolverError(f"disc-brake integration failed: {sol.message}")
         t, y = sol.t, sol.y
@@ -390,8 +417,9 @@ def metrics(run: DiscRun) -> dict:
 # --- the model protocol (brakelab.numeric.protocol) -----------------------------------
 def columns(run: DiscRun) -> dict:
     """The CLI's time series of a run: t, phi, omega, T_B, N_a, F_a, N_b, F_b, F_shaft (SI)."""
-    return run_columns(run.t, run.y[0], run.y[2], run.T_B, run.N, run.F_f, ("a", "b"),
-                       F_shaft=np.hypot(*run.shaft))
+    return run_columns(
+        run.t, run.y[0], run.y[2], run.T_B, run.N, run.F_f, ("a", "b"), F_shaft=np.hypot(*run.shaft)
+    )
 
 
 def case_names() -> list[str]:
@@ -405,11 +433,18 @@ def check_geometry(p) -> None:
     if "D_disc" in p and p["R_o"] > p["D_disc"] / 2:
         n = V.given(p, ("R_o", "D_disc"))
         if n == "R_o":
-            raise ParameterError("R_o", f"{p['R_o']:g}", "m",
-                                 f"must be <= D_disc/2 = {p['D_disc'] / 2:g} m (the pads on "
-                                 "the disc)")
-        raise ParameterError("D_disc", f"{p['D_disc']:g}", "m",
-                             f"must be >= 2 R_o = {2 * p['R_o']:g} m (the pads on the disc)")
+            raise ParameterError(
+                "R_o",
+                f"{p['R_o']:g}",
+                "m",
+                f"must be <= D_disc/2 = {p['D_disc'] / 2:g} m (the pads on the disc)",
+            )
+        raise ParameterError(
+            "D_disc",
+            f"{p['D_disc']:g}",
+            "m",
+            f"must be >= 2 R_o = {2 * p['R_o']:g} m (the pads on the disc)",
+        )
     V.at_most(p, "J_disc", "J", "kg*m**2", "the disc is part of the reduced inertia")
 
 
@@ -420,22 +455,29 @@ def check_physics(p) -> None:
     check_geometry(p)
     w_stick = p["v_eps"] / R_e(p)
     if not p["omega"] > w_stick:
-        raise ParameterError("omega", f"{p['omega']:g}", "rad/s",
-                             f"must be > v_eps/R_e = {w_stick:g} rad/s (below it the pads "
-                             "stick at once)")
+        raise ParameterError(
+            "omega",
+            f"{p['omega']:g}",
+            "rad/s",
+            f"must be > v_eps/R_e = {w_stick:g} rad/s (below it the pads stick at once)",
+        )
     n_c, _ = arrangements()[p["arrangement"]]
-    N = p["T_set"] / (n_c * 2 * p["mu"] * R_e(p))       # Eq. (5), as static_state
+    N = p["T_set"] / (n_c * 2 * p["mu"] * R_e(p))  # Eq. (5), as static_state
     pst = (N / p["k"]) ** (1 / p["n"])
     s = (p["gap"] + pst) / p["h_p"]
     if not s < 1:
         if p["gap"] >= p["h_p"]:
-            raise ParameterError("gap", f"{p['gap']:g}", "m",
-                                 f"must be < h_p = {p['h_p']:g} m (the pad lever)")
+            raise ParameterError(
+                "gap", f"{p['gap']:g}", "m", f"must be < h_p = {p['h_p']:g} m (the pad lever)"
+            )
         raise ParameterError(
-            "k", f"{p['k']:g}", f"N/m**{p['n']:g}",
+            "k",
+            f"{p['k']:g}",
+            f"N/m**{p['n']:g}",
             f"too soft: the static pad force {N:.4g} N would press the pad "
             f"(N/k)**(1/n) = {pst:.3g} m deep, beyond the pad lever h_p = {p['h_p']:g} m "
-            "less the gap (a contact that cannot hold)")
+            "less the gap (a contact that cannot hold)",
+        )
 
 
 def _static_state(p) -> dict:
@@ -449,10 +491,16 @@ def _static_state(p) -> dict:
 MODEL = Model(
     name="disc-brake",
     summary="SIME 45K caliper disc brake; defaults: Table 5 inputs "
-            "(--set arrangement=1|2|2*|3 for Fig. 13/14)",
-    specs=SPECS, case="table5", cases=case_names, load=case, solver=simulate,
+    "(--set arrangement=1|2|2*|3 for Fig. 13/14)",
+    specs=SPECS,
+    case="table5",
+    cases=case_names,
+    load=case,
+    solver=simulate,
     metrics=RIGID_METRICS,
-    columns=columns, check_physics=check_physics, static_state=_static_state,
+    columns=columns,
+    check_physics=check_physics,
+    static_state=_static_state,
     options={"method": "LSODA"},
 )
 MODELS = (MODEL,)

@@ -93,23 +93,38 @@ SPECS: dict[str, ParamSpec] = spec_table(
         ParamSpec("wrap", "rad", 0.01, 3.0, description="wrap angle of one pad (Table 1)"),
         ParamSpec("n_c", "1", 1, 16, description="contact points per pad"),
         ParamSpec("mu_s", "1", 0.05, 1.0, description="static friction coefficient (the stop)"),
-        ParamSpec("bushings", "", choices=("on", "off"),
-                  description="on: pivot and pads on steel pins; off: rigid"),
-        ParamSpec("levercam", "", choices=("on", "off"),
-                  description="on: the lever-cam a body on its link pin; off: rigid"),
-        ParamSpec("release", "", choices=("armature", "step"),
-                  description="armature: the magnet's pull on the armature decays; step: "
-                  "the balancing force of Fig. 6 decays at the pillar's top"),
-        ParamSpec("stop", "", choices=("stick", "regularized"),
-                  description="stick: Coulomb friction, run ends when the disc is held; "
-                  "regularized: v/sqrt(v**2+v_eps**2), run ends at v_eps"),
+        ParamSpec(
+            "bushings",
+            "",
+            choices=("on", "off"),
+            description="on: pivot and pads on steel pins; off: rigid",
+        ),
+        ParamSpec(
+            "levercam",
+            "",
+            choices=("on", "off"),
+            description="on: the lever-cam a body on its link pin; off: rigid",
+        ),
+        ParamSpec(
+            "release",
+            "",
+            choices=("armature", "step"),
+            description="armature: the magnet's pull on the armature decays; step: "
+            "the balancing force of Fig. 6 decays at the pillar's top",
+        ),
+        ParamSpec(
+            "stop",
+            "",
+            choices=("stick", "regularized"),
+            description="stick: Coulomb friction, run ends when the disc is held; "
+            "regularized: v/sqrt(v**2+v_eps**2), run ends at v_eps",
+        ),
     ],
 )
 
 _DEFAULTS = dict(bushings="on", levercam="on", release="armature", stop="stick")
 #: the lumped model's structure, and the elements added one at a time
-BASE_VARIANT = dict(bushings="off", levercam="off", n_c=1.0, release="step",
-                    stop="regularized")
+BASE_VARIANT = dict(bushings="off", levercam="off", n_c=1.0, release="step", stop="regularized")
 
 
 @functools.cache
@@ -145,31 +160,47 @@ def _generated(var: tuple) -> dict:
     from brakelab.symbolic import drum_brake_mbs as SD
 
     outs, jac, args, nq = S.fused(*var)
-    name = "disc_mbs_{}_{}_{}_{}".format("b" if var[0] else "f", var[1],
-                                         "c" if var[2] else "r", "a" if var[3] else "s")
+    name = "disc_mbs_{}_{}_{}_{}".format(
+        "b" if var[0] else "f", var[1], "c" if var[2] else "r", "a" if var[3] else "s"
+    )
     f = numeric_function(
-        outs, args, name + "_rhs",
+        outs,
+        args,
+        name + "_rhs",
         "Accelerations, T_B, power of the non-potential forces, pad normal and friction "
         "forces of the SIME 45K multibody model.",
-        f"{nq} accelerations, T_B [N*m], P [W], N_a, N_b, F_a, F_b [N]", modules="math")
-    jf = numeric_function(jac, args, name + "_jac",
-                          "Jacobian of the accelerations over (q, u), row-major.",
-                          f"{nq * 2 * nq}", modules="math")
+        f"{nq} accelerations, T_B [N*m], P [W], N_a, N_b, F_a, F_b [N]",
+        modules="math",
+    )
+    jf = numeric_function(
+        jac,
+        args,
+        name + "_jac",
+        "Jacobian of the accelerations over (q, u), row-major.",
+        f"{nq * 2 * nq}",
+        modules="math",
+    )
     # every function of the module on math's scalar functions: the module kept on disk
     # holds them together, and one on numpy's would give the loaded right-hand side
     # numpy's cos (another compiled module than the freshly derived one's, and slower
     # on Python floats)
     E, eargs = S.energy_function(*var)
-    ef = numeric_function(E, eargs, name + "_energy", "Kinetic + potential energy.", "[J]",
-                          modules="math")
+    ef = numeric_function(
+        E, eargs, name + "_energy", "Kinetic + potential energy.", "[J]", modules="math"
+    )
     res, sj, sargs, _ = S.static_equations(*var)
-    sf = numeric_function(res, sargs, name + "_static", "Static residuals.", f"{nq - 1}",
-                          modules="math")
-    sjf = numeric_function(sj, sargs, name + "_static_jac", "Their Jacobian.", "",
-                           modules="math")
-    pin = numeric_function(SD.pin_stiffness(), [SD.d_p, SD.L_p, SD.E_st, SD.G_st, SD.kappa_s],
-                           "k_pin", "Translational stiffness of a steel pin.", "[N/m]",
-                           modules="math")
+    sf = numeric_function(
+        res, sargs, name + "_static", "Static residuals.", f"{nq - 1}", modules="math"
+    )
+    sjf = numeric_function(sj, sargs, name + "_static_jac", "Their Jacobian.", "", modules="math")
+    pin = numeric_function(
+        SD.pin_stiffness(),
+        [SD.d_p, SD.L_p, SD.E_st, SD.G_st, SD.kappa_s],
+        "k_pin",
+        "Translational stiffness of a steel pin.",
+        "[N/m]",
+        modules="math",
+    )
     return dict(rhs=f, jac=jf, energy=ef, static=sf, static_jac=sjf, pin=pin, nq=nq)
 
 
@@ -181,13 +212,34 @@ def pin_stiffness(p) -> float:
 
 def _values(p, F_s0: float, stick: bool, g_r: float, z_cal: int) -> list:
     L = p["L_P"]
-    vals = dict(J=p["J"], m_P=p["m_P"], I_P=p["m_P"] * L**2 / 3, h_G=L / 2, m_pad=p["m_pad"],
-                m_a=p["m_a"], I_c=p["m_c"] * p["L_c"] ** 2 / 12, a_c=p["a_c"], h_l=p["h_l"],
-                g_r=g_r, h_p=p["h_p"], H_p=p["H_p"], k_s=p["k_s"], F_s0=F_s0,
-                k_b=pin_stiffness(p), lam=p["gap"], R_o=p["R_o"], R_i=p["R_i"],
-                beta_p=p["wrap"], mu=p["mu"], T_R=p["T_R"], e_r=p["runout"],
-                w_l=p["lateral"], phi_e=p["phi_e"], v_eps=0.0 if stick else p["v_eps"],
-                z_cal=float(z_cal))
+    vals = dict(
+        J=p["J"],
+        m_P=p["m_P"],
+        I_P=p["m_P"] * L**2 / 3,
+        h_G=L / 2,
+        m_pad=p["m_pad"],
+        m_a=p["m_a"],
+        I_c=p["m_c"] * p["L_c"] ** 2 / 12,
+        a_c=p["a_c"],
+        h_l=p["h_l"],
+        g_r=g_r,
+        h_p=p["h_p"],
+        H_p=p["H_p"],
+        k_s=p["k_s"],
+        F_s0=F_s0,
+        k_b=pin_stiffness(p),
+        lam=p["gap"],
+        R_o=p["R_o"],
+        R_i=p["R_i"],
+        beta_p=p["wrap"],
+        mu=p["mu"],
+        T_R=p["T_R"],
+        e_r=p["runout"],
+        w_l=p["lateral"],
+        phi_e=p["phi_e"],
+        v_eps=0.0 if stick else p["v_eps"],
+        z_cal=float(z_cal),
+    )
     from brakelab.symbolic import disc_brake_mbs as S  # the names only (no derivation)
 
     return [float(vals[s.name]) for s in S.PARAMS]
@@ -234,14 +286,15 @@ def static_state(p, position: float | None = None) -> dict:
             try:
                 x, _, ier, msg = fsolve(f, x0, fprime=fj, full_output=True, xtol=1e-13)
             except (ZeroDivisionError, OverflowError, ValueError):
-                raise SolverError("disc-brake-mbs static state not found (the contact "
-                                  "or the geometry)") from None
+                raise SolverError(
+                    "disc-brake-mbs static state not found (the contact or the geometry)"
+                ) from None
             if ier != 1 and np.max(np.abs(f(x))) > 1e-6 * Fs:
                 raise SolverError(f"disc-brake-mbs static state not found: {msg}")
             u = np.zeros(nq)
             u[0] = 1.0  # sliding (v_eps = 0: the friction's sign)
             o = G["rhs"](0.0, 0.0, *x, *u, *vals, *_contact(p))
-        return x, float(o[nq]), np.array(o[nq + 2: nq + 4], float)
+        return x, float(o[nq]), np.array(o[nq + 2 : nq + 4], float)
 
     x0 = np.zeros(nq - 1)
     N0 = p["T_set"] / (z * 2 * p["mu"] * R_m)
@@ -262,17 +315,27 @@ def static_state(p, position: float | None = None) -> dict:
         if abs(Tb - target) < 1e-10 * target:
             break
         if not (np.isfinite(Tb) and np.isfinite(Ta)) or Tb == Ta:
-            raise SolverError("disc-brake-mbs static state not found: the braking torque "
-                              "does not follow the spring's preload (check the geometry)")
+            raise SolverError(
+                "disc-brake-mbs static state not found: the braking torque "
+                "does not follow the spring's preload (check the geometry)"
+            )
         F_n = F_b - (Tb - target) * (F_b - F_a) / (Tb - Ta)
         F_a, xa, Ta = F_b, xb, Tb
         F_b = F_n
         xb, Tb, Nb = solve(F_b, xb)
     if not (abs(Tb - target) < 1e-6 * target and np.all(Nb > 0)):
-        raise SolverError("disc-brake-mbs static state not found: no preload gives the "
-                          f"torque setting T_set = {target:g} N*m with both pads pressed")
-    return dict(F_s0=float(F_b), q_static=xb, N_static=Nb, F_static=p["mu"] * Nb,
-                T_static=float(Tb), theta_c=float(xb[0]))
+        raise SolverError(
+            "disc-brake-mbs static state not found: no preload gives the "
+            f"torque setting T_set = {target:g} N*m with both pads pressed"
+        )
+    return dict(
+        F_s0=float(F_b),
+        q_static=xb,
+        N_static=Nb,
+        F_static=p["mu"] * Nb,
+        T_static=float(Tb),
+        theta_c=float(xb[0]),
+    )
 
 
 @functools.cache
@@ -302,9 +365,14 @@ class DiscMBSRun:
     info: dict = field(default_factory=dict)
 
 
-def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
-             atol_scale: float = 1.0, method: str | None = "auto",
-             position: float | None = None) -> DiscMBSRun:
+def simulate(
+    p: Params,
+    t_end: float | None = None,
+    rtol: float = 1e-6,
+    atol_scale: float = 1.0,
+    method: str | None = "auto",
+    position: float | None = None,
+) -> DiscMBSRun:
     """Simulate one braking with parameters ``p`` (see :data:`SPECS`, :func:`case`).
 
     ``t_end`` [s]: default until the disc stops. ``rtol``, ``atol_scale``: tolerances
@@ -326,7 +394,8 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
         raise NoStopError(
             f"parameter T_set = {p['T_set']:g} N*m is not allowed while lowering "
             f"with T_R = {p['T_R']:g} N*m: the brake cannot stop the load "
-            "(T_set must exceed |T_R|; or give --t-end)")
+            "(T_set must exceed |T_R|; or give --t-end)"
+        )
     var = variant(p)
     G = _generated(var)
     nq = G["nq"]
@@ -342,15 +411,19 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
     net = p["T_set"] + p["T_R"]
     t_guess = p["J"] * p["omega"] / net if net > 0 else 1.0
     t_r = p["rise_time"]
-    T = brake_span("disc", p["J"], p["omega"], p["T_set"], p["T_R"], t_r, t_end,
-                   4 * t_guess + 2 * t_r + 0.2)
+    T = brake_span(
+        "disc", p["J"], p["omega"], p["T_set"], p["T_R"], t_r, t_end, 4 * t_guess + 2 * t_r + 0.2
+    )
     if method is None:
         method = "compiled" if compiled.available() else "auto"
-    budget = RhsBudget(MAX_RHS_COMPILED if method == "compiled" else MAX_RHS,
-                       "disc-brake-mbs",
-                       f"the contact or the pins are too stiff for this span (k = "
-                       f"{p['k']:g} N/m**{p['n']:g}, d_p = {p['d_p']:g} m); soften them or shorten "
-                       "--t-end", T)
+    budget = RhsBudget(
+        MAX_RHS_COMPILED if method == "compiled" else MAX_RHS,
+        "disc-brake-mbs",
+        f"the contact or the pins are too stiff for this span (k = "
+        f"{p['k']:g} N/m**{p['n']:g}, d_p = {p['d_p']:g} m); soften them or shorten "
+        "--t-end",
+        T,
+    )
     if method == "auto":  # the pins' modes make every run stiff (LSODA 2-20x slower)
         method = "Radau"
     y0 = np.zeros(n)
@@ -367,19 +440,22 @@ def simulate(p: Params, t_end: float | None = None, rtol: float = 1e-6,
     stop.terminal = True
     stop.direction = -1
     if method == "compiled":
-        t, y, stopped, outs, info = compiled_mbs_run(G, extra, y0, T, rtol, atol, w_stop,
-                                                     budget, "disc-brake-mbs")
+        t, y, stopped, outs, info = compiled_mbs_run(
+            G, extra, y0, T, rtol, atol, w_stop, budget, "disc-brake-mbs"
+        )
     else:
-        t, y, stopped, outs, info = _integrate_scipy(budget.wrap(rhs), jac, y0, T, rtol,
-                                                     atol, stop, method, f_rhs, extra, nq)
+        t, y, stopped, outs, info = _integrate_scipy(
+            budget.wrap(rhs), jac, y0, T, rtol, atol, stop, method, f_rhs, extra, nq
+        )
     T_B = outs[:, nq]
-    N = outs[:, nq + 2: nq + 4].T
-    F_f = outs[:, nq + 4: nq + 6].T
+    N = outs[:, nq + 2 : nq + 4].T
+    F_f = outs[:, nq + 4 : nq + 6].T
     held = None
     if stopped:  # static friction carries mu_s / mu of the sliding torque of the same forces
         held = bool(p["mu_s"] / p["mu"] * abs(T_B[-1]) >= abs(p["T_R"]))
-    run = DiscMBSRun(t, y, N, F_f, T_B, p, st, _names(var), pos, stopped=stopped, held=held,
-                     info=info)
+    run = DiscMBSRun(
+        t, y, N, F_f, T_B, p, st, _names(var), pos, stopped=stopped, held=held, info=info
+    )
     run.metrics = metrics(run, G, vals)
     return run
 
@@ -388,22 +464,46 @@ def _integrate_scipy(rhs, jac, y0, T, rtol, atol, stop, method, f_rhs, extra, nq
     """scipy's ``solve_ivp`` with the stop event; the outputs evaluated point by point."""
     try:
         with np.errstate(over="raise", invalid="ignore"):
-            sol = solve_ivp(rhs, (0.0, T), y0, method=method, jac=jac, rtol=rtol,
-                            atol=atol, events=stop, max_step=0.01)
-    except (FloatingPointError, OverflowError, ValueError, ZeroDivisionError,
-            np.linalg.LinAlgError):
-        raise SolverError("disc-brake-mbs integration overflowed; check the parameters "
-                          "(contact stiffness, gap, forces)") from None
+            sol = solve_ivp(
+                rhs,
+                (0.0, T),
+                y0,
+                method=method,
+                jac=jac,
+                rtol=rtol,
+                atol=atol,
+                events=stop,
+                max_step=0.01,
+            )
+    except (
+        FloatingPointError,
+        OverflowError,
+        ValueError,
+        ZeroDivisionError,
+        np.linalg.LinAlgError,
+    ):
+        raise SolverError(
+            "disc-brake-mbs integration overflowed; check the parameters "
+            "(contact stiffness, gap, forces)"
+        ) from None
     if sol.status < 0:
         raise SolverError(f"disc-brake-mbs integration failed: {sol.message}")
     t, y = sol.t, sol.y
-    yo = y[:2 * nq].copy()
+    yo = y[: 2 * nq].copy()
     yo[nq] = np.where(yo[nq] == 0.0, 1e-150, yo[nq])
     with np.errstate(invalid="ignore"):
-        outs = np.atleast_2d(np.array(
-            [f_rhs(tt, *yy, *extra) for tt, yy in zip(t.tolist(), yo.T.tolist(), strict=True)]))
-    return t, y, bool(sol.t_events[0].size), outs, dict(
-        nfev=sol.nfev, njev=sol.njev, steps=len(sol.t), method=method)
+        outs = np.atleast_2d(
+            np.array(
+                [f_rhs(tt, *yy, *extra) for tt, yy in zip(t.tolist(), yo.T.tolist(), strict=True)]
+            )
+        )
+    return (
+        t,
+        y,
+        bool(sol.t_events[0].size),
+        outs,
+        dict(nfev=sol.nfev, njev=sol.njev, steps=len(sol.t), method=method),
+    )
 
 
 def metrics(run: DiscMBSRun, G=None, vals=None) -> dict:
@@ -418,14 +518,15 @@ def metrics(run: DiscMBSRun, G=None, vals=None) -> dict:
     """
     p, t, y = run.params, run.t, run.y
     nq = len(run.names) // 2
-    e = engagement_metrics(t, run.N, run.T_B, run.F_f, run.static["F_static"], run.stopped,
-                           p["rise_time"])
+    e = engagement_metrics(
+        t, run.N, run.T_B, run.F_f, run.static["F_static"], run.stopped, p["rise_time"]
+    )
     if G is None:
         G = _generated(variant(p))
         z, g_r, _ = layout(p, run.position)
         vals = _values(p, run.static["F_s0"], p["stop"] == "stick", g_r, z)
-    E0 = float(G["energy"](*y[:2 * nq, 0], *vals))
-    E1 = float(G["energy"](*y[:2 * nq, -1], *vals))
+    E0 = float(G["energy"](*y[: 2 * nq, 0], *vals))
+    E1 = float(G["energy"](*y[: 2 * nq, -1], *vals))
     W = float(y[-1, -1])
     scale = 0.5 * p["J"] * p["omega"] ** 2 + abs(p["T_R"] * y[0, -1])
     t_c = e["t_contact"]
@@ -446,12 +547,19 @@ def metrics(run: DiscMBSRun, G=None, vals=None) -> dict:
         tc_each.append(float(t[k[0]]) if k.size else None)
     Kd = {"pad_a": e["Kd"]["lever1"], "pad_b": e["Kd"]["lever2"]}
     return dict(
-        braking_time=e["braking_time"], t_stop=e["t_stop"], held=run.held,
-        T_B_steady=e["T_B_steady"], Kd=Kd, Kd_max=max(Kd.values()),
+        braking_time=e["braking_time"],
+        t_stop=e["t_stop"],
+        held=run.held,
+        T_B_steady=e["T_B_steady"],
+        Kd=Kd,
+        Kd_max=max(Kd.values()),
         Kd_torque=float(run.T_B.max() / run.static["T_static"]),
-        energy_residual=float((E1 - E0 - W) / scale), t_contact=t_c,
-        t_contact_pad=tuple(tc_each), T_B_static=run.static["T_static"],
-        F_N_steady=F_N, F_B_steady=F_B,
+        energy_residual=float((E1 - E0 - W) / scale),
+        t_contact=t_c,
+        t_contact_pad=tuple(tc_each),
+        T_B_static=run.static["T_static"],
+        F_N_steady=F_N,
+        F_B_steady=F_B,
         shaft_force_peak=float(np.abs(run.F_f.sum(axis=0)).max()),
     )
 
@@ -480,11 +588,18 @@ def _kane_generated(n_c: int) -> dict:
         forcing=numeric_function(m.forcing, args, name + "_forcing", "Kane's forcing.", "n"),
         pen=numeric_function(sp.Matrix(m.pen), args, name + "_pen", "Penetrations.", "[m]"),
         rate=numeric_function(sp.Matrix(m.pen_rate), args, name + "_rate", "Rates.", "[m/s]"),
-        contact=numeric_function(cf, [SF.p, SF.pdot, SF.k, SF.n, SF.d_max, SF.p_max],
-                                 "eq17", "Eq. (17).", "[N]"),
-        step=numeric_function(SF.step(S.t, SF.x0, SF.h0, SF.x1, SF.h1),
-                              [S.t, SF.x0, SF.h0, SF.x1, SF.h1], "STEP", "STEP"),
-        n=len(m.q), n_f=len(m.F_c))
+        contact=numeric_function(
+            cf, [SF.p, SF.pdot, SF.k, SF.n, SF.d_max, SF.p_max], "eq17", "Eq. (17).", "[N]"
+        ),
+        step=numeric_function(
+            SF.step(S.t, SF.x0, SF.h0, SF.x1, SF.h1),
+            [S.t, SF.x0, SF.h0, SF.x1, SF.h1],
+            "STEP",
+            "STEP",
+        ),
+        n=len(m.q),
+        n_f=len(m.F_c),
+    )
 
 
 def formulations_agree(p: Params, t_end: float = 0.03, rtol: float = 1e-10) -> dict:
@@ -500,8 +615,12 @@ def formulations_agree(p: Params, t_end: float = 0.03, rtol: float = 1e-10) -> d
     """
     var = variant(p)
     if var[:1] + var[2:] != (True, True, True):
-        raise ParameterError("bushings/levercam/release", var, "",
-                             "the full variant (on, on, armature) that Kane's model has")
+        raise ParameterError(
+            "bushings/levercam/release",
+            var,
+            "",
+            "the full variant (on, on, armature) that Kane's model has",
+        )
     G = _generated(var)
     K = _kane_generated(var[1])
     nq = G["nq"]
@@ -534,22 +653,31 @@ def formulations_agree(p: Params, t_end: float = 0.03, rtol: float = 1e-10) -> d
     out = {}
     with np.errstate(invalid="ignore"):
         for name, fun in (("lagrange", lag), ("kane", kane)):
-            sol = solve_ivp(fun, (0.0, t_end), y0, method="LSODA", rtol=rtol, atol=1e-15,
-                            t_eval=te)
+            sol = solve_ivp(fun, (0.0, t_end), y0, method="LSODA", rtol=rtol, atol=1e-15, t_eval=te)
             if sol.status < 0:
                 raise SolverError(f"{name} integration failed: {sol.message}")
             out[name] = sol.y
         scale = np.maximum(np.abs(out["lagrange"]).max(axis=1), 1e-300)
         rel = np.abs(out["lagrange"] - out["kane"]).max(axis=1) / scale
-        rhs_rel = max(float(np.abs(lag(tt, yy) - kane(tt, yy)).max() / np.abs(lag(tt, yy)).max())
-                      for tt, yy in zip(te, out["lagrange"].T, strict=True))
-        o = np.array([G["rhs"](tt, *yy, *extra)
-                      for tt, yy in zip(te.tolist(), out["lagrange"].T.tolist(), strict=True)])
-    Nmax = o[:, nq + 2: nq + 4].max(axis=1)
+        rhs_rel = max(
+            float(np.abs(lag(tt, yy) - kane(tt, yy)).max() / np.abs(lag(tt, yy)).max())
+            for tt, yy in zip(te, out["lagrange"].T, strict=True)
+        )
+        o = np.array(
+            [
+                G["rhs"](tt, *yy, *extra)
+                for tt, yy in zip(te.tolist(), out["lagrange"].T.tolist(), strict=True)
+            ]
+        )
+    Nmax = o[:, nq + 2 : nq + 4].max(axis=1)
     on = np.flatnonzero(Nmax > 0)
-    return dict(max_rel=float(rel.max()), rel=dict(zip(_names(var), rel.tolist(), strict=True)),
-                rhs_rel=rhs_rel, t_contact=float(te[on[0]]) if on.size else None,
-                N_peak=float(Nmax.max()))
+    return dict(
+        max_rel=float(rel.max()),
+        rel=dict(zip(_names(var), rel.tolist(), strict=True)),
+        rhs_rel=rhs_rel,
+        t_contact=float(te[on[0]]) if on.size else None,
+        N_peak=float(Nmax.max()),
+    )
 
 
 # --- Fig. 13/14: the shaft force of an arrangement ------------------------------------
@@ -577,8 +705,11 @@ def shaft_force(p: Params, t_end: float | None = 0.35) -> dict:
         F = np.interp(tt, r.t, r.F_f.sum(axis=0))
         Fx += -math.sin(a) * F
         Fy += math.cos(a) * F
-    return dict(peak=float(np.hypot(Fx, Fy).max()), runs=runs,
-                energy_residual=max(abs(r.metrics["energy_residual"]) for r in runs))
+    return dict(
+        peak=float(np.hypot(Fx, Fy).max()),
+        runs=runs,
+        energy_residual=max(abs(r.metrics["energy_residual"]) for r in runs),
+    )
 
 
 _POSITIONED: dict = {}
@@ -602,12 +733,18 @@ def columns(r: DiscMBSRun) -> dict:
 MODEL = Model(
     name="disc-brake-mbs",
     summary="SIME 45K with paper B's elements: pillar, lever-cam and pads on steel pins, "
-            "distributed pad contact, armature, stick stop (--set bushings=off, levercam=off, "
-            "n_c=1, release=step, stop=regularized: the lumped model's structure); defaults: "
-            "Table 5 inputs",
-    specs=SPECS, case="table5", cases=D1.case_names, load=case, solver=simulate,
+    "distributed pad contact, armature, stick stop (--set bushings=off, levercam=off, "
+    "n_c=1, release=step, stop=regularized: the lumped model's structure); defaults: "
+    "Table 5 inputs",
+    specs=SPECS,
+    case="table5",
+    cases=D1.case_names,
+    load=case,
+    solver=simulate,
     metrics=MULTIBODY_METRICS,
-    columns=columns, check_physics=D1.check_geometry, static_state=static_state,
+    columns=columns,
+    check_physics=D1.check_geometry,
+    static_state=static_state,
     convergence_keys=MULTIBODY_CONVERGENCE,
 )
 MODELS = (MODEL,)

@@ -457,12 +457,24 @@ def simulate(
     rhs, jac, _ = _rhs_factory(p, st["F_s0"])
     net = p["T_set"] + p["T_R"]
     t_guess = p["J"] * p["omega"] / net if net > 0 else 1.0
-    T = brake_span("drum", p["J"], p["omega"], p["T_set"], p["T_R"], rise(p), t_end,
-                   4 * t_guess + 2 * rise(p) + 0.2)
-    budget = RhsBudget(MAX_RHS["drum-brake"], "drum-brake",
-                       f"the contact is too stiff for this span (k = {p['k']:g} N/m**{p['n']:g}, "
-                       f"n = {p['n']:g}, k_s = {p['k_s']:g} N/m, d_max = {p['d_max']:g} "
-                       "N*s/m); soften it or shorten --t-end", T)
+    T = brake_span(
+        "drum",
+        p["J"],
+        p["omega"],
+        p["T_set"],
+        p["T_R"],
+        rise(p),
+        t_end,
+        4 * t_guess + 2 * rise(p) + 0.2,
+    )
+    budget = RhsBudget(
+        MAX_RHS["drum-brake"],
+        "drum-brake",
+        f"the contact is too stiff for this span (k = {p['k']:g} N/m**{p['n']:g}, "
+        f"n = {p['n']:g}, k_s = {p['k_s']:g} N/m, d_max = {p['d_max']:g} "
+        "N*s/m); soften it or shorten --t-end",
+        T,
+    )
     y0 = np.array([0.0, 0.0, 0.0, p["omega"], 0.0, 0.0, 0.0, 0.0])
     ang = 1e-9 / p["h_s"]
     atol = atol_scale * np.array([1e-7, ang, ang, 1e-6, 1e-5, 1e-5, 1e-3, 1e-3])
@@ -471,11 +483,11 @@ def simulate(
     if method is None:
         method = "compiled" if compiled.available() else "LSODA"
     if method == "compiled":
-        t, y, stopped, info = _integrate_compiled(p, st["F_s0"], y0, T, rtol, atol, w_stop,
-                                                 budget)
+        t, y, stopped, info = _integrate_compiled(p, st["F_s0"], y0, T, rtol, atol, w_stop, budget)
     else:
-        t, y, stopped, info = _integrate_scipy(budget.wrap(rhs), jac, y0, T, rtol, atol,
-                                               w_stop, method)
+        t, y, stopped, info = _integrate_scipy(
+            budget.wrap(rhs), jac, y0, T, rtol, atol, w_stop, method
+        )
     if n_out is not None and len(t) > n_out:
         keep = np.unique(np.linspace(0, len(t) - 1, n_out).astype(int))
         t, y = t[keep], y[:, keep]
@@ -506,9 +518,10 @@ def _outputs(p, vals, y):
     a = (*y[:6], z, z, z, *vals)
     pen = np.asarray(G["pen"](*a), float).reshape(2, -1)
     prt = np.asarray(G["rate"](*a), float).reshape(2, -1)
-    with np.errstate(invalid="ignore"):   # both shoes in one call of Eq. (17)
-        N = np.asarray(G["contact"](pen.ravel(), prt.ravel(), p["k"], p["n"], p["d_max"],
-                                    p["p_max"])[0], float).reshape(2, -1)
+    with np.errstate(invalid="ignore"):  # both shoes in one call of Eq. (17)
+        N = np.asarray(
+            G["contact"](pen.ravel(), prt.ravel(), p["k"], p["n"], p["d_max"], p["p_max"])[0], float
+        ).reshape(2, -1)
     w = y[3]
     reg = w * p["R_d"] / np.sqrt((w * p["R_d"]) ** 2 + p["v_eps"] ** 2)
     F_f = p["mu"] * N * reg
@@ -519,22 +532,36 @@ def _located(p, t, y, N, F_f, T_B, rhs, vals) -> dict:
     """The friction peaks, the torque peak and the first contacts located on the
     solution's interpolant (:class:`~brakelab.numeric.brake_common.Interpolant`), the
     same on every solver path; the forces at many points of it at once (:func:`_outputs`)."""
-    return located_metrics(Interpolant(t, y, rhs), N, F_f, T_B,
-                           lambda tt, yy: _outputs(p, vals, yy)[1:])
+    return located_metrics(
+        Interpolant(t, y, rhs), N, F_f, T_B, lambda tt, yy: _outputs(p, vals, yy)[1:]
+    )
 
 
 def _integrate_compiled(p, F_s0, y0, T, rtol, atol, w_stop, budget):
     """The compiled path (:mod:`brakelab.numeric.compiled`): states x steps, stop flag."""
     extra = (*_sym_values(p, F_s0), p["k"], p["n"], p["d_max"], p["p_max"], rise(p))
     with np.errstate(all="ignore"):
-        t, y, status, nfev = compiled.integrate(_fused()[0], 3, extra, p["T_R"], y0, T, rtol,
-                                                atol, 0.01, 3, w_stop,
-                                                max_steps=budget.steps())
+        t, y, status, nfev = compiled.integrate(
+            _fused()[0],
+            3,
+            extra,
+            p["T_R"],
+            y0,
+            T,
+            rtol,
+            atol,
+            0.01,
+            3,
+            w_stop,
+            max_steps=budget.steps(),
+        )
     if status == -2:
         budget.spent(float(t[-1]))
     if status < 0 or not np.isfinite(y).all():
-        raise SolverError(f"drum-brake integration failed: {compiled.STATUS.get(status)}; "
-                          "check the parameters (contact stiffness, gap, forces)")
+        raise SolverError(
+            f"drum-brake integration failed: {compiled.STATUS.get(status)}; "
+            "check the parameters (contact stiffness, gap, forces)"
+        )
     return t, y, status == 1, dict(nfev=int(nfev), njev=0, steps=len(t), method="compiled")
 
 
@@ -567,8 +594,12 @@ def _integrate_scipy(rhs, jac, y0, T, rtol, atol, w_stop, method):
         ) from None
     if sol.status < 0:
         raise SolverError(f"drum-brake integration failed: {sol.message}")
-    return sol.t, sol.y, bool(sol.t_events[0].size), dict(
-        nfev=sol.nfev, njev=sol.njev, steps=len(sol.t), method=method)
+    return (
+        sol.t,
+        sol.y,
+        bool(sol.t_events[0].size),
+        dict(nfev=sol.nfev, njev=sol.njev, steps=len(sol.t), method=method),
+    )
 
 
 def metrics(run: DrumRun, located: dict | None = None) -> dict:
@@ -591,10 +622,12 @@ def metrics(run: DrumRun, located: dict | None = None) -> dict:
     """
     p = run.params
     t, y = run.t, run.y
-    e = engagement_metrics(t, run.N, run.T_B, run.F_f, run.static["F_static"], run.stopped,
-                           rise(p), located)
-    t_stop, t_c, tb, T_ss, Kd = (e[k] for k in ("t_stop", "t_contact", "braking_time",
-                                                "T_B_steady", "Kd"))
+    e = engagement_metrics(
+        t, run.N, run.T_B, run.F_f, run.static["F_static"], run.stopped, rise(p), located
+    )
+    t_stop, t_c, tb, T_ss, Kd = (
+        e[k] for k in ("t_stop", "t_contact", "braking_time", "T_B_steady", "Kd")
+    )
     E0 = 0.5 * p["J"] * p["omega"] ** 2
     W_f, W_R = float(y[6, -1]), float(y[7, -1])
     E1 = 0.5 * p["J"] * float(y[3, -1]) ** 2
@@ -605,8 +638,9 @@ def metrics(run: DrumRun, located: dict | None = None) -> dict:
         T_B_steady=T_ss,
         Kd=Kd,
         Kd_max=max(Kd.values()),
-        Kd_torque=float((run.T_B.max() if located is None else located["T_B_max"])
-                        / run.static["T_static"]),
+        Kd_torque=float(
+            (run.T_B.max() if located is None else located["T_B_max"]) / run.static["T_static"]
+        ),
         shaft_force_peak=float(np.hypot(run.F_f[1] - run.F_f[0], run.N[0] - run.N[1]).max()),
         energy_residual=float(res),
         t_contact=t_c,
@@ -628,9 +662,12 @@ def check_physics(p) -> None:
     V.at_most(p, "J_drum", "J", "kg*m**2", "the drum is part of the reduced inertia")
     w_stick = p["v_eps"] / p["R_d"]
     if not p["omega"] > w_stick:
-        raise ParameterError("omega", f"{p['omega']:g}", "rad/s",
-                             f"must be > v_eps/R_d = {w_stick:g} rad/s (below it the "
-                             "linings stick at once)")
+        raise ParameterError(
+            "omega",
+            f"{p['omega']:g}",
+            "rad/s",
+            f"must be > v_eps/R_d = {w_stick:g} rad/s (below it the linings stick at once)",
+        )
     if abs(p["lift_sense"]) != 1:
         raise ParameterError("lift_sense", p["lift_sense"], "", "+1 or -1")
     st = static_state(p)
@@ -640,19 +677,29 @@ def check_physics(p) -> None:
         n = V.given(p, ("d_f", "h_s", "H", "k_s", "T_set"))
         u = {"T_set": "N*m", "k_s": "N/m"}.get(n, "m")
         raise ParameterError(
-            n, f"{p[n]:g}", u,
+            n,
+            f"{p[n]:g}",
+            u,
             f"with d_f = {p['d_f']:g} m, h_s = {p['h_s']:g} m, H = {p['H']:g} m, "
             f"k_s = {p['k_s']:g} N/m the spring does not press both shoes onto the drum "
             f"(static N_1 = {N[0]:.4g} N, N_2 = {N[1]:.4g} N, preload "
             f"{st['F_s0']:.4g} N, relaxation {st['eps']:.3g} of it): a brake that "
-            "cannot hold")
+            "cannot hold",
+        )
 
 
 # --- the model protocol (brakelab.numeric.protocol) -----------------------------------
 def columns(run: DrumRun) -> dict:
     """The CLI's time series of a run: t, phi, omega, T_B, N_1, F_1, N_2, F_2, F_shaft (SI)."""
-    return run_columns(run.t, run.y[0], run.y[3], run.T_B, run.N, run.F_f,
-                       F_shaft=np.hypot(run.F_f[1] - run.F_f[0], run.N[0] - run.N[1]))
+    return run_columns(
+        run.t,
+        run.y[0],
+        run.y[3],
+        run.T_B,
+        run.N,
+        run.F_f,
+        F_shaft=np.hypot(run.F_f[1] - run.F_f[0], run.N[0] - run.N[1]),
+    )
 
 
 #: the two-lever drum brake on the model protocol. The CLI solves with scipy's LSODA: one
@@ -663,9 +710,15 @@ def columns(run: DrumRun) -> dict:
 MODEL = Model(
     name="drum-brake",
     summary="TKT-300 drum brake (--set actuator=thruster: TKTG-300M); defaults: Table 4 inputs",
-    specs=SPECS, case="table4", cases=case_names, load=case, solver=simulate,
+    specs=SPECS,
+    case="table4",
+    cases=case_names,
+    load=case,
+    solver=simulate,
     metrics=RIGID_METRICS,
-    columns=columns, check_physics=check_physics, static_state=static_state,
+    columns=columns,
+    check_physics=check_physics,
+    static_state=static_state,
     options={"method": "LSODA"},
 )
 MODELS = (MODEL,)
@@ -696,7 +749,7 @@ def required_contact(p, T_s: float, t_B: float, half_unit: float = 0.0) -> dict:
     return out
 
 
-@results   # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
+@results  # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
 def first_contacts(p, m_L=(1.0, 2.0, 5.0, 8.0), h_M=(0.05, 0.10, 0.30, 0.50)) -> np.ndarray:
     """This model's first lining contact [s after the release] over a grid of the two
     identified lever values (rows m_L [kg], columns h_M [m]); the levers fly on the spring

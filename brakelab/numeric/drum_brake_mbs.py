@@ -77,6 +77,7 @@ def _symbolic():
 
     return drum_brake_mbs
 
+
 DATA = D2.DATA
 
 #: the two-lever model's parameters and the new elements' (SI units)
@@ -225,9 +226,15 @@ def _generated_variant(var: tuple, piston: bool) -> dict:
         res, sargs, name + "_static", "Static residuals.", f"{nq - 1}", modules="math"
     )
     sjf = numeric_function(sj, sargs, name + "_static_jac", "Their Jacobian.", "", modules="math")
-    return dict(rhs=f, energy=ef, static=sf, static_jac=sjf, nq=nq,
-                params=tuple(s.name for s in S.PARAMS),
-                q_names=tuple(s.name for s in S.derive(*var).q))
+    return dict(
+        rhs=f,
+        energy=ef,
+        static=sf,
+        static_jac=sjf,
+        nq=nq,
+        params=tuple(s.name for s in S.PARAMS),
+        q_names=tuple(s.name for s in S.derive(*var).q),
+    )
 
 
 def lever_properties(p) -> dict:
@@ -329,7 +336,7 @@ def static_state(p) -> dict:
             raise SolverError(f"drum-brake-mbs static state not found: {msg}")
         u = np.zeros(nq)
         u[0] = 1e-12  # a sliding drum; its speed enters only the contact damping
-        with np.errstate(invalid="ignore"):   # k p**n of a contact point not touching
+        with np.errstate(invalid="ignore"):  # k p**n of a contact point not touching
             st = G["rhs"](0.0, 0.0, *x, *u, *vals, *_contact(p))
         # outs: nq accelerations, T_B, P, F_f1, F_f2, N_1, N_2 (at omega = 0 the friction
         # sign is that of the sliding drum: recompute from N)
@@ -375,7 +382,7 @@ def _initial_state(p, F_s0, G, vals, extra_args=()) -> np.ndarray:
         y = np.concatenate([[0.0], x, u])
         return np.asarray(G["rhs"](0.0, *y, *vals, *cp)[1:nq], float)
 
-    def fj(x):   # central differences: f is linear in the sags (exact to rounding)
+    def fj(x):  # central differences: f is linear in the sags (exact to rounding)
         h = 1e-6 * np.maximum(np.abs(x), 1e-6)
         cols = []
         for j in range(nq - 1):
@@ -460,15 +467,26 @@ def simulate(
 
     net = p["T_set"] + p["T_R"]
     t_guess = p["J"] * p["omega"] / net if net > 0 else 1.0
-    T = brake_span("drum", p["J"], p["omega"], p["T_set"], p["T_R"], D2.rise(p), t_end,
-                   4 * t_guess + 2 * D2.rise(p) + 0.2)
+    T = brake_span(
+        "drum",
+        p["J"],
+        p["omega"],
+        p["T_set"],
+        p["T_R"],
+        D2.rise(p),
+        t_end,
+        4 * t_guess + 2 * D2.rise(p) + 0.2,
+    )
     if method is None:
         method = "compiled" if compiled.available() else "auto"
-    budget = RhsBudget(MAX_RHS["drum-brake-mbs-compiled" if method == "compiled"
-                               else "drum-brake-mbs"], "drum-brake-mbs",
-                       f"the contact or the bushings are too stiff for this span (k = "
-                       f"{p['k']:g} N/m**{p['n']:g}, k_s = {p['k_s']:g} N/m); soften them or "
-                       "shorten --t-end", T)
+    budget = RhsBudget(
+        MAX_RHS["drum-brake-mbs-compiled" if method == "compiled" else "drum-brake-mbs"],
+        "drum-brake-mbs",
+        f"the contact or the bushings are too stiff for this span (k = "
+        f"{p['k']:g} N/m**{p['n']:g}, k_s = {p['k_s']:g} N/m); soften them or "
+        "shorten --t-end",
+        T,
+    )
     if method == "auto":
         expected = t_end if t_end is not None else t_guess + D2.rise(p)
         method = "LSODA" if expected < 0.5 else "Radau"
@@ -485,13 +503,15 @@ def simulate(
     stop.terminal = True
     stop.direction = -1
     if method == "compiled":
-        t, y, stopped, outs, info = compiled_mbs_run(G, extra, y0, T, rtol, atol, w_stop,
-                                                     budget, "drum-brake-mbs", n_out)
+        t, y, stopped, outs, info = compiled_mbs_run(
+            G, extra, y0, T, rtol, atol, w_stop, budget, "drum-brake-mbs", n_out
+        )
     else:
         f_rhs = G["rhs"]
         rhs, jac = scipy_rhs_jac(f_rhs, G["jac"], nq, extra)
         t, y, stopped, outs, info = _integrate_scipy(
-            budget.wrap(rhs), jac, y0, T, rtol, atol, stop, method, n_out, f_rhs, extra, nq)
+            budget.wrap(rhs), jac, y0, T, rtol, atol, stop, method, n_out, f_rhs, extra, nq
+        )
     T_B = outs[:, nq]
     F_f = outs[:, nq + 2 : nq + 4].T
     N = outs[:, nq + 4 : nq + 6].T
@@ -536,8 +556,9 @@ def _located(p, t, y, N, F_f, T_B, G, extra, stick: bool, machine: bool) -> dict
             return out_f(np.ascontiguousarray(tt), np.ascontiguousarray(yy), P)
         yl = yy[: 2 * nq].copy()
         yl[nq] = np.where(yl[nq] <= 0.0, 1e-150, yl[nq])
-        return np.array([f_rhs(a, *b, *extra) for a, b in zip(tt.tolist(), yl.T.tolist(),
-                                                               strict=True)])
+        return np.array(
+            [f_rhs(a, *b, *extra) for a, b in zip(tt.tolist(), yl.T.tolist(), strict=True)]
+        )
 
     def fields(tt, yy):
         with np.errstate(invalid="ignore"):
@@ -584,8 +605,13 @@ def _integrate_scipy(rhs, jac, y0, T, rtol, atol, stop, method, n_out, f_rhs, ex
             [f_rhs(tt, *yy, *extra) for tt, yy in zip(t.tolist(), yo.T.tolist(), strict=True)]
         )
     outs = np.atleast_2d(outs)
-    return t, y, bool(sol.t_events[0].size), outs, dict(
-        nfev=sol.nfev, njev=sol.njev, steps=len(sol.t), method=method)
+    return (
+        t,
+        y,
+        bool(sol.t_events[0].size),
+        outs,
+        dict(nfev=sol.nfev, njev=sol.njev, steps=len(sol.t), method=method),
+    )
 
 
 def metrics(run: MBSRun, G=None, vals=None, located: dict | None = None) -> dict:
@@ -602,10 +628,12 @@ def metrics(run: MBSRun, G=None, vals=None, located: dict | None = None) -> dict
     p = run.params
     t, y = run.t, run.y
     nq = len(run.q_names)
-    e = engagement_metrics(t, run.N, run.T_B, run.F_f, run.static["F_static"], run.stopped,
-                           D2.rise(p), located)
-    t_stop, t_c, tb, T_ss, Kd = (e[k] for k in ("t_stop", "t_contact", "braking_time",
-                                                "T_B_steady", "Kd"))
+    e = engagement_metrics(
+        t, run.N, run.T_B, run.F_f, run.static["F_static"], run.stopped, D2.rise(p), located
+    )
+    t_stop, t_c, tb, T_ss, Kd = (
+        e[k] for k in ("t_stop", "t_contact", "braking_time", "T_B_steady", "Kd")
+    )
     if G is None:
         G = _generated(variant(p))
         vals = _values(p, run.static["F_s0"], p["stop"] == "stick", G["params"])
@@ -628,8 +656,9 @@ def metrics(run: MBSRun, G=None, vals=None, located: dict | None = None) -> dict
         T_B_steady=T_ss,
         Kd=Kd,
         Kd_max=max(Kd.values()),
-        Kd_torque=float((run.T_B.max() if located is None else located["T_B_max"])
-                        / run.static["T_static"]),
+        Kd_torque=float(
+            (run.T_B.max() if located is None else located["T_B_max"]) / run.static["T_static"]
+        ),
         energy_residual=float((E1 - E0 - W) / scale),
         t_contact=t_c,
         t_contact_shoe=tuple(tc_each),
@@ -772,11 +801,17 @@ def columns(r: MBSRun) -> dict:
 MODEL = Model(
     name="drum-brake-mbs",
     summary="TKT-300 with paper B's elements: shoe bushings, lining contact, armature, stick "
-            "stop (--set bushings=off, n_c=1, release=step, stop=regularized: the two-lever "
-            "model's readings); defaults: Table 4 inputs",
-    specs=SPECS, case="table4", cases=D2.case_names, load=case, solver=simulate,
+    "stop (--set bushings=off, n_c=1, release=step, stop=regularized: the two-lever "
+    "model's readings); defaults: Table 4 inputs",
+    specs=SPECS,
+    case="table4",
+    cases=D2.case_names,
+    load=case,
+    solver=simulate,
     metrics=MULTIBODY_METRICS,
-    columns=columns, check_physics=D2.check_physics, static_state=static_state,
+    columns=columns,
+    check_physics=D2.check_physics,
+    static_state=static_state,
     convergence_keys=MULTIBODY_CONVERGENCE,
 )
 MODELS = (MODEL,)

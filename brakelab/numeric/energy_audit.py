@@ -82,8 +82,10 @@ def surface(phi, omega, psi, p):
     """Outward displacement of the drum surface at direction ``psi`` and its rate."""
     er, ov, pe, po = p["runout"], p["ovality"], p["phi_e"], p["phi_o"]
     d = er * math.cos(phi + pe - psi) + ov * math.cos(psi - phi - po) ** 2
-    dd = (-er * math.sin(phi + pe - psi) + 2 * ov * math.cos(psi - phi - po)
-          * math.sin(psi - phi - po)) * omega
+    dd = (
+        -er * math.sin(phi + pe - psi)
+        + 2 * ov * math.cos(psi - phi - po) * math.sin(psi - phi - po)
+    ) * omega
     return d, dd
 
 
@@ -145,8 +147,17 @@ class TwoLever:
             pen = pin @ E_IN[i] - p["gap"] + d
             rate = pin_v @ E_IN[i] + dd
             N, el, Vc = contact(pen, rate, p["k"], p["n"], p["d_max"], p["p_max"])
-            out.append((N, el, Vc, rate, friction(N, y[3], p, self.stick), i,
-                        np.array([0.0, self.s_w * SURFACE[i]])))
+            out.append(
+                (
+                    N,
+                    el,
+                    Vc,
+                    rate,
+                    friction(N, y[3], p, self.stick),
+                    i,
+                    np.array([0.0, self.s_w * SURFACE[i]]),
+                )
+            )
         return out
 
     def normal_forces(self, t, y) -> list:
@@ -162,15 +173,15 @@ class TwoLever:
         forces without a potential, at the state ``y``."""
         p = self.p
         T, V, pins, tops = self._bodies(y)
-        closing = sum(tops[i][0] @ E_IN[i] for i in range(2))   # the spring's shortening
+        closing = sum(tops[i][0] @ E_IN[i] for i in range(2))  # the spring's shortening
         closing_rate = sum(tops[i][1] @ E_IN[i] for i in range(2))
         V += -self.F_s0 * closing + 0.5 * p["k_s"] * closing**2
-        P = -p["T_R"] * y[3] - self._release(t) * closing_rate   # F_b pushes the tops out
+        P = -p["T_R"] * y[3] - self._release(t) * closing_rate  # F_b pushes the tops out
         for N, el, Vc, rate, Ff, i, tan in self._contacts(t, y, pins):
             V += Vc
-            P += -(N - el) * rate          # contact damping (and the clipping)
-            P += Ff * (tan @ pins[i][1])   # friction on the shoe, along the surface's motion
-            P += -Ff * p["R_d"] * y[3]     # its reaction on the drum
+            P += -(N - el) * rate  # contact damping (and the clipping)
+            P += Ff * (tan @ pins[i][1])  # friction on the shoe, along the surface's motion
+            P += -Ff * p["R_d"] * y[3]  # its reaction on the drum
         return T + V, P
 
     def mass_matrix(self, y) -> np.ndarray:
@@ -181,7 +192,7 @@ class TwoLever:
 
         def T(u):
             z = y.copy()
-            z[n:2 * n] = u
+            z[n : 2 * n] = u
             return self._bodies(z)[0]
 
         e = np.eye(n)
@@ -192,8 +203,9 @@ class TwoLever:
         return M
 
 
-def audit_two_lever(p, t_end: float = 0.3, inject=None, method: str = "LSODA",
-                    rtol: float = 1e-8) -> dict:
+def audit_two_lever(
+    p, t_end: float = 0.3, inject=None, method: str = "LSODA", rtol: float = 1e-8
+) -> dict:
     """The audit of the two-lever model along its trajectory for parameters ``p``.
 
     ``inject(t, y) -> dQ`` (optional): a generalized force [N*m per coordinate, 3] added
@@ -207,38 +219,56 @@ def audit_two_lever(p, t_end: float = 0.3, inject=None, method: str = "LSODA",
     st = D.static_state(p)
     rhs, jac, _ = D._rhs_factory(p, st["F_s0"])
     A = TwoLever(p, st["F_s0"], D.rise(p), D.sense(p))
-    return _audit(A, rhs, 8, np.array([0.0, 0.0, 0.0, p["omega"], 0.0, 0.0, 0.0, 0.0]),
-                  t_end, inject, method, rtol, p, st["F_s0"])
+    return _audit(
+        A,
+        rhs,
+        8,
+        np.array([0.0, 0.0, 0.0, p["omega"], 0.0, 0.0, 0.0, 0.0]),
+        t_end,
+        inject,
+        method,
+        rtol,
+        p,
+        st["F_s0"],
+    )
 
 
 def _audit(A, rhs, n_model, y0, t_end, inject, method, rtol, p, F_s0) -> dict:
     nq = A.nq
     # an injected generalized force acts through the mass matrix of the released state
     # (the levers turn by a few mrad: it changes by less than 1e-5 over a run)
-    M0 = A.mass_matrix(y0[:2 * nq]) if inject is not None else None
+    M0 = A.mass_matrix(y0[: 2 * nq]) if inject is not None else None
 
     def f(t, z):
         y = z[:n_model]
         dy = np.array(rhs(t, y), float)
         if inject is not None:
-            dy[nq:2 * nq] += np.linalg.solve(M0, inject(t, y[:2 * nq]))
-        return np.append(dy, A.energy_power(t, y[:2 * nq])[1])
+            dy[nq : 2 * nq] += np.linalg.solve(M0, inject(t, y[: 2 * nq]))
+        return np.append(dy, A.energy_power(t, y[: 2 * nq])[1])
 
     z0 = np.append(y0, 0.0)
     with np.errstate(invalid="ignore", over="ignore"):
-        sol = solve_ivp(f, (0.0, t_end), z0, method=method, rtol=rtol,
-                        atol=np.append(np.full(n_model, 1e-12), 1e-9), max_step=1e-3)
+        sol = solve_ivp(
+            f,
+            (0.0, t_end),
+            z0,
+            method=method,
+            rtol=rtol,
+            atol=np.append(np.full(n_model, 1e-12), 1e-9),
+            max_step=1e-3,
+        )
     if sol.status < 0:
         raise SolverError(f"energy audit: integration failed: {sol.message}")
-    E = np.array([A.energy_power(tt, zz[:2 * nq])[0] for tt, zz in zip(sol.t, sol.y.T,
-                                                                        strict=True)])
+    E = np.array(
+        [A.energy_power(tt, zz[: 2 * nq])[0] for tt, zz in zip(sol.t, sol.y.T, strict=True)]
+    )
     W = sol.y[-1]
-    scale = (0.5 * p["J"] * p["omega"] ** 2 + abs(p["T_R"] * sol.y[0, -1])
-             + F_s0**2 / (2 * p["k_s"]))
+    scale = 0.5 * p["J"] * p["omega"] ** 2 + abs(p["T_R"] * sol.y[0, -1]) + F_s0**2 / (2 * p["k_s"])
     r = np.abs(E - E[0] - W) / scale
     k = int(np.argmax(r))
-    return dict(residual=float(r[k]), t_worst=float(sol.t[k]), t=sol.t, E=E, W=W,
-                scale=float(scale))
+    return dict(
+        residual=float(r[k]), t_worst=float(sol.t[k]), t=sol.t, E=E, W=W, scale=float(scale)
+    )
 
 
 class Multibody(TwoLever):
@@ -262,8 +292,11 @@ class Multibody(TwoLever):
         self.k_b = k_b
         n = int(p["n_c"])
         self.nq = 7 if self.bushings else 3
-        self.points = [(PSI[i] + p["wrap"] * ((2 * j + 1) / (2 * n) - 0.5), i)
-                       for i in range(2) for j in range(n)]
+        self.points = [
+            (PSI[i] + p["wrap"] * ((2 * j + 1) / (2 * n) - 0.5), i)
+            for i in range(2)
+            for j in range(n)
+        ]
         self.n_c = n
 
     def _shoes(self, y, pins):
@@ -271,9 +304,13 @@ class Multibody(TwoLever):
         if not self.bushings:
             return pins
         nq = self.nq
-        return [(E_IN[i] * y[3 + 2 * i] + np.array([0.0, y[4 + 2 * i]]),
-                 E_IN[i] * y[nq + 3 + 2 * i] + np.array([0.0, y[nq + 4 + 2 * i]]))
-                for i in range(2)]
+        return [
+            (
+                E_IN[i] * y[3 + 2 * i] + np.array([0.0, y[4 + 2 * i]]),
+                E_IN[i] * y[nq + 3 + 2 * i] + np.array([0.0, y[nq + 4 + 2 * i]]),
+            )
+            for i in range(2)
+        ]
 
     def _state(self, y):
         """(kinetic energy, potential, shoes, closing, closing rate) of the state ``y``."""
@@ -319,8 +356,14 @@ class Multibody(TwoLever):
         for psi, i in self.points:
             n_in = -np.array([math.cos(psi), math.sin(psi)])
             d, dd = surface(y[0], y[nq], psi, p)
-            N = contact(n_in @ shoes[i][0] - p["gap"] + d, n_in @ shoes[i][1] + dd,
-                        p["k"] / self.n_c, p["n"], p["d_max"] / self.n_c, p["p_max"])[0]
+            N = contact(
+                n_in @ shoes[i][0] - p["gap"] + d,
+                n_in @ shoes[i][1] + dd,
+                p["k"] / self.n_c,
+                p["n"],
+                p["d_max"] / self.n_c,
+                p["p_max"],
+            )[0]
             out.append((N, psi, i))
         return out
 
@@ -335,16 +378,18 @@ class Multibody(TwoLever):
             d, dd = surface(phi, w, psi, p)
             pen = n_in @ shoes[i][0] - p["gap"] + d
             rate = n_in @ shoes[i][1] + dd
-            N, el, Vc = contact(pen, rate, p["k"] / self.n_c, p["n"], p["d_max"] / self.n_c,
-                                p["p_max"])
+            N, el, Vc = contact(
+                pen, rate, p["k"] / self.n_c, p["n"], p["d_max"] / self.n_c, p["p_max"]
+            )
             Ff = friction(N, w, p, self.stick)
             V += Vc
             P += -(N - el) * rate + self.s_w * Ff * (tan @ shoes[i][1]) - Ff * p["R_d"] * w
         return T + V, P
 
 
-def audit_multibody(p, t_end: float = 0.1, inject=None, method: str = "LSODA",
-                    rtol: float = 1e-8) -> dict:
+def audit_multibody(
+    p, t_end: float = 0.1, inject=None, method: str = "LSODA", rtol: float = 1e-8
+) -> dict:
     """The audit of the multibody drum along its trajectory (as :func:`audit_two_lever`;
     the state ``q, u`` of :mod:`brakelab.numeric.drum_brake_mbs`, ``inject(t, y) -> dQ``
     over its ``q``)."""
@@ -354,8 +399,9 @@ def audit_multibody(p, t_end: float = 0.1, inject=None, method: str = "LSODA",
     from brakelab.numeric.brake_common import scipy_rhs_jac
 
     if p["release"] == "piston":
-        raise ParameterError("release", "piston", "", "armature or step (the audit has no "
-                             "piston law)")
+        raise ParameterError(
+            "release", "piston", "", "armature or step (the audit has no piston law)"
+        )
     var = M.variant(p)
     G = M._generated(var)
     nq = G["nq"]

@@ -168,7 +168,7 @@ def contact_for_braking_time(
     return float(brentq(g, 0.0, hi, xtol=1e-12))
 
 
-@results   # a root search over integrations (~1 s): kept on disk by its inputs' hash
+@results  # a root search over integrations (~1 s): kept on disk by its inputs' hash
 def effective_mass_for_contact(
     N_s: float, gap: float, r: float, t_c: float, eps: float = 0.0
 ) -> float:

@@ -128,9 +128,18 @@ def sliders(model: PanelModel) -> dict[str, Slider]:
             raise DataFileError(
                 f"{model.data} [panel] {name}: the start {start:g} {s['unit']} (case "
                 f"{table['case']}) is not on the slider's grid {s['min']:g} to {s['max']:g} "
-                f"step {s['step']:g}")
-        out[name] = Slider(name, s["label"], s["unit"], float(s["min"]), float(s["max"]),
-                           float(s["step"]), start, spec.unit)
+                f"step {s['step']:g}"
+            )
+        out[name] = Slider(
+            name,
+            s["label"],
+            s["unit"],
+            float(s["min"]),
+            float(s["max"]),
+            float(s["step"]),
+            start,
+            spec.unit,
+        )
     return out
 
 

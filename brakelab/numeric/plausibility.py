@@ -58,25 +58,60 @@ def drum_checks(p) -> dict[str, Check]:
 
     b = bounds()
     out = [
-        _check("lever_mass", p["m_L"], b["m_L_min"], b["m_L_max"], "kg",
-               "one lever's mass inside the drawing's and Table 1's bounds"),
+        _check(
+            "lever_mass",
+            p["m_L"],
+            b["m_L_min"],
+            b["m_L_max"],
+            "kg",
+            "one lever's mass inside the drawing's and Table 1's bounds",
+        ),
     ]
     if p["actuator"] == "magnet" and p["m_M"] > 0:
-        out.append(_check("magnet_height", p["h_M"], b["h_M_min"], b["h_M_max"], "m",
-                          "the magnet's centre of mass on lever 1 between the shoe pin and "
-                          "the lever top"))
+        out.append(
+            _check(
+                "magnet_height",
+                p["h_M"],
+                b["h_M_min"],
+                b["h_M_max"],
+                "m",
+                "the magnet's centre of mass on lever 1 between the shoe pin and the lever top",
+            )
+        )
     m_M = p["m_M"] if p["actuator"] == "magnet" else 0.0
     total = p["m_drum"] + m_M + 2 * (p["m_L"] + p["m_sh"])
-    out.append(_check("mass_budget", total, None, p["m_total"], "kg",
-                      "drum + magnet + two levers + two shoes within Table 1's total mass"))
-    out.append(_check("proportions", p["H"] - p["h_s"], 1e-12, p["L_L"] - p["h_s"], "m",
-                      "the spring rod above the shoe pin and on the lever (h_s < H <= L_L): "
-                      "H - h_s"))
+    out.append(
+        _check(
+            "mass_budget",
+            total,
+            None,
+            p["m_total"],
+            "kg",
+            "drum + magnet + two levers + two shoes within Table 1's total mass",
+        )
+    )
+    out.append(
+        _check(
+            "proportions",
+            p["H"] - p["h_s"],
+            1e-12,
+            p["L_L"] - p["h_s"],
+            "m",
+            "the spring rod above the shoe pin and on the lever (h_s < H <= L_L): H - h_s",
+        )
+    )
     st = D.static_state(p)
     pen = (float(st["N_static"].mean()) / p["k"]) ** (1 / p["n"])
-    out.append(_check("static_contact", pen, None, b["gap_min"], "m",
-                      "static penetration (N_static / k)**(1/n) no deeper than the smallest "
-                      "gap paper B sets"))
+    out.append(
+        _check(
+            "static_contact",
+            pen,
+            None,
+            b["gap_min"],
+            "m",
+            "static penetration (N_static / k)**(1/n) no deeper than the smallest gap paper B sets",
+        )
+    )
     return {c.name: c for c in out}
 
 

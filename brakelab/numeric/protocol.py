@@ -81,17 +81,37 @@ class SimResult:
 #: the SI unit (pint spelling, ``"1"`` a pure number) of every metric a model may declare;
 #: a metric that is a dict (``Kd`` per lever or pad) has one unit for all its entries
 METRIC_UNITS: dict[str, str] = {
-    "braking_time": "s", "t_stop": "s", "braking_distance": "m", "held": "1",
-    "period": "s", "force_amplitude": "N", "speed_amplitude": "m/s", "decay_time": "s",
-    "T_B_steady": "N*m", "Kd": "1", "Kd_max": "1", "Kd_torque": "1", "t_contact": "s",
-    "shaft_force_peak": "N", "energy_residual": "1",
+    "braking_time": "s",
+    "t_stop": "s",
+    "braking_distance": "m",
+    "held": "1",
+    "period": "s",
+    "force_amplitude": "N",
+    "speed_amplitude": "m/s",
+    "decay_time": "s",
+    "T_B_steady": "N*m",
+    "Kd": "1",
+    "Kd_max": "1",
+    "Kd_torque": "1",
+    "t_contact": "s",
+    "shaft_force_peak": "N",
+    "energy_residual": "1",
 }
 
 #: metrics that cannot be negative (times, distances, forces, torques, amplitudes) and
 #: those that must be positive (dynamic coefficients: a ratio of two friction forces)
-NON_NEGATIVE = ("braking_time", "t_stop", "braking_distance", "period", "force_amplitude",
-                "speed_amplitude", "decay_time", "T_B_steady", "shaft_force_peak",
-                "t_contact")
+NON_NEGATIVE = (
+    "braking_time",
+    "t_stop",
+    "braking_distance",
+    "period",
+    "force_amplitude",
+    "speed_amplitude",
+    "decay_time",
+    "T_B_steady",
+    "shaft_force_peak",
+    "t_contact",
+)
 POSITIVE = ("Kd", "Kd_max", "Kd_torque")
 #: the energy audit must close to this [-]: the default runs close to 1e-7 or better
 ENERGY_RESIDUAL_MAX = 1e-2
@@ -104,9 +124,12 @@ def check_metrics(model: str, metrics: dict) -> dict:
     within ``t_end``); a number must be finite, of its possible sign, and the energy
     residual within :data:`ENERGY_RESIDUAL_MAX`.
     """
+
     def bad(name, v, why):
-        raise ResultError(f"{model}: the result {name} = {v} is not physical ({why}); the "
-                          "inputs are outside what the model resolves")
+        raise ResultError(
+            f"{model}: the result {name} = {v} is not physical ({why}); the "
+            "inputs are outside what the model resolves"
+        )
 
     def one(name, v, key):
         if v is None:
@@ -115,9 +138,11 @@ def check_metrics(model: str, metrics: dict) -> dict:
         if not math.isfinite(x):
             bad(name, v, "not a finite number")
         if key in POSITIVE and x == 0:
-            raise ResultError(f"{model}: no friction contact during the run ({name} = 0): "
-                              "the rotor stopped, or --t-end ended, before the first "
-                              "contact; raise omega or --t-end")
+            raise ResultError(
+                f"{model}: no friction contact during the run ({name} = 0): "
+                "the rotor stopped, or --t-end ended, before the first "
+                "contact; raise omega or --t-end"
+            )
         if key in POSITIVE and not x > 0:
             bad(name, f"{x:.6g}", "a dynamic coefficient is a ratio of forces > 0")
         if key in NON_NEGATIVE and x < 0:
@@ -193,24 +218,27 @@ def conform(model) -> SimulationModel:
     where = "the model protocol (brakelab.numeric.protocol.SimulationModel)"
     unknown = [k for k in getattr(model, "metrics", ()) if k not in METRIC_UNITS]
     if unknown:
-        raise ProtocolError(f"model {who!r}: the metric(s) {', '.join(unknown)} have no unit "
-                            "in brakelab.numeric.protocol.METRIC_UNITS")
+        raise ProtocolError(
+            f"model {who!r}: the metric(s) {', '.join(unknown)} have no unit "
+            "in brakelab.numeric.protocol.METRIC_UNITS"
+        )
     for m, what in MEMBERS.items():
         try:
             v = getattr(model, m)
         except AttributeError:
-            raise ProtocolError(f"model {who!r} does not satisfy {where}: it has no member "
-                                f"{m!r} ({what})") from None
+            raise ProtocolError(
+                f"model {who!r} does not satisfy {where}: it has no member {m!r} ({what})"
+            ) from None
         if m == "static_state" and v is None:
             continue
         if m not in _DATA and not callable(v):
-            raise ProtocolError(f"model {who!r} does not satisfy {where}: member {m!r} is "
-                                f"not callable ({what})")
+            raise ProtocolError(
+                f"model {who!r} does not satisfy {where}: member {m!r} is not callable ({what})"
+            )
     if not isinstance(model.name, str) or not model.name:
         raise ProtocolError(f"model {who!r}: its name must be a non-empty string")
     if not model.specs or any(k != s.name for k, s in model.specs.items()):
-        raise ProtocolError(f"model {who!r}: specs must map each parameter's name to its "
-                            "ParamSpec")
+        raise ProtocolError(f"model {who!r}: specs must map each parameter's name to its ParamSpec")
     if not model.metrics:
         raise ProtocolError(f"model {who!r}: it declares no metric")
     return model
@@ -271,10 +299,8 @@ class Model:
     static_state: Callable[[Params], dict] | None = None
     prepare: Callable[[Params], Mapping] | None = None
     options: Mapping[str, Any] = field(default_factory=dict)
-    tight: Mapping[str, Any] = field(default_factory=lambda: {"rtol": 1e-7,
-                                                             "atol_scale": 0.1})
-    convergence_keys: tuple[str, ...] = ("braking_time", "T_B_steady", "Kd_max",
-                                         "Kd_torque")
+    tight: Mapping[str, Any] = field(default_factory=lambda: {"rtol": 1e-7, "atol_scale": 0.1})
+    convergence_keys: tuple[str, ...] = ("braking_time", "T_B_steady", "Kd_max", "Kd_torque")
     t_max: float = BRAKE_T_MAX
 
     def __post_init__(self):
@@ -304,8 +330,9 @@ class Model:
         """A run as the CLI shows it: its columns and the declared :attr:`metrics`."""
         if self.columns is None:
             return run
-        return SimResult(self.columns(run), {k: run.metrics[k] for k in self.metrics},
-                         dict(run.info))
+        return SimResult(
+            self.columns(run), {k: run.metrics[k] for k in self.metrics}, dict(run.info)
+        )
 
     def run(self, p: Params, t_end: float | None = None) -> SimResult:
         """The CLI's solve: :attr:`solver` with :attr:`options` on ``prepare(p)``."""
@@ -321,8 +348,11 @@ class Model:
         the relative change of each of :attr:`convergence_keys` and the largest."""
         a = self.solver(p, **options).metrics
         b = self.solver(p, **{**options, **self.tight}).metrics
-        rel = {k: abs(a[k] - b[k]) / abs(b[k]) for k in self.convergence_keys
-               if a[k] is not None and b[k]}
+        rel = {
+            k: abs(a[k] - b[k]) / abs(b[k])
+            for k in self.convergence_keys
+            if a[k] is not None and b[k]
+        }
         return dict(default=a, tight=b, rel_change=rel, max_rel_change=max(rel.values()))
 
     def checked_run(self, params: Params, t_end: float | None = None) -> SimResult:
@@ -360,9 +390,11 @@ def refuse_no_stop(model: str, res: SimResult, t_end: float | None, cap: float) 
     what = "car" if model.startswith("car") else "brake"
     t = res.columns.get("t")
     last = float(t[-1]) if t is not None and len(t) else cap
-    raise NoStopError(f"{model}: the {what} does not stop within {last:.4g} s (the span of "
-                      "a run without --t-end): there is no braking time; raise the braking "
-                      f"force or torque, or give --t-end (at most {cap:g} s) to see the run")
+    raise NoStopError(
+        f"{model}: the {what} does not stop within {last:.4g} s (the span of "
+        "a run without --t-end): there is no braking time; raise the braking "
+        f"force or torque, or give --t-end (at most {cap:g} s) to see the run"
+    )
 
 
 def mark_undefined(res: SimResult, params: Mapping, t_end: float | None) -> SimResult:
@@ -390,23 +422,30 @@ def mark_undefined(res: SimResult, params: Mapping, t_end: float | None) -> SimR
                 why[k] = f"the {what} had not stopped at --t-end = {t_end:g} s"
     if not any(k in m for k in ENGAGED + STEADY) or "rise_time" not in params:
         return res
-    normal = [np.asarray(v, dtype=float) for k, v in res.columns.items()
-              if k.startswith("N_") and np.ndim(v) == 1 and len(v) == t.size]
+    normal = [
+        np.asarray(v, dtype=float)
+        for k, v in res.columns.items()
+        if k.startswith("N_") and np.ndim(v) == 1 and len(v) == t.size
+    ]
     on = np.flatnonzero(np.any([n > 0 for n in normal], axis=0)) if normal else []
     if len(on) == 0:
-        return res                 # no contact: check_metrics has refused the run
+        return res  # no contact: check_metrics has refused the run
     rise = 0.0 if params.get("release") == "step" else float(params["rise_time"])
     t_full = float(t[on[0]]) + rise
     if t_last >= t_full:
         return res
     if stopped:
-        reason = (f"the brake stopped at {t_last:.4g} s, before the spring force was full "
-                  f"(first contact + rise_time = {t_full:.4g} s): no steady torque")
+        reason = (
+            f"the brake stopped at {t_last:.4g} s, before the spring force was full "
+            f"(first contact + rise_time = {t_full:.4g} s): no steady torque"
+        )
         keys = STEADY
     else:
-        reason = (f"the run ended at {t_last:.4g} s, before the spring force was full "
-                  f"(first contact + rise_time = {t_full:.4g} s); give --t-end > "
-                  f"{t_full:.4g} s")
+        reason = (
+            f"the run ended at {t_last:.4g} s, before the spring force was full "
+            f"(first contact + rise_time = {t_full:.4g} s); give --t-end > "
+            f"{t_full:.4g} s"
+        )
         keys = ENGAGED + STEADY
     for k in keys:
         if k in m:

@@ -13,7 +13,7 @@ import numpy as np
 from brakelab.codegen import generated, numeric_function
 
 
-@generated   # kept on disk as source: a warm process neither derives nor imports sympy
+@generated  # kept on disk as source: a warm process neither derives nor imports sympy
 def _generated():
     import sympy as sp
 

@@ -8,8 +8,24 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 
 
-def torque_and_kd(run, ref, gaps, kd_curves, gap, kd, *, label, ref_label, title,
-                  kd_title, kd_label, t_max, T_top, kd_top, same_note=""):
+def torque_and_kd(
+    run,
+    ref,
+    gaps,
+    kd_curves,
+    gap,
+    kd,
+    *,
+    label,
+    ref_label,
+    title,
+    kd_title,
+    kd_label,
+    t_max,
+    T_top,
+    kd_top,
+    same_note="",
+):
     """Left: braking torque [N m] against time for ``run`` and a dashed reference ``ref``
     (left out when ``ref`` is None, e.g. when the frame *is* the reference).
     Right: K_d against the gap [mm], one curve per entry of ``kd_curves``
@@ -21,8 +37,9 @@ def torque_and_kd(run, ref, gaps, kd_curves, gap, kd, *, label, ref_label, title
     a.plot(run.t, run.T_B, color="tab:red", lw=1.0, label=label)
     if ref is not None:
         a.plot(ref.t, ref.T_B, color="0.6", lw=0.8, ls="--", label=ref_label)
-    a.set(xlabel="t [s]", ylabel="braking torque $T_B$ [N·m]", ylim=(0, 1.05 * T_top),
-          xlim=(0, t_max))
+    a.set(
+        xlabel="t [s]", ylabel="braking torque $T_B$ [N·m]", ylim=(0, 1.05 * T_top), xlim=(0, t_max)
+    )
     a.set_title(title, fontsize=9)
     a.legend(fontsize=8, loc="lower right")
     curves = list(kd_curves.values())
@@ -35,7 +52,15 @@ def torque_and_kd(run, ref, gaps, kd_curves, gap, kd, *, label, ref_label, title
     b.legend(fontsize=8, loc="upper left")
     cols = [[c[i] for c in curves] for i in range(len(gaps))]
     if len(curves) > 1 and all(max(x) - min(x) <= 0.01 * max(x) for x in cols):
-        b.text(0.97, 0.05, f"the {len(curves)} curves lie on each other (within 1 %)"
-               + (f":\n{same_note}" if same_note else ""), transform=b.transAxes, ha="right",
-               va="bottom", fontsize=8, bbox=dict(fc="lightyellow", ec="0.6"))
+        b.text(
+            0.97,
+            0.05,
+            f"the {len(curves)} curves lie on each other (within 1 %)"
+            + (f":\n{same_note}" if same_note else ""),
+            transform=b.transAxes,
+            ha="right",
+            va="bottom",
+            fontsize=8,
+            bbox=dict(fc="lightyellow", ec="0.6"),
+        )
     return fig

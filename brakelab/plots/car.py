@@ -39,8 +39,7 @@ def link_forces(res, title="efforts in the elastic links", ax=None):
     ax.plot(c["t"], c["F_C12"], lw=1.0, label="F_C12")
     ax.plot(c["t"], c["F_C13"], lw=1.0, ls="--", label="F_C13")
     if res.metrics.get("decay_time"):
-        ax.axvline(res.metrics["decay_time"], color="0.5", lw=0.8, ls=":",
-                   label="decay time (5 %)")
+        ax.axvline(res.metrics["decay_time"], color="0.5", lw=0.8, ls=":", label="decay time (5 %)")
     ax.legend(fontsize=8)
     return fig
 
@@ -82,7 +81,7 @@ def compare(std, diff, t_max=None, axs=None):
     speed(diff, "differential: speed", axs[0, 1])
     link_forces(diff, "differential: link forces", axs[1, 1])
     for a in axs.flat:
-        a.label_outer()        # time axis labelled once per column
+        a.label_outer()  # time axis labelled once per column
     if t_max:
         for a in axs.flat:
             a.set_xlim(0, t_max)
@@ -106,8 +105,13 @@ def fig4b(res, paper_decay):
     """Fig. 4b: link forces of the differential brake; paper: loads die out by ``paper_decay``."""
     fig = link_forces(res, "Fig. 4b: differential brake, efforts in the elastic links")
     ax = fig.axes[0]
-    ax.axvline(paper_decay, color="k", lw=1.2, ls="--",
-               label=f"paper: dynamic loads gone after {paper_decay:g} s")
+    ax.axvline(
+        paper_decay,
+        color="k",
+        lw=1.2,
+        ls="--",
+        label=f"paper: dynamic loads gone after {paper_decay:g} s",
+    )
     ax.set_xlim(0, 4 * paper_decay)
     ax.legend(fontsize=8)
     return fig
@@ -128,8 +132,15 @@ def fig6a(res, paper_amp, t_max=1.5):
     sel = (c["t"] > 0.02) & (c["t"] < 0.5)
     tp = float(c["t"][sel][int(np.argmax(np.abs(c["v2"] - c["v1"])[sel]))])
     v1 = float(np.interp(tp, c["t"], c["v1"]))
-    ax.errorbar([tp], [v1], yerr=[[paper_amp], [paper_amp]], color="k", lw=1.6, capsize=5,
-                label=f"paper: amplitude {paper_amp:g} m/s")
+    ax.errorbar(
+        [tp],
+        [v1],
+        yerr=[[paper_amp], [paper_amp]],
+        color="k",
+        lw=1.6,
+        capsize=5,
+        label=f"paper: amplitude {paper_amp:g} m/s",
+    )
     ax.set_xlim(0, t_max)
     ax.legend(fontsize=8)
     return fig
@@ -144,12 +155,20 @@ def fig6b(res, paper_amp, paper_period, t_max=1.5):
     sel = c["t"] < t_max
     mean = float(np.mean(c["F_C12"][sel]))
     tp, _ = _first_peak(c["t"], c["F_C12"], 0.3)
-    ax.errorbar([tp], [mean], yerr=[[paper_amp], [paper_amp]], color="k", lw=1.6, capsize=5,
-                label=f"paper: amplitude {paper_amp:g} N")
+    ax.errorbar(
+        [tp],
+        [mean],
+        yerr=[[paper_amp], [paper_amp]],
+        color="k",
+        lw=1.6,
+        capsize=5,
+        label=f"paper: amplitude {paper_amp:g} N",
+    )
     top = float(np.max(c["F_C12"][sel]))
     y = 1.08 * top
-    ax.annotate("", (tp + paper_period, y), (tp, y),
-                arrowprops=dict(arrowstyle="<->", color="k", lw=1.2))
+    ax.annotate(
+        "", (tp + paper_period, y), (tp, y), arrowprops=dict(arrowstyle="<->", color="k", lw=1.2)
+    )
     ax.plot([], [], color="k", lw=1.2, label=f"paper: period {paper_period:g} s (arrow)")
     ax.set_xlim(0, t_max)
     ax.set_ylim(-0.08 * top, 1.2 * top)

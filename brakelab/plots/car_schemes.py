@@ -19,8 +19,18 @@ from brakelab.plots import drafting as d
 def _pump(ax, c, r, name, label):
     """ISO 1219 pump symbol: a circle with a filled triangle at the outlet (up)."""
     ax.add_patch(Circle(c, r, fc="white", ec=d.INK, lw=d.BODY, zorder=4))
-    ax.add_patch(Polygon([(c[0] - 0.45 * r, c[1] + 0.55 * r), (c[0] + 0.45 * r, c[1] + 0.55 * r),
-                          (c[0], c[1] + 0.98 * r)], closed=True, fc=d.INK, zorder=5))
+    ax.add_patch(
+        Polygon(
+            [
+                (c[0] - 0.45 * r, c[1] + 0.55 * r),
+                (c[0] + 0.45 * r, c[1] + 0.55 * r),
+                (c[0], c[1] + 0.98 * r),
+            ],
+            closed=True,
+            fc=d.INK,
+            zorder=5,
+        )
+    )
     d.note(ax, (c[0], c[1] - 0.15 * r), label, fs=d.FS - 1, zorder=6)
     return name
 
@@ -43,31 +53,44 @@ def hydro_kinematic(p):
     """Fig. 1: one wheel's brake drive. Rollers on the brake shoes drive two pumps through
     gears (ratio i); the pumps' pressure lines join (the hydraulic differential), so one
     pressure P, set by the pedal's throttle C_DR, loads both pumps."""
-    fig, ax = d.sheet(9.6, 5.8, "Paper A, Fig. 1 — hydro-kinematic scheme of the brake drive "
-                      "(one wheel)",
-                      "brakelab drawing after paper A sec. 2; the drum (R_T) and rollers (R_r) "
-                      "to one scale from data/gaz3110.toml; hydraulic symbols after ISO 1219")
+    fig, ax = d.sheet(
+        9.6,
+        5.8,
+        "Paper A, Fig. 1 — hydro-kinematic scheme of the brake drive (one wheel)",
+        "brakelab drawing after paper A sec. 2; the drum (R_T) and rollers (R_r) "
+        "to one scale from data/gaz3110.toml; hydraulic symbols after ISO 1219",
+    )
     R_T, R_r = 1e3 * p["R_T"], 1e3 * p["R_r"]
-    s = 0.36                                    # the drum at 0.36 of its size
+    s = 0.36  # the drum at 0.36 of its size
     cx, cy, Rd = 52.0, 95.0, s * R_T
     ax.add_patch(Circle((cx, cy), Rd, fc="none", ec=d.INK, lw=2.2))
     ax.add_patch(Circle((cx, cy), Rd - 3, fc="none", ec=d.INK, lw=d.THIN))
     d.cross(ax, (cx, cy))
     d.sym(ax, (cx, cy - Rd - 16), f"brake drum, $R_T$ = {R_T:g} mm", name="R_T")
     for a0 in (115.0, -65.0):
-        ax.add_patch(Arc((cx, cy), 2 * (Rd - 6), 2 * (Rd - 6), theta1=a0, theta2=a0 + 130,
-                         lw=5, color="0.55"))
+        ax.add_patch(
+            Arc(
+                (cx, cy), 2 * (Rd - 6), 2 * (Rd - 6), theta1=a0, theta2=a0 + 130, lw=5, color="0.55"
+            )
+        )
     d.note(ax, (cx - 4, cy + 12), "clamping pads\n(regular brake,\nminimum force)", fs=d.FS - 2)
     pumps = [(150.0, 135.0), (150.0, 55.0)]
     rollers = []
     for a, pc in zip((28.0, -28.0), pumps, strict=True):
-        rc = (cx + (Rd - 3 - s * R_r) * math.cos(math.radians(a)),
-              cy + (Rd - 3 - s * R_r) * math.sin(math.radians(a)))
+        rc = (
+            cx + (Rd - 3 - s * R_r) * math.cos(math.radians(a)),
+            cy + (Rd - 3 - s * R_r) * math.sin(math.radians(a)),
+        )
         ax.add_patch(Circle(rc, s * R_r, fc=d.FILL2, ec=d.INK, lw=d.BODY, zorder=4))
         rollers.append(rc)
         g = (112.0, pc[1])
-        _line(ax, [rc, (rc[0] + 0.6 * (g[0] - rc[0]), pc[1]), (g[0] - 5, pc[1])], lw=d.THIN,
-              ls="--", color="0.3")
+        _line(
+            ax,
+            [rc, (rc[0] + 0.6 * (g[0] - rc[0]), pc[1]), (g[0] - 5, pc[1])],
+            lw=d.THIN,
+            ls="--",
+            color="0.3",
+        )
         ax.add_patch(Circle(g, 5, fc="white", ec=d.INK, lw=d.THIN, zorder=4))
         ax.add_patch(Circle((g[0] + 11, g[1]), 6, fc="white", ec=d.INK, lw=d.THIN, zorder=4))
         _line(ax, [(g[0] + 17, g[1]), (pc[0] - 12, pc[1])], lw=d.BODY)
@@ -75,10 +98,8 @@ def hydro_kinematic(p):
     d.sym(ax, (118, pumps[0][1] + 12), "gears, $i$", name="i", fs=d.FS - 1)
     _pump(ax, pumps[0], 12, "omega_1", "")
     _pump(ax, pumps[1], 12, "omega_2", "")
-    d.sym(ax, (124, pumps[0][1] - 14), "pump 1: $q$, $\\omega_1$", name="omega_1",
-          fs=d.FS - 1)
-    d.sym(ax, (124, pumps[1][1] - 14), "pump 2: $q$, $\\omega_2$", name="omega_2",
-          fs=d.FS - 1)
+    d.sym(ax, (124, pumps[0][1] - 14), "pump 1: $q$, $\\omega_1$", name="omega_1", fs=d.FS - 1)
+    d.sym(ax, (124, pumps[1][1] - 14), "pump 2: $q$, $\\omega_2$", name="omega_2", fs=d.FS - 1)
     d.sym(ax, (pumps[1][0] - 30, pumps[1][1] - 20), "", name="q")
     # pressure lines in parallel: one pressure P for both pumps
     xP = 190.0
@@ -87,9 +108,16 @@ def hydro_kinematic(p):
         _node(ax, (xP, pc[1] + 20))
     _line(ax, [(xP, 60), (xP, pumps[0][1] + 20), (xP, 165)])
     d.sym(ax, (xP + 6, 124), "$P$", name="P", fs=d.FS + 3, ha="left")
-    d.sym(ax, (xP + 6, 108), "one pressure for both\npumps: lines in parallel\n"
-          "= hydraulic differential;\nliquid elasticity $\\beta V$", name="beta V",
-          fs=d.FS - 2, ha="left", va="top")
+    d.sym(
+        ax,
+        (xP + 6, 108),
+        "one pressure for both\npumps: lines in parallel\n"
+        "= hydraulic differential;\nliquid elasticity $\\beta V$",
+        name="beta V",
+        fs=d.FS - 2,
+        ha="left",
+        va="top",
+    )
     # accumulator (pre-pressure P_0)
     _line(ax, [(xP, 165), (xP - 14, 165)])
     ax.add_patch(Ellipse((xP - 22, 168), 15, 20, fc="white", ec=d.INK, lw=d.BODY, zorder=4))
@@ -156,10 +184,13 @@ def differential_gear(p):
     Each shoe carries n_p rollers pressed on the drum; the rollers' gear wheels are joined by
     a parasitic (idler) gear so both turn one way; the driving roller's shaft drives a pump."""
     R_T, R_r, n_p = 1e3 * p["R_T"], 1e3 * p["R_r"], int(p["n_p"])
-    fig, ax = d.sheet(7.4, 7.0, "Paper A, Fig. 2 — differential brake gear (front view, shield "
-                      "removed)",
-                      f"drawn to scale from data/gaz3110.toml: R_T = {R_T:g} mm, R_r = {R_r:g} mm, "
-                      f"n_p = {n_p} rollers per shoe")
+    fig, ax = d.sheet(
+        7.4,
+        7.0,
+        "Paper A, Fig. 2 — differential brake gear (front view, shield removed)",
+        f"drawn to scale from data/gaz3110.toml: R_T = {R_T:g} mm, R_r = {R_r:g} mm, "
+        f"n_p = {n_p} rollers per shoe",
+    )
     c = np.array([0.0, 0.0])
     ax.add_patch(Circle(c, R_T + 10, fc=d.FILL, ec=d.INK, lw=d.BODY))
     ax.add_patch(Circle(c, R_T, fc="white", ec=d.INK, lw=d.BODY))
@@ -169,8 +200,7 @@ def differential_gear(p):
     # shoes: lining band inside the drum, left and right, 120 deg each
     for a0 in (120.0, -60.0):
         ax.add_patch(Wedge(c, R_T - 1, a0, a0 + 120, width=7, fc="0.45", ec=d.INK, lw=d.THIN))
-        ax.add_patch(Wedge(c, R_T - 8, a0 + 3, a0 + 117, width=10, fc=d.FILL2, ec=d.INK,
-                           lw=d.BODY))
+        ax.add_patch(Wedge(c, R_T - 8, a0 + 3, a0 + 117, width=10, fc=d.FILL2, ec=d.INK, lw=d.BODY))
     # rollers in the shoes' holes: n_p per shoe, on the drum surface
     rr = R_T - R_r
     angles = {"left": (160.0, 200.0), "right": (20.0, -20.0)}
@@ -186,9 +216,9 @@ def differential_gear(p):
         m = 0.5 * (pts[0] + pts[1])
         gap = np.hypot(*(pts[1] - pts[0])) - 2 * 0.62 * R_r
         u = -m / np.hypot(*m)
-        ri = 0.5 * gap                      # idler meshing with both roller gears
+        ri = 0.5 * gap  # idler meshing with both roller gears
         half = 0.5 * np.hypot(*(pts[1] - pts[0]))
-        ic = m + u * math.sqrt(max((0.62 * R_r + ri) ** 2 - half ** 2, 0.0))
+        ic = m + u * math.sqrt(max((0.62 * R_r + ri) ** 2 - half**2, 0.0))
         ax.add_patch(Circle(ic, ri, fc="none", ec=d.INK, lw=d.THIN, ls="--", zorder=4))
         ax.add_patch(Circle(ic, 2.5, fc=d.INK, zorder=5))
         if side == "left":
@@ -196,13 +226,19 @@ def differential_gear(p):
             d.balloon(ax, "b", pts[1], (-R_T + 5, -R_T * 0.82))
             d.balloon(ax, "c", ic, (-28, 40))
             d.radius(ax, pts[1], R_r, 0, "", "R_r")
-            d.sym(ax, (pts[1][0] + R_r + 10, pts[1][1] - 0.6 * R_r), f"$R_r$ = {R_r:g} mm",
-                  name="R_r", fs=d.FS - 1, ha="left")
+            d.sym(
+                ax,
+                (pts[1][0] + R_r + 10, pts[1][1] - 0.6 * R_r),
+                f"$R_r$ = {R_r:g} mm",
+                name="R_r",
+                fs=d.FS - 1,
+                ha="left",
+            )
         else:
             d.balloon(ax, "d", pts[0], (R_T - 5, R_T * 0.82))
     # working cylinder at the top, springs top and bottom, anchor (basic racks) at the bottom
     d.block(ax, (-30, R_T - 42), 60, 14, fc="white")
-    for x in (-1, 1):       # the pistons push the shoes' upper ends apart
+    for x in (-1, 1):  # the pistons push the shoes' upper ends apart
         ax.plot([30 * x, 52 * x], [R_T - 35, R_T - 35], color=d.INK, lw=2.0)
     d.note(ax, (0, R_T - 35), "working cylinder", fs=d.FS - 3)
     d.spring(ax, (-40, R_T - 55), (40, R_T - 55), n=8, w=4)
@@ -214,10 +250,12 @@ def differential_gear(p):
     ax.plot([-40, 40], [-8, -8], color="0.4", lw=3, solid_capstyle="butt")
     d.note(ax, (0, -16), "spacer strap / tightening levers", fs=d.FS - 2)
     d.sym(ax, (-48, 22), "gear ratio $i$\n(roller : pump)", name="i", fs=d.FS - 1)
-    legend = ("a  driving roller: its shaft drives the pump ($q$) through a clutch\n"
-              "b  driven roller\n"
-              "c  parasitic (idler) gear: both rollers turn one way\n"
-              f"d  the other shoe's rollers ($n_p$ = {n_p} per shoe)")
+    legend = (
+        "a  driving roller: its shaft drives the pump ($q$) through a clutch\n"
+        "b  driven roller\n"
+        "c  parasitic (idler) gear: both rollers turn one way\n"
+        f"d  the other shoe's rollers ($n_p$ = {n_p} per shoe)"
+    )
     t = ax.text(-R_T - 12, -R_T - 40, legend, fontsize=d.FS - 1, va="top", ha="left")
     t.set_gid("sym:n_p")
     d.sym(ax, (R_T + 8, -R_T - 4), "", name="q")
@@ -230,14 +268,18 @@ def calculation_scheme(p):
     """Fig. 3: the three masses of Eq. (4), the two elastic links C_T and the forces.
     Block sides grow with the cube root of the masses of the parameter set."""
     m1, m2, m3 = p["m1"], p["m2"], p["m3"]
-    fig, ax = d.sheet(9.0, 4.2, "Paper A, Fig. 3 — calculation scheme of Eq. (4)",
-                      f"block sizes proportional to the cube root of m_1 = {m1:g} kg, "
-                      f"m_2 = m_3 = {m2:.4g} kg, C_T = {p['C_T']:.5g} N/m (data/gaz3110.toml)")
+    fig, ax = d.sheet(
+        9.0,
+        4.2,
+        "Paper A, Fig. 3 — calculation scheme of Eq. (4)",
+        f"block sizes proportional to the cube root of m_1 = {m1:g} kg, "
+        f"m_2 = m_3 = {m2:.4g} kg, C_T = {p['C_T']:.5g} N/m (data/gaz3110.toml)",
+    )
     base = 40.0 / m2 ** (1 / 3)
     s1, s2, s3 = (base * m ** (1 / 3) for m in (m1, m2, m3))
     y0, x1 = 0.0, 40.0
-    xs = x1 + s1 + 90                       # both pump masses to the right of the car
-    y2 = y0 + 0.5 * s1                      # pump 1 on an upper track, pump 2 on the road
+    xs = x1 + s1 + 90  # both pump masses to the right of the car
+    y2 = y0 + 0.5 * s1  # pump 1 on an upper track, pump 2 on the road
     d.ground(ax, -10, x1 + s1 + 20, y0)
     d.ground(ax, xs - 20, xs + s2 + 90, y0)
     d.ground(ax, xs - 20, xs + s2 + 90, y2)
@@ -263,17 +305,36 @@ def calculation_scheme(p):
         d.force(ax, (x + 0.15 * s, top), (x + 0.15 * s + 30, top), color=d.MOVE, lw=1.0)
         d.sym(ax, (x + 0.15 * s + 36, top), f"${nm}$", name=nm, color=d.MOVE, ha="left")
     # forces of Eq. (4): resistances against the motion (+X to the right)
-    d.force(ax, (x1, y0 + 3 + 0.5 * s1), (x1 - 36, y0 + 3 + 0.5 * s1), "$F_B$", name="F_B",
-            offset=(-16, 8))
+    d.force(
+        ax,
+        (x1, y0 + 3 + 0.5 * s1),
+        (x1 - 36, y0 + 3 + 0.5 * s1),
+        "$F_B$",
+        name="F_B",
+        offset=(-16, 8),
+    )
     d.note(ax, (x1 - 22, y0 + 3 + 0.5 * s1 - 10), "air", fs=d.FS - 2)
     for x, s, k, yy in ((xa, sa, 2, ya), (xb, sb, 3, yb)):
         yT, yC = yy + 3 + 0.7 * s, yy + 3 + 0.3 * s
-        d.force(ax, (x + s + 34, yT), (x + s, yT), "$F_T$", name=f"F_T#{k}", offset=(6, 0),
-                ha="left")
-        d.force(ax, (x + s + 34, yC), (x + s, yC), "$F_{CT}$", name=f"F_CT#{k}", offset=(6, 0),
-                ha="left")
-    d.note(ax, (xa + sa + 60, ya + 3 + sa + 10), "pump 1 with its rollers,\nreduced to the wheel "
-           "(Eq. 3)", fs=d.FS - 2, ha="left")
+        d.force(
+            ax, (x + s + 34, yT), (x + s, yT), "$F_T$", name=f"F_T#{k}", offset=(6, 0), ha="left"
+        )
+        d.force(
+            ax,
+            (x + s + 34, yC),
+            (x + s, yC),
+            "$F_{CT}$",
+            name=f"F_CT#{k}",
+            offset=(6, 0),
+            ha="left",
+        )
+    d.note(
+        ax,
+        (xa + sa + 60, ya + 3 + sa + 10),
+        "pump 1 with its rollers,\nreduced to the wheel (Eq. 3)",
+        fs=d.FS - 2,
+        ha="left",
+    )
     d.note(ax, (xb + sb + 60, yb + 3 + sb + 10), "pump 2", fs=d.FS - 2, ha="left")
     d.force(ax, (x1, -20), (x1 + 40, -20), color=d.MOVE, lw=1.0)
     d.note(ax, (x1 + 46, -20), "travel (+X); resistances act against it", ha="left", fs=d.FS - 1)

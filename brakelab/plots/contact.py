@@ -21,12 +21,18 @@ def step_figure(rise_time: float):
     fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.3), layout="constrained")
     a.plot(t, s, lw=1.6, label="STEP (cubic, Eq. 18): ADAMS's")
     a.plot(t, s5, lw=1.0, ls="--", label="STEP5 (quintic)")
-    a.set(xlabel="time t [s]", ylabel="STEP(t, 0, 0, $t_r$, 1) [–]",
-          title=f"A smooth switch from 0 to 1 over $t_r$ = {rise_time:g} s")
+    a.set(
+        xlabel="time t [s]",
+        ylabel="STEP(t, 0, 0, $t_r$, 1) [–]",
+        title=f"A smooth switch from 0 to 1 over $t_r$ = {rise_time:g} s",
+    )
     a.legend(fontsize=8, loc="lower right")
     b.plot(t, np.gradient(s, t), lw=1.6, label="STEP's slope")
-    b.set(xlabel="time t [s]", ylabel="d STEP / dt [1/s]",
-          title="Its slope is continuous: no jerk at either end")
+    b.set(
+        xlabel="time t [s]",
+        ylabel="d STEP / dt [1/s]",
+        title="Its slope is continuous: no jerk at either end",
+    )
     b.legend(fontsize=8, loc="lower center")
     for ax in (a, b):
         ax.grid(alpha=0.3)
@@ -45,19 +51,34 @@ def impact_figure(k: float, n: float, d_max: float, p_max: float, rate: float = 
         f = [SF.contact_force(x, r, k, n, d_max, p_max) for x in p]
         a.plot(1e3 * p, f, ls=ls, lw=1.4, label=f"dp/dt = {r:+g} m/s")
     f0 = [SF.contact_force(x, rate, k, n, d_max, 1e-3 * p_max) for x in p]
-    a.plot(1e3 * p, f0, color="tab:red", lw=0.9, alpha=0.7,
-           label=f"full damping from the touch,\ndp/dt = {rate:+g} m/s")
+    a.plot(
+        1e3 * p,
+        f0,
+        color="tab:red",
+        lw=0.9,
+        alpha=0.7,
+        label=f"full damping from the touch,\ndp/dt = {rate:+g} m/s",
+    )
     a.axvline(1e3 * p_max, color="0.5", lw=0.8)
-    a.set(xlabel="penetration p [mm]", ylabel="normal force $F_n$ [N]", xlim=(0, None),
-          ylim=(0, None), title="Eq. (17): $F_n = k p^n$ + c(p) dp/dt")
+    a.set(
+        xlabel="penetration p [mm]",
+        ylabel="normal force $F_n$ [N]",
+        xlim=(0, None),
+        ylim=(0, None),
+        title="Eq. (17): $F_n = k p^n$ + c(p) dp/dt",
+    )
     a.legend(fontsize=8, loc="upper left")
     c = [SF.step(x, 0.0, 0.0, p_max, d_max) for x in p]
     b.plot(1e3 * p, c, lw=1.6, label="c(p) = STEP(p, 0, 0, $p_{max}$, $d_{max}$)")
     b.axhline(d_max, color="0.5", lw=0.8, ls="--", label=f"$d_{{max}}$ = {d_max:g} N·s/m")
     b.axvline(1e3 * p_max, color="0.5", lw=0.8)
-    b.set(xlabel="penetration p [mm]", ylabel="damping coefficient c [N·s/m]",
-          xlim=(0, None), ylim=(0, 1.15 * d_max),
-          title="The damping ramps in over $p_{max}$ (grey line)")
+    b.set(
+        xlabel="penetration p [mm]",
+        ylabel="damping coefficient c [N·s/m]",
+        xlim=(0, None),
+        ylim=(0, 1.15 * d_max),
+        title="The damping ramps in over $p_{max}$ (grey line)",
+    )
     b.legend(fontsize=8, loc="lower right")
     for ax in (a, b):
         ax.grid(alpha=0.3)

@@ -19,14 +19,14 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import Arc, Circle, FancyArrowPatch, Polygon, Rectangle
 
-INK = "k"          # outlines
-THIN = 0.7         # hidden/centre/dimension lines
-BODY = 1.4         # visible outlines
-FILL = "0.90"      # bodies
-FILL2 = "0.78"     # a second body touching the first
+INK = "k"  # outlines
+THIN = 0.7  # hidden/centre/dimension lines
+BODY = 1.4  # visible outlines
+FILL = "0.90"  # bodies
+FILL2 = "0.78"  # a second body touching the first
 FORCE = "#b2182b"  # forces and moments
-MOVE = "#2166ac"   # coordinates, motions
-FS = 9             # label size
+MOVE = "#2166ac"  # coordinates, motions
+FS = 9  # label size
 
 
 def sheet(w_in, h_in, title, note=""):
@@ -68,8 +68,13 @@ def balloon(ax, n, target, at, r=9.0):
 
 def centreline(ax, p0, p1, **kw):
     """A long-dash-dot centre line."""
-    ax.plot(*zip(p0, p1, strict=True), color=kw.pop("color", "0.35"), lw=kw.pop("lw", THIN),
-            ls=(0, (12, 3, 2, 3)), **kw)
+    ax.plot(
+        *zip(p0, p1, strict=True),
+        color=kw.pop("color", "0.35"),
+        lw=kw.pop("lw", THIN),
+        ls=(0, (12, 3, 2, 3)),
+        **kw,
+    )
 
 
 def cross(ax, c, size=8.0):
@@ -90,9 +95,14 @@ def ground(ax, x0, x1, y, below=True, n=None):
 def pivot(ax, c, r=4.0, grounded=True):
     """A revolute joint (open circle); with ``grounded`` a small fixed support under it."""
     if grounded:
-        tri = Polygon([(c[0], c[1]), (c[0] - 2.2 * r, c[1] - 3 * r),
-                       (c[0] + 2.2 * r, c[1] - 3 * r)], closed=True, fc="white", ec=INK, lw=THIN,
-                      zorder=3)
+        tri = Polygon(
+            [(c[0], c[1]), (c[0] - 2.2 * r, c[1] - 3 * r), (c[0] + 2.2 * r, c[1] - 3 * r)],
+            closed=True,
+            fc="white",
+            ec=INK,
+            lw=THIN,
+            zorder=3,
+        )
         ax.add_patch(tri)
         ground(ax, c[0] - 3 * r, c[0] + 3 * r, c[1] - 3 * r, n=4)
     ax.add_patch(Circle(c, r, fc="white", ec=INK, lw=THIN, zorder=5))
@@ -116,8 +126,19 @@ def spring(ax, p0, p1, n=6, w=6.0, lw=THIN * 1.4, color=INK, gid=None):
 
 def force(ax, tail, head, text=None, name=None, color=FORCE, lw=1.6, offset=(0, 0), **kw):
     """A force arrow from ``tail`` to ``head`` with its symbol near the tail."""
-    ax.add_patch(FancyArrowPatch(tail, head, arrowstyle="-|>", mutation_scale=12, color=color,
-                                 lw=lw, zorder=9, shrinkA=0, shrinkB=0))
+    ax.add_patch(
+        FancyArrowPatch(
+            tail,
+            head,
+            arrowstyle="-|>",
+            mutation_scale=12,
+            color=color,
+            lw=lw,
+            zorder=9,
+            shrinkA=0,
+            shrinkB=0,
+        )
+    )
     if text:
         xy = (tail[0] + offset[0], tail[1] + offset[1])
         return sym(ax, xy, text, name=name, color=color, **kw)
@@ -126,14 +147,26 @@ def force(ax, tail, head, text=None, name=None, color=FORCE, lw=1.6, offset=(0, 
 
 def moment(ax, c, r, a0, a1, text=None, name=None, color=FORCE, text_at=None, **kw):
     """A curved arrow about ``c`` from angle ``a0`` to ``a1`` [deg] (a torque or a rotation)."""
-    ax.add_patch(Arc(c, 2 * r, 2 * r, theta1=min(a0, a1), theta2=max(a0, a1), color=color,
-                     lw=1.4, zorder=9))
+    ax.add_patch(
+        Arc(c, 2 * r, 2 * r, theta1=min(a0, a1), theta2=max(a0, a1), color=color, lw=1.4, zorder=9)
+    )
     a = math.radians(a1)
     da = math.radians(4.0) * (1 if a1 > a0 else -1)
     p = np.array([c[0] + r * math.cos(a), c[1] + r * math.sin(a)])
     q = np.array([c[0] + r * math.cos(a - da), c[1] + r * math.sin(a - da)])
-    ax.add_patch(FancyArrowPatch(q, p, arrowstyle="-|>", mutation_scale=12, color=color, lw=1.4,
-                                 zorder=9, shrinkA=0, shrinkB=0))
+    ax.add_patch(
+        FancyArrowPatch(
+            q,
+            p,
+            arrowstyle="-|>",
+            mutation_scale=12,
+            color=color,
+            lw=1.4,
+            zorder=9,
+            shrinkA=0,
+            shrinkB=0,
+        )
+    )
     if text:
         am = math.radians(0.5 * (a0 + a1))
         xy = text_at or (c[0] + 1.25 * r * math.cos(am), c[1] + 1.25 * r * math.sin(am))
@@ -152,20 +185,41 @@ def dimension(ax, p0, p1, text, name, offset=0.0, text_side=1.0, fs=FS - 1, ext=
     a, b = p0 + offset * n, p1 + offset * n
     if ext and offset:
         for p, q in ((p0, a), (p1, b)):
-            ax.plot(*zip(p + 0.1 * (q - p), q + 2.5 * np.sign(offset) * n, strict=True),
-                    color="0.3", lw=THIN * 0.8)
+            ax.plot(
+                *zip(p + 0.1 * (q - p), q + 2.5 * np.sign(offset) * n, strict=True),
+                color="0.3",
+                lw=THIN * 0.8,
+            )
     (line,) = ax.plot(*zip(a, b, strict=True), color="0.25", lw=THIN)
     line.set_gid("dim:" + name)
     for s, e in ((a, b), (b, a)):
-        ax.add_patch(FancyArrowPatch(e + 0.001 * (s - e), s, arrowstyle="-|>", mutation_scale=8,
-                                     color="0.25", lw=THIN, shrinkA=0, shrinkB=0))
+        ax.add_patch(
+            FancyArrowPatch(
+                e + 0.001 * (s - e),
+                s,
+                arrowstyle="-|>",
+                mutation_scale=8,
+                color="0.25",
+                lw=THIN,
+                shrinkA=0,
+                shrinkB=0,
+            )
+        )
     mid = 0.5 * (a + b) + text_side * 5.0 * n
     ang = math.degrees(math.atan2(d[1], d[0]))
     if ang > 90 or ang < -90:
         ang += 180
-    t = ax.text(*mid, text, ha="center", va="center", rotation=ang, fontsize=fs,
-                rotation_mode="anchor", color="0.1",
-                bbox=dict(fc="white", ec="none", pad=0.6))
+    t = ax.text(
+        *mid,
+        text,
+        ha="center",
+        va="center",
+        rotation=ang,
+        fontsize=fs,
+        rotation_mode="anchor",
+        color="0.1",
+        bbox=dict(fc="white", ec="none", pad=0.6),
+    )
     t.set_gid("dimtext:" + name)
     return line
 
@@ -176,13 +230,32 @@ def radius(ax, c, r, angle_deg, text, name, fs=FS - 1, text_frac=0.55):
     e = np.array([c[0] + r * math.cos(a), c[1] + r * math.sin(a)])
     (line,) = ax.plot([c[0], e[0]], [c[1], e[1]], color="0.25", lw=THIN, zorder=7)
     line.set_gid("dim:" + name)
-    ax.add_patch(FancyArrowPatch(np.asarray(c, float) + 0.9 * (e - c), e, arrowstyle="-|>",
-                                 mutation_scale=8, color="0.25", lw=THIN, shrinkA=0, shrinkB=0,
-                                 zorder=7))
+    ax.add_patch(
+        FancyArrowPatch(
+            np.asarray(c, float) + 0.9 * (e - c),
+            e,
+            arrowstyle="-|>",
+            mutation_scale=8,
+            color="0.25",
+            lw=THIN,
+            shrinkA=0,
+            shrinkB=0,
+            zorder=7,
+        )
+    )
     m = np.asarray(c, float) + text_frac * (e - c)
     rot = angle_deg if -90 <= angle_deg <= 90 else angle_deg - 180
-    t = ax.text(*m, text, ha="center", va="bottom", rotation=rot, rotation_mode="anchor",
-                fontsize=fs, color="0.1", bbox=dict(fc="white", ec="none", pad=0.4))
+    t = ax.text(
+        *m,
+        text,
+        ha="center",
+        va="bottom",
+        rotation=rot,
+        rotation_mode="anchor",
+        fontsize=fs,
+        color="0.1",
+        bbox=dict(fc="white", ec="none", pad=0.4),
+    )
     t.set_gid("dimtext:" + name)
     return line
 

@@ -39,8 +39,10 @@ def fig8_paper(run) -> tuple[float, float] | None:
     from brakelab.targets import paper_value
 
     ref, p = case("table4"), run.params
-    if any(k not in p or not np.isclose(float(p[k]), float(ref[k]), rtol=1e-9, atol=1e-12)
-           for k in FIG8_INPUTS):
+    if any(
+        k not in p or not np.isclose(float(p[k]), float(ref[k]), rtol=1e-9, atol=1e-12)
+        for k in FIG8_INPUTS
+    ):
         return None
     return paper_value("B.fig8.Kd_magnet_lever"), paper_value("B.fig8.Kd_other_lever")
 
@@ -52,17 +54,23 @@ def friction_forces(run, title="Friction forces and braking torque (Fig. 8)", t_
     too: each lever's peak friction force the paper implies, K_d times the static
     friction force mu N_static of that lever (dashed, in the lever's colour)."""
     fig, ax = plt.subplots(figsize=(7, 3.6), layout="constrained")
-    l1, = ax.plot(run.t, run.F_f[0], lw=1.0,
-                  label="1: friction force, lever with the magnet [N]")
+    (l1,) = ax.plot(run.t, run.F_f[0], lw=1.0, label="1: friction force, lever with the magnet [N]")
     ax.plot(run.t, run.T_B, lw=1.0, label="2: braking torque [N·m]")
-    l3, = ax.plot(run.t, run.F_f[1], lw=1.0, label="3: friction force, other lever [N]")
+    (l3,) = ax.plot(run.t, run.F_f[1], lw=1.0, label="3: friction force, other lever [N]")
     paper = fig8_paper(run)
     if paper is not None:
         F_static = np.asarray(run.static["F_static"], dtype=float)
-        for kd, F, line, which in ((paper[0], F_static[0], l1, "1"),
-                                   (paper[1], F_static[1], l3, "3")):
-            ax.axhline(kd * F, color=line.get_color(), lw=1.0, ls="--",
-                       label=f"paper, {which}: peak $K_d$ = {kd:g} × static friction force")
+        for kd, F, line, which in (
+            (paper[0], F_static[0], l1, "1"),
+            (paper[1], F_static[1], l3, "3"),
+        ):
+            ax.axhline(
+                kd * F,
+                color=line.get_color(),
+                lw=1.0,
+                ls="--",
+                label=f"paper, {which}: peak $K_d$ = {kd:g} × static friction force",
+            )
     if t_max:
         ax.set_xlim(0, t_max)
     _ax(ax, title, "force [N], torque [N·m]")
@@ -79,8 +87,13 @@ def panel_figure(run, title="TKT-300: friction forces and braking torque"):
     fig, (a, b) = plt.subplots(2, 1, figsize=(7.4, 4.3), layout="constrained")
     a.plot(run.t, run.F_f[0], lw=1.0, color="tab:blue", label="shoe 1 (lever with\nthe magnet)")
     a.plot(run.t, run.F_f[1], lw=1.0, color="tab:orange", label="shoe 2 (other lever)")
-    a.axhline(run.static["F_static"][0], color="0.4", ls=":", lw=1.0,
-              label="static friction force\n(K_d = peak / this)")
+    a.axhline(
+        run.static["F_static"][0],
+        color="0.4",
+        ls=":",
+        lw=1.0,
+        label="static friction force\n(K_d = peak / this)",
+    )
     a.set_ylabel("friction force F [N]")
     a.set_title(title, fontsize=10)
     b.plot(run.t, run.T_B, lw=1.0, color="tab:green", label="braking torque")
@@ -173,14 +186,27 @@ PAPER = dict(color="k", mfc="white", ms=9, mew=1.4, ls="none", zorder=9)
 def fig7(run, paper_tb, paper_T):
     """Fig. 7: braking torque of the Table 4 run; paper: t_B [s] and T_B [N m] of Table 4."""
     m = run.metrics
-    fig = braking_torque([run], ["brakelab: TKT-300, $J_1$, $\\mu$ = 0.42, gap 0.75 mm"],
-                         "Fig. 7: braking torque, TKT-300")
+    fig = braking_torque(
+        [run],
+        ["brakelab: TKT-300, $J_1$, $\\mu$ = 0.42, gap 0.75 mm"],
+        "Fig. 7: braking torque, TKT-300",
+    )
     ax = fig.axes[0]
     t_end = m["t_contact"] + paper_tb
-    ax.plot([0.5 * (m["t_contact"] + t_end)], [paper_T], "s", **PAPER,
-            label=f"paper: $T_B$ = {paper_T:g} N·m (Table 4)")
-    ax.plot([t_end], [0.0], "v", **PAPER, label=f"paper: stop at $t_B$ = {paper_tb:g} s after "
-            "the first contact")
+    ax.plot(
+        [0.5 * (m["t_contact"] + t_end)],
+        [paper_T],
+        "s",
+        **PAPER,
+        label=f"paper: $T_B$ = {paper_T:g} N·m (Table 4)",
+    )
+    ax.plot(
+        [t_end],
+        [0.0],
+        "v",
+        **PAPER,
+        label=f"paper: stop at $t_B$ = {paper_tb:g} s after the first contact",
+    )
     ax.set_ylabel("$T_B$ [N·m]")
     ax.legend(fontsize=8, loc="lower center")
     return fig
@@ -190,8 +216,13 @@ def fig9(gaps_mm, kd, paper_gap, paper_kd, paper_gaps=None):
     """Fig. 9: K_d against the gap; paper: K_d = 2 at 1.2-1.3 mm (ringed), its gaps ticked."""
     fig = kd_vs_gap(gaps_mm, kd, title="Fig. 9: $K_d$ against the gap, load descent")
     ax = fig.axes[0]
-    ax.plot([paper_gap], [paper_kd], "s", **PAPER,
-            label=f"paper: $K_d$ = {paper_kd:g} at 1.2–1.3 mm (text)")
+    ax.plot(
+        [paper_gap],
+        [paper_kd],
+        "s",
+        **PAPER,
+        label=f"paper: $K_d$ = {paper_kd:g} at 1.2–1.3 mm (text)",
+    )
     ax.errorbar([paper_gap], [paper_kd], xerr=[[0.05], [0.05]], color="k", lw=1.2, capsize=4)
     for g in paper_gaps or []:
         ax.axvline(g, color="0.7", lw=0.7, ls=":")
@@ -220,23 +251,35 @@ def torque_pair(r0, r1, labels, paper_kd, title, paper_label, t_max=0.25):
     return fig
 
 
-CASE_STYLE = {1: dict(color="tab:red", ls="-"), 2: dict(color="tab:blue", ls="-"),
-              3: dict(color="tab:red", ls="--"), 4: dict(color="tab:blue", ls="--")}
+CASE_STYLE = {
+    1: dict(color="tab:red", ls="-"),
+    2: dict(color="tab:blue", ls="-"),
+    3: dict(color="tab:red", ls="--"),
+    4: dict(color="tab:blue", ls="--"),
+}
 
 
 def fig12(runs, paper_kd, t_max=0.5):
     """Fig. 12: braking torque of cases 1-4 (``runs`` and ``paper_kd`` keyed 1..4); drum
     brake red, disc blue, J_1/J_2 solid, J_1u/J_2u dashed; paper: each K_d as a peak
     marker (K_d x the case's static torque)."""
-    names = {1: "1 – TKT-300, $J_1$, $\\mu$ 0.42", 2: "2 – SIME 45K, $J_2$, $\\mu$ 0.42",
-             3: "3 – TKT-300, $J_{1u}$, $\\mu$ 0.33", 4: "4 – SIME 45K, $J_{2u}$, $\\mu$ 0.33"}
+    names = {
+        1: "1 – TKT-300, $J_1$, $\\mu$ 0.42",
+        2: "2 – SIME 45K, $J_2$, $\\mu$ 0.42",
+        3: "3 – TKT-300, $J_{1u}$, $\\mu$ 0.33",
+        4: "4 – SIME 45K, $J_{2u}$, $\\mu$ 0.33",
+    }
     fig, ax = plt.subplots(figsize=(7.5, 4.0), layout="constrained")
     for k, r in runs.items():
         ax.plot(r.t, r.T_B, lw=1.1, label=names[k], **CASE_STYLE[k])
         i = int(np.argmax(r.T_B))
-        ax.plot([r.t[i]], [paper_kd[k] * r.static["T_static"]], "D",
-                **{**PAPER, "mec": CASE_STYLE[k]["color"]},
-                label=f"paper, case {k}: $K_d$ = {paper_kd[k]:g}")
+        ax.plot(
+            [r.t[i]],
+            [paper_kd[k] * r.static["T_static"]],
+            "D",
+            **{**PAPER, "mec": CASE_STYLE[k]["color"]},
+            label=f"paper, case {k}: $K_d$ = {paper_kd[k]:g}",
+        )
     ax.set_xlim(0, t_max)
     _ax(ax, "Fig. 12: braking torque, drum (red) and disc (blue) brake", "$T_B$ [N·m]")
     ax.legend(fontsize=7, ncol=2, loc="lower right")
@@ -247,16 +290,19 @@ def fig15(a, b, paper_increase):
     """Fig. 15: friction force on one shoe, magnet (``a``) vs thruster (``b``); paper: the
     TKTG-300M's braking time +``paper_increase`` % over brakelab's TKT-300, marked on the
     time axis."""
-    fig = shoe_force([a, b], ["1 – TKT-300 (magnet, 0.1 s)",
-                              "2 – TKTG-300M (thruster, 0.37 s)"],
-                     "Fig. 15: friction force on a single shoe")
+    fig = shoe_force(
+        [a, b],
+        ["1 – TKT-300 (magnet, 0.1 s)", "2 – TKTG-300M (thruster, 0.37 s)"],
+        "Fig. 15: friction force on a single shoe",
+    )
     ax = fig.axes[0]
     ta = a.metrics["braking_time"]
     for r, ls in ((a, "-"), (b, "--")):
         ax.axvline(r.metrics["t_stop"], color="0.5", lw=0.8, ls=ls)
     t_paper = b.metrics["t_contact"] + (1 + paper_increase / 100) * ta
-    ax.plot([t_paper], [0.0], "v", **PAPER,
-            label=f"paper: stop of 2 with $t_B$ +{paper_increase:g} %")
+    ax.plot(
+        [t_paper], [0.0], "v", **PAPER, label=f"paper: stop of 2 with $t_B$ +{paper_increase:g} %"
+    )
     ax.set_ylabel("friction force $F$ [N]")
     ax.legend(fontsize=8, loc="upper right")
     return fig
@@ -264,13 +310,23 @@ def fig15(a, b, paper_increase):
 
 def fig10(r0, re, paper_kd):
     """Fig. 10: friction moment without (``r0``) and with radial run-out 0.25 mm (``re``)."""
-    return torque_pair(r0, re, ["1 – no radial run-out", "2 – radial run-out 0.25 mm"],
-                       paper_kd, "Fig. 10: friction moment, TKT-300, radial run-out",
-                       f"paper, 2: $K_d$ = {paper_kd:g}")
+    return torque_pair(
+        r0,
+        re,
+        ["1 – no radial run-out", "2 – radial run-out 0.25 mm"],
+        paper_kd,
+        "Fig. 10: friction moment, TKT-300, radial run-out",
+        f"paper, 2: $K_d$ = {paper_kd:g}",
+    )
 
 
 def fig11(r0, ro, paper_kd):
     """Fig. 11: friction moment of a round (``r0``) and an oval drum, 0.25 mm (``ro``)."""
-    return torque_pair(r0, ro, ["1 – round drum", "2 – ovality 0.25 mm"], paper_kd,
-                       "Fig. 11: friction moment, TKT-300, oval drum",
-                       f"paper, 2: $K_d$ = {paper_kd:g}")
+    return torque_pair(
+        r0,
+        ro,
+        ["1 – round drum", "2 – ovality 0.25 mm"],
+        paper_kd,
+        "Fig. 11: friction moment, TKT-300, oval drum",
+        f"paper, 2: $K_d$ = {paper_kd:g}",
+    )

@@ -53,18 +53,21 @@ def png_bytes(rgb, level: int = PNG_LEVEL) -> bytes:
     import numpy as np
 
     h, w, _ = rgb.shape
-    raw = np.empty((h, 1 + 3 * w), np.uint8)   # each row: filter byte 0, then RGB
+    raw = np.empty((h, 1 + 3 * w), np.uint8)  # each row: filter byte 0, then RGB
     raw[:, 0] = 0
-    raw[:, 1:].reshape(h, w, 3)[...] = rgb      # one pass, whatever rgb's strides
+    raw[:, 1:].reshape(h, w, 3)[...] = rgb  # one pass, whatever rgb's strides
 
     def chunk(kind: bytes, body: bytes) -> bytes:
-        return (struct.pack(">I", len(body)) + kind + body
-                + struct.pack(">I", zlib.crc32(kind + body)))
+        return (
+            struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+        )
 
-    return (b"\x89PNG\r\n\x1a\n"
-            + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
-            + chunk(b"IDAT", zlib.compress(raw.data, level))
-            + chunk(b"IEND", b""))
+    return (
+        b"\x89PNG\r\n\x1a\n"
+        + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
+        + chunk(b"IDAT", zlib.compress(raw.data, level))
+        + chunk(b"IEND", b"")
+    )
 
 
 class KeptFigure:
@@ -88,8 +91,8 @@ class KeptFigure:
     def __init__(self, make: Callable, redraw: Callable, dpi: int = 90):
         self.make, self.redraw, self.dpi = make, redraw, dpi
         self.fig = None
-        self._png: bytes | None = None          # the last frame's PNG, once encoded
-        self._tiles: dict = {}                   # box -> its pixels as last encoded
+        self._png: bytes | None = None  # the last frame's PNG, once encoded
+        self._tiles: dict = {}  # box -> its pixels as last encoded
         self.timings: dict[str, float] = {}
         self.mode: str | None = None
         self._bg = None
@@ -115,11 +118,11 @@ class KeptFigure:
             from matplotlib.backends.backend_agg import FigureCanvasAgg
 
             self.fig = self.make(*data)
-            plt.close(self.fig)                # not managed by pyplot
-            FigureCanvasAgg(self.fig)          # its own canvas, kept across frames
+            plt.close(self.fig)  # not managed by pyplot
+            FigureCanvasAgg(self.fig)  # its own canvas, kept across frames
             self.fig.set_dpi(self.dpi)
             self.fig.canvas.draw()
-            self.fig.set_layout_engine(None)   # keep the layout of the first draw
+            self.fig.set_layout_engine(None)  # keep the layout of the first draw
             self._bg = None
         else:
             self.redraw(self.fig, *data)
@@ -128,8 +131,11 @@ class KeptFigure:
         if self._bg is None or state[0] != self._bg_state[0]:
             self._full_draw()
         else:
-            dirty = [i for i, (a, b) in enumerate(zip(state[1], self._bg_state[1],
-                                                      strict=True)) if a != b]
+            dirty = [
+                i
+                for i, (a, b) in enumerate(zip(state[1], self._bg_state[1], strict=True))
+                if a != b
+            ]
             if not dirty:
                 self._compose()
                 self.mode = "blit"
@@ -152,11 +158,24 @@ class KeptFigure:
             leg = ax.get_legend()
             return tuple(out + ([t.get_text() for t in leg.get_texts()] if leg else []))
 
-        whole = (len(fig.axes), tuple(fig.bbox.bounds),
-                 tuple((id(t), t.get_text()) for t in fig.texts), tuple(map(id, fig.legends)))
-        axes = [(ax.get_xlim(), ax.get_ylim(), ax.get_xscale(), ax.get_yscale(),
-                 tuple(ax.get_position().bounds), tuple(map(id, ax.get_children())),
-                 texts(ax)) for ax in fig.axes]
+        whole = (
+            len(fig.axes),
+            tuple(fig.bbox.bounds),
+            tuple((id(t), t.get_text()) for t in fig.texts),
+            tuple(map(id, fig.legends)),
+        )
+        axes = [
+            (
+                ax.get_xlim(),
+                ax.get_ylim(),
+                ax.get_xscale(),
+                ax.get_yscale(),
+                tuple(ax.get_position().bounds),
+                tuple(map(id, ax.get_children())),
+                texts(ax),
+            )
+            for ax in fig.axes
+        ]
         return whole, axes
 
     def _dynamic(self, ax) -> list:
@@ -195,8 +214,11 @@ class KeptFigure:
     def _hidden(self):
         """Hide every axes' dynamic artists and legend; return them (to show again)."""
         arts = [a for ax in self.fig.axes for a in self._dynamic(ax) if a.get_visible()]
-        arts += [ax.get_legend() for ax in self.fig.axes
-                 if ax.get_legend() is not None and ax.get_legend().get_visible()]
+        arts += [
+            ax.get_legend()
+            for ax in self.fig.axes
+            if ax.get_legend() is not None and ax.get_legend().get_visible()
+        ]
         for a in arts:
             a.set_visible(False)
         return arts
@@ -219,8 +241,11 @@ class KeptFigure:
     def _figure_artists(self) -> list:
         """The figure's own artists (suptitle, texts, figure legends), in z-order."""
         fig = self.fig
-        arts = [a for a in fig.get_children()
-                if a is not fig.patch and a not in fig.axes and a.get_visible()]
+        arts = [
+            a
+            for a in fig.get_children()
+            if a is not fig.patch and a not in fig.axes and a.get_visible()
+        ]
         return sorted(arts, key=lambda a: a.get_zorder())
 
     def _render(self, axes, full: bool) -> None:
@@ -321,12 +346,27 @@ class KeptFigure:
         axs = grid_axes(self.fig, rows, cols)
         h, w = self._buffer().shape[:2]
         pos = np.array([[ax.get_position().extents for ax in row] for row in axs])
-        xs = [0] + [round(w * (pos[:, j, 2].max() + pos[:, j + 1, 0].min()) / 2)
-                    for j in range(cols - 1)] + [w]
-        ys = [h] + [round(h * (pos[i, :, 1].min() + pos[i + 1, :, 3].max()) / 2)
-                    for i in range(rows - 1)] + [0]
-        return [(slice(h - ys[i], h - ys[i + 1]), slice(xs[j], xs[j + 1]))
-                for i in range(rows) for j in range(cols)]
+        xs = (
+            [0]
+            + [
+                round(w * (pos[:, j, 2].max() + pos[:, j + 1, 0].min()) / 2)
+                for j in range(cols - 1)
+            ]
+            + [w]
+        )
+        ys = (
+            [h]
+            + [
+                round(h * (pos[i, :, 1].min() + pos[i + 1, :, 3].max()) / 2)
+                for i in range(rows - 1)
+            ]
+            + [0]
+        )
+        return [
+            (slice(h - ys[i], h - ys[i + 1]), slice(xs[j], xs[j + 1]))
+            for i in range(rows)
+            for j in range(cols)
+        ]
 
     def encode_tiles(self, boxes):
         """Yield ``(k, png)`` for each tile ``k`` (:meth:`tile_boxes`) of the last drawn
@@ -337,7 +377,7 @@ class KeptFigure:
 
         self.timings["encode"] = 0.0
         buf = self._buffer()
-        whole = buf.view(np.uint32)[..., 0]      # one word a pixel: a quick comparison
+        whole = buf.view(np.uint32)[..., 0]  # one word a pixel: a quick comparison
         for k, box in enumerate(boxes):
             t0 = time.perf_counter()
             key = (box[0].start, box[0].stop, box[1].start, box[1].stop)
@@ -364,10 +404,11 @@ def _freeze_layout(ax) -> None:
         lab = axis.label
         if lab.get_text() and getattr(axis, "_autolabelpos", False):
             x, y = ax.transAxes.inverted().transform(
-                lab.get_transform().transform(lab.get_position()))
+                lab.get_transform().transform(lab.get_position())
+            )
             axis.set_label_coords(x, y)
     if getattr(ax, "_autotitlepos", None):
-        ax._autotitlepos = False       # the titles stay where the last draw put them
+        ax._autotitlepos = False  # the titles stay where the last draw put them
 
 
 #: the axes limits stay while the new data span at least this fraction of them (and lie
@@ -388,8 +429,7 @@ def set_curves(ax, x, ys, keep: float = KEEP_LIMITS) -> None:
     ax.relim()
     ax.autoscale_view()
     new = (ax.get_xlim(), ax.get_ylim())
-    for (lo, hi), (nlo, nhi), setter in zip(old, new, (ax.set_xlim, ax.set_ylim),
-                                            strict=True):
+    for (lo, hi), (nlo, nhi), setter in zip(old, new, (ax.set_xlim, ax.set_ylim), strict=True):
         setter(*hold_limits((lo, hi), (nlo, nhi), keep))
 
 
@@ -411,7 +451,7 @@ def hold_limits(old, new, keep: float = KEEP_LIMITS):
     (4, 6)
     """
     (lo, hi), (nlo, nhi) = old, new
-    tol = 0.02 * (hi - lo)     # autoscaling's margins move a little with the data
+    tol = 0.02 * (hi - lo)  # autoscaling's margins move a little with the data
     lo_ok, hi_ok = nlo >= lo - tol, nhi <= hi + tol
     if lo_ok and hi_ok and (nhi - nlo) >= keep * (hi - lo):
         return lo, hi

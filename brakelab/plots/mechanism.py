@@ -72,9 +72,7 @@ def draw(run, i=-1, ax=None, exaggerate=40.0):
         ang = np.linspace(-half, half, 30) + (math.pi if s < 0 else 0.0)
         du = shifts[k]
         rr = R + lam
-        ax.plot(
-            rr * np.cos(ang) + du, rr * np.sin(ang), color="C1", lw=6
-        )
+        ax.plot(rr * np.cos(ang) + du, rr * np.sin(ang), color="C1", lw=6)
         if k == 0 and p["actuator"] == "magnet" and p["m_M"] > 0:
             ax.add_patch(
                 plt.Rectangle(
@@ -126,7 +124,7 @@ def html_player(run, frames=40, t_max=None, exaggerate=40.0, interval_ms=120, dp
     from brakelab.plots.render import savefig_bytes
 
     uris = []
-    for i in idx:   # a new figure a frame: each frame's picture depends on its sample alone
+    for i in idx:  # a new figure a frame: each frame's picture depends on its sample alone
         fig, ax = plt.subplots(figsize=(4.6, 5.4), layout="constrained")  # (kept on disk)
         draw(run, int(i), ax=ax, exaggerate=exaggerate)
         png = savefig_bytes(fig, "png", dpi=dpi, metadata={"Software": None})

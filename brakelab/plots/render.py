@@ -62,8 +62,7 @@ class _Fingerprint(pickle.Pickler):
         from matplotlib.figure import Figure
         from matplotlib.transforms import TransformNode
 
-        for cls, drop in ((TransformNode, _IGNORED["TransformNode"]),
-                          (Figure, _IGNORED["Figure"])):
+        for cls, drop in ((TransformNode, _IGNORED["TransformNode"]), (Figure, _IGNORED["Figure"])):
             if isinstance(obj, cls) and type(obj).__reduce_ex__ is object.__reduce_ex__:
                 state = {k: v for k, v in obj.__getstate__().items() if k not in drop}
                 return copyreg.__newobj__, (type(obj),), state
@@ -83,11 +82,19 @@ def figure_key(fig, specs) -> str | None:
     except Exception:  # noqa: BLE001 - an unpicklable artist: no key, render it
         return None
     h.update(buf.getvalue())
-    h.update(repr([(fmt, sorted((k, repr(v)) for k, v in kw.items()))
-                   for fmt, kw in specs]).encode())
+    h.update(
+        repr([(fmt, sorted((k, repr(v)) for k, v in kw.items())) for fmt, kw in specs]).encode()
+    )
     h.update(matplotlib.__version__.encode())
-    h.update(repr(sorted((k, repr(v)) for k, v in matplotlib.rcParams.items()
-                         if not k.startswith("backend") and k != "interactive")).encode())
+    h.update(
+        repr(
+            sorted(
+                (k, repr(v))
+                for k, v in matplotlib.rcParams.items()
+                if not k.startswith("backend") and k != "interactive"
+            )
+        ).encode()
+    )
     h.update(_plots_hash().encode())
     return h.hexdigest()[:32]
 

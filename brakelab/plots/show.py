@@ -7,7 +7,7 @@ The notebooks tag each such cell ``figure:ID`` (tests/test_figures.py counts the
 
 from __future__ import annotations
 
-DPI = 90   # the stored notebooks carry every picture: enough to read, small on disk
+DPI = 90  # the stored notebooks carry every picture: enough to read, small on disk
 
 
 def figure(tid: str, fig, caption: str) -> None:

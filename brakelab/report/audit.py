@@ -33,28 +33,41 @@ from brakelab.report.verdict import YES_NO, choice_name, matrix, reading_label, 
 #: Figs. 13, 14 and the run-out text
 CHAPTER_CLAIMS = {
     "B_closed_form": lambda tid: (
-        tid.startswith("B.eq") and tid != "B.eq17"
+        tid.startswith("B.eq")
+        and tid != "B.eq17"
         or tid in ("B.fig2", "B.table1", "B.table2")
         or tid.startswith(("B.text.t_Bu", "B.text.J2"))
-        or tid.startswith(("B.table3.", "B.table4.", "B.table5.")) and "model3d" not in tid),
+        or tid.startswith(("B.table3.", "B.table4.", "B.table5."))
+        and "model3d" not in tid
+    ),
     "B_multibody_drum": lambda tid: (
         tid in ("B.eq17", "B.eq18", "B.fig1", "B.fig7", "B.fig10", "B.fig11", "B.fig15")
-        or tid.startswith(("B.table3.", "B.table4.")) and "model3d" in tid
+        or tid.startswith(("B.table3.", "B.table4."))
+        and "model3d" in tid
         or tid.startswith(("B.fig8", "B.fig9", "B.fig10.", "B.fig11.", "B.fig15."))
-        or tid in ("B.fig12", "B.fig12.Kd_case1", "B.fig12.Kd_case3")),
+        or tid in ("B.fig12", "B.fig12.Kd_case1", "B.fig12.Kd_case3")
+    ),
     "B_multibody_disc": lambda tid: (
-        tid.startswith("B.table5.") and "model3d" in tid
+        tid.startswith("B.table5.")
+        and "model3d" in tid
         or tid in ("B.fig12.Kd_case2", "B.fig12.Kd_case4", "B.text.disc_runout_insensitive")
-        or tid.startswith(("B.fig13", "B.fig14"))),
+        or tid.startswith(("B.fig13", "B.fig14"))
+    ),
 }
 
 #: the sections, in the order a reader meets them: status -> heading
-SECTIONS = (("pass", "What holds up"),
-            ("erratum", "Where the paper contradicts itself (errata)"),
-            ("fail", "What the model does not reach, and why"))
+SECTIONS = (
+    ("pass", "What holds up"),
+    ("erratum", "Where the paper contradicts itself (errata)"),
+    ("fail", "What the model does not reach, and why"),
+)
 
-_SCORED = {"overshoot": "its overshoot K_d − 1", "value": "its value",
-           "increase": "the increase", "residual": "the residual"}
+_SCORED = {
+    "overshoot": "its overshoot K_d − 1",
+    "value": "its value",
+    "increase": "the increase",
+    "residual": "the residual",
+}
 
 
 def chapter_ids(chapter: str) -> list[str]:
@@ -85,8 +98,10 @@ def _numbers(r: dict) -> str:
     line = f"Paper {_num(r['paper'])}{unit}, brakelab {_num(r['reproduced'])}{unit}"
     if r["score"] != "value":
         sc = r["scored"]
-        line += (f"; scored on {_SCORED[r['score']]}: {_num(sc['paper'], 3)} against "
-                 f"{_num(sc['brakelab'], 3)}")
+        line += (
+            f"; scored on {_SCORED[r['score']]}: {_num(sc['paper'], 3)} against "
+            f"{_num(sc['brakelab'], 3)}"
+        )
     if r["rel_error"] is not None:
         line += f", {100 * r['rel_error']:+.1f} %"
         if r["tolerance"]:
@@ -96,8 +111,9 @@ def _numbers(r: dict) -> str:
 
 def _entry(r: dict) -> list[str]:
     diag = f", diagnosis *{r['diagnosis']}*" if r.get("diagnosis") else ""
-    head = (f"- **{md_text(r['id'])}** — {md_text(r['quantity'])} "
-            f"({r['basis'] or 'no basis'}{diag}).")
+    head = (
+        f"- **{md_text(r['id'])}** — {md_text(r['quantity'])} ({r['basis'] or 'no basis'}{diag})."
+    )
     nums = _numbers(r)
     out = [head + (f" {nums}" if nums else "") + f" {md_text(r['note'])}"]
     for q in r["quotes"]:
@@ -108,10 +124,13 @@ def _entry(r: dict) -> list[str]:
 def holds_up(chapter: str, rows: list[dict] | None = None) -> str:
     """The closing section's body (Markdown) for ``chapter``: its claims by status."""
     rows = rows_for(chapter) if rows is None else rows
-    lines = [f"{len(rows)} claims of paper B are this chapter's; what the report says of "
-             "each (the same text as the reproduction report's, drawn from it at this run). "
-             "A dynamic coefficient is scored on its overshoot K_d − 1: a model without "
-             "the impact (K_d = 1) cannot pass by being close to 1.", ""]
+    lines = [
+        f"{len(rows)} claims of paper B are this chapter's; what the report says of "
+        "each (the same text as the reproduction report's, drawn from it at this run). "
+        "A dynamic coefficient is scored on its overshoot K_d − 1: a model without "
+        "the impact (K_d = 1) cannot pass by being close to 1.",
+        "",
+    ]
     for status, title in SECTIONS:
         group = [r for r in rows if r["status"] == status]
         if not group:
@@ -158,27 +177,41 @@ def readings(chapter: str, rows: list[dict] | None = None) -> str:
         "**primary reading**, the one the claim's status above is judged on. It is not the "
         "one closest to the paper: the report's rule, written in the data before any "
         "comparison and the same for every claim, makes primary "
-        + md_text(judge.reading_criterion()) + ".", ""]
+        + md_text(judge.reading_criterion())
+        + ".",
+        "",
+    ]
     if not m:
         return "\n".join(lines + ["No claim of this chapter has more than one reading.", ""])
     unit = {r["id"]: r["unit"] for r in rows}
     score = {r["id"]: r.get("score") for r in rows}
     keys = list(dict.fromkeys(k for x in m for k in x["choices"]))
     ids = list(dict.fromkeys(x["id"] for x in m))
-    lines += [f"{len(m)} readings of {len(ids)} claims, claim by claim, the primary one in "
-              "bold (the error is on the quantity the claim is scored on: for a dynamic "
-              "coefficient its overshoot K_d − 1, given in brackets after K_d).", ""]
+    lines += [
+        f"{len(m)} readings of {len(ids)} claims, claim by claim, the primary one in "
+        "bold (the error is on the quantity the claim is scored on: for a dynamic "
+        "coefficient its overshoot K_d − 1, given in brackets after K_d).",
+        "",
+    ]
     for tid in ids:
         mine = [x for x in m if x["id"] == tid]
         u = f" {md_text(unit[tid])}" if unit.get(tid) else ""
-        lines += [f"**{md_text(tid)}**, paper {_kd(mine[0]['paper'], u, score.get(tid))}:", "",
-                  "| reading | brakelab | error | within tolerance | plausible set |",
-                  "|---|---:|---:|---|---|"]
+        lines += [
+            f"**{md_text(tid)}**, paper {_kd(mine[0]['paper'], u, score.get(tid))}:",
+            "",
+            "| reading | brakelab | error | within tolerance | plausible set |",
+            "|---|---:|---:|---|---|",
+        ]
         for x in mine:
             err = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"
             reading = reading_label(x["choices"], md_text, keys)
-            cells = [reading, _kd(x["value"], u, score.get(tid)), err,
-                     YES_NO[x["within_tolerance"]], YES_NO[x["plausible"]]]
+            cells = [
+                reading,
+                _kd(x["value"], u, score.get(tid)),
+                err,
+                YES_NO[x["within_tolerance"]],
+                YES_NO[x["plausible"]],
+            ]
             if x["primary"]:
                 cells = [f"**{c}**" if c else c for c in cells]
                 cells[0] = "primary — " + cells[0]

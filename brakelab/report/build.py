@@ -39,13 +39,17 @@ def _readings(t: Target, r: Result) -> list[dict]:
     out = []
     for rd in r.readings:
         v = _jsonable(rd["value"])
-        x = dict(name=rd["name"], value=v, rel_error=rd.get("rel_error", _rel(t, v)),
-                 primary=bool(rd.get("primary", False)))
+        x = dict(
+            name=rd["name"],
+            value=v,
+            rel_error=rd.get("rel_error", _rel(t, v)),
+            primary=bool(rd.get("primary", False)),
+        )
         if "choices" in rd:
             x["choices"] = dict(rd["choices"])
         if "plausible" in rd:
             x["plausible"] = bool(rd["plausible"])
-        if "passes" in rd:   # a claim that states its own criterion: it, under the reading
+        if "passes" in rd:  # a claim that states its own criterion: it, under the reading
             x["passes"] = bool(rd["passes"])
         out.append(x)
     return out
@@ -53,21 +57,51 @@ def _readings(t: Target, r: Result) -> list[dict]:
 
 def _row(t: Target, r: Result | None) -> dict:
     """One claim row of ``report.json`` (every key always present)."""
-    row = dict(id=t.id, quantity=t.quantity, unit=t.unit, paper=t.paper, reproduced=None,
-               rel_error=None, tolerance=t.tolerance, status="todo",
-               note="not implemented yet", source=t.source, basis=None, figures=[],
-               score=t.score if t.kind == "number" else None, scored=None, diagnosis=None,
-               quotes=[], readings=[], criterion="", detail="", latex="", extra={},
-               null=None, same_evidence=t.same_evidence, rule=None)
+    row = dict(
+        id=t.id,
+        quantity=t.quantity,
+        unit=t.unit,
+        paper=t.paper,
+        reproduced=None,
+        rel_error=None,
+        tolerance=t.tolerance,
+        status="todo",
+        note="not implemented yet",
+        source=t.source,
+        basis=None,
+        figures=[],
+        score=t.score if t.kind == "number" else None,
+        scored=None,
+        diagnosis=None,
+        quotes=[],
+        readings=[],
+        criterion="",
+        detail="",
+        latex="",
+        extra={},
+        null=None,
+        same_evidence=t.same_evidence,
+        rule=None,
+    )
     if r is None:
         return row
     status, rel = _decide(t, r)
     rep = _jsonable(r.reproduced)
-    row.update(reproduced=rep, rel_error=rel, status=status, note=r.note, basis=r.basis,
-               figures=list(r.figures), diagnosis=r.diagnosis if status == "fail" else None,
-               quotes=list(r.quotes), readings=_readings(t, r), criterion=r.criterion,
-               detail=r.detail, latex=r.latex,
-               extra={k: _jsonable(v) for k, v in r.extra.items()})
+    row.update(
+        reproduced=rep,
+        rel_error=rel,
+        status=status,
+        note=r.note,
+        basis=r.basis,
+        figures=list(r.figures),
+        diagnosis=r.diagnosis if status == "fail" else None,
+        quotes=list(r.quotes),
+        readings=_readings(t, r),
+        criterion=r.criterion,
+        detail=r.detail,
+        latex=r.latex,
+        extra={k: _jsonable(v) for k, v in r.extra.items()},
+    )
     if t.kind == "number" and isinstance(rep, int | float):
         row["scored"] = {"paper": scored(t.score, t.paper), "brakelab": scored(t.score, rep)}
     null = judge.null_row(t, r.null)
@@ -75,8 +109,9 @@ def _row(t: Target, r: Result | None) -> dict:
     return judge.check(t, row, r.status)
 
 
-def run_claims(out: Path, only: str | None = None, log=None, ids=None,
-               progress=None, jobs: int = 1) -> list[dict]:
+def run_claims(
+    out: Path, only: str | None = None, log=None, ids=None, progress=None, jobs: int = 1
+) -> list[dict]:
     """Run the claim functions (IDs starting with ``only``, or in ``ids``); return rows.
 
     ``progress``, if given, is called once per claim function as
@@ -114,8 +149,11 @@ def _report_style():
     stable SVG ids: the report's figures are the same files from the CLI and a chapter."""
     import matplotlib
 
-    rc = {k: v for k, v in matplotlib.rcParamsOrig.items()
-          if not k.startswith("backend") and k != "interactive"}
+    rc = {
+        k: v
+        for k, v in matplotlib.rcParamsOrig.items()
+        if not k.startswith("backend") and k != "interactive"
+    }
     rc["svg.hashsalt"] = "brakelab"
     return matplotlib.rc_context(rc=rc)
 
@@ -135,14 +173,19 @@ def _prewarm(ctx, reg, tg, only, ids, jobs, progress):
                 if kept_at is not None and not kept_at.is_file():
                     readers.add(func.__module__)
     names = prewarm.missing(readers) if readers else []
-    return prewarm.start(names, readers, jobs, show=getattr(progress, "show", None)
-                         if progress is not None else False)
+    return prewarm.start(
+        names,
+        readers,
+        jobs,
+        show=getattr(progress, "show", None) if progress is not None else False,
+    )
 
 
 def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done, batch=None):
     """Run (or load, :mod:`brakelab.report.claim_cache`) each wanted claim function
     once, filling ``results``; with a started ``batch`` of heavy results, the claims
     that read none of them first, then (after waiting for it) those that do."""
+
     def wanted(tid):
         return wanted_id(tid, only, ids)
 
@@ -162,11 +205,11 @@ def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done, batch=
             continue
         func = reg[tid][1]
         if batch is not None and reads(group):
-            batch.wait()          # once: the heavy results are in the results cache now
+            batch.wait()  # once: the heavy results are in the results cache now
             batch = None
         kept_at = claim_cache.entry_path(func, ctx.formats)
         kept = claim_cache.load(kept_at, func)
-        if kept is not None:       # the same code, data and libraries: the same result
+        if kept is not None:  # the same code, data and libraries: the same result
             res, files = kept
             for rel, data in files.items():
                 (out / rel).parent.mkdir(parents=True, exist_ok=True)
@@ -178,8 +221,9 @@ def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done, batch=
                 res = func(ctx)
                 if not isinstance(res, dict):
                     res = {group[0]: res}
-                claim_cache.store(kept_at, func, res,
-                                  {rel: (out / rel).read_bytes() for rel in ctx.written})
+                claim_cache.store(
+                    kept_at, func, res, {rel: (out / rel).read_bytes() for rel in ctx.written}
+                )
             except Exception as e:  # a broken claim is a failed claim, with its reason
                 tb = traceback.format_exc(limit=3).strip().splitlines()[-1]
                 res = {i: Result(None, "fail", f"claim function raised: {tb}") for i in group}
@@ -367,8 +411,9 @@ def judge_rules() -> list[str]:
         "**Same evidence counted once**: a claim whose evidence repeats another's names it "
         "(`same_evidence`) and is counted with it in the headline and the verdicts.",
         "**Overrides**: a claim's own status differs from its tolerance's verdict only by a "
-        "rule named in its target: " + "; ".join(
-            f"`{k}`: {md_text(v)}" for k, v in r["overrides"].items()) + ".",
+        "rule named in its target: "
+        + "; ".join(f"`{k}`: {md_text(v)}" for k, v in r["overrides"].items())
+        + ".",
         "**Verdicts**: " + md_text(r["verdict"]["rule"]) + ".",
     ]
     return out
@@ -376,32 +421,43 @@ def judge_rules() -> list[str]:
 
 def _summary_table(s: dict) -> list[str]:
     cols = [c for c in STATUSES if c != "todo" or s["todo"]]
-    lines = ["| basis | " + " | ".join(cols) + " | all |",
-             "|---|" + "---:|" * (len(cols) + 1)]
+    lines = ["| basis | " + " | ".join(cols) + " | all |", "|---|" + "---:|" * (len(cols) + 1)]
     for b, c in s["by_basis"].items():
         lines.append(f"| {b} | " + " | ".join(str(c[k]) for k in cols) + f" | {c['total']} |")
-    lines.append("| **all** | " + " | ".join(f"**{s[k]}**" for k in cols)
-                 + f" | **{s['total']}** |")
+    lines.append(
+        "| **all** | " + " | ".join(f"**{s[k]}**" for k in cols) + f" | **{s['total']}** |"
+    )
     return lines
 
 
 def _detail(row) -> list[str]:
     tid = row["id"]
-    out = [f"### {tid}", "",
-           f"{_status_cell(row)} · {row['basis'] or 'no basis'} · "
-           f"{md_text(row['quantity'], cell=False)} · source: {md_text(row['source'], cell=False)}",
-           ""]
+    out = [
+        f"### {tid}",
+        "",
+        f"{_status_cell(row)} · {row['basis'] or 'no basis'} · "
+        f"{md_text(row['quantity'], cell=False)} · source: {md_text(row['source'], cell=False)}",
+        "",
+    ]
     if row["scored"] is not None:
         sc = row["scored"]
-        rel = ("" if row["rel_error"] is None
-               else f", relative error {100 * row['rel_error']:+.2f} %")
-        what = {"overshoot": "overshoot K_d − 1", "value": "value", "increase": "increase",
-                "residual": "residual"}[row["score"]]
+        rel = (
+            "" if row["rel_error"] is None else f", relative error {100 * row['rel_error']:+.2f} %"
+        )
+        what = {
+            "overshoot": "overshoot K_d − 1",
+            "value": "value",
+            "increase": "increase",
+            "residual": "residual",
+        }[row["score"]]
         unit = f" {md_text(units(row['unit']), cell=False)}" if row["unit"] else ""
-        out += [f"Paper {_fmt(row['paper'], 6)}{unit}, brakelab {_fmt(row['reproduced'], 6)}"
-                f"{unit}; scored on the {what}: {_fmt(sc['paper'], 4)} against "
-                f"{_fmt(sc['brakelab'], 4)}{rel} (tolerance "
-                f"{_fmt(100 * (row['tolerance'] or 0), 3)} %).", ""]
+        out += [
+            f"Paper {_fmt(row['paper'], 6)}{unit}, brakelab {_fmt(row['reproduced'], 6)}"
+            f"{unit}; scored on the {what}: {_fmt(sc['paper'], 4)} against "
+            f"{_fmt(sc['brakelab'], 4)}{rel} (tolerance "
+            f"{_fmt(100 * (row['tolerance'] or 0), 3)} %).",
+            "",
+        ]
     elif row["reproduced"] is not None and not row["latex"]:
         out += [f"brakelab: {md_text(_fmt(row['reproduced'], 6), cell=False)}", ""]
     out += [md_text(row["note"], cell=False), ""]
@@ -413,27 +469,36 @@ def _detail(row) -> list[str]:
             out += [f"> {md_text(q, cell=False)}", ""]
     if row["readings"]:
         keys = list(row["readings"][0].get("choices", {}))
-        out += [f"Readings (primary by the stated criterion: {md_text(row['criterion'])}):", "",
-                "| reading | " + "".join(f"{md_text(k)} | " for k in keys)
-                + "brakelab | error |", "|---|" + "---|" * len(keys) + "---:|---:|"]
+        out += [
+            f"Readings (primary by the stated criterion: {md_text(row['criterion'])}):",
+            "",
+            "| reading | " + "".join(f"{md_text(k)} | " for k in keys) + "brakelab | error |",
+            "|---|" + "---|" * len(keys) + "---:|---:|",
+        ]
         for rd in row["readings"]:
             name = md_text(rd["name"]) + (" (primary)" if rd["primary"] else "")
-            ch = "".join(f"{md_text(verdict.choice_label(rd.get('choices', {}).get(k, '')))} | "
-                         for k in keys)
-            out.append(f"| {name} | {ch}{md_text(_fmt(rd['value']))} | "
-                       f"{_pct(rd['rel_error'])} |")
+            ch = "".join(
+                f"{md_text(verdict.choice_label(rd.get('choices', {}).get(k, '')))} | "
+                for k in keys
+            )
+            out.append(f"| {name} | {ch}{md_text(_fmt(rd['value']))} | {_pct(rd['rel_error'])} |")
         out.append("")
     if row.get("null"):
         n = row["null"]
         res = {True: "passes", False: "fails", None: "not judged"}[n["passes"]]
         err = f", {_pct(n['rel_error'])}" if n.get("rel_error") is not None else ""
-        out += [f"Null model (without the effect): {md_text(n['name'])}: "
-                f"{md_text(_fmt(n['value']))}{err}, {res}.", ""]
+        out += [
+            f"Null model (without the effect): {md_text(n['name'])}: "
+            f"{md_text(_fmt(n['value']))}{err}, {res}.",
+            "",
+        ]
     if row.get("rule"):
         out += [f"Status by the rule of data/targets.toml: {md_text(row['rule'])}.", ""]
     if row["extra"]:
-        items = "; ".join(f"{k} = " + (" / ".join(_fmt(x) for x in v) if isinstance(v, list)
-                                       else _fmt(v)) for k, v in row["extra"].items())
+        items = "; ".join(
+            f"{k} = " + (" / ".join(_fmt(x) for x in v) if isinstance(v, list) else _fmt(v))
+            for k, v in row["extra"].items()
+        )
         out += ["Also reported: " + md_text(items, cell=False) + ".", ""]
     pngs = [f for f in row["figures"] if f.endswith(".png")]
     for f in row["figures"]:
@@ -446,13 +511,25 @@ def _detail(row) -> list[str]:
             out += [f"Table: [{md_text(f)}]({f})", ""]
     if row["detail"]:
         # folded: the derivation behind the note (raw HTML, closed before the next heading)
-        out += ["<details>", "<summary>Derivation and checks</summary>", "",
-                md_text(row["detail"], cell=False), "", "</details>", ""]
+        out += [
+            "<details>",
+            "<summary>Derivation and checks</summary>",
+            "",
+            md_text(row["detail"], cell=False),
+            "",
+            "</details>",
+            "",
+        ]
     return out
 
 
-def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction report",
-                   tensions: list | None = None, style: str = "text") -> None:
+def write_markdown(
+    rows: list[dict],
+    path: Path,
+    title: str = "Reproduction report",
+    tensions: list | None = None,
+    style: str = "text",
+) -> None:
     """``report.md``: the headline and the counts by basis x status first, the scoring
     rules, one narrow table per paper (status and basis, ID, paper → brakelab with the
     error, the diagnosis and the note's first sentence) and below it each claim in detail
@@ -463,47 +540,70 @@ def write_markdown(rows: list[dict], path: Path, title: str = "Reproduction repo
         _write_markdown(rows, path, title, tensions)
 
 
-def _write_markdown(rows: list[dict], path: Path, title: str,
-                    tensions: list | None = None) -> None:
+def _write_markdown(rows: list[dict], path: Path, title: str, tensions: list | None = None) -> None:
     s = summary(rows)
-    lines = [f"# {title}", "",
-             "**Verdict:** " + "; ".join(f"{v['part']} {v['verdict']}" for v in s["verdicts"])
-             + ".", "",
-             f"**{s['headline']}** (numbers the dynamics could have got wrong). "
-             f"{s['total']} claims: {s['pass']} pass, {s['fail']} fail, "
-             f"{s['erratum']} erratum, {s['todo']} todo; drawings apart (brakelab's "
-             f"drawings against its own data): {s['drawings']['pass']} of "
-             f"{s['drawings']['total']} pass.", ""]
+    lines = [
+        f"# {title}",
+        "",
+        "**Verdict:** " + "; ".join(f"{v['part']} {v['verdict']}" for v in s["verdicts"]) + ".",
+        "",
+        f"**{s['headline']}** (numbers the dynamics could have got wrong). "
+        f"{s['total']} claims: {s['pass']} pass, {s['fail']} fail, "
+        f"{s['erratum']} erratum, {s['todo']} todo; drawings apart (brakelab's "
+        f"drawings against its own data): {s['drawings']['pass']} of "
+        f"{s['drawings']['total']} pass.",
+        "",
+    ]
     lines += verdict.lines(s, md_text)
     if tensions:
         from brakelab.report import tensions as T
 
-        lines += ["Tensions inside paper B (two printed statements that cannot both "
-                  "hold; data/paper_B/tensions.toml):", ""] + T.lines(tensions, md_text)
+        lines += [
+            "Tensions inside paper B (two printed statements that cannot both "
+            "hold; data/paper_B/tensions.toml):",
+            "",
+        ] + T.lines(tensions, md_text)
     lines += _summary_table(s) + ["", "## How the claims are scored", ""]
     lines += [f"- {r}" for r in RULES + judge_rules()] + [""]
     grid = verdict.matrix_lines(rows, md_text)
     if grid:
-        lines += ["## The reading matrix", "",
-                  "Every reading of the claims whose text leaves a choice open (the model, "
-                  "the contact stiffness's unit, where t_B starts, the disc's arrangement, the "
-                  "thruster's law), the primary one by the "
-                  "one criterion above; errors on the scored quantity.", ""] + grid
+        lines += [
+            "## The reading matrix",
+            "",
+            "Every reading of the claims whose text leaves a choice open (the model, "
+            "the contact stiffness's unit, where t_B starts, the disc's arrangement, the "
+            "thruster's law), the primary one by the "
+            "one criterion above; errors on the scored quantity.",
+            "",
+        ] + grid
     details = []
-    for paper, name in (("A", "Paper A — differential braking device"),
-                        ("B", "Paper B — crane drum and disc brakes")):
+    for paper, name in (
+        ("A", "Paper A — differential braking device"),
+        ("B", "Paper B — crane drum and disc brakes"),
+    ):
         part = [r for r in rows if r["id"].startswith(paper + ".")]
         if not part:
             continue
-        lines += [f"## {name}", "",
-                  "| status, basis | claim | paper → brakelab | note |",
-                  "|---|---|---|---|"]
+        lines += [
+            f"## {name}",
+            "",
+            "| status, basis | claim | paper → brakelab | note |",
+            "|---|---|---|---|",
+        ]
         for r in part:
             diag = f"{r['diagnosis']}: " if r["diagnosis"] else ""
-            lines.append("| " + " | ".join((
-                f"**{r['status']}**, {r['basis'] or '-'}", _breakable_id(r["id"]),
-                _values_cell(r),
-                table_note(diag + first_sentence(r["note"]), TABLE_NOTE))) + " |")
+            lines.append(
+                "| "
+                + " | ".join(
+                    (
+                        f"**{r['status']}**, {r['basis'] or '-'}",
+                        _breakable_id(r["id"]),
+                        _values_cell(r),
+                        table_note(diag + first_sentence(r["note"]), TABLE_NOTE),
+                    )
+                )
+                + " |"
+            )
         lines.append("")
         details += [f"## Details, paper {paper}", ""]
         for r in part:
@@ -512,8 +612,9 @@ def _write_markdown(rows: list[dict], path: Path, title: str,
     atomic_write_text(path, "\n".join(lines) + "\n")
 
 
-def write_report(out: Path, only: str | None = None, log=None, progress=None,
-                 jobs: int = 1) -> dict:
+def write_report(
+    out: Path, only: str | None = None, log=None, progress=None, jobs: int = 1
+) -> dict:
     """Run all claims (``jobs``: :func:`run_claims`) and write ``report.json``/``report.md``
     into ``out``."""
     out = Path(out)
@@ -521,16 +622,19 @@ def write_report(out: Path, only: str | None = None, log=None, progress=None,
     try:
         rows = run_claims(out, only=only, log=log, progress=progress, jobs=jobs)
         doc = {"claims": rows, "summary": summary(rows)}
-        if only is None:   # the paper's own tensions, checked (a whole report only)
+        if only is None:  # the paper's own tensions, checked (a whole report only)
             from brakelab.report import tensions
 
             doc["summary"]["tensions"] = tensions.tensions()
         atomic_write_text(out / "report.json", dumps(doc) + "\n")
         write_tables(rows, out)
         write_markdown(rows, out / "report.md", tensions=doc["summary"].get("tensions"))
-    except BaseException as e:   # an error, Ctrl+C: the note says the run did not finish
-        why = "interrupted" if isinstance(e, KeyboardInterrupt) else (
-            f"stopped by an error ({type(e).__name__}: {' '.join(str(e).split())[:300]})")
+    except BaseException as e:  # an error, Ctrl+C: the note says the run did not finish
+        why = (
+            "interrupted"
+            if isinstance(e, KeyboardInterrupt)
+            else (f"stopped by an error ({type(e).__name__}: {' '.join(str(e).split())[:300]})")
+        )
         try:
             mark_incomplete(out, f"was left half-written: the run was {why}")
         except Exception:  # noqa: BLE001 - the note is best effort; the error goes on
@@ -550,11 +654,15 @@ def mark_incomplete(out: Path, state: str) -> None:
     import datetime
 
     when = datetime.datetime.now().astimezone().isoformat(timespec="seconds")
-    atomic_write_text(out / INCOMPLETE, (
-        f"This report folder {state} ({when}).\n"
-        "While this file is here, the files beside it are not one report: some may come "
-        "from an earlier run, some may be missing. Run 'brakelab reproduce' again; it "
-        "removes this note when the report is whole.\n"))
+    atomic_write_text(
+        out / INCOMPLETE,
+        (
+            f"This report folder {state} ({when}).\n"
+            "While this file is here, the files beside it are not one report: some may come "
+            "from an earlier run, some may be missing. Run 'brakelab reproduce' again; it "
+            "removes this note when the report is whole.\n"
+        ),
+    )
 
 
 def write_tables(rows: list[dict], out: Path) -> None:
@@ -563,8 +671,17 @@ def write_tables(rows: list[dict], out: Path) -> None:
 
     d = out / "tables"
     d.mkdir(parents=True, exist_ok=True)
-    cols = ["id", "quantity", "unit", "paper", "reproduced", "rel_error", "tolerance", "status",
-            "basis"]
+    cols = [
+        "id",
+        "quantity",
+        "unit",
+        "paper",
+        "reproduced",
+        "rel_error",
+        "tolerance",
+        "status",
+        "basis",
+    ]
 
     def cell(x):
         if isinstance(x, float):
@@ -578,8 +695,12 @@ def write_tables(rows: list[dict], out: Path) -> None:
         w = csv.writer(f)
         w.writerow(cols)
         for r in part:
-            w.writerow([cell(r[c]) if not (c == "reproduced" and isinstance(r[c], str))
-                        else "symbolic" for c in cols])
+            w.writerow(
+                [
+                    cell(r[c]) if not (c == "reproduced" and isinstance(r[c], str)) else "symbolic"
+                    for c in cols
+                ]
+            )
         atomic_write_text(d / name, f.getvalue())
 
     dump("claims.csv", rows)
@@ -608,13 +729,17 @@ def console_lines(doc: dict, where: Path, max_lines: int = 30, width: int = 120)
     line (at most ``width`` characters) per claim that does not pass (ID, status,
     diagnosis, paper vs brakelab), and where the report is; at most ``max_lines`` lines."""
     s = doc["summary"]
-    head = [f"brakelab reproduce: {s['headline']}", *verdict.console(s),
-            f"{s['total']} claims: {s['pass']} pass, {s['fail']} fail, "
-            f"{s['erratum']} erratum, {s['todo']} todo; drawings apart: "
-            f"{s['drawings']['pass']} of {s['drawings']['total']}",
-            "by basis: " + "; ".join(
-                f"{b} {c['total']} ({c['pass']} pass)" for b, c in s["by_basis"].items()
-                if c["total"])]
+    head = [
+        f"brakelab reproduce: {s['headline']}",
+        *verdict.console(s),
+        f"{s['total']} claims: {s['pass']} pass, {s['fail']} fail, "
+        f"{s['erratum']} erratum, {s['todo']} todo; drawings apart: "
+        f"{s['drawings']['pass']} of {s['drawings']['total']}",
+        "by basis: "
+        + "; ".join(
+            f"{b} {c['total']} ({c['pass']} pass)" for b, c in s["by_basis"].items() if c["total"]
+        ),
+    ]
     tail = [f"report: {Path(where) / 'report.md'} (with report.json, figures/, tables/)"]
     rows = [r for r in doc["claims"] if r["status"] != "pass"]
     body = []
@@ -622,8 +747,10 @@ def console_lines(doc: dict, where: Path, max_lines: int = 30, width: int = 120)
         diag = f" ({r['diagnosis']})" if r["diagnosis"] else ""
         if isinstance(r["paper"], int | float):
             sc = r["score"] or "value"
-            vs = (f": paper {_short(r['paper'], r['unit'], sc)} vs brakelab "
-                  f"{_short(r['reproduced'], r['unit'], sc)}")
+            vs = (
+                f": paper {_short(r['paper'], r['unit'], sc)} vs brakelab "
+                f"{_short(r['reproduced'], r['unit'], sc)}"
+            )
         else:
             vs = ": " + first_sentence(r["note"])
         line = f"  {r['id']:<31} {r['status']}{diag}{vs}"

@@ -64,18 +64,26 @@ def _code_key(module: str) -> str:
     settings and the formats (see the module docstring)."""
     from brakelab import fingerprint
 
-    others = [m for m in fingerprint.package().files
-              if m.startswith(CLAIMS + ".") and m != module]
-    return fingerprint.key(module, modules=("brakelab.report.build",), leave_out=others,
-                           data=(data_files.data_dir(),), libs=_LIBS, env=("BRAKELAB_COMPILED",),
-                           extra=(FORMAT,))
+    others = [m for m in fingerprint.package().files if m.startswith(CLAIMS + ".") and m != module]
+    return fingerprint.key(
+        module,
+        modules=("brakelab.report.build",),
+        leave_out=others,
+        data=(data_files.data_dir(),),
+        libs=_LIBS,
+        env=("BRAKELAB_COMPILED",),
+        extra=(FORMAT,),
+    )
 
 
 def _rc_hash() -> str:
     import matplotlib
 
-    items = sorted((k, repr(v)) for k, v in matplotlib.rcParams.items()
-                   if not k.startswith("backend") and k != "interactive")
+    items = sorted(
+        (k, repr(v))
+        for k, v in matplotlib.rcParams.items()
+        if not k.startswith("backend") and k != "interactive"
+    )
     return hashlib.sha256(repr(items).encode()).hexdigest()
 
 
@@ -85,8 +93,9 @@ def entry_path(func, formats=("png", "svg")) -> Path | None:
     if d is None:
         return None
     name = f"{func.__module__}.{func.__qualname__}"
-    key = hashlib.sha256("|".join((name, _code_key(func.__module__), _rc_hash(),
-                                   repr(tuple(formats)))).encode()).hexdigest()[:24]
+    key = hashlib.sha256(
+        "|".join((name, _code_key(func.__module__), _rc_hash(), repr(tuple(formats)))).encode()
+    ).hexdigest()[:24]
     return d / name / f"{key}.pkl"
 
 
@@ -99,9 +108,14 @@ def load(path: Path | None, func):
             env = pickle.load(f)
     except Exception:  # noqa: BLE001 - an unreadable entry: run the claim again
         return None
-    if not (isinstance(env, tuple) and len(env) == 4 and env[0] == FORMAT
-            and env[1] == f"{func.__module__}.{func.__qualname__}#{path.stem}"
-            and isinstance(env[2], dict) and isinstance(env[3], dict)):
+    if not (
+        isinstance(env, tuple)
+        and len(env) == 4
+        and env[0] == FORMAT
+        and env[1] == f"{func.__module__}.{func.__qualname__}#{path.stem}"
+        and isinstance(env[2], dict)
+        and isinstance(env[3], dict)
+    ):
         return None
     STATS["hit"] += 1
     return env[2], env[3]
@@ -113,9 +127,10 @@ def store(path: Path | None, func, results: dict, files: dict) -> None:
     if path is None:
         return
     try:
-        data = pickle.dumps((FORMAT, f"{func.__module__}.{func.__qualname__}#{path.stem}",
-                             results, files),
-                            protocol=pickle.HIGHEST_PROTOCOL)
+        data = pickle.dumps(
+            (FORMAT, f"{func.__module__}.{func.__qualname__}#{path.stem}", results, files),
+            protocol=pickle.HIGHEST_PROTOCOL,
+        )
         path.parent.mkdir(parents=True, exist_ok=True)
         atomic_write_bytes(path, data)
     except Exception:  # noqa: BLE001 - unpicklable result or unwritable folder

@@ -42,23 +42,36 @@ def read(path: Path | None = None) -> dict[str, dict]:
     claims = raw.get("claims")
     if not isinstance(claims, dict):
         got = "missing" if claims is None else _kind(claims, article=True)
-        raise DataFileError(f"--expected = {shown}: 'claims' must be a table [claims] of "
-                            f'"ID" = {{ status = "...", basis = "..." }} lines; it is {got} '
-                            "(write the record with 'brakelab reproduce --record')")
+        raise DataFileError(
+            f"--expected = {shown}: 'claims' must be a table [claims] of "
+            f'"ID" = {{ status = "...", basis = "..." }} lines; it is {got} '
+            "(write the record with 'brakelab reproduce --record')"
+        )
     out = {}
     for tid, v in claims.items():
-        if not (isinstance(v, dict) and isinstance(v.get("status"), str)
-                and isinstance(v.get("basis", ""), str)):
-            raise DataFileError(f"--expected = {shown}: claim {tid!r} must be a table "
-                                '{ status = "...", basis = "..." } of text; it is '
-                                f"{_kind(v, article=True)} {str(v)[:60]}")
+        if not (
+            isinstance(v, dict)
+            and isinstance(v.get("status"), str)
+            and isinstance(v.get("basis", ""), str)
+        ):
+            raise DataFileError(
+                f"--expected = {shown}: claim {tid!r} must be a table "
+                '{ status = "...", basis = "..." } of text; it is '
+                f"{_kind(v, article=True)} {str(v)[:60]}"
+            )
         out[tid] = {"status": v["status"], "basis": v.get("basis", "")}
     return out
 
 
 def _kind(x, article: bool = False) -> str:
-    k = {dict: "table", list: "array", str: "string", bool: "boolean", int: "integer",
-         float: "number"}.get(type(x), type(x).__name__)
+    k = {
+        dict: "table",
+        list: "array",
+        str: "string",
+        bool: "boolean",
+        int: "integer",
+        float: "number",
+    }.get(type(x), type(x).__name__)
     return (("an " if k[0] in "aeiou" else "a ") + k) if article else k
 
 
@@ -67,8 +80,7 @@ def write(rows: list[dict], path: Path | None = None) -> Path:
     path = Path(path) if path is not None else record_path()
     lines = [_HEADER, "[claims]"]
     for r in rows:
-        lines.append(f'"{r["id"]}" = {{ status = "{r["status"]}", basis = '
-                     f'"{r["basis"] or ""}" }}')
+        lines.append(f'"{r["id"]}" = {{ status = "{r["status"]}", basis = "{r["basis"] or ""}" }}')
     atomic_write_text(path, "\n".join(lines) + "\n")
     return path
 

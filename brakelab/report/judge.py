@@ -74,8 +74,9 @@ def check_choices(choices: dict) -> None:
             raise ValueError(f"reading choice {k!r} unknown; allowed: {', '.join(allowed)}")
         vals = each_value(v)
         if not vals or any(x not in allowed[k] for x in vals):
-            raise ValueError(f"reading choice {k} = {v!r} unknown; allowed: "
-                             f"{', '.join(allowed[k])}")
+            raise ValueError(
+                f"reading choice {k} = {v!r} unknown; allowed: {', '.join(allowed[k])}"
+            )
 
 
 def is_primary(choices: dict) -> bool:
@@ -91,18 +92,22 @@ def primary_reading(readings: list[dict]) -> int:
     for rd in readings:
         ch = rd.get("choices")
         if not isinstance(ch, dict) or not ch:
-            raise ValueError(f"reading {rd.get('name')!r}: readings with choices all name "
-                             "their choices")
+            raise ValueError(
+                f"reading {rd.get('name')!r}: readings with choices all name their choices"
+            )
         check_choices(ch)
         if keys is None:
             keys = set(ch)
         elif set(ch) != keys:
-            raise ValueError(f"reading {rd.get('name')!r} names the choices {sorted(ch)}, "
-                             f"the others {sorted(keys)}")
+            raise ValueError(
+                f"reading {rd.get('name')!r} names the choices {sorted(ch)}, "
+                f"the others {sorted(keys)}"
+            )
     hits = [i for i, rd in enumerate(readings) if is_primary(rd["choices"])]
     if len(hits) != 1:
-        raise ValueError(f"{len(hits)} readings take every primary choice; the criterion "
-                         "needs exactly one")
+        raise ValueError(
+            f"{len(hits)} readings take every primary choice; the criterion needs exactly one"
+        )
     return hits[0]
 
 
@@ -161,8 +166,7 @@ def null_row(t: Target, null: dict | None) -> dict | None:
         passes = null.get("passes")
     else:
         passes = passes == "pass"
-    return {"name": null["name"], "value": v, "passes": passes,
-            "rel_error": rel(t, v)}
+    return {"name": null["name"], "value": v, "passes": passes, "rel_error": rel(t, v)}
 
 
 def override_rule(t: Target) -> str | None:
@@ -171,8 +175,10 @@ def override_rule(t: Target) -> str | None:
         return None
     rule = rules()["overrides"].get(t.override)
     if rule is None:
-        raise DataFileError(f"targets.toml entry {t.id}: override {t.override!r} is not a "
-                            f"rule of [judge.overrides] ({', '.join(rules()['overrides'])})")
+        raise DataFileError(
+            f"targets.toml entry {t.id}: override {t.override!r} is not a "
+            f"rule of [judge.overrides] ({', '.join(rules()['overrides'])})"
+        )
     return rule
 
 
@@ -182,18 +188,29 @@ def contract_breaks(t: Target, row: dict, claimed_status) -> list[str]:
     if row["basis"] == "predicted" and row["status"] == "pass":
         n = row.get("null")
         if n is None:
-            out.append("a predicted claim that passes names its null model (the simplest "
-                       "model without the effect); this one names none")
+            out.append(
+                "a predicted claim that passes names its null model (the simplest "
+                "model without the effect); this one names none"
+            )
         elif n["passes"] is not False:
-            out.append(f"its null model ({n['name']}) passes too, so the claim could not "
-                       "have failed: score it on the effect or give it the basis it has")
+            out.append(
+                f"its null model ({n['name']}) passes too, so the claim could not "
+                "have failed: score it on the effect or give it the basis it has"
+            )
     x = row["reproduced"]
     numeric = isinstance(x, int | float) and not isinstance(x, bool)
     tol = by_tolerance(t, x, row["rel_error"]) if numeric else None
-    if claimed_status is not None and tol is not None and claimed_status != tol \
-            and claimed_status in ("pass", "fail") and override_rule(t) is None:
-        out.append(f"the claim sets {claimed_status} against its tolerance's {tol} and its "
-                   "target names no rule of [judge.overrides]")
+    if (
+        claimed_status is not None
+        and tol is not None
+        and claimed_status != tol
+        and claimed_status in ("pass", "fail")
+        and override_rule(t) is None
+    ):
+        out.append(
+            f"the claim sets {claimed_status} against its tolerance's {tol} and its "
+            "target names no rule of [judge.overrides]"
+        )
     return out
 
 
@@ -202,8 +219,12 @@ def check(t: Target, row: dict, claimed_status) -> dict:
     ``contract`` and the broken rule first in its note."""
     broken = contract_breaks(t, row, claimed_status)
     if broken:
-        row = dict(row, status="fail", diagnosis="contract",
-                   note="Report check: " + "; ".join(broken) + ". " + row["note"])
+        row = dict(
+            row,
+            status="fail",
+            diagnosis="contract",
+            note="Report check: " + "; ".join(broken) + ". " + row["note"],
+        )
     rule = override_rule(t) if claimed_status is not None else None
     if rule is not None:
         row = dict(row, rule=rule)

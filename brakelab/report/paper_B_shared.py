@@ -154,10 +154,23 @@ def _si_text(cid, si) -> str:
         return "" if e is None else f" ({100 * e:+.1f} %)"
 
     mbs = _mbs_si()["claims"][cid]
-    why = (_text("si.passes") if pl["passes"] else
-           _text("si.fails", fails=", ".join(pl["fails"]), pen_mm=1e3 * pen, gap_mm=1e3 * hi))
-    return _text("si", k=_e(v["k"]), m_L=v["m_L"], h_M=v["h_M"], mbs=f"{mbs:.4g}{err(mbs)}",
-                 two_lever=f"{si:.4g}{err(si)}", why=why) + " "
+    why = (
+        _text("si.passes")
+        if pl["passes"]
+        else _text("si.fails", fails=", ".join(pl["fails"]), pen_mm=1e3 * pen, gap_mm=1e3 * hi)
+    )
+    return (
+        _text(
+            "si",
+            k=_e(v["k"]),
+            m_L=v["m_L"],
+            h_M=v["h_M"],
+            mbs=f"{mbs:.4g}{err(mbs)}",
+            two_lever=f"{si:.4g}{err(si)}",
+            why=why,
+        )
+        + " "
+    )
 
 
 def _cells(values, label="", more=None):
@@ -168,14 +181,25 @@ def _cells(values, label="", more=None):
     the plausibility criterion); ``label`` ends each reading's name; ``more``: four dicts
     of further fields (a claim that states its own criterion: ``passes``, its
     ``rel_error``; a ``name`` of its own)."""
-    rows = (("two-lever model (drum-brake)", TWO_LEVER, PRINTED_K),
-            ("two-lever model, k in SI (its own lever values)", TWO_LEVER, SI_K),
-            (MBS_READING, MBS, PRINTED_K),
-            (MBS_READING + ", k in SI (its own lever values)", MBS, SI_K))
+    rows = (
+        ("two-lever model (drum-brake)", TWO_LEVER, PRINTED_K),
+        ("two-lever model, k in SI (its own lever values)", TWO_LEVER, SI_K),
+        (MBS_READING, MBS, PRINTED_K),
+        (MBS_READING + ", k in SI (its own lever values)", MBS, SI_K),
+    )
     more = more or [{}] * len(rows)
-    return [{**dict(name=name + label, value=v, choices=_choice(model, k=k),
-                    plausible=_plausible(k == SI_K)), **extra}
-            for (name, model, k), v, extra in zip(rows, values, more, strict=True)]
+    return [
+        {
+            **dict(
+                name=name + label,
+                value=v,
+                choices=_choice(model, k=k),
+                plausible=_plausible(k == SI_K),
+            ),
+            **extra,
+        }
+        for (name, model, k), v, extra in zip(rows, values, more, strict=True)
+    ]
 
 
 def _kd_readings(value, cid, si):
@@ -191,26 +215,44 @@ def _ablation_text():
     """One sentence: the paper's elements added one at a time do not close the gaps."""
     a = _mbs()["ablation"]
     g = max(a[0]["Kd"])
-    return _text("ablation", n_c=MB.case("table3")["n_c"], gap_mm=1e3 * g,
-                 kd_first=a[0]["Kd"][g], kd_last=a[-1]["Kd"][g], tb_first=a[0]["t_B"],
-                 tb_last=a[-1]["t_B"])
+    return _text(
+        "ablation",
+        n_c=MB.case("table3")["n_c"],
+        gap_mm=1e3 * g,
+        kd_first=a[0]["Kd"][g],
+        kd_last=a[-1]["Kd"][g],
+        tb_first=a[0]["t_B"],
+        tb_last=a[-1]["t_B"],
+    )
 
 
 def _ablation_rows():
     a = _mbs()["ablation"]
     gaps = sorted(a[0]["Kd"])
-    return gaps, [[r["step"], *(f"{r['Kd'][x]:.4f}" for x in gaps), f"{r['t_contact']:.5f}",
-                   f"{r['t_B']:.5f}", f"{r['energy_residual']:.1e}"] for r in a]
+    return gaps, [
+        [
+            r["step"],
+            *(f"{r['Kd'][x]:.4f}" for x in gaps),
+            f"{r['t_contact']:.5f}",
+            f"{r['t_B']:.5f}",
+            f"{r['energy_residual']:.1e}",
+        ]
+        for r in a
+    ]
 
 
 def _ablation_detail():
     gaps, rows = _ablation_rows()
     return _text(
-        "ablation.detail", gaps="/".join(f"{1e3 * x:g}" for x in gaps),
-        rows="; ".join(f"{r[0]}: {'/'.join(r[1:1 + len(gaps)])}, {r[-3]} s, {r[-2]} s"
-                       for r in rows),
-        audit=_mbs_audit_text(max(abs(r["energy_residual"]) for r in _mbs()["ablation"]),
-                              "TKT-300"))   # the audit's sentence ends with its space
+        "ablation.detail",
+        gaps="/".join(f"{1e3 * x:g}" for x in gaps),
+        rows="; ".join(
+            f"{r[0]}: {'/'.join(r[1 : 1 + len(gaps)])}, {r[-3]} s, {r[-2]} s" for r in rows
+        ),
+        audit=_mbs_audit_text(
+            max(abs(r["energy_residual"]) for r in _mbs()["ablation"]), "TKT-300"
+        ),
+    )  # the audit's sentence ends with its space
 
 
 def _e(x):
@@ -231,12 +273,20 @@ def _wit_text(cid):
     for r in (x for x in _mbs()["what_it_takes"] if x["claim"] == cid):
         lo, hi = r["plausible_range"]
         if r["needed"] is None:
-            out.append(_text("what_it_takes.none", input=r["input"], lo=r["range"][0],
-                             hi=r["range"][1]))
+            out.append(
+                _text("what_it_takes.none", input=r["input"], lo=r["range"][0], hi=r["range"][1])
+            )
         else:
-            out.append(_text("what_it_takes.needed", input=r["input"], needed=_e(r["needed"]),
-                             judged="plausible" if r["plausible"] else "implausible",
-                             lo=_e(lo), hi=_e(hi)))
+            out.append(
+                _text(
+                    "what_it_takes.needed",
+                    input=r["input"],
+                    needed=_e(r["needed"]),
+                    judged="plausible" if r["plausible"] else "implausible",
+                    lo=_e(lo),
+                    hi=_e(hi),
+                )
+            )
     return _text("what_it_takes", model=_mbs()["claims"][cid], needs="; ".join(out)) + " "
 
 
@@ -246,26 +296,44 @@ def _identifiability_text():
     names = list(i["params"])
     sv = i["singular_values"]
     weak = i["directions"][-1]
-    comb = " ".join(f"{c:+.2f} ln {n}" for c, n in zip(weak, names, strict=True)
-                    if abs(c) > 0.05)
+    comb = " ".join(f"{c:+.2f} ln {n}" for c, n in zip(weak, names, strict=True) if abs(c) > 0.05)
     rows = dict(zip(i["targets"], i["jacobian"], strict=True))
     contact = max(abs(x) for k, r in rows.items() if "contact" in k for x in r)
     down = [n for n, g in i["gradient"].items() if g > 0]
-    return _text("identifiability", step_pct=100 * MI.JACOBIAN_STEP,
-                 singular_values=", ".join(f"{x:.3g}" for x in sv), weakest=comb,
-                 condition=sv[0] / sv[-1], contact=contact, falling=", ".join(down)) + " "
+    return (
+        _text(
+            "identifiability",
+            step_pct=100 * MI.JACOBIAN_STEP,
+            singular_values=", ".join(f"{x:.3g}" for x in sv),
+            weakest=comb,
+            condition=sv[0] / sv[-1],
+            contact=contact,
+            falling=", ".join(down),
+        )
+        + " "
+    )
 
 
 def _identification_detail():
     i = _mbs()["identification"]
-    miss = "; ".join(f"{k}: {i['values'][k]:.4g} against {v[0]:.4g} "
-                     f"({100 * (i['values'][k] / v[0] - 1):+.0f} %)"
-                     for k, v in i["targets"].items())
+    miss = "; ".join(
+        f"{k}: {i['values'][k]:.4g} against {v[0]:.4g} ({100 * (i['values'][k] / v[0] - 1):+.0f} %)"
+        for k, v in i["targets"].items()
+    )
     at = ", ".join(f"{k} {v:g} in [{lo:g}, {hi:g}]" for k, (v, lo, hi) in i["params"].items())
-    return (" " + _text(
-        "identification", names=", ".join(MI.IDENTIFIED),
-        bounds="; ".join(f"{k} {why}" for k, (_lo, _hi, why) in MI.IDENTIFIED.items()),
-        at=at, miss=miss) + " " + _identifiability_text() + _ablation_text())
+    return (
+        " "
+        + _text(
+            "identification",
+            names=", ".join(MI.IDENTIFIED),
+            bounds="; ".join(f"{k} {why}" for k, (_lo, _hi, why) in MI.IDENTIFIED.items()),
+            at=at,
+            miss=miss,
+        )
+        + " "
+        + _identifiability_text()
+        + _ablation_text()
+    )
 
 
 def _tb_readings(m) -> list[dict]:
@@ -289,17 +357,36 @@ def _tb_matrix(m, cid, si_m):
     each model with the printed k and with its SI reading (``si_m``: the two-lever run's
     metrics under [alternatives.contact_si]), from the first contact."""
     return [
-        dict(name="two-lever, from first contact", value=m["braking_time"],
-             choices=_choice(TWO_LEVER, FIRST_CONTACT), plausible=_plausible(False)),
-        dict(name="two-lever, from release", value=m["t_stop"],
-             choices=_choice(TWO_LEVER, RELEASE), plausible=_plausible(False)),
-        dict(name="two-lever, k in SI, from first contact", value=si_m["braking_time"],
-             choices=_choice(TWO_LEVER, FIRST_CONTACT, k=SI_K), plausible=_plausible(True)),
-        dict(name=MBS_READING + ", from first contact", value=_mbs()["claims"][cid],
-             choices=_choice(MBS, FIRST_CONTACT), plausible=_plausible(False)),
-        dict(name=MBS_READING + ", k in SI, from first contact",
-             value=_mbs_si()["claims"][cid],
-             choices=_choice(MBS, FIRST_CONTACT, k=SI_K), plausible=_plausible(True)),
+        dict(
+            name="two-lever, from first contact",
+            value=m["braking_time"],
+            choices=_choice(TWO_LEVER, FIRST_CONTACT),
+            plausible=_plausible(False),
+        ),
+        dict(
+            name="two-lever, from release",
+            value=m["t_stop"],
+            choices=_choice(TWO_LEVER, RELEASE),
+            plausible=_plausible(False),
+        ),
+        dict(
+            name="two-lever, k in SI, from first contact",
+            value=si_m["braking_time"],
+            choices=_choice(TWO_LEVER, FIRST_CONTACT, k=SI_K),
+            plausible=_plausible(True),
+        ),
+        dict(
+            name=MBS_READING + ", from first contact",
+            value=_mbs()["claims"][cid],
+            choices=_choice(MBS, FIRST_CONTACT),
+            plausible=_plausible(False),
+        ),
+        dict(
+            name=MBS_READING + ", k in SI, from first contact",
+            value=_mbs_si()["claims"][cid],
+            choices=_choice(MBS, FIRST_CONTACT, k=SI_K),
+            plausible=_plausible(True),
+        ),
     ]
 
 
@@ -318,8 +405,10 @@ def _audit(*runs):
     r = max(abs(x.metrics["energy_residual"]) for x in runs)
     disc = [isinstance(x, DB.DiscRun) for x in runs]
     rotor = "disc" if all(disc) else "drum" if not any(disc) else "drum and disc"
-    return (f"{rotor}-only energy balance residual max {r:.1e} (it checks the integration "
-            f"of the rotor's equation, not the forces on the levers or pads)")
+    return (
+        f"{rotor}-only energy balance residual max {r:.1e} (it checks the integration "
+        f"of the rotor's equation, not the forces on the levers or pads)"
+    )
 
 
 def _mbs_audit_text(residual: float, brake: str) -> str:
@@ -382,12 +471,17 @@ def _disc_cells(values, name="lumped model (disc-brake)", extra=None, **more):
     (lumped, printed k), (lumped, SI k), (rebuilt SIME 45K, printed k), (rebuilt, SI k);
     ``extra``: four dicts of further fields (``passes`` of a claim with its own
     criterion); ``more``: further choices, the same for all four."""
-    cells = ((name, LUMPED, PRINTED_K), (name + ", k in SI", LUMPED, SI_K),
-             (DISC_MBS_READING, REBUILT, PRINTED_K), (DISC_MBS_READING + ", k in SI",
-                                                      REBUILT, SI_K))
+    cells = (
+        (name, LUMPED, PRINTED_K),
+        (name + ", k in SI", LUMPED, SI_K),
+        (DISC_MBS_READING, REBUILT, PRINTED_K),
+        (DISC_MBS_READING + ", k in SI", REBUILT, SI_K),
+    )
     extra = extra or [{}] * len(cells)
-    return [{**dict(name=n, value=v, choices=_disc_choice(m, k, **more)), **x}
-            for (n, m, k), v, x in zip(cells, values, extra, strict=True)]
+    return [
+        {**dict(name=n, value=v, choices=_disc_choice(m, k, **more)), **x}
+        for (n, m, k), v, x in zip(cells, values, extra, strict=True)
+    ]
 
 
 def _disc_readings(value, cid, si, name="lumped model (disc-brake)", **more):
@@ -395,8 +489,7 @@ def _disc_readings(value, cid, si, name="lumped model (disc-brake)", **more):
     (``value``; ``si``: its value under the SI reading of k) and the rebuilt SIME 45K,
     each with the printed k and its SI reading; ``more``: further choices, the same for
     all four."""
-    return _disc_cells((value, si, _dmbs()["claims"][cid], _dmbs_si()["claims"][cid]),
-                       name, **more)
+    return _disc_cells((value, si, _dmbs()["claims"][cid], _dmbs_si()["claims"][cid]), name, **more)
 
 
 def _disc_si():
@@ -410,9 +503,16 @@ def _disc_ablation_rows():
     cases = list(a[0]["Kd"])
     # 4 decimals: an overshoot below 1e-4 is at the integration's tolerance (it moves
     # from run to run with the generated code's rounding)
-    return cases, [[r["step"], *(f"{r['Kd'][c] - 1:.4f}" for c in cases),
-                    f"{r['t_contact']:.5f}", f"{r['t_B']:.5f}", f"{r['energy_residual']:.1e}"]
-                   for r in a]
+    return cases, [
+        [
+            r["step"],
+            *(f"{r['Kd'][c] - 1:.4f}" for c in cases),
+            f"{r['t_contact']:.5f}",
+            f"{r['t_B']:.5f}",
+            f"{r['energy_residual']:.1e}",
+        ]
+        for r in a
+    ]
 
 
 def _disc_ablation_detail():
@@ -434,13 +534,16 @@ def _disc_wit_text(cid):
             out.append(f"no {r['input']} in {r['range'][0]:g}-{r['range'][1]:g} reaches it")
         else:
             b0, b1 = r["bracket"]
-            out.append(f"{r['input']} = {_e(r['needed'])} (between {_e(b0)} and {_e(b1)}; "
-                       + ("plausible" if r["plausible"] else "implausible")
-                       + f", range {_e(lo)}-{_e(hi)})")
-    return ("With the paper's elements "
-            "(brakelab.reproduction.disc_mbs_what_it_takes.what_it_takes, "
-            f"model {_dmbs()['claims'][cid]:.4f}) the paper's overshoot needs: "
-            + "; ".join(out) + ". ")
+            out.append(
+                f"{r['input']} = {_e(r['needed'])} (between {_e(b0)} and {_e(b1)}; "
+                + ("plausible" if r["plausible"] else "implausible")
+                + f", range {_e(lo)}-{_e(hi)})"
+            )
+    return (
+        "With the paper's elements "
+        "(brakelab.reproduction.disc_mbs_what_it_takes.what_it_takes, "
+        f"model {_dmbs()['claims'][cid]:.4f}) the paper's overshoot needs: " + "; ".join(out) + ". "
+    )
 
 
 PHASES = np.linspace(0, 2 * np.pi, 12, endpoint=False)

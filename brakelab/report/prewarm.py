@@ -37,26 +37,39 @@ from brakelab.cache import results_enabled
 _DISC_READERS = ("paper_B_fig12", "paper_B_disc")
 HEAVY = (
     # the 45K's runs of its claims and ablation (~25 s; Radau: its pins are stiff)
-    *(("brakelab.reproduction.disc_mbs_evidence.runs_evidence", f"brakelab.report.claims.{m}")
-      for m in _DISC_READERS),
+    *(
+        ("brakelab.reproduction.disc_mbs_evidence.runs_evidence", f"brakelab.report.claims.{m}")
+        for m in _DISC_READERS
+    ),
     # the TKT-300's 5 variants compiled, ~100 simulations (~21 s)
-    *(("brakelab.reproduction.drum_mbs_evidence.evidence", f"brakelab.report.claims.{m}")
-      for m in ("paper_B_drum", "paper_B_drum_times", "paper_B_fig12", "paper_B_fig15")),
+    *(
+        ("brakelab.reproduction.drum_mbs_evidence.evidence", f"brakelab.report.claims.{m}")
+        for m in ("paper_B_drum", "paper_B_drum_times", "paper_B_fig12", "paper_B_fig15")
+    ),
     # what each missed 45K claim would take (~13 s each: ~13 Radau runs); the 45K's
     # evidence itself is then assembled from its kept parts by the claim that reads it
-    *((f"brakelab.reproduction.disc_mbs_evidence.what_it_takes_rows({cid})",
-       f"brakelab.report.claims.{m}")
-      for cid in ("B.fig12.Kd_case2", "B.fig12.Kd_case4") for m in _DISC_READERS),
+    *(
+        (
+            f"brakelab.reproduction.disc_mbs_evidence.what_it_takes_rows({cid})",
+            f"brakelab.report.claims.{m}",
+        )
+        for cid in ("B.fig12.Kd_case2", "B.fig12.Kd_case4")
+        for m in _DISC_READERS
+    ),
     # the energy audit written apart from the drum models' equations (~4 s)
-    *(("brakelab.reproduction.drum_energy_audit.audits", f"brakelab.report.claims.{m}")
-      for m in ("paper_B_drum", "paper_B_drum_times")),
+    *(
+        ("brakelab.reproduction.drum_energy_audit.audits", f"brakelab.report.claims.{m}")
+        for m in ("paper_B_drum", "paper_B_drum_times")
+    ),
     # the same models under the SI reading of the contact stiffness (the reading matrix)
-    *(("brakelab.reproduction.contact_si_evidence.disc_evidence",
-       f"brakelab.report.claims.{m}")
-      for m in _DISC_READERS),
-    *(("brakelab.reproduction.contact_si_evidence.drum_evidence",
-       f"brakelab.report.claims.{m}")
-      for m in ("paper_B_drum", "paper_B_drum_times", "paper_B_fig12", "paper_B_fig15")),
+    *(
+        ("brakelab.reproduction.contact_si_evidence.disc_evidence", f"brakelab.report.claims.{m}")
+        for m in _DISC_READERS
+    ),
+    *(
+        ("brakelab.reproduction.contact_si_evidence.drum_evidence", f"brakelab.report.claims.{m}")
+        for m in ("paper_B_drum", "paper_B_drum_times", "paper_B_fig12", "paper_B_fig15")
+    ),
 )
 
 #: what the last :meth:`Batch.wait` of this process found: {qualified name: "stored" or the
@@ -97,8 +110,7 @@ def missing(readers: set[str]) -> list[str]:
         return []
     out = []
     for name, reader in HEAVY:
-        if reader in readers and name not in out and not resolve(name).cached(
-                *arguments(name)):
+        if reader in readers and name not in out and not resolve(name).cached(*arguments(name)):
             out.append(name)
     return out
 
@@ -148,25 +160,30 @@ class Batch:
         self.readers = {r for n, r in HEAVY if n in names and r in readers}
         self.status = {n: "not run" for n in names}
         self._workers = min(jobs, len(names))
-        self._bar = progress.bar(len(names), f"computing {len(names)} heavy results in "
-                                 f"{self._workers} processes", unit="result", show=show)
+        self._bar = progress.bar(
+            len(names),
+            f"computing {len(names)} heavy results in {self._workers} processes",
+            unit="result",
+            show=show,
+        )
         self._pool = None
         self._futures = {}
         self._queue = deque(names)
         self._lock = threading.Lock()
         self._feeder = None
         try:
-            self._pool = ProcessPoolExecutor(max_workers=self._workers,
-                                             mp_context=multiprocessing.get_context("spawn"),
-                                             initializer=_start_worker,
-                                             initargs=(_picklable_filters(),))
+            self._pool = ProcessPoolExecutor(
+                max_workers=self._workers,
+                mp_context=multiprocessing.get_context("spawn"),
+                initializer=_start_worker,
+                initargs=(_picklable_filters(),),
+            )
             self._top_up()
         except Exception as e:  # noqa: BLE001 - no pool (spawn refused): run as before
             self._queue.clear()
             self._fail_rest(e)
             return
-        self._feeder = threading.Thread(target=self._feed, name="brakelab-prewarm",
-                                        daemon=True)
+        self._feeder = threading.Thread(target=self._feed, name="brakelab-prewarm", daemon=True)
         self._feeder.start()
 
     def _top_up(self) -> list:
@@ -261,4 +278,3 @@ def start(names: list[str], readers: set[str], jobs: int, show: bool | None = No
     if min(jobs, len(names)) < 2:
         return None
     return Batch(names, readers, jobs, show)
-

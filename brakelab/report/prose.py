@@ -44,6 +44,8 @@ def fill(name: str, key: str, **values) -> str:
     need = fields(t)
     missing, unused = need - set(values), set(values) - need
     if missing or unused:
-        raise ValueError(f"data/prose/{name}.md ## {key}: fields missing {sorted(missing)}, "
-                         f"values unused {sorted(unused)}")
+        raise ValueError(
+            f"data/prose/{name}.md ## {key}: fields missing {sorted(missing)}, "
+            f"values unused {sorted(unused)}"
+        )
     return t.format(**values)

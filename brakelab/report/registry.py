@@ -46,8 +46,10 @@ DIAGNOSES = ("bounded", "underdetermined", "model", "contract")
 #: moves to ``detail`` (shown below the report's table)
 NOTE_MAX = 300
 
-_SENTENCE_END = re.compile(r"(?<![A-Z][a-z])(?<!\b[a-z])(?<!e\.g)(?<!i\.e)(?<!\bvs)"
-                           r"(?<!\bref)(?<!\bNo)[.!?](?=\s+[A-Z])")
+_SENTENCE_END = re.compile(
+    r"(?<![A-Z][a-z])(?<!\b[a-z])(?<!e\.g)(?<!i\.e)(?<!\bvs)"
+    r"(?<!\bref)(?<!\bNo)[.!?](?=\s+[A-Z])"
+)
 
 
 def sentences(text: str, n: int = 1) -> tuple[str, str]:
@@ -157,19 +159,22 @@ class Result:
         i = judge.primary_reading(self.readings)
         for j, rd in enumerate(self.readings):
             if "primary" in rd and bool(rd["primary"]) != (i == j):
-                raise ValueError(f"reading {rd['name']!r}: primary is the criterion's to "
-                                 "say, not the claim's")
+                raise ValueError(
+                    f"reading {rd['name']!r}: primary is the criterion's to say, not the claim's"
+                )
         self.readings = [dict(rd, primary=(i == j)) for j, rd in enumerate(self.readings)]
         value = self.readings[i]["value"]
         if self.reproduced is None:
             self.reproduced = value
         elif self.reproduced != value:
-            raise ValueError(f"reproduced {self.reproduced!r} is not the primary reading's "
-                             f"value {value!r}")
+            raise ValueError(
+                f"reproduced {self.reproduced!r} is not the primary reading's value {value!r}"
+            )
         crit = judge.reading_criterion()
         if self.criterion and self.criterion != crit:
-            raise ValueError("readings with choices take the one criterion of "
-                             "[judge.readings], not their own")
+            raise ValueError(
+                "readings with choices take the one criterion of [judge.readings], not their own"
+            )
         self.criterion = crit
 
 
@@ -192,8 +197,9 @@ class Context:
         try:
             from brakelab.plots.render import render
 
-            files = render(fig, [(ext, dict(dpi=110, metadata=_metadata(ext)))
-                                 for ext in self.formats])
+            files = render(
+                fig, [(ext, dict(dpi=110, metadata=_metadata(ext))) for ext in self.formats]
+            )
             for ext, data in zip(self.formats, files, strict=True):
                 atomic_write_bytes(d / f"{name}.{ext}", data)
                 paths.append(f"figures/{name}.{ext}")
@@ -231,12 +237,14 @@ _CLAIMS: dict[str, tuple[tuple[str, ...], Callable]] = {}
 
 def claim(*ids: str):
     """Register the decorated function as the claim function of ``ids``."""
+
     def deco(func):
         for i in ids:
             if i in _CLAIMS:
                 raise ValueError(f"claim {i} registered twice")
             _CLAIMS[i] = (ids, func)
         return func
+
     return deco
 
 

@@ -29,10 +29,12 @@ def _table3_vs_table4(t) -> str:
     from brakelab.numeric import drum_brake as DR
 
     p3, p4 = DR.case("table3"), DR.case("table4")
-    c3 = DR.required_contact(p3, paper_value("B.table3.T_B.model3d"),
-                             paper_value("B.table3.t_B.model3d"), 0.5e-3)["release"]
-    c4 = DR.required_contact(p4, paper_value("B.table4.T_B.model3d"),
-                             paper_value("B.table4.t_B.model3d"), 0.5e-2)["release"]
+    c3 = DR.required_contact(
+        p3, paper_value("B.table3.T_B.model3d"), paper_value("B.table3.t_B.model3d"), 0.5e-3
+    )["release"]
+    c4 = DR.required_contact(
+        p4, paper_value("B.table4.T_B.model3d"), paper_value("B.table4.t_B.model3d"), 0.5e-2
+    )["release"]
     s3, s4 = DR.static_state(p3)["F_s0"], DR.static_state(p4)["F_s0"]
     return (
         f"Read as {t['reading']}: the braking-impulse identity E2 (any lever mass or "
@@ -50,9 +52,11 @@ def _eq14_vs_eq18(t) -> str:
     return f"{t['identity']}."
 
 
-_CHECKS = {"fig14_case3_vs_fig12_case2": _fig14_vs_fig12,
-           "table3_vs_table4_first_contact": _table3_vs_table4,
-           "eq14_vs_eq18_step_arguments": _eq14_vs_eq18}
+_CHECKS = {
+    "fig14_case3_vs_fig12_case2": _fig14_vs_fig12,
+    "table3_vs_table4_first_contact": _table3_vs_table4,
+    "eq14_vs_eq18_step_arguments": _eq14_vs_eq18,
+}
 
 
 def tensions() -> list[dict]:
@@ -61,8 +65,15 @@ def tensions() -> list[dict]:
     for t in load("paper_B/tensions.toml")["tension"]:
         if len(t["quotes"]) != 2 or t["kind"] not in ("erratum", "tension"):
             raise ValueError(f"tension {t['id']}: two quotes and kind erratum or tension")
-        out.append({"id": t["id"], "kind": t["kind"], "claims": list(t["claims"]),
-                    "quotes": list(t["quotes"]), "check": _CHECKS[t["id"]](t)})
+        out.append(
+            {
+                "id": t["id"],
+                "kind": t["kind"],
+                "claims": list(t["claims"]),
+                "quotes": list(t["quotes"]),
+                "check": _CHECKS[t["id"]](t),
+            }
+        )
     return out
 
 
@@ -71,6 +82,6 @@ def lines(items: list[dict], esc=str) -> list[str]:
     out = []
     for t in items:
         out += [f"- **{t['kind']}** ({esc(', '.join(t['claims']))}): {esc(t['check'])}", ""]
-        for q in t["quotes"]:       # each statement its own quote
+        for q in t["quotes"]:  # each statement its own quote
             out += [f"  > {esc(q)}", ""]
     return out

@@ -80,7 +80,7 @@ def _matrix_spans(s: str) -> list[tuple[int, int]]:
 
 def _matrix_rows(m: str) -> str:
     """``Matrix([[m1,  0], [ 0, m2]])`` -> ``[[m1, 0], [0, m2]]`` (spaces normalised)."""
-    inner = m[len("Matrix("):-1]
+    inner = m[len("Matrix(") : -1]
     inner = re.sub(r"\s*,\s*", ", ", inner)
     return re.sub(r"\[\s+", "[", re.sub(r"\s+\]", "]", inner))
 
@@ -110,14 +110,16 @@ def _word(w: str) -> str:
     if not _RISKY.search(w):
         return w
     lead = re.match(r"^[(\[\"']*", w).group(0)
-    trail = re.search(r"[)\]\"',.;:!?]*$", w[len(lead):]).group(0)
-    core = w[len(lead):len(w) - len(trail)]
+    trail = re.search(r"[)\]\"',.;:!?]*$", w[len(lead) :]).group(0)
+    core = w[len(lead) : len(w) - len(trail)]
     # keep brackets that belong to the expression inside the span
-    while trail.startswith((")", "]")) and core.count("(") + core.count("[") > \
-            core.count(")") + core.count("]"):
+    while trail.startswith((")", "]")) and core.count("(") + core.count("[") > core.count(
+        ")"
+    ) + core.count("]"):
         core, trail = core + trail[0], trail[1:]
-    while lead.endswith(("(", "[")) and core.count(")") + core.count("]") > \
-            core.count("(") + core.count("["):
+    while lead.endswith(("(", "[")) and core.count(")") + core.count("]") > core.count(
+        "("
+    ) + core.count("["):
         core, lead = lead[-1] + core, lead[:-1]
     if not core:
         return w
@@ -140,7 +142,7 @@ def _plain(s: str) -> str:
                 k += 1
                 depth += _balance(words[k])
             if depth <= 0:
-                j, chunk = k, " ".join(words[i:k + 1])
+                j, chunk = k, " ".join(words[i : k + 1])
         out.append(_word(chunk))
         i = j + 1
     return " ".join(out)

@@ -74,8 +74,11 @@ def _count(rows, bases) -> dict:
     the rows of ``bases``, each evidence once, errata apart, drawings left out."""
     kinds = _kinds()
     quant = _quantitative_kinds()
-    out = {"quantitative": {"pass": 0, "total": 0}, "qualitative": {"pass": 0, "total": 0},
-           "erratum": 0}
+    out = {
+        "quantitative": {"pass": 0, "total": 0},
+        "qualitative": {"pass": 0, "total": 0},
+        "erratum": 0,
+    }
     for g in groups([r for r in rows if not is_drawing(r)]):
         counted = [m for m in g if m["basis"] in bases]
         if not counted:
@@ -98,8 +101,10 @@ def headline(rows: list[dict]) -> dict:
     dr = [r for r in rows if is_drawing(r)]
     d = {"pass": sum(r["status"] == "pass" for r in dr), "total": len(dr)}
     q, ql = c["quantitative"], c["qualitative"]
-    text = (f"quantitative predictions: {q['pass']} of {q['total']} pass (each evidence "
-            f"once; qualitative: {ql['pass']} of {ql['total']})")
+    text = (
+        f"quantitative predictions: {q['pass']} of {q['total']} pass (each evidence "
+        f"once; qualitative: {ql['pass']} of {ql['total']})"
+    )
     return {"quantitative": q, "qualitative": ql, "drawings": d, "text": text}
 
 
@@ -128,10 +133,16 @@ def verdicts(rows: list[dict]) -> list[dict]:
         if not mine:
             continue
         c = _count(mine, tuple(p["bases"]))
-        out.append({"part": p["part"],
-                    "verdict": _verdict(c["quantitative"], c["qualitative"]),
-                    "quantitative": c["quantitative"], "qualitative": c["qualitative"],
-                    "erratum": c["erratum"], "bases": list(p["bases"])})
+        out.append(
+            {
+                "part": p["part"],
+                "verdict": _verdict(c["quantitative"], c["qualitative"]),
+                "quantitative": c["quantitative"],
+                "qualitative": c["qualitative"],
+                "erratum": c["erratum"],
+                "bases": list(p["bases"]),
+            }
+        )
     return out
 
 
@@ -142,12 +153,17 @@ def _conclusion(c, by_id) -> dict | None:
     mag = [by_id[i] for i in c["magnitude"]]
     if "compare" in c:
         a, b = (by_id[i] for i in c["compare"])
-        ok = (isinstance(a["reproduced"], int | float) and isinstance(b["reproduced"],
-                                                                         int | float)
-              and a["reproduced"] > b["reproduced"])
+        ok = (
+            isinstance(a["reproduced"], int | float)
+            and isinstance(b["reproduced"], int | float)
+            and a["reproduced"] > b["reproduced"]
+        )
         made = all(x["basis"] in ("structural", "derived") for x in (a, b))
-        direction = f"{a['id']} {a['reproduced']:.4g} > {b['id']} {b['reproduced']:.4g}" \
-            if ok else f"{a['id']} not above {b['id']}"
+        direction = (
+            f"{a['id']} {a['reproduced']:.4g} > {b['id']} {b['reproduced']:.4g}"
+            if ok
+            else f"{a['id']} not above {b['id']}"
+        )
     else:
         d = [by_id[i] for i in c["direction"]]
         ok = all(x["status"] == "pass" for x in d)
@@ -161,9 +177,16 @@ def _conclusion(c, by_id) -> dict | None:
         v = "reproduced"
     else:
         v = "direction only"
-    return {"conclusion": c["text"], "verdict": v, "direction": direction,
-            "magnitude": {"pass": sum(x["status"] == "pass" for x in mag),
-                          "total": len(mag), "ids": list(c["magnitude"])}}
+    return {
+        "conclusion": c["text"],
+        "verdict": v,
+        "direction": direction,
+        "magnitude": {
+            "pass": sum(x["status"] == "pass" for x in mag),
+            "total": len(mag),
+            "ids": list(c["magnitude"]),
+        },
+    }
 
 
 def conclusions(rows: list[dict]) -> list[dict]:
@@ -176,30 +199,39 @@ def conclusions(rows: list[dict]) -> list[dict]:
 def lines(summary: dict, esc=str) -> list[str]:
     """The verdicts and the conclusions as Markdown lines (the report's first section);
     ``esc`` makes a text cell plain Markdown text."""
-    out = ["| part | verdict | quantitative | qualitative | errata |",
-           "|---|---|---:|---:|---:|"]
+    out = ["| part | verdict | quantitative | qualitative | errata |", "|---|---|---:|---:|---:|"]
     for v in summary["verdicts"]:
         q, ql = v["quantitative"], v["qualitative"]
-        out.append(f"| {v['part']} | **{v['verdict']}** | {q['pass']} of {q['total']} | "
-                   f"{ql['pass']} of {ql['total']} | {v['erratum']} |")
+        out.append(
+            f"| {v['part']} | **{v['verdict']}** | {q['pass']} of {q['total']} | "
+            f"{ql['pass']} of {ql['total']} | {v['erratum']} |"
+        )
     out.append("")
     if summary.get("conclusions"):
-        out += ["Paper B's conclusions:", "",
-                "| conclusion | verdict | direction | magnitude |", "|---|---|---|---:|"]
+        out += [
+            "Paper B's conclusions:",
+            "",
+            "| conclusion | verdict | direction | magnitude |",
+            "|---|---|---|---:|",
+        ]
         for c in summary["conclusions"]:
             m = c["magnitude"]
             mag = f"{m['pass']} of {m['total']}" if m["total"] else "-"
-            out.append(f"| {esc(c['conclusion'])} | **{c['verdict']}** | "
-                       f"{esc(c['direction'])} | {mag} |")
+            out.append(
+                f"| {esc(c['conclusion'])} | **{c['verdict']}** | {esc(c['direction'])} | {mag} |"
+            )
         out.append("")
     return out
 
 
 def console(summary: dict) -> list[str]:
     """One line per part for the console summary."""
-    return [f"  {v['part']}: {v['verdict']} (quantitative {v['quantitative']['pass']} of "
-            f"{v['quantitative']['total']}, qualitative {v['qualitative']['pass']} of "
-            f"{v['qualitative']['total']})" for v in summary["verdicts"]]
+    return [
+        f"  {v['part']}: {v['verdict']} (quantitative {v['quantitative']['pass']} of "
+        f"{v['quantitative']['total']}, qualitative {v['qualitative']['pass']} of "
+        f"{v['qualitative']['total']})"
+        for v in summary["verdicts"]
+    ]
 
 
 def choice_name(key: str) -> str:
@@ -235,12 +267,25 @@ def matrix(rows: list[dict]) -> list[dict]:
         for rd in r.get("readings", []):
             if "choices" in rd:
                 e = rd["rel_error"]
-                within = (rd["passes"] if "passes" in rd
-                          else None if e is None or not isinstance(tol, int | float)
-                          else abs(e) <= tol)
-                out.append({"id": r["id"], "paper": r["paper"], "choices": rd["choices"],
-                            "value": rd["value"], "rel_error": e, "primary": rd["primary"],
-                            "within_tolerance": within, "plausible": rd.get("plausible")})
+                within = (
+                    rd["passes"]
+                    if "passes" in rd
+                    else None
+                    if e is None or not isinstance(tol, int | float)
+                    else abs(e) <= tol
+                )
+                out.append(
+                    {
+                        "id": r["id"],
+                        "paper": r["paper"],
+                        "choices": rd["choices"],
+                        "value": rd["value"],
+                        "rel_error": e,
+                        "primary": rd["primary"],
+                        "within_tolerance": within,
+                        "plausible": rd.get("plausible"),
+                    }
+                )
     return out
 
 
@@ -269,12 +314,16 @@ def matrix_lines(rows: list[dict], esc=str) -> list[str]:
     if not m:
         return []
     yes = YES_NO
-    out = ["| claim | reading | brakelab | error | within tolerance | plausible set |",
-           "|---|---|---:|---:|---|---|"]
+    out = [
+        "| claim | reading | brakelab | error | within tolerance | plausible set |",
+        "|---|---|---:|---:|---|---|",
+    ]
     for x in m:
         v = esc(value_text(x["value"]))
         e = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"
         star = " (primary)" if x["primary"] else ""
-        out.append(f"| {esc(x['id'])}{star} | {esc(reading_label(x['choices']))} | {v} | {e} | "
-                   f"{yes[x.get('within_tolerance')]} | {yes[x.get('plausible')]} |")
+        out.append(
+            f"| {esc(x['id'])}{star} | {esc(reading_label(x['choices']))} | {v} | {e} | "
+            f"{yes[x.get('within_tolerance')]} | {yes[x.get('plausible')]} |"
+        )
     return out + [""]

@@ -44,8 +44,7 @@ from brakelab.symbolic import car as S
 from brakelab.targets import paper_value
 
 #: the claims used for fitting, and what each fit adjusts
-FIT_STANDARD = ("A.text.std_period", "A.text.std_force_amplitude",
-                "A.text.std_speed_amplitude")
+FIT_STANDARD = ("A.text.std_period", "A.text.std_force_amplitude", "A.text.std_speed_amplitude")
 FREE_STANDARD = ("C_T", "m2", "F_T")
 FIT_DIFFERENTIAL = ("A.text.braking_time", "A.text.braking_distance")
 FREE_DIFFERENTIAL = ("i", "C_DR")
@@ -53,11 +52,14 @@ FREE_DIFFERENTIAL = ("i", "C_DR")
 #: paper's value in view, so the report's basis for it is ``fitted``)
 PREDICTED = ("A.text.diff_decay_time",)
 
-_METRIC = {"A.text.std_period": "period", "A.text.std_force_amplitude": "force_amplitude",
-           "A.text.std_speed_amplitude": "speed_amplitude",
-           "A.text.braking_time": "braking_time",
-           "A.text.braking_distance": "braking_distance",
-           "A.text.diff_decay_time": "decay_time"}
+_METRIC = {
+    "A.text.std_period": "period",
+    "A.text.std_force_amplitude": "force_amplitude",
+    "A.text.std_speed_amplitude": "speed_amplitude",
+    "A.text.braking_time": "braking_time",
+    "A.text.braking_distance": "braking_distance",
+    "A.text.diff_decay_time": "decay_time",
+}
 
 
 def _standard_metrics(p):
@@ -80,8 +82,7 @@ def _fit(base, free, claims, metrics_of, x0):
         if "m3" in p and "m2" in free:
             p["m3"] = p["m2"]
         m = metrics_of(p)
-        got = np.array([m[_METRIC[c]] if m[_METRIC[c]] is not None else np.nan
-                        for c in claims])
+        got = np.array([m[_METRIC[c]] if m[_METRIC[c]] is not None else np.nan for c in claims])
         r = got / target - 1.0
         return np.where(np.isfinite(r), r, 10.0)
 
@@ -103,24 +104,30 @@ def identify(base=None) -> dict:
     m20 = 1.0 / (w**2 / CT0 - 2.0 / p["m1"])
     FT0 = AF * (p["m1"] + 2 * m20) / p["m1"] - p["F_CT"]
     std = {k: p[k] for k in C.STANDARD_KEYS}
-    x_std, sol_std = _fit(std, FREE_STANDARD, FIT_STANDARD, _standard_metrics,
-                          [CT0, m20, FT0])
+    x_std, sol_std = _fit(std, FREE_STANDARD, FIT_STANDARD, _standard_metrics, [CT0, m20, FT0])
     p.update(x_std)
     p["m3"] = p["m2"]
     diff = {k: p[k] for k in C.DIFFERENTIAL_KEYS}
-    x_diff, sol_diff = _fit(diff, FREE_DIFFERENTIAL, FIT_DIFFERENTIAL, _differential_metrics,
-                            [p["i"], p["C_DR"]])
+    x_diff, sol_diff = _fit(
+        diff, FREE_DIFFERENTIAL, FIT_DIFFERENTIAL, _differential_metrics, [p["i"], p["C_DR"]]
+    )
     p.update(x_diff)
     # Eq. (3) solved for the roller inertia: the stored J_r reproduces the identified m2
     (J_r,) = sp.solve(S.reduced_pump_mass().result.subs(S.m2, sp.Symbol("m")), S.J_r)
-    J_r_of = numeric_function(J_r.subs(sp.Symbol("m"), S.m2), [S.m2, S.i, S.n_p, S.R_r],
-                              "J_r_eq3", "Roller inertia from Eq. (3).", "J_r [kg*m**2]")
+    J_r_of = numeric_function(
+        J_r.subs(sp.Symbol("m"), S.m2),
+        [S.m2, S.i, S.n_p, S.R_r],
+        "J_r_eq3",
+        "Roller inertia from Eq. (3).",
+        "J_r [kg*m**2]",
+    )
     x_diff["J_r"] = float(J_r_of(p["m2"], p["i"], p["n_p"], p["R_r"]))
     p["J_r"] = x_diff["J_r"]
-    return {"values": {**x_std, "m3": x_std["m2"], **x_diff},
-            "residuals": {"standard": sol_std.fun.tolist(),
-                          "differential": sol_diff.fun.tolist()},
-            "parameters": p}
+    return {
+        "values": {**x_std, "m3": x_std["m2"], **x_diff},
+        "residuals": {"standard": sol_std.fun.tolist(), "differential": sol_diff.fun.tolist()},
+        "parameters": p,
+    }
 
 
 def identifiability(p=None, rel_step=1e-3) -> dict:
@@ -135,9 +142,15 @@ def identifiability(p=None, rel_step=1e-3) -> dict:
     diff_params = ("m1", "m2", "C_T", "i", "C_DR", "P_0", "V", "F_CT", "k_B")
     out = {}
     for name, claims, params, fn, keys in (
-            ("standard", FIT_STANDARD, std_params, _standard_metrics, C.STANDARD_KEYS),
-            ("differential", FIT_DIFFERENTIAL + PREDICTED, diff_params,
-             _differential_metrics, C.DIFFERENTIAL_KEYS)):
+        ("standard", FIT_STANDARD, std_params, _standard_metrics, C.STANDARD_KEYS),
+        (
+            "differential",
+            FIT_DIFFERENTIAL + PREDICTED,
+            diff_params,
+            _differential_metrics,
+            C.DIFFERENTIAL_KEYS,
+        ),
+    ):
         base = {k: p[k] for k in keys}
         Smat = np.zeros((len(claims), len(params)))
         for j, k in enumerate(params):
@@ -151,8 +164,12 @@ def identifiability(p=None, rel_step=1e-3) -> dict:
                 vals.append([m[_METRIC[c]] for c in claims])
             hi, lo = np.array(vals[0], float), np.array(vals[1], float)
             Smat[:, j] = (np.log(hi) - np.log(lo)) / (2 * rel_step)
-        out[name] = {"claims": claims, "params": params, "S": Smat,
-                     "singular_values": np.linalg.svd(Smat, compute_uv=False)}
+        out[name] = {
+            "claims": claims,
+            "params": params,
+            "S": Smat,
+            "singular_values": np.linalg.svd(Smat, compute_uv=False),
+        }
     return out
 
 

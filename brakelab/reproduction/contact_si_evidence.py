@@ -51,12 +51,14 @@ def drum_plausibility(**values) -> dict:
     (value, lo, hi, unit)}}`` of the plausibility criterion (data/plausibility.toml) for
     the TKT-300's Table 4 case with ``values``."""
     c = P.drum_checks(D2.case("table4", **values))
-    return {"passes": all(x.passes for x in c.values()),
-            "fails": [k for k, x in c.items() if not x.passes],
-            "checks": {k: (x.value, x.lo, x.hi, x.unit) for k, x in c.items()}}
+    return {
+        "passes": all(x.passes for x in c.values()),
+        "fails": [k for k, x in c.items() if not x.passes],
+        "checks": {k: (x.value, x.lo, x.hi, x.unit) for k, x in c.items()},
+    }
 
 
-@results   # heavy: 19 multibody runs (the contact under this reading is 32 x softer)
+@results  # heavy: 19 multibody runs (the contact under this reading is 32 x softer)
 def drum_evidence() -> dict:
     """The multibody TKT-300's values under this reading, keyed by claim ID (as
     ``drum_mbs_evidence.evidence()['claims']``: K_d per shoe of Figs. 8, 9 at 1.25 mm;
@@ -84,12 +86,15 @@ def drum_evidence() -> dict:
         "B.table4.T_B.model3d": t4.metrics["T_B_steady"],
     }
     f15 = fig15_piston(**kw)
-    return dict(claims=claims, t_contact=t4.metrics["t_contact"], fig9_scan=fig9_scan(**kw),
-                fig15_piston={k: (list(v) if isinstance(v, tuple) else v)
-                              for k, v in f15.items()})
+    return dict(
+        claims=claims,
+        t_contact=t4.metrics["t_contact"],
+        fig9_scan=fig9_scan(**kw),
+        fig15_piston={k: (list(v) if isinstance(v, tuple) else v) for k, v in f15.items()},
+    )
 
 
-@results   # heavy: 2 Radau runs and Fig. 14's 6 positioned runs
+@results  # heavy: 2 Radau runs and Fig. 14's 6 positioned runs
 def disc_evidence() -> dict:
     """The multibody SIME 45K's values under this reading, keyed by claim ID (as
     ``disc_mbs_evidence.evidence()['claims']``)."""

@@ -14,10 +14,8 @@ ABLATION_STEPS = (
     ("+ pillars, bushings", dict(BASE_VARIANT, bushings="on")),
     ("+ lever-cam", dict(BASE_VARIANT, bushings="on", levercam="on")),
     ("+ distributed pads", dict(BASE_VARIANT, bushings="on", levercam="on", n_c=None)),
-    ("+ armature", dict(BASE_VARIANT, bushings="on", levercam="on", n_c=None,
-                        release="armature")),
-    ("+ stop", dict(bushings="on", levercam="on", n_c=None, release="armature",
-                    stop="stick")),
+    ("+ armature", dict(BASE_VARIANT, bushings="on", levercam="on", n_c=None, release="armature")),
+    ("+ stop", dict(bushings="on", levercam="on", n_c=None, release="armature", stop="stick")),
 )
 
 
@@ -42,8 +40,13 @@ def ablation(kd_cases=("table5", "fig12_case4"), tb_case: str = "table5", **valu
             v = {k: (n_c if (k == "n_c" and x is None) else x) for k, x in var.items()}
         runs = {c: run(c, **v, **values) for c in kd_cases}
         r = runs[tb_case] if tb_case in runs else run(tb_case, **v, **values)
-        rows.append(dict(step=name, Kd={c: x.metrics["Kd_torque"] for c, x in runs.items()},
-                         t_contact=r.metrics["t_contact"], t_B=r.metrics["braking_time"],
-                         energy_residual=max(abs(x.metrics["energy_residual"])
-                                             for x in runs.values())))
+        rows.append(
+            dict(
+                step=name,
+                Kd={c: x.metrics["Kd_torque"] for c, x in runs.items()},
+                t_contact=r.metrics["t_contact"],
+                t_B=r.metrics["braking_time"],
+                energy_residual=max(abs(x.metrics["energy_residual"]) for x in runs.values()),
+            )
+        )
     return rows

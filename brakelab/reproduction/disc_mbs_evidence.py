@@ -21,8 +21,9 @@ def disc_claims(**kw) -> tuple:
     r5 = run("table5", **kw)
     r4 = run("fig12_case4", **kw)
     m5 = r5.metrics
-    arr = {a: shaft_force(case("table5", arrangement=a, **kw), t_end=0.2)
-           for a in D1.arrangements()}
+    arr = {
+        a: shaft_force(case("table5", arrangement=a, **kw), t_end=0.2) for a in D1.arrangements()
+    }
     claims = {
         "B.fig12.Kd_case2": m5["Kd_torque"],
         "B.fig12.Kd_case4": r4.metrics["Kd_torque"],
@@ -37,7 +38,7 @@ def disc_claims(**kw) -> tuple:
     return claims, r5, r4, arr
 
 
-@results   # heavy: Table 5, Fig. 12 case 4, Fig. 14's arrangements and the ablation
+@results  # heavy: Table 5, Fig. 12 case 4, Fig. 14's arrangements and the ablation
 def runs_evidence() -> dict:
     """:func:`evidence` but for ``what_it_takes``: the runs of the claims and of the
     ablation (they share the full model's runs), a part of its own so that it and
@@ -47,12 +48,18 @@ def runs_evidence() -> dict:
     m5 = r5.metrics
     res = [abs(m5["energy_residual"]), abs(r4.metrics["energy_residual"])]
     res += [a["energy_residual"] for a in arr.values()]
-    return dict(claims=claims, ablation=ablation(), audit=dict(energy_residual=max(res)),
-                first_contact=m5["t_contact_pad"], t_contact=m5["t_contact"],
-                t_stop=m5["t_stop"], held=m5["held"])
+    return dict(
+        claims=claims,
+        ablation=ablation(),
+        audit=dict(energy_residual=max(res)),
+        first_contact=m5["t_contact_pad"],
+        t_contact=m5["t_contact"],
+        t_stop=m5["t_stop"],
+        held=m5["held"],
+    )
 
 
-@results   # heavy: a crossing's scan and refinement per input (~13 Radau runs)
+@results  # heavy: a crossing's scan and refinement per input (~13 Radau runs)
 def what_it_takes_rows(claim: str) -> list:
     """:func:`what_it_takes` of the missed claim ``claim`` alone (rows without the scans):
     each claim's rows are computed on their own (its base run, its scans), so these are
@@ -60,7 +67,7 @@ def what_it_takes_rows(claim: str) -> list:
     return [{k: v for k, v in r.items() if k != "scan"} for r in what_it_takes(claims=(claim,))]
 
 
-@results   # the report's heavy runs: kept on disk by the inputs' and the code's hash
+@results  # the report's heavy runs: kept on disk by the inputs' and the code's hash
 def evidence() -> dict:
     """What the report quotes of this model, in plain numbers (picklable).
 
@@ -75,5 +82,9 @@ def evidence() -> dict:
     """
     d = runs_evidence()
     wit = [r for cid, _, _ in MISSED for r in what_it_takes_rows(cid)]
-    return dict(claims=d["claims"], ablation=d["ablation"], what_it_takes=wit,
-                **{k: d[k] for k in ("audit", "first_contact", "t_contact", "t_stop", "held")})
+    return dict(
+        claims=d["claims"],
+        ablation=d["ablation"],
+        what_it_takes=wit,
+        **{k: d[k] for k in ("audit", "first_contact", "t_contact", "t_stop", "held")},
+    )

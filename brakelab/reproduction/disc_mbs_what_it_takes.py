@@ -12,10 +12,21 @@ from brakelab.targets import paper_value
 #: unknown inputs to try: name -> (lo, hi, plausible lo, hi, why)
 LEVERS = {
     "m_a": (0.1, 30.0, 0.2, 2.0, "armature mass [kg] (drawing: 0.6 kg anchor plate)"),
-    "k": (1e7, 1e11, 1.1e8, 3.5e9, "contact stiffness [N/m**1.5]: paper B's 1.1e5 N/mm "
-          "read in SI (1.1e8) or in the solver's mm units (3.48e9, brakelab's)"),
-    "rise_time": (0.005, 0.4, 0.1, 0.4, "rise of the spring force [s]: paper B 'about "
-                  "0.1 s', its studies 0.1-0.4 s (sec. 4.2)"),
+    "k": (
+        1e7,
+        1e11,
+        1.1e8,
+        3.5e9,
+        "contact stiffness [N/m**1.5]: paper B's 1.1e5 N/mm "
+        "read in SI (1.1e8) or in the solver's mm units (3.48e9, brakelab's)",
+    ),
+    "rise_time": (
+        0.005,
+        0.4,
+        0.1,
+        0.4,
+        "rise of the spring force [s]: paper B 'about 0.1 s', its studies 0.1-0.4 s (sec. 4.2)",
+    ),
 }
 
 #: the disc claims still missed and the inputs tried for each
@@ -50,13 +61,29 @@ def what_it_takes(claims=None, n_grid: int = 3) -> list:
         base = fn()
         for inp in inputs:
             lo, hi, plo, phi_, why = LEVERS[inp]
-            r = crossing(lambda x, inp=inp, fn=fn: fn(**{inp: x}), target, lo, hi, n_grid, steps=3,
-                         illinois=True)
+            r = crossing(
+                lambda x, inp=inp, fn=fn: fn(**{inp: x}),
+                target,
+                lo,
+                hi,
+                n_grid,
+                steps=3,
+                illinois=True,
+            )
             xs, ys, needed, bracket = r["xs"], r["ys"], r["needed"], r["bracket"]
-            rows.append(dict(claim=cid, paper=target + 1.0, model=base + 1.0, input=inp,
-                             needed=needed, bracket=bracket,
-                             plausible=None if needed is None else bool(plo <= needed <= phi_),
-                             range=(lo, hi), plausible_range=(plo, phi_),
-                             scan=list(zip(xs.tolist(), [float(y) + 1 for y in ys],
-                                           strict=True)), note=why))
+            rows.append(
+                dict(
+                    claim=cid,
+                    paper=target + 1.0,
+                    model=base + 1.0,
+                    input=inp,
+                    needed=needed,
+                    bracket=bracket,
+                    plausible=None if needed is None else bool(plo <= needed <= phi_),
+                    range=(lo, hi),
+                    plausible_range=(plo, phi_),
+                    scan=list(zip(xs.tolist(), [float(y) + 1 for y in ys], strict=True)),
+                    note=why,
+                )
+            )
     return rows

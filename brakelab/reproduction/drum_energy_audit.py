@@ -29,7 +29,7 @@ RUNS = (
 )
 
 
-@results   # ~8 s of CPU: python right-hand sides at tight tolerances
+@results  # ~8 s of CPU: python right-hand sides at tight tolerances
 def audits() -> list[dict]:
     """``[{"model", "case", "t_end", "residual"}]``: the largest ``|E - E(0) - W|`` of
     each run of :data:`RUNS` relative to its energy scale."""

@@ -16,7 +16,7 @@ from brakelab.targets import paper_value
 
 
 # --- identification -------------------------------------------------------------------
-@results   # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
+@results  # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
 def identify_fig8(targets=None, m_L=None, h_M=None, fit="both", **changes):
     """Grid search of the two values no source gives, from Fig. 8's dynamic coefficients.
 
@@ -58,7 +58,7 @@ def identify_fig8(targets=None, m_L=None, h_M=None, fit="both", **changes):
     return dict(best=best, table=rows)
 
 
-@results   # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
+@results  # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
 def joint_fit_fig8_fig9(
     targets=None, gap_fig9=1.25e-3, m_L=(1.0, 2.0, 3.0, 5.0), h_M=(0.05, 0.10, 0.20)
 ):
@@ -80,9 +80,9 @@ def joint_fit_fig8_fig9(
     grid = [(a, b) for a in m_L for b in h_M]
     for a, b in track(grid, "Fig. 8 + Fig. 9 fit over m_L x h_M", unit="pair"):
         kd = simulate(case("table4", m_L=float(a), h_M=float(b)), t_end=0.35).metrics["Kd"]
-        k9 = simulate(
-            case("fig9", gap=gap_fig9, m_L=float(a), h_M=float(b)), t_end=0.35
-        ).metrics["Kd_max"]
+        k9 = simulate(case("fig9", gap=gap_fig9, m_L=float(a), h_M=float(b)), t_end=0.35).metrics[
+            "Kd_max"
+        ]
         got = (kd["lever1"], kd["lever2"], k9)
         err = max(abs(g / t - 1) for g, t in zip(got, targets, strict=True))
         rows.append((float(a), float(b), *got, err))

@@ -62,6 +62,7 @@ def drum_claims(**kw) -> dict:
     }
     return out
 
+
 #: the gaps of Fig. 9's scored property (``B.fig9.monotonic``: the paper's gaps 0.6, 0.75,
 #: 1.0, 1.3 mm and 0.3 mm below them, for the slope under 0.6 mm) [m]
 FIG9_SCAN_GAPS = (0.3e-3, 0.6e-3, 0.75e-3, 1.0e-3, 1.3e-3)
@@ -82,9 +83,14 @@ def fig9_scan(known=None, **kw) -> dict:
     with the same ``kw`` (``{gap: K_d}``, e.g. the ablation's last row), taken as they
     are; the other gaps are run."""
     known = known or {}
-    return {float(g): (known[float(g)] if float(g) in known
-                       else run("fig9", 0.35, gap=float(g), **kw).metrics["Kd_max"])
-            for g in FIG9_SCAN_GAPS}
+    return {
+        float(g): (
+            known[float(g)]
+            if float(g) in known
+            else run("fig9", 0.35, gap=float(g), **kw).metrics["Kd_max"]
+        )
+        for g in FIG9_SCAN_GAPS
+    }
 
 
 #: the missed claims :func:`evidence` asks :func:`what_it_takes` about, with the inputs
@@ -98,7 +104,7 @@ EVIDENCE_MISSED = (
 )
 
 
-@results   # the report's heavy runs: kept on disk by the inputs' and the code's hash
+@results  # the report's heavy runs: kept on disk by the inputs' and the code's hash
 def evidence(missed=EVIDENCE_MISSED) -> dict:
     """What the report quotes of this model, in plain numbers (picklable).
 
@@ -123,15 +129,19 @@ def evidence(missed=EVIDENCE_MISSED) -> dict:
     ident = dict(
         targets={k: list(v) for k, v in tg.items()},
         values=claim_values(),
-        params={k: (float(p[k]), float(IDENTIFIED[k][0]), float(IDENTIFIED[k][1]))
-                for k in IDENTIFIED},
+        params={
+            k: (float(p[k]), float(IDENTIFIED[k][0]), float(IDENTIFIED[k][1])) for k in IDENTIFIED
+        },
         residuals=res.tolist(),
         # d (1/2 |r|**2) / d ln value: positive where the claims ask for a smaller value
         gradient=dict(zip(IDENTIFIED, (jac.T @ res).tolist(), strict=True)),
         **identifiability(jac),
     )
-    wit = [{k: v for k, v in r.items() if k != "scan"}
-           for cid, ins in missed for r in what_it_takes(claims=(cid,), inputs=ins)]
+    wit = [
+        {k: v for k, v in r.items() if k != "scan"}
+        for cid, ins in missed
+        for r in what_it_takes(claims=(cid,), inputs=ins)
+    ]
     r4 = run("table4", 0.35)
     r3, t4 = run("table3"), run("table4")
     ab = ablation()
@@ -151,7 +161,11 @@ def evidence(missed=EVIDENCE_MISSED) -> dict:
     }
     f15 = fig15_piston()
     scan = fig9_scan(known=ab[-1]["Kd"] if _ablation_is_this_model() else None)
-    return dict(claims=claims, ablation=ab, identification=ident, what_it_takes=wit,
-                fig9_scan=scan,
-                fig15_piston={k: (list(v) if isinstance(v, tuple) else v)
-                              for k, v in f15.items()})
+    return dict(
+        claims=claims,
+        ablation=ab,
+        identification=ident,
+        what_it_takes=wit,
+        fig9_scan=scan,
+        fig15_piston={k: (list(v) if isinstance(v, tuple) else v) for k, v in f15.items()},
+    )

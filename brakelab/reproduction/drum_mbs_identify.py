@@ -52,8 +52,6 @@ CLAIMS = (
 )
 
 
-
-
 def identification_targets() -> dict:
     """The values of the declared claims (:data:`CLAIMS`), from the paper's values.
 

@@ -52,8 +52,9 @@ MISSED = (
 )
 
 
-def what_it_takes(claims=None, n_grid: int = 5, scored_on_overshoot: bool = True,
-                  inputs=None) -> list:
+def what_it_takes(
+    claims=None, n_grid: int = 5, scored_on_overshoot: bool = True, inputs=None
+) -> list:
     """For each missed claim and each input of :data:`MISSED`: the value that reaches the
     paper's, and whether it is plausible (inside :data:`LEVERS`' plausible range).
 
@@ -76,8 +77,9 @@ def what_it_takes(claims=None, n_grid: int = 5, scored_on_overshoot: bool = True
         for name in tried:
             lo, hi, plo, phi_, why = LEVERS[name]
             # two plain regula-falsi steps on ln(x) (the report's values were found so)
-            r = crossing(lambda x, name=name, fn=fn: fn(**{name: x}), target, lo, hi, n_grid,
-                         steps=2)
+            r = crossing(
+                lambda x, name=name, fn=fn: fn(**{name: x}), target, lo, hi, n_grid, steps=2
+            )
             xs, ys, needed = r["xs"], r["ys"], r["needed"]
             plausible = None if needed is None else bool(plo <= needed <= phi_)
             rows.append(

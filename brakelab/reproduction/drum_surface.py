@@ -12,7 +12,7 @@ from brakelab.numeric.drum_brake import lever_properties, simulate, static_state
 
 
 # --- run-out / ovality: an upper bound on K_d --------------------------------------
-@results   # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
+@results  # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
 def closing_speed(p, gaps) -> np.ndarray:
     """Speed [m/s] of the magnet lever's shoe at its first contact, round drum, per gap [m]."""
     out = []
@@ -25,7 +25,7 @@ def closing_speed(p, gaps) -> np.ndarray:
     return np.asarray(out)
 
 
-@results   # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
+@results  # a sweep: kept on disk by its inputs' hash (brakelab.cache.results)
 def surface_bound(p, kind: str) -> dict:
     """Upper bound on the dynamic coefficient caused by radial run-out or ovality.
 

@@ -14,9 +14,15 @@ from brakelab.numeric.drum_brake_mbs import (
 FREEDOMS = ("tx", "ty", "tz", "rx", "ry", "rz")
 IN_PLANE = ("tx", "ty", "rz")
 #: this model's coordinate of each in-plane freedom Table 2's model leaves
-COORDINATE = {("drum", "rz"): "phi", ("lever 1", "rz"): "theta_1",
-              ("lever 2", "rz"): "theta_2", ("shoe 1", "tx"): "x_sh1",
-              ("shoe 1", "ty"): "y_sh1", ("shoe 2", "tx"): "x_sh2", ("shoe 2", "ty"): "y_sh2"}
+COORDINATE = {
+    ("drum", "rz"): "phi",
+    ("lever 1", "rz"): "theta_1",
+    ("lever 2", "rz"): "theta_2",
+    ("shoe 1", "tx"): "x_sh1",
+    ("shoe 1", "ty"): "y_sh1",
+    ("shoe 2", "tx"): "x_sh2",
+    ("shoe 2", "ty"): "y_sh2",
+}
 
 
 def _removed(kind: str, axis: str) -> set:
@@ -50,6 +56,10 @@ def dof_map() -> dict:
         left -= _removed(j["type"], j["axis"])
     inp = [(b, f) for b, fs in bodies.items() for f in FREEDOMS if f in fs and f in IN_PLANE]
     out = [(b, f) for b, fs in bodies.items() for f in FREEDOMS if f in fs and f not in IN_PLANE]
-    return dict(total=len(inp) + len(out), in_plane=inp, out_of_plane=out,
-                coordinates=[COORDINATE.get(x) for x in inp],
-                bodies={b: [f for f in FREEDOMS if f in fs] for b, fs in bodies.items()})
+    return dict(
+        total=len(inp) + len(out),
+        in_plane=inp,
+        out_of_plane=out,
+        coordinates=[COORDINATE.get(x) for x in inp],
+        bodies={b: [f for f in FREEDOMS if f in fs] for b, fs in bodies.items()},
+    )

@@ -17,8 +17,15 @@ from collections.abc import Callable
 import numpy as np
 
 
-def crossing(value: Callable[[float], float], target: float, lo: float, hi: float,
-             n_grid: int, steps: int, illinois: bool = False) -> dict:
+def crossing(
+    value: Callable[[float], float],
+    target: float,
+    lo: float,
+    hi: float,
+    n_grid: int,
+    steps: int,
+    illinois: bool = False,
+) -> dict:
     """Where ``value(x)`` reaches ``target`` for ``x`` in ``[lo, hi]`` (``lo > 0``).
 
     ``value`` is called at ``n_grid`` points spaced evenly in ``ln x`` (the scan) and
@@ -55,6 +62,10 @@ def crossing(value: Callable[[float], float], target: float, lo: float, hi: floa
                     b /= 2
                 side = 1
         needed = float(np.exp(za - a * (zb - za) / (b - a))) if b != a else float(np.exp(za))
-        return dict(needed=needed, bracket=(float(np.exp(min(za, zb))),
-                                            float(np.exp(max(za, zb)))), xs=xs, ys=ys)
+        return dict(
+            needed=needed,
+            bracket=(float(np.exp(min(za, zb))), float(np.exp(max(za, zb)))),
+            xs=xs,
+            ys=ys,
+        )
     return dict(needed=None, bracket=None, xs=xs, ys=ys)

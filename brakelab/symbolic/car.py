@@ -40,71 +40,115 @@ from brakelab.symbolic.notation import symbol
 
 # --- symbols (paper A's names) ------------------------------------------------------
 t = symbol("t", "s", "time", paper="A", nonnegative=True)
-m1 = symbol("m1", "kg", "car mass reduced to the wheel shaft", paper="A", positive=True,
-            latex="m_1")
-m2 = symbol("m2", "kg", "reduced mass of the first hydraulic pump (and braked wheel)",
-            paper="A", positive=True, latex="m_2")
-m3 = symbol("m3", "kg", "reduced mass of the second hydraulic pump (and braked wheel)",
-            paper="A", positive=True, latex="m_3")
-C_T = symbol("C_T", "N/m", "reduced stiffness of shafts and rollers (each link)", paper="A",
-             positive=True, latex="C_T")
+m1 = symbol(
+    "m1", "kg", "car mass reduced to the wheel shaft", paper="A", positive=True, latex="m_1"
+)
+m2 = symbol(
+    "m2",
+    "kg",
+    "reduced mass of the first hydraulic pump (and braked wheel)",
+    paper="A",
+    positive=True,
+    latex="m_2",
+)
+m3 = symbol(
+    "m3",
+    "kg",
+    "reduced mass of the second hydraulic pump (and braked wheel)",
+    paper="A",
+    positive=True,
+    latex="m_3",
+)
+C_T = symbol(
+    "C_T",
+    "N/m",
+    "reduced stiffness of shafts and rollers (each link)",
+    paper="A",
+    positive=True,
+    latex="C_T",
+)
 F_B = symbol("F_B", "N", "air resistance force on the car", paper="A", latex="F_B")
-F_CT = symbol("F_CT", "N", "resistance force of the car, per braked wheel", paper="A",
-              latex="F_{CT}")
+F_CT = symbol(
+    "F_CT", "N", "resistance force of the car, per braked wheel", paper="A", latex="F_{CT}"
+)
 F_T = symbol("F_T", "N", "braking force on a car wheel", paper="A", latex="F_T")
 F_T2 = symbol("F_T2", "N", "braking force on pump/wheel 2", paper="A", latex="F_{T2}")
 F_T3 = symbol("F_T3", "N", "braking force on pump/wheel 3", paper="A", latex="F_{T3}")
-k_B = symbol("k_B", "N*s**2/m**2", "air-resistance factor, F_B = k_B v1^2", paper="A",
-             nonnegative=True, latex="k_B")
-J_r = symbol("J_r", "kg*m**2", "moment of inertia of a roller", paper="A", positive=True,
-             latex="J_r")
+k_B = symbol(
+    "k_B",
+    "N*s**2/m**2",
+    "air-resistance factor, F_B = k_B v1^2",
+    paper="A",
+    nonnegative=True,
+    latex="k_B",
+)
+J_r = symbol(
+    "J_r", "kg*m**2", "moment of inertia of a roller", paper="A", positive=True, latex="J_r"
+)
 n_p = symbol("n_p", "1", "number of rollers", paper="A", positive=True, latex="n_p")
 i = symbol("i", "1", "reduction ratio of the toothed gearing", paper="A", positive=True)
 R_r = symbol("R_r", "m", "roller radius", paper="A", positive=True, latex="R_r")
-R_T = symbol("R_T", "m", "brake drum radius (undefined in the paper)", paper="A",
-             positive=True, latex="R_T")
+R_T = symbol(
+    "R_T", "m", "brake drum radius (undefined in the paper)", paper="A", positive=True, latex="R_T"
+)
 R_K = symbol("R_K", "m", "wheel radius", paper="A", positive=True, latex="R_K")
 P = symbol("P", "Pa", "pressure of the working liquid", paper="A", latex="P")
-P_0 = symbol("P_0", "Pa", "accumulator pre-pressure of the pressure line", paper="A",
-             nonnegative=True, latex="P_0")
-q = symbol("q", "m**3", "volumetric constant of a pump (per revolution)", paper="A",
-           positive=True)
-eta = symbol("eta", "1", "efficiency of the drive", paper="A", positive=True,
-             latex=r"\eta")
-C_DR = symbol("C_DR", "m**3/(s*Pa)", "throttle flow coefficient", paper="A", positive=True,
-              latex="C_{DR}")
-C_U = symbol("C_U", "m**3/(s*Pa)", "leakage coefficient of the pumps", paper="A",
-             nonnegative=True, latex="C_U")
-beta = symbol("beta", "1/Pa", "elasticity (compressibility) coefficient of the hydraulics",
-              paper="A", positive=True, latex=r"\beta")
+P_0 = symbol(
+    "P_0",
+    "Pa",
+    "accumulator pre-pressure of the pressure line",
+    paper="A",
+    nonnegative=True,
+    latex="P_0",
+)
+q = symbol("q", "m**3", "volumetric constant of a pump (per revolution)", paper="A", positive=True)
+eta = symbol("eta", "1", "efficiency of the drive", paper="A", positive=True, latex=r"\eta")
+C_DR = symbol(
+    "C_DR", "m**3/(s*Pa)", "throttle flow coefficient", paper="A", positive=True, latex="C_{DR}"
+)
+C_U = symbol(
+    "C_U",
+    "m**3/(s*Pa)",
+    "leakage coefficient of the pumps",
+    paper="A",
+    nonnegative=True,
+    latex="C_U",
+)
+beta = symbol(
+    "beta",
+    "1/Pa",
+    "elasticity (compressibility) coefficient of the hydraulics",
+    paper="A",
+    positive=True,
+    latex=r"\beta",
+)
 V = symbol("V", "m**3", "volume of hydraulic liquid", paper="A", positive=True)
-omega_p = symbol("omega_p", "rad/s", "rotary speed of a hydraulic pump", paper="A",
-                 latex=r"\omega_p")
-omega_r = symbol("omega_r", "rad/s", "rotary speed of a roller", paper="A",
-                 latex=r"\omega_r")
+omega_p = symbol(
+    "omega_p", "rad/s", "rotary speed of a hydraulic pump", paper="A", latex=r"\omega_p"
+)
+omega_r = symbol("omega_r", "rad/s", "rotary speed of a roller", paper="A", latex=r"\omega_r")
 v = symbol("v", "m/s", "speed of a braked wheel (reduced coordinate)", paper="A")
 n = symbol("n", "1", "number of hydraulic pumps", paper="A", positive=True, integer=True)
 
-d2, d3 = sp.symbols("d2 d3")      # sliding directions (+1 / -1)
-s2, s3 = sp.symbols("s2 s3")      # stuck flags (0 sliding, 1 stuck)
+d2, d3 = sp.symbols("d2 d3")  # sliding directions (+1 / -1)
+s2, s3 = sp.symbols("s2 s3")  # stuck flags (0 sliding, 1 stuck)
 
 X1, X2, X3 = (sp.Function(f"X{k}")(t) for k in (1, 2, 3))
 COORDS = (X1, X2, X3)
 MASSES = (m1, m2, m3)
 
 # state symbols of the numeric layer (X, v, P, and the two work integrals)
-x1, x2, x3 = (symbol(f"X{k}", "m", f"generalized coordinate X{k}", paper="A")
-              for k in (1, 2, 3))
+x1, x2, x3 = (symbol(f"X{k}", "m", f"generalized coordinate X{k}", paper="A") for k in (1, 2, 3))
 v1, v2, v3 = (symbol(f"v{k}", "m/s", f"velocity dX{k}/dt", paper="A") for k in (1, 2, 3))
 W_R = symbol("W_R", "J", "work done by the resistances F_B, F_CT", paper="A")
 W_T = symbol("W_T", "J", "work done by the braking forces F_T2, F_T3", paper="A")
 
 
 # --- the paper's equations as a careful reading gives them (signs resolved) --------
-T_eq1 = m1 / 2 * X1.diff(t)**2 + m2 / 2 * X2.diff(t)**2 + m3 / 2 * X3.diff(t)**2   # Eq. (1)
-Pi_eq2 = C_T / 2 * (X1 - X2)**2 + C_T / 2 * (X1 - X3)**2                           # Eq. (2)
-m2_eq3_printed = J_r * i**2 * n_p / R_r**2                                          # Eq. (3)
-F_T_eq5_printed = P * q * eta * i * R_T / (2 * sp.pi * R_r * R_K)                   # Eq. (5)
+T_eq1 = m1 / 2 * X1.diff(t) ** 2 + m2 / 2 * X2.diff(t) ** 2 + m3 / 2 * X3.diff(t) ** 2  # Eq. (1)
+Pi_eq2 = C_T / 2 * (X1 - X2) ** 2 + C_T / 2 * (X1 - X3) ** 2  # Eq. (2)
+m2_eq3_printed = J_r * i**2 * n_p / R_r**2  # Eq. (3)
+F_T_eq5_printed = P * q * eta * i * R_T / (2 * sp.pi * R_r * R_K)  # Eq. (5)
 
 
 def eq4_hand(F2=F_T, F3=F_T):
@@ -114,9 +158,11 @@ def eq4_hand(F2=F_T, F3=F_T):
     ``m2 X2'' - C_T (X1-X2) = -F_T - F_CT``, ``m3 X3'' - C_T (X1-X3) = -F_T - F_CT``.
     """
     a = [c.diff(t, 2) for c in COORDS]
-    return (sp.Eq(m1 * a[0] + C_T * (X1 - X2) + C_T * (X1 - X3), -F_B),
-            sp.Eq(m2 * a[1] - C_T * (X1 - X2), -F2 - F_CT),
-            sp.Eq(m3 * a[2] - C_T * (X1 - X3), -F3 - F_CT))
+    return (
+        sp.Eq(m1 * a[0] + C_T * (X1 - X2) + C_T * (X1 - X3), -F_B),
+        sp.Eq(m2 * a[1] - C_T * (X1 - X2), -F2 - F_CT),
+        sp.Eq(m3 * a[2] - C_T * (X1 - X3), -F3 - F_CT),
+    )
 
 
 @dataclass(frozen=True)
@@ -146,10 +192,15 @@ def lagrange_equations() -> Derived:
     for c, Qj in zip(COORDS, Q, strict=True):
         lhs = sp.diff(L.diff(c.diff(t)), t) - L.diff(c)
         eqs.append(sp.Eq(sp.expand(lhs), Qj))
-    return Derived(tuple(eqs), (sp.Eq(sp.Symbol("L"), L), sp.Eq(sp.Symbol("delta W"), dW)),
-                   ("stationary bilateral constraints, no damping in the links, constant "
-                    "masses, no backlash (paper A, sec. 3)",
-                    "F_B on the car, F_T and F_CT on each pump row, as printed"))
+    return Derived(
+        tuple(eqs),
+        (sp.Eq(sp.Symbol("L"), L), sp.Eq(sp.Symbol("delta W"), dW)),
+        (
+            "stationary bilateral constraints, no damping in the links, constant "
+            "masses, no backlash (paper A, sec. 3)",
+            "F_B on the car, F_T and F_CT on each pump row, as printed",
+        ),
+    )
 
 
 @derivation
@@ -162,9 +213,14 @@ def reduced_pump_mass() -> Derived:
     kin = sp.Eq(omega_r, i * v / R_r)
     m = sp.Symbol("m")
     (sol,) = sp.solve(sp.Eq(T_rollers.subs(omega_r, kin.rhs), m * v**2 / 2), m)
-    return Derived(sp.Eq(m2, sol), (kin, sp.Eq(T_rollers, m * v**2 / 2)),
-                   ("the roller speed is i v / R_r, i.e. v is the speed at the roller "
-                    "circumference reduced through the gearing",))
+    return Derived(
+        sp.Eq(m2, sol),
+        (kin, sp.Eq(T_rollers, m * v**2 / 2)),
+        (
+            "the roller speed is i v / R_r, i.e. v is the speed at the roller "
+            "circumference reduced through the gearing",
+        ),
+    )
 
 
 @derivation
@@ -180,9 +236,14 @@ def braking_force() -> Derived:
     kin = sp.Eq(omega_p, i * R_T * v / (R_r * R_K))
     power = sp.Eq(F_T * v, eta * P * q / (2 * sp.pi) * kin.rhs)
     (sol,) = sp.solve(power, F_T)
-    return Derived(sp.Eq(F_T, sol), (kin, power),
-                   ("eta multiplies the pump torque as printed; a pump driven by the "
-                    "wheel would strictly need 1/eta (only the product eta*q*i enters)",))
+    return Derived(
+        sp.Eq(F_T, sol),
+        (kin, power),
+        (
+            "eta multiplies the pump torque as printed; a pump driven by the "
+            "wheel would strictly need 1/eta (only the product eta*q*i enters)",
+        ),
+    )
 
 
 def pump_speed_ratio():
@@ -205,12 +266,16 @@ def pressure() -> Derived:
     Pf = sp.Function("P")(t)
     dyn = sp.Eq(beta * V * Pf.diff(t), Q_in - (C_DR + C_U) * (Pf - P_0))
     (steady,) = sp.solve(dyn.subs(Pf.diff(t), 0).subs(Pf, P), P)
-    return Derived({"compressible": dyn, "steady": sp.Eq(P, steady)},
-                   (sp.Eq(sp.Symbol("Q_in"), Q_in),),
-                   ("gear pumps of equal displacement q; leakage proportional to the "
-                    "pressure; bulk elasticity beta = 1/K of the liquid",
-                    "in the Laplace operator s = d/dt, P = sum q omega/(2 pi (C_DR + C_U + "
-                    "beta V s)): the printed denominator"))
+    return Derived(
+        {"compressible": dyn, "steady": sp.Eq(P, steady)},
+        (sp.Eq(sp.Symbol("Q_in"), Q_in),),
+        (
+            "gear pumps of equal displacement q; leakage proportional to the "
+            "pressure; bulk elasticity beta = 1/K of the liquid",
+            "in the Laplace operator s = d/dt, P = sum q omega/(2 pi (C_DR + C_U + "
+            "beta V s)): the printed denominator",
+        ),
+    )
 
 
 def accelerations() -> tuple:
@@ -255,12 +320,13 @@ def state_model(system: str) -> StateModel:
     else:
         # Eq. (5) with F_T = eta P q omega_p/(2 pi v): F_Tj = eta q u P / (2 pi), for both
         F_per_P = braking_force().result.rhs.subs(P, 1)
-        w2, w3 = u * v2, u * v3                       # pump speeds, omega_j = u v_j
+        w2, w3 = u * v2, u * v3  # pump speeds, omega_j = u v_j
         eq6 = pressure()
         params = (m1, m2, m3, C_T, k_B, F_CT, q, eta, i, R_T, R_r, R_K, P_0, C_DR, C_U)
         if system == "steady":
-            Pst = eq6.result["steady"].rhs.subs({sp.Symbol("omega_1"): w2,
-                                                 sp.Symbol("omega_2"): w3})
+            Pst = eq6.result["steady"].rhs.subs(
+                {sp.Symbol("omega_1"): w2, sp.Symbol("omega_2"): w3}
+            )
             F2mag = F3mag = F_per_P * Pst
             extra_states, extra_rhs = (), ()
         elif system == "compressible":
@@ -273,9 +339,9 @@ def state_model(system: str) -> StateModel:
             params = params + (beta, V)
         else:
             raise ValueError(f"unknown system {system!r}")
-    F2 = d2 * F2mag + d2 * F_CT                # total resisting force on pump row 2
+    F2 = d2 * F2mag + d2 * F_CT  # total resisting force on pump row 2
     F3 = d3 * F3mag + d3 * F_CT
-    FB = k_B * v1**2                            # air resistance, acts while v1 > 0
+    FB = k_B * v1**2  # air resistance, acts while v1 > 0
     subs = {F_B: FB, F_T2: d2 * F2mag, F_T3: d3 * F3mag}
     acc = [a1.subs(subs), (1 - s2) * a2.subs(subs), (1 - s3) * a3.subs(subs)]
     # power of the resistances and of the braking forces (magnitudes times speeds)
@@ -284,8 +350,14 @@ def state_model(system: str) -> StateModel:
     states = (x1, x2, x3, v1, v2, v3, *extra_states, W_R, W_T)
     rhs = sp.Matrix([v1, v2, v3, *acc, *extra_rhs, dW_R, dW_T])
     jac = rhs.jacobian(states)
-    forces = {"F_T2": F2mag, "F_T3": F3mag, "F_C12": C_T * (x1 - x2),
-              "F_C13": C_T * (x1 - x3), "F_2": F2, "F_3": F3}
+    forces = {
+        "F_T2": F2mag,
+        "F_T3": F3mag,
+        "F_C12": C_T * (x1 - x2),
+        "F_C13": C_T * (x1 - x3),
+        "F_2": F2,
+        "F_3": F3,
+    }
     return StateModel(states, params, (d2, d3, s2, s3), rhs, jac, forces)
 
 

@@ -86,52 +86,61 @@ c_w = symbol("c_w", "N/m", "uniform-wear constant, p r = c_w", positive=True)
 
 t_B1 = symbol("t_B1", "s", "braking time, drum brake", positive=True)
 t_B2 = symbol("t_B2", "s", "braking time, disc brake", positive=True)
-J_1 = symbol("J_1", "kg*m**2", "reduced inertia of the hoist with the drum brake",
-             positive=True)
-J_2 = symbol("J_2", "kg*m**2", "reduced inertia of the hoist with the disc brake",
-             positive=True)
+J_1 = symbol("J_1", "kg*m**2", "reduced inertia of the hoist with the drum brake", positive=True)
+J_2 = symbol("J_2", "kg*m**2", "reduced inertia of the hoist with the disc brake", positive=True)
 omega_1 = symbol("omega_1", "rad/s", "angular velocity, drum-brake hoist", positive=True)
 omega_2 = symbol("omega_2", "rad/s", "angular velocity, disc-brake hoist", positive=True)
 T_R1 = symbol("T_R1", "N*m", "reaction torque, drum-brake hoist", nonnegative=True)
 T_R2 = symbol("T_R2", "N*m", "reaction torque, disc-brake hoist", nonnegative=True)
-J_drum = symbol("J_drum", "kg*m**2", "mass moment of inertia of the brake drum",
-                positive=True)
-J_disc = symbol("J_disc", "kg*m**2", "mass moment of inertia of the brake disc",
-                positive=True)
+J_drum = symbol("J_drum", "kg*m**2", "mass moment of inertia of the brake drum", positive=True)
+J_disc = symbol("J_disc", "kg*m**2", "mass moment of inertia of the brake disc", positive=True)
 Delta_J = symbol("Delta_J", "kg*m**2", "J_1 - J_2", latex=r"\Delta J")
 
 Q = symbol("Q", "kg", "nominal load capacity (paper: in tonnes)", positive=True)
 g = symbol("g", "m/s**2", "standard gravity", positive=True)
 D = symbol("D", "m", "diameter of the rope drum", positive=True)
-beta = symbol("beta", "1", "efficiency factor: 1/eta_M lifting, eta_M lowering",
-              positive=True)
+beta = symbol("beta", "1", "efficiency factor: 1/eta_M lifting, eta_M lowering", positive=True)
 u_M = symbol("u_M", "1", "total gear ratio of the hoisting mechanism", positive=True)
 eta_M = symbol("eta_M", "1", "efficiency coefficient of the mechanism", positive=True)
 v = symbol("v", "m/s", "load (hoisting) speed", positive=True)
 
 
 # --- the printed equations, as the paper writes them --------------------------------
-eq1 = sp.Eq(T_B + s * T_R, T_i)                                   # Eq. (1)
-eq2 = sp.Eq(T_i, J * omega / t_B)                                 # Eq. (2), T_i = J eps
-eq3 = sp.Eq(t_B, J * omega / (T_B + s * T_R))                     # Eq. (3)
-eq4 = sp.Eq(T_B1, mu_1 * N_1 * D_d)                               # Eq. (4)
-eq5 = sp.Eq(T_B2, z * mu_2 * N_2 * R_e)                           # Eq. (5)
-eq6 = sp.Eq(R_e, R_ave * k_f)                                     # Eq. (6)
-eq7 = sp.Eq(R_ave, (R_o + R_i) / 2)                               # Eq. (7)
+eq1 = sp.Eq(T_B + s * T_R, T_i)  # Eq. (1)
+eq2 = sp.Eq(T_i, J * omega / t_B)  # Eq. (2), T_i = J eps
+eq3 = sp.Eq(t_B, J * omega / (T_B + s * T_R))  # Eq. (3)
+eq4 = sp.Eq(T_B1, mu_1 * N_1 * D_d)  # Eq. (4)
+eq5 = sp.Eq(T_B2, z * mu_2 * N_2 * R_e)  # Eq. (5)
+eq6 = sp.Eq(R_e, R_ave * k_f)  # Eq. (6)
+eq7 = sp.Eq(R_ave, (R_o + R_i) / 2)  # Eq. (7)
 R_ave_eq8_printed = sp.Rational(1, 3) * (R_o**3 + R_i**3) / (R_o**2 - R_i**2)  # Eq. (8)
 eq8_printed = sp.Eq(R_ave, R_ave_eq8_printed)
-eq9 = (sp.Eq(t_B1, J_1 * omega_1 / (T_B1 + s * T_R1)),            # Eq. (9)
-       sp.Eq(t_B2, J_2 * omega_2 / (T_B2 + s * T_R2)))
-eq10 = sp.Eq(t_B2, t_B1 * J_2 / J_1)                              # Eq. (10)
-eq11 = sp.Eq(J_1 - J_2, J_drum - J_disc)                          # Eq. (11)
-eq12 = sp.Eq(t_B2, t_B1 * (1 - (J_drum - J_disc) / J_1))          # Eq. (12)
-eq13 = sp.Eq(N_2, N_1 * R_d / R_e)                                # Eq. (13)
-eq19_printed = sp.Eq(T_R, Q * D * beta / (2 * u_M))               # Eq. (19)
+eq9 = (
+    sp.Eq(t_B1, J_1 * omega_1 / (T_B1 + s * T_R1)),  # Eq. (9)
+    sp.Eq(t_B2, J_2 * omega_2 / (T_B2 + s * T_R2)),
+)
+eq10 = sp.Eq(t_B2, t_B1 * J_2 / J_1)  # Eq. (10)
+eq11 = sp.Eq(J_1 - J_2, J_drum - J_disc)  # Eq. (11)
+eq12 = sp.Eq(t_B2, t_B1 * (1 - (J_drum - J_disc) / J_1))  # Eq. (12)
+eq13 = sp.Eq(N_2, N_1 * R_d / R_e)  # Eq. (13)
+eq19_printed = sp.Eq(T_R, Q * D * beta / (2 * u_M))  # Eq. (19)
 
 #: the printed relations by paper B's equation number (Eqs. (8) and (19) as printed)
 PRINTED = {
-    1: eq1, 2: eq2, 3: eq3, 4: eq4, 5: eq5, 6: eq6, 7: eq7, 8: eq8_printed, 9: eq9,
-    10: eq10, 11: eq11, 12: eq12, 13: eq13, 19: eq19_printed,
+    1: eq1,
+    2: eq2,
+    3: eq3,
+    4: eq4,
+    5: eq5,
+    6: eq6,
+    7: eq7,
+    8: eq8_printed,
+    9: eq9,
+    10: eq10,
+    11: eq11,
+    12: eq12,
+    13: eq13,
+    19: eq19_printed,
 }
 
 
@@ -151,12 +160,16 @@ class Derived:
         """
         lhs = printed.lhs
         if not isinstance(lhs, sp.Symbol):
-            return sp.simplify((self.result.lhs - self.result.rhs)
-                               - (printed.lhs - printed.rhs)) == 0
+            return (
+                sp.simplify((self.result.lhs - self.result.rhs) - (printed.lhs - printed.rhs)) == 0
+            )
         mine = sp.solve(self.result, lhs, dict=True)
         theirs = sp.solve(printed, lhs, dict=True)
-        return bool(mine) and bool(theirs) and all(
-            any(sp.simplify(a[lhs] - b[lhs]) == 0 for b in theirs) for a in mine)
+        return (
+            bool(mine)
+            and bool(theirs)
+            and all(any(sp.simplify(a[lhs] - b[lhs]) == 0 for b in theirs) for a in mine)
+        )
 
 
 # --- derivations ---------------------------------------------------------------------
@@ -168,14 +181,16 @@ def braking_time() -> Derived:
     the constant deceleration w/t_B makes T_i = J eps = J w / t_B, Eq. (2).
     """
     w = sp.Function("w")
-    ode = sp.Eq(J * w(t).diff(t), -(T_B + s * T_R))        # Eq. (1) with T_i = -J dw/dt
+    ode = sp.Eq(J * w(t).diff(t), -(T_B + s * T_R))  # Eq. (1) with T_i = -J dw/dt
     sol = sp.dsolve(ode, w(t), ics={w(0): omega})
     stop = sp.solve(sp.Eq(sol.rhs, 0), t)
     (tb,) = stop
     eps = sp.simplify(-sol.rhs.diff(t))
-    return Derived(sp.Eq(t_B, tb),
-                   (ode, sol, sp.Eq(epsilon, eps), sp.Eq(T_i, sp.simplify(J * omega / tb))),
-                   ("T_B and T_R constant over the braking interval",))
+    return Derived(
+        sp.Eq(t_B, tb),
+        (ode, sol, sp.Eq(epsilon, eps), sp.Eq(T_i, sp.simplify(J * omega / tb))),
+        ("T_B and T_R constant over the braking interval",),
+    )
 
 
 @derivation
@@ -184,15 +199,19 @@ def drum_torque() -> Derived:
     per_shoe = mu_1 * N_1 * R_d
     total = sp.Eq(T_B1, 2 * per_shoe)
     res = sp.Eq(T_B1, sp.simplify(total.rhs.subs(R_d, D_d / 2)))
-    return Derived(res, (sp.Eq(sp.Symbol("T_shoe"), per_shoe), total),
-                   ("two opposed shoes, equal normal forces", "friction acts at R_d"))
+    return Derived(
+        res,
+        (sp.Eq(sp.Symbol("T_shoe"), per_shoe), total),
+        ("two opposed shoes, equal normal forces", "friction acts at R_d"),
+    )
 
 
 def _radius(pressure) -> sp.Expr:
     """Average friction radius T/(mu N) of an annular pad for the pressure law p(r)."""
     n = sp.integrate(sp.integrate(pressure * r, (r, R_i, R_o)), (sp.Symbol("phi"), 0, theta))
-    tq = sp.integrate(sp.integrate(mu * pressure * r * r, (r, R_i, R_o)),
-                      (sp.Symbol("phi"), 0, theta))
+    tq = sp.integrate(
+        sp.integrate(mu * pressure * r * r, (r, R_i, R_o)), (sp.Symbol("phi"), 0, theta)
+    )
     return sp.factor(sp.simplify(tq / (mu * n)))
 
 
@@ -216,8 +235,11 @@ def time_ratio() -> Derived:
     assume = {omega_2: omega_1, T_B2: T_B1, T_R2: T_R1}
     tb1, tb2 = (e.rhs for e in eq9)
     ratio = sp.simplify(tb2.subs(assume) / tb1)
-    return Derived(sp.Eq(t_B2, t_B1 * ratio), (sp.Eq(t_B2 / t_B1, ratio),),
-                   ("omega_1 = omega_2", "T_B1 = T_B2", "T_R1 = T_R2"))
+    return Derived(
+        sp.Eq(t_B2, t_B1 * ratio),
+        (sp.Eq(t_B2 / t_B1, ratio),),
+        ("omega_1 = omega_2", "T_B1 = T_B2", "T_R1 = T_R2"),
+    )
 
 
 @derivation
@@ -235,8 +257,11 @@ def normal_force_ratio() -> Derived:
     drum = drum_torque().result
     (n2,) = sp.solve(sp.Eq(drum.rhs, eq5.rhs).subs({mu_2: mu_1, z: 2}), N_2)
     res = sp.Eq(N_2, sp.simplify(n2.subs(D_d, 2 * R_d)))
-    return Derived(res, (sp.Eq(drum.rhs, eq5.rhs), sp.Eq(D_d, 2 * R_d)),
-                   ("T_B1 = T_B2", "mu_1 = mu_2", "z = 2"))
+    return Derived(
+        res,
+        (sp.Eq(drum.rhs, eq5.rhs), sp.Eq(D_d, 2 * R_d)),
+        ("T_B1 = T_B2", "mu_1 = mu_2", "z = 2"),
+    )
 
 
 @derivation
@@ -252,8 +277,11 @@ def reaction_torque() -> Derived:
     kin = sp.Eq(v, omega * D / (2 * u_M))
     (tr0,) = sp.solve(power.subs(v, kin.rhs), T_R0)
     res = sp.Eq(T_R, beta * tr0)
-    return Derived(res, (power, kin, sp.Eq(T_R, beta * Q * g * v / omega)),
-                   ("steady hoisting speed v", "losses as the factor beta"))
+    return Derived(
+        res,
+        (power, kin, sp.Eq(T_R, beta * Q * g * v / omega)),
+        ("steady hoisting speed v", "losses as the factor beta"),
+    )
 
 
 def dimension_check(eq: sp.Eq, units: dict | None = None) -> bool:

@@ -97,8 +97,14 @@ def derive(n_c: int = 6) -> KaneModel:
     Pa, Pb = guided("Pa", xa), guided("Pb", xb)
     s = top.pos_from(Ob).dot(N.x)
     Aq = guided("Aq", s)
-    bodies = [disc, pillar, lever, me.Particle("pad_a", Pa, L.m_pad),
-              me.Particle("pad_b", Pb, L.m_pad), me.Particle("armature", Aq, L.m_a)]
+    bodies = [
+        disc,
+        pillar,
+        lever,
+        me.Particle("pad_a", Pa, L.m_pad),
+        me.Particle("pad_b", Pb, L.m_pad),
+        me.Particle("armature", Aq, L.m_a),
+    ]
 
     def xof(P, frame_pt=Ob):
         return P.pos_from(frame_pt).dot(N.x)
@@ -128,8 +134,9 @@ def derive(n_c: int = 6) -> KaneModel:
             # travel coordinate); the same for pad b in its own travel coordinate
             loads.append((P, -Fij * N.x))
             # on the disc: the face's motion against the force, and the friction torque
-            T_disc += -Fij * sp.diff(face, phi) - L.mu * Fij * reg * (r + L.e_r * sp.cos(
-                phi + L.phi_e))
+            T_disc += -Fij * sp.diff(face, phi) - L.mu * Fij * reg * (
+                r + L.e_r * sp.cos(phi + L.phi_e)
+            )
             F_c.append(Fij)
             pen.append(p)
             rate.append(pr)
@@ -137,7 +144,12 @@ def derive(n_c: int = 6) -> KaneModel:
     kane = me.KanesMethod(N, q_ind=q, u_ind=u, kd_eqs=kd)
     kane.kanes_equations(bodies, loads)
     back = {**dict(zip(u, plain_u, strict=True)), **dict(zip(q, plain_q, strict=True))}
-    return KaneModel(tuple(plain_q), tuple(plain_u), kane.mass_matrix.subs(back),
-                     kane.forcing.subs(back), tuple(F_c),
-                     tuple(sp.sympify(p).subs(back) for p in pen),
-                     tuple(sp.sympify(r).subs(back) for r in rate))
+    return KaneModel(
+        tuple(plain_q),
+        tuple(plain_u),
+        kane.mass_matrix.subs(back),
+        kane.forcing.subs(back),
+        tuple(F_c),
+        tuple(sp.sympify(p).subs(back) for p in pen),
+        tuple(sp.sympify(r).subs(back) for r in rate),
+    )

@@ -76,7 +76,16 @@ from brakelab.symbolic.notation import symbol
 
 t, phi, theta, omega, Omega = S1.t, S1.phi, S1.theta, S1.omega, S1.Omega
 J, h_p, H_p, k_s, F_s0, F_b, lam, mu, T_R = (
-    S1.J, S1.h_p, S1.H_p, S1.k_s, S1.F_s0, S1.F_b, S1.lam, S1.mu, S1.T_R)
+    S1.J,
+    S1.h_p,
+    S1.H_p,
+    S1.k_s,
+    S1.F_s0,
+    S1.F_b,
+    S1.lam,
+    S1.mu,
+    S1.T_R,
+)
 e_r, w_l, phi_e, v_eps = S1.e_r, S1.w_l, S1.phi_e, S1.v_eps
 
 m_P = symbol("m_P", "kg", "mass of the moving pillar (no pads, no armature)", positive=True)
@@ -105,8 +114,34 @@ xd_a = symbol("xd_a", "m/s", "velocity of x_a")
 xd_b = symbol("xd_b", "m/s", "velocity of x_b")
 
 #: every constant, in the order the generated functions take them (all variants)
-PARAMS = (J, m_P, I_P, h_G, m_pad, m_a, I_c, a_c, h_l, g_r, h_p, H_p, k_s, F_s0, k_b, lam,
-          R_o, R_i, beta, mu, T_R, e_r, w_l, phi_e, v_eps, z_cal)
+PARAMS = (
+    J,
+    m_P,
+    I_P,
+    h_G,
+    m_pad,
+    m_a,
+    I_c,
+    a_c,
+    h_l,
+    g_r,
+    h_p,
+    H_p,
+    k_s,
+    F_s0,
+    k_b,
+    lam,
+    R_o,
+    R_i,
+    beta,
+    mu,
+    T_R,
+    e_r,
+    w_l,
+    phi_e,
+    v_eps,
+    z_cal,
+)
 #: Eq. (17) constants and the rise time, appended after PARAMS in the fused functions
 CONTACT = (SF.k, SF.n, SF.d_max, SF.p_max, t_r)
 
@@ -154,8 +189,9 @@ def _reg():
 
 
 @derivation
-def derive(bushings: bool = True, n_c: int = 6, levercam: bool = True,
-           armature: bool = True) -> DiscMBSModel:
+def derive(
+    bushings: bool = True, n_c: int = 6, levercam: bool = True, armature: bool = True
+) -> DiscMBSModel:
     """Lagrange's equations of the variant; see the module docstring for the elements."""
     q, u = [phi, theta], [omega, Omega]
     if bushings:
@@ -200,8 +236,10 @@ def derive(bushings: bool = True, n_c: int = 6, levercam: bool = True,
         pad_a_v2 = ddt(pillar_x(h_p)) ** 2 + ddt(h_p * sp.cos(theta)) ** 2
         Tk += m_pad * pad_a_v2 / 2
         Tk += m_pad * (ddt(carrier_b) ** 2 if levercam else pad_a_v2) / 2
-        trav = [lambda dz: pillar_x(h_p + dz),
-                (lambda dz: carrier_b) if levercam else (lambda dz: pillar_x(h_p + dz))]
+        trav = [
+            lambda dz: pillar_x(h_p + dz),
+            (lambda dz: carrier_b) if levercam else (lambda dz: pillar_x(h_p + dz)),
+        ]
     if armature:
         Tk += m_a * ddt(s) ** 2 / 2
     L = J * omega**2 / 2 + z_cal * (Tk - V)
@@ -237,10 +275,14 @@ def derive(bushings: bool = True, n_c: int = 6, levercam: bool = True,
     nq = len(q)
     Ttot = J * omega**2 / 2 + z_cal * Tk
     M = sp.Matrix(nq, nq, lambda a, b: sp.trigsimp(sp.expand(sp.diff(Ttot, u[a], u[b]))))
-    rhs = sp.Matrix([
-        Qg[a] + sp.diff(L, q[a])
-        - sum((sp.diff(sp.diff(L, u[a]), q[b]) * u[b] for b in range(nq)), sp.Integer(0))
-        for a in range(nq)])
+    rhs = sp.Matrix(
+        [
+            Qg[a]
+            + sp.diff(L, q[a])
+            - sum((sp.diff(sp.diff(L, u[a]), q[b]) * u[b] for b in range(nq)), sp.Integer(0))
+            for a in range(nq)
+        ]
+    )
     acc = sp.zeros(nq, 1)
     for grp in _blocks(M):
         sub = M.extract(grp, grp)
@@ -249,9 +291,23 @@ def derive(bushings: bool = True, n_c: int = 6, levercam: bool = True,
             acc[a] = sol[k_]  # cse at generation does the rest; simplify costs a minute
     energy = J * omega**2 / 2 + z_cal * (Tk + V)
     rate = tuple(sp.expand(ddt(p)) for p in pen)
-    return DiscMBSModel((bushings, n_c, levercam, armature), tuple(q), tuple(u), M, acc,
-                        tuple(F_c), tuple(pen), rate, tuple(pad_of), T_B, energy, power,
-                        F_s0 - k_s * s, L, tuple(Qg))
+    return DiscMBSModel(
+        (bushings, n_c, levercam, armature),
+        tuple(q),
+        tuple(u),
+        M,
+        acc,
+        tuple(F_c),
+        tuple(pen),
+        rate,
+        tuple(pad_of),
+        T_B,
+        energy,
+        power,
+        F_s0 - k_s * s,
+        L,
+        tuple(Qg),
+    )
 
 
 def release_force():
@@ -266,8 +322,9 @@ def closure(m, n_c: int, armature: bool) -> dict:
     cf = SF.contact_force()
     sub = {}
     for Fij, p, r in zip(m.F_c, m.pen, m.pen_rate, strict=True):
-        sub[Fij] = cf.subs({SF.p: p, SF.pdot: r, SF.k: SF.k / n_c, SF.d_max: SF.d_max / n_c},
-                           simultaneous=True)
+        sub[Fij] = cf.subs(
+            {SF.p: p, SF.pdot: r, SF.k: SF.k / n_c, SF.d_max: SF.d_max / n_c}, simultaneous=True
+        )
     sub[F_M if armature else F_b] = release_force()
     return sub
 
@@ -287,8 +344,10 @@ def fused(bushings: bool = True, n_c: int = 6, levercam: bool = True, armature: 
     # (tests compare the two) at a thousandth of its time on the large accelerations
     acc = [a.xreplace(sub) for a in m.acc]
     y = list(m.q) + list(m.u)
-    N = [sum((sub[F] for F, s in zip(m.F_c, m.pad_of, strict=True) if s == i), sp.Integer(0))
-         for i in range(2)]
+    N = [
+        sum((sub[F] for F, s in zip(m.F_c, m.pad_of, strict=True) if s == i), sp.Integer(0))
+        for i in range(2)
+    ]
     fric = [mu * f * _reg() for f in N]
     outs = acc + [m.T_B.xreplace(sub), m.power.xreplace(sub)] + N + fric
     jac = [sp.diff(a, v) for a in acc for v in y]
@@ -297,16 +356,18 @@ def fused(bushings: bool = True, n_c: int = 6, levercam: bool = True, armature: 
 
 
 @derivation
-def energy_function(bushings: bool = True, n_c: int = 6, levercam: bool = True,
-                    armature: bool = True):
+def energy_function(
+    bushings: bool = True, n_c: int = 6, levercam: bool = True, armature: bool = True
+):
     """``(energy, args)``: kinetic + potential energy over ``(q, u, PARAMS)``."""
     m = derive(bushings, n_c, levercam, armature)
     return m.energy, list(m.q) + list(m.u) + list(PARAMS)
 
 
 @derivation
-def static_equations(bushings: bool = True, n_c: int = 6, levercam: bool = True,
-                     armature: bool = True):
+def static_equations(
+    bushings: bool = True, n_c: int = 6, levercam: bool = True, armature: bool = True
+):
     """Equilibrium of the caliper's bodies, released spring, disc sliding.
 
     Returns ``(res, jac, args, n_q)``: ``Q + dL/dq`` of the coordinates after ``phi`` with

@@ -212,7 +212,8 @@ def derive() -> DrumModel:
     # under a shoe moves with phi (run-out, ovality: N does the work -N dp/dphi on the
     # drum; nothing on a round, centred drum)
     T_B = R_d * (F_f[0] + F_f[1]) + sum(
-        (N * sp.diff(surface_shift(i), phi) for i, N in enumerate((N_1, N_2))), sp.Integer(0))
+        (N * sp.diff(surface_shift(i), phi) for i, N in enumerate((N_1, N_2))), sp.Integer(0)
+    )
     Qgen = [-(T_B + T_R), 0, 0]
     for i, (thi, N) in enumerate(zip(th, (N_1, N_2), strict=False)):
         Qgen[i + 1] += (

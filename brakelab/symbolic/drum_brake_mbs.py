@@ -380,8 +380,7 @@ def closure(m, n_c: int, armature: bool, piston: bool = False) -> dict:
 
 
 @derivation
-def fused_rhs(bushings: bool = True, n_c: int = 5, armature: bool = True,
-              piston: bool = False):
+def fused_rhs(bushings: bool = True, n_c: int = 5, armature: bool = True, piston: bool = False):
     """The right-hand side with Eq. (17) and the release substituted.
 
     Each contact point carries ``k / n_c`` and ``d_max / n_c`` with the paper's exponent

@@ -16,19 +16,34 @@ import sympy as sp
 
 #: freedoms removed by each joint or joint primitive in space
 SPATIAL_CONSTRAINTS: dict[str, int] = {
-    "revolute": 5, "prismatic": 5, "cylindrical": 4, "spherical": 3, "universal": 4,
-    "planar": 3, "fixed": 6, "screw": 5,
+    "revolute": 5,
+    "prismatic": 5,
+    "cylindrical": 4,
+    "spherical": 3,
+    "universal": 4,
+    "planar": 3,
+    "fixed": 6,
+    "screw": 5,
     # joint primitives
-    "inline_primitive": 2, "inplane_primitive": 1, "orientation_primitive": 3,
-    "parallel_primitive": 2, "perpendicular_primitive": 1,
+    "inline_primitive": 2,
+    "inplane_primitive": 1,
+    "orientation_primitive": 3,
+    "parallel_primitive": 2,
+    "perpendicular_primitive": 1,
 }
 #: freedoms removed by each joint in the plane
-PLANAR_CONSTRAINTS: dict[str, int] = {"revolute": 2, "prismatic": 2, "fixed": 3,
-                                      "cam": 1, "gear": 1}
+PLANAR_CONSTRAINTS: dict[str, int] = {
+    "revolute": 2,
+    "prismatic": 2,
+    "fixed": 3,
+    "cam": 1,
+    "gear": 1,
+}
 
 
-def gruebler_dof(moving_parts: int, joints: Mapping[str, int], spatial: bool = True,
-                 redundant: int = 0) -> int:
+def gruebler_dof(
+    moving_parts: int, joints: Mapping[str, int], spatial: bool = True, redundant: int = 0
+) -> int:
     """Gruebler count of the degrees of freedom.
 
     Parameters
@@ -52,13 +67,15 @@ def gruebler_dof(moving_parts: int, joints: Mapping[str, int], spatial: bool = T
         raise ValueError(f"unknown joint type(s) {sorted(unknown)}; known: {sorted(table)}")
     if moving_parts < 0 or any(c < 0 for c in joints.values()):
         raise ValueError("counts must be >= 0")
-    return int((6 if spatial else 3) * moving_parts
-               - sum(table[j] * c for j, c in joints.items()) + redundant)
+    return int(
+        (6 if spatial else 3) * moving_parts
+        - sum(table[j] * c for j, c in joints.items())
+        + redundant
+    )
 
 
 def gruebler_expression(joint_types, spatial: bool = True) -> sp.Expr:
     """The Gruebler count as a sympy expression in the counts (for the notebook)."""
     n = sp.Symbol("n")
     table = SPATIAL_CONSTRAINTS if spatial else PLANAR_CONSTRAINTS
-    return (6 if spatial else 3) * n - sum(table[j] * sp.Symbol(f"n_{{{j}}}")
-                                           for j in joint_types)
+    return (6 if spatial else 3) * n - sum(table[j] * sp.Symbol(f"n_{{{j}}}") for j in joint_types)

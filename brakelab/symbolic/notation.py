@@ -25,8 +25,14 @@ class Entry:
 _REGISTRY: dict[tuple[str, str], Entry] = {}
 
 
-def symbol(name: str, unit: str, description: str, paper: str = "B", latex: str | None = None,
-           **assumptions) -> sp.Symbol:
+def symbol(
+    name: str,
+    unit: str,
+    description: str,
+    paper: str = "B",
+    latex: str | None = None,
+    **assumptions,
+) -> sp.Symbol:
     """Make the sympy symbol ``name`` and record its unit and meaning.
 
     Parameters
@@ -48,20 +54,24 @@ def symbol(name: str, unit: str, description: str, paper: str = "B", latex: str 
     e = Entry(name, unit, description, paper, latex or sp.latex(s))
     old = _REGISTRY.get((paper, name))
     if old is not None and old.unit != unit:
-        raise ValueError(f"symbol {name} of paper {paper} registered twice with units "
-                         f"{old.unit} and {unit}")
+        raise ValueError(
+            f"symbol {name} of paper {paper} registered twice with units {old.unit} and {unit}"
+        )
     _REGISTRY[(paper, name)] = e
     return s
 
 
 def unit_of(name: str, paper: str | None = None) -> str:
     """The unit of the registered symbol ``name`` (``"?"`` if unknown or ambiguous)."""
-    units = {e.unit for (p, n), e in _REGISTRY.items()
-             if n == name and (paper is None or p == paper)}
+    units = {
+        e.unit for (p, n), e in _REGISTRY.items() if n == name and (paper is None or p == paper)
+    }
     return units.pop() if len(units) == 1 else "?"
 
 
 def entries(paper: str | None = None) -> list[Entry]:
     """All registered entries (of one paper), sorted by paper then name."""
-    return sorted((e for (p, _), e in _REGISTRY.items() if paper is None or p == paper),
-                  key=lambda e: (e.paper, e.name.lower()))
+    return sorted(
+        (e for (p, _), e in _REGISTRY.items() if paper is None or p == paper),
+        key=lambda e: (e.paper, e.name.lower()),
+    )

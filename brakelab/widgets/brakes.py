@@ -31,8 +31,15 @@ from brakelab.widgets.panel import Panel, hidden_timing
 #: a panel's axes keep their limits while its curves fill this share of them
 HOLD = 0.35
 
-_DRUM_ARGS = {"gap_mm": "gap", "rise_time": "rise_time", "mu": "mu", "runout_mm": "runout",
-              "ovality_mm": "ovality", "J": "J", "T_R": "T_R"}
+_DRUM_ARGS = {
+    "gap_mm": "gap",
+    "rise_time": "rise_time",
+    "mu": "mu",
+    "runout_mm": "runout",
+    "ovality_mm": "ovality",
+    "J": "J",
+    "T_R": "T_R",
+}
 _DISC_ARGS = {"gap_mm": "gap", "mu": "mu", "runout_mm": "runout", "J": "J", "T_R": "T_R"}
 
 
@@ -42,16 +49,37 @@ def _si(model, args: dict, given: dict) -> dict:
     return {args[k]: s[args[k]].si(v) for k, v in given.items() if v is not None}
 
 
-def drum_update(gap_mm=None, rise_time=None, mu=None, runout_mm=None, ovality_mm=None,
-                J=None, T_R=None, actuator="magnet", t_end=None, model=TWO_LEVER):
+def drum_update(
+    gap_mm=None,
+    rise_time=None,
+    mu=None,
+    runout_mm=None,
+    ovality_mm=None,
+    J=None,
+    T_R=None,
+    actuator="magnet",
+    t_end=None,
+    model=TWO_LEVER,
+):
     """One drum panel move without the display: the run of the panel's scenario
     (:func:`brakelab.numeric.panels.drum_run`) with the slider values given, in the
     sliders' units (mm for the gap, run-out and ovality; ``None``: the panel case's
     value). ``model``: a :class:`~brakelab.numeric.panels.PanelModel` or its label
     (``"two-lever"``, ``"multibody"``)."""
     m = drum_model(model)
-    si = _si(m, _DRUM_ARGS, dict(gap_mm=gap_mm, rise_time=rise_time, mu=mu,
-                                 runout_mm=runout_mm, ovality_mm=ovality_mm, J=J, T_R=T_R))
+    si = _si(
+        m,
+        _DRUM_ARGS,
+        dict(
+            gap_mm=gap_mm,
+            rise_time=rise_time,
+            mu=mu,
+            runout_mm=runout_mm,
+            ovality_mm=ovality_mm,
+            J=J,
+            T_R=T_R,
+        ),
+    )
     return panels.drum_run(m, t_end=t_end, actuator=actuator, **si)
 
 
@@ -64,14 +92,16 @@ def drum_figure(title="TKT-300: friction forces and braking torque"):
     def redraw(fig, r):
         t, (f1, f2, tb) = thin(r.t, r.F_f[0], r.F_f[1], r.T_B)
         a, b = fig.axes
-        tops = {a: max(f1.max(), f2.max(), r.static["F_static"][0]),
-                b: max(tb.max(), r.static["T_static"])}
+        tops = {
+            a: max(f1.max(), f2.max(), r.static["F_static"][0]),
+            b: max(tb.max(), r.static["T_static"]),
+        }
         olds = {ax: ax.get_ylim() for ax in (a, b)}
         set_curves(a, t, (f1, f2), keep=HOLD)
         a.lines[2].set_ydata([r.static["F_static"][0]] * 2)
         set_curves(b, t, (tb,), keep=HOLD)
         b.lines[1].set_ydata([r.static["T_static"]] * 2)
-        for ax, top in tops.items():   # from 0 to the peak the panel reports, held
+        for ax, top in tops.items():  # from 0 to the peak the panel reports, held
             ax.set_ylim(0, hold_limits((0, olds[ax][1]), (0, 1.05 * top), HOLD)[1])
 
     return KeptFigure(lambda r: P.panel_figure(r, title=title), redraw)
@@ -87,11 +117,17 @@ TRACK_EM = 12
 def _slider(s: panels.Slider, W):
     """An ipywidgets slider for a panel slider: whole label with its unit, the start
     value on the grid, a readout that shows it (1.245, not 1.2)."""
-    return W.FloatSlider(value=s.start, min=s.lo, max=s.hi, step=s.step,
-                         description=s.description, readout_format=".4g",
-                         continuous_update=False,
-                         style={"description_width": f"{LABEL_EM}em"},
-                         layout=W.Layout(width=f"{LABEL_EM + TRACK_EM}em"))
+    return W.FloatSlider(
+        value=s.start,
+        min=s.lo,
+        max=s.hi,
+        step=s.step,
+        description=s.description,
+        readout_format=".4g",
+        continuous_update=False,
+        style={"description_width": f"{LABEL_EM}em"},
+        layout=W.Layout(width=f"{LABEL_EM + TRACK_EM}em"),
+    )
 
 
 def _column_layout(W):
@@ -103,8 +139,9 @@ def _image(W):
 
 
 def _kd_text(m) -> str:
-    shoes = ", ".join(f"{k.replace('lever', 'shoe ').replace('_', ' ')} {v:.3f}"
-                      for k, v in m["Kd"].items())
+    shoes = ", ".join(
+        f"{k.replace('lever', 'shoe ').replace('_', ' ')} {v:.3f}" for k, v in m["Kd"].items()
+    )
     return f"K<sub>d</sub>: {shoes}; of the torque {m['Kd_torque']:.3f}"
 
 
@@ -120,11 +157,17 @@ def drum_widget():
     specs = panels.sliders(TWO_LEVER)
     back = {v: k for k, v in _DRUM_ARGS.items()}
     s = {back[name]: _slider(sp, W) for name, sp in specs.items()}
-    s["actuator"] = W.ToggleButtons(options=[("magnet (TKT-300)", "magnet"),
-                                             ("thruster (TKTG-300M)", "thruster")],
-                                    description="actuator", style={"description_width": "6em"})
-    s["model"] = W.ToggleButtons(options=[(m.label, m) for m in DRUM_MODELS], value=TWO_LEVER,
-                                 description="model", style={"description_width": "6em"})
+    s["actuator"] = W.ToggleButtons(
+        options=[("magnet (TKT-300)", "magnet"), ("thruster (TKTG-300M)", "thruster")],
+        description="actuator",
+        style={"description_width": "6em"},
+    )
+    s["model"] = W.ToggleButtons(
+        options=[(m.label, m) for m in DRUM_MODELS],
+        value=TWO_LEVER,
+        description="model",
+        style={"description_width": "6em"},
+    )
     img = _image(W)
     msg = W.HTML()
     drawn = drum_figure()
@@ -139,19 +182,29 @@ def drum_widget():
         solve = time.perf_counter() - t0
         img.value = drawn.png(r)
         m = r.metrics
-        msg.value = (f"{_t_b(m)} (first contact to the stop); {_kd_text(m)}; energy "
-                     f"residual {m['energy_residual']:.1e}{hidden_timing(solve, drawn)}")
+        msg.value = (
+            f"{_t_b(m)} (first contact to the stop); {_kd_text(m)}; energy "
+            f"residual {m['energy_residual']:.1e}{hidden_timing(solve, drawn)}"
+        )
 
     for w in s.values():
         w.observe(show, names="value")
     show()
     ws = list(s.values())
-    return Panel([W.Box([W.VBox(ws[:4]), W.VBox(ws[4:7])], layout=_column_layout(W)),
-                  W.Box(ws[7:], layout=_column_layout(W)), img, msg], drawn)
+    return Panel(
+        [
+            W.Box([W.VBox(ws[:4]), W.VBox(ws[4:7])], layout=_column_layout(W)),
+            W.Box(ws[7:], layout=_column_layout(W)),
+            img,
+            msg,
+        ],
+        drawn,
+    )
 
 
-def disc_update(gap_mm=None, mu=None, runout_mm=None, J=None, T_R=None, arrangement="3",
-                t_end=None):
+def disc_update(
+    gap_mm=None, mu=None, runout_mm=None, J=None, T_R=None, arrangement="3", t_end=None
+):
     """One disc panel move without the display: the run of
     :func:`brakelab.numeric.panels.disc_run` with the slider values given, in the
     sliders' units (``None``: the panel case's value, Table 5)."""
@@ -169,7 +222,7 @@ def disc_figure():
         ax = fig.axes[0]
         old = ax.get_ylim()
         set_curves(ax, t, ys, keep=HOLD)
-        top = max(y.max() for y in ys)     # from 0 to the peak, held
+        top = max(y.max() for y in ys)  # from 0 to the peak, held
         ax.set_ylim(0, hold_limits((0, old[1]), (0, 1.05 * top), HOLD)[1])
 
     return KeptFigure(P.forces, redraw)
@@ -180,12 +233,16 @@ def disc_widget():
     import ipywidgets as W
 
     from brakelab.numeric import disc_brake as DB
+
     specs = panels.sliders(DISC)
     back = {v: k for k, v in _DISC_ARGS.items()}
     s = {back[name]: _slider(sp, W) for name, sp in specs.items()}
-    s["arrangement"] = W.ToggleButtons(options=list(DB.arrangements()),
-                                       value=DISC.case()["arrangement"],
-                                       description="Fig. 13", style={"description_width": "6em"})
+    s["arrangement"] = W.ToggleButtons(
+        options=list(DB.arrangements()),
+        value=DISC.case()["arrangement"],
+        description="Fig. 13",
+        style={"description_width": "6em"},
+    )
     img = _image(W)
     msg = W.HTML()
     drawn = disc_figure()
@@ -200,12 +257,15 @@ def disc_widget():
         solve = time.perf_counter() - t0
         img.value = drawn.png(r)
         m = r.metrics
-        msg.value = (f"{_t_b(m)}; {_kd_text(m)}; peak force on the shaft "
-                     f"{m['shaft_force_peak']:.0f} N{hidden_timing(solve, drawn)}")
+        msg.value = (
+            f"{_t_b(m)}; {_kd_text(m)}; peak force on the shaft "
+            f"{m['shaft_force_peak']:.0f} N{hidden_timing(solve, drawn)}"
+        )
 
     for w in s.values():
         w.observe(show, names="value")
     show()
     ws = list(s.values())
-    return Panel([W.Box([W.VBox(ws[:3]), W.VBox(ws[3:5])], layout=_column_layout(W)),
-                  ws[5], img, msg], drawn)
+    return Panel(
+        [W.Box([W.VBox(ws[:3]), W.VBox(ws[3:5])], layout=_column_layout(W)), ws[5], img, msg], drawn
+    )

@@ -38,24 +38,30 @@ def update(values: dict, base=None, rtol=1e-5):
     p = dict(base or C.parameters())
     p.update(values)
     p["reading"] = "steady"
-    std = C.simulate({k: p[k] for k in C.STANDARD_KEYS}, rtol=rtol, extrema=True, decay=False,
-                     samples=800)
-    dif = C.simulate({k: p[k] for k in C.DIFFERENTIAL_KEYS}, rtol=rtol, extrema=False,
-                     decay=True, samples=800)
+    std = C.simulate(
+        {k: p[k] for k in C.STANDARD_KEYS}, rtol=rtol, extrema=True, decay=False, samples=800
+    )
+    dif = C.simulate(
+        {k: p[k] for k in C.DIFFERENTIAL_KEYS}, rtol=rtol, extrema=False, decay=True, samples=800
+    )
     return std, dif
 
 
 def summary(std, dif) -> str:
     """One line per brake with its key numbers (fixed formatting)."""
+
     def f(x, fmt):
         return "-" if x is None else format(x, fmt)
+
     s, d = std.metrics, dif.metrics
-    return (f"standard:     stop {f(s['braking_time'], '.2f')} s, {f(s['braking_distance'], '.1f')}"
-            f" m, period {f(s['period'], '.3f')} s, link-force amplitude "
-            f"{f(s['force_amplitude'], '.0f')} N, speed amplitude {f(s['speed_amplitude'], '.2f')}"
-            f" m/s\ndifferential: stop {f(d['braking_time'], '.2f')} s, "
-            f"{f(d['braking_distance'], '.1f')} m, oscillation decays in "
-            f"{f(d['decay_time'], '.2f')} s")
+    return (
+        f"standard:     stop {f(s['braking_time'], '.2f')} s, {f(s['braking_distance'], '.1f')}"
+        f" m, period {f(s['period'], '.3f')} s, link-force amplitude "
+        f"{f(s['force_amplitude'], '.0f')} N, speed amplitude {f(s['speed_amplitude'], '.2f')}"
+        f" m/s\ndifferential: stop {f(d['braking_time'], '.2f')} s, "
+        f"{f(d['braking_distance'], '.1f')} m, oscillation decays in "
+        f"{f(d['decay_time'], '.2f')} s"
+    )
 
 
 def _redraw(fig, std, dif) -> None:
@@ -69,8 +75,10 @@ def _redraw(fig, std, dif) -> None:
     for col, r in enumerate((std, dif)):
         c = r.columns
         t, (v2, v1, f12, f13) = thin(c["t"], c["v2"], c["v1"], c["F_C12"], c["F_C13"])
-        for ax, ys, marker in ((axs[0, col], (v2, v1), r.metrics.get("braking_time")),
-                               (axs[1, col], (f12, f13), r.metrics.get("decay_time"))):
+        for ax, ys, marker in (
+            (axs[0, col], (v2, v1), r.metrics.get("braking_time")),
+            (axs[1, col], (f12, f13), r.metrics.get("decay_time")),
+        ):
             set_curves(ax, t, ys)
             has = len(ax.lines) > 2
             same &= set_marker(ax, 2, marker) if marker else not has
@@ -89,11 +97,20 @@ def make_sliders(p: dict) -> dict:
     """The panel's sliders (:data:`SLIDERS`) at the values of ``p`` (SI)."""
     import ipywidgets as W
 
-    return {k: W.FloatSlider(value=round(p[k] / fac, 6), min=lo, max=hi, step=step,
-                             description=f"{label} [{unit}]", continuous_update=False,
-                             style={"description_width": "150px"},
-                             layout=W.Layout(width="420px"), readout_format=".4g")
-            for k, (label, unit, fac, lo, hi, step) in SLIDERS.items()}
+    return {
+        k: W.FloatSlider(
+            value=round(p[k] / fac, 6),
+            min=lo,
+            max=hi,
+            step=step,
+            description=f"{label} [{unit}]",
+            continuous_update=False,
+            style={"description_width": "150px"},
+            layout=W.Layout(width="420px"),
+            readout_format=".4g",
+        )
+        for k, (label, unit, fac, lo, hi, step) in SLIDERS.items()
+    }
 
 
 def explorer(base=None):
@@ -104,7 +121,7 @@ def explorer(base=None):
     from brakelab.widgets.panel import Panel, hidden_timing
 
     p = dict(base or C.parameters())
-    C.warm_compiled()     # the solver's machine code loaded now, not at the first move
+    C.warm_compiled()  # the solver's machine code loaded now, not at the first move
     sliders = make_sliders(p)
     couple = W.Checkbox(value=True, description="m3 = m2 (equal wheels)")
     img = W.Image(format="png", layout=W.Layout(max_width="100%", height="auto"))
@@ -123,13 +140,25 @@ def explorer(base=None):
             return
         solve = time.perf_counter() - t0
         img.value = drawn.png(std, dif)
-        info.value = ("<pre style='white-space: pre-wrap'>" + summary(std, dif) + "</pre>"
-                      + hidden_timing(solve, drawn))
+        info.value = (
+            "<pre style='white-space: pre-wrap'>"
+            + summary(std, dif)
+            + "</pre>"
+            + hidden_timing(solve, drawn)
+        )
 
     for s in sliders.values():
         s.observe(redraw, names="value")
     couple.observe(redraw, names="value")
     redraw()
-    return Panel([W.Box([W.VBox(list(sliders.values())[:4]),
-                         W.VBox([*list(sliders.values())[4:], couple])],
-                        layout=W.Layout(flex_flow="row wrap", width="100%")), info, img], drawn)
+    return Panel(
+        [
+            W.Box(
+                [W.VBox(list(sliders.values())[:4]), W.VBox([*list(sliders.values())[4:], couple])],
+                layout=W.Layout(flex_flow="row wrap", width="100%"),
+            ),
+            info,
+            img,
+        ],
+        drawn,
+    )

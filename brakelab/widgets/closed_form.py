@@ -20,9 +20,19 @@ def paper_defaults() -> dict:
     from brakelab.report.claims.paper_B_closed_form import table1
 
     t3, t5, t1 = input_set("table3"), input_set("table5"), table1()
-    return dict(J=t3["J"], omega=t3["omega"], T_B=t3["T_B"], T_R=t3["T_R"], mu=t3["mu"],
-                R_o=t5["R_o"], R_i=t5["R_i"], R_d=t3["R_d"], k_f=t5["k_f"],
-                J_drum=t1["TKT-300"]["inertia"], J_disc=t1["45K"]["inertia"])
+    return dict(
+        J=t3["J"],
+        omega=t3["omega"],
+        T_B=t3["T_B"],
+        T_R=t3["T_R"],
+        mu=t3["mu"],
+        R_o=t5["R_o"],
+        R_i=t5["R_i"],
+        R_d=t3["R_d"],
+        k_f=t5["k_f"],
+        J_drum=t1["TKT-300"]["inertia"],
+        J_disc=t1["45K"]["inertia"],
+    )
 
 
 #: slider name -> (min, max, step, label) in the units a student reads (mm for radii)
@@ -39,11 +49,14 @@ RANGES = {
 
 def sliders(d: dict) -> dict:
     """The sliders, in the units a student reads (mm for radii)."""
-    f = dict(continuous_update=False, style={"description_width": "9em"},
-             layout=w.Layout(width="28em"))
+    f = dict(
+        continuous_update=False, style={"description_width": "9em"}, layout=w.Layout(width="28em")
+    )
     start = {**d, "R_o": d["R_o"] * 1e3, "R_i": d["R_i"] * 1e3}
-    return {k: w.FloatSlider(start[k], min=lo, max=hi, step=step, description=label, **f)
-            for k, (lo, hi, step, label) in RANGES.items()}
+    return {
+        k: w.FloatSlider(start[k], min=lo, max=hi, step=step, description=label, **f)
+        for k, (lo, hi, step, label) in RANGES.items()
+    }
 
 
 def _si(values: dict) -> dict:
@@ -61,9 +74,20 @@ def _ranges() -> dict:
 def render(values: dict, fixed: dict):
     """The overview figure for slider ``values`` (radii in mm) and ``fixed`` values."""
     v = _si(values)
-    return plots.overview(v["J"], v["omega"], v["T_B"], v["T_R"], v["mu"], v["R_o"],
-                          v["R_i"], fixed["R_d"], fixed["J_drum"], fixed["J_disc"],
-                          fixed["k_f"], ranges=_ranges())
+    return plots.overview(
+        v["J"],
+        v["omega"],
+        v["T_B"],
+        v["T_R"],
+        v["mu"],
+        v["R_o"],
+        v["R_i"],
+        fixed["R_d"],
+        fixed["J_drum"],
+        fixed["J_disc"],
+        fixed["k_f"],
+        ranges=_ranges(),
+    )
 
 
 def overview_figure(fixed: dict):
@@ -72,8 +96,7 @@ def overview_figure(fixed: dict):
     again (and an axes whose limits move)."""
     from brakelab.plots.kept import KeptFigure
 
-    ov = plots.Overview({k: fixed[k] for k in ("R_d", "J_drum", "J_disc", "k_f")},
-                        _ranges())
+    ov = plots.Overview({k: fixed[k] for k in ("R_d", "J_drum", "J_disc", "k_f")}, _ranges())
     kept = KeptFigure(lambda v: ov.figure(_si(v)), lambda fig, v: ov.update(_si(v)), dpi=80)
     kept.overview = ov
     return kept
@@ -85,26 +108,33 @@ def explorer(defaults: dict | None = None) -> w.Widget:
     s = sliders(d)
     msg = w.HTML()
     drawn = overview_figure(d)
-    view = FigureView(drawn, grid=(2, 2))     # a move sends only the panels it changed
+    view = FigureView(drawn, grid=(2, 2))  # a move sends only the panels it changed
 
     def update(_=None):
         vals = {k: v.value for k, v in s.items()}
         try:
             if vals["R_i"] >= vals["R_o"]:
-                raise BrakelabError(f"R_i = {vals['R_i']:g} mm must be below R_o = "
-                                    f"{vals['R_o']:g} mm")
-            view.show(vals)               # the relations are evaluated inside the redraw
+                raise BrakelabError(
+                    f"R_i = {vals['R_i']:g} mm must be below R_o = {vals['R_o']:g} mm"
+                )
+            view.show(vals)  # the relations are evaluated inside the redraw
         except BrakelabError as e:
             msg.value = f"<b>Not possible:</b> {e}"
             return
-        note = hidden_timing(0.0, drawn)      # for the browser benchmark, not shown
+        note = hidden_timing(0.0, drawn)  # for the browser benchmark, not shown
         if vals["T_R"] >= vals["T_B"]:
-            note = ("<b>Lowering:</b> T_R ≥ T_B, the brake cannot hold the load "
-                    "(no stop)." + note)
+            note = "<b>Lowering:</b> T_R ≥ T_B, the brake cannot hold the load (no stop)." + note
         msg.value = note
 
     for sl in s.values():
         sl.observe(update, names="value")
     update()
-    return Panel([w.Box([w.VBox([*s.values(), msg]), view.widget],
-                        layout=w.Layout(flex_flow="row wrap", width="100%"))], drawn)
+    return Panel(
+        [
+            w.Box(
+                [w.VBox([*s.values(), msg]), view.widget],
+                layout=w.Layout(flex_flow="row wrap", width="100%"),
+            )
+        ],
+        drawn,
+    )

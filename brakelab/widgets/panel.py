@@ -22,8 +22,10 @@ import base64
 import ipywidgets as W
 
 #: what a viewer without a kernel shows as text under (or instead of) the figure
-STATIC_TEXT = ("brakelab slider panel: the figure at the sliders' start values; run the "
-               "notebook with a kernel to move the sliders")
+STATIC_TEXT = (
+    "brakelab slider panel: the figure at the sliders' start values; run the "
+    "notebook with a kernel to move the sliders"
+)
 
 
 class Panel(W.VBox):
@@ -71,22 +73,38 @@ class FigureView:
         if self.boxes is None:
             self._make_tiles()
         for k, png in self.kept.encode_tiles(self.boxes):
-            self.images[k].value = png        # on its way while the next is encoded
+            self.images[k].value = png  # on its way while the next is encoded
 
     def _make_tiles(self) -> None:
         self.boxes = self.kept.tile_boxes(*self.grid)
         rows, cols = self.grid
-        heights = [self.boxes[i * cols][0].stop - self.boxes[i * cols][0].start
-                   for i in range(rows)]
+        heights = [
+            self.boxes[i * cols][0].stop - self.boxes[i * cols][0].start for i in range(rows)
+        ]
         widths = [b[1].stop - b[1].start for b in self.boxes[:cols]]
-        self.images = [W.Image(format="png", layout=W.Layout(
-            width=f"{b[1].stop - b[1].start}px", height=f"{b[0].stop - b[0].start}px",
-            margin="0", padding="0", object_fit="fill")) for b in self.boxes]
+        self.images = [
+            W.Image(
+                format="png",
+                layout=W.Layout(
+                    width=f"{b[1].stop - b[1].start}px",
+                    height=f"{b[0].stop - b[0].start}px",
+                    margin="0",
+                    padding="0",
+                    object_fit="fill",
+                ),
+            )
+            for b in self.boxes
+        ]
         self.widget.children = self.images
         self.widget.layout = W.Layout(
             grid_template_columns=" ".join(f"{x}px" for x in widths),
-            grid_template_rows=" ".join(f"{y}px" for y in heights), grid_gap="0px",
-            width=f"{sum(widths)}px", height=f"{sum(heights)}px", margin="0", padding="0")
+            grid_template_rows=" ".join(f"{y}px" for y in heights),
+            grid_gap="0px",
+            width=f"{sum(widths)}px",
+            height=f"{sum(heights)}px",
+            margin="0",
+            padding="0",
+        )
 
 
 def timing_note(solve: float, kept) -> str:

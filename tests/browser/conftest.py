@@ -24,16 +24,28 @@ import pytest
 from tests.browser.browser_util import drain_logs
 
 ROOT = Path(__file__).resolve().parents[2]
-INSTALL_HINT = ("install the system browser: apt-get update && apt-get install -y chromium "
-                "chromium-driver (the browser tests never download a browser)")
+INSTALL_HINT = (
+    "install the system browser: apt-get update && apt-get install -y chromium "
+    "chromium-driver (the browser tests never download a browser)"
+)
 
 # without the background-networking flags Chromium calls home, and a closed network
 # refuses it; a fresh profile each session keeps runs independent
 CHROMIUM_FLAGS = [
-    "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-    "--disable-background-networking", "--disable-component-update", "--disable-sync",
-    "--disable-dev-shm-usage", "--disable-default-apps", "--disable-extensions",
-    "--window-size=1280,1000", "--hide-scrollbars", "--force-device-scale-factor=1",
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--disable-dev-shm-usage",
+    "--disable-default-apps",
+    "--disable-extensions",
+    "--window-size=1280,1000",
+    "--hide-scrollbars",
+    "--force-device-scale-factor=1",
 ]
 
 
@@ -47,8 +59,10 @@ def _binary(env: str, names: tuple[str, ...]) -> str:
         found = shutil.which(n) or (f"/usr/bin/{n}" if Path(f"/usr/bin/{n}").is_file() else None)
         if found:
             return found
-    pytest.fail(f"no {names[0]} found (looked for {', '.join(names)} on PATH); {INSTALL_HINT}",
-                pytrace=False)
+    pytest.fail(
+        f"no {names[0]} found (looked for {', '.join(names)} on PATH); {INSTALL_HINT}",
+        pytrace=False,
+    )
 
 
 @pytest.fixture(scope="session")
@@ -70,8 +84,11 @@ def chromium(tmp_path_factory):
     try:
         d = webdriver.Chrome(service=Service(driver_bin), options=opts)
     except Exception as e:  # noqa: BLE001 - any start failure is the same message
-        pytest.fail(f"headless Chromium did not start ({browser}, {driver_bin}): "
-                    f"{str(e).splitlines()[0]}; {INSTALL_HINT}", pytrace=False)
+        pytest.fail(
+            f"headless Chromium did not start ({browser}, {driver_bin}): "
+            f"{str(e).splitlines()[0]}; {INSTALL_HINT}",
+            pytrace=False,
+        )
     d.set_script_timeout(120)
     d.set_page_load_timeout(120)
     d.get("about:blank")
@@ -97,8 +114,11 @@ class Lab:
         return f"http://127.0.0.1:{self.port}/{path}{sep}token={self.token}"
 
     def api(self, path: str, method: str = "GET"):
-        req = urllib.request.Request(f"http://127.0.0.1:{self.port}/{path}", method=method,
-                                     headers={"Authorization": f"token {self.token}"})
+        req = urllib.request.Request(
+            f"http://127.0.0.1:{self.port}/{path}",
+            method=method,
+            headers={"Authorization": f"token {self.token}"},
+        )
         with urllib.request.urlopen(req, timeout=30) as r:
             body = r.read()
         return json.loads(body) if body else None
@@ -129,10 +149,13 @@ def lab(tmp_path_factory):
     port, token = _free_port(), secrets.token_hex(16)
     cmd = lab_command(root, port=port, token=token, open_browser=False)
     cmd += ["--LabApp.expose_app_in_browser=True"]
-    env = dict(os.environ, JUPYTERLAB_SETTINGS_DIR=str(settings),
-               JUPYTERLAB_WORKSPACES_DIR=str(base / "workspaces"),
-               JUPYTER_RUNTIME_DIR=str(base / "runtime"),
-               IPYTHONDIR=str(base / "ipython"))
+    env = dict(
+        os.environ,
+        JUPYTERLAB_SETTINGS_DIR=str(settings),
+        JUPYTERLAB_WORKSPACES_DIR=str(base / "workspaces"),
+        JUPYTER_RUNTIME_DIR=str(base / "runtime"),
+        IPYTHONDIR=str(base / "ipython"),
+    )
     env.pop("MPLBACKEND", None)  # the kernel draws inline, as on a student's machine
     log = base / "jupyterlab.log"
     with open(log, "wb") as fh:
@@ -141,16 +164,18 @@ def lab(tmp_path_factory):
     deadline = time.monotonic() + 120
     while True:
         if proc.poll() is not None:
-            pytest.fail(f"JupyterLab exited ({proc.returncode}): {server.log_tail()}",
-                        pytrace=False)
+            pytest.fail(
+                f"JupyterLab exited ({proc.returncode}): {server.log_tail()}", pytrace=False
+            )
         try:
             server.api("api/status")
             break
         except OSError:
             if time.monotonic() > deadline:
                 proc.kill()
-                pytest.fail(f"JupyterLab did not answer in 120 s: {server.log_tail()}",
-                            pytrace=False)
+                pytest.fail(
+                    f"JupyterLab did not answer in 120 s: {server.log_tail()}", pytrace=False
+                )
             time.sleep(0.5)
     yield server
     proc.terminate()
@@ -172,4 +197,3 @@ def pytest_collection_modifyitems(items):
     for it in items:
         if "tests/browser/" in str(it.path).replace(os.sep, "/"):
             it.add_marker(pytest.mark.browser)
-

@@ -49,9 +49,14 @@ return {maths: maths.length, mjx: document.querySelectorAll('mjx-container').len
 
 def _pages(book):
     """Every page of the book (``_static/`` holds theme macro files, not pages)."""
-    return sorted((p for p in book.rglob("*.html")
-                   if p.relative_to(book).parts[0] not in ("_static", "_sources")),
-                  key=lambda p: str(p.relative_to(book)))
+    return sorted(
+        (
+            p
+            for p in book.rglob("*.html")
+            if p.relative_to(book).parts[0] not in ("_static", "_sources")
+        ),
+        key=lambda p: str(p.relative_to(book)),
+    )
 
 
 def _load_images(d):
@@ -92,8 +97,10 @@ def test_every_page_offline_no_console_error_math_and_images(chromium, book, scr
         if mj.startswith("error") or mj == "MathJax never started":
             problems.append(f"{rel}: MathJax: {mj}")
         if facts["untypeset"]:
-            problems.append(f"{rel}: {len(facts['untypeset'])} formula(s) not typeset, e.g. "
-                            f"{facts['untypeset'][:2]}")
+            problems.append(
+                f"{rel}: {len(facts['untypeset'])} formula(s) not typeset, e.g. "
+                f"{facts['untypeset'][:2]}"
+            )
         if facts["raw"]:
             problems.append(f"{rel}: raw TeX delimiters left in the text: {facts['raw']}")
         bad = [i["src"][-80:] for i in facts["imgs"] if not i["ok"]]
@@ -132,14 +139,19 @@ def test_precomputed_sliders_move_the_figures_offline(chromium, book, screenshot
             t0 = time.monotonic()
             while img.get_attribute("src") == before:
                 if time.monotonic() - t0 > 1.0:
-                    pytest.fail(f"frame set {name}: moving slider "
-                                f"{r.get_attribute('name')} did not change the figure",
-                                pytrace=False)
+                    pytest.fail(
+                        f"frame set {name}: moving slider "
+                        f"{r.get_attribute('name')} did not change the figure",
+                        pytrace=False,
+                    )
                 time.sleep(0.02)
-            ok = d.execute_async_script("""
+            ok = d.execute_async_script(
+                """
               const [i, done] = [arguments[0], arguments[arguments.length - 1]];
               const check = () => i.complete ? done(i.naturalWidth > 0) : setTimeout(check, 20);
-              check();""", img)
+              check();""",
+                img,
+            )
             assert ok, f"frame set {name}: frame {img.get_attribute('src')} did not load"
             shown = fs.find_element("css selector", f"output[for='{r.get_attribute('id')}']")
             assert shown.text.strip(), f"frame set {name}: the slider's value is not shown"

@@ -212,8 +212,9 @@ def _errors(state) -> list[str]:
     for c in state["cells"]:
         for o in c["outputs"]:
             if o.get("output_type") == "error":
-                bad.append(f"cell {c['index']} ({c['source']!r}): {o.get('ename')}: "
-                           f"{o.get('evalue')}")
+                bad.append(
+                    f"cell {c['index']} ({c['source']!r}): {o.get('ename')}: {o.get('evalue')}"
+                )
             elif o.get("output_type") == "stream" and o.get("name") == "stderr":
                 text = "".join(o.get("text", ""))
                 bad.append(f"cell {c['index']} ({c['source']!r}) wrote to stderr: {text[:300]}")
@@ -243,45 +244,67 @@ def move_latency(w: dict):
     """
     load = w["loads"][-1]
     src = _last(w["srcs"], load)
-    img = max((m for m in w["images"] if m[1] <= (src if src is not None else load)),
-              default=None, key=lambda m: m[1])
+    img = max(
+        (m for m in w["images"] if m[1] <= (src if src is not None else load)),
+        default=None,
+        key=lambda m: m[1],
+    )
     busy = _last(w["busy"], img[0] + CLOCK_SLACK) if img else None
     send = _last(w["sends"], busy + CLOCK_SLACK) if busy is not None else None
     start = _last(w["inputs"], send) if send is not None else None
     if start is None or src is None:
         return (load - _last(w["inputs"], load)) / 1000.0, None
-    stages = dict(zip(STAGES, (busy - start, img[0] - busy, img[1] - img[0], src - img[1],
-                               load - src), strict=True))
+    stages = dict(
+        zip(
+            STAGES,
+            (busy - start, img[0] - busy, img[1] - img[0], src - img[1], load - src),
+            strict=True,
+        )
+    )
     return (load - start) / 1000.0, {k: v / 1000.0 for k, v in stages.items()}
 
 
-def _record(nb: str, i: int, latencies: list, splits: list, stages: list,
-            images: list) -> None:
+def _record(nb: str, i: int, latencies: list, splits: list, stages: list, images: list) -> None:
     """Merge one panel's figures into :data:`RESULTS` (median over the moves)."""
     data = json.loads(RESULTS.read_text()) if RESULTS.is_file() else {}
-    split = {k: statistics.median(s[k] for s in splits if k in s)
-             for k in ("solve", "redraw", "draw", "encode") if any(k in s for s in splits)}
+    split = {
+        k: statistics.median(s[k] for s in splits if k in s)
+        for k in ("solve", "redraw", "draw", "encode")
+        if any(k in s for s in splits)
+    }
     staged = {k: statistics.median(s[k] for s in stages) for k in STAGES} if stages else {}
     data.setdefault("panels", {})[f"{nb}::widget{i}"] = {
-        "latency": statistics.median(latencies), "latencies": latencies, "split": split,
-        "stages": staged, "stages_each": stages, "images": images,
+        "latency": statistics.median(latencies),
+        "latencies": latencies,
+        "split": split,
+        "stages": staged,
+        "stages_each": stages,
+        "images": images,
         "load_1min": os.getloadavg()[0],
-        "measured": time.strftime("%Y-%m-%d %H:%M:%S")}
+        "measured": time.strftime("%Y-%m-%d %H:%M:%S"),
+    }
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
 
 
 def _widget_outputs(state) -> int:
-    return sum("application/vnd.jupyter.widget-view+json" in o.get("data", {})
-               for c in state["cells"] for o in c["outputs"])
+    return sum(
+        "application/vnd.jupyter.widget-view+json" in o.get("data", {})
+        for c in state["cells"]
+        for o in c["outputs"]
+    )
 
 
 @pytest.fixture(scope="module")
 def lab_page(chromium, lab):
     chromium.get(lab.url("lab"))
-    _wait(lambda: chromium.execute_script("return !!window.jupyterapp && "
-                                          "!!document.querySelector('#jp-main-dock-panel')"),
-          120, what="JupyterLab to load")
+    _wait(
+        lambda: chromium.execute_script(
+            "return !!window.jupyterapp && !!document.querySelector('#jp-main-dock-panel')"
+        ),
+        120,
+        what="JupyterLab to load",
+    )
     drain_logs(chromium)
     return chromium
 
@@ -294,9 +317,17 @@ def test_notebook_runs_and_widgets_respond(lab_page, lab, nb, screenshots):
 
     d = lab_page
     assert (lab.root / nb.name).is_file(), f"{nb.name} was not copied into the workspace"
-    d.get(lab.url(f"lab/tree/{nb.name}", ) + "&reset")
-    _wait(lambda: d.execute_script(JS_NOTEBOOK) == nb.name, 120,
-          what=f"{nb.name} to open in JupyterLab")
+    d.get(
+        lab.url(
+            f"lab/tree/{nb.name}",
+        )
+        + "&reset"
+    )
+    _wait(
+        lambda: d.execute_script(JS_NOTEBOOK) == nb.name,
+        120,
+        what=f"{nb.name} to open in JupyterLab",
+    )
     # brakelab lab signed the workspace's copy: its stored HTML and scripts (the drum
     # chapter's animation) run before any cell is re-run
     trusted, code = d.execute_script(JS_TRUSTED)
@@ -308,13 +339,17 @@ def test_notebook_runs_and_widgets_respond(lab_page, lab, nb, screenshots):
     def finished():
         s = d.execute_script(JS_STATE)
         assert not s["runAll"].startswith("error"), f"{nb.name}: run all cells: {s['runAll']}"
-        return (s if s["runAll"] == "ok" and s["status"] == "idle"
-                and all(c["count"] for c in s["cells"]) else None)
+        return (
+            s
+            if s["runAll"] == "ok" and s["status"] == "idle" and all(c["count"] for c in s["cells"])
+            else None
+        )
 
     state = _wait(finished, RUN_ALL_TIMEOUT, step=1.0, what=f"{nb.name} to run all cells")
     run_time = time.monotonic() - t0
-    errors = _errors(state) + [f"rendered error/stderr: {t[:300]}"
-                                for t in d.execute_script(JS_STDERR)]
+    errors = _errors(state) + [
+        f"rendered error/stderr: {t[:300]}" for t in d.execute_script(JS_STDERR)
+    ]
     assert not errors, f"{nb.name}: error output in JupyterLab:\n" + "\n".join(errors)
 
     # every widget the kernel displayed is rendered in the page (not "Error displaying
@@ -327,8 +362,11 @@ def test_notebook_runs_and_widgets_respond(lab_page, lab, nb, screenshots):
         views = d.execute_script(JS_WIDGET_VIEWS)
         return len(views) >= n_models
 
-    _wait(rendered, 30, what=f"the {n_models} widget(s) of {nb.name} to render "
-          f"(rendered: {len(views)})")
+    _wait(
+        rendered,
+        30,
+        what=f"the {n_models} widget(s) of {nb.name} to render (rendered: {len(views)})",
+    )
     broken = d.execute_script(JS_WIDGET_ERRORS)
     assert not broken, f"{nb.name}: widgets not displayed: {broken}"
     moved = 0
@@ -338,18 +376,19 @@ def test_notebook_runs_and_widgets_respond(lab_page, lab, nb, screenshots):
         text = v.text
         assert "Error displaying widget" not in text, f"{nb.name}: widget {i}: {text[:300]}"
         size = v.size
-        assert size["width"] > 50 and size["height"] > 20, \
+        assert size["width"] > 50 and size["height"] > 20, (
             f"{nb.name}: widget {i} is not drawn (size {size})"
+        )
         cut = d.execute_script(JS_CUT_LABELS, v)
-        assert not cut, (f"{nb.name}: widget {i}: labels cut (text, needed px, shown px): "
-                         f"{cut}")
+        assert not cut, f"{nb.name}: widget {i}: labels cut (text, needed px, shown px): {cut}"
         handles = v.find_elements("css selector", ".widget-slider .noUi-handle")
         if not handles:
             continue
         assert "<Figure size" not in text, (
             f"{nb.name}: widget {i} shows a matplotlib figure as text ('<Figure size ...>'), "
             "not as an image: the kernel's inline backend was switched off (a "
-            "matplotlib.use(...) call in an imported module?)")
+            "matplotlib.use(...) call in an imported module?)"
+        )
         before = d.execute_script(JS_SIGNATURE, v)
         assert before, f"{nb.name}: widget {i} has sliders but shows no figure: {text[:300]}"
         latencies, splits, stages = [], [], []
@@ -366,40 +405,58 @@ def test_notebook_runs_and_widgets_respond(lab_page, lab, nb, screenshots):
                 if time.monotonic() - t_release > REDRAW_TIMEOUT:
                     d.save_screenshot(str(screenshots / f"lab-{nb.stem}-widget{i}-stuck.png"))
                     s = d.execute_script(JS_STATE)
-                    pytest.fail(f"{nb.name}: widget {i}: the figure did not change within "
-                                f"{REDRAW_TIMEOUT:.0f} s of moving its first slider (kernel "
-                                f"{s['status']}; errors: {_errors(s) or 'none'})",
-                                pytrace=False)
+                    pytest.fail(
+                        f"{nb.name}: widget {i}: the figure did not change within "
+                        f"{REDRAW_TIMEOUT:.0f} s of moving its first slider (kernel "
+                        f"{s['status']}; errors: {_errors(s) or 'none'})",
+                        pytrace=False,
+                    )
                 time.sleep(0.01)
-            _wait(lambda: d.execute_script(JS_READ)["loads"], 10, step=0.01,
-                  what="the new figure's load event")
+            _wait(
+                lambda: d.execute_script(JS_READ)["loads"],
+                10,
+                step=0.01,
+                what="the new figure's load event",
+            )
             time.sleep(SETTLE)
             w = d.execute_script(JS_READ)
             before = d.execute_script(JS_SIGNATURE, v)
-            assert any(t < w["loads"][0] for t in w["inputs"]), \
+            assert any(t < w["loads"][0] for t in w["inputs"]), (
                 f"{nb.name}: widget {i}: a new figure without a slider move"
+            )
             latency, staged = move_latency(w)
             latencies.append(latency)
             if staged:
                 stages.append(staged)
             m = TIMING.search(d.execute_script("return arguments[0].textContent", v))
             if m:
-                splits.append({k: float(x) / 1000.0 for k, x in
-                               re.findall(r"(solve|redraw|draw|encode) (\d+) ms", m.group(1))})
+                splits.append(
+                    {
+                        k: float(x) / 1000.0
+                        for k, x in re.findall(r"(solve|redraw|draw|encode) (\d+) ms", m.group(1))
+                    }
+                )
         moved += 1
         _record(nb.name, i, latencies, splits, stages, d.execute_script(JS_IMAGES, v))
-        print(f"{nb.name}: widget {i}: slider -> figure in the DOM, median "
-              f"{1000 * statistics.median(latencies):.0f} ms over {len(latencies)} moves "
-              f"({', '.join(f'{1000 * x:.0f}' for x in latencies)} ms)")
+        print(
+            f"{nb.name}: widget {i}: slider -> figure in the DOM, median "
+            f"{1000 * statistics.median(latencies):.0f} ms over {len(latencies)} moves "
+            f"({', '.join(f'{1000 * x:.0f}' for x in latencies)} ms)"
+        )
     d.save_screenshot(str(screenshots / f"lab-{nb.stem}.png"))
     s = d.execute_script(JS_STATE)
     late = _errors(s) + d.execute_script(JS_STDERR)
     assert not late, f"{nb.name}: error after moving sliders:\n" + "\n".join(late)
     console, _ = drain_logs(d)
-    severe = [e["message"] for e in console if e["level"] == "SEVERE"
-              and "Error displaying widget" in e["message"]]
+    severe = [
+        e["message"]
+        for e in console
+        if e["level"] == "SEVERE" and "Error displaying widget" in e["message"]
+    ]
     assert not severe, f"{nb.name}: widget errors in the console: {severe}"
-    print(f"{nb.name}: ran all cells in {run_time:.1f} s; {len(views)} widget view(s), "
-          f"{moved} figure(s) moved by a slider")
+    print(
+        f"{nb.name}: ran all cells in {run_time:.1f} s; {len(views)} widget view(s), "
+        f"{moved} figure(s) moved by a slider"
+    )
     for sess in lab.api("api/sessions"):
         lab.api(f"api/sessions/{sess['id']}", "DELETE")

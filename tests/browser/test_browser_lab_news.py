@@ -28,10 +28,11 @@ def test_no_news_question(chromium, lab):
     chromium.get(lab.url("lab"))
     text = chromium.execute_async_script(JS_AFTER_RESTORE)
     assert QUESTION not in text
-    config = json.loads(chromium.execute_script(
-        "return document.getElementById('jupyter-config-data').textContent"))
+    config = json.loads(
+        chromium.execute_script("return document.getElementById('jupyter-config-data').textContent")
+    )
     assert "@jupyterlab/apputils-extension:announcements" in config["disabledExtensions"]
     toasts = chromium.execute_script(
-        "return Array.from(document.querySelectorAll('.Toastify__toast'))"
-        ".map(e => e.innerText)")
+        "return Array.from(document.querySelectorAll('.Toastify__toast')).map(e => e.innerText)"
+    )
     assert not any("news" in t.lower() for t in toasts), toasts

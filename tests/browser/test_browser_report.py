@@ -51,10 +51,11 @@ def test_report_page_scans(chromium, book, screenshots):
     wide = [t for t in f["tables"] if t["width"] > t["room"] + 1]
     assert not wide, f"tables wider than the page: {wide[:3]}"
     claims = [t for t in f["tables"] if t["head"][:1] == ["status, basis"]]
-    assert len(claims) == 2                     # one per paper, status and basis first
+    assert len(claims) == 2  # one per paper, status and basis first
     assert not f["ems"], f"formulas read as emphasis: {f['ems'][:3]}"
-    assert f["math"] > 0 and f["mjx"] >= f["math"]   # sympy's LaTeX, typeset
-    assert f["merror"] == 0                           # and valid TeX
+    assert f["math"] > 0 and f["mjx"] >= f["math"]  # sympy's LaTeX, typeset
+    assert f["merror"] == 0  # and valid TeX
     # each caption named by its claim ("B.fig10: ..."), not by a running number
-    assert f["captions"] and all(re.match(r"[AB]\.[^\s:()]+( \([a-z]\))?: ", c)
-                                 for c in f["captions"]), f["captions"][:3]
+    assert f["captions"] and all(
+        re.match(r"[AB]\.[^\s:()]+( \([a-z]\))?: ", c) for c in f["captions"]
+    ), f["captions"][:3]

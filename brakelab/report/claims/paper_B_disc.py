@@ -73,13 +73,18 @@ def table5_numbers(r, mbs) -> dict:
     m = r.metrics
     t_eq3 = _closed_tb(r.params, m["T_B_steady"])
     return {
-        "t_B": m["braking_time"], "t_stop": m["t_stop"], "t_B_eq3": t_eq3,
+        "t_B": m["braking_time"],
+        "t_stop": m["t_stop"],
+        "t_B_eq3": t_eq3,
         "delay_pct": 100 * (m["braking_time"] / t_eq3 - 1),
-        "t_B_mbs": mbs["claims"]["B.table5.t_B.model3d"], "t_contact_mbs": mbs["t_contact"],
-        "F_N": m["F_N_steady"], "F_B": m["F_B_steady"],
+        "t_B_mbs": mbs["claims"]["B.table5.t_B.model3d"],
+        "t_contact_mbs": mbs["t_contact"],
+        "F_N": m["F_N_steady"],
+        "F_B": m["F_B_steady"],
         "F_N_mbs": mbs["claims"]["B.table5.F_N.model3d"],
         "F_B_mbs": mbs["claims"]["B.table5.F_B.model3d"],
-        "T_set": r.params["T_set"], "R_e": DB.R_e(r.params),
+        "T_set": r.params["T_set"],
+        "R_e": DB.R_e(r.params),
     }
 
 
@@ -87,44 +92,70 @@ def table5_numbers(r, mbs) -> dict:
 def table5(ctx):
     r = _disc("table5")
     n = table5_numbers(r, _dmbs())
-    si = _disc("table5", **_disc_si()).metrics     # the SI reading of k
+    si = _disc("table5", **_disc_si()).metrics  # the SI reading of k
 
     def text(key, **more):
         return fill("paper_B_disc", key, **more)
 
-    eq3 = {"name": "Eq. (3) with the simulated torque (no engagement dynamics)",
-           "value": n["t_B_eq3"]}
+    eq3 = {
+        "name": "Eq. (3) with the simulated torque (no engagement dynamics)",
+        "value": n["t_B_eq3"],
+    }
     return {
         "B.table5.t_B.model3d": Result(
-            None, None,
+            None,
+            None,
             text("B.table5.t_B.model3d.note", delay_pct=n["delay_pct"], t_B_eq3=n["t_B_eq3"]),
             "derived",
             readings=[
-                dict(name="lumped, from first contact", value=n["t_B"],
-                     choices=_disc_choice(LUMPED, t_B_start=FIRST_CONTACT)),
-                dict(name="lumped, from release", value=n["t_stop"],
-                     choices=_disc_choice(LUMPED, t_B_start=RELEASE)),
-                dict(name="lumped, k in SI, from first contact", value=si["braking_time"],
-                     choices=_disc_choice(LUMPED, SI_K, t_B_start=FIRST_CONTACT)),
-                dict(name=DISC_MBS_READING + ", from first contact", value=n["t_B_mbs"],
-                     choices=_disc_choice(REBUILT, t_B_start=FIRST_CONTACT)),
-                dict(name=DISC_MBS_READING + ", k in SI, from first contact",
-                     value=_dmbs_si()["claims"]["B.table5.t_B.model3d"],
-                     choices=_disc_choice(REBUILT, SI_K, t_B_start=FIRST_CONTACT)),
+                dict(
+                    name="lumped, from first contact",
+                    value=n["t_B"],
+                    choices=_disc_choice(LUMPED, t_B_start=FIRST_CONTACT),
+                ),
+                dict(
+                    name="lumped, from release",
+                    value=n["t_stop"],
+                    choices=_disc_choice(LUMPED, t_B_start=RELEASE),
+                ),
+                dict(
+                    name="lumped, k in SI, from first contact",
+                    value=si["braking_time"],
+                    choices=_disc_choice(LUMPED, SI_K, t_B_start=FIRST_CONTACT),
+                ),
+                dict(
+                    name=DISC_MBS_READING + ", from first contact",
+                    value=n["t_B_mbs"],
+                    choices=_disc_choice(REBUILT, t_B_start=FIRST_CONTACT),
+                ),
+                dict(
+                    name=DISC_MBS_READING + ", k in SI, from first contact",
+                    value=_dmbs_si()["claims"]["B.table5.t_B.model3d"],
+                    choices=_disc_choice(REBUILT, SI_K, t_B_start=FIRST_CONTACT),
+                ),
             ],
             null=eq3,
-            detail=text("B.table5.t_B.model3d.detail", t_B_eq3=n["t_B_eq3"],
-                        t_contact_mbs=n["t_contact_mbs"], contact=_table5_contact(r),
-                        audit=_audit(r) + "."),
+            detail=text(
+                "B.table5.t_B.model3d.detail",
+                t_B_eq3=n["t_B_eq3"],
+                t_contact_mbs=n["t_contact_mbs"],
+                contact=_table5_contact(r),
+                audit=_audit(r) + ".",
+            ),
         ),
         "B.table5.F_N.model3d": Result(
-            n["F_N"], None,
-            text("B.table5.F_N.model3d.note", T_set=n["T_set"], R_e=n["R_e"]), "derived",
+            n["F_N"],
+            None,
+            text("B.table5.F_N.model3d.note", T_set=n["T_set"], R_e=n["R_e"]),
+            "derived",
             readings=_disc_readings(n["F_N"], "B.table5.F_N.model3d", si["F_N_steady"]),
             detail=text("B.table5.F_N.model3d.detail"),
         ),
         "B.table5.F_B.model3d": Result(
-            n["F_B"], None, text("B.table5.F_B.model3d.note"), "derived",
+            n["F_B"],
+            None,
+            text("B.table5.F_B.model3d.note"),
+            "derived",
             readings=_disc_readings(n["F_B"], "B.table5.F_B.model3d", si["F_B_steady"]),
         ),
     }
@@ -136,13 +167,20 @@ def _fig14_readings(F, F_si, arr) -> list[dict]:
     and its SI reading; the rebuilt SIME 45K's from its evidences, by the Fig. 14 claims'
     IDs), passing when two calipers load the shaft with < :data:`UNLOADED` of one
     caliper's."""
-    ids = {"1": "B.fig14.F_case1", "2": "B.fig14.F_case2", "2*": "B.fig14.F_case2star",
-           "3": "B.fig14.F_case3"}
+    ids = {
+        "1": "B.fig14.F_case1",
+        "2": "B.fig14.F_case2",
+        "2*": "B.fig14.F_case2star",
+        "3": "B.fig14.F_case3",
+    }
     forces = (F, F_si, *({a: e["claims"][ids[a]] for a in arr} for e in (_dmbs(), _dmbs_si())))
-    return _disc_cells([{a: round(f[a], 1) for a in arr} for f in forces],
-                       extra=[dict(passes=bool(f["2"] < UNLOADED * f["1"]
-                                               and f["2*"] < UNLOADED * f["3"]))
-                              for f in forces])
+    return _disc_cells(
+        [{a: round(f[a], 1) for a in arr} for f in forces],
+        extra=[
+            dict(passes=bool(f["2"] < UNLOADED * f["1"] and f["2*"] < UNLOADED * f["3"]))
+            for f in forces
+        ],
+    )
 
 
 @claim(
@@ -172,59 +210,95 @@ def fig13_14(ctx):
     FB2 = 2 * runs["3"].metrics["F_B_steady"]
     w1 = 2 * gv["weight"] * np.sin(ang["1"])
     p1 = paper_value("B.fig14.F_case1")
-    one1 = one + " " + text("B.fig14.F_case1.observation", paper=p1,
-                            miss_pct=100 * abs((FB2 - w1) / p1 - 1), a1=deg["1"],
-                            less_weight=FB2 - w1, mass=mass)
-    two = text("B.fig14.two.detail", axial=gv["axial_gravity"], theta_mrad=1e3 * gv["theta_c"],
-               M_gravity=gv["M_gravity"], M_spring=gv["M_spring"], ratio=gv["ratio"],
-               gravity=gv["shaft_force"], paper_2=paper_value("B.fig14.F_case2"),
-               paper_2s=paper_value("B.fig14.F_case2star"), mass=mass, w2=obs["2"],
-               w2s=obs["2*"], a2=deg["2"], a2s=deg["2*"])
+    one1 = (
+        one
+        + " "
+        + text(
+            "B.fig14.F_case1.observation",
+            paper=p1,
+            miss_pct=100 * abs((FB2 - w1) / p1 - 1),
+            a1=deg["1"],
+            less_weight=FB2 - w1,
+            mass=mass,
+        )
+    )
+    two = text(
+        "B.fig14.two.detail",
+        axial=gv["axial_gravity"],
+        theta_mrad=1e3 * gv["theta_c"],
+        M_gravity=gv["M_gravity"],
+        M_spring=gv["M_spring"],
+        ratio=gv["ratio"],
+        gravity=gv["shaft_force"],
+        paper_2=paper_value("B.fig14.F_case2"),
+        paper_2s=paper_value("B.fig14.F_case2star"),
+        mass=mass,
+        w2=obs["2"],
+        w2s=obs["2*"],
+        a2=deg["2"],
+        a2s=deg["2*"],
+    )
     ok14 = F["2"] < UNLOADED * F["1"] and F["2*"] < UNLOADED * F["3"]
     # readings of Fig. 13 (no free parameter): one caliper at 17 deg or at 0 deg; two
     # calipers diametrically opposite or mirrored about the vertical (at a and pi - a)
     r2 = {a: runs[a] for a in ("2", "2*")}
     mirrored = {a: DB.shaft_force_layout(r2[a], (ang[a], np.pi - ang[a])) for a in r2}
     # the SI reading of k (lumped model), each arrangement
-    F_si = {a: _disc("table5", arrangement=a, **_disc_si()).metrics["shaft_force_peak"]
-            for a in arr}
+    F_si = {
+        a: _disc("table5", arrangement=a, **_disc_si()).metrics["shaft_force_peak"] for a in arr
+    }
 
     def readings(tid, a, other):
         """Model x contact stiffness in the text's arrangement, and the lumped model in
         the other arrangement (``other``: its value)."""
-        return (_disc_readings(F[a], tid, F_si[a], arrangement=TEXT_ARR)
-                + [dict(name="lumped model, the other arrangement", value=other,
-                        choices=_disc_choice(LUMPED, arrangement=OTHER_ARR))])
+        return _disc_readings(F[a], tid, F_si[a], arrangement=TEXT_ARR) + [
+            dict(
+                name="lumped model, the other arrangement",
+                value=other,
+                choices=_disc_choice(LUMPED, arrangement=OTHER_ARR),
+            )
+        ]
 
     # one caliper: the shaft carries both pads' friction forces, at least 2 F_B = T_set/R_e
     FB_static = 2 * runs["3"].static["F_static"]
+
     # derived: the peak is 2 F_B set by the torque setting (the caliper has no overshoot)
     def one_claim(tid):
         paper = paper_value(tid)
         below = paper < FB_static * (1 - 1e-6)
-        short = text("B.fig14.one.note", floor=FB_static,
-                     below=text("B.fig14.one.below", paper=paper, F1=F["1"]) if below
-                     else ".")
+        short = text(
+            "B.fig14.one.note",
+            floor=FB_static,
+            below=text("B.fig14.one.below", paper=paper, F1=F["1"]) if below else ".",
+        )
         return Result(
             F["1"] if tid.endswith("case1") else F["3"],
             "fail" if below else None,
             short,
             "derived",
             diagnosis="bounded",
-            readings=readings(tid, "1", F["3"]) if tid.endswith("case1")
+            readings=readings(tid, "1", F["3"])
+            if tid.endswith("case1")
             else readings(tid, "3", F["1"]),
-            detail=(one1 if tid.endswith("case1") else one + " " + text(
-                "B.fig14.F_case3.tension", paper=paper,
-                share=paper / (2 * paper_value("B.table5.F_B.model3d")),
-                kd_case2=paper_value("B.fig12.Kd_case2"))),
+            detail=(
+                one1
+                if tid.endswith("case1")
+                else one
+                + " "
+                + text(
+                    "B.fig14.F_case3.tension",
+                    paper=paper,
+                    share=paper / (2 * paper_value("B.table5.F_B.model3d")),
+                    kd_case2=paper_value("B.fig12.Kd_case2"),
+                )
+            ),
         )
 
     def two_claim(a, tid):
         return Result(
             F[a],
             None,
-            text("B.fig14.two.note", F=F[a], gravity=gv["shaft_force"],
-                 mirrored=mirrored[a]),
+            text("B.fig14.two.note", F=F[a], gravity=gv["shaft_force"], mirrored=mirrored[a]),
             "structural",
             diagnosis="bounded",
             readings=readings(tid, a, mirrored[a]),

@@ -62,8 +62,11 @@ def _table3_fields(r, tb_cf, paper_tb, paper_T, need) -> dict:
             )
             - 1
         )
-        for x in (_drum("table3", m_L=a, h_M=b) for a in (min(GRID_M_L), max(GRID_M_L))
-                  for b in (min(GRID_H_M), max(GRID_H_M)))
+        for x in (
+            _drum("table3", m_L=a, h_M=b)
+            for a in (min(GRID_M_L), max(GRID_M_L))
+            for b in (min(GRID_H_M), max(GRID_H_M))
+        )
     )
     lo4, hi4 = min(c4["release"]), max(c4["release"])
     # the smallest rise of Table 4's torque (0.1 % steps, up to 1 %) at which the first
@@ -80,20 +83,52 @@ def _table3_fields(r, tb_cf, paper_tb, paper_T, need) -> dict:
         paper_value("B.table3.F_N.model3d"), p["gap"], DR.rise(p), c3["contact"][1], st["eps"]
     )
     return dict(
-        t_B_def=TB_DEF.format(m["t_contact"]), t_B=tb, delta=tb - tb_cf, t_B_eq3=tb_cf,
-        lost=_lost(r), pre=p["T_R"] * m["t_contact"] / (T + p["T_R"]), paper_tb=paper_tb,
-        need=need, paper_T=paper_T, m_lo=min(GRID_M_L), m_hi=max(GRID_M_L),
-        h_lo=min(GRID_H_M), h_hi=max(GRID_H_M), e2_pct=100 * e2, rise=DR.rise(p),
-        c3_release=c3["release"][1], paper_tb4=t4, half=half, lo4=lo4, hi4=hi4,
-        F_s0_3=st["F_s0"], F_s0_4=st4["F_s0"], ratio_lo=ratio.min(), ratio_hi=ratio.max(),
-        c3_contact=c3["contact"][1], lo4c=min(c4["contact"]), hi4c=max(c4["contact"]),
-        gap_mm=1e3 * p["gap"], m_need=m_need, eps=st["eps"], budget=budget,
-        lever_ratio=p["L_L"] / p["h_s"], whole=whole, m_total=p["m_total"],
-        ms_per_pct=1e3 * 0.01 * t4, lo3=min(c3["release"]), hi3=max(c3["release"]),
-        up_pct=100 * (up - 1), T4=T4, printed_off_pct=100 * (T4 / p4["T_set"] - 1),
-        lo4u=lo4u, hi4u=hi4u,
+        t_B_def=TB_DEF.format(m["t_contact"]),
+        t_B=tb,
+        delta=tb - tb_cf,
+        t_B_eq3=tb_cf,
+        lost=_lost(r),
+        pre=p["T_R"] * m["t_contact"] / (T + p["T_R"]),
+        paper_tb=paper_tb,
+        need=need,
+        paper_T=paper_T,
+        m_lo=min(GRID_M_L),
+        m_hi=max(GRID_M_L),
+        h_lo=min(GRID_H_M),
+        h_hi=max(GRID_H_M),
+        e2_pct=100 * e2,
+        rise=DR.rise(p),
+        c3_release=c3["release"][1],
+        paper_tb4=t4,
+        half=half,
+        lo4=lo4,
+        hi4=hi4,
+        F_s0_3=st["F_s0"],
+        F_s0_4=st4["F_s0"],
+        ratio_lo=ratio.min(),
+        ratio_hi=ratio.max(),
+        c3_contact=c3["contact"][1],
+        lo4c=min(c4["contact"]),
+        hi4c=max(c4["contact"]),
+        gap_mm=1e3 * p["gap"],
+        m_need=m_need,
+        eps=st["eps"],
+        budget=budget,
+        lever_ratio=p["L_L"] / p["h_s"],
+        whole=whole,
+        m_total=p["m_total"],
+        ms_per_pct=1e3 * 0.01 * t4,
+        lo3=min(c3["release"]),
+        hi3=max(c3["release"]),
+        up_pct=100 * (up - 1),
+        T4=T4,
+        printed_off_pct=100 * (T4 / p4["T_set"] - 1),
+        lo4u=lo4u,
+        hi4u=hi4u,
         overlap="overlaps" if lo4u <= max(c3["release"]) else "still misses",
-        audit=_audit(r), convergence=_convergence("table3"))
+        audit=_audit(r),
+        convergence=_convergence("table3"),
+    )
 
 
 def table3_numbers(r) -> dict:
@@ -106,14 +141,27 @@ def table3_numbers(r) -> dict:
     paper_T = paper_value("B.table3.T_B.model3d")
     sel = (r.t >= m["t_contact"]) & (r.t <= m["t_stop"])
     return {
-        "t_B": tb, "T_B": T, "t_B_eq3": _closed_tb(p, T), "t_contact": m["t_contact"],
-        "t_stop": m["t_stop"], "T_set": p["T_set"], "paper_t_B": paper_tb,
-        "paper_T_B": paper_T, "F_N": T / (p["mu"] * 2 * p["R_d"]),
+        "t_B": tb,
+        "T_B": T,
+        "t_B_eq3": _closed_tb(p, T),
+        "t_contact": m["t_contact"],
+        "t_stop": m["t_stop"],
+        "T_set": p["T_set"],
+        "paper_t_B": paper_tb,
+        "paper_T_B": paper_T,
+        "F_N": T / (p["mu"] * 2 * p["R_d"]),
         "T_needed": (p["J"] * p["omega"] - p["T_R"] * paper_tb) / paper_tb,
         "T_mean": float(np.trapezoid(r.T_B[sel], r.t[sel]) / tb),
         "contact_needed": E.contact_for_braking_time(
-            p["J"], p["omega"], paper_T, p["T_R"], DR.rise(p), paper_tb, "release",
-            eps=r.static["eps"]),
+            p["J"],
+            p["omega"],
+            paper_T,
+            p["T_R"],
+            DR.rise(p),
+            paper_tb,
+            "release",
+            eps=r.static["eps"],
+        ),
     }
 
 
@@ -124,7 +172,7 @@ def table3(ctx):
     r = _drum("table3")
     n = table3_numbers(r)
     m = r.metrics
-    si = _drum("table3", **DR.alternative())     # the SI reading of k
+    si = _drum("table3", **DR.alternative())  # the SI reading of k
     si_n = table3_numbers(si)
 
     def text(key, **more):
@@ -134,23 +182,35 @@ def table3(ctx):
         "B.table3.t_B.model3d": Result(
             n["t_B"],
             None,
-            text("B.table3.t_B.model3d.note", t_contact=n["t_contact"], t_stop=n["t_stop"],
-                 contact_needed=n["contact_needed"]),
+            text(
+                "B.table3.t_B.model3d.note",
+                t_contact=n["t_contact"],
+                t_stop=n["t_stop"],
+                contact_needed=n["contact_needed"],
+            ),
             "predicted",
             diagnosis="underdetermined",
             readings=_tb_matrix(m, "B.table3.t_B.model3d", si.metrics),
-            detail=text("B.table3.t_B.model3d.detail",
-                        **_table3_fields(r, n["t_B_eq3"], n["paper_t_B"], n["paper_T_B"],
-                                         n["T_needed"]),
-                        what_it_takes=_wit_text("B.table3.t_B.model3d"),
-                        ablation=_ablation_text(), energy_audit=_energy_audit_text(MBS)),
+            detail=text(
+                "B.table3.t_B.model3d.detail",
+                **_table3_fields(r, n["t_B_eq3"], n["paper_t_B"], n["paper_T_B"], n["T_needed"]),
+                what_it_takes=_wit_text("B.table3.t_B.model3d"),
+                ablation=_ablation_text(),
+                energy_audit=_energy_audit_text(MBS),
+            ),
         ),
         "B.table3.T_B.model3d": Result(
-            n["T_B"], None, text("B.table3.T_B.model3d.note", T_set=n["T_set"]), "input",
+            n["T_B"],
+            None,
+            text("B.table3.T_B.model3d.note", T_set=n["T_set"]),
+            "input",
             readings=_kd_readings(n["T_B"], "B.table3.T_B.model3d", si_n["T_B"]),
         ),
         "B.table3.F_N.model3d": Result(
-            n["F_N"], None, text("B.table3.F_N.model3d.note"), "derived",
+            n["F_N"],
+            None,
+            text("B.table3.F_N.model3d.note"),
+            "derived",
             readings=_kd_readings(n["F_N"], "B.table3.F_N.model3d", si_n["F_N"]),
         ),
     }

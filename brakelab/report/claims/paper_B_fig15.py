@@ -43,20 +43,33 @@ def _fig15_release(a, b):
     target = paper_value("B.fig15.braking_time_increase")
     need = E.eps_for_increase(*args, target, t_c=tc)
     ratio = (need / (1 - need)) / (eps / (1 - eps))  # eps/(1 - eps) ~ (H/h_s)**2
-    return fill("paper_B_fig15", "release_identity", rigid=E.stop_increase(*args),
-                model=E.stop_increase(*args, eps, tc), eps=eps, paper=target, need=need,
-                travel=np.sqrt(ratio))
+    return fill(
+        "paper_B_fig15",
+        "release_identity",
+        rigid=E.stop_increase(*args),
+        model=E.stop_increase(*args, eps, tc),
+        eps=eps,
+        paper=target,
+        need=need,
+        travel=np.sqrt(ratio),
+    )
 
 
 def _piston_text():
     """The TKTG-300M's piston law in the multibody model, with its basis."""
     f = _mbs()["fig15_piston"]
     sigma = MB.case("fig15")["sigma_T"]
-    return fill("paper_B_fig15", "piston_law", t_piston=MB.case("fig15")["t_piston"],
-                sigma=sigma, increase_release=f["increase_release"],
-                increase_contact=f["increase_contact"],
-                paper=paper_value("B.fig15.braking_time_increase"), kd_thruster=f["Kd"][1],
-                kd_magnet=f["Kd"][0])
+    return fill(
+        "paper_B_fig15",
+        "piston_law",
+        t_piston=MB.case("fig15")["t_piston"],
+        sigma=sigma,
+        increase_release=f["increase_release"],
+        increase_contact=f["increase_contact"],
+        paper=paper_value("B.fig15.braking_time_increase"),
+        kd_thruster=f["Kd"][1],
+        kd_magnet=f["Kd"][0],
+    )
 
 
 def _eps_needed(a, b):
@@ -80,10 +93,12 @@ def _fig15_reading(name, value, model, start, law, k=PRINTED_K) -> dict:
     the drum model, the contact stiffness's reading (its SI one on its own lever values,
     data/tkt300.toml [alternatives.contact_si], judged by the plausibility criterion),
     where t_B starts, and the thruster's law."""
-    return dict(name=name + (", k in SI (its own lever values)" if k == SI_K else ""),
-                value=value, plausible=_plausible(k == SI_K),
-                choices={"model": model, "contact_stiffness": k, "t_B_start": start,
-                         "thruster_law": law})
+    return dict(
+        name=name + (", k in SI (its own lever values)" if k == SI_K else ""),
+        value=value,
+        plausible=_plausible(k == SI_K),
+        choices={"model": model, "contact_stiffness": k, "t_B_start": start, "thruster_law": law},
+    )
 
 
 def _direction_readings(two_lever, mbs, fmt, holds, n, n_si) -> list[dict]:
@@ -93,12 +108,17 @@ def _direction_readings(two_lever, mbs, fmt, holds, n, n_si) -> list[dict]:
     the one thruster law its evidences run), written by ``fmt`` (one format, or the
     two-lever's and the multibody's), passing where ``holds(magnet, thruster)``."""
     f2, fm = (fmt, fmt) if isinstance(fmt, str) else fmt
-    cells = ((TWO_LEVER, STEP_LAW, PRINTED_K, two_lever(n), f2),
-             (TWO_LEVER, STEP_LAW, SI_K, two_lever(n_si), f2),
-             (MBS, MBS_PISTON_LAW, PRINTED_K, mbs(_mbs()["fig15_piston"]), fm),
-             (MBS, MBS_PISTON_LAW, SI_K, mbs(_mbs_si()["fig15_piston"]), fm))
-    return [_fig15_reading(f"{model}, {law}", f.format(*pair), model, FIRST_CONTACT, law, k)
-            | {"passes": bool(holds(*pair))} for model, law, k, pair, f in cells]
+    cells = (
+        (TWO_LEVER, STEP_LAW, PRINTED_K, two_lever(n), f2),
+        (TWO_LEVER, STEP_LAW, SI_K, two_lever(n_si), f2),
+        (MBS, MBS_PISTON_LAW, PRINTED_K, mbs(_mbs()["fig15_piston"]), fm),
+        (MBS, MBS_PISTON_LAW, SI_K, mbs(_mbs_si()["fig15_piston"]), fm),
+    )
+    return [
+        _fig15_reading(f"{model}, {law}", f.format(*pair), model, FIRST_CONTACT, law, k)
+        | {"passes": bool(holds(*pair))}
+        for model, law, k, pair, f in cells
+    ]
 
 
 def fig15_numbers(a, b) -> dict:
@@ -109,12 +129,18 @@ def fig15_numbers(a, b) -> dict:
     t_eq3 = _closed_tb(a.params, a.params["T_set"])
     t_p = b.params["t_piston"]
     return {
-        "t_B_magnet": ta, "t_B_thruster": tb, "increase": 100 * (tb / ta - 1),
+        "t_B_magnet": ta,
+        "t_B_thruster": tb,
+        "increase": 100 * (tb / ta - 1),
         "increase_release": 100 * (b.metrics["t_stop"] / a.metrics["t_stop"] - 1),
-        "increase_piston": 100 * (t_eq3 / ta - 1), "t_B_eq3": t_eq3,
-        "F_peak_magnet": float(a.F_f[0].max()), "F_peak_thruster": float(b.F_f[0].max()),
-        "t_stop_thruster": b.metrics["t_stop"], "t_piston": t_p,
-        "share": _step_share(b.metrics["t_stop"], t_p), "eps": a.static["eps"],
+        "increase_piston": 100 * (t_eq3 / ta - 1),
+        "t_B_eq3": t_eq3,
+        "F_peak_magnet": float(a.F_f[0].max()),
+        "F_peak_thruster": float(b.F_f[0].max()),
+        "t_stop_thruster": b.metrics["t_stop"],
+        "t_piston": t_p,
+        "share": _step_share(b.metrics["t_stop"], t_p),
+        "eps": a.static["eps"],
         "eps_needed": _eps_needed(a, b),
         "paper_increase": paper_value("B.fig15.braking_time_increase"),
     }
@@ -127,8 +153,9 @@ def fig15(ctx):
     n = fig15_numbers(a, b)
     # the SI reading of k (its own lever values), both actuators
     alt = DR.alternative()
-    n_si = fig15_numbers(_drum("fig15", actuator="magnet", **alt),
-                         _drum("fig15", actuator="thruster", **alt))
+    n_si = fig15_numbers(
+        _drum("fig15", actuator="magnet", **alt), _drum("fig15", actuator="thruster", **alt)
+    )
 
     def text(key, **more):
         return fill("paper_B_fig15", key, **more)
@@ -143,50 +170,100 @@ def fig15(ctx):
             figs,
             readings=_direction_readings(
                 lambda m: (m["t_B_magnet"], m["t_B_thruster"]),
-                lambda f: f["t_B"], "t_B {:.3f} s vs {:.3f} s",
-                lambda mag, thr: thr > mag, n, n_si),
+                lambda f: f["t_B"],
+                "t_B {:.3f} s vs {:.3f} s",
+                lambda mag, thr: thr > mag,
+                n,
+                n_si,
+            ),
         ),
         "B.fig15.braking_time_increase": Result(
             n["increase"],
             None,
-            text("B.fig15.braking_time_increase.note", t_piston=n["t_piston"],
-                 paper_increase=n["paper_increase"], eps_needed=n["eps_needed"],
-                 eps=n["eps"]),
+            text(
+                "B.fig15.braking_time_increase.note",
+                t_piston=n["t_piston"],
+                paper_increase=n["paper_increase"],
+                eps_needed=n["eps_needed"],
+                eps=n["eps"],
+            ),
             "predicted",
             diagnosis="underdetermined",
             readings=[
-                r for k, m, pist in ((PRINTED_K, n, _mbs()["fig15_piston"]),
-                                     (SI_K, n_si, _mbs_si()["fig15_piston"]))
+                r
+                for k, m, pist in (
+                    (PRINTED_K, n, _mbs()["fig15_piston"]),
+                    (SI_K, n_si, _mbs_si()["fig15_piston"]),
+                )
                 for r in (
-                    _fig15_reading("from first contact, STEP release", m["increase"],
-                                   TWO_LEVER, FIRST_CONTACT, STEP_LAW, k),
-                    _fig15_reading("from release, STEP release", m["increase_release"],
-                                   TWO_LEVER, RELEASE, STEP_LAW, k),
-                    _fig15_reading("from first contact, piston at constant speed",
-                                   m["increase_piston"], TWO_LEVER, FIRST_CONTACT,
-                                   PISTON_LAW, k),
-                    _fig15_reading("from release, multibody piston law (sigma_T fitted to "
-                                   "this claim)", pist["increase_release"], MBS, RELEASE,
-                                   MBS_PISTON_LAW, k),
-                    _fig15_reading("from first contact, multibody piston law (same "
-                                   "sigma_T)", pist["increase_contact"], MBS, FIRST_CONTACT,
-                                   MBS_PISTON_LAW, k))
+                    _fig15_reading(
+                        "from first contact, STEP release",
+                        m["increase"],
+                        TWO_LEVER,
+                        FIRST_CONTACT,
+                        STEP_LAW,
+                        k,
+                    ),
+                    _fig15_reading(
+                        "from release, STEP release",
+                        m["increase_release"],
+                        TWO_LEVER,
+                        RELEASE,
+                        STEP_LAW,
+                        k,
+                    ),
+                    _fig15_reading(
+                        "from first contact, piston at constant speed",
+                        m["increase_piston"],
+                        TWO_LEVER,
+                        FIRST_CONTACT,
+                        PISTON_LAW,
+                        k,
+                    ),
+                    _fig15_reading(
+                        "from release, multibody piston law (sigma_T fitted to this claim)",
+                        pist["increase_release"],
+                        MBS,
+                        RELEASE,
+                        MBS_PISTON_LAW,
+                        k,
+                    ),
+                    _fig15_reading(
+                        "from first contact, multibody piston law (same sigma_T)",
+                        pist["increase_contact"],
+                        MBS,
+                        FIRST_CONTACT,
+                        MBS_PISTON_LAW,
+                        k,
+                    ),
+                )
             ],
-            detail=text("B.fig15.braking_time_increase.detail",
-                        t_stop_thruster=n["t_stop_thruster"], t_B_eq3=n["t_B_eq3"],
-                        release=_fig15_release(a, b), piston=_piston_text()),
+            detail=text(
+                "B.fig15.braking_time_increase.detail",
+                t_stop_thruster=n["t_stop_thruster"],
+                t_B_eq3=n["t_B_eq3"],
+                release=_fig15_release(a, b),
+                piston=_piston_text(),
+            ),
         ),
         "B.fig15.lower_dynamics": Result(
             None,
             "pass" if n["F_peak_thruster"] < n["F_peak_magnet"] else "fail",
-            text("B.fig15.lower_dynamics.note", t_piston=n["t_piston"],
-                 t_stop_thruster=n["t_stop_thruster"], share=n["share"]),
+            text(
+                "B.fig15.lower_dynamics.note",
+                t_piston=n["t_piston"],
+                t_stop_thruster=n["t_stop_thruster"],
+                share=n["share"],
+            ),
             "structural",
             # the multibody cells: the shoes' K_d (the same static force in both brakes)
             readings=_direction_readings(
                 lambda m: (m["F_peak_magnet"], m["F_peak_thruster"]),
-                lambda f: f["Kd"], ("peak shoe friction {1:.0f} N vs {0:.0f} N",
-                                    "shoe K_d {1:.3f} vs {0:.3f}"),
-                lambda mag, thr: thr < mag, n, n_si),
+                lambda f: f["Kd"],
+                ("peak shoe friction {1:.0f} N vs {0:.0f} N", "shoe K_d {1:.3f} vs {0:.3f}"),
+                lambda mag, thr: thr < mag,
+                n,
+                n_si,
+            ),
         ),
     }
