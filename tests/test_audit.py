@@ -28,11 +28,11 @@ def test_readings_lists_every_reading_of_every_claim_with_the_criterion():
     assert judge.reading_criterion().split(":")[0] in md
     table = [line for line in md.splitlines() if line.startswith("| ")]
     assert table == [
-        "| reading | brakelab | error | within tolerance | plausible set |",
-        "| primary — **model: two-lever** | **3** | **+100.0 %** |  |  |",
-        "| model: with the paper's elements | 2.1 | +10.0 % |  |  |",
-        "| reading | brakelab | error | within tolerance | plausible set |",
-        "| model: lumped | 5 N·m |  |  |  |",
+        "| reading | brakelab | error |",  # nothing judged yes/no: no such column
+        "| primary — **model: two-lever** | **3** | **+100.0 %** |",
+        "| model: with the paper's elements | 2.1 | +10.0 % |",
+        "| reading | brakelab | error |",
+        "| model: lumped | 5 N·m |  |",
     ]  # B.z names no choice: not listed
     assert "**B.x**, paper 2:" in md and "**B.y**, paper 2 N·m:" in md and "B.z" not in md
     assert "3 readings of 2 claims" in md
@@ -43,7 +43,7 @@ def test_a_dynamic_coefficient_shows_its_overshoot():
     kd[0]["score"] = "overshoot"
     md = audit.readings("c", kd)
     assert "**B.k**, paper 1.2 (0.2):" in md
-    assert "| primary — **model: two-lever** | **1.5 (0.5)** | **+50.0 %** |  |  |" in md
+    assert "| primary — **model: two-lever** | **1.5 (0.5)** | **+50.0 %** |" in md
 
 
 def test_a_choice_no_claim_had_before_gets_its_column():
@@ -59,7 +59,7 @@ def test_a_choice_no_claim_had_before_gets_its_column():
     ]
     table = [line for line in audit.readings("c", rows).splitlines() if line.startswith("| ")]
     assert len(table) == 3
-    assert table[2] == "| model: two-lever; spring law: progressive | 1.7 | +40.0 % |  |  |"
+    assert table[2] == "| model: two-lever; spring law: progressive | 1.7 | +40.0 % |"
 
 
 def test_a_reading_shows_the_reports_columns_and_a_scan_by_gap_as_text():
@@ -92,9 +92,12 @@ def test_a_reading_shows_the_reports_columns_and_a_scan_by_gap_as_text():
     )
     assert table[2] == "| model: mbs | 3 | +50.0 % | no | no |"
     assert table[4] == (
-        "| primary — **model: two-lever** | **0.3 mm: 1.625, 1 mm: 3.2** |  | **no** |  |"
+        "| primary — **model: two-lever** | **0.3 mm: 1.625, 1 mm: 3.2** |  | **no** |"
     )
-    assert table[5] == "| model: mbs | 2.61 / 1.14 |  | yes |  |"
+    assert table[5] == "| model: mbs | 2.61 / 1.14 |  | yes |"
+    # a claim whose sets are not judged for plausibility has no such column
+    assert table[0].endswith("| within tolerance | plausible set |")
+    assert table[3] == "| reading | brakelab | error | within tolerance |"
 
 
 def test_no_reading_says_so():

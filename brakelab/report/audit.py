@@ -160,6 +160,10 @@ def _kd(x, unit: str, score) -> str:
     return out
 
 
+#: the headings of a reading's yes/no columns, the report's matrix's
+_YES_NO_HEAD = {"within_tolerance": "within tolerance", "plausible": "plausible set"}
+
+
 def readings(chapter: str, rows: list[dict] | None = None) -> str:
     """The reading matrix of ``chapter``'s claims (Markdown): what a reading is, the
     criterion that picks the primary one, and per claim (with the paper's value) one table
@@ -196,22 +200,24 @@ def readings(chapter: str, rows: list[dict] | None = None) -> str:
     for tid in ids:
         mine = [x for x in m if x["id"] == tid]
         u = f" {md_text(unit[tid])}" if unit.get(tid) else ""
+        # the yes/no columns a claim's readings judge (the disc's sets are not judged
+        # for plausibility: no empty column)
+        judged = [
+            k for k in ("within_tolerance", "plausible") if any(x[k] is not None for x in mine)
+        ]
         lines += [
             f"**{md_text(tid)}**, paper {_kd(mine[0]['paper'], u, score.get(tid))}:",
             "",
-            "| reading | brakelab | error | within tolerance | plausible set |",
-            "|---|---:|---:|---|---|",
+            "| "
+            + " | ".join(["reading", "brakelab", "error"] + [_YES_NO_HEAD[k] for k in judged])
+            + " |",
+            "|---|---:|---:|" + "---|" * len(judged),
         ]
         for x in mine:
             err = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"
             reading = reading_label(x["choices"], md_text, keys)
-            cells = [
-                reading,
-                _kd(x["value"], u, score.get(tid)),
-                err,
-                YES_NO[x["within_tolerance"]],
-                YES_NO[x["plausible"]],
-            ]
+            cells = [reading, _kd(x["value"], u, score.get(tid)), err]
+            cells += [YES_NO[x[k]] for k in judged]
             if x["primary"]:
                 cells = [f"**{c}**" if c else c for c in cells]
                 cells[0] = "primary — " + cells[0]
