@@ -95,6 +95,10 @@ def test_a_reading_shows_the_reports_columns_and_a_scan_by_gap_as_text():
         "| primary — **model: two-lever** | **0.3 mm: 1.625, 1 mm: 3.2** |  | **no** |"
     )
     assert table[5] == "| model: mbs | 2.61 / 1.14 |  | yes |"
+    # a column of numbers is right-aligned; one with a scan in words is left-aligned (the
+    # book keeps a right-aligned cell on one line, and a scan on one line overflows the page)
+    seps = [line for line in audit.readings("c", rows).splitlines() if line.startswith("|---")]
+    assert seps == ["|---|---:|---:|---|---|", "|---|---|---:|---|"]
     # a claim whose sets are not judged for plausibility has no such column
     assert table[0].endswith("| within tolerance | plausible set |")
     assert table[3] == "| reading | brakelab | error | within tolerance |"

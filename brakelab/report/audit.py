@@ -24,7 +24,14 @@ from pathlib import Path
 from brakelab.report import judge
 from brakelab.report.build import md_text, run_claims
 from brakelab.report.targets import targets
-from brakelab.report.verdict import YES_NO, choice_name, matrix, reading_label, value_text
+from brakelab.report.verdict import (
+    YES_NO,
+    choice_name,
+    matrix,
+    reading_label,
+    value_align,
+    value_text,
+)
 
 #: the closed-form chapter: Eqs. (1)-(13), (18) and (19), the text's braking times and
 #: inertias, Tables 1-2 and the computational and experimental columns of Tables 3-5,
@@ -211,7 +218,7 @@ def readings(chapter: str, rows: list[dict] | None = None) -> str:
             "| "
             + " | ".join(["reading", "brakelab", "error"] + [_YES_NO_HEAD[k] for k in judged])
             + " |",
-            "|---|---:|---:|" + "---|" * len(judged),
+            f"|---|{value_align(x['value'] for x in mine)}|---:|" + "---|" * len(judged),
         ]
         for x in mine:
             err = "" if x["rel_error"] is None else f"{100 * x['rel_error']:+.1f} %"

@@ -473,7 +473,10 @@ def _detail(row) -> list[str]:
             f"Readings (primary by the stated criterion: {md_text(row['criterion'])}):",
             "",
             "| reading | " + "".join(f"{md_text(k)} | " for k in keys) + "brakelab | error |",
-            "|---|" + "---|" * len(keys) + "---:|---:|",
+            "|---|"
+            + "---|" * len(keys)
+            + verdict.value_align(rd["value"] for rd in row["readings"])
+            + "|---:|",
         ]
         for rd in row["readings"]:
             name = md_text(rd["name"]) + (" (primary)" if rd["primary"] else "")

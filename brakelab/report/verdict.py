@@ -301,6 +301,14 @@ def value_text(v) -> str:
     return str(v)
 
 
+def value_align(values) -> str:
+    """The Markdown alignment of a table's value column: right (``---:``) when every value
+    is a number, else left (``---``): the book keeps a right-aligned cell on one line, and a
+    K_d-by-gap scan in one line is wider than the page."""
+    numbers = all(isinstance(v, int | float) and not isinstance(v, bool) for v in values)
+    return "---:" if numbers else "---"
+
+
 #: a reading's yes/no columns (None: not judged, an empty cell)
 YES_NO = {True: "yes", False: "no", None: ""}
 
@@ -316,7 +324,7 @@ def matrix_lines(rows: list[dict], esc=str) -> list[str]:
     yes = YES_NO
     out = [
         "| claim | reading | brakelab | error | within tolerance | plausible set |",
-        "|---|---|---:|---:|---|---|",
+        f"|---|---|{value_align(x['value'] for x in m)}|---:|---|---|",
     ]
     for x in m:
         v = esc(value_text(x["value"]))
