@@ -26,6 +26,7 @@ from brakelab.report.build import md_text, run_claims
 from brakelab.report.targets import targets
 from brakelab.report.verdict import (
     YES_NO,
+    YES_NO_HEAD,
     choice_name,
     matrix,
     reading_label,
@@ -167,10 +168,6 @@ def _kd(x, unit: str, score) -> str:
     return out
 
 
-#: the headings of a reading's yes/no columns, the report's matrix's
-_YES_NO_HEAD = {"within_tolerance": "within tolerance", "plausible": "plausible set"}
-
-
 def readings(chapter: str, rows: list[dict] | None = None) -> str:
     """The reading matrix of ``chapter``'s claims (Markdown): what a reading is, the
     criterion that picks the primary one, and per claim (with the paper's value) one table
@@ -209,14 +206,12 @@ def readings(chapter: str, rows: list[dict] | None = None) -> str:
         u = f" {md_text(unit[tid])}" if unit.get(tid) else ""
         # the yes/no columns a claim's readings judge (the disc's sets are not judged
         # for plausibility: no empty column)
-        judged = [
-            k for k in ("within_tolerance", "plausible") if any(x[k] is not None for x in mine)
-        ]
+        judged = [k for k in YES_NO_HEAD if any(x[k] is not None for x in mine)]
         lines += [
             f"**{md_text(tid)}**, paper {_kd(mine[0]['paper'], u, score.get(tid))}:",
             "",
             "| "
-            + " | ".join(["reading", "brakelab", "error"] + [_YES_NO_HEAD[k] for k in judged])
+            + " | ".join(["reading", "brakelab", "error"] + [YES_NO_HEAD[k] for k in judged])
             + " |",
             f"|---|{value_align(x['value'] for x in mine)}|---:|" + "---|" * len(judged),
         ]

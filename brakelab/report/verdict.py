@@ -309,8 +309,9 @@ def value_align(values) -> str:
     return "---:" if numbers else "---"
 
 
-#: a reading's yes/no columns (None: not judged, an empty cell)
+#: a reading's yes/no columns (None: not judged, an empty cell) and their headings
 YES_NO = {True: "yes", False: "no", None: ""}
+YES_NO_HEAD = {"within_tolerance": "within tolerance", "plausible": "plausible set"}
 
 
 def matrix_lines(rows: list[dict], esc=str) -> list[str]:
@@ -323,7 +324,7 @@ def matrix_lines(rows: list[dict], esc=str) -> list[str]:
         return []
     yes = YES_NO
     out = [
-        "| claim | reading | brakelab | error | within tolerance | plausible set |",
+        "| claim | reading | brakelab | error | " + " | ".join(YES_NO_HEAD.values()) + " |",
         f"|---|---|{value_align(x['value'] for x in m)}|---:|---|---|",
     ]
     for x in m:
