@@ -225,6 +225,26 @@ def test_compiled_matches_scipy(name, changes, t_end, kd_tol):
     assert abs(ma["energy_residual"]) < 1e-6  # the audit holds on the compiled path too
 
 
+#: the what-it-takes scans' peak, K_d - 1 of a 0.15 s run of Fig. 12 case 4 with m_a =
+#: 10 kg (an overshoot the size of the paper's, 0.17), against Radau at 1000x tighter
+#: tolerances: measured 3.1e-5 (relative) on the compiled path, the scans' solver, and
+#: 2.3e-3 with Radau at the default tolerances (it reads the peak off its own steps).
+#: 3e-4: ten times the compiled path's error, an eighth of Radau's
+AGREE_SCAN = 3e-4
+
+
+@pytest.mark.full  # the reference Radau run at rtol 1e-9 takes ~10 s
+def test_scans_read_the_peak_on_the_compiled_path():
+    from brakelab.reproduction import disc_mbs_what_it_takes as W
+
+    p = M.case("fig12_case4", m_a=10.0)
+    ref = M.simulate(p, t_end=0.15, method="Radau", rtol=1e-9, atol_scale=1e-3)
+    scan = M.simulate(p, t_end=0.15, method=W.SCAN_METHOD)
+    assert scan.info["method"] == "compiled"
+    k_ref = ref.metrics["Kd_torque"] - 1
+    assert abs((scan.metrics["Kd_torque"] - 1) / k_ref - 1) < AGREE_SCAN
+
+
 def test_compiled_default_where_available_and_off_switch(monkeypatch):
     p = M.case("fig12_case4")
     assert M.simulate(p, t_end=0.05, method=None).info["method"] == "compiled"

@@ -115,6 +115,38 @@ def test_missing_results_are_computed_by_workers_and_then_loaded(setup):
     assert seq == rows
 
 
+def _claim_sibling(ctx):
+    # a claim of the readers' own module that reads nothing heavy: how many heavy results
+    # the claims had loaded when it ran
+    return registry.Result(0.0, "pass", "a sibling", extra={"hits": cache.RESULT_STATS["hit"]})
+
+
+def test_a_claim_function_as_reader_defers_only_itself(setup, monkeypatch):
+    sibling = "A.eq6"
+    monkeypatch.setitem(registry._CLAIMS, sibling, ((sibling,), _claim_sibling))
+    monkeypatch.setattr(
+        prewarm,
+        "HEAVY",
+        tuple((f"{__name__}.heavy_{x}", f"{__name__}._claim_{x}") for x in ("a", "b")),
+    )
+    assert prewarm.reader_of(_claim_a) == (__name__, f"{__name__}._claim_a")
+
+    def run(out):
+        hits = cache.RESULT_STATS["hit"]
+        rows = {r["id"]: r for r in build.run_claims(out, ids={*IDS, sibling}, jobs=2)}
+        assert set(prewarm.LAST.values()) == {"stored"}
+        assert all(rows[tid]["extra"]["pid"] != os.getpid() for tid in IDS)
+        return rows[sibling]["extra"]["hits"] - hits
+
+    # run before the readers although its module reads heavy results
+    assert run(setup / "f") == 0
+    # a module reader keeps it waiting for both (it runs after the two readers)
+    monkeypatch.setattr(prewarm, "HEAVY", tuple((n, __name__) for n, _ in prewarm.HEAVY))
+    shutil.rmtree(setup / "cache")
+    prewarm.LAST.clear()
+    assert run(setup / "m") == 2
+
+
 def test_warm_runs_start_no_process(setup, monkeypatch):
     made = _no_pool(monkeypatch)
     heavy_a(), heavy_b()  # both results kept
@@ -175,8 +207,14 @@ def test_declared_heavy_results_are_cached_functions():
         f = prewarm.resolve(name)
         assert callable(f.cached)
         assert f.uncached.__name__ == name.split("(")[0].rsplit(".", 1)[1]
-        module = importlib.import_module(reader)  # the reader imports its module,
-        # itself or through the report module of the helpers it shares with its siblings
+        try:  # a claim module, or one claim function of it (``module.function``)
+            module = importlib.import_module(reader)
+        except ImportError:
+            mod_name, _, fn = reader.rpartition(".")
+            module = importlib.import_module(mod_name)
+            assert prewarm.reader_of(getattr(module, fn))[1] == reader
+        # the reader imports its module, itself or through the report module of the
+        # helpers it shares with its siblings
         seen = [
             module,
             *{
@@ -240,6 +278,43 @@ def test_unstarted_results_are_taken_here_once_each(setup, monkeypatch):
     assert done == [f"r{i}" for i in range(5)]  # each once, wherever
     assert cache.RESULT_STATS["hit"] - hits["hit"] == 5  # the claim loaded all five
     assert rows[IDS[0]]["reproduced"] == 10.0
+
+
+@results
+def heavy_wait(seconds: str):
+    """A stand-in heavy result that takes ``seconds`` in a worker."""
+    import time
+
+    if multiprocessing.parent_process() is not None:
+        time.sleep(float(seconds))
+    return {"pid": os.getpid(), "value": float(seconds)}
+
+
+def _claim_quick(ctx):
+    # reads the quick result: is the slow one done by then?
+    v = heavy_wait("0")
+    return registry.Result(v["value"], "pass", "quick", extra={"slow_done": heavy_wait.cached("3")})
+
+
+def _claim_slow(ctx):
+    return registry.Result(heavy_wait("3")["value"], "pass", "slow")
+
+
+def test_a_reader_waits_only_for_what_it_reads(setup, monkeypatch):
+    # two readers, each of its own result: the one whose result is ready runs while a
+    # worker still computes the other's (3 s: the margin against a loaded machine)
+    names = [f"{__name__}.heavy_wait(0)", f"{__name__}.heavy_wait(3)"]
+    monkeypatch.setattr(
+        prewarm,
+        "HEAVY",
+        tuple(zip(names, (f"{__name__}._claim_quick", f"{__name__}._claim_slow"), strict=True)),
+    )
+    for tid, f in zip(IDS, (_claim_quick, _claim_slow), strict=True):
+        monkeypatch.setitem(registry._CLAIMS, tid, ((tid,), f))
+    rows = {r["id"]: r for r in build.run_claims(setup / "out", ids=set(IDS), jobs=2)}
+    assert prewarm.LAST == dict.fromkeys(names, "stored")
+    assert rows[IDS[0]]["extra"]["slow_done"] is False
+    assert rows[IDS[1]]["reproduced"] == 3.0
 
 
 def test_a_malformed_heavy_name_is_refused():

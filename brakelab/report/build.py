@@ -168,10 +168,11 @@ def _prewarm(ctx, reg, tg, only, ids, jobs, progress):
     for tid in tg:
         if wanted_id(tid, only, ids) and tid in reg:
             func = reg[tid][1]
-            if func.__module__ not in readers:
+            names = prewarm.reader_of(func)
+            if names[1] not in readers:
                 kept_at = claim_cache.entry_path(func, ctx.formats)
                 if kept_at is not None and not kept_at.is_file():
-                    readers.add(func.__module__)
+                    readers.update(names)
     names = prewarm.missing(readers) if readers else []
     return prewarm.start(
         names,
@@ -186,6 +187,8 @@ def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done, batch=
     once, filling ``results``; with a started ``batch`` of heavy results, the claims
     that read none of them first, then (after waiting for it) those that do."""
 
+    from brakelab.report import prewarm
+
     def wanted(tid):
         return wanted_id(tid, only, ids)
 
@@ -196,17 +199,24 @@ def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done, batch=
     readers = batch.readers if batch is not None else set()
 
     def reads(g):
-        return reg[g[0]][1].__module__ in readers
+        return any(r in readers for r in prewarm.reader_of(reg[g[0]][1]))
 
-    todo = [g for g in todo if not reads(g)] + [g for g in todo if reads(g)]
+    def needs(g):
+        return batch.needed(prewarm.reader_of(reg[g[0]][1]))
+
+    def last_needed(g):  # the readers whose results come first (the queue's order) first
+        return max(batch.order.index(n) for n in needs(g))
+
+    first = [g for g in todo if not reads(g)]
+    then = [g for g in todo if reads(g)]
+    todo = first + (sorted(then, key=last_needed) if then else [])
     for n, group in enumerate(todo):
         tid = group[0]
         if tid in done:
             continue
         func = reg[tid][1]
         if batch is not None and reads(group):
-            batch.wait()  # once: the heavy results are in the results cache now
-            batch = None
+            batch.wait_for(needs(group))  # its heavy results are in the results cache now
         kept_at = claim_cache.entry_path(func, ctx.formats)
         kept = claim_cache.load(kept_at, func)
         if kept is not None:  # the same code, data and libraries: the same result
@@ -236,6 +246,8 @@ def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done, batch=
         results.update(res)
         if progress is not None:
             progress(n + 1, len(todo), tid)
+    if batch is not None:
+        batch.wait()  # every worker's status (prewarm.LAST), then the pool is closed
 
 
 def _jsonable(x):

@@ -28,7 +28,8 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from brakelab import progress
 from brakelab.cache import results_enabled
 
-#: (heavy result, the claim module that reads it): independent results, each decorated
+#: (heavy result, the claim module or claim function that reads it; :func:`reader_of`):
+#: independent results, each decorated
 #: with :func:`brakelab.cache.results` and called without arguments (``module.function``)
 #: or with one string (``module.function(ARG)``), that dominate a cold reproduce. Listed
 #: longest first, so that the workers take the long ones at once and what is left at the
@@ -36,18 +37,31 @@ from brakelab.cache import results_enabled
 #: run (:meth:`Batch.wait`). The CPU seconds beside each: a cold run on 2 cores.
 _DISC_READERS = ("paper_B_fig12", "paper_B_disc")
 HEAVY = (
-    # the 45K's runs of its claims and ablation (~25 s; Radau: its pins are stiff)
+    # the 45K's runs of its claims and ablation (~29 s; Radau: its pins are stiff)
     *(
         ("brakelab.reproduction.disc_mbs_evidence.runs_evidence", f"brakelab.report.claims.{m}")
         for m in _DISC_READERS
     ),
-    # the TKT-300's 5 variants compiled, ~100 simulations (~21 s)
+    # the TKT-300's 5 variants compiled, ~100 simulations (~27 s)
     *(
         ("brakelab.reproduction.drum_mbs_evidence.evidence", f"brakelab.report.claims.{m}")
         for m in ("paper_B_drum", "paper_B_drum_times", "paper_B_fig12", "paper_B_fig15")
     ),
-    # what each missed 45K claim would take (~13 s each: ~13 Radau runs); the 45K's
-    # evidence itself is then assembled from its kept parts by the claim that reads it
+    # paper A's sensitivities of the differential brake (18 Radau runs, ~13 s), read by
+    # one claim function only: the module's other claims do not wait for it
+    (
+        "brakelab.reproduction.car_identify.sensitivities(differential)",
+        "brakelab.report.claims.paper_A.differential_numbers",
+    ),
+    # the energy audit written apart from the drum models' equations (~7 s)
+    *(
+        ("brakelab.reproduction.drum_energy_audit.audits", f"brakelab.report.claims.{m}")
+        for m in ("paper_B_drum", "paper_B_drum_times")
+    ),
+    # what each missed 45K claim would take (~6 s each: 13 compiled runs of ~0.05 s and
+    # the variant's compilation, which a process that starts after the first has kept it
+    # loads instead); the 45K's evidence itself is then assembled from its kept parts by
+    # the claim that reads it
     *(
         (
             f"brakelab.reproduction.disc_mbs_evidence.what_it_takes_rows({cid})",
@@ -55,11 +69,6 @@ HEAVY = (
         )
         for cid in ("B.fig12.Kd_case2", "B.fig12.Kd_case4")
         for m in _DISC_READERS
-    ),
-    # the energy audit written apart from the drum models' equations (~4 s)
-    *(
-        ("brakelab.reproduction.drum_energy_audit.audits", f"brakelab.report.claims.{m}")
-        for m in ("paper_B_drum", "paper_B_drum_times")
     ),
     # the same models under the SI reading of the contact stiffness (the reading matrix)
     *(
@@ -86,6 +95,12 @@ def default_jobs() -> int:
     return max(1, min(2, os.cpu_count() or 1))
 
 
+def reader_of(func) -> tuple[str, str]:
+    """The two names a claim function may be declared under as a reader in
+    :data:`HEAVY`: its module's, and its own (``module.function``)."""
+    return func.__module__, f"{func.__module__}.{func.__qualname__}"
+
+
 def resolve(name: str):
     """The function of the qualified name ``name`` (``package.module.function``, or with
     its argument: ``package.module.function(ARG)``)."""
@@ -104,8 +119,9 @@ def arguments(name: str) -> tuple:
 
 
 def missing(readers: set[str]) -> list[str]:
-    """The heavy results that a claim module in ``readers`` reads and that the results
-    cache lacks (none when it is off); computes nothing."""
+    """The heavy results that a reader in ``readers`` (claim modules and claim functions
+    still to run, :func:`reader_of`) reads and that the results cache lacks (none when
+    it is off); computes nothing."""
     if not results_enabled():
         return []
     out = []
@@ -159,6 +175,8 @@ class Batch:
         #: the claim modules that must wait for this batch before they run
         self.readers = {r for n, r in HEAVY if n in names and r in readers}
         self.status = {n: "not run" for n in names}
+        #: the results in the order they are handed out (workers from the front)
+        self.order = list(names)
         self._workers = min(jobs, len(names))
         self._bar = progress.bar(
             len(names),
@@ -169,6 +187,7 @@ class Batch:
         self._pool = None
         self._futures = {}
         self._queue = deque(names)
+        self._done: set[str] = set()  # the results whose status is known
         self._lock = threading.Lock()
         self._feeder = None
         try:
@@ -225,19 +244,80 @@ class Batch:
             if self._feeder is not None:
                 self._feeder.join()
             for fut in as_completed(list(self._futures)):
-                n = self._futures[fut]
-                try:
-                    self.status[n] = "stored" if fut.result() else "computed, not stored"
-                except Exception as e:  # noqa: BLE001 - the claim computes it instead
-                    self.status[n] = f"{type(e).__name__}: {e}"
-                self._bar.set_postfix_str(n.rsplit(".", 2)[-2], refresh=False)
-                self._bar.update()
+                self._collect(fut)
         except Exception as e:  # noqa: BLE001 - a broken pool: the claims compute them
             self._fail_rest(e)
         finally:
             self.close()
         LAST.update(self.status)
         return dict(self.status)
+
+    def needed(self, reader: tuple[str, ...]) -> list[str]:
+        """The results of this batch that a claim declared under the names ``reader``
+        (:func:`reader_of`) reads, in the order of :data:`HEAVY`."""
+        out = []
+        for n, r in HEAVY:
+            if r in reader and n in self.status and n not in out:
+                out.append(n)
+        return out
+
+    def wait_for(self, names: list[str]) -> None:
+        """Make the results ``names`` ready for the claim about to read them, rather than
+        wait for the whole batch: compute here those no worker has started; while a
+        worker still computes one of them, compute here the results still queued (from
+        the end of the queue, as :meth:`wait`), then wait for it. Never raises (as
+        :meth:`wait`)."""
+        try:
+            for n in names:
+                with self._lock:
+                    queued = n in self._queue
+                    if queued:
+                        self._queue.remove(n)
+                if queued:
+                    self._here(n)
+            while True:
+                with self._lock:
+                    running = [f for f, n in self._futures.items() if n in names and not f.done()]
+                    spare = self._queue.pop() if running and self._queue else None
+                if not running:
+                    break
+                if spare is None:
+                    from concurrent.futures import wait as wait_all
+
+                    wait_all(running)
+                    break
+                self._here(spare)
+            with self._lock:
+                mine = [f for f, n in self._futures.items() if n in names]
+            for f in mine:
+                self._collect(f)
+        except Exception as e:  # noqa: BLE001 - a broken pool: the claims compute them
+            for n in names:
+                if self.status.get(n) == "not run":
+                    self.status[n] = f"{type(e).__name__}: {e}"
+
+    def _here(self, n: str) -> None:
+        """Compute ``n`` in this process (its status: "stored here" or why not)."""
+        try:
+            self.status[n] = "stored here" if _compute_one(n) else "computed, not stored"
+        except Exception as e:  # noqa: BLE001 - the claim computes it instead
+            self.status[n] = f"{type(e).__name__}: {e}"
+        self._done.add(n)
+        self._bar.set_postfix_str(n.rsplit(".", 2)[-2], refresh=False)
+        self._bar.update()
+
+    def _collect(self, fut) -> None:
+        """The status of a worker's result ``fut`` (it is done), counted once."""
+        n = self._futures[fut]
+        if n in self._done:
+            return
+        try:
+            self.status[n] = "stored" if fut.result() else "computed, not stored"
+        except Exception as e:  # noqa: BLE001 - the claim computes it instead
+            self.status[n] = f"{type(e).__name__}: {e}"
+        self._done.add(n)
+        self._bar.set_postfix_str(n.rsplit(".", 2)[-2], refresh=False)
+        self._bar.update()
 
     def _take_unstarted(self) -> None:
         """This process's claims are run: rather than wait idle, compute here the results
@@ -248,12 +328,7 @@ class Batch:
                 if not self._queue:
                     return
                 n = self._queue.pop()
-            try:
-                self.status[n] = "stored here" if _compute_one(n) else "computed, not stored"
-            except Exception as e:  # noqa: BLE001 - the claim computes it instead
-                self.status[n] = f"{type(e).__name__}: {e}"
-            self._bar.set_postfix_str(n.rsplit(".", 2)[-2], refresh=False)
-            self._bar.update()
+            self._here(n)
 
     def close(self) -> None:
         """Stop the workers (the unfinished ones' results are computed by the claims)."""

@@ -38,6 +38,7 @@ import numpy as np
 import sympy as sp
 from scipy.optimize import least_squares
 
+from brakelab.cache import results
 from brakelab.codegen import numeric_function
 from brakelab.numeric import car as C
 from brakelab.symbolic import car as S
@@ -130,47 +131,60 @@ def identify(base=None) -> dict:
     }
 
 
+#: the parameters whose log-log sensitivities :func:`identifiability` reports, per block
+SENSITIVITY_PARAMS = {
+    "standard": ("m1", "m2", "C_T", "F_T", "F_CT"),
+    "differential": ("m1", "m2", "C_T", "i", "C_DR", "P_0", "V", "F_CT", "k_B"),
+}
+
+
+def _block(name: str) -> tuple:
+    """(claims, metrics function, parameter keys) of the sensitivity block ``name``."""
+    if name == "standard":
+        return FIT_STANDARD, _standard_metrics, C.STANDARD_KEYS
+    if name == "differential":
+        return FIT_DIFFERENTIAL + PREDICTED, _differential_metrics, C.DIFFERENTIAL_KEYS
+    raise ValueError(f"a sensitivity block is one of {', '.join(SENSITIVITY_PARAMS)}: {name!r}")
+
+
+@results  # heavy: two runs per parameter (the differential brake's 18: Radau, it is stiff)
+def sensitivities(block: str, p=None, rel_step: float = 1e-3) -> dict:
+    """One block of :func:`identifiability` (``"standard"`` or ``"differential"``), kept
+    on disk: ``{"claims", "params", "S", "singular_values"}``. The differential block is
+    one of the report's heavy results (:data:`brakelab.report.prewarm.HEAVY`)."""
+    claims, fn, keys = _block(block)
+    params = SENSITIVITY_PARAMS[block]
+    p = dict(p or C.parameters())
+    base = {k: p[k] for k in keys}
+    Smat = np.zeros((len(claims), len(params)))
+    for j, k in enumerate(params):
+        vals = []
+        for sgn in (+1, -1):
+            q = dict(base)
+            q[k] = base[k] * math.exp(sgn * rel_step)
+            if k == "m2":
+                q["m3"] = q["m2"]
+            m = fn(q)
+            vals.append([m[_METRIC[c]] for c in claims])
+        hi, lo = np.array(vals[0], float), np.array(vals[1], float)
+        Smat[:, j] = (np.log(hi) - np.log(lo)) / (2 * rel_step)
+    return {
+        "claims": claims,
+        "params": params,
+        "S": Smat,
+        "singular_values": np.linalg.svd(Smat, compute_uv=False),
+    }
+
+
 def identifiability(p=None, rel_step=1e-3) -> dict:
     """Log-log sensitivities of the reported numbers to the candidate parameters.
 
-    Returns ``{"claims", "params", "S"}`` with ``S[k, j] = d ln(claim_k)/d ln(param_j)``
-    (central differences of the simulations), and the singular values of the
-    standard and differential blocks.
+    Returns ``{block: {"claims", "params", "S", "singular_values"}}`` for the blocks
+    ``"standard"`` and ``"differential"``, with ``S[k, j] = d ln(claim_k)/d ln(param_j)``
+    (central differences of the simulations, relative step ``rel_step``) and the
+    singular values of ``S`` (:func:`sensitivities`).
     """
-    p = dict(p or C.parameters())
-    std_params = ("m1", "m2", "C_T", "F_T", "F_CT")
-    diff_params = ("m1", "m2", "C_T", "i", "C_DR", "P_0", "V", "F_CT", "k_B")
-    out = {}
-    for name, claims, params, fn, keys in (
-        ("standard", FIT_STANDARD, std_params, _standard_metrics, C.STANDARD_KEYS),
-        (
-            "differential",
-            FIT_DIFFERENTIAL + PREDICTED,
-            diff_params,
-            _differential_metrics,
-            C.DIFFERENTIAL_KEYS,
-        ),
-    ):
-        base = {k: p[k] for k in keys}
-        Smat = np.zeros((len(claims), len(params)))
-        for j, k in enumerate(params):
-            vals = []
-            for sgn in (+1, -1):
-                q = dict(base)
-                q[k] = base[k] * math.exp(sgn * rel_step)
-                if k == "m2":
-                    q["m3"] = q["m2"]
-                m = fn(q)
-                vals.append([m[_METRIC[c]] for c in claims])
-            hi, lo = np.array(vals[0], float), np.array(vals[1], float)
-            Smat[:, j] = (np.log(hi) - np.log(lo)) / (2 * rel_step)
-        out[name] = {
-            "claims": claims,
-            "params": params,
-            "S": Smat,
-            "singular_values": np.linalg.svd(Smat, compute_uv=False),
-        }
-    return out
+    return {name: sensitivities(name, p, rel_step) for name in SENSITIVITY_PARAMS}
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -59,7 +59,7 @@ def runs_evidence() -> dict:
     )
 
 
-@results  # heavy: a crossing's scan and refinement per input (~13 Radau runs)
+@results  # heavy: a crossing's scan and refinement per input (13 compiled runs)
 def what_it_takes_rows(claim: str) -> list:
     """:func:`what_it_takes` of the missed claim ``claim`` alone (rows without the scans):
     each claim's rows are computed on their own (its base run, its scans), so these are

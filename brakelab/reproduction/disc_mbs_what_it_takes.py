@@ -29,6 +29,15 @@ LEVERS = {
     ),
 }
 
+#: the solver of the scans' runs: ``None`` is the compiled path where it is available
+#: (:func:`brakelab.numeric.disc_brake_mbs.simulate`), else Radau. The scans are many short
+#: runs of one variant, so its compilation (~5 s, once per cache folder) is repaid: a
+#: 0.15-0.55 s run takes ~0.05 s against ~1-2.5 s with Radau. It is also the closer
+#: reading of the peak: Radau reads K_d off its own steps, up to 2.4e-3 (relative, on
+#: K_d - 1) from a run at 1000x tighter tolerances, the compiled path within 3e-5
+#: (``tests/test_disc_mbs.py``).
+SCAN_METHOD = None
+
 #: the disc claims still missed and the inputs tried for each
 MISSED = (
     ("B.fig12.Kd_case2", "table5", ("m_a", "rise_time")),
@@ -51,11 +60,9 @@ def what_it_takes(claims=None, n_grid: int = 3) -> list:
             continue
         target = paper_value(cid) - 1.0
 
-        def fn(name=name, **kw):  # the peak comes within the rise and the impact;
-            # rtol 1e-5 (3x faster than 1e-6) moves K_d by < 1e-3 (an overshoot of 0.04 by
-            # ~1 %), within the crossing's bracket
+        def fn(name=name, **kw):  # the peak comes within the rise and the impact
             t_end = 0.15 + kw.get("rise_time", 0.0)
-            r = simulate(case(name, **kw), t_end=t_end, rtol=1e-5)
+            r = simulate(case(name, **kw), t_end=t_end, method=SCAN_METHOD)
             return r.metrics["Kd_torque"] - 1.0
 
         base = fn()
