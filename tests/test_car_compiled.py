@@ -93,8 +93,15 @@ def test_compiled_matches_scipy(name):
 
 
 def test_default_method_and_off_switch(monkeypatch):
+    from brakelab.numeric import car_compiled as K
+
     p = _p(C.STANDARD_KEYS)
+    K.warm("standard")  # run here: its machine code is kept
+    assert K.kept("standard")
     assert C.simulate.uncached(p, rtol=1e-5).info["method"] == "compiled"
+    monkeypatch.setattr(K, "kept", lambda system: False)  # not compiled yet: scipy's
+    assert C.simulate.uncached(p, rtol=1e-5).info["method"] == "RK45"
+    monkeypatch.undo()
     q = _p(C.DIFFERENTIAL_KEYS)  # compressible: stiff, scipy's Radau
     assert C._method("compressible", None) == "scipy"
     assert q["reading"] == "compressible"
@@ -103,10 +110,52 @@ def test_default_method_and_off_switch(monkeypatch):
 
 
 def test_widget_update_uses_the_compiled_path():
+    from brakelab.numeric import car_compiled as K
     from brakelab.widgets import car as W
 
+    for system in K.SYSTEMS:
+        K.warm(system)
     std, dif = W.update({})
     assert std.info["method"] == dif.info["method"] == "compiled"
+
+
+def test_a_build_beside_is_one_per_cache_folder(monkeypatch, tmp_path):
+    # another process's fresh mark: none starts here; a stale one is taken over
+    from brakelab.codegen import generated_dir
+    from brakelab.numeric import car_compiled as K
+
+    monkeypatch.setenv("BRAKELAB_CACHE", str(tmp_path))
+    monkeypatch.setattr(K, "_BESIDE", [])
+    started = []
+    monkeypatch.setattr(
+        "subprocess.Popen", lambda *a, **k: started.append(a) or type("P", (), {"poll": id})()
+    )
+    generated_dir().mkdir(parents=True, exist_ok=True)
+    mark = generated_dir() / "car_compiled.building"
+    mark.touch()
+    assert not K.kept("standard") and K.build_beside() is False and started == []
+    os.utime(mark, (0, 0))  # stale: the build that made it died
+    assert K.build_beside() is True and len(started) == 1
+    assert started[0][0][3:] == list(K.SYSTEMS)  # both systems, neither kept
+
+
+@pytest.mark.full  # compiles both car kernels in a fresh cache folder (~20 s)
+def test_the_build_beside_keeps_the_kernels(monkeypatch, tmp_path):
+    import time
+
+    from brakelab.numeric import car_compiled as K
+
+    monkeypatch.setenv("BRAKELAB_CACHE", str(tmp_path))
+    monkeypatch.setattr(K, "_BESIDE", [])
+    p = _p(C.STANDARD_KEYS)
+    C.warm_compiled()  # starts the build; this process goes on on scipy's path
+    assert K._BESIDE and C.simulate.uncached(p, rtol=1e-5).info["method"] == "RK45"
+    assert K._BESIDE[0].wait(timeout=300) == 0
+    assert all(K.kept(s) for s in K.SYSTEMS) and not K._build_mark().exists()
+    t = time.perf_counter()
+    assert C.simulate.uncached(p, rtol=1e-5).info["method"] == "compiled"
+    assert time.perf_counter() - t < 10  # loaded from numba's cache, not compiled (~15 s)
+    assert K.build_beside() is False  # nothing left to build
 
 
 @pytest.mark.parametrize("method,system", [("RK45", "standard"), ("compiled", "compressible")])

@@ -34,6 +34,7 @@ def test_the_shipped_models_are_shipped():
         "brakelab_numeric_drum_brake_mbs__generated_variant",
         "brakelab_numeric_disc_brake_mbs__generated",
         "brakelab_numeric_car_generated",
+        "brakelab_numeric_car_compiled_scalar_functions",  # the slider panels' kernels
     ):
         assert stem in names, stem
 

@@ -22,7 +22,8 @@ from pathlib import Path
 from brakelab import codegen
 
 #: (module, builder, arguments) shipped besides what the cache holds: the multibody
-#: models' variants one ``--set`` away from their defaults that the report does not run.
+#: models' variants one ``--set`` away from their defaults that the report does not run,
+#: and the car's compiled path.
 #: The drum (bushings, n_c, armature) at Table 4's defaults (on, 5, armature): another
 #: contact count 1-9 (9: the count of the data file's convergence note), the shoes without
 #: bushings; the disc (bushings, n_c, levercam, armature) at (on, 6, on, armature):
@@ -37,6 +38,13 @@ VARIANTS = (
     ("brakelab.numeric.drum_brake_mbs", "_generated_variant", ((False, 5, True), False)),
     ("brakelab.numeric.disc_brake_mbs", "_generated", ((True, 6, False, True),)),
     ("brakelab.numeric.disc_brake_mbs", "_generated", ((False, 6, True, True),)),
+    # paper A's car on its compiled path, which the report does not take (scipy's is
+    # repaid there) but the slider panels do (built beside them: brakelab.numeric.
+    # car_compiled.build_beside), so that building it derives nothing
+    *(
+        ("brakelab.numeric.car_compiled", "scalar_functions", (system,))
+        for system in ("standard", "steady")
+    ),
 )
 
 

@@ -731,13 +731,13 @@ def simulate(
     samples : int
         Number of evenly spaced output times (plus the event times).
     method : str, optional
-        ``"compiled"`` (the default for the ``standard`` and ``steady`` systems where
-        numba is installed: the generated right-hand side and a hybrid Dormand-Prince
+        ``"compiled"`` (the generated right-hand side and a hybrid Dormand-Prince
         integrator with the stick/slip events compiled together,
-        :mod:`brakelab.numeric.car_compiled`) or ``"scipy"`` (``solve_ivp``, one call
-        per segment between switches: RK45, or Radau for ``compressible``, which is
-        stiff and always takes this path). Both give the same metrics
-        (``tests/test_car_compiled.py``).
+        :mod:`brakelab.numeric.car_compiled`; the default for the ``standard`` and
+        ``steady`` systems where numba is installed and their machine code is kept,
+        :func:`_method`) or ``"scipy"`` (``solve_ivp``, one call per segment between
+        switches: RK45, or Radau for ``compressible``, which is stiff and always takes
+        this path). Both give the same metrics (``tests/test_car_compiled.py``).
 
     Returns
     -------
@@ -767,22 +767,32 @@ METHODS = ("compiled", "scipy")
 
 
 def warm_compiled() -> None:
-    """Load the compiled kernels of the systems the default path compiles (nothing if the
-    compiled path is off): a slider panel calls it when it is built."""
+    """Make the compiled kernels ready (nothing if the compiled path is off): a slider
+    panel calls it when it is built. Kept machine code is loaded now (~0.5 s), not at the
+    first move; kernels not yet compiled are compiled in a process beside this one
+    (:func:`brakelab.numeric.car_compiled.build_beside`, ~15 s), while the panel answers
+    on scipy's path."""
     from brakelab.numeric import car_compiled, compiled
 
     if compiled.available():
         for system in car_compiled.SYSTEMS:
-            car_compiled.warm(system)
+            if car_compiled.kept(system):
+                car_compiled.warm(system)
+        car_compiled.build_beside()
 
 
 def _method(system: str, method) -> str:
     """The solver path: ``compiled`` where it applies (non-stiff system, numba, a cache
-    folder for the machine code), else ``scipy``."""
+    folder for the machine code) and its machine code is kept
+    (:func:`brakelab.numeric.car_compiled.kept`: compiling it, ~15 s, is repaid only by
+    many runs, so a slider panel has it compiled beside, :func:`warm_compiled`), else
+    ``scipy``."""
     from brakelab.numeric import car_compiled, compiled
 
     if method is None:
-        return "compiled" if system in car_compiled.SYSTEMS and compiled.available() else "scipy"
+        if system in car_compiled.SYSTEMS and compiled.available():
+            return "compiled" if car_compiled.kept(system) else "scipy"
+        return "scipy"
     if method not in METHODS:
         raise ParameterError("method", method, "", f"one of {', '.join(METHODS)}")
     if method == "compiled" and system not in car_compiled.SYSTEMS:

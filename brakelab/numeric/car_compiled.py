@@ -622,6 +622,98 @@ def kernel(system: str):
     return import_source(src, stem, f"_brakelab_{stem}")
 
 
+def _stems(system: str) -> tuple[str, str]:
+    """The kept file stems of ``system``'s module and of the integrator's."""
+    from brakelab.numeric.compiled import source_key
+
+    src = module_source(system)
+    isrc = integrator_source()
+    return (
+        f"car_compiled_{system}_{source_key(src, __file__)}",
+        f"car_integrator_{source_key(isrc, __file__)}",
+    )
+
+
+def _ready_file(system: str):
+    """The mark that ``system``'s machine code is in numba's cache (written once a
+    process has run it, :func:`warm`); None without a cache folder."""
+    from brakelab.codegen import generated_dir
+
+    d = generated_dir()
+    return None if d is None else d / f"{'+'.join(_stems(system))}.ready"
+
+
+def kept(system: str) -> bool:
+    """Is ``system``'s machine code kept (loading it costs ~0.5 s, compiling it ~15 s)?"""
+    f = _ready_file(system)
+    return f is not None and f.is_file()
+
+
+#: the process compiling the kernels beside this one (:func:`build_beside`), if started
+_BESIDE: list = []
+
+#: a build mark older than this [s] is a build that died: another may start
+BUILD_STALE = 600.0
+
+
+def build_beside() -> bool:
+    """Compile the kernels of :data:`SYSTEMS` that are not :func:`kept` in a process of
+    their own, beside this one (at most one per cache folder at a time: a mark file
+    created exclusively, stale after :data:`BUILD_STALE`); returns whether one runs now.
+    Until it has kept them, :func:`brakelab.numeric.car.simulate` takes scipy's path: a
+    slider panel answers at once on it (~0.3 s a run) instead of waiting ~15 s for numba."""
+    import os
+    import subprocess
+    import sys
+    import time
+
+    from brakelab.codegen import generated_dir
+
+    if _BESIDE and _BESIDE[0].poll() is None:
+        return True
+    todo = [s for s in SYSTEMS if not kept(s)]
+    d = generated_dir()
+    if not todo or d is None:
+        return False
+    mark = d / "car_compiled.building"
+    try:
+        d.mkdir(parents=True, exist_ok=True)
+        if mark.is_file() and time.time() - mark.stat().st_mtime > BUILD_STALE:
+            mark.unlink(missing_ok=True)
+        fd = os.open(mark, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
+        os.close(fd)
+    except OSError:  # another process builds them (or the folder is read-only)
+        return False
+    code = (
+        "import sys\n"
+        "from brakelab.numeric import car_compiled as K\n"
+        "try:\n"
+        "    [K.warm(s) for s in sys.argv[1:]]\n"
+        "finally:\n"
+        "    K._build_mark().unlink(missing_ok=True)\n"
+    )
+    try:
+        _BESIDE[:] = [
+            subprocess.Popen(
+                [sys.executable, "-c", code, *todo],
+                stdin=subprocess.DEVNULL,
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+                start_new_session=True,
+            )
+        ]
+    except OSError:
+        mark.unlink(missing_ok=True)
+        return False
+    return True
+
+
+def _build_mark():
+    from brakelab.codegen import generated_dir
+
+    return generated_dir() / "car_compiled.building"
+
+
 @functools.cache
 def integrator():
     """The module of :func:`integrator_source` (``run``; one per process, its machine
@@ -689,6 +781,7 @@ def integrate(system, y0, pv, aux, T, rtol, atol, extrema, decay, max_nfev, max_
         int(max_nfev),
         int(max_seg),
     )
+    _mark_kept(system)
     return {
         "steps": (st, sh, sy, sq, sseg),
         "segments": (segt, segm),
@@ -724,3 +817,16 @@ def warm(system: str) -> None:
         100,
         2,
     )
+    _mark_kept(system)
+
+
+@functools.cache
+def _mark_kept(system: str) -> None:
+    """Mark ``system``'s machine code as kept (:func:`kept`), once per process: it has
+    run here, so numba has it in its cache."""
+    f = _ready_file(system)
+    if f is not None:
+        try:
+            f.touch(exist_ok=True)
+        except OSError:  # a read-only cache: it is only not marked
+            pass

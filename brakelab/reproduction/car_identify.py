@@ -63,14 +63,22 @@ _METRIC = {
 }
 
 
+#: the solver path of the report's car runs (:func:`brakelab.numeric.car.simulate`): scipy's.
+#: Each is one run of 0.05-0.3 s on it (the stiff compressible reading always takes it),
+#: and the report makes a few dozen, so compiling the car's kernel for them (~15 s on an
+#: empty cache) would not be repaid; the two paths give the same metrics
+#: (``tests/test_car_compiled.py``). The compiled path serves the sliders and the CLI.
+METHOD = "scipy"
+
+
 def _standard_metrics(p):
     # the first cycles suffice for period and amplitudes
-    r = C.simulate(p, t_end=1.0, rtol=1e-9, decay=False, samples=10)
+    r = C.simulate(p, t_end=1.0, rtol=1e-9, decay=False, samples=10, method=METHOD)
     return r.metrics
 
 
 def _differential_metrics(p):
-    r = C.simulate(p, rtol=1e-8, extrema=False, decay=True, samples=10)
+    r = C.simulate(p, rtol=1e-8, extrema=False, decay=True, samples=10, method=METHOD)
     return r.metrics
 
 

@@ -22,13 +22,14 @@ from brakelab.targets import paper_value
 
 @functools.cache
 def runs():
-    """The simulations behind the claims, at the stored parameters."""
+    """The simulations behind the claims, at the stored parameters (on scipy's path,
+    :data:`brakelab.reproduction.car_identify.METHOD`)."""
     p_std = dict(C.parameters(C.STANDARD_KEYS))
     p_dif = dict(C.parameters(C.DIFFERENTIAL_KEYS))
-    std = C.simulate(p_std)
-    dif = C.simulate(p_dif)
+    std = C.simulate(p_std, method=ID.METHOD)
+    dif = C.simulate(p_dif, method=ID.METHOD)
     # the differential brake with unequal wheels (m3 = 1.25 m2): one pressure, equal forces
-    asym = C.simulate({**p_dif, "m3": 1.25 * p_dif["m2"]})
+    asym = C.simulate({**p_dif, "m3": 1.25 * p_dif["m2"]}, method=ID.METHOD)
     return {"p_std": p_std, "p_dif": p_dif, "std": std, "dif": dif, "asym": asym}
 
 
