@@ -622,6 +622,7 @@ def kernel(system: str):
     return import_source(src, stem, f"_brakelab_{stem}")
 
 
+@functools.cache
 def _stems(system: str) -> tuple[str, str]:
     """The kept file stems of ``system``'s module and of the integrator's."""
     from brakelab.numeric.compiled import source_key
@@ -820,13 +821,13 @@ def warm(system: str) -> None:
     _mark_kept(system)
 
 
-@functools.cache
 def _mark_kept(system: str) -> None:
-    """Mark ``system``'s machine code as kept (:func:`kept`), once per process: it has
-    run here, so numba has it in its cache."""
+    """Mark ``system``'s machine code as kept (:func:`kept`) in the cache folder of now:
+    it has run here, so numba has it in its cache."""
     f = _ready_file(system)
-    if f is not None:
+    if f is not None and not f.is_file():
         try:
-            f.touch(exist_ok=True)
+            f.parent.mkdir(parents=True, exist_ok=True)
+            f.touch()
         except OSError:  # a read-only cache: it is only not marked
             pass
