@@ -109,12 +109,15 @@ def test_default_method_and_off_switch(monkeypatch):
     assert C.simulate.uncached(p, rtol=1e-5).info["method"] == "RK45"
 
 
-def test_widget_update_uses_the_compiled_path():
+def test_widget_update_uses_the_compiled_path(monkeypatch):
     from brakelab.numeric import car_compiled as K
     from brakelab.widgets import car as W
 
     for system in K.SYSTEMS:
         K.warm(system)
+    # solved now, not loaded: a panel opened before the kernels were kept (a chapter in the
+    # browser) has stored these runs from scipy's path
+    monkeypatch.setenv("BRAKELAB_RESULTS", "off")
     std, dif = W.update({})
     assert std.info["method"] == dif.info["method"] == "compiled"
 
