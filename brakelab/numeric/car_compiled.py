@@ -615,11 +615,18 @@ def kernel(system: str):
     per process; numba's cache keeps the machine code across processes)."""
     if system not in SYSTEMS:
         raise ValueError(f"the compiled car path integrates {SYSTEMS}, not {system!r}")
-    from brakelab.numeric.compiled import import_source, source_key
+    from brakelab.numeric.compiled import import_source
 
-    src = module_source(system)
-    stem = f"car_compiled_{system}_{source_key(src, __file__)}"
-    return import_source(src, stem, f"_brakelab_{stem}")
+    stem = _stems(system)[0]
+    return import_source(module_source(system), stem, f"_brakelab_{stem}")
+
+
+@functools.cache
+def _integrator_stem() -> str:
+    """The kept file stem of the integrator's module (keyed by its source)."""
+    from brakelab.numeric.compiled import source_key
+
+    return f"car_integrator_{source_key(integrator_source(), __file__)}"
 
 
 @functools.cache
@@ -627,17 +634,14 @@ def _stems(system: str) -> tuple[str, str]:
     """The kept file stems of ``system``'s module and of the integrator's."""
     from brakelab.numeric.compiled import source_key
 
-    src = module_source(system)
-    isrc = integrator_source()
-    return (
-        f"car_compiled_{system}_{source_key(src, __file__)}",
-        f"car_integrator_{source_key(isrc, __file__)}",
+    return f"car_compiled_{system}_{source_key(module_source(system), __file__)}", (
+        _integrator_stem()
     )
 
 
 def _ready_file(system: str):
     """The mark that ``system``'s machine code is in numba's cache (written once a
-    process has run it, :func:`warm`); None without a cache folder."""
+    process has run it, :func:`integrate`); None without a cache folder."""
     from brakelab.codegen import generated_dir
 
     d = generated_dir()
@@ -676,7 +680,7 @@ def build_beside() -> bool:
     d = generated_dir()
     if not todo or d is None:
         return False
-    mark = d / "car_compiled.building"
+    mark = _build_mark()
     try:
         d.mkdir(parents=True, exist_ok=True)
         if mark.is_file() and time.time() - mark.stat().st_mtime > BUILD_STALE:
@@ -710,6 +714,7 @@ def build_beside() -> bool:
 
 
 def _build_mark():
+    """The mark of a build beside in progress (:func:`build_beside`)."""
     from brakelab.codegen import generated_dir
 
     return generated_dir() / "car_compiled.building"
@@ -719,11 +724,10 @@ def _build_mark():
 def integrator():
     """The module of :func:`integrator_source` (``run``; one per process, its machine
     code in numba's cache)."""
-    from brakelab.numeric.compiled import import_source, source_key
+    from brakelab.numeric.compiled import import_source
 
-    src = integrator_source()
-    stem = f"car_integrator_{source_key(src, __file__)}"
-    return import_source(src, stem, f"_brakelab_{stem}")
+    stem = _integrator_stem()
+    return import_source(integrator_source(), stem, f"_brakelab_{stem}")
 
 
 class StepsDense:
@@ -818,7 +822,6 @@ def warm(system: str) -> None:
         100,
         2,
     )
-    _mark_kept(system)
 
 
 def _mark_kept(system: str) -> None:
