@@ -176,7 +176,6 @@ def _prewarm(ctx, reg, tg, only, ids, jobs, progress):
     names = prewarm.missing(readers) if readers else []
     return prewarm.start(
         names,
-        readers,
         jobs,
         show=getattr(progress, "show", None) if progress is not None else False,
     )
@@ -185,7 +184,8 @@ def _prewarm(ctx, reg, tg, only, ids, jobs, progress):
 def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done, batch=None):
     """Run (or load, :mod:`brakelab.report.claim_cache`) each wanted claim function
     once, filling ``results``; with a started ``batch`` of heavy results, the claims
-    that read none of them first, then (after waiting for it) those that do."""
+    that read none of them first, then those that do, each once the results it reads
+    are ready (:meth:`~brakelab.report.prewarm.Batch.wait_for`)."""
 
     from brakelab.report import prewarm
 
@@ -196,13 +196,12 @@ def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done, batch=
     for tid in tg:
         if wanted(tid) and tid in reg and reg[tid][0] not in todo:
             todo.append(reg[tid][0])
-    readers = batch.readers if batch is not None else set()
+
+    def needs(g):  # the heavy results of the batch that group g's claim function reads
+        return [] if batch is None else batch.needed(prewarm.reader_of(reg[g[0]][1]))
 
     def reads(g):
-        return any(r in readers for r in prewarm.reader_of(reg[g[0]][1]))
-
-    def needs(g):
-        return batch.needed(prewarm.reader_of(reg[g[0]][1]))
+        return bool(needs(g))
 
     def last_needed(g):  # the readers whose results come first (the queue's order) first
         return max(batch.order.index(n) for n in needs(g))
@@ -215,7 +214,7 @@ def _run_each(out, ctx, reg, tg, only, ids, log, progress, results, done, batch=
         if tid in done:
             continue
         func = reg[tid][1]
-        if batch is not None and reads(group):
+        if reads(group):
             batch.wait_for(needs(group))  # its heavy results are in the results cache now
         kept_at = claim_cache.entry_path(func, ctx.formats)
         kept = claim_cache.load(kept_at, func)

@@ -167,13 +167,11 @@ class Batch:
     so that what is still queued when this process's own claims are run is computed
     here (:meth:`wait`), from the end of the queue."""
 
-    def __init__(self, names: list[str], readers: set[str], jobs: int, show=None):
+    def __init__(self, names: list[str], jobs: int, show=None):
         import multiprocessing
         import threading
         from collections import deque
 
-        #: the claim modules that must wait for this batch before they run
-        self.readers = {r for n, r in HEAVY if n in names and r in readers}
         self.status = {n: "not run" for n in names}
         #: the results in the order they are handed out (workers from the front)
         self.order = list(names)
@@ -298,21 +296,18 @@ class Batch:
 
     def _here(self, n: str) -> None:
         """Compute ``n`` in this process (its status: "stored here" or why not)."""
-        try:
-            self.status[n] = "stored here" if _compute_one(n) else "computed, not stored"
-        except Exception as e:  # noqa: BLE001 - the claim computes it instead
-            self.status[n] = f"{type(e).__name__}: {e}"
-        self._done.add(n)
-        self._bar.set_postfix_str(n.rsplit(".", 2)[-2], refresh=False)
-        self._bar.update()
+        self._settle(n, lambda: "stored here" if _compute_one(n) else "computed, not stored")
 
     def _collect(self, fut) -> None:
         """The status of a worker's result ``fut`` (it is done), counted once."""
         n = self._futures[fut]
-        if n in self._done:
-            return
+        if n not in self._done:
+            self._settle(n, lambda: "stored" if fut.result() else "computed, not stored")
+
+    def _settle(self, n: str, status) -> None:
+        """Record ``n``'s ``status()`` (or why it raised) and count it on the bar."""
         try:
-            self.status[n] = "stored" if fut.result() else "computed, not stored"
+            self.status[n] = status()
         except Exception as e:  # noqa: BLE001 - the claim computes it instead
             self.status[n] = f"{type(e).__name__}: {e}"
         self._done.add(n)
@@ -344,12 +339,12 @@ class Batch:
         self._bar.close()
 
 
-def start(names: list[str], readers: set[str], jobs: int, show: bool | None = None):
+def start(names: list[str], jobs: int, show: bool | None = None):
     """Start computing the results ``names`` (of :func:`missing`) in at most ``jobs``
-    spawned worker processes, each storing into the results cache; a :class:`Batch` to
-    ``wait()`` for before a claim module in its ``readers`` runs, or None when nothing
+    spawned worker processes, each storing into the results cache; a :class:`Batch`
+    whose :meth:`Batch.wait_for` a reading claim calls before it runs, or None when nothing
     would be gained (``jobs == 1`` or fewer than two results)."""
     LAST.clear()
     if min(jobs, len(names)) < 2:
         return None
-    return Batch(names, readers, jobs, show)
+    return Batch(names, jobs, show)
